@@ -1,0 +1,51 @@
+# swarmsar: decentralised quadrotor swarm for search and rescue.
+cmake_minimum_required(VERSION 3.22)
+project(swarmsar VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SWARM_BUILD_TESTS "Build the test suite" ON)
+option(SWARM_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(SWARM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# Warnings are errors in our own code; generated IDL code gets the compiler defaults.
+set(SWARM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+    -Wcast-align -Woverloaded-virtual -Wconversion -Wno-sign-conversion -Werror)
+if(SWARM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Applies the project's warning flags to one of our own targets.
+function(swarm_warnings target)
+  target_compile_options(${target} PRIVATE ${SWARM_WARNINGS})
+endfunction()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(idl)
+add_subdirectory(core)
+add_subdirectory(agent)
+add_subdirectory(groundstation)
+add_subdirectory(tools)
+
+if(SWARM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

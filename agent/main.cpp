@@ -1,0 +1,156 @@
+// swarm_agent: one process per drone. It publishes the agent's state, listens to the swarm and
+// logs who joins and who is lost.
+//
+// Flight dynamics are not simulated yet: the agent holds its scenario start pose and says so
+// in its mode (static_hold); its battery is reported as unknown (NaN).
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "swarm/app/inbox.hpp"
+#include "swarm/app/process.hpp"
+#include "swarm/comms/pubsub.hpp"
+#include "swarm/coordination/membership.hpp"
+
+namespace {
+
+using swarm::types::AgentId;
+namespace app = swarm::app;
+namespace comms = swarm::comms;
+namespace coordination = swarm::coordination;
+
+struct Heard {
+  bool lost = false;  // a liveliness loss rather than a sample
+  swarm::types::AgentState state;
+  comms::WriterKey writer{};
+};
+
+struct Options {
+  int id = 0;
+  std::string scenario;
+  std::int64_t epoch_unix_ns = 0;
+  app::DdsOptions dds;
+  std::string log_level = "info";
+};
+
+int Run(const Options& o) {
+  swarm::mission::Scenario scenario;
+  if (!app::LoadScenarioOrReport(o.scenario, &scenario)) return app::kExitUsage;
+  const auto* spec = scenario.FindAgent(static_cast<AgentId>(o.id));
+  if (spec == nullptr) {
+    spdlog::error("{}: agents: no agent with id {} (--id)", o.scenario, o.id);
+    return app::kExitUsage;
+  }
+  comms::NodeConfig config;
+  std::string error;
+  if (!app::MakeNodeConfig(o.dds, scenario, "agent_" + std::to_string(o.id), o.id, &config,
+                           &error)) {
+    spdlog::error("{}", error);
+    return app::kExitUsage;
+  }
+  auto node = comms::Node::Create(config, &error);
+  if (!node) {
+    spdlog::error("{}", error);
+    return app::kExitFailure;
+  }
+  app::Inbox<Heard> inbox;
+  auto writer = comms::Writer<comms::topics::State>::Create(node.get(), &error);
+  comms::Reader<comms::topics::State>::Callbacks callbacks;
+  callbacks.on_sample = [&](const swarm::types::AgentState& s, const comms::SampleMeta& m) {
+    if (s.agent_id != o.id) inbox.Push({false, s, m.writer});
+  };
+  callbacks.on_writer_lost = [&](const comms::WriterKey& w) { inbox.Push({true, {}, w}); };
+  callbacks.on_rejected = [&](const std::string& why, const comms::SampleMeta& m) {
+    spdlog::warn("rejected a state sample from writer {}: {}", comms::ToString(m.writer), why);
+  };
+  auto reader = writer ? comms::Reader<comms::topics::State>::Create(node.get(), callbacks, &error)
+                       : nullptr;
+  if (!writer || !reader) {
+    spdlog::error("{}", error);
+    return app::kExitFailure;
+  }
+
+  const app::MissionClock clock{o.epoch_unix_ns != 0 ? o.epoch_unix_ns : app::WallNowNs(),
+                                scenario.time_scale};
+  const double period_s = config.timing.state_period_s;
+  coordination::MembershipParams mp;
+  mp.suspect_after_s = config.timing.state_lease_s();
+  mp.lost_after_s = 2.0 * config.timing.state_lease_s() + config.participant_lease_s;
+  coordination::Membership membership(mp);
+  std::map<comms::WriterKey, AgentId> writer_agent;
+
+  swarm::types::AgentState state;
+  state.agent_id = spec->id;
+  state.incarnation = std::random_device{}();
+  state.role = spec->role;
+  state.mode = swarm::types::Mode::kStaticHold;
+  state.p_W = spec->start_W;
+  state.battery_soc = std::numeric_limits<double>::quiet_NaN();
+  state.battery_voltage_v = std::numeric_limits<double>::quiet_NaN();
+  spdlog::info("agent {} ({}) up: start ({:.1f}, {:.1f}, {:.1f}) m, domain {}, transport {}, "
+               "state every {:.0f} ms; flight dynamics not simulated: holding the start pose",
+               spec->id, swarm::types::ToString(spec->role), spec->start_W.x(),
+               spec->start_W.y(), spec->start_W.z(), config.domain_id,
+               comms::ToString(config.transport), period_s * 1e3);
+
+  double next_s = app::MonotonicNowS();
+  std::vector<coordination::MemberEvent> events;
+  while (!app::StopRequested()) {
+    state.seq += 1;
+    state.mission_time_s = clock.Now();
+    if (!writer->Write(state)) spdlog::warn("state sample {} not written", state.seq);
+    const double now_s = app::MonotonicNowS();
+    events.clear();
+    for (const Heard& h : inbox.Drain()) {
+      if (h.lost) {
+        const auto it = writer_agent.find(h.writer);
+        if (it != writer_agent.end()) membership.OnTransportLost(it->second, now_s, &events);
+        continue;
+      }
+      writer_agent[h.writer] = h.state.agent_id;
+      membership.OnHeard(h.state.agent_id, h.state.incarnation, h.state.seq,
+                         h.state.mode == swarm::types::Mode::kFailed, now_s, &events);
+    }
+    membership.Tick(now_s, &events);
+    for (const auto& e : events) {
+      spdlog::info("agent {} {} ({} active)", e.id, coordination::ToString(e.kind),
+                   membership.CountActive());
+    }
+    next_s += period_s;
+    if (next_s < now_s) next_s = now_s;  // we fell behind: skip, do not burst
+    app::SleepUntil(next_s);
+  }
+  spdlog::info("agent {} stopping on signal {} after {} state samples", spec->id,
+               app::StopSignal(), state.seq);
+  reader.reset();
+  writer.reset();
+  return app::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  app::InstallStopSignals();
+  CLI::App cli{"swarmsar agent: one process per drone"};
+  Options o;
+  cli.add_option("--id", o.id, "agent id, as listed in the scenario")->required()->check(
+      CLI::Range(1, 99));
+  cli.add_option("--scenario", o.scenario, "scenario file (YAML)")->required();
+  cli.add_option("--epoch-unix-ns", o.epoch_unix_ns,
+                 "wall-clock instant of mission time 0 (default: now)");
+  cli.add_option("--log-level", o.log_level, "trace, debug, info, warn, error")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
+  app::AddDdsOptions(&cli, &o.dds);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : app::kExitUsage;
+  }
+  spdlog::set_pattern("%H:%M:%S.%e [agent " + std::to_string(o.id) + "] %^%l%$ %v");
+  spdlog::set_level(spdlog::level::from_str(o.log_level));
+  return Run(o);
+}

@@ -1,0 +1,62 @@
+# The core library, one target per area. Only swarm::comms may link Fast DDS; the check at the
+# end of this file fails the configure step if a pure target reaches it.
+
+add_library(swarm_types STATIC src/types/names.cpp)
+add_library(swarm::types ALIAS swarm_types)
+target_include_directories(swarm_types PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swarm_types PUBLIC Eigen3::Eigen)
+swarm_warnings(swarm_types)
+
+add_library(swarm_coordination STATIC src/coordination/membership.cpp)
+add_library(swarm::coordination ALIAS swarm_coordination)
+target_link_libraries(swarm_coordination PUBLIC swarm::types)
+swarm_warnings(swarm_coordination)
+
+add_library(swarm_mission STATIC src/mission/scenario.cpp)
+add_library(swarm::mission ALIAS swarm_mission)
+target_link_libraries(swarm_mission PUBLIC swarm::types swarm::coordination PRIVATE yaml-cpp)
+swarm_warnings(swarm_mission)
+
+add_library(swarm_comms STATIC src/comms/convert.cpp src/comms/node.cpp src/comms/pubsub.cpp
+                               src/comms/qos.cpp)
+add_library(swarm::comms ALIAS swarm_comms)
+target_link_libraries(swarm_comms PUBLIC swarm::types swarm::idl fastrtps fastcdr)
+swarm_warnings(swarm_comms)
+
+# --- Dependency rule: pure targets never reach Fast DDS, directly or through another target.
+set(SWARM_PURE_TARGETS swarm_types swarm_coordination swarm_mission)
+set(SWARM_PURE_TARGETS ${SWARM_PURE_TARGETS} PARENT_SCOPE)
+set(SWARM_FORBIDDEN_IN_PURE fastrtps fastcdr swarm_idl swarm::idl swarm_comms swarm::comms)
+
+function(swarm_collect_links target out_var)
+  set(seen ${${out_var}})
+  if(TARGET ${target})
+    get_target_property(real ${target} ALIASED_TARGET)
+    if(real)
+      set(target ${real})
+    endif()
+    get_target_property(links ${target} LINK_LIBRARIES)
+    get_target_property(ilinks ${target} INTERFACE_LINK_LIBRARIES)
+    foreach(dep IN LISTS links ilinks)
+      string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" dep "${dep}")
+      if(dep AND NOT dep MATCHES "-NOTFOUND$" AND NOT dep IN_LIST seen)
+        list(APPEND seen ${dep})
+        set(${out_var} ${seen})
+        swarm_collect_links(${dep} ${out_var})
+        set(seen ${${out_var}})
+      endif()
+    endforeach()
+  endif()
+  set(${out_var} ${seen} PARENT_SCOPE)
+endfunction()
+
+foreach(pure IN LISTS SWARM_PURE_TARGETS)
+  set(closure)
+  swarm_collect_links(${pure} closure)
+  foreach(bad IN LISTS SWARM_FORBIDDEN_IN_PURE)
+    if(bad IN_LIST closure)
+      message(FATAL_ERROR "Dependency rule broken: pure core target ${pure} links ${bad}. "
+                          "Only swarm::comms may link Fast DDS.")
+    endif()
+  endforeach()
+endforeach()

@@ -1,0 +1,91 @@
+// One DDS participant per process, with the swarm's transport and discovery settings.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "swarm/comms/qos.hpp"
+
+namespace swarm::comms {
+
+/// Where packets may go.
+enum class Transport {
+  kUdpLoopback,  ///< UDPv4 on 127.0.0.1 only, unicast discovery (the default)
+  kShm,          ///< shared memory only: never leaves the host
+  kLan,          ///< UDPv4 on the listed interfaces, unicast peers or multicast discovery
+};
+/// Parses "udp", "shm" or "lan"; false otherwise.
+bool ParseTransport(const std::string& text, Transport* out);
+const char* ToString(Transport transport);
+
+/// Participant ids (and so ports) are fixed: the ground station is 0, agent N is N (1..99),
+/// tools take 100..109. Metatraffic unicast port = 7400 + 250*domain + 10 + 2*participant_id.
+constexpr int kGroundStationParticipant = 0;
+constexpr int kFirstToolParticipant = 100;
+constexpr int kLastToolParticipant = 109;
+constexpr int kMaxDomain = 200;
+
+struct NodeConfig {
+  std::string name = "swarm";
+  int domain_id = 42;
+  int participant_id = -1;  ///< see the scheme above; -1 lets Fast DDS choose (kLan only)
+  Transport transport = Transport::kUdpLoopback;
+  int max_agent_id = 16;    ///< highest agent id to announce to (loopback discovery)
+  std::vector<std::string> lan_interfaces;  ///< kLan: interface addresses to use (empty: all)
+  std::vector<std::string> lan_peers;       ///< kLan: peer host addresses (empty: multicast)
+  double participant_lease_s = 1.0;
+  double announcement_period_s = 0.25;
+  QosTiming timing;
+
+  bool IsValid(std::string* error) const;
+};
+
+/// Owns the participant, one publisher and one subscriber, and the topics. Writers and readers
+/// made from it must be destroyed before it.
+class Node {
+ public:
+  /// @returns nullptr with *error set when the participant cannot be created.
+  static std::unique_ptr<Node> Create(const NodeConfig& config, std::string* error);
+  ~Node();
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  const NodeConfig& config() const { return config_; }
+  eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+
+  /// The topic of that name and type, created and registered on first use.
+  eprosima::fastdds::dds::Topic* GetTopic(const std::string& name,
+                                          eprosima::fastdds::dds::TypeSupport type,
+                                          std::string* error);
+
+  /// Locators that discovered remote participants announced, by participant name, as
+  /// "UDPv4:127.0.0.1:7411" or "SHM:...". Lets tests prove that nothing goes beyond loopback.
+  std::map<std::string, std::vector<std::string>> DiscoveredLocators() const;
+
+ private:
+  class DiscoveryListener;
+  explicit Node(const NodeConfig& config);
+
+  NodeConfig config_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::unique_ptr<DiscoveryListener> listener_;
+  mutable std::mutex mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::map<std::string, std::vector<std::string>> discovered_;
+};
+
+}  // namespace swarm::comms

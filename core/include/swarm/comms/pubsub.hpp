@@ -1,0 +1,197 @@
+// Typed writers and readers of core types over the swarm topics.
+//
+// A Reader converts every sample with FromIdl; samples that fail validation are dropped and
+// counted, never delivered. Callbacks run on a Fast DDS listener thread: keep them short (push
+// into a queue) and thread-safe.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "swarm/comms/convert.hpp"
+#include "swarm/comms/node.hpp"
+#include "swarm/comms/topics.hpp"
+
+namespace swarm::comms {
+
+/// Identifies the DataWriter a sample came from (its GUID), within this process' view.
+using WriterKey = std::array<std::uint8_t, 16>;
+std::string ToString(const WriterKey& key);
+
+struct SampleMeta {
+  WriterKey writer{};
+  std::int64_t source_timestamp_ns = 0;  ///< the writer's wall clock at write
+};
+
+/// What a reader has seen since it was made.
+struct ReaderCounters {
+  std::uint64_t accepted = 0;
+  std::uint64_t rejected = 0;          ///< failed validation
+  std::uint64_t lost_by_transport = 0; ///< samples the middleware reports lost
+  std::uint64_t deadline_missed = 0;
+  std::uint64_t writers_lost = 0;      ///< liveliness losses
+  std::string last_rejection;
+};
+
+template <typename Topic>
+class Writer {
+ public:
+  using Core = typename Topic::Core;
+
+  /// @returns nullptr with *error set on failure.
+  static std::unique_ptr<Writer> Create(Node* node, std::string* error) {
+    eprosima::fastdds::dds::Topic* topic =
+        node->GetTopic(Topic::kName, eprosima::fastdds::dds::TypeSupport(new typename Topic::PubSub()), error);
+    if (topic == nullptr) return nullptr;
+    auto* w = node->publisher()->create_datawriter(
+        topic, WriterQos(Topic::kQos, node->config().timing), nullptr);
+    if (w == nullptr) {
+      if (error) *error = std::string("cannot create a writer on ") + Topic::kName;
+      return nullptr;
+    }
+    return std::unique_ptr<Writer>(new Writer(node, w));
+  }
+  ~Writer() { node_->publisher()->delete_datawriter(writer_); }
+  Writer(const Writer&) = delete;
+  Writer& operator=(const Writer&) = delete;
+
+  /// Publishes one sample. False if the middleware refused it (counted in failures()).
+  bool Write(const Core& value) {
+    typename Topic::Idl sample = ToIdl(value);
+    if (writer_->write(&sample)) return true;
+    failures_.fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
+  /// Publishes an IDL sample as is: for tools and tests that must send what validation rejects.
+  bool WriteRaw(typename Topic::Idl* sample) { return writer_->write(sample); }
+
+  std::uint64_t failures() const { return failures_.load(std::memory_order_relaxed); }
+  eprosima::fastdds::dds::DataWriter* raw() { return writer_; }
+
+ private:
+  Writer(Node* node, eprosima::fastdds::dds::DataWriter* writer) : node_(node), writer_(writer) {}
+  Node* node_;
+  eprosima::fastdds::dds::DataWriter* writer_;
+  std::atomic<std::uint64_t> failures_{0};
+};
+
+template <typename Topic>
+class Reader : private eprosima::fastdds::dds::DataReaderListener {
+ public:
+  using Core = typename Topic::Core;
+  using OnSample = std::function<void(const Core&, const SampleMeta&)>;
+  using OnWriterLost = std::function<void(const WriterKey&)>;
+  using OnRejected = std::function<void(const std::string& why, const SampleMeta&)>;
+
+  struct Callbacks {
+    OnSample on_sample;
+    OnWriterLost on_writer_lost;  ///< liveliness lost (state topic)
+    OnRejected on_rejected;
+  };
+
+  static std::unique_ptr<Reader> Create(Node* node, Callbacks callbacks, std::string* error) {
+    eprosima::fastdds::dds::Topic* topic =
+        node->GetTopic(Topic::kName, eprosima::fastdds::dds::TypeSupport(new typename Topic::PubSub()), error);
+    if (topic == nullptr) return nullptr;
+    std::unique_ptr<Reader> r(new Reader(node, std::move(callbacks)));
+    r->reader_ = node->subscriber()->create_datareader(
+        topic, ReaderQos(Topic::kQos, node->config().timing), r.get(),
+        eprosima::fastdds::dds::StatusMask::all());
+    if (r->reader_ == nullptr) {
+      if (error) *error = std::string("cannot create a reader on ") + Topic::kName;
+      return nullptr;
+    }
+    return r;
+  }
+  ~Reader() override {
+    if (reader_ != nullptr) {
+      reader_->set_listener(nullptr);
+      node_->subscriber()->delete_datareader(reader_);
+    }
+  }
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  ReaderCounters counters() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return counters_;
+  }
+
+ private:
+  Reader(Node* node, Callbacks callbacks) : node_(node), callbacks_(std::move(callbacks)) {}
+
+  static WriterKey KeyOf(const eprosima::fastdds::dds::InstanceHandle_t& h) {
+    WriterKey k{};
+    for (std::size_t i = 0; i < k.size(); ++i) k[i] = h.value[i];
+    return k;
+  }
+
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    typename Topic::Idl sample;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      SampleMeta meta;
+      meta.writer = KeyOf(info.publication_handle);
+      meta.source_timestamp_ns = info.source_timestamp.to_ns();
+      Core value;
+      std::string why;
+      if (FromIdl(sample, &value, &why)) {
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          ++counters_.accepted;
+        }
+        if (callbacks_.on_sample) callbacks_.on_sample(value, meta);
+      } else {
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          ++counters_.rejected;
+          counters_.last_rejection = why;
+        }
+        if (callbacks_.on_rejected) callbacks_.on_rejected(why, meta);
+      }
+    }
+  }
+
+  void on_liveliness_changed(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
+    if (status.not_alive_count_change <= 0) return;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      counters_.writers_lost += static_cast<std::uint64_t>(status.not_alive_count_change);
+    }
+    if (callbacks_.on_writer_lost) callbacks_.on_writer_lost(KeyOf(status.last_publication_handle));
+  }
+
+  void on_sample_lost(eprosima::fastdds::dds::DataReader*,
+                      const eprosima::fastdds::dds::SampleLostStatus& status) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    counters_.lost_by_transport += static_cast<std::uint64_t>(status.total_count_change);
+  }
+
+  void on_requested_deadline_missed(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    counters_.deadline_missed += static_cast<std::uint64_t>(status.total_count_change);
+  }
+
+  Node* node_;
+  Callbacks callbacks_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  mutable std::mutex mutex_;
+  ReaderCounters counters_;
+};
+
+}  // namespace swarm::comms

@@ -1,0 +1,35 @@
+// The swarm's topics: name, IDL type, core type and QoS class of each.
+#pragma once
+
+#include <swarm/msg/swarm.h>
+#include <swarm/msg/swarmPubSubTypes.h>
+
+#include "swarm/comms/qos.hpp"
+#include "swarm/types/messages.hpp"
+
+namespace swarm::comms::topics {
+
+#define SWARM_TOPIC(Traits, TopicName, IdlType, CoreType, Class) \
+  struct Traits {                                               \
+    using Idl = msg::IdlType;                                   \
+    using PubSub = msg::IdlType##PubSubType;                    \
+    using Core = types::CoreType;                               \
+    static constexpr const char* kName = TopicName;             \
+    static constexpr QosClass kQos = QosClass::Class;           \
+  }
+
+SWARM_TOPIC(State, "swarm/state", AgentState, AgentState, kState);
+SWARM_TOPIC(Election, "swarm/election", ElectionMessage, ElectionMessage, kElection);
+SWARM_TOPIC(AllocationTopic, "swarm/allocation", Allocation, Allocation, kAllocation);
+SWARM_TOPIC(Coverage, "swarm/coverage", CoverageState, CoverageState, kCoverage);
+SWARM_TOPIC(DetectionTopic, "swarm/detection", Detection, Detection, kDetection);
+SWARM_TOPIC(DetectionAckTopic, "swarm/detection_ack", DetectionAck, DetectionAck, kAck);
+SWARM_TOPIC(Rescue, "swarm/rescue", RescueTask, RescueTask, kRescue);
+SWARM_TOPIC(Command, "swarm/command", MissionCommand, MissionCommand, kCommand);
+SWARM_TOPIC(CommandAckTopic, "swarm/command_ack", CommandAck, CommandAck, kAck);
+SWARM_TOPIC(Fault, "swarm/fault", FaultCommand, FaultCommand, kFault);
+SWARM_TOPIC(EventTopic, "swarm/event", Event, Event, kEvent);
+
+#undef SWARM_TOPIC
+
+}  // namespace swarm::comms::topics

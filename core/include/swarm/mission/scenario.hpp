@@ -1,0 +1,133 @@
+// The scenario model: the area, base, agents, survivors, terrain, obstacles and wind of one
+// mission, and its loader with validation that names file, line, field and value.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "swarm/types/messages.hpp"
+
+namespace swarm::mission {
+
+/// Search strategies of thesis chapter 6.
+enum class Strategy : std::uint8_t {
+  kSquadronCentralised,    ///< formation sweep, the leader plans (6.3.1)
+  kSquadronDecentralised,  ///< formation sweep, every agent plans its own slot (6.3.1)
+  kDistributed,            ///< one sub-area per agent (6.3.2)
+  kHybrid,                 ///< expanding/contour plan with meeting points (6.5.2)
+};
+const char* ToString(Strategy strategy);
+
+/// One Gaussian terrain peak (thesis eq. 5.2): h * exp(-((x-cx)/wx)^2 - ((y-cy)/wy)^2).
+struct TerrainPeak {
+  Eigen::Vector2d center_W = Eigen::Vector2d::Zero();
+  double height_m = 0.0;
+  double width_x_m = 1.0;
+  double width_y_m = 1.0;
+};
+
+enum class ObstacleKind : std::uint8_t { kCylinder, kWall };
+
+/// A vertical cylinder (centre, radius) or a wall (segment from..to with a thickness).
+struct Obstacle {
+  ObstacleKind kind = ObstacleKind::kCylinder;
+  Eigen::Vector2d center_W = Eigen::Vector2d::Zero();  ///< cylinder
+  double radius_m = 0.0;                               ///< cylinder
+  Eigen::Vector2d from_W = Eigen::Vector2d::Zero();    ///< wall
+  Eigen::Vector2d to_W = Eigen::Vector2d::Zero();      ///< wall
+  double thickness_m = 0.0;                            ///< wall
+  double height_m = 0.0;                               ///< above terrain
+};
+
+struct Gust {
+  double start_s = 0.0;
+  double duration_s = 0.0;
+  double amplitude_m_s = 0.0;
+};
+
+/// Mean wind at 20 ft (6.1 m) above ground, blowing *from* direction_deg (clockwise from north).
+struct WindSpec {
+  double speed_20ft_m_s = 0.0;
+  double from_direction_deg = 0.0;
+  bool turbulence = false;  ///< MIL-F-8785C low-altitude Dryden turbulence on top
+  std::vector<Gust> gusts;
+};
+
+struct Survivor {
+  int id = 0;
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();  ///< on the terrain surface
+};
+
+struct AgentSpec {
+  types::AgentId id = types::kNoAgent;
+  types::Role role = types::Role::kSearch;
+  Eigen::Vector3d start_W = Eigen::Vector3d::Zero();
+  std::string airframe = "thesis";
+  int line = 0;  ///< where it was declared, for later messages
+};
+
+/// Rates are wall-clock: they set real network traffic, whatever the time scale.
+struct CommsSpec {
+  double state_rate_hz = 10.0;
+  bool leader_relays = false;  ///< only the leader talks to the ground station (thesis 6.5.2)
+};
+
+struct Scenario {
+  std::string source;  ///< file it came from
+  std::string name;
+  std::string description;
+  std::uint64_t seed = 1;
+  double time_scale = 1.0;            ///< mission seconds per wall second
+  std::vector<Eigen::Vector2d> area_W;  ///< polygon, counter-clockwise
+  Eigen::Vector2d base_W = Eigen::Vector2d::Zero();
+  Strategy strategy = Strategy::kDistributed;
+  double search_height_m = 100.0;
+  double rescue_height_m = 120.0;
+  double coverage_cell_m = 10.0;
+  double max_duration_s = 3600.0;
+  CommsSpec comms;
+  WindSpec wind;
+  std::vector<TerrainPeak> terrain;
+  std::vector<Obstacle> obstacles;
+  std::vector<Survivor> survivors;
+  std::vector<Eigen::Vector2d> meeting_points_W;
+  std::vector<AgentSpec> agents;
+
+  /// The agent with this id, or nullptr.
+  const AgentSpec* FindAgent(types::AgentId id) const;
+  /// Axis-aligned bounds of the area: (min, max).
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> AreaBounds() const;
+  /// Area of the search polygon, m^2.
+  double AreaSize() const;
+};
+
+/// Airframe names a scenario may use.
+const std::vector<std::string>& KnownAirframes();
+
+/// True if p lies inside or on the boundary of the polygon.
+bool PolygonContains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
+
+/// Thrown by the loader; what() holds every problem, one per line, as
+/// `FILE:LINE: FIELD: reason (got VALUE)`.
+class ScenarioError : public std::runtime_error {
+ public:
+  explicit ScenarioError(std::vector<std::string> problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+/// Parses and validates scenario YAML. `source` names it in messages.
+/// @throws ScenarioError listing every problem found.
+Scenario ParseScenario(const std::string& yaml_text, const std::string& source);
+
+/// Reads and validates a scenario file.
+/// @throws ScenarioError (an unreadable file is one problem).
+Scenario LoadScenarioFile(const std::string& path);
+
+}  // namespace swarm::mission

@@ -1,0 +1,268 @@
+// Plain core types for everything agents exchange; the DDS edge converts them to and from IDL.
+//
+// Frames and units follow idl/swarm.idl: world frame W is ENU in metres, attitude quaternions
+// rotate the body frame B (FLU) into W, times are mission seconds.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace swarm::types {
+
+using AgentId = std::uint16_t;
+/// Agent id 0: "nobody" as a leader, "everyone" as a command target.
+constexpr AgentId kNoAgent = 0;
+
+enum class Role : std::uint8_t { kSearch, kRescue };
+
+enum class Mode : std::uint8_t {
+  kIdle,
+  kStaticHold,  ///< pose held kinematically at the start point; no flight dynamics simulated
+  kTakeoff,
+  kTransit,
+  kSearch,
+  kRescue,
+  kReturnToBase,
+  kLanding,
+  kLanded,
+  kFailed,
+};
+
+enum class SearchPattern : std::uint8_t {
+  kNone,
+  kParallelTrack,
+  kCreepingLine,
+  kExpandingSquare,
+  kSector,
+  kTrackLine,
+  kContour,
+};
+
+/// Simple polygon in W, counter-clockwise, not closed.
+struct Region {
+  std::vector<Eigen::Vector2d> vertices_W;
+  bool operator==(const Region& o) const { return vertices_W == o.vertices_W; }
+};
+
+/// One agent's periodic state; it is also the agent's heartbeat.
+struct AgentState {
+  AgentId agent_id = kNoAgent;
+  std::uint32_t incarnation = 0;
+  std::uint32_t seq = 0;
+  double mission_time_s = 0.0;
+  Role role = Role::kSearch;
+  Mode mode = Mode::kIdle;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
+  double battery_soc = 1.0;
+  double battery_voltage_v = 0.0;
+  double health = 1.0;
+  std::uint32_t term = 0;
+  AgentId leader_id = kNoAgent;
+  std::uint32_t allocation_version = 0;
+
+  bool operator==(const AgentState& o) const {
+    return agent_id == o.agent_id && incarnation == o.incarnation && seq == o.seq &&
+           mission_time_s == o.mission_time_s && role == o.role && mode == o.mode &&
+           p_W == o.p_W && v_W == o.v_W && q_WB.coeffs() == o.q_WB.coeffs() &&
+           battery_soc == o.battery_soc && battery_voltage_v == o.battery_voltage_v &&
+           health == o.health && term == o.term && leader_id == o.leader_id &&
+           allocation_version == o.allocation_version;
+  }
+};
+
+enum class ElectionKind : std::uint8_t { kRequestVote, kVote, kLeader };
+
+struct ElectionMessage {
+  AgentId sender_id = kNoAgent;
+  ElectionKind kind = ElectionKind::kRequestVote;
+  std::uint32_t term = 0;
+  AgentId candidate_id = kNoAgent;
+  bool granted = false;
+  double score = 0.0;
+  double mission_time_s = 0.0;
+  bool operator==(const ElectionMessage& o) const {
+    return sender_id == o.sender_id && kind == o.kind && term == o.term &&
+           candidate_id == o.candidate_id && granted == o.granted && score == o.score &&
+           mission_time_s == o.mission_time_s;
+  }
+};
+
+struct AreaAssignment {
+  AgentId agent_id = kNoAgent;
+  SearchPattern pattern = SearchPattern::kNone;
+  std::vector<Region> regions;
+  bool operator==(const AreaAssignment& o) const {
+    return agent_id == o.agent_id && pattern == o.pattern && regions == o.regions;
+  }
+};
+
+struct Allocation {
+  AgentId issuer_id = kNoAgent;
+  std::uint32_t term = 0;
+  std::uint32_t version = 0;
+  double mission_time_s = 0.0;
+  std::vector<AreaAssignment> assignments;
+  bool operator==(const Allocation& o) const {
+    return issuer_id == o.issuer_id && term == o.term && version == o.version &&
+           mission_time_s == o.mission_time_s && assignments == o.assignments;
+  }
+};
+
+/// Everything one agent swept, as a bitset over the mission's coverage grid.
+struct CoverageState {
+  AgentId agent_id = kNoAgent;
+  std::uint32_t seq = 0;
+  double mission_time_s = 0.0;
+  Eigen::Vector2d origin_W = Eigen::Vector2d::Zero();
+  double cell_size_m = 0.0;
+  std::uint32_t cols = 0;
+  std::uint32_t rows = 0;
+  std::vector<std::uint8_t> swept_bits;  ///< ceil(cols * rows / 8) bytes, LSB first
+  bool operator==(const CoverageState& o) const {
+    return agent_id == o.agent_id && seq == o.seq && mission_time_s == o.mission_time_s &&
+           origin_W == o.origin_W && cell_size_m == o.cell_size_m && cols == o.cols &&
+           rows == o.rows && swept_bits == o.swept_bits;
+  }
+};
+
+/// Builds a detection id unique across the swarm and across restarts of one agent.
+constexpr std::uint64_t MakeDetectionId(AgentId reporter,
+                                        std::uint32_t incarnation,
+                                        std::uint32_t counter) {
+  return (static_cast<std::uint64_t>(reporter) << 48) |
+         (static_cast<std::uint64_t>(incarnation & 0xFFFFu) << 32) | counter;
+}
+constexpr AgentId DetectionReporter(std::uint64_t detection_id) {
+  return static_cast<AgentId>(detection_id >> 48);
+}
+
+struct Detection {
+  std::uint64_t detection_id = 0;
+  AgentId reporter_id = kNoAgent;
+  AgentId relay_id = kNoAgent;
+  double mission_time_s = 0.0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  double confidence = 0.0;
+  std::uint32_t looks = 0;
+  bool operator==(const Detection& o) const {
+    return detection_id == o.detection_id && reporter_id == o.reporter_id &&
+           relay_id == o.relay_id && mission_time_s == o.mission_time_s && p_W == o.p_W &&
+           confidence == o.confidence && looks == o.looks;
+  }
+};
+
+struct DetectionAck {
+  std::uint64_t detection_id = 0;
+  AgentId acker_id = kNoAgent;
+  double mission_time_s = 0.0;
+  bool operator==(const DetectionAck& o) const {
+    return detection_id == o.detection_id && acker_id == o.acker_id &&
+           mission_time_s == o.mission_time_s;
+  }
+};
+
+enum class RescueStatus : std::uint8_t { kDispatched, kEnRoute, kArrived, kDelivered, kAborted };
+
+struct RescueTask {
+  std::uint32_t task_id = 0;
+  AgentId issuer_id = kNoAgent;
+  AgentId rescuer_id = kNoAgent;
+  std::uint32_t term = 0;
+  RescueStatus status = RescueStatus::kDispatched;
+  double mission_time_s = 0.0;
+  Eigen::Vector2d center_W = Eigen::Vector2d::Zero();
+  double radius_m = 0.0;
+  double flight_level_m = 0.0;
+  std::vector<std::uint64_t> detection_ids;
+  bool operator==(const RescueTask& o) const {
+    return task_id == o.task_id && issuer_id == o.issuer_id && rescuer_id == o.rescuer_id &&
+           term == o.term && status == o.status && mission_time_s == o.mission_time_s &&
+           center_W == o.center_W && radius_m == o.radius_m &&
+           flight_level_m == o.flight_level_m && detection_ids == o.detection_ids;
+  }
+};
+
+enum class CommandKind : std::uint8_t {
+  kStart,
+  kAbort,
+  kReturnToBase,
+  kLand,
+  kRetask,
+  kPause,
+  kResume,
+};
+
+struct MissionCommand {
+  AgentId target_id = kNoAgent;  ///< kNoAgent: every agent
+  std::uint64_t command_id = 0;
+  CommandKind kind = CommandKind::kStart;
+  std::int64_t epoch_unix_ns = 0;
+  double time_scale = 1.0;
+  Region region;
+  bool operator==(const MissionCommand& o) const {
+    return target_id == o.target_id && command_id == o.command_id && kind == o.kind &&
+           epoch_unix_ns == o.epoch_unix_ns && time_scale == o.time_scale && region == o.region;
+  }
+};
+
+struct CommandAck {
+  AgentId agent_id = kNoAgent;
+  std::uint64_t command_id = 0;
+  bool accepted = false;
+  std::string reason;
+  double mission_time_s = 0.0;
+  bool operator==(const CommandAck& o) const {
+    return agent_id == o.agent_id && command_id == o.command_id && accepted == o.accepted &&
+           reason == o.reason && mission_time_s == o.mission_time_s;
+  }
+};
+
+enum class FaultKind : std::uint8_t { kMotor, kBatteryDrain, kSensorNoise, kCommsMute, kCrash };
+
+struct FaultCommand {
+  AgentId target_id = kNoAgent;
+  std::uint64_t fault_id = 0;
+  FaultKind kind = FaultKind::kMotor;
+  std::uint16_t index = 0;
+  double magnitude = 0.0;
+  double start_mission_s = 0.0;
+  double duration_s = 0.0;  ///< <= 0: until the end of the mission
+  bool operator==(const FaultCommand& o) const {
+    return target_id == o.target_id && fault_id == o.fault_id && kind == o.kind &&
+           index == o.index && magnitude == o.magnitude &&
+           start_mission_s == o.start_mission_s && duration_s == o.duration_s;
+  }
+};
+
+enum class Severity : std::uint8_t { kInfo, kWarning, kAlarm };
+
+struct Event {
+  AgentId source_id = kNoAgent;
+  std::uint32_t seq = 0;
+  double mission_time_s = 0.0;
+  Severity severity = Severity::kInfo;
+  std::string code;
+  std::string text;
+  bool operator==(const Event& o) const {
+    return source_id == o.source_id && seq == o.seq && mission_time_s == o.mission_time_s &&
+           severity == o.severity && code == o.code && text == o.text;
+  }
+};
+
+/// Short lower-case names for logs, the console and JSON.
+const char* ToString(Role role);
+const char* ToString(Mode mode);
+const char* ToString(SearchPattern pattern);
+const char* ToString(RescueStatus status);
+const char* ToString(CommandKind kind);
+const char* ToString(FaultKind kind);
+const char* ToString(Severity severity);
+const char* ToString(ElectionKind kind);
+
+}  // namespace swarm::types

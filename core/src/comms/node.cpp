@@ -1,0 +1,221 @@
+// The participant factory: transports, discovery peers and leases for every swarm process.
+#include "swarm/comms/node.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+namespace swarm::comms {
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+using eprosima::fastrtps::rtps::IPLocator;
+
+namespace {
+
+// RTPS well-known ports (PortParameters defaults): PB + DG*domain + d + PG*participant.
+uint32_t MetatrafficUnicastPort(int domain, int participant) {
+  return static_cast<uint32_t>(7400 + 250 * domain + 10 + 2 * participant);
+}
+uint32_t UserUnicastPort(int domain, int participant) {
+  return static_cast<uint32_t>(7400 + 250 * domain + 11 + 2 * participant);
+}
+
+rtps::Locator_t Udp(const std::string& address, uint32_t port) {
+  rtps::Locator_t loc;
+  loc.kind = LOCATOR_KIND_UDPv4;
+  IPLocator::setIPv4(loc, address);
+  loc.port = port;
+  return loc;
+}
+
+std::string ToText(const rtps::Locator_t& loc) {
+  std::ostringstream os;
+  switch (loc.kind) {
+    case LOCATOR_KIND_UDPv4: os << "UDPv4:" << IPLocator::toIPv4string(loc); break;
+    case LOCATOR_KIND_SHM: os << "SHM:"; break;
+    default: os << "kind" << loc.kind << ":" << IPLocator::ip_to_string(loc); break;
+  }
+  os << ":" << loc.port;
+  return os.str();
+}
+
+// Loopback discovery: announce to the fixed ports of every participant that may exist (ground
+// station, agents 1..max, tools), never to multicast.
+void ConfigureUdpLoopback(const NodeConfig& c, dds::DomainParticipantQos* q) {
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList.emplace_back("127.0.0.1");
+  q->transport().user_transports.push_back(udp);
+  auto& builtin = q->wire_protocol().builtin;
+  builtin.metatrafficUnicastLocatorList.push_back(
+      Udp("127.0.0.1", MetatrafficUnicastPort(c.domain_id, c.participant_id)));
+  q->wire_protocol().default_unicast_locator_list.push_back(
+      Udp("127.0.0.1", UserUnicastPort(c.domain_id, c.participant_id)));
+  std::vector<int> peers;
+  for (int id = 0; id <= c.max_agent_id; ++id) peers.push_back(id);
+  for (int id = kFirstToolParticipant; id <= kLastToolParticipant; ++id) peers.push_back(id);
+  for (int id : peers) {
+    if (id == c.participant_id) continue;
+    builtin.initialPeersList.push_back(Udp("127.0.0.1", MetatrafficUnicastPort(c.domain_id, id)));
+  }
+}
+
+void ConfigureLan(const NodeConfig& c, dds::DomainParticipantQos* q) {
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList = c.lan_interfaces;
+  q->transport().user_transports.push_back(udp);
+  // With peers listed, discovery is unicast to them (no port: Fast DDS tries the well-known
+  // ports of participant ids 0..maxInitialPeersRange-1). Without, the standard multicast.
+  udp->maxInitialPeersRange = static_cast<uint32_t>(kLastToolParticipant + 1);
+  for (const auto& host : c.lan_peers) {
+    rtps::Locator_t loc;
+    loc.kind = LOCATOR_KIND_UDPv4;
+    IPLocator::setIPv4(loc, host);
+    q->wire_protocol().builtin.initialPeersList.push_back(loc);
+  }
+}
+
+}  // namespace
+
+bool ParseTransport(const std::string& text, Transport* out) {
+  if (text == "udp") {
+    *out = Transport::kUdpLoopback;
+  } else if (text == "shm") {
+    *out = Transport::kShm;
+  } else if (text == "lan") {
+    *out = Transport::kLan;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+const char* ToString(Transport transport) {
+  switch (transport) {
+    case Transport::kUdpLoopback: return "udp";
+    case Transport::kShm: return "shm";
+    case Transport::kLan: return "lan";
+  }
+  return "?";
+}
+
+bool NodeConfig::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (domain_id < 0 || domain_id > kMaxDomain) {
+    return fail("domain id must be in [0, " + std::to_string(kMaxDomain) + "], got " +
+                std::to_string(domain_id));
+  }
+  if (transport != Transport::kLan &&
+      (participant_id < 0 || participant_id > kLastToolParticipant)) {
+    return fail("participant id must be in [0, " + std::to_string(kLastToolParticipant) +
+                "], got " + std::to_string(participant_id));
+  }
+  if (max_agent_id < 1 || max_agent_id >= kFirstToolParticipant) {
+    return fail("max agent id must be in [1, 99], got " + std::to_string(max_agent_id));
+  }
+  if (!(participant_lease_s > announcement_period_s && announcement_period_s > 0.0)) {
+    return fail("participant lease must exceed the announcement period");
+  }
+  return timing.IsValid(error);
+}
+
+class Node::DiscoveryListener : public dds::DomainParticipantListener {
+ public:
+  explicit DiscoveryListener(Node* node) : node_(node) {}
+  void on_participant_discovery(dds::DomainParticipant*,
+                                rtps::ParticipantDiscoveryInfo&& info) override {
+    const std::string name = info.info.m_participantName.to_string();
+    std::lock_guard<std::mutex> lock(node_->mutex_);
+    if (info.status == rtps::ParticipantDiscoveryInfo::DISCOVERED_PARTICIPANT) {
+      std::vector<std::string> locs;
+      for (const auto& l : info.info.metatraffic_locators.unicast) locs.push_back(ToText(l));
+      for (const auto& l : info.info.metatraffic_locators.multicast) locs.push_back(ToText(l));
+      for (const auto& l : info.info.default_locators.unicast) locs.push_back(ToText(l));
+      for (const auto& l : info.info.default_locators.multicast) locs.push_back(ToText(l));
+      node_->discovered_[name] = locs;
+    }
+  }
+
+ private:
+  Node* node_;
+};
+
+Node::Node(const NodeConfig& config)
+    : config_(config), listener_(std::make_unique<DiscoveryListener>(this)) {}
+
+std::unique_ptr<Node> Node::Create(const NodeConfig& config, std::string* error) {
+  if (!config.IsValid(error)) return nullptr;
+  std::unique_ptr<Node> node(new Node(config));
+  dds::DomainParticipantQos q = dds::PARTICIPANT_QOS_DEFAULT;
+  q.name(config.name);
+  q.transport().use_builtin_transports = false;
+  if (config.participant_id >= 0) q.wire_protocol().participant_id = config.participant_id;
+  auto& discovery = q.wire_protocol().builtin.discovery_config;
+  discovery.leaseDuration = ToDuration(config.participant_lease_s);
+  discovery.leaseDuration_announcementperiod = ToDuration(config.announcement_period_s);
+  switch (config.transport) {
+    case Transport::kUdpLoopback: ConfigureUdpLoopback(config, &q); break;
+    case Transport::kShm:
+      q.transport().user_transports.push_back(
+          std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+      break;
+    case Transport::kLan: ConfigureLan(config, &q); break;
+  }
+  // StatusMask::none(): discovery callbacks still arrive, data callbacks stay with the readers
+  // (a participant listener on all statuses swallows on_data_available).
+  node->participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
+      config.domain_id, q, node->listener_.get(), dds::StatusMask::none());
+  if (node->participant_ == nullptr) {
+    if (error) {
+      *error = "cannot create the DDS participant (domain " + std::to_string(config.domain_id) +
+               ", participant id " + std::to_string(config.participant_id) +
+               "): is another process using that id?";
+    }
+    return nullptr;
+  }
+  node->publisher_ = node->participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  node->subscriber_ = node->participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (node->publisher_ == nullptr || node->subscriber_ == nullptr) {
+    if (error) *error = "cannot create the DDS publisher or subscriber";
+    return nullptr;
+  }
+  return node;
+}
+
+Node::~Node() {
+  if (participant_ == nullptr) return;
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic* Node::GetTopic(const std::string& name, dds::TypeSupport type, std::string* error) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = topics_.find(name);
+  if (it != topics_.end()) return it->second;
+  if (type.register_type(participant_) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    if (error) *error = "cannot register type " + type.get_type_name();
+    return nullptr;
+  }
+  dds::Topic* topic =
+      participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  if (topic == nullptr) {
+    if (error) *error = "cannot create topic " + name;
+    return nullptr;
+  }
+  topics_[name] = topic;
+  return topic;
+}
+
+std::map<std::string, std::vector<std::string>> Node::DiscoveredLocators() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return discovered_;
+}
+
+}  // namespace swarm::comms

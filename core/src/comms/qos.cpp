@@ -1,0 +1,118 @@
+// QoS per topic class. Readers mirror writers so every pair is compatible.
+#include "swarm/comms/qos.hpp"
+
+#include <cmath>
+
+namespace swarm::comms {
+namespace dds = eprosima::fastdds::dds;
+namespace {
+
+constexpr int kMaxInstances = 256;
+
+// What a class asks for, independent of reader or writer.
+struct Policy {
+  bool reliable = true;
+  bool transient_local = false;
+  int depth = 1;
+  bool keep_all = false;
+  double lifespan_s = 0.0;  // 0: infinite
+};
+
+Policy PolicyOf(QosClass cls, const QosTiming& t) {
+  switch (cls) {
+    case QosClass::kState: return {false, false, 1, false, 0.0};
+    case QosClass::kElection: return {true, false, 32, false, 0.0};
+    case QosClass::kAllocation: return {true, true, 1, false, 0.0};
+    case QosClass::kCoverage: return {true, true, 1, false, 0.0};
+    case QosClass::kDetection: return {true, true, 1, false, 0.0};
+    case QosClass::kAck: return {true, true, 1, false, 0.0};
+    case QosClass::kRescue: return {true, true, 1, false, 0.0};
+    case QosClass::kCommand: return {true, true, 4, false, t.command_lifespan_s};
+    case QosClass::kFault: return {true, false, 16, false, 0.0};
+    case QosClass::kEvent: return {true, true, 64, false, 0.0};
+  }
+  return {};
+}
+
+template <typename Qos>
+void ApplyCommon(const Policy& p, Qos* q) {
+  q->reliability().kind =
+      p.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
+  q->durability().kind =
+      p.transient_local ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
+  q->history().kind = p.keep_all ? dds::KEEP_ALL_HISTORY_QOS : dds::KEEP_LAST_HISTORY_QOS;
+  q->history().depth = p.depth;
+  // Samples hold variable-length sequences whose bounds are large: allocate per sample rather
+  // than preallocating the worst case for every history slot.
+  q->endpoint().history_memory_policy =
+      eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  if (p.lifespan_s > 0.0) q->lifespan().duration = ToDuration(p.lifespan_s);
+  // Fast DDS defaults to 10 instances per reader: an 11th agent would silently never be
+  // delivered. Every keyed topic has at most one instance per agent (or per id, detections).
+  q->resource_limits().max_instances = kMaxInstances;
+  q->resource_limits().max_samples_per_instance = p.depth;
+  q->resource_limits().max_samples = kMaxInstances * p.depth;
+}
+
+// Detections are kept for the whole mission, one sample per id; the bound keeps a flood of
+// hostile ids from exhausting memory.
+template <typename Qos>
+void LimitDetections(Qos* q) {
+  q->resource_limits().max_instances = 4096;
+  q->resource_limits().max_samples_per_instance = 1;
+  q->resource_limits().max_samples = 4096;
+}
+
+}  // namespace
+
+eprosima::fastrtps::Duration_t ToDuration(double s) {
+  const auto whole = static_cast<int32_t>(std::floor(s));
+  const auto ns = static_cast<uint32_t>(std::llround((s - whole) * 1e9));
+  return eprosima::fastrtps::Duration_t(whole, ns);
+}
+
+bool QosTiming::IsValid(std::string* error) const {
+  if (!(state_period_s >= 0.005 && state_period_s <= 2.0)) {
+    if (error) *error = "state period must be in [5 ms, 2 s]";
+    return false;
+  }
+  if (!(command_lifespan_s > 0.0)) {
+    if (error) *error = "command lifespan must be positive";
+    return false;
+  }
+  return true;
+}
+
+dds::DataWriterQos WriterQos(QosClass cls, const QosTiming& t) {
+  dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
+  ApplyCommon(PolicyOf(cls, t), &q);
+  if (cls == QosClass::kDetection) LimitDetections(&q);
+  if (cls == QosClass::kState) {
+    // Every write asserts liveliness; a writer silent for 3 periods is reported lost. AUTOMATIC
+    // liveliness does not report killed remote writers in Fast DDS 2.9.1, MANUAL_BY_TOPIC does.
+    q.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+    q.liveliness().lease_duration = ToDuration(t.state_lease_s());
+    q.liveliness().announcement_period = ToDuration(t.state_period_s);
+    q.deadline().period = ToDuration(t.state_deadline_s());
+  }
+  if (PolicyOf(cls, t).reliable) {
+    // Election and allocation traffic must not wait for the default 3 s heartbeat to repair
+    // a lost sample.
+    q.reliable_writer_qos().times.heartbeatPeriod = ToDuration(0.1);
+  }
+  return q;
+}
+
+dds::DataReaderQos ReaderQos(QosClass cls, const QosTiming& t) {
+  dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
+  ApplyCommon(PolicyOf(cls, t), &q);
+  if (cls == QosClass::kDetection) LimitDetections(&q);
+  if (cls == QosClass::kState) {
+    q.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+    q.liveliness().lease_duration = ToDuration(t.state_lease_s());
+    q.deadline().period = ToDuration(t.state_deadline_s());
+  }
+  return q;
+}
+
+}  // namespace swarm::comms

@@ -1,0 +1,622 @@
+// Scenario loading and validation: every problem is collected and reported with its line.
+#include "swarm/mission/scenario.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+namespace swarm::mission {
+namespace {
+
+// Walks a YAML document, converting values and recording problems instead of stopping at the
+// first one, so a user fixes a file in one pass.
+class Checker {
+ public:
+  explicit Checker(std::string source) : source_(std::move(source)) {}
+
+  void Problem(const YAML::Node& at,
+               const std::string& field,
+               const std::string& reason,
+               const std::string& got = "") {
+    Problem(LineOf(at), field, reason, got);
+  }
+  void Problem(int line,
+               const std::string& field,
+               const std::string& reason,
+               const std::string& got = "") {
+    std::ostringstream os;
+    os << source_ << ":" << line << ": " << field << ": " << reason;
+    if (!got.empty()) os << " (got " << got << ")";
+    problems_.push_back(os.str());
+  }
+
+  static int LineOf(const YAML::Node& n) {
+    if (!n.IsDefined()) return 0;
+    const int line = n.Mark().line;
+    return line < 0 ? 0 : line + 1;
+  }
+
+  static std::string Shown(const YAML::Node& n) {
+    if (n.IsScalar()) return "'" + n.Scalar() + "'";
+    if (n.IsSequence()) return "a list";
+    if (n.IsMap()) return "a mapping";
+    if (n.IsNull()) return "nothing";
+    return "?";
+  }
+
+  // Reports keys of `map` not in `allowed`. Returns false if `map` is not a mapping.
+  bool Keys(const YAML::Node& map, const std::string& path, const std::set<std::string>& allowed) {
+    if (!map.IsMap()) {
+      Problem(map, path, "must be a mapping", Shown(map));
+      return false;
+    }
+    for (const auto& kv : map) {
+      const std::string key = kv.first.Scalar();
+      if (allowed.count(key) == 0) {
+        std::string known;
+        for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
+        Problem(kv.first, Join(path, key), "unknown key; expected one of: " + known, "'" + key + "'");
+      }
+    }
+    return true;
+  }
+
+  static std::string Join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+  // Reads a number in [lo, hi]; a missing key keeps `*out` unless `required`.
+  void Number(const YAML::Node& map,
+              const std::string& key,
+              const std::string& path,
+              double lo,
+              double hi,
+              double* out,
+              bool required = false) {
+    const YAML::Node n = map[key];
+    const std::string field = Join(path, key);
+    if (!n.IsDefined()) {
+      if (required) Problem(map, field, "is required");
+      return;
+    }
+    double v = 0.0;
+    if (!ToDouble(n, &v)) {
+      Problem(n, field, "must be a number", Shown(n));
+      return;
+    }
+    if (!(v >= lo && v <= hi)) {
+      std::ostringstream r;
+      r << "must be in [" << lo << ", " << hi << "]";
+      Problem(n, field, r.str(), n.Scalar());
+      return;
+    }
+    *out = v;
+  }
+
+  void Integer(const YAML::Node& map,
+               const std::string& key,
+               const std::string& path,
+               long long lo,
+               long long hi,
+               long long* out,
+               bool required = false) {
+    const YAML::Node n = map[key];
+    const std::string field = Join(path, key);
+    if (!n.IsDefined()) {
+      if (required) Problem(map, field, "is required");
+      return;
+    }
+    long long v = 0;
+    if (!n.IsScalar() || !ToInteger(n.Scalar(), &v)) {
+      Problem(n, field, "must be a whole number", Shown(n));
+      return;
+    }
+    if (v < lo || v > hi) {
+      Problem(n, field, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]",
+              n.Scalar());
+      return;
+    }
+    *out = v;
+  }
+
+  void Text(const YAML::Node& map,
+            const std::string& key,
+            const std::string& path,
+            std::string* out,
+            bool required = false) {
+    const YAML::Node n = map[key];
+    const std::string field = Join(path, key);
+    if (!n.IsDefined()) {
+      if (required) Problem(map, field, "is required");
+      return;
+    }
+    if (!n.IsScalar()) {
+      Problem(n, field, "must be text", Shown(n));
+      return;
+    }
+    *out = n.Scalar();
+  }
+
+  void Bool(const YAML::Node& map, const std::string& key, const std::string& path, bool* out) {
+    const YAML::Node n = map[key];
+    if (!n.IsDefined()) return;
+    const std::string s = n.IsScalar() ? n.Scalar() : "";
+    if (s == "true") {
+      *out = true;
+    } else if (s == "false") {
+      *out = false;
+    } else {
+      Problem(n, Join(path, key), "must be true or false", Shown(n));
+    }
+  }
+
+  // Reads one of `choices` (text) into the mapped value.
+  template <typename T>
+  void Choice(const YAML::Node& map,
+              const std::string& key,
+              const std::string& path,
+              const std::map<std::string, T>& choices,
+              T* out,
+              bool required = false) {
+    std::string s;
+    const size_t before = problems_.size();
+    Text(map, key, path, &s, required);
+    if (problems_.size() != before || s.empty()) return;
+    const auto it = choices.find(s);
+    if (it == choices.end()) {
+      std::string known;
+      for (const auto& c : choices) known += (known.empty() ? "" : ", ") + c.first;
+      Problem(map[key], Join(path, key), "must be one of: " + known, "'" + s + "'");
+      return;
+    }
+    *out = it->second;
+  }
+
+  // Reads a list of `dim` numbers, e.g. [x, y] or [x, y, z].
+  bool Vector(const YAML::Node& n, const std::string& field, int dim, Eigen::VectorXd* out) {
+    if (!n.IsSequence() || static_cast<int>(n.size()) != dim) {
+      Problem(n, field, "must be a list of " + std::to_string(dim) + " numbers", Shown(n));
+      return false;
+    }
+    out->resize(dim);
+    for (int i = 0; i < dim; ++i) {
+      double v = 0.0;
+      if (!ToDouble(n[i], &v)) {
+        Problem(n[i], field + "[" + std::to_string(i) + "]", "must be a number", Shown(n[i]));
+        return false;
+      }
+      (*out)(i) = v;
+    }
+    return true;
+  }
+
+  bool Point2(const YAML::Node& n, const std::string& field, Eigen::Vector2d* out) {
+    Eigen::VectorXd v;
+    if (!Vector(n, field, 2, &v)) return false;
+    *out = v;
+    return true;
+  }
+
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  static bool ToDouble(const YAML::Node& n, double* out) {
+    if (!n.IsScalar()) return false;
+    const std::string& s = n.Scalar();
+    if (s.empty()) return false;
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (end == s.c_str() || *end != '\0' || !std::isfinite(v)) return false;
+    *out = v;
+    return true;
+  }
+  static bool ToInteger(const std::string& s, long long* out) {
+    if (s.empty()) return false;
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(s.c_str(), &end, 10);
+    if (end == s.c_str() || *end != '\0' || errno != 0) return false;
+    *out = v;
+    return true;
+  }
+
+  std::string source_;
+  std::vector<std::string> problems_;
+};
+
+constexpr double kBig = 1e6;  // metres: nothing in a scenario is farther than 1000 km
+
+const std::map<std::string, Strategy> kStrategies = {
+    {"squadron_centralised", Strategy::kSquadronCentralised},
+    {"squadron_decentralised", Strategy::kSquadronDecentralised},
+    {"distributed", Strategy::kDistributed},
+    {"hybrid", Strategy::kHybrid},
+};
+const std::map<std::string, types::Role> kRoles = {
+    {"search", types::Role::kSearch},
+    {"rescue", types::Role::kRescue},
+};
+
+void ReadArea(Checker& c, const YAML::Node& root, Scenario* s) {
+  const YAML::Node area = root["area"];
+  if (!area.IsDefined()) {
+    c.Problem(root, "area", "is required");
+    return;
+  }
+  if (!c.Keys(area, "area", {"x_min_m", "y_min_m", "x_max_m", "y_max_m", "polygon_enu_m"})) return;
+  if (area["polygon_enu_m"].IsDefined()) {
+    const YAML::Node poly = area["polygon_enu_m"];
+    if (area["x_min_m"].IsDefined() || area["x_max_m"].IsDefined()) {
+      c.Problem(area, "area", "give either polygon_enu_m or the x/y bounds, not both");
+    }
+    if (!poly.IsSequence() || poly.size() < 3) {
+      c.Problem(poly, "area.polygon_enu_m", "must list at least 3 [x, y] vertices",
+                Checker::Shown(poly));
+      return;
+    }
+    for (size_t i = 0; i < poly.size(); ++i) {
+      Eigen::Vector2d p;
+      if (c.Point2(poly[i], "area.polygon_enu_m[" + std::to_string(i) + "]", &p)) {
+        s->area_W.push_back(p);
+      }
+    }
+    // Orient counter-clockwise so downstream geometry can rely on it.
+    double twice_area = 0.0;
+    for (size_t i = 0; i < s->area_W.size(); ++i) {
+      const auto& a = s->area_W[i];
+      const auto& b = s->area_W[(i + 1) % s->area_W.size()];
+      twice_area += a.x() * b.y() - b.x() * a.y();
+    }
+    if (std::abs(twice_area) < 1e-9) {
+      c.Problem(poly, "area.polygon_enu_m", "encloses no area");
+    } else if (twice_area < 0) {
+      std::reverse(s->area_W.begin(), s->area_W.end());
+    }
+    return;
+  }
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  c.Number(area, "x_min_m", "area", -kBig, kBig, &x0, true);
+  c.Number(area, "y_min_m", "area", -kBig, kBig, &y0, true);
+  c.Number(area, "x_max_m", "area", -kBig, kBig, &x1, true);
+  c.Number(area, "y_max_m", "area", -kBig, kBig, &y1, true);
+  if (area["x_max_m"].IsDefined() && x1 <= x0) {
+    c.Problem(area["x_max_m"], "area.x_max_m", "must be greater than x_min_m",
+              area["x_max_m"].Scalar());
+  }
+  if (area["y_max_m"].IsDefined() && y1 <= y0) {
+    c.Problem(area["y_max_m"], "area.y_max_m", "must be greater than y_min_m",
+              area["y_max_m"].Scalar());
+  }
+  s->area_W = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+void ReadWind(Checker& c, const YAML::Node& root, WindSpec* w) {
+  const YAML::Node n = root["wind"];
+  if (!n.IsDefined()) return;
+  if (!c.Keys(n, "wind", {"speed_20ft_m_s", "from_direction_deg", "turbulence", "gusts"})) return;
+  c.Number(n, "speed_20ft_m_s", "wind", 0.0, 30.0, &w->speed_20ft_m_s);
+  c.Number(n, "from_direction_deg", "wind", 0.0, 360.0, &w->from_direction_deg);
+  c.Bool(n, "turbulence", "wind", &w->turbulence);
+  const YAML::Node gusts = n["gusts"];
+  if (!gusts.IsDefined()) return;
+  if (!gusts.IsSequence()) {
+    c.Problem(gusts, "wind.gusts", "must be a list", Checker::Shown(gusts));
+    return;
+  }
+  for (size_t i = 0; i < gusts.size(); ++i) {
+    const std::string path = "wind.gusts[" + std::to_string(i) + "]";
+    if (!c.Keys(gusts[i], path, {"start_s", "duration_s", "amplitude_m_s"})) continue;
+    Gust g;
+    c.Number(gusts[i], "start_s", path, 0.0, 1e6, &g.start_s, true);
+    c.Number(gusts[i], "duration_s", path, 1e-3, 1e6, &g.duration_s, true);
+    c.Number(gusts[i], "amplitude_m_s", path, -30.0, 30.0, &g.amplitude_m_s, true);
+    w->gusts.push_back(g);
+  }
+}
+
+void ReadTerrain(Checker& c, const YAML::Node& root, Scenario* s) {
+  const YAML::Node n = root["terrain"];
+  if (!n.IsDefined()) return;
+  if (!c.Keys(n, "terrain", {"peaks"})) return;
+  const YAML::Node peaks = n["peaks"];
+  if (!peaks.IsDefined()) return;
+  if (!peaks.IsSequence()) {
+    c.Problem(peaks, "terrain.peaks", "must be a list", Checker::Shown(peaks));
+    return;
+  }
+  for (size_t i = 0; i < peaks.size(); ++i) {
+    const std::string path = "terrain.peaks[" + std::to_string(i) + "]";
+    if (!c.Keys(peaks[i], path, {"center_enu_m", "height_m", "width_x_m", "width_y_m"})) continue;
+    TerrainPeak p;
+    if (peaks[i]["center_enu_m"].IsDefined()) {
+      c.Point2(peaks[i]["center_enu_m"], path + ".center_enu_m", &p.center_W);
+    } else {
+      c.Problem(peaks[i], path + ".center_enu_m", "is required");
+    }
+    c.Number(peaks[i], "height_m", path, 0.0, 9000.0, &p.height_m, true);
+    c.Number(peaks[i], "width_x_m", path, 1.0, kBig, &p.width_x_m, true);
+    c.Number(peaks[i], "width_y_m", path, 1.0, kBig, &p.width_y_m, true);
+    s->terrain.push_back(p);
+  }
+}
+
+void ReadObstacles(Checker& c, const YAML::Node& root, Scenario* s) {
+  const YAML::Node n = root["obstacles"];
+  if (!n.IsDefined()) return;
+  if (!n.IsSequence()) {
+    c.Problem(n, "obstacles", "must be a list", Checker::Shown(n));
+    return;
+  }
+  const std::map<std::string, ObstacleKind> kinds = {{"cylinder", ObstacleKind::kCylinder},
+                                                     {"wall", ObstacleKind::kWall}};
+  for (size_t i = 0; i < n.size(); ++i) {
+    const std::string path = "obstacles[" + std::to_string(i) + "]";
+    const YAML::Node o = n[i];
+    if (!c.Keys(o, path,
+                {"kind", "center_enu_m", "radius_m", "from_enu_m", "to_enu_m", "thickness_m",
+                 "height_m"})) {
+      continue;
+    }
+    Obstacle ob;
+    c.Choice(o, "kind", path, kinds, &ob.kind, true);
+    c.Number(o, "height_m", path, 0.1, 9000.0, &ob.height_m, true);
+    if (ob.kind == ObstacleKind::kCylinder) {
+      if (o["center_enu_m"].IsDefined()) {
+        c.Point2(o["center_enu_m"], path + ".center_enu_m", &ob.center_W);
+      } else {
+        c.Problem(o, path + ".center_enu_m", "is required for a cylinder");
+      }
+      c.Number(o, "radius_m", path, 0.01, kBig, &ob.radius_m, true);
+    } else {
+      for (const char* key : {"from_enu_m", "to_enu_m"}) {
+        if (!o[key].IsDefined()) c.Problem(o, path + "." + key, "is required for a wall");
+      }
+      if (o["from_enu_m"].IsDefined()) c.Point2(o["from_enu_m"], path + ".from_enu_m", &ob.from_W);
+      if (o["to_enu_m"].IsDefined()) c.Point2(o["to_enu_m"], path + ".to_enu_m", &ob.to_W);
+      ob.thickness_m = 0.5;
+      c.Number(o, "thickness_m", path, 0.01, 1000.0, &ob.thickness_m);
+    }
+    s->obstacles.push_back(ob);
+  }
+}
+
+void ReadSurvivors(Checker& c, const YAML::Node& root, Scenario* s) {
+  const YAML::Node n = root["survivors"];
+  if (!n.IsDefined()) return;
+  if (!n.IsSequence()) {
+    c.Problem(n, "survivors", "must be a list", Checker::Shown(n));
+    return;
+  }
+  std::set<int> ids;
+  for (size_t i = 0; i < n.size(); ++i) {
+    const std::string path = "survivors[" + std::to_string(i) + "]";
+    if (!c.Keys(n[i], path, {"id", "position_enu_m"})) continue;
+    Survivor sv;
+    long long id = 0;
+    c.Integer(n[i], "id", path, 1, 1000000, &id, true);
+    sv.id = static_cast<int>(id);
+    if (id != 0 && !ids.insert(sv.id).second) {
+      c.Problem(n[i]["id"], path + ".id", "duplicate survivor id", n[i]["id"].Scalar());
+    }
+    if (n[i]["position_enu_m"].IsDefined()) {
+      if (c.Point2(n[i]["position_enu_m"], path + ".position_enu_m", &sv.p_W) &&
+          !s->area_W.empty() && !PolygonContains(s->area_W, sv.p_W)) {
+        c.Problem(n[i]["position_enu_m"], path + ".position_enu_m", "is outside the area",
+                  "[" + std::to_string(sv.p_W.x()) + ", " + std::to_string(sv.p_W.y()) + "]");
+      }
+    } else {
+      c.Problem(n[i], path + ".position_enu_m", "is required");
+    }
+    s->survivors.push_back(sv);
+  }
+}
+
+void ReadAgents(Checker& c, const YAML::Node& root, Scenario* s) {
+  const YAML::Node n = root["agents"];
+  if (!n.IsDefined()) {
+    c.Problem(root, "agents", "is required");
+    return;
+  }
+  if (!n.IsSequence() || n.size() == 0) {
+    c.Problem(n, "agents", "must be a non-empty list", Checker::Shown(n));
+    return;
+  }
+  std::map<std::string, std::string> airframes;
+  for (const auto& a : KnownAirframes()) airframes[a] = a;
+  std::set<int> ids;
+  for (size_t i = 0; i < n.size(); ++i) {
+    const std::string path = "agents[" + std::to_string(i) + "]";
+    const YAML::Node a = n[i];
+    if (!c.Keys(a, path, {"id", "role", "start_enu_m", "airframe"})) continue;
+    AgentSpec spec;
+    spec.line = Checker::LineOf(a);
+    long long id = 0;
+    // Ids map to DDS participant ids (ports 7410 + 2*id), so they stay below 100.
+    c.Integer(a, "id", path, 1, 99, &id, true);
+    spec.id = static_cast<types::AgentId>(id);
+    if (id != 0 && !ids.insert(static_cast<int>(id)).second) {
+      c.Problem(a["id"], path + ".id", "duplicate agent id", a["id"].Scalar());
+    }
+    c.Choice(a, "role", path, kRoles, &spec.role, true);
+    c.Choice(a, "airframe", path, airframes, &spec.airframe);
+    if (a["start_enu_m"].IsDefined()) {
+      Eigen::VectorXd v;
+      if (c.Vector(a["start_enu_m"], path + ".start_enu_m", 3, &v)) {
+        spec.start_W = v;
+        if (!s->area_W.empty() && !PolygonContains(s->area_W, spec.start_W.head<2>())) {
+          std::ostringstream got;
+          got << "[" << v(0) << ", " << v(1) << ", " << v(2) << "]";
+          c.Problem(a["start_enu_m"], path + ".start_enu_m", "is outside the area", got.str());
+        }
+        if (v(2) < 0.0) {
+          c.Problem(a["start_enu_m"][2], path + ".start_enu_m[2]", "must not be below ground",
+                    a["start_enu_m"][2].Scalar());
+        }
+      }
+    } else {
+      c.Problem(a, path + ".start_enu_m", "is required");
+    }
+    s->agents.push_back(spec);
+  }
+}
+
+Scenario Parse(const YAML::Node& root, Checker& c) {
+  Scenario s;
+  if (!c.Keys(root, "",
+              {"name", "description", "seed", "time_scale", "area", "base_enu_m", "strategy",
+               "search_height_m", "rescue_height_m", "coverage_cell_m", "max_duration_s", "comms",
+               "wind", "terrain", "obstacles", "survivors", "meeting_points_enu_m", "agents"})) {
+    return s;
+  }
+  c.Text(root, "name", "", &s.name, true);
+  c.Text(root, "description", "", &s.description);
+  long long seed = 1;
+  c.Integer(root, "seed", "", 0, std::numeric_limits<long long>::max(), &seed);
+  s.seed = static_cast<std::uint64_t>(seed);
+  c.Number(root, "time_scale", "", 0.01, 1000.0, &s.time_scale);
+  ReadArea(c, root, &s);
+  if (root["base_enu_m"].IsDefined()) {
+    c.Point2(root["base_enu_m"], "base_enu_m", &s.base_W);
+  } else {
+    c.Problem(root, "base_enu_m", "is required");
+  }
+  c.Choice(root, "strategy", "", kStrategies, &s.strategy);
+  c.Number(root, "search_height_m", "", 1.0, 1000.0, &s.search_height_m);
+  c.Number(root, "rescue_height_m", "", 1.0, 1000.0, &s.rescue_height_m);
+  c.Number(root, "coverage_cell_m", "", 0.5, 1000.0, &s.coverage_cell_m);
+  c.Number(root, "max_duration_s", "", 1.0, 1e6, &s.max_duration_s);
+  if (root["comms"].IsDefined() &&
+      c.Keys(root["comms"], "comms", {"state_rate_hz", "leader_relays"})) {
+    c.Number(root["comms"], "state_rate_hz", "comms", 0.5, 200.0, &s.comms.state_rate_hz);
+    c.Bool(root["comms"], "leader_relays", "comms", &s.comms.leader_relays);
+  }
+  ReadWind(c, root, &s.wind);
+  ReadTerrain(c, root, &s);
+  ReadObstacles(c, root, &s);
+  ReadSurvivors(c, root, &s);
+  const YAML::Node mp = root["meeting_points_enu_m"];
+  if (mp.IsDefined()) {
+    if (!mp.IsSequence()) {
+      c.Problem(mp, "meeting_points_enu_m", "must be a list of [x, y]", Checker::Shown(mp));
+    } else {
+      for (size_t i = 0; i < mp.size(); ++i) {
+        Eigen::Vector2d p;
+        const std::string field = "meeting_points_enu_m[" + std::to_string(i) + "]";
+        if (!c.Point2(mp[i], field, &p)) continue;
+        if (!s.area_W.empty() && !PolygonContains(s.area_W, p)) {
+          c.Problem(mp[i], field, "is outside the area");
+        }
+        s.meeting_points_W.push_back(p);
+      }
+    }
+  }
+  ReadAgents(c, root, &s);
+  return s;
+}
+
+}  // namespace
+
+const char* ToString(Strategy strategy) {
+  for (const auto& kv : kStrategies) {
+    if (kv.second == strategy) return kv.first.c_str();
+  }
+  return "?";
+}
+
+const std::vector<std::string>& KnownAirframes() {
+  static const std::vector<std::string> kNames = {"thesis", "sar_1_5kg"};
+  return kNames;
+}
+
+bool PolygonContains(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
+  const size_t n = poly.size();
+  if (n < 3) return false;
+  bool inside = false;
+  for (size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Eigen::Vector2d& a = poly[i];
+    const Eigen::Vector2d& b = poly[j];
+    // On an edge counts as inside: an agent on the area's border is in the area.
+    const Eigen::Vector2d ab = b - a;
+    const Eigen::Vector2d ap = p - a;
+    const double cross = ab.x() * ap.y() - ab.y() * ap.x();
+    if (std::abs(cross) <= 1e-9 * std::max(1.0, ab.norm()) && ap.dot(p - b) <= 1e-12) {
+      return true;
+    }
+    if ((a.y() > p.y()) != (b.y() > p.y())) {
+      const double x_cross = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+      if (p.x() < x_cross) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+const AgentSpec* Scenario::FindAgent(types::AgentId id) const {
+  for (const auto& a : agents) {
+    if (a.id == id) return &a;
+  }
+  return nullptr;
+}
+
+std::pair<Eigen::Vector2d, Eigen::Vector2d> Scenario::AreaBounds() const {
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  for (const auto& v : area_W) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return {lo, hi};
+}
+
+double Scenario::AreaSize() const {
+  double twice = 0.0;
+  for (size_t i = 0; i < area_W.size(); ++i) {
+    const auto& a = area_W[i];
+    const auto& b = area_W[(i + 1) % area_W.size()];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  return std::abs(twice) / 2.0;
+}
+
+ScenarioError::ScenarioError(std::vector<std::string> problems)
+    : std::runtime_error([&] {
+        std::string all;
+        for (const auto& p : problems) all += (all.empty() ? "" : "\n") + p;
+        return all;
+      }()),
+      problems_(std::move(problems)) {}
+
+Scenario ParseScenario(const std::string& yaml_text, const std::string& source) {
+  Checker c(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    c.Problem(e.mark.line + 1, "(syntax)", e.msg);
+    throw ScenarioError(c.problems());
+  }
+  if (!root.IsDefined() || root.IsNull()) {
+    c.Problem(1, "(document)", "is empty");
+    throw ScenarioError(c.problems());
+  }
+  Scenario s = Parse(root, c);
+  if (!c.problems().empty()) throw ScenarioError(c.problems());
+  s.source = source;
+  return s;
+}
+
+Scenario LoadScenarioFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError({path + ":0: (file): cannot be read"});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseScenario(text.str(), path);
+}
+
+}  // namespace swarm::mission

@@ -1,0 +1,294 @@
+// swarm_gs: the ground station. This build runs headless: it prints a live roster, records
+// every sample it receives to a JSON Lines run log, and on --until (or a signal) exits with a
+// JSON summary.
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "roster.hpp"
+#include "swarm/app/inbox.hpp"
+#include "swarm/app/json.hpp"
+#include "swarm/app/process.hpp"
+#include "swarm/comms/pubsub.hpp"
+
+namespace {
+
+namespace app = swarm::app;
+namespace comms = swarm::comms;
+namespace topics = swarm::comms::topics;
+using nlohmann::json;
+
+struct Options {
+  std::string scenario;
+  std::string until;
+  double timeout_s = 0.0;
+  std::string run_dir = ".";
+  double roster_period_s = 1.0;
+  bool quiet = false;
+  app::DdsOptions dds;
+};
+
+struct Incoming {
+  std::string topic;
+  double t_s = 0.0;  // monotonic
+  json sample;       // null for a liveliness loss
+  std::optional<swarm::types::AgentState> state;
+  bool writer_lost = false;
+  bool rejected = false;
+  comms::WriterKey writer{};
+};
+
+// Readers for every topic the ground station records.
+class Listeners {
+ public:
+  Listeners(comms::Node* node, app::Inbox<Incoming>* inbox) : node_(node), inbox_(inbox) {}
+
+  bool Start(std::string* error) {
+    return Add<topics::State>(&state_, error) && Add<topics::Election>(&election_, error) &&
+           Add<topics::AllocationTopic>(&allocation_, error) &&
+           Add<topics::Coverage>(&coverage_, error) &&
+           Add<topics::DetectionTopic>(&detection_, error) &&
+           Add<topics::DetectionAckTopic>(&detection_ack_, error) &&
+           Add<topics::Rescue>(&rescue_, error) &&
+           Add<topics::CommandAckTopic>(&command_ack_, error) &&
+           Add<topics::EventTopic>(&event_, error);
+  }
+
+  json Counters() const {
+    json out = json::object();
+    Count(out, state_);
+    Count(out, election_);
+    Count(out, allocation_);
+    Count(out, coverage_);
+    Count(out, detection_);
+    Count(out, detection_ack_);
+    Count(out, rescue_);
+    Count(out, command_ack_);
+    Count(out, event_);
+    return out;
+  }
+
+ private:
+  template <typename Topic>
+  bool Add(std::unique_ptr<comms::Reader<Topic>>* reader, std::string* error) {
+    typename comms::Reader<Topic>::Callbacks cb;
+    cb.on_sample = [this](const typename Topic::Core& v, const comms::SampleMeta& m) {
+      Incoming in;
+      in.topic = Topic::kName;
+      in.t_s = app::MonotonicNowS();
+      in.sample = app::ToJson(v);
+      in.writer = m.writer;
+      if constexpr (std::is_same_v<Topic, topics::State>) in.state = v;
+      inbox_->Push(std::move(in));
+    };
+    cb.on_writer_lost = [this](const comms::WriterKey& w) {
+      Incoming in;
+      in.topic = Topic::kName;
+      in.t_s = app::MonotonicNowS();
+      in.writer_lost = true;
+      in.writer = w;
+      inbox_->Push(std::move(in));
+    };
+    cb.on_rejected = [this](const std::string& why, const comms::SampleMeta& m) {
+      Incoming in;
+      in.topic = Topic::kName;
+      in.t_s = app::MonotonicNowS();
+      in.rejected = true;
+      in.sample = why;
+      in.writer = m.writer;
+      inbox_->Push(std::move(in));
+    };
+    *reader = comms::Reader<Topic>::Create(node_, std::move(cb), error);
+    return *reader != nullptr;
+  }
+
+  template <typename Topic>
+  static void Count(json& out, const std::unique_ptr<comms::Reader<Topic>>& r) {
+    const comms::ReaderCounters c = r->counters();
+    out[Topic::kName] = {{"accepted", c.accepted},
+                         {"rejected", c.rejected},
+                         {"lost_by_transport", c.lost_by_transport},
+                         {"deadline_missed", c.deadline_missed},
+                         {"writers_lost", c.writers_lost}};
+  }
+
+  comms::Node* node_;
+  app::Inbox<Incoming>* inbox_;
+  std::unique_ptr<comms::Reader<topics::State>> state_;
+  std::unique_ptr<comms::Reader<topics::Election>> election_;
+  std::unique_ptr<comms::Reader<topics::AllocationTopic>> allocation_;
+  std::unique_ptr<comms::Reader<topics::Coverage>> coverage_;
+  std::unique_ptr<comms::Reader<topics::DetectionTopic>> detection_;
+  std::unique_ptr<comms::Reader<topics::DetectionAckTopic>> detection_ack_;
+  std::unique_ptr<comms::Reader<topics::Rescue>> rescue_;
+  std::unique_ptr<comms::Reader<topics::CommandAckTopic>> command_ack_;
+  std::unique_ptr<comms::Reader<topics::EventTopic>> event_;
+};
+
+int Run(const Options& o) {
+  swarm::mission::Scenario scenario;
+  if (!app::LoadScenarioOrReport(o.scenario, &scenario)) return app::kExitUsage;
+  std::string error;
+  std::optional<std::vector<swarm::gs::UntilClause>> until;
+  if (!o.until.empty()) {
+    until = swarm::gs::ParseUntil(o.until, &error);
+    if (!until) {
+      std::cerr << error << "\n";
+      return app::kExitUsage;
+    }
+  }
+  comms::NodeConfig config;
+  if (!app::MakeNodeConfig(o.dds, scenario, "ground_station", comms::kGroundStationParticipant,
+                           &config, &error) ||
+      !app::MakeDirs(o.run_dir, &error)) {
+    std::cerr << error << "\n";
+    return app::kExitUsage;
+  }
+  const std::string log_path = o.run_dir + "/gs_log.jsonl";
+  std::ofstream log(log_path, std::ios::app);
+  if (!log) {
+    std::cerr << log_path << ": cannot open the run log for writing\n";
+    return app::kExitFailure;
+  }
+  const double t0 = app::MonotonicNowS();
+  auto node = comms::Node::Create(config, &error);
+  if (!node) {
+    std::cerr << error << "\n";
+    return app::kExitFailure;
+  }
+  app::Inbox<Incoming> inbox;
+  Listeners listeners(node.get(), &inbox);
+  if (!listeners.Start(&error)) {
+    std::cerr << error << "\n";
+    return app::kExitFailure;
+  }
+
+  swarm::coordination::MembershipParams mp;
+  mp.suspect_after_s = config.timing.state_lease_s();
+  mp.lost_after_s = 2.0 * config.timing.state_lease_s() + config.participant_lease_s;
+  swarm::gs::Roster roster(scenario, mp);
+  std::map<comms::WriterKey, swarm::types::AgentId> writer_agent;
+  json member_events = json::array();
+
+  log << json{{"t_s", 0.0},
+              {"kind", "start"},
+              {"scenario", scenario.name},
+              {"source", scenario.source},
+              {"domain", config.domain_id},
+              {"transport", comms::ToString(config.transport)},
+              {"unix_ns", app::WallNowNs()}}
+             .dump()
+      << "\n";
+  double next_roster_s = t0 + o.roster_period_s;
+  std::string reason = "signal";
+  std::vector<swarm::coordination::MemberEvent> events;
+  while (true) {
+    const double now = app::MonotonicNowS();
+    events.clear();
+    for (Incoming& in : inbox.Drain()) {
+      json rec = {{"t_s", in.t_s - t0}, {"topic", in.topic}, {"writer", comms::ToString(in.writer)}};
+      if (in.writer_lost) {
+        rec["kind"] = "writer_lost";
+        const auto it = writer_agent.find(in.writer);
+        if (it != writer_agent.end()) {
+          rec["agent_id"] = it->second;
+          roster.OnTransportLost(it->second, in.t_s, &events);
+        }
+      } else if (in.rejected) {
+        rec["kind"] = "rejected";
+        rec["why"] = in.sample;
+      } else {
+        rec["kind"] = "sample";
+        rec["sample"] = std::move(in.sample);
+        if (in.state) {
+          writer_agent[in.writer] = in.state->agent_id;
+          roster.OnState(*in.state, in.t_s, &events);
+        }
+      }
+      log << rec.dump() << "\n";
+    }
+    roster.Tick(now, &events);
+    for (const auto& e : events) {
+      const json rec = {{"t_s", e.time_s - t0},
+                        {"kind", "member"},
+                        {"event", swarm::coordination::ToString(e.kind)},
+                        {"agent_id", e.id}};
+      member_events.push_back(rec);
+      log << rec.dump() << "\n";
+      spdlog::info("agent {} {}", e.id, swarm::coordination::ToString(e.kind));
+    }
+    log.flush();
+    if (!o.quiet && now >= next_roster_s) {
+      std::cout << roster.Render(now, now - t0) << std::flush;
+      next_roster_s += o.roster_period_s;
+    }
+    if (until && roster.Holds(*until, now - t0)) {
+      reason = "until";
+      break;
+    }
+    if (o.timeout_s > 0.0 && now - t0 >= o.timeout_s) {
+      reason = "timeout";
+      break;
+    }
+    if (app::StopRequested()) break;
+    app::SleepUntil(now + 0.02);
+  }
+
+  const double end = app::MonotonicNowS();
+  std::cout << roster.Render(end, end - t0);
+  const json summary = {{"scenario", scenario.name},
+                        {"source", scenario.source},
+                        {"reason", reason},
+                        {"until", o.until},
+                        {"until_met", reason == "until"},
+                        {"elapsed_s", end - t0},
+                        {"expected_agents", roster.expected()},
+                        {"discovered_agents", roster.discovered()},
+                        {"lost_agents", roster.lost()},
+                        {"agents", roster.ToJson(end)},
+                        {"member_events", member_events},
+                        {"readers", listeners.Counters()},
+                        {"run_log", log_path}};
+  std::ofstream(o.run_dir + "/summary.json") << summary.dump(2) << "\n";
+  log << json{{"t_s", end - t0}, {"kind", "stop"}, {"reason", reason}}.dump() << "\n";
+  // The terminal gets the headline figures; summary.json has everything.
+  json brief = summary;
+  brief.erase("member_events");
+  brief.erase("readers");
+  json statuses = json::object();
+  for (const auto& a : summary["agents"]) statuses[std::to_string(a["id"].get<int>())] = a["status"];
+  brief["agents"] = statuses;
+  brief["summary_file"] = o.run_dir + "/summary.json";
+  std::cout << brief.dump(1) << std::endl;
+  return reason == "timeout" ? app::kExitCondition : app::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  app::InstallStopSignals();
+  CLI::App cli{"swarmsar ground station (headless): live roster, run log, summary"};
+  Options o;
+  cli.add_option("--scenario", o.scenario, "scenario file (YAML)")->required();
+  cli.add_option("--until", o.until,
+                 "exit when all clauses hold: all-discovered, discovered>=N, lost>=N, "
+                 "elapsed>=SECONDS (comma-separated)");
+  cli.add_option("--timeout", o.timeout_s, "give up after SECONDS (exit code 3)")
+      ->check(CLI::NonNegativeNumber);
+  cli.add_option("--run-dir", o.run_dir, "where gs_log.jsonl and summary.json go");
+  cli.add_option("--roster-period", o.roster_period_s, "seconds between roster prints")
+      ->check(CLI::Range(0.05, 3600.0));
+  cli.add_flag("--quiet", o.quiet, "print only the final roster and summary");
+  app::AddDdsOptions(&cli, &o.dds);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : app::kExitUsage;
+  }
+  spdlog::set_pattern("%H:%M:%S.%e [gs] %^%l%$ %v");
+  return Run(o);
+}

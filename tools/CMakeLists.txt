@@ -1,0 +1,20 @@
+# Process plumbing shared by every program, the launcher and the benchmarks.
+add_library(swarm_app STATIC common/src/process.cpp common/src/json.cpp)
+add_library(swarm::app ALIAS swarm_app)
+target_include_directories(swarm_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
+target_link_libraries(swarm_app PUBLIC swarm::comms swarm::mission CLI11::CLI11
+                                        nlohmann_json::nlohmann_json)
+swarm_warnings(swarm_app)
+
+add_library(swarm_launch_lib STATIC launch/supervisor.cpp)
+target_include_directories(swarm_launch_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/launch)
+target_link_libraries(swarm_launch_lib PUBLIC swarm::app)
+swarm_warnings(swarm_launch_lib)
+
+add_executable(swarm_launch launch/main.cpp)
+target_link_libraries(swarm_launch PRIVATE swarm_launch_lib)
+swarm_warnings(swarm_launch)
+
+if(SWARM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,25 @@
+// JSON forms of the core types, for run logs and summaries.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "swarm/types/messages.hpp"
+
+namespace swarm::app {
+
+nlohmann::json ToJson(const types::AgentState& v);
+nlohmann::json ToJson(const types::ElectionMessage& v);
+nlohmann::json ToJson(const types::Allocation& v);
+nlohmann::json ToJson(const types::CoverageState& v);
+nlohmann::json ToJson(const types::Detection& v);
+nlohmann::json ToJson(const types::DetectionAck& v);
+nlohmann::json ToJson(const types::RescueTask& v);
+nlohmann::json ToJson(const types::MissionCommand& v);
+nlohmann::json ToJson(const types::CommandAck& v);
+nlohmann::json ToJson(const types::FaultCommand& v);
+nlohmann::json ToJson(const types::Event& v);
+
+/// NaN and infinities become null (JSON has no NaN).
+nlohmann::json Number(double v);
+
+}  // namespace swarm::app

@@ -1,0 +1,64 @@
+// Process plumbing shared by the agent, the ground station and the tools: signals, clocks,
+// command-line options common to every DDS process, run directories.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "swarm/comms/node.hpp"
+#include "swarm/mission/scenario.hpp"
+
+namespace swarm::app {
+
+/// Exit codes of every swarmsar program.
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;     ///< runtime failure (DDS, I/O)
+constexpr int kExitUsage = 2;       ///< bad command line or bad input file
+constexpr int kExitCondition = 3;   ///< a --until condition was not met in time
+
+/// SIGINT and SIGTERM set a flag instead of killing the process.
+void InstallStopSignals();
+bool StopRequested();
+/// The signal that asked to stop, 0 if none.
+int StopSignal();
+
+/// Wall clock (CLOCK_REALTIME) in ns since 1970; monotonic clock in seconds.
+std::int64_t WallNowNs();
+double MonotonicNowS();
+/// Sleeps until the monotonic clock reads t_s, or a stop signal arrives.
+void SleepUntil(double t_s);
+
+/// Mission time = (wall clock - epoch) * time_scale (docs/architecture.md, "Time").
+struct MissionClock {
+  std::int64_t epoch_unix_ns = 0;
+  double time_scale = 1.0;
+  double Now() const {
+    return static_cast<double>(WallNowNs() - epoch_unix_ns) * 1e-9 * time_scale;
+  }
+};
+
+/// Options every DDS process takes.
+struct DdsOptions {
+  int domain_id = 42;
+  std::string transport = "udp";
+  std::vector<std::string> lan_interfaces;
+  std::vector<std::string> lan_peers;
+};
+void AddDdsOptions(CLI::App* app, DdsOptions* options);
+/// Fills a node configuration; false with *error on a bad option value.
+bool MakeNodeConfig(const DdsOptions& options,
+                    const mission::Scenario& scenario,
+                    const std::string& name,
+                    int participant_id,
+                    comms::NodeConfig* config,
+                    std::string* error);
+
+/// Loads a scenario or prints every problem to stderr and returns false.
+bool LoadScenarioOrReport(const std::string& path, mission::Scenario* scenario);
+
+/// Creates a directory and its parents; false with *error on failure.
+bool MakeDirs(const std::string& path, std::string* error);
+
+}  // namespace swarm::app

@@ -1,0 +1,137 @@
+// JSON forms of the core types.
+#include "swarm/app/json.hpp"
+
+#include <cmath>
+
+namespace swarm::app {
+using nlohmann::json;
+
+json Number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+namespace {
+json Vec(const Eigen::Vector3d& v) { return {Number(v.x()), Number(v.y()), Number(v.z())}; }
+json Vec(const Eigen::Vector2d& v) { return {Number(v.x()), Number(v.y())}; }
+json RegionJson(const types::Region& r) {
+  json out = json::array();
+  for (const auto& v : r.vertices_W) out.push_back(Vec(v));
+  return out;
+}
+}  // namespace
+
+json ToJson(const types::AgentState& v) {
+  return {{"agent_id", v.agent_id},
+          {"incarnation", v.incarnation},
+          {"seq", v.seq},
+          {"mission_time_s", Number(v.mission_time_s)},
+          {"role", types::ToString(v.role)},
+          {"mode", types::ToString(v.mode)},
+          {"pos_enu_m", Vec(v.p_W)},
+          {"vel_enu_m_s", Vec(v.v_W)},
+          {"att_q_wb", {v.q_WB.w(), v.q_WB.x(), v.q_WB.y(), v.q_WB.z()}},
+          {"battery_soc", Number(v.battery_soc)},
+          {"battery_voltage_v", Number(v.battery_voltage_v)},
+          {"health", Number(v.health)},
+          {"term", v.term},
+          {"leader_id", v.leader_id},
+          {"allocation_version", v.allocation_version}};
+}
+
+json ToJson(const types::ElectionMessage& v) {
+  return {{"sender_id", v.sender_id},   {"kind", types::ToString(v.kind)},
+          {"term", v.term},             {"candidate_id", v.candidate_id},
+          {"granted", v.granted},       {"score", Number(v.score)},
+          {"mission_time_s", Number(v.mission_time_s)}};
+}
+
+json ToJson(const types::Allocation& v) {
+  json assignments = json::array();
+  for (const auto& a : v.assignments) {
+    json regions = json::array();
+    for (const auto& r : a.regions) regions.push_back(RegionJson(r));
+    assignments.push_back({{"agent_id", a.agent_id},
+                           {"pattern", types::ToString(a.pattern)},
+                           {"regions_enu_m", regions}});
+  }
+  return {{"issuer_id", v.issuer_id},
+          {"term", v.term},
+          {"version", v.version},
+          {"mission_time_s", Number(v.mission_time_s)},
+          {"assignments", assignments}};
+}
+
+json ToJson(const types::CoverageState& v) {
+  std::size_t swept = 0;
+  for (std::uint8_t b : v.swept_bits) swept += static_cast<std::size_t>(__builtin_popcount(b));
+  return {{"agent_id", v.agent_id},
+          {"seq", v.seq},
+          {"mission_time_s", Number(v.mission_time_s)},
+          {"origin_enu_m", Vec(v.origin_W)},
+          {"cell_size_m", Number(v.cell_size_m)},
+          {"cols", v.cols},
+          {"rows", v.rows},
+          {"swept_cells", swept}};
+}
+
+json ToJson(const types::Detection& v) {
+  return {{"detection_id", v.detection_id},
+          {"reporter_id", v.reporter_id},
+          {"relay_id", v.relay_id},
+          {"mission_time_s", Number(v.mission_time_s)},
+          {"pos_enu_m", Vec(v.p_W)},
+          {"confidence", Number(v.confidence)},
+          {"looks", v.looks}};
+}
+
+json ToJson(const types::DetectionAck& v) {
+  return {{"detection_id", v.detection_id},
+          {"acker_id", v.acker_id},
+          {"mission_time_s", Number(v.mission_time_s)}};
+}
+
+json ToJson(const types::RescueTask& v) {
+  return {{"task_id", v.task_id},
+          {"issuer_id", v.issuer_id},
+          {"rescuer_id", v.rescuer_id},
+          {"term", v.term},
+          {"status", types::ToString(v.status)},
+          {"mission_time_s", Number(v.mission_time_s)},
+          {"center_enu_m", Vec(v.center_W)},
+          {"radius_m", Number(v.radius_m)},
+          {"flight_level_m", Number(v.flight_level_m)},
+          {"detection_ids", v.detection_ids}};
+}
+
+json ToJson(const types::MissionCommand& v) {
+  return {{"target_id", v.target_id},
+          {"command_id", v.command_id},
+          {"kind", types::ToString(v.kind)},
+          {"epoch_unix_ns", v.epoch_unix_ns},
+          {"time_scale", Number(v.time_scale)},
+          {"region_enu_m", RegionJson(v.region)}};
+}
+
+json ToJson(const types::CommandAck& v) {
+  return {{"agent_id", v.agent_id},
+          {"command_id", v.command_id},
+          {"accepted", v.accepted},
+          {"reason", v.reason},
+          {"mission_time_s", Number(v.mission_time_s)}};
+}
+
+json ToJson(const types::FaultCommand& v) {
+  return {{"target_id", v.target_id},     {"fault_id", v.fault_id},
+          {"kind", types::ToString(v.kind)}, {"index", v.index},
+          {"magnitude", Number(v.magnitude)}, {"start_mission_s", Number(v.start_mission_s)},
+          {"duration_s", Number(v.duration_s)}};
+}
+
+json ToJson(const types::Event& v) {
+  return {{"source_id", v.source_id},
+          {"seq", v.seq},
+          {"mission_time_s", Number(v.mission_time_s)},
+          {"severity", types::ToString(v.severity)},
+          {"code", v.code},
+          {"text", v.text}};
+}
+
+}  // namespace swarm::app

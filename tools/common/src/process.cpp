@@ -1,0 +1,116 @@
+// Signals, clocks and shared options of the swarmsar processes.
+#include "swarm/app/process.hpp"
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+namespace swarm::app {
+namespace {
+volatile std::sig_atomic_t g_stop_signal = 0;
+void OnStopSignal(int sig) { g_stop_signal = sig; }
+}  // namespace
+
+void InstallStopSignals() {
+  struct sigaction sa {};
+  sa.sa_handler = OnStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;  // no SA_RESTART: sleeps return early so loops notice at once
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
+}
+
+bool StopRequested() { return g_stop_signal != 0; }
+int StopSignal() { return static_cast<int>(g_stop_signal); }
+
+std::int64_t WallNowNs() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+double MonotonicNowS() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+void SleepUntil(double t_s) {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(t_s);
+  ts.tv_nsec = static_cast<long>((t_s - static_cast<double>(ts.tv_sec)) * 1e9);
+  while (!StopRequested()) {
+    const int rc = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
+    if (rc != EINTR) break;
+  }
+}
+
+void AddDdsOptions(CLI::App* app, DdsOptions* o) {
+  app->add_option("--domain", o->domain_id, "DDS domain id (0-200); tests use a private one")
+      ->envname("SWARM_DOMAIN")
+      ->check(CLI::Range(0, comms::kMaxDomain));
+  app->add_option("--transport", o->transport,
+                  "udp: UDPv4 on 127.0.0.1 only (default); shm: shared memory only; "
+                  "lan: real interfaces, see docs/deployment.md")
+      ->envname("SWARM_TRANSPORT")
+      ->check(CLI::IsMember({"udp", "shm", "lan"}));
+  app->add_option("--lan-interface", o->lan_interfaces,
+                  "lan: address of an interface to use (repeatable; default all)");
+  app->add_option("--lan-peer", o->lan_peers,
+                  "lan: address of a peer host for unicast discovery (repeatable; default "
+                  "multicast)");
+}
+
+bool MakeNodeConfig(const DdsOptions& o,
+                    const mission::Scenario& scenario,
+                    const std::string& name,
+                    int participant_id,
+                    comms::NodeConfig* c,
+                    std::string* error) {
+  c->name = name;
+  c->domain_id = o.domain_id;
+  c->participant_id = participant_id;
+  if (!comms::ParseTransport(o.transport, &c->transport)) {
+    *error = "--transport: must be udp, shm or lan (got " + o.transport + ")";
+    return false;
+  }
+  if (c->transport != comms::Transport::kLan &&
+      (!o.lan_interfaces.empty() || !o.lan_peers.empty())) {
+    *error = "--lan-interface and --lan-peer need --transport lan";
+    return false;
+  }
+  c->lan_interfaces = o.lan_interfaces;
+  c->lan_peers = o.lan_peers;
+  int max_id = 1;
+  for (const auto& a : scenario.agents) max_id = std::max<int>(max_id, a.id);
+  c->max_agent_id = max_id;
+  c->timing.state_period_s = 1.0 / scenario.comms.state_rate_hz;
+  return c->IsValid(error);
+}
+
+bool LoadScenarioOrReport(const std::string& path, mission::Scenario* scenario) {
+  try {
+    *scenario = mission::LoadScenarioFile(path);
+    return true;
+  } catch (const mission::ScenarioError& e) {
+    for (const auto& p : e.problems()) std::cerr << p << "\n";
+    std::cerr << path << ": " << e.problems().size() << " problem(s); scenario rejected\n";
+    return false;
+  }
+}
+
+bool MakeDirs(const std::string& path, std::string* error) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) {
+    *error = path + ": cannot create directory: " + ec.message();
+    return false;
+  }
+  return true;
+}
+
+}  // namespace swarm::app
