@@ -29,6 +29,9 @@ struct Heard {
   comms::WriterKey writer{};
 };
 
+// How long after start-up hearing our own id from another process means we are the duplicate.
+constexpr double kDuplicateGraceS = 2.0;
+
 struct Options {
   int id = 0;
   std::string scenario;
@@ -61,7 +64,7 @@ int Run(const Options& o) {
   auto writer = comms::Writer<comms::topics::State>::Create(node.get(), &error);
   comms::Reader<comms::topics::State>::Callbacks callbacks;
   callbacks.on_sample = [&](const swarm::types::AgentState& s, const comms::SampleMeta& m) {
-    if (s.agent_id != o.id) inbox.Push({false, s, m.writer});
+    inbox.Push({false, s, m.writer});
   };
   callbacks.on_writer_lost = [&](const comms::WriterKey& w) { inbox.Push({true, {}, w}); };
   callbacks.on_rejected = [&](const std::string& why, const comms::SampleMeta& m) {
@@ -97,7 +100,9 @@ int Run(const Options& o) {
                spec->start_W.y(), spec->start_W.z(), config.domain_id,
                comms::ToString(config.transport), period_s * 1e3);
 
-  double next_s = app::MonotonicNowS();
+  const double started_s = app::MonotonicNowS();
+  double next_s = started_s;
+  double duplicate_reported_s = -1e9;
   std::vector<coordination::MemberEvent> events;
   while (!app::StopRequested()) {
     state.seq += 1;
@@ -109,6 +114,24 @@ int Run(const Options& o) {
       if (h.lost) {
         const auto it = writer_agent.find(h.writer);
         if (it != writer_agent.end()) membership.OnTransportLost(it->second, now_s, &events);
+        continue;
+      }
+      if (h.state.agent_id == spec->id) {
+        if (h.state.incarnation == state.incarnation) continue;  // our own sample
+        // Another process claims our id. Fast DDS then moves one of us to another id's ports,
+        // so nothing else would notice. At start-up we are the newcomer and leave; later we
+        // keep flying and keep saying so.
+        if (now_s - started_s < kDuplicateGraceS) {
+          spdlog::error("agent id {} is already in use by another process (incarnation {}); "
+                        "not joining",
+                        spec->id, h.state.incarnation);
+          return app::kExitUsage;
+        }
+        if (now_s - duplicate_reported_s > 5.0) {
+          spdlog::error("another process also claims agent id {} (incarnation {})", spec->id,
+                        h.state.incarnation);
+          duplicate_reported_s = now_s;
+        }
         continue;
       }
       writer_agent[h.writer] = h.state.agent_id;

@@ -1,1 +1,43 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(SWARM_TEST_DEFS SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SWARM_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+
+# Pure unit tests: no DDS, no processes.
+add_executable(swarm_unit_tests
+  unit/scenario_test.cpp
+  unit/membership_test.cpp
+  unit/until_test.cpp)
+target_link_libraries(swarm_unit_tests PRIVATE swarm::mission swarm::coordination swarm_gs_lib
+                                               GTest::gtest_main)
+target_compile_definitions(swarm_unit_tests PRIVATE ${SWARM_TEST_DEFS})
+swarm_warnings(swarm_unit_tests)
+gtest_discover_tests(swarm_unit_tests DISCOVERY_TIMEOUT 30)
+
+# The DDS edge: conversions, CDR round trips, QoS, two participants in one process.
+add_executable(swarm_comms_tests
+  unit/convert_test.cpp
+  unit/comms_test.cpp)
+target_link_libraries(swarm_comms_tests PRIVATE swarm::comms swarm::app GTest::gtest_main)
+target_compile_definitions(swarm_comms_tests PRIVATE ${SWARM_TEST_DEFS})
+swarm_warnings(swarm_comms_tests)
+gtest_discover_tests(swarm_comms_tests DISCOVERY_TIMEOUT 30
+                     PROPERTIES RESOURCE_LOCK dds_loopback TIMEOUT 60)
+
+# Real processes over real DDS on a private domain.
+add_executable(swarm_integration_tests
+  integration/process_util.cpp
+  integration/cli_test.cpp
+  integration/swarm_test.cpp)
+target_link_libraries(swarm_integration_tests PRIVATE swarm::mission nlohmann_json::nlohmann_json
+                                                      GTest::gtest_main)
+target_compile_definitions(swarm_integration_tests PRIVATE ${SWARM_TEST_DEFS})
+swarm_warnings(swarm_integration_tests)
+add_dependencies(swarm_integration_tests swarm_agent swarm_gs swarm_launch)
+gtest_discover_tests(swarm_integration_tests DISCOVERY_TIMEOUT 30
+                     PROPERTIES RESOURCE_LOCK dds_loopback TIMEOUT 120)
+
+# The dependency rule, at the source level: pure core code includes no DDS header.
+add_test(NAME dependency_rule.pure_sources_include_no_dds
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pure_sources.cmake)

@@ -1,0 +1,18 @@
+# Fails if a source or header of a pure core area includes a Fast DDS, Fast CDR or generated
+# IDL header. Run with -DROOT=<source dir>.
+set(pure_dirs types mission coordination physics control planning)
+set(bad)
+foreach(area IN LISTS pure_dirs)
+  file(GLOB_RECURSE files ${ROOT}/core/include/swarm/${area}/* ${ROOT}/core/src/${area}/*)
+  foreach(f IN LISTS files)
+    file(STRINGS ${f} hits REGEX "#include *[<\"](fastdds|fastrtps|fastcdr|swarm/msg)/")
+    if(hits)
+      list(APPEND bad "${f}: ${hits}")
+    endif()
+  endforeach()
+endforeach()
+if(bad)
+  string(REPLACE ";" "\n" bad "${bad}")
+  message(FATAL_ERROR "pure core code includes DDS headers:\n${bad}")
+endif()
+message(STATUS "pure core sources include no DDS header")

@@ -1,0 +1,170 @@
+// Two participants in one process over the real transports: samples arrive, hostile samples
+// are rejected and counted, and nothing is announced beyond loopback.
+#include <chrono>
+#include <condition_variable>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "../test_domain.hpp"
+#include "swarm/comms/pubsub.hpp"
+
+namespace swarm::comms {
+namespace {
+
+using namespace std::chrono_literals;
+
+NodeConfig Config(int participant_id, Transport transport) {
+  NodeConfig c;
+  c.name = "test_" + std::to_string(participant_id);
+  c.domain_id = swarm::testing::PrivateDomain();
+  c.participant_id = participant_id;
+  c.transport = transport;
+  c.max_agent_id = 4;
+  return c;
+}
+
+// Collects delivered samples and rejections from a state reader.
+struct Sink {
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::vector<types::AgentState> samples;
+  std::vector<std::string> rejections;
+
+  Reader<topics::State>::Callbacks Callbacks() {
+    Reader<topics::State>::Callbacks cb;
+    cb.on_sample = [this](const types::AgentState& s, const SampleMeta&) {
+      std::lock_guard<std::mutex> lock(mutex);
+      samples.push_back(s);
+      cv.notify_all();
+    };
+    cb.on_rejected = [this](const std::string& why, const SampleMeta&) {
+      std::lock_guard<std::mutex> lock(mutex);
+      rejections.push_back(why);
+      cv.notify_all();
+    };
+    return cb;
+  }
+  template <typename Pred>
+  bool WaitFor(Pred pred, std::chrono::milliseconds timeout = 5000ms) {
+    std::unique_lock<std::mutex> lock(mutex);
+    return cv.wait_for(lock, timeout, pred);
+  }
+};
+
+types::AgentState State(uint32_t seq) {
+  types::AgentState s;
+  s.agent_id = 1;
+  s.incarnation = 5;
+  s.seq = seq;
+  s.p_W = {1, 2, 3};
+  return s;
+}
+
+class CommsTest : public ::testing::TestWithParam<Transport> {};
+
+TEST_P(CommsTest, SamplesFlowAndHostileOnesAreCounted) {
+  std::string error;
+  auto a = Node::Create(Config(kFirstToolParticipant, GetParam()), &error);
+  auto b = Node::Create(Config(kFirstToolParticipant + 1, GetParam()), &error);
+  ASSERT_TRUE(a && b) << error;
+  Sink sink;
+  auto writer = Writer<topics::State>::Create(a.get(), &error);
+  auto reader = Reader<topics::State>::Create(b.get(), sink.Callbacks(), &error);
+  ASSERT_TRUE(writer && reader) << error;
+
+  // When the writer publishes until the reader has matched and received a sample
+  uint32_t seq = 0;
+  bool got = false;
+  for (int i = 0; i < 100 && !got; ++i) {
+    ASSERT_TRUE(writer->Write(State(++seq)));
+    got = sink.WaitFor([&] { return !sink.samples.empty(); }, 50ms);
+  }
+  ASSERT_TRUE(got) << "no sample within 5 s";
+  EXPECT_EQ(sink.samples.back().p_W, Eigen::Vector3d(1, 2, 3));
+
+  // Then a sample with an out-of-range enum is rejected, counted, and not delivered.
+  const size_t delivered = sink.samples.size();
+  msg::AgentState hostile = ToIdl(State(++seq));
+  hostile.flight_mode(static_cast<msg::Mode>(1000));
+  ASSERT_TRUE(writer->WriteRaw(&hostile));
+  ASSERT_TRUE(sink.WaitFor([&] { return !sink.rejections.empty(); }));
+  EXPECT_EQ(sink.rejections[0], "flight_mode out of range");
+  EXPECT_EQ(sink.samples.size(), delivered);
+  const ReaderCounters c = reader->counters();
+  EXPECT_EQ(c.rejected, 1u);
+  EXPECT_EQ(c.last_rejection, "flight_mode out of range");
+  EXPECT_EQ(c.accepted, delivered);
+  reader.reset();
+  writer.reset();
+}
+
+TEST_P(CommsTest, AnnouncedLocatorsStayOnThisHost) {
+  std::string error;
+  auto a = Node::Create(Config(kFirstToolParticipant + 2, GetParam()), &error);
+  auto b = Node::Create(Config(kFirstToolParticipant + 3, GetParam()), &error);
+  ASSERT_TRUE(a && b) << error;
+  std::map<std::string, std::vector<std::string>> seen;
+  for (int i = 0; i < 100; ++i) {
+    seen = b->DiscoveredLocators();
+    if (seen.count(a->config().name)) break;
+    std::this_thread::sleep_for(50ms);
+  }
+  ASSERT_EQ(seen.count(a->config().name), 1u) << "participant not discovered";
+  const auto& locs = seen[a->config().name];
+  ASSERT_FALSE(locs.empty());
+  for (const auto& l : locs) {
+    if (GetParam() == Transport::kShm) {
+      EXPECT_EQ(l.rfind("SHM:", 0), 0u) << l;
+    } else {
+      EXPECT_EQ(l.rfind("UDPv4:127.0.0.1:", 0), 0u) << l;
+    }
+  }
+  if (GetParam() == Transport::kUdpLoopback) {
+    // Exactly the well-known unicast ports of its participant id: no multicast locator.
+    const int d = a->config().domain_id;
+    const int p = a->config().participant_id;
+    EXPECT_EQ(locs, (std::vector<std::string>{
+                        "UDPv4:127.0.0.1:" + std::to_string(7400 + 250 * d + 10 + 2 * p),
+                        "UDPv4:127.0.0.1:" + std::to_string(7400 + 250 * d + 11 + 2 * p)}));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Transports, CommsTest,
+                         ::testing::Values(Transport::kUdpLoopback, Transport::kShm),
+                         [](const auto& param_info) { return std::string(ToString(param_info.param)); });
+
+TEST(NodeConfigTest, RejectsBadValues) {
+  NodeConfig c;
+  c.participant_id = 1;
+  std::string error;
+  EXPECT_TRUE(c.IsValid(&error)) << error;
+  c.domain_id = 201;
+  EXPECT_FALSE(c.IsValid(&error));
+  EXPECT_EQ(error, "domain id must be in [0, 200], got 201");
+  c.domain_id = 1;
+  c.participant_id = 110;
+  EXPECT_FALSE(c.IsValid(&error));
+  c.participant_id = 1;
+  c.max_agent_id = 100;
+  EXPECT_FALSE(c.IsValid(&error));
+}
+
+TEST(QosTest, StateLivelinessAndDeadlineFollowThePeriod) {
+  QosTiming t;
+  t.state_period_s = 0.1;
+  const auto w = WriterQos(QosClass::kState, t);
+  EXPECT_EQ(w.liveliness().kind, eprosima::fastdds::dds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
+  EXPECT_EQ(w.liveliness().lease_duration.to_ns(), 300000000);
+  EXPECT_EQ(w.deadline().period.to_ns(), 200000000);
+  EXPECT_EQ(w.reliability().kind, eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS);
+  const auto d = ReaderQos(QosClass::kDetection, t);
+  EXPECT_EQ(d.reliability().kind, eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS);
+  EXPECT_EQ(d.durability().kind, eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS);
+  EXPECT_EQ(d.resource_limits().max_instances, 4096);
+  // More than Fast DDS' default of 10 instances: an 11-agent swarm must all be delivered.
+  EXPECT_GE(ReaderQos(QosClass::kState, t).resource_limits().max_instances, 100);
+}
+
+}  // namespace
+}  // namespace swarm::comms

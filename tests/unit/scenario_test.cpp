@@ -1,0 +1,227 @@
+// Scenario loading: the shipped scenarios load, and each kind of bad file is reported with
+// file, line, field and value.
+#include "swarm/mission/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+namespace swarm::mission {
+namespace {
+
+const std::string kValid = R"(name: t
+seed: 3
+time_scale: 10
+area: {x_min_m: 0, y_min_m: 0, x_max_m: 100, y_max_m: 200}
+base_enu_m: [50, 0]
+agents:
+  - {id: 1, role: search, start_enu_m: [10, 10, 0]}
+  - {id: 2, role: rescue, start_enu_m: [20, 10, 0]}
+)";
+
+// Returns the problems ParseScenario reports for `text`, or an empty list if it loads.
+std::vector<std::string> Problems(const std::string& text) {
+  try {
+    ParseScenario(text, "bad.yaml");
+  } catch (const ScenarioError& e) {
+    return e.problems();
+  }
+  return {};
+}
+
+// Replaces the first occurrence of `from` in the valid scenario.
+std::string ValidWith(const std::string& from, const std::string& to) {
+  std::string s = kValid;
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+TEST(ScenarioTest, ValidTextLoads) {
+  const Scenario s = ParseScenario(kValid, "good.yaml");
+  EXPECT_EQ(s.name, "t");
+  EXPECT_EQ(s.seed, 3u);
+  EXPECT_DOUBLE_EQ(s.time_scale, 10.0);
+  ASSERT_EQ(s.agents.size(), 2u);
+  EXPECT_EQ(s.agents[1].role, types::Role::kRescue);
+  EXPECT_EQ(s.agents[1].start_W, Eigen::Vector3d(20, 10, 0));
+  EXPECT_DOUBLE_EQ(s.AreaSize(), 20000.0);
+  EXPECT_EQ(s.strategy, Strategy::kDistributed);  // the default
+  EXPECT_DOUBLE_EQ(s.comms.state_rate_hz, 10.0);
+}
+
+TEST(ScenarioTest, ShippedCaseStudyMatchesTheThesis) {
+  // Given the chapter-6 case study file
+  const Scenario s =
+      LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/case_study.yaml");
+  // Then it has 5 searchers and 6 rescuers, UAV starts and base as in thesis 6.5.2.
+  int search = 0, rescue = 0;
+  for (const auto& a : s.agents) (a.role == types::Role::kSearch ? search : rescue)++;
+  EXPECT_EQ(search, 5);
+  EXPECT_EQ(rescue, 6);
+  EXPECT_EQ(s.agents[0].start_W, Eigen::Vector3d(250, 50, 0));
+  EXPECT_EQ(s.agents[4].start_W, Eigen::Vector3d(500, 50, 0));
+  EXPECT_EQ(s.base_W, Eigen::Vector2d(500, 0));
+  EXPECT_EQ(s.survivors.size(), 10u);
+  EXPECT_EQ(s.meeting_points_W.size(), 5u);
+  EXPECT_EQ(s.terrain.size(), 2u);
+  EXPECT_EQ(s.strategy, Strategy::kHybrid);
+  EXPECT_DOUBLE_EQ(s.rescue_height_m, 120.0);
+  EXPECT_TRUE(s.comms.leader_relays);
+}
+
+TEST(ScenarioTest, ShippedSmallScenarioLoads) {
+  const Scenario s =
+      LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/small_3.yaml");
+  EXPECT_EQ(s.agents.size(), 3u);
+}
+
+TEST(ScenarioTest, UnknownKeyNamesLineAndKey) {
+  const auto p = Problems(ValidWith("seed: 3", "sede: 3"));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].rfind("bad.yaml:2: sede: unknown key; expected one of:", 0), 0u) << p[0];
+  EXPECT_NE(p[0].find("(got 'sede')"), std::string::npos) << p[0];
+}
+
+TEST(ScenarioTest, UnknownNestedKey) {
+  const auto p = Problems(ValidWith("role: search,", "role: search, speed: 3,"));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].rfind("bad.yaml:7: agents[0].speed: unknown key", 0), 0u) << p[0];
+}
+
+TEST(ScenarioTest, WrongType) {
+  const auto p = Problems(ValidWith("time_scale: 10", "time_scale: fast"));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0], "bad.yaml:3: time_scale: must be a number (got 'fast')");
+}
+
+TEST(ScenarioTest, OutOfRange) {
+  const auto p = Problems(ValidWith("time_scale: 10", "time_scale: -4"));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0], "bad.yaml:3: time_scale: must be in [0.01, 1000] (got -4)");
+}
+
+TEST(ScenarioTest, DuplicateAgentId) {
+  const auto p = Problems(ValidWith("id: 2,", "id: 1,"));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0], "bad.yaml:8: agents[1].id: duplicate agent id (got 1)");
+}
+
+TEST(ScenarioTest, AgentOutsideArea) {
+  const auto p = Problems(ValidWith("[20, 10, 0]", "[20, 300, 0]"));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0], "bad.yaml:8: agents[1].start_enu_m: is outside the area (got [20, 300, 0])");
+}
+
+TEST(ScenarioTest, AgentOnTheBorderIsInside) {
+  EXPECT_TRUE(Problems(ValidWith("[20, 10, 0]", "[0, 200, 0]")).empty());
+}
+
+TEST(ScenarioTest, BadRoleListsChoices) {
+  const auto p = Problems(ValidWith("role: rescue", "role: medic"));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0], "bad.yaml:8: agents[1].role: must be one of: rescue, search (got 'medic')");
+}
+
+TEST(ScenarioTest, MissingRequiredFields) {
+  const auto p = Problems("name: x\n");
+  // area, base and agents are required
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0], "bad.yaml:1: area: is required");
+  EXPECT_EQ(p[1], "bad.yaml:1: base_enu_m: is required");
+  EXPECT_EQ(p[2], "bad.yaml:1: agents: is required");
+}
+
+TEST(ScenarioTest, EveryProblemIsReportedAtOnce) {
+  std::string text = ValidWith("seed: 3", "seed: x");
+  text = text.replace(text.find("time_scale: 10"), 14, "time_scale: 0");
+  text = text.replace(text.find("id: 2,"), 6, "id: 1,");
+  EXPECT_EQ(Problems(text).size(), 3u);
+}
+
+TEST(ScenarioTest, InvertedAreaBounds) {
+  const auto p = Problems(ValidWith("x_max_m: 100", "x_max_m: -5"));
+  ASSERT_GE(p.size(), 1u);
+  EXPECT_EQ(p[0], "bad.yaml:4: area.x_max_m: must be greater than x_min_m (got -5)");
+}
+
+TEST(ScenarioTest, AgentIdAboveParticipantRange) {
+  const auto p = Problems(ValidWith("id: 2,", "id: 120,"));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0], "bad.yaml:8: agents[1].id: must be in [1, 99] (got 120)");
+}
+
+TEST(ScenarioTest, SyntaxErrorHasALine) {
+  const auto p = Problems("name: x\nagents: [\n");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].rfind("bad.yaml:", 0), 0u);
+  EXPECT_NE(p[0].find("(syntax)"), std::string::npos) << p[0];
+}
+
+TEST(ScenarioTest, EmptyDocument) {
+  const auto p = Problems("");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0], "bad.yaml:1: (document): is empty");
+}
+
+TEST(ScenarioTest, UnreadableFile) {
+  try {
+    LoadScenarioFile("/nonexistent/x.yaml");
+    FAIL() << "expected ScenarioError";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_EQ(e.problems()[0], "/nonexistent/x.yaml:0: (file): cannot be read");
+  }
+}
+
+TEST(ScenarioTest, PolygonAreaIsOrientedCounterClockwise) {
+  const std::string text = ValidWith(
+      "area: {x_min_m: 0, y_min_m: 0, x_max_m: 100, y_max_m: 200}",
+      "area: {polygon_enu_m: [[0, 0], [0, 200], [100, 200], [100, 0]]}");
+  const Scenario s = ParseScenario(text, "poly.yaml");
+  ASSERT_EQ(s.area_W.size(), 4u);
+  double twice = 0;
+  for (size_t i = 0; i < 4; ++i) {
+    const auto& a = s.area_W[i];
+    const auto& b = s.area_W[(i + 1) % 4];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  EXPECT_GT(twice, 0.0);
+  EXPECT_DOUBLE_EQ(s.AreaSize(), 20000.0);
+}
+
+TEST(ScenarioTest, WindGustsAndTerrainAreRead) {
+  const std::string text = kValid +
+                           "wind: {speed_20ft_m_s: 4, turbulence: true, gusts: "
+                           "[{start_s: 20, duration_s: 5, amplitude_m_s: 1}]}\n"
+                           "terrain: {peaks: [{center_enu_m: [50, 50], height_m: 100, "
+                           "width_x_m: 30, width_y_m: 40}]}\n"
+                           "obstacles: [{kind: cylinder, center_enu_m: [50, 35], radius_m: 10, "
+                           "height_m: 30}]\n";
+  const Scenario s = ParseScenario(text, "w.yaml");
+  EXPECT_TRUE(s.wind.turbulence);
+  ASSERT_EQ(s.wind.gusts.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.wind.gusts[0].duration_s, 5.0);
+  ASSERT_EQ(s.terrain.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.terrain[0].width_y_m, 40.0);
+  ASSERT_EQ(s.obstacles.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.obstacles[0].radius_m, 10.0);
+}
+
+TEST(ScenarioTest, CylinderWithoutRadius) {
+  const std::string text =
+      kValid + "obstacles: [{kind: cylinder, center_enu_m: [50, 35], height_m: 30}]\n";
+  const auto p = Problems(text);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0], "bad.yaml:9: obstacles[0].radius_m: is required");
+}
+
+TEST(PolygonTest, ContainsInteriorAndBorderNotOutside) {
+  const std::vector<Eigen::Vector2d> sq = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  EXPECT_TRUE(PolygonContains(sq, {5, 5}));
+  EXPECT_TRUE(PolygonContains(sq, {0, 5}));
+  EXPECT_TRUE(PolygonContains(sq, {10, 10}));
+  EXPECT_FALSE(PolygonContains(sq, {10.001, 5}));
+  EXPECT_FALSE(PolygonContains(sq, {-1, -1}));
+}
+
+}  // namespace
+}  // namespace swarm::mission
