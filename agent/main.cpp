@@ -8,8 +8,8 @@
 #include <map>
 #include <random>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "swarm/app/inbox.hpp"
 #include "swarm/app/process.hpp"
@@ -70,8 +70,8 @@ int Run(const Options& o) {
   callbacks.on_rejected = [&](const std::string& why, const comms::SampleMeta& m) {
     spdlog::warn("rejected a state sample from writer {}: {}", comms::ToString(m.writer), why);
   };
-  auto reader = writer ? comms::Reader<comms::topics::State>::Create(node.get(), callbacks, &error)
-                       : nullptr;
+  auto reader =
+      writer ? comms::Reader<comms::topics::State>::Create(node.get(), callbacks, &error) : nullptr;
   if (!writer || !reader) {
     spdlog::error("{}", error);
     return app::kExitFailure;
@@ -94,11 +94,11 @@ int Run(const Options& o) {
   state.p_W = spec->start_W;
   state.battery_soc = std::numeric_limits<double>::quiet_NaN();
   state.battery_voltage_v = std::numeric_limits<double>::quiet_NaN();
-  spdlog::info("agent {} ({}) up: start ({:.1f}, {:.1f}, {:.1f}) m, domain {}, transport {}, "
-               "state every {:.0f} ms; flight dynamics not simulated: holding the start pose",
-               spec->id, swarm::types::ToString(spec->role), spec->start_W.x(),
-               spec->start_W.y(), spec->start_W.z(), config.domain_id,
-               comms::ToString(config.transport), period_s * 1e3);
+  spdlog::info(
+      "agent {} ({}) up: start ({:.1f}, {:.1f}, {:.1f}) m, domain {}, transport {}, "
+      "state every {:.0f} ms; flight dynamics not simulated: holding the start pose",
+      spec->id, swarm::types::ToString(spec->role), spec->start_W.x(), spec->start_W.y(),
+      spec->start_W.z(), config.domain_id, comms::ToString(config.transport), period_s * 1e3);
 
   const double started_s = app::MonotonicNowS();
   double next_s = started_s;
@@ -122,9 +122,10 @@ int Run(const Options& o) {
         // so nothing else would notice. At start-up we are the newcomer and leave; later we
         // keep flying and keep saying so.
         if (now_s - started_s < kDuplicateGraceS) {
-          spdlog::error("agent id {} is already in use by another process (incarnation {}); "
-                        "not joining",
-                        spec->id, h.state.incarnation);
+          spdlog::error(
+              "agent id {} is already in use by another process (incarnation {}); "
+              "not joining",
+              spec->id, h.state.incarnation);
           return app::kExitUsage;
         }
         if (now_s - duplicate_reported_s > 5.0) {
@@ -147,8 +148,8 @@ int Run(const Options& o) {
     if (next_s < now_s) next_s = now_s;  // we fell behind: skip, do not burst
     app::SleepUntil(next_s);
   }
-  spdlog::info("agent {} stopping on signal {} after {} state samples", spec->id,
-               app::StopSignal(), state.seq);
+  spdlog::info("agent {} stopping on signal {} after {} state samples", spec->id, app::StopSignal(),
+               state.seq);
   reader.reset();
   writer.reset();
   return app::kExitOk;
@@ -160,8 +161,9 @@ int main(int argc, char** argv) {
   app::InstallStopSignals();
   CLI::App cli{"swarmsar agent: one process per drone"};
   Options o;
-  cli.add_option("--id", o.id, "agent id, as listed in the scenario")->required()->check(
-      CLI::Range(1, 99));
+  cli.add_option("--id", o.id, "agent id, as listed in the scenario")
+      ->required()
+      ->check(CLI::Range(1, 99));
   cli.add_option("--scenario", o.scenario, "scenario file (YAML)")->required();
   cli.add_option("--epoch-unix-ns", o.epoch_unix_ns,
                  "wall-clock instant of mission time 0 (default: now)");

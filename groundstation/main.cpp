@@ -6,8 +6,8 @@
 #include <map>
 #include <optional>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "roster.hpp"
 #include "swarm/app/inbox.hpp"
@@ -190,7 +190,8 @@ int Run(const Options& o) {
     const double now = app::MonotonicNowS();
     events.clear();
     for (Incoming& in : inbox.Drain()) {
-      json rec = {{"t_s", in.t_s - t0}, {"topic", in.topic}, {"writer", comms::ToString(in.writer)}};
+      json rec = {
+          {"t_s", in.t_s - t0}, {"topic", in.topic}, {"writer", comms::ToString(in.writer)}};
       if (in.writer_lost) {
         rec["kind"] = "writer_lost";
         const auto it = writer_agent.find(in.writer);
@@ -239,7 +240,7 @@ int Run(const Options& o) {
   }
 
   const double end = app::MonotonicNowS();
-  std::cout << roster.Render(end, end - t0);
+  std::cout << roster.Render(end, end - t0, "final roster");
   const json summary = {{"scenario", scenario.name},
                         {"source", scenario.source},
                         {"reason", reason},
@@ -260,7 +261,8 @@ int Run(const Options& o) {
   brief.erase("member_events");
   brief.erase("readers");
   json statuses = json::object();
-  for (const auto& a : summary["agents"]) statuses[std::to_string(a["id"].get<int>())] = a["status"];
+  for (const auto& a : summary["agents"])
+    statuses[std::to_string(a["id"].get<int>())] = a["status"];
   brief["agents"] = statuses;
   brief["summary_file"] = o.run_dir + "/summary.json";
   std::cout << brief.dump(1) << std::endl;

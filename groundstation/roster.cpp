@@ -64,8 +64,8 @@ void Roster::OnState(const types::AgentState& s,
                      double now_s,
                      std::vector<coordination::MemberEvent>* events) {
   // Keep the state only if the membership accepted the sample (not stale).
-  if (membership_.OnHeard(s.agent_id, s.incarnation, s.seq, s.mode == types::Mode::kFailed,
-                          now_s, events)) {
+  if (membership_.OnHeard(s.agent_id, s.incarnation, s.seq, s.mode == types::Mode::kFailed, now_s,
+                          events)) {
     last_[s.agent_id] = s;
   }
 }
@@ -107,25 +107,27 @@ bool Roster::Holds(const std::vector<UntilClause>& until, double elapsed_s) cons
   return true;
 }
 
-std::string Roster::Render(double now_s, double elapsed_s) const {
+std::string Roster::Render(double now_s, double elapsed_s, const char* title) const {
   std::ostringstream os;
   char line[200];
-  std::snprintf(line, sizeof(line), "--- roster at %.1f s: %zu/%zu discovered, %zu active, %zu lost\n",
-                elapsed_s, discovered(), expected(), membership_.CountActive(), lost());
+  std::snprintf(line, sizeof(line),
+                "--- %s at %.1f s: %zu/%zu discovered, %zu active, %zu lost\n", title, elapsed_s,
+                discovered(), expected(), membership_.CountActive(), lost());
   os << line;
-  os << "  id  role    mode           x_m      y_m      z_m   heard    status\n";
+  std::snprintf(line, sizeof(line), "  %2s  %-6s  %-14s  %8s  %8s  %8s  %7s  %s\n", "id", "role",
+                "mode", "x_m", "y_m", "z_m", "heard_s", "status");
+  os << line;
   for (const auto& spec : scenario_.agents) {
     const auto m = membership_.members().find(spec.id);
     if (m == membership_.members().end()) {
-      std::snprintf(line, sizeof(line), "  %2u  %-6s  %-12s  %7s  %7s  %7s  %7s  %s\n",
-                    spec.id, types::ToString(spec.role), "-", "-", "-", "-", "never", "unseen");
+      std::snprintf(line, sizeof(line), "  %2u  %-6s  %-14s  %8s  %8s  %8s  %7s  %s\n", spec.id,
+                    types::ToString(spec.role), "-", "-", "-", "-", "never", "unseen");
       os << line;
       continue;
     }
     const types::AgentState& s = last_.at(spec.id);
-    std::snprintf(line, sizeof(line),
-                  "  %2u  %-6s  %-12s  %7.1f  %7.1f  %7.1f  %5.2fs  %s\n", spec.id,
-                  types::ToString(s.role), types::ToString(s.mode), s.p_W.x(), s.p_W.y(),
+    std::snprintf(line, sizeof(line), "  %2u  %-6s  %-14s  %8.1f  %8.1f  %8.1f  %7.2f  %s\n",
+                  spec.id, types::ToString(s.role), types::ToString(s.mode), s.p_W.x(), s.p_W.y(),
                   s.p_W.z(), now_s - m->second.last_heard_s,
                   coordination::ToString(m->second.status));
     os << line;

@@ -31,9 +31,11 @@ class Roster {
   Roster(const mission::Scenario& scenario, const coordination::MembershipParams& params);
 
   /// Feeds one heard state; appends membership events.
-  void OnState(const types::AgentState& s, double now_s,
+  void OnState(const types::AgentState& s,
+               double now_s,
                std::vector<coordination::MemberEvent>* events);
-  void OnTransportLost(types::AgentId id, double now_s,
+  void OnTransportLost(types::AgentId id,
+                       double now_s,
                        std::vector<coordination::MemberEvent>* events);
   void Tick(double now_s, std::vector<coordination::MemberEvent>* events);
 
@@ -44,7 +46,7 @@ class Roster {
   bool Holds(const std::vector<UntilClause>& until, double elapsed_s) const;
 
   /// The live table shown to the operator.
-  std::string Render(double now_s, double elapsed_s) const;
+  std::string Render(double now_s, double elapsed_s, const char* title = "roster") const;
   /// Per-agent summary for the exit report.
   nlohmann::json ToJson(double now_s) const;
 

@@ -41,3 +41,11 @@ gtest_discover_tests(swarm_integration_tests DISCOVERY_TIMEOUT 30
 add_test(NAME dependency_rule.pure_sources_include_no_dds
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pure_sources.cmake)
+
+# Formatting: our sources match .clang-format.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME format.clang_format
+           COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${CLANG_FORMAT}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+endif()

@@ -11,8 +11,7 @@ namespace swarm::testing {
 namespace {
 
 const std::string kBad = Source("tests/data/bad_duplicate_id.yaml");
-const std::string kExpected =
-    "bad_duplicate_id.yaml:6: agents[1].id: duplicate agent id (got 1)";
+const std::string kExpected = "bad_duplicate_id.yaml:6: agents[1].id: duplicate agent id (got 1)";
 
 TEST(CliTest, AgentRejectsABadScenario) {
   const auto r = RunProgram({Bin("swarm_agent"), "--id", "1", "--scenario", kBad});
@@ -35,26 +34,26 @@ TEST(CliTest, LauncherRejectsABadScenarioAndStartsNothing) {
 }
 
 TEST(CliTest, AgentNotInTheScenario) {
-  const auto r = RunProgram({Bin("swarm_agent"), "--id", "9", "--scenario",
-                      Source("tools/scenarios/small_3.yaml")});
+  const auto r = RunProgram(
+      {Bin("swarm_agent"), "--id", "9", "--scenario", Source("tools/scenarios/small_3.yaml")});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("agents: no agent with id 9 (--id)"), std::string::npos) << r.output;
 }
 
 TEST(CliTest, BadUntilCondition) {
   const auto r = RunProgram({Bin("swarm_gs"), "--scenario", Source("tools/scenarios/small_3.yaml"),
-                      "--until", "found>=2", "--run-dir", TempDir("gsuntil")});
+                             "--until", "found>=2", "--run-dir", TempDir("gsuntil")});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--until: unknown quantity 'found'"), std::string::npos) << r.output;
 }
 
 TEST(CliTest, BadOptionValues) {
   EXPECT_EQ(RunProgram({Bin("swarm_agent"), "--id", "1", "--scenario",
-                 Source("tools/scenarios/small_3.yaml"), "--transport", "carrier-pigeon"})
+                        Source("tools/scenarios/small_3.yaml"), "--transport", "carrier-pigeon"})
                 .exit_code,
             2);
   EXPECT_EQ(RunProgram({Bin("swarm_launch"), "--scenario", Source("tools/scenarios/small_3.yaml"),
-                 "--agents", "4"})
+                        "--agents", "4"})
                 .exit_code,
             2);
 }
@@ -62,8 +61,12 @@ TEST(CliTest, BadOptionValues) {
 TEST(CliTest, SecondAgentWithTheSameIdFailsClearly) {
   // Given agent 1 running on a private domain
   const std::string dir = TempDir("sameid");
-  const std::vector<std::string> cmd = {Bin("swarm_agent"), "--id", "1", "--scenario",
-                                        Source("tools/scenarios/small_3.yaml"), "--domain",
+  const std::vector<std::string> cmd = {Bin("swarm_agent"),
+                                        "--id",
+                                        "1",
+                                        "--scenario",
+                                        Source("tools/scenarios/small_3.yaml"),
+                                        "--domain",
                                         std::to_string(PrivateDomain())};
   const pid_t first = Spawn(cmd, dir + "/first.log");
   SleepS(2.5);  // past its start-up grace: it is the established one

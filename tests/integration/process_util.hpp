@@ -10,7 +10,7 @@
 
 namespace swarm::testing {
 
-std::string Bin(const std::string& program);     ///< path of a built program
+std::string Bin(const std::string& program);      ///< path of a built program
 std::string Source(const std::string& relative);  ///< path inside the source tree
 std::string TempDir(const std::string& name);     ///< a fresh, empty directory
 

@@ -62,15 +62,14 @@ TEST(SwarmTest, KilledAgentIsMarkedLostWithinTwoSecondsWhileOthersKeepPublishing
   const std::string log = dir + "/gs_log.jsonl";
   std::map<int, pid_t> agents;
   for (int id = 1; id <= 5; ++id) {
-    agents[id] = Spawn(Cmd({Bin("swarm_agent"), "--id", std::to_string(id), "--scenario",
-                            scenario},
-                           Dds()),
-                       dir + "/agent_" + std::to_string(id) + ".log");
+    agents[id] =
+        Spawn(Cmd({Bin("swarm_agent"), "--id", std::to_string(id), "--scenario", scenario}, Dds()),
+              dir + "/agent_" + std::to_string(id) + ".log");
   }
-  const pid_t gs = Spawn(Cmd({Bin("swarm_gs"), "--scenario", scenario, "--run-dir", dir,
-                              "--quiet", "--timeout", "90"},
-                             Dds()),
-                         dir + "/gs.out");
+  const pid_t gs = Spawn(
+      Cmd({Bin("swarm_gs"), "--scenario", scenario, "--run-dir", dir, "--quiet", "--timeout", "90"},
+          Dds()),
+      dir + "/gs.out");
 
   // Given all five agents discovered by the ground station
   ASSERT_TRUE(WaitForLog(log, 15.0, [](const auto& ev) { return AllJoined(ev, 5); }))
@@ -121,10 +120,11 @@ TEST(SwarmTest, KilledAgentIsMarkedLostWithinTwoSecondsWhileOthersKeepPublishing
 
 TEST(SwarmTest, LauncherRunsAScenarioAndEveryProcessExitsCleanly) {
   const std::string dir = TempDir("launch");
-  const auto r = RunProgram(Cmd({Bin("swarm_launch"), "--scenario", Source("tools/scenarios/small_3.yaml"),
-                          "--run-dir", dir, "--timeout", "30"},
-                         Dds()),
-                     60.0);
+  const auto r =
+      RunProgram(Cmd({Bin("swarm_launch"), "--scenario", Source("tools/scenarios/small_3.yaml"),
+                      "--run-dir", dir, "--timeout", "30"},
+                     Dds()),
+                 60.0);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("3/3 discovered"), std::string::npos) << r.output;
   const json summary = json::parse(ReadFile(dir + "/summary.json"));
@@ -152,8 +152,8 @@ pid_t StartLongLaunch(const std::string& dir, std::vector<pid_t>* children) {
                  "--run-dir", dir + "/run", "--until", "elapsed>=600", "--timeout", "600"},
                 Dds()),
             dir + "/launcher.out");
-  const bool seen = WaitForLog(dir + "/run/gs_log.jsonl", 15.0,
-                               [](const auto& ev) { return AllJoined(ev, 3); });
+  const bool seen =
+      WaitForLog(dir + "/run/gs_log.jsonl", 15.0, [](const auto& ev) { return AllJoined(ev, 3); });
   *children = ChildPids(ReadFile(dir + "/launcher.out"));
   EXPECT_TRUE(seen) << ReadFile(dir + "/launcher.out");
   EXPECT_EQ(children->size(), 4u) << ReadFile(dir + "/launcher.out");
@@ -184,7 +184,8 @@ TEST(SwarmTest, KilledLauncherLeavesNoOrphans) {
   const double deadline = NowS() + 3.0;
   std::set<pid_t> alive(children.begin(), children.end());
   while (!alive.empty() && NowS() < deadline) {
-    for (auto it = alive.begin(); it != alive.end();) it = Alive(*it) ? std::next(it) : alive.erase(it);
+    for (auto it = alive.begin(); it != alive.end();)
+      it = Alive(*it) ? std::next(it) : alive.erase(it);
     SleepS(0.05);
   }
   EXPECT_TRUE(alive.empty()) << alive.size() << " orphans left";

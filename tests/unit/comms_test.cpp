@@ -130,9 +130,12 @@ TEST_P(CommsTest, AnnouncedLocatorsStayOnThisHost) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Transports, CommsTest,
+INSTANTIATE_TEST_SUITE_P(Transports,
+                         CommsTest,
                          ::testing::Values(Transport::kUdpLoopback, Transport::kShm),
-                         [](const auto& param_info) { return std::string(ToString(param_info.param)); });
+                         [](const auto& param_info) {
+                           return std::string(ToString(param_info.param));
+                         });
 
 TEST(NodeConfigTest, RejectsBadValues) {
   NodeConfig c;

@@ -290,8 +290,8 @@ TEST(ConvertTest, FaultAndEventRoundTripAndRejections) {
 TEST(ConvertTest, CorruptPayloadDoesNotDeserialize) {
   // A truncated CDR payload must fail cleanly, never crash or allocate without bound.
   topics::Coverage::PubSub type;
-  msg::CoverageState m = ToIdl(types::CoverageState{4, 1, 0.0, {0, 0}, 1.0, 8, 8,
-                                                    std::vector<uint8_t>(8, 0xFF)});
+  msg::CoverageState m =
+      ToIdl(types::CoverageState{4, 1, 0.0, {0, 0}, 1.0, 8, 8, std::vector<uint8_t>(8, 0xFF)});
   eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&m)());
   ASSERT_TRUE(type.serialize(&m, &payload));
   payload.length = payload.length / 2;

@@ -21,8 +21,8 @@ class MembershipTest : public ::testing::Test {
     return p;
   }
   // Feeds a heartbeat and returns the kinds of the events it caused.
-  std::vector<Kind> Heard(types::AgentId id, uint32_t inc, uint32_t seq, double t,
-                          bool failed = false) {
+  std::vector<Kind> Heard(
+      types::AgentId id, uint32_t inc, uint32_t seq, double t, bool failed = false) {
     std::vector<MemberEvent> ev;
     m_.OnHeard(id, inc, seq, failed, t, &ev);
     return Kinds(ev);

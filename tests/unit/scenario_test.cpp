@@ -173,9 +173,9 @@ TEST(ScenarioTest, UnreadableFile) {
 }
 
 TEST(ScenarioTest, PolygonAreaIsOrientedCounterClockwise) {
-  const std::string text = ValidWith(
-      "area: {x_min_m: 0, y_min_m: 0, x_max_m: 100, y_max_m: 200}",
-      "area: {polygon_enu_m: [[0, 0], [0, 200], [100, 200], [100, 0]]}");
+  const std::string text =
+      ValidWith("area: {x_min_m: 0, y_min_m: 0, x_max_m: 100, y_max_m: 200}",
+                "area: {polygon_enu_m: [[0, 0], [0, 200], [100, 200], [100, 0]]}");
   const Scenario s = ParseScenario(text, "poly.yaml");
   ASSERT_EQ(s.area_W.size(), 4u);
   double twice = 0;

@@ -48,8 +48,7 @@ std::vector<std::string> DdsArgs(const app::DdsOptions& d) {
 // Shared memory segments of processes killed with SIGKILL stay in /dev/shm and can stop later
 // runs from matching; the Fast DDS tool removes those whose owner is gone.
 void CleanStaleSharedMemory() {
-  if (std::system("command -v fastdds >/dev/null 2>&1 && fastdds shm clean >/dev/null 2>&1") !=
-      0) {
+  if (std::system("command -v fastdds >/dev/null 2>&1 && fastdds shm clean >/dev/null 2>&1") != 0) {
     std::cerr << "launcher: note: 'fastdds shm clean' unavailable; stale shared memory is not "
                  "cleaned (install fastdds-tools)\n";
   }
@@ -63,12 +62,11 @@ int Run(const Options& o) {
               << o.agents << ")\n";
     return app::kExitUsage;
   }
-  const std::size_t count = o.agents > 0 ? static_cast<std::size_t>(o.agents)
-                                         : scenario.agents.size();
+  const std::size_t count =
+      o.agents > 0 ? static_cast<std::size_t>(o.agents) : scenario.agents.size();
   const std::string run_dir = o.run_dir.empty() ? DefaultRunDir(scenario.name) : o.run_dir;
-  const std::string bin = o.bin_dir.empty()
-                              ? fs::read_symlink("/proc/self/exe").parent_path().string()
-                              : o.bin_dir;
+  const std::string bin =
+      o.bin_dir.empty() ? fs::read_symlink("/proc/self/exe").parent_path().string() : o.bin_dir;
   const std::string epoch = std::to_string(app::WallNowNs());
   const auto dds = DdsArgs(o.dds);
 
@@ -78,17 +76,22 @@ int Run(const Options& o) {
     swarm::launch::ChildSpec s;
     s.name = "agent " + std::to_string(a.id);
     s.argv = {bin + "/swarm_agent", "--id", std::to_string(a.id), "--scenario", o.scenario,
-              "--epoch-unix-ns", epoch};
+              "--epoch-unix-ns",    epoch};
     s.argv.insert(s.argv.end(), dds.begin(), dds.end());
     s.log_path = run_dir + "/agent_" + std::to_string(a.id) + ".log";
     specs.push_back(s);
   }
   swarm::launch::ChildSpec gs;
   gs.name = "ground station";
-  gs.argv = {bin + "/swarm_gs", "--scenario", o.scenario, "--run-dir", run_dir, "--until",
-             count == scenario.agents.size() ? o.until
-                                             : "discovered>=" + std::to_string(count),
-             "--timeout", std::to_string(o.timeout_s)};
+  gs.argv = {bin + "/swarm_gs",
+             "--scenario",
+             o.scenario,
+             "--run-dir",
+             run_dir,
+             "--until",
+             count == scenario.agents.size() ? o.until : "discovered>=" + std::to_string(count),
+             "--timeout",
+             std::to_string(o.timeout_s)};
   gs.argv.insert(gs.argv.end(), dds.begin(), dds.end());
 
   if (o.print_commands) {
@@ -118,8 +121,8 @@ int Run(const Options& o) {
       sup.StopAll(3.0);
       return app::kExitFailure;
     }
-    std::cout << "launcher: started " << s.name << " (pid " << sup.children().back().pid
-              << ", log " << s.log_path << ")" << std::endl;
+    std::cout << "launcher: started " << s.name << " (pid " << sup.children().back().pid << ", log "
+              << s.log_path << ")" << std::endl;
   }
   if (!sup.Spawn(gs, &error)) {
     std::cerr << "launcher: " << error << "\n";
@@ -134,8 +137,8 @@ int Run(const Options& o) {
   while (sup.children()[gs_index].running) {
     for (std::size_t i : sup.Reap()) {
       if (i != gs_index) {
-        std::cout << "launcher: " << sup.children()[i].name << " ended early: "
-                  << sup.children()[i].Describe() << std::endl;
+        std::cout << "launcher: " << sup.children()[i].name
+                  << " ended early: " << sup.children()[i].Describe() << std::endl;
       }
     }
     if (app::StopRequested() && !stopping) {

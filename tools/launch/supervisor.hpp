@@ -22,8 +22,8 @@ struct ChildStatus {
   std::string name;
   pid_t pid = -1;
   bool running = false;
-  int exit_code = -1;    ///< when it exited normally
-  int term_signal = 0;   ///< when a signal ended it
+  int exit_code = -1;   ///< when it exited normally
+  int term_signal = 0;  ///< when a signal ended it
   bool stop_requested = false;
   std::string Describe() const;
   /// Exited 0, or ended by the SIGTERM we sent.

@@ -88,7 +88,8 @@ msg::AgentState ToIdl(const types::AgentState& in) {
 bool FromIdl(const msg::AgentState& in, types::AgentState* out, std::string* why) {
   if (in.agent_id() == types::kNoAgent) return Fail(why, "agent_id is 0");
   if (!EnumInRange(in.agent_role(), msg::ROLE_RESCUE)) return Fail(why, "agent_role out of range");
-  if (!EnumInRange(in.flight_mode(), msg::MODE_FAILED)) return Fail(why, "flight_mode out of range");
+  if (!EnumInRange(in.flight_mode(), msg::MODE_FAILED))
+    return Fail(why, "flight_mode out of range");
   if (!std::isfinite(in.mission_time_s())) return Fail(why, "mission_time_s is not finite");
   if (!Finite(in.pos_enu_m().data(), 3)) return Fail(why, "pos_enu_m is not finite");
   if (!Finite(in.vel_enu_m_s().data(), 3)) return Fail(why, "vel_enu_m_s is not finite");

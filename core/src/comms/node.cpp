@@ -4,11 +4,11 @@
 #include <cmath>
 #include <sstream>
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
 namespace swarm::comms {
 namespace dds = eprosima::fastdds::dds;
@@ -36,9 +36,15 @@ rtps::Locator_t Udp(const std::string& address, uint32_t port) {
 std::string ToText(const rtps::Locator_t& loc) {
   std::ostringstream os;
   switch (loc.kind) {
-    case LOCATOR_KIND_UDPv4: os << "UDPv4:" << IPLocator::toIPv4string(loc); break;
-    case LOCATOR_KIND_SHM: os << "SHM:"; break;
-    default: os << "kind" << loc.kind << ":" << IPLocator::ip_to_string(loc); break;
+    case LOCATOR_KIND_UDPv4:
+      os << "UDPv4:" << IPLocator::toIPv4string(loc);
+      break;
+    case LOCATOR_KIND_SHM:
+      os << "SHM:";
+      break;
+    default:
+      os << "kind" << loc.kind << ":" << IPLocator::ip_to_string(loc);
+      break;
   }
   os << ":" << loc.port;
   return os.str();
@@ -96,9 +102,12 @@ bool ParseTransport(const std::string& text, Transport* out) {
 
 const char* ToString(Transport transport) {
   switch (transport) {
-    case Transport::kUdpLoopback: return "udp";
-    case Transport::kShm: return "shm";
-    case Transport::kLan: return "lan";
+    case Transport::kUdpLoopback:
+      return "udp";
+    case Transport::kShm:
+      return "shm";
+    case Transport::kLan:
+      return "lan";
   }
   return "?";
 }
@@ -161,12 +170,16 @@ std::unique_ptr<Node> Node::Create(const NodeConfig& config, std::string* error)
   discovery.leaseDuration = ToDuration(config.participant_lease_s);
   discovery.leaseDuration_announcementperiod = ToDuration(config.announcement_period_s);
   switch (config.transport) {
-    case Transport::kUdpLoopback: ConfigureUdpLoopback(config, &q); break;
+    case Transport::kUdpLoopback:
+      ConfigureUdpLoopback(config, &q);
+      break;
     case Transport::kShm:
       q.transport().user_transports.push_back(
           std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
       break;
-    case Transport::kLan: ConfigureLan(config, &q); break;
+    case Transport::kLan:
+      ConfigureLan(config, &q);
+      break;
   }
   // StatusMask::none(): discovery callbacks still arrive, data callbacks stay with the readers
   // (a participant listener on all statuses swallows on_data_available).

@@ -20,16 +20,26 @@ struct Policy {
 
 Policy PolicyOf(QosClass cls, const QosTiming& t) {
   switch (cls) {
-    case QosClass::kState: return {false, false, 1, false, 0.0};
-    case QosClass::kElection: return {true, false, 32, false, 0.0};
-    case QosClass::kAllocation: return {true, true, 1, false, 0.0};
-    case QosClass::kCoverage: return {true, true, 1, false, 0.0};
-    case QosClass::kDetection: return {true, true, 1, false, 0.0};
-    case QosClass::kAck: return {true, true, 1, false, 0.0};
-    case QosClass::kRescue: return {true, true, 1, false, 0.0};
-    case QosClass::kCommand: return {true, true, 4, false, t.command_lifespan_s};
-    case QosClass::kFault: return {true, false, 16, false, 0.0};
-    case QosClass::kEvent: return {true, true, 64, false, 0.0};
+    case QosClass::kState:
+      return {false, false, 1, false, 0.0};
+    case QosClass::kElection:
+      return {true, false, 32, false, 0.0};
+    case QosClass::kAllocation:
+      return {true, true, 1, false, 0.0};
+    case QosClass::kCoverage:
+      return {true, true, 1, false, 0.0};
+    case QosClass::kDetection:
+      return {true, true, 1, false, 0.0};
+    case QosClass::kAck:
+      return {true, true, 1, false, 0.0};
+    case QosClass::kRescue:
+      return {true, true, 1, false, 0.0};
+    case QosClass::kCommand:
+      return {true, true, 4, false, t.command_lifespan_s};
+    case QosClass::kFault:
+      return {true, false, 16, false, 0.0};
+    case QosClass::kEvent:
+      return {true, true, 64, false, 0.0};
   }
   return {};
 }

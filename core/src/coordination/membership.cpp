@@ -23,23 +23,34 @@ bool MembershipParams::IsValid(std::string* error) const {
 
 const char* ToString(MemberStatus status) {
   switch (status) {
-    case MemberStatus::kAlive: return "alive";
-    case MemberStatus::kSuspected: return "suspected";
-    case MemberStatus::kLost: return "lost";
-    case MemberStatus::kFailed: return "failed";
+    case MemberStatus::kAlive:
+      return "alive";
+    case MemberStatus::kSuspected:
+      return "suspected";
+    case MemberStatus::kLost:
+      return "lost";
+    case MemberStatus::kFailed:
+      return "failed";
   }
   return "?";
 }
 
 const char* ToString(MemberEvent::Kind kind) {
   switch (kind) {
-    case MemberEvent::Kind::kJoined: return "joined";
-    case MemberEvent::Kind::kRecovered: return "recovered";
-    case MemberEvent::Kind::kRejoined: return "rejoined";
-    case MemberEvent::Kind::kRestarted: return "restarted";
-    case MemberEvent::Kind::kSuspected: return "suspected";
-    case MemberEvent::Kind::kLost: return "lost";
-    case MemberEvent::Kind::kFailed: return "failed";
+    case MemberEvent::Kind::kJoined:
+      return "joined";
+    case MemberEvent::Kind::kRecovered:
+      return "recovered";
+    case MemberEvent::Kind::kRejoined:
+      return "rejoined";
+    case MemberEvent::Kind::kRestarted:
+      return "restarted";
+    case MemberEvent::Kind::kSuspected:
+      return "suspected";
+    case MemberEvent::Kind::kLost:
+      return "lost";
+    case MemberEvent::Kind::kFailed:
+      return "failed";
   }
   return "?";
 }

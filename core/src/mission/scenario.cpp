@@ -62,7 +62,8 @@ class Checker {
       if (allowed.count(key) == 0) {
         std::string known;
         for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
-        Problem(kv.first, Join(path, key), "unknown key; expected one of: " + known, "'" + key + "'");
+        Problem(kv.first, Join(path, key), "unknown key; expected one of: " + known,
+                "'" + key + "'");
       }
     }
     return true;

@@ -37,9 +37,12 @@ json ToJson(const types::AgentState& v) {
 }
 
 json ToJson(const types::ElectionMessage& v) {
-  return {{"sender_id", v.sender_id},   {"kind", types::ToString(v.kind)},
-          {"term", v.term},             {"candidate_id", v.candidate_id},
-          {"granted", v.granted},       {"score", Number(v.score)},
+  return {{"sender_id", v.sender_id},
+          {"kind", types::ToString(v.kind)},
+          {"term", v.term},
+          {"candidate_id", v.candidate_id},
+          {"granted", v.granted},
+          {"score", Number(v.score)},
           {"mission_time_s", Number(v.mission_time_s)}};
 }
 
@@ -102,12 +105,9 @@ json ToJson(const types::RescueTask& v) {
 }
 
 json ToJson(const types::MissionCommand& v) {
-  return {{"target_id", v.target_id},
-          {"command_id", v.command_id},
-          {"kind", types::ToString(v.kind)},
-          {"epoch_unix_ns", v.epoch_unix_ns},
-          {"time_scale", Number(v.time_scale)},
-          {"region_enu_m", RegionJson(v.region)}};
+  return {{"target_id", v.target_id},           {"command_id", v.command_id},
+          {"kind", types::ToString(v.kind)},    {"epoch_unix_ns", v.epoch_unix_ns},
+          {"time_scale", Number(v.time_scale)}, {"region_enu_m", RegionJson(v.region)}};
 }
 
 json ToJson(const types::CommandAck& v) {
@@ -119,9 +119,9 @@ json ToJson(const types::CommandAck& v) {
 }
 
 json ToJson(const types::FaultCommand& v) {
-  return {{"target_id", v.target_id},     {"fault_id", v.fault_id},
-          {"kind", types::ToString(v.kind)}, {"index", v.index},
-          {"magnitude", Number(v.magnitude)}, {"start_mission_s", Number(v.start_mission_s)},
+  return {{"target_id", v.target_id},          {"fault_id", v.fault_id},
+          {"kind", types::ToString(v.kind)},   {"index", v.index},
+          {"magnitude", Number(v.magnitude)},  {"start_mission_s", Number(v.start_mission_s)},
           {"duration_s", Number(v.duration_s)}};
 }
 

@@ -40,7 +40,7 @@ struct NodeConfig {
   int domain_id = 42;
   int participant_id = -1;  ///< see the scheme above; -1 lets Fast DDS choose (kLan only)
   Transport transport = Transport::kUdpLoopback;
-  int max_agent_id = 16;    ///< highest agent id to announce to (loopback discovery)
+  int max_agent_id = 16;  ///< highest agent id to announce to (loopback discovery)
   std::vector<std::string> lan_interfaces;  ///< kLan: interface addresses to use (empty: all)
   std::vector<std::string> lan_peers;       ///< kLan: peer host addresses (empty: multicast)
   double participant_lease_s = 1.0;

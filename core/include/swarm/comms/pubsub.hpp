@@ -36,10 +36,10 @@ struct SampleMeta {
 /// What a reader has seen since it was made.
 struct ReaderCounters {
   std::uint64_t accepted = 0;
-  std::uint64_t rejected = 0;          ///< failed validation
-  std::uint64_t lost_by_transport = 0; ///< samples the middleware reports lost
+  std::uint64_t rejected = 0;           ///< failed validation
+  std::uint64_t lost_by_transport = 0;  ///< samples the middleware reports lost
   std::uint64_t deadline_missed = 0;
-  std::uint64_t writers_lost = 0;      ///< liveliness losses
+  std::uint64_t writers_lost = 0;  ///< liveliness losses
   std::string last_rejection;
 };
 
@@ -50,8 +50,8 @@ class Writer {
 
   /// @returns nullptr with *error set on failure.
   static std::unique_ptr<Writer> Create(Node* node, std::string* error) {
-    eprosima::fastdds::dds::Topic* topic =
-        node->GetTopic(Topic::kName, eprosima::fastdds::dds::TypeSupport(new typename Topic::PubSub()), error);
+    eprosima::fastdds::dds::Topic* topic = node->GetTopic(
+        Topic::kName, eprosima::fastdds::dds::TypeSupport(new typename Topic::PubSub()), error);
     if (topic == nullptr) return nullptr;
     auto* w = node->publisher()->create_datawriter(
         topic, WriterQos(Topic::kQos, node->config().timing), nullptr);
@@ -100,13 +100,13 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
   };
 
   static std::unique_ptr<Reader> Create(Node* node, Callbacks callbacks, std::string* error) {
-    eprosima::fastdds::dds::Topic* topic =
-        node->GetTopic(Topic::kName, eprosima::fastdds::dds::TypeSupport(new typename Topic::PubSub()), error);
+    eprosima::fastdds::dds::Topic* topic = node->GetTopic(
+        Topic::kName, eprosima::fastdds::dds::TypeSupport(new typename Topic::PubSub()), error);
     if (topic == nullptr) return nullptr;
     std::unique_ptr<Reader> r(new Reader(node, std::move(callbacks)));
-    r->reader_ = node->subscriber()->create_datareader(
-        topic, ReaderQos(Topic::kQos, node->config().timing), r.get(),
-        eprosima::fastdds::dds::StatusMask::all());
+    r->reader_ =
+        node->subscriber()->create_datareader(topic, ReaderQos(Topic::kQos, node->config().timing),
+                                              r.get(), eprosima::fastdds::dds::StatusMask::all());
     if (r->reader_ == nullptr) {
       if (error) *error = std::string("cannot create a reader on ") + Topic::kName;
       return nullptr;
@@ -124,7 +124,9 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
 
   ReaderCounters counters() const {
     std::lock_guard<std::mutex> lock(mutex_);
-    return counters_;
+    ReaderCounters c = counters_;
+    c.accepted = accepted_.load(std::memory_order_relaxed);
+    return c;
   }
 
  private:
@@ -139,7 +141,8 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     typename Topic::Idl sample;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&sample, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       SampleMeta meta;
       meta.writer = KeyOf(info.publication_handle);
@@ -147,10 +150,7 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
       Core value;
       std::string why;
       if (FromIdl(sample, &value, &why)) {
-        {
-          std::lock_guard<std::mutex> lock(mutex_);
-          ++counters_.accepted;
-        }
+        accepted_.fetch_add(1, std::memory_order_relaxed);
         if (callbacks_.on_sample) callbacks_.on_sample(value, meta);
       } else {
         {
@@ -190,6 +190,7 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
   Node* node_;
   Callbacks callbacks_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+  std::atomic<std::uint64_t> accepted_{0};  // the hot path: no lock per sample
   mutable std::mutex mutex_;
   ReaderCounters counters_;
 };

@@ -24,7 +24,7 @@ enum class QosClass {
 
 /// Timing inputs of the QoS, wall-clock.
 struct QosTiming {
-  double state_period_s = 0.1;   ///< AgentState publication period
+  double state_period_s = 0.1;  ///< AgentState publication period
   double command_lifespan_s = 30.0;
 
   bool IsValid(std::string* error) const;

@@ -10,12 +10,12 @@
 namespace swarm::comms::topics {
 
 #define SWARM_TOPIC(Traits, TopicName, IdlType, CoreType, Class) \
-  struct Traits {                                               \
-    using Idl = msg::IdlType;                                   \
-    using PubSub = msg::IdlType##PubSubType;                    \
-    using Core = types::CoreType;                               \
-    static constexpr const char* kName = TopicName;             \
-    static constexpr QosClass kQos = QosClass::Class;           \
+  struct Traits {                                                \
+    using Idl = msg::IdlType;                                    \
+    using PubSub = msg::IdlType##PubSubType;                     \
+    using Core = types::CoreType;                                \
+    static constexpr const char* kName = TopicName;              \
+    static constexpr QosClass kQos = QosClass::Class;            \
   }
 
 SWARM_TOPIC(State, "swarm/state", AgentState, AgentState, kState);

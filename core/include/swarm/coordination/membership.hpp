@@ -12,9 +12,9 @@ namespace swarm::coordination {
 
 /// Silence thresholds, in the caller's time base (seconds).
 struct MembershipParams {
-  double suspect_after_s = 0.5;   ///< silence before a member is suspected
-  double lost_after_s = 1.5;      ///< silence before a member is declared lost
-  int rejoin_after_samples = 2;   ///< fresh samples needed before a lost member counts again
+  double suspect_after_s = 0.5;  ///< silence before a member is suspected
+  double lost_after_s = 1.5;     ///< silence before a member is declared lost
+  int rejoin_after_samples = 2;  ///< fresh samples needed before a lost member counts again
 
   bool IsValid(std::string* error) const;
 };
@@ -35,7 +35,7 @@ struct MemberEvent {
     kRestarted,  ///< a new incarnation of a known member
     kSuspected,
     kLost,
-    kFailed,     ///< announced its own failure
+    kFailed,  ///< announced its own failure
   };
   Kind kind;
   types::AgentId id;

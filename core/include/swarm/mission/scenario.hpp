@@ -81,7 +81,7 @@ struct Scenario {
   std::string name;
   std::string description;
   std::uint64_t seed = 1;
-  double time_scale = 1.0;            ///< mission seconds per wall second
+  double time_scale = 1.0;              ///< mission seconds per wall second
   std::vector<Eigen::Vector2d> area_W;  ///< polygon, counter-clockwise
   Eigen::Vector2d base_W = Eigen::Vector2d::Zero();
   Strategy strategy = Strategy::kDistributed;

@@ -68,11 +68,10 @@ struct AgentState {
 
   bool operator==(const AgentState& o) const {
     return agent_id == o.agent_id && incarnation == o.incarnation && seq == o.seq &&
-           mission_time_s == o.mission_time_s && role == o.role && mode == o.mode &&
-           p_W == o.p_W && v_W == o.v_W && q_WB.coeffs() == o.q_WB.coeffs() &&
-           battery_soc == o.battery_soc && battery_voltage_v == o.battery_voltage_v &&
-           health == o.health && term == o.term && leader_id == o.leader_id &&
-           allocation_version == o.allocation_version;
+           mission_time_s == o.mission_time_s && role == o.role && mode == o.mode && p_W == o.p_W &&
+           v_W == o.v_W && q_WB.coeffs() == o.q_WB.coeffs() && battery_soc == o.battery_soc &&
+           battery_voltage_v == o.battery_voltage_v && health == o.health && term == o.term &&
+           leader_id == o.leader_id && allocation_version == o.allocation_version;
   }
 };
 
@@ -183,8 +182,8 @@ struct RescueTask {
   bool operator==(const RescueTask& o) const {
     return task_id == o.task_id && issuer_id == o.issuer_id && rescuer_id == o.rescuer_id &&
            term == o.term && status == o.status && mission_time_s == o.mission_time_s &&
-           center_W == o.center_W && radius_m == o.radius_m &&
-           flight_level_m == o.flight_level_m && detection_ids == o.detection_ids;
+           center_W == o.center_W && radius_m == o.radius_m && flight_level_m == o.flight_level_m &&
+           detection_ids == o.detection_ids;
   }
 };
 
@@ -235,8 +234,8 @@ struct FaultCommand {
   double duration_s = 0.0;  ///< <= 0: until the end of the mission
   bool operator==(const FaultCommand& o) const {
     return target_id == o.target_id && fault_id == o.fault_id && kind == o.kind &&
-           index == o.index && magnitude == o.magnitude &&
-           start_mission_s == o.start_mission_s && duration_s == o.duration_s;
+           index == o.index && magnitude == o.magnitude && start_mission_s == o.start_mission_s &&
+           duration_s == o.duration_s;
   }
 };
 

@@ -14,9 +14,9 @@ namespace swarm::app {
 
 /// Exit codes of every swarmsar program.
 constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;     ///< runtime failure (DDS, I/O)
-constexpr int kExitUsage = 2;       ///< bad command line or bad input file
-constexpr int kExitCondition = 3;   ///< a --until condition was not met in time
+constexpr int kExitFailure = 1;    ///< runtime failure (DDS, I/O)
+constexpr int kExitUsage = 2;      ///< bad command line or bad input file
+constexpr int kExitCondition = 3;  ///< a --until condition was not met in time
 
 /// SIGINT and SIGTERM set a flag instead of killing the process.
 void InstallStopSignals();

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# The project's entry point on a fresh Debian 12 machine:
+#   tools/run.sh mission   install what is missing, build, run the case-study mission
+#   tools/run.sh test      install what is missing, build, run the test suite
+#   tools/run.sh deps      only install the Debian packages
+#   tools/run.sh build     only configure and build (Release, in build/)
+# Extra arguments after "mission" go to swarm_launch (e.g. --transport shm).
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD="${SWARM_BUILD_DIR:-$ROOT/build}"
+BUILD_TYPE="${SWARM_BUILD_TYPE:-Release}"
+
+PACKAGES=(
+  cmake g++ make pkg-config clang-format
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  libeigen3-dev libceres-dev libpagmo-dev
+  libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+log() { printf '\033[1m[swarmsar]\033[0m %s\n' "$*"; }
+
+deps() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    log "all ${#PACKAGES[@]} Debian packages present"
+    return
+  fi
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  log "installing ${#missing[@]} Debian packages: ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >/dev/null
+  log "packages installed"
+}
+
+build() {
+  log "configuring ($BUILD_TYPE) in $BUILD"
+  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE="$BUILD_TYPE" ${SWARM_CMAKE_ARGS:-} >/dev/null
+  log "building with $(nproc) jobs (log: $BUILD/build.log)"
+  if ! cmake --build "$BUILD" -j"$(nproc)" >"$BUILD/build.log" 2>&1; then
+    tail -n 60 "$BUILD/build.log"
+    log "build failed"
+    exit 1
+  fi
+  log "build done"
+}
+
+cmd="${1:-}"
+shift || true
+case "$cmd" in
+  deps) deps ;;
+  build) deps; build ;;
+  test)
+    deps
+    build
+    log "running the test suite"
+    cd "$BUILD"
+    ctest --output-on-failure -j"$(nproc)" "$@"
+    ;;
+  mission)
+    deps
+    build
+    cd "$ROOT"
+    log "launching the case-study mission (tools/scenarios/case_study.yaml)"
+    "$BUILD/bin/swarm_launch" --scenario tools/scenarios/case_study.yaml "$@"
+    ;;
+  *)
+    sed -n '2,7p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+    exit 2
+    ;;
+esac
