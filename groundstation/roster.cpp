@@ -110,9 +110,8 @@ bool Roster::Holds(const std::vector<UntilClause>& until, double elapsed_s) cons
 std::string Roster::Render(double now_s, double elapsed_s, const char* title) const {
   std::ostringstream os;
   char line[200];
-  std::snprintf(line, sizeof(line),
-                "--- %s at %.1f s: %zu/%zu discovered, %zu active, %zu lost\n", title, elapsed_s,
-                discovered(), expected(), membership_.CountActive(), lost());
+  std::snprintf(line, sizeof(line), "--- %s at %.1f s: %zu/%zu discovered, %zu active, %zu lost\n",
+                title, elapsed_s, discovered(), expected(), membership_.CountActive(), lost());
   os << line;
   std::snprintf(line, sizeof(line), "  %2s  %-6s  %-14s  %8s  %8s  %8s  %7s  %s\n", "id", "role",
                 "mode", "x_m", "y_m", "z_m", "heard_s", "status");

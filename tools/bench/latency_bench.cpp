@@ -69,10 +69,10 @@ class RawEndpoint : public dds::DataReaderListener {
   RawEndpoint(comms::Node* node, const char* out_topic, const char* in_topic, bool echo)
       : node_(node), echo_(echo) {
     std::string error;
-    dds::Topic* out = node->GetTopic(
-        out_topic, dds::TypeSupport(new swarm::msg::AgentStatePubSubType()), &error);
-    dds::Topic* in = node->GetTopic(
-        in_topic, dds::TypeSupport(new swarm::msg::AgentStatePubSubType()), &error);
+    dds::Topic* out =
+        node->GetTopic(out_topic, dds::TypeSupport(new swarm::msg::AgentStatePubSubType()), &error);
+    dds::Topic* in =
+        node->GetTopic(in_topic, dds::TypeSupport(new swarm::msg::AgentStatePubSubType()), &error);
     const auto& timing = node->config().timing;
     writer_ = node->publisher()->create_datawriter(
         out, comms::WriterQos(comms::QosClass::kState, timing), nullptr);
@@ -250,7 +250,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"udp", "shm"}));
   cli.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 200));
   cli.add_option("--samples", o.samples, "measured round trips")->check(CLI::Range(10, 10000000));
-  cli.add_option("--warmup", o.warmup, "unmeasured round trips first")->check(CLI::Range(0, 100000));
+  cli.add_option("--warmup", o.warmup, "unmeasured round trips first")
+      ->check(CLI::Range(0, 100000));
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
