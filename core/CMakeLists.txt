@@ -7,6 +7,15 @@ target_include_directories(swarm_types PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(swarm_types PUBLIC Eigen3::Eigen)
 swarm_warnings(swarm_types)
 
+add_library(swarm_physics STATIC src/physics/airframe.cpp src/physics/battery.cpp
+                                 src/physics/faults.cpp src/physics/motor.cpp
+                                 src/physics/quadrotor.cpp src/physics/terrain.cpp
+                                 src/physics/wind.cpp)
+add_library(swarm::physics ALIAS swarm_physics)
+target_include_directories(swarm_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swarm_physics PUBLIC Eigen3::Eigen)
+swarm_warnings(swarm_physics)
+
 add_library(swarm_coordination STATIC src/coordination/membership.cpp)
 add_library(swarm::coordination ALIAS swarm_coordination)
 target_link_libraries(swarm_coordination PUBLIC swarm::types)
@@ -14,7 +23,8 @@ swarm_warnings(swarm_coordination)
 
 add_library(swarm_mission STATIC src/mission/scenario.cpp)
 add_library(swarm::mission ALIAS swarm_mission)
-target_link_libraries(swarm_mission PUBLIC swarm::types swarm::coordination PRIVATE yaml-cpp)
+target_link_libraries(swarm_mission PUBLIC swarm::types swarm::coordination swarm::physics
+                                    PRIVATE yaml-cpp)
 swarm_warnings(swarm_mission)
 
 add_library(swarm_comms STATIC src/comms/convert.cpp src/comms/node.cpp src/comms/pubsub.cpp
@@ -24,7 +34,7 @@ target_link_libraries(swarm_comms PUBLIC swarm::types swarm::idl fastrtps fastcd
 swarm_warnings(swarm_comms)
 
 # --- Dependency rule: pure targets never reach Fast DDS, directly or through another target.
-set(SWARM_PURE_TARGETS swarm_types swarm_coordination swarm_mission)
+set(SWARM_PURE_TARGETS swarm_types swarm_physics swarm_coordination swarm_mission)
 set(SWARM_PURE_TARGETS ${SWARM_PURE_TARGETS} PARENT_SCOPE)
 set(SWARM_FORBIDDEN_IN_PURE fastrtps fastcdr swarm_idl swarm::idl swarm_comms swarm::comms)
 

@@ -14,6 +14,15 @@ target_compile_definitions(swarm_unit_tests PRIVATE ${SWARM_TEST_DEFS})
 swarm_warnings(swarm_unit_tests)
 gtest_discover_tests(swarm_unit_tests DISCOVERY_TIMEOUT 30)
 
+# Physics: pure, deterministic.
+add_executable(swarm_physics_tests
+  unit/physics/rigid_body_test.cpp
+  unit/physics/quadrotor_test.cpp
+  unit/physics/environment_test.cpp)
+target_link_libraries(swarm_physics_tests PRIVATE swarm::physics GTest::gtest_main)
+swarm_warnings(swarm_physics_tests)
+gtest_discover_tests(swarm_physics_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
 # The DDS edge: conversions, CDR round trips, QoS, two participants in one process.
 add_executable(swarm_comms_tests
   unit/convert_test.cpp
@@ -48,4 +57,12 @@ if(CLANG_FORMAT)
   add_test(NAME format.clang_format
            COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${CLANG_FORMAT}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+endif()
+
+# Benchmarks (run by hand, see docs/benchmarks.md).
+if(SWARM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(swarm_bench_physics bench/physics_bench.cpp)
+  target_link_libraries(swarm_bench_physics PRIVATE swarm::physics benchmark::benchmark)
+  swarm_warnings(swarm_bench_physics)
 endif()

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "swarm/physics/airframe.hpp"
+
 namespace swarm::mission {
 namespace {
 
@@ -212,6 +214,15 @@ TEST(ScenarioTest, CylinderWithoutRadius) {
   const auto p = Problems(text);
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0], "bad.yaml:9: obstacles[0].radius_m: is required");
+}
+
+TEST(ScenarioTest, EveryKnownAirframeExists) {
+  for (const auto& name : KnownAirframes()) {
+    physics::Airframe a;
+    EXPECT_TRUE(physics::AirframeByName(name, &a)) << name;
+    std::string error;
+    EXPECT_TRUE(a.IsValid(&error)) << error;
+  }
 }
 
 TEST(PolygonTest, ContainsInteriorAndBorderNotOutside) {

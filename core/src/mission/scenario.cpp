@@ -532,6 +532,7 @@ const char* ToString(Strategy strategy) {
 }
 
 const std::vector<std::string>& KnownAirframes() {
+  // Every name here resolves with physics::AirframeByName (ScenarioTest checks it).
   static const std::vector<std::string> kNames = {"thesis", "sar_1_5kg"};
   return kNames;
 }

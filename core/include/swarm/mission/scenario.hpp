@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include "swarm/physics/terrain.hpp"
+#include "swarm/physics/wind.hpp"
 #include "swarm/types/messages.hpp"
 
 namespace swarm::mission {
@@ -22,13 +24,8 @@ enum class Strategy : std::uint8_t {
 };
 const char* ToString(Strategy strategy);
 
-/// One Gaussian terrain peak (thesis eq. 5.2): h * exp(-((x-cx)/wx)^2 - ((y-cy)/wy)^2).
-struct TerrainPeak {
-  Eigen::Vector2d center_W = Eigen::Vector2d::Zero();
-  double height_m = 0.0;
-  double width_x_m = 1.0;
-  double width_y_m = 1.0;
-};
+/// One Gaussian terrain peak (thesis eq. 5.2).
+using TerrainPeak = physics::TerrainPeak;
 
 enum class ObstacleKind : std::uint8_t { kCylinder, kWall };
 
@@ -43,19 +40,9 @@ struct Obstacle {
   double height_m = 0.0;                               ///< above terrain
 };
 
-struct Gust {
-  double start_s = 0.0;
-  double duration_s = 0.0;
-  double amplitude_m_s = 0.0;
-};
-
-/// Mean wind at 20 ft (6.1 m) above ground, blowing *from* direction_deg (clockwise from north).
-struct WindSpec {
-  double speed_20ft_m_s = 0.0;
-  double from_direction_deg = 0.0;
-  bool turbulence = false;  ///< MIL-F-8785C low-altitude Dryden turbulence on top
-  std::vector<Gust> gusts;
-};
+/// Wind of the scenario: mean wind at 20 ft, its direction, turbulence and gust windows.
+using Gust = physics::GustWindow;
+using WindSpec = physics::WindParams;
 
 struct Survivor {
   int id = 0;
