@@ -1,11 +1,15 @@
-// swarm_agent: one process per drone. It publishes the agent's state, listens to the swarm and
-// logs who joins and who is lost.
+// swarm_agent: one process per drone. It simulates its airframe in the scenario's world on
+// mission time, publishes the agent's state, listens to the swarm and logs who joins and who is
+// lost.
 //
-// Flight dynamics are not simulated yet: the agent holds its scenario start pose and says so
-// in its mode (static_hold); its battery is reported as unknown (NaN).
+// There is no flight controller yet: an agent that starts on the ground stays there, powered and
+// idle (mode idle), its physics, battery and avionics drain simulated. One that starts in the
+// air cannot be simulated without a controller: it holds its start pose kinematically and says
+// so (mode static_hold, battery unknown).
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <random>
 
 #include <spdlog/spdlog.h>
@@ -15,6 +19,7 @@
 #include "swarm/app/process.hpp"
 #include "swarm/comms/pubsub.hpp"
 #include "swarm/coordination/membership.hpp"
+#include "swarm/mission/vehicle.hpp"
 
 namespace {
 
@@ -94,11 +99,24 @@ int Run(const Options& o) {
   state.p_W = spec->start_W;
   state.battery_soc = std::numeric_limits<double>::quiet_NaN();
   state.battery_voltage_v = std::numeric_limits<double>::quiet_NaN();
+  std::optional<swarm::mission::SimulatedVehicle> vehicle;
+  const double ground = swarm::physics::Terrain(scenario.terrain).Height(spec->start_W.head<2>());
+  if (spec->start_W.z() <= ground + 0.01) {
+    vehicle.emplace(scenario, *spec);
+    vehicle->FillState(&state);
+  }
   spdlog::info(
-      "agent {} ({}) up: start ({:.1f}, {:.1f}, {:.1f}) m, domain {}, transport {}, "
-      "state every {:.0f} ms; flight dynamics not simulated: holding the start pose",
-      spec->id, swarm::types::ToString(spec->role), spec->start_W.x(), spec->start_W.y(),
-      spec->start_W.z(), config.domain_id, comms::ToString(config.transport), period_s * 1e3);
+      "agent {} ({}, airframe {}) up: start ({:.1f}, {:.1f}, {:.1f}) m, domain {}, "
+      "transport {}, state every {:.0f} ms, time scale {}; {}",
+      spec->id, swarm::types::ToString(spec->role), spec->airframe, spec->start_W.x(),
+      spec->start_W.y(), spec->start_W.z(), config.domain_id, comms::ToString(config.transport),
+      period_s * 1e3, scenario.time_scale,
+      vehicle ? "on the ground, idle, physics simulated"
+              : "starts airborne with no flight controller yet: holding the start pose "
+                "kinematically");
+  // Physics may catch up at most this much mission time per loop iteration; beyond, it lags.
+  const int max_steps = static_cast<int>(4.0 * period_s * scenario.time_scale / 1e-3) + 1;
+  double lag_reported_s = -1e9;
 
   const double started_s = app::MonotonicNowS();
   double next_s = started_s;
@@ -107,6 +125,16 @@ int Run(const Options& o) {
   while (!app::StopRequested()) {
     state.seq += 1;
     state.mission_time_s = clock.Now();
+    if (vehicle) {
+      vehicle->AdvanceTo(state.mission_time_s, max_steps);
+      vehicle->FillState(&state);
+      const double lag_s = state.mission_time_s - vehicle->time_s();
+      if (lag_s > 1.0 && app::MonotonicNowS() - lag_reported_s > 10.0) {
+        spdlog::warn("physics is {:.1f} mission s behind: the machine cannot keep time scale {}",
+                     lag_s, scenario.time_scale);
+        lag_reported_s = app::MonotonicNowS();
+      }
+    }
     if (!writer->Write(state)) spdlog::warn("state sample {} not written", state.seq);
     const double now_s = app::MonotonicNowS();
     events.clear();

@@ -138,33 +138,45 @@ void Quadrotor::Integrate(const std::array<double, kRotors>& w0,
     u.tau_B = torque;
     return u;
   };
+  const Eigen::Vector2d xy_before = state_.body.p_W.head<2>();
   StepRk4(a.mass_kg, a.inertia_kgm2, dt, wrench, &state_.body);
   state_.time_s += dt;
   state_.wind_W = wind_W;
   state_.rotor_thrust_n = thrust_at_end;
-  Contact();
+  Contact(xy_before);
 }
 
-void Quadrotor::Contact() {
+void Quadrotor::Contact(const Eigen::Vector2d& xy_before) {
   RigidBodyState& b = state_.body;
-  const double ground = GroundHeight();
-  if (b.p_W.z() > ground) {
+  if (state_.landed) {
+    // Resting at the start of the step: it stays put (friction) unless the thrust lifted it.
+    const double ground = terrain_ ? terrain_->Height(xy_before) : 0.0;
+    if (b.p_W.z() <= ground) {
+      b.p_W.head<2>() = xy_before;
+      Rest(ground);
+      return;
+    }
     state_.landed = false;
     return;
   }
-  if (!state_.landed) {
-    // Touchdown: record how hard, and whether it was a landing or a crash.
-    state_.touchdown_speed_m_s = b.v_W.norm();
-    const Eigen::Vector3d up_B = b.q_WB * Eigen::Vector3d::UnitZ();
-    const double tilt = std::acos(std::clamp(up_B.z(), -1.0, 1.0));
-    if (state_.touchdown_speed_m_s > airframe_.safe_touchdown_speed_m_s ||
-        tilt > options_.max_landing_tilt_rad) {
-      state_.crashed = true;
-    }
-    state_.landed = true;
+  const double ground = GroundHeight();
+  if (b.p_W.z() > ground) return;
+  // Touchdown: record how hard, and whether it was a landing or a crash.
+  state_.touchdown_speed_m_s = b.v_W.norm();
+  const Eigen::Vector3d up_B = b.q_WB * Eigen::Vector3d::UnitZ();
+  const double tilt = std::acos(std::clamp(up_B.z(), -1.0, 1.0));
+  if (state_.touchdown_speed_m_s > airframe_.safe_touchdown_speed_m_s ||
+      tilt > options_.max_landing_tilt_rad) {
+    state_.crashed = true;
   }
-  // Resting on the ground: no penetration, no sliding, level with the yaw kept.
-  b.p_W.z() = ground;
+  state_.landed = true;
+  Rest(ground);
+}
+
+void Quadrotor::Rest(double ground_m) {
+  // On the ground: no penetration, no motion, level with the yaw kept.
+  RigidBodyState& b = state_.body;
+  b.p_W.z() = ground_m;
   b.v_W.setZero();
   b.w_B.setZero();
   const Eigen::Vector3d fwd = b.q_WB * Eigen::Vector3d::UnitX();

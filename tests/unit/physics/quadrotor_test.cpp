@@ -222,10 +222,13 @@ TEST(QuadrotorTest, GentleDescentIsALandingOnTerrain) {
   EXPECT_FALSE(q.state().crashed);
   EXPECT_LT(q.state().touchdown_speed_m_s, 1.0);
   EXPECT_NEAR(q.state().body.p_W.z(), ground, 1e-9);
-  // And it stays on the ground at idle.
-  for (int k = 0; k < 1000; ++k) q.StepPwm({1000, 1000, 1000, 1000}, kCalm, kNoFaults);
+  // And it stays where it landed at idle, even in a strong wind.
+  const Eigen::Vector3d landed_at = q.state().body.p_W;
+  for (int k = 0; k < 1000; ++k) {
+    q.StepPwm({1000, 1000, 1000, 1000}, Eigen::Vector3d(15, -10, 0), kNoFaults);
+  }
   EXPECT_TRUE(q.state().landed);
-  EXPECT_NEAR(q.state().body.p_W.z(), ground, 1e-9);
+  EXPECT_EQ(q.state().body.p_W, landed_at);
 }
 
 TEST(QuadrotorTest, StartsOnTheGroundAndTakesOff) {

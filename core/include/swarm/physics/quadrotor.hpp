@@ -67,7 +67,8 @@ class Quadrotor {
                  const std::array<double, kRotors>& w1,
                  const Eigen::Vector3d& wind_W,
                  const ActiveFaults& faults);
-  void Contact();
+  void Contact(const Eigen::Vector2d& xy_before);
+  void Rest(double ground_m);
 
   Airframe airframe_;
   const Terrain* terrain_;

@@ -1,0 +1,64 @@
+// A simulated agent airframe in its scenario's world.
+#include "swarm/mission/vehicle.hpp"
+
+#include <stdexcept>
+
+namespace swarm::mission {
+namespace {
+
+physics::Airframe AirframeOf(const AgentSpec& agent) {
+  physics::Airframe a;
+  std::string error;
+  if (!physics::AirframeByName(agent.airframe, &a)) {
+    throw std::invalid_argument("unknown airframe '" + agent.airframe + "'");
+  }
+  if (!a.IsValid(&error)) throw std::invalid_argument(error);
+  return a;
+}
+
+}  // namespace
+
+SimulatedVehicle::SimulatedVehicle(const Scenario& scenario,
+                                   const AgentSpec& agent,
+                                   const physics::QuadrotorOptions& options)
+    : terrain_(scenario.terrain),
+      quad_(AirframeOf(agent), &terrain_, options),
+      // Each agent meets its own turbulence, reproducibly: the seed mixes scenario and id.
+      wind_(scenario.wind, scenario.seed * 1000003ULL + agent.id),
+      role_(agent.role) {
+  quad_.Reset(agent.start_W, 0.0);
+}
+
+int SimulatedVehicle::AdvanceTo(double t_s, int max_steps) {
+  const double dt = quad_.options().dt_s;
+  const physics::ActiveFaults none;
+  int steps = 0;
+  while (quad_.state().time_s + dt <= t_s + 1e-12 && steps < max_steps) {
+    const auto& s = quad_.state();
+    const double agl = s.body.p_W.z() - terrain_.Height(s.body.p_W.head<2>());
+    const Eigen::Vector3d wind = wind_.Step(s.time_s, dt, agl, s.body.v_W);
+    quad_.StepPwm({1000.0, 1000.0, 1000.0, 1000.0}, wind, none);
+    ++steps;
+  }
+  return steps;
+}
+
+void SimulatedVehicle::FillState(types::AgentState* out) const {
+  const physics::QuadrotorState& s = quad_.state();
+  const physics::Airframe& a = quad_.airframe();
+  out->role = role_;
+  out->p_W = s.body.p_W;
+  out->v_W = s.body.v_W;
+  out->q_WB = s.body.q_WB;
+  out->battery_soc = s.battery.Soc(a.battery);
+  out->battery_voltage_v = physics::PackVoltage(a.battery, s.battery, s.battery.current_a);
+  if (s.crashed) {
+    out->mode = types::Mode::kFailed;
+    out->health = 0.0;
+  } else {
+    out->mode = s.landed ? types::Mode::kIdle : types::Mode::kTransit;
+    out->health = 1.0;
+  }
+}
+
+}  // namespace swarm::mission
