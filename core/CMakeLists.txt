@@ -10,7 +10,7 @@ swarm_warnings(swarm_types)
 add_library(swarm_physics STATIC src/physics/airframe.cpp src/physics/battery.cpp
                                  src/physics/faults.cpp src/physics/motor.cpp
                                  src/physics/quadrotor.cpp src/physics/terrain.cpp
-                                 src/physics/wind.cpp)
+                                 src/physics/sensors.cpp src/physics/wind.cpp)
 add_library(swarm::physics ALIAS swarm_physics)
 target_include_directories(swarm_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_physics PUBLIC Eigen3::Eigen)

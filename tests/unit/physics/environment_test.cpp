@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "swarm/physics/battery.hpp"
+#include "swarm/physics/sensors.hpp"
 #include "swarm/physics/terrain.hpp"
 #include "swarm/physics/wind.hpp"
 
@@ -155,6 +156,40 @@ TEST(TerrainTest, HeightAndGradientAgainstFiniteDifferences) {
   }
   EXPECT_NEAR(t.MaxHeight(), 100.0, 0.01);
   EXPECT_EQ(Terrain().Height(Eigen::Vector2d(1, 2)), 0.0);
+}
+
+}  // namespace
+}  // namespace swarm::physics
+
+namespace swarm::physics {
+namespace {
+
+TEST(SensorTest, NoiseLevelsAndTheFaultMultiplier) {
+  NavigationNoise n;
+  n.position_m = 0.5;
+  n.angular_rate_rad_s = 0.01;
+  RigidBodyState truth;
+  truth.p_W = Eigen::Vector3d(10, 20, 30);
+  truth.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
+  for (double k : {1.0, 3.0}) {
+    NavigationSensors s(n, 5);
+    double sum_sq_p = 0.0, sum_sq_w = 0.0, sum_angle = 0.0;
+    const int count = 20000;
+    for (int i = 0; i < count; ++i) {
+      const NavigationMeasurement m = s.Measure(truth, k);
+      sum_sq_p += (m.p_W - truth.p_W).squaredNorm();
+      sum_sq_w += (m.w_B - truth.w_B).squaredNorm();
+      sum_angle += m.q_WB.angularDistance(truth.q_WB);
+    }
+    EXPECT_NEAR(std::sqrt(sum_sq_p / (3.0 * count)), k * 0.5, 0.02 * k * 0.5);
+    EXPECT_NEAR(std::sqrt(sum_sq_w / (3.0 * count)), k * 0.01, 0.02 * k * 0.01);
+    // Mean angle of a 3-D Gaussian rotation vector: sigma * sqrt(8 / pi).
+    EXPECT_NEAR(sum_angle / count, k * n.attitude_rad * std::sqrt(8.0 / M_PI),
+                0.03 * k * n.attitude_rad * std::sqrt(8.0 / M_PI));
+  }
+  NavigationSensors quiet(n, 5);
+  const NavigationMeasurement m = quiet.Measure(truth, 0.0);
+  EXPECT_EQ(m.p_W, truth.p_W);  // a zero multiplier silences the noise
 }
 
 }  // namespace
