@@ -16,6 +16,12 @@ target_include_directories(swarm_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(swarm_physics PUBLIC Eigen3::Eigen)
 swarm_warnings(swarm_physics)
 
+add_library(swarm_control STATIC src/control/controller.cpp src/control/flatness.cpp
+                                 src/control/lqr.cpp)
+add_library(swarm::control ALIAS swarm_control)
+target_link_libraries(swarm_control PUBLIC swarm::physics Eigen3::Eigen)
+swarm_warnings(swarm_control)
+
 add_library(swarm_coordination STATIC src/coordination/membership.cpp)
 add_library(swarm::coordination ALIAS swarm_coordination)
 target_link_libraries(swarm_coordination PUBLIC swarm::types)
@@ -34,7 +40,7 @@ target_link_libraries(swarm_comms PUBLIC swarm::types swarm::idl fastrtps fastcd
 swarm_warnings(swarm_comms)
 
 # --- Dependency rule: pure targets never reach Fast DDS, directly or through another target.
-set(SWARM_PURE_TARGETS swarm_types swarm_physics swarm_coordination swarm_mission)
+set(SWARM_PURE_TARGETS swarm_types swarm_physics swarm_control swarm_coordination swarm_mission)
 set(SWARM_PURE_TARGETS ${SWARM_PURE_TARGETS} PARENT_SCOPE)
 set(SWARM_FORBIDDEN_IN_PURE fastrtps fastcdr swarm_idl swarm::idl swarm_comms swarm::comms)
 

@@ -24,6 +24,14 @@ target_link_libraries(swarm_physics_tests PRIVATE swarm::physics GTest::gtest_ma
 swarm_warnings(swarm_physics_tests)
 gtest_discover_tests(swarm_physics_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
+# Control: pure; closed-loop tests fly the full physics.
+add_executable(swarm_control_tests
+  unit/control/lqr_flatness_test.cpp
+  unit/control/controller_test.cpp)
+target_link_libraries(swarm_control_tests PRIVATE swarm::control GTest::gtest_main)
+swarm_warnings(swarm_control_tests)
+gtest_discover_tests(swarm_control_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
 # The DDS edge: conversions, CDR round trips, QoS, two participants in one process.
 add_executable(swarm_comms_tests
   unit/convert_test.cpp
