@@ -17,9 +17,10 @@ target_link_libraries(swarm_physics PUBLIC Eigen3::Eigen)
 swarm_warnings(swarm_physics)
 
 add_library(swarm_control STATIC src/control/controller.cpp src/control/flatness.cpp
-                                 src/control/lqr.cpp)
+                                 src/control/lqr.cpp src/control/obstacles.cpp
+                                 src/control/path_optimizer.cpp src/control/trajectory.cpp)
 add_library(swarm::control ALIAS swarm_control)
-target_link_libraries(swarm_control PUBLIC swarm::physics Eigen3::Eigen)
+target_link_libraries(swarm_control PUBLIC swarm::physics Eigen3::Eigen PRIVATE Ceres::ceres)
 swarm_warnings(swarm_control)
 
 add_library(swarm_coordination STATIC src/coordination/membership.cpp)

@@ -27,8 +27,9 @@ gtest_discover_tests(swarm_physics_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT
 # Control: pure; closed-loop tests fly the full physics.
 add_executable(swarm_control_tests
   unit/control/lqr_flatness_test.cpp
-  unit/control/controller_test.cpp)
-target_link_libraries(swarm_control_tests PRIVATE swarm::control GTest::gtest_main)
+  unit/control/controller_test.cpp
+  unit/control/trajectory_test.cpp)
+target_link_libraries(swarm_control_tests PRIVATE swarm::control Ceres::ceres GTest::gtest_main)
 swarm_warnings(swarm_control_tests)
 gtest_discover_tests(swarm_control_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
