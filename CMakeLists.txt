@@ -32,6 +32,7 @@ endfunction()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2 REQUIRED)
+find_package(Pagmo 2.18 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)

@@ -23,6 +23,12 @@ add_library(swarm::control ALIAS swarm_control)
 target_link_libraries(swarm_control PUBLIC swarm::physics Eigen3::Eigen PRIVATE Ceres::ceres)
 swarm_warnings(swarm_control)
 
+# Gain tuning pulls in pagmo (and Boost); only tools and tests that tune link it.
+add_library(swarm_control_tuning STATIC src/control/tuning.cpp)
+add_library(swarm::control_tuning ALIAS swarm_control_tuning)
+target_link_libraries(swarm_control_tuning PUBLIC swarm::control PRIVATE Pagmo::pagmo)
+swarm_warnings(swarm_control_tuning)
+
 add_library(swarm_coordination STATIC src/coordination/membership.cpp)
 add_library(swarm::coordination ALIAS swarm_coordination)
 target_link_libraries(swarm_coordination PUBLIC swarm::types)
@@ -41,7 +47,8 @@ target_link_libraries(swarm_comms PUBLIC swarm::types swarm::idl fastrtps fastcd
 swarm_warnings(swarm_comms)
 
 # --- Dependency rule: pure targets never reach Fast DDS, directly or through another target.
-set(SWARM_PURE_TARGETS swarm_types swarm_physics swarm_control swarm_coordination swarm_mission)
+set(SWARM_PURE_TARGETS swarm_types swarm_physics swarm_control swarm_control_tuning
+                       swarm_coordination swarm_mission)
 set(SWARM_PURE_TARGETS ${SWARM_PURE_TARGETS} PARENT_SCOPE)
 set(SWARM_FORBIDDEN_IN_PURE fastrtps fastcdr swarm_idl swarm::idl swarm_comms swarm::comms)
 

@@ -28,8 +28,10 @@ gtest_discover_tests(swarm_physics_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT
 add_executable(swarm_control_tests
   unit/control/lqr_flatness_test.cpp
   unit/control/controller_test.cpp
-  unit/control/trajectory_test.cpp)
-target_link_libraries(swarm_control_tests PRIVATE swarm::control Ceres::ceres GTest::gtest_main)
+  unit/control/trajectory_test.cpp
+  unit/control/tuning_test.cpp)
+target_link_libraries(swarm_control_tests PRIVATE swarm::control swarm::control_tuning Ceres::ceres
+                                                  GTest::gtest_main)
 swarm_warnings(swarm_control_tests)
 gtest_discover_tests(swarm_control_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 

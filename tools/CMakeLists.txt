@@ -1,5 +1,5 @@
 # Process plumbing shared by every program, the launcher and the benchmarks.
-add_library(swarm_app STATIC common/src/process.cpp common/src/json.cpp)
+add_library(swarm_app STATIC common/src/process.cpp common/src/json.cpp common/src/svg.cpp)
 add_library(swarm::app ALIAS swarm_app)
 target_include_directories(swarm_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
 target_link_libraries(swarm_app PUBLIC swarm::comms swarm::mission CLI11::CLI11
@@ -18,6 +18,10 @@ swarm_warnings(swarm_launch)
 add_executable(swarm_airframes airframes/main.cpp)
 target_link_libraries(swarm_airframes PRIVATE swarm::physics)
 swarm_warnings(swarm_airframes)
+
+add_executable(swarm_tune tune/main.cpp)
+target_link_libraries(swarm_tune PRIVATE swarm::app swarm::control_tuning)
+swarm_warnings(swarm_tune)
 
 if(SWARM_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -166,7 +166,8 @@ void FlightController::Actuate(double thrust_n,
 bool FlightController::Update(const physics::RigidBodyState& s,
                               const FlatOutput& sp,
                               double battery_voltage_v,
-                              double dt) {
+                              double dt,
+                              const Eigen::Vector2d& avoidance_W) {
   if (!Finite(s) || !sp.p_W.allFinite() || !sp.v_W.allFinite() || !sp.a_W.allFinite() ||
       !(battery_voltage_v > 0.0) || !(dt > 0.0)) {
     out_ = ControlOutput{};
@@ -175,6 +176,10 @@ bool FlightController::Update(const physics::RigidBodyState& s,
   const double m = airframe_.mass_kg;
   const double g = physics::kGravity;
   Eigen::Vector3d a = PositionLaw(s, sp);
+  if (avoidance_W.allFinite() && avoidance_W.squaredNorm() > 0.0) {
+    const double b = std::min(1.0, avoidance_W.norm() / params_.max_accel_m_s2);
+    a.head<2>() = (1.0 - b) * a.head<2>() + avoidance_W;
+  }
   // Limits: horizontal acceleration, then the tilt of the thrust direction; never ask for
   // less than a twentieth of g up (a quadrotor cannot pull down).
   const double ah = a.head<2>().norm();

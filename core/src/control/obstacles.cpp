@@ -66,7 +66,13 @@ Eigen::Vector2d ReactiveAvoidance(const std::vector<Obstacle2D>& obstacles,
     const double approaching = -v.dot(away);  // closing speed
     if (approaching <= 0.0 && d > 0.5) continue;
     const double push = params.gain_m3_s2 * (1.0 / d - 1.0 / params.influence_m) / (d * d);
-    a += push * away;
+    // Away from the obstacle and around it, on the side the vehicle is already on (to the
+    // left of its motion if dead ahead): pushing straight back would only stall it.
+    const double speed = v.norm();
+    Eigen::Vector2d lateral = away;
+    if (speed > 1e-6) lateral -= away.dot(v / speed) * (v / speed);
+    if (lateral.norm() < 1e-3) lateral = speed > 1e-6 ? Eigen::Vector2d(-v.y(), v.x()) : away;
+    a += push * (away + 2.0 * lateral.normalized());
   }
   const double n = a.norm();
   if (n > params.max_accel_m_s2) a *= params.max_accel_m_s2 / n;

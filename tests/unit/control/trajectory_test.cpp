@@ -123,10 +123,12 @@ TEST(PathOptimizerTest, PolygonalObstacleAndFreeSpace) {
 TEST(ReactiveTest, RepelsOnlyWhenCloseAndApproaching) {
   const std::vector<Obstacle2D> o = {Obstacle2D::Circle({10, 0}, 2.0)};
   const ReactiveParams p;
-  // Heading at it from 5 m away (3 m from the surface): pushed back along -x.
+  // Heading at it from 5 m away (3 m from the surface): pushed back and around to the left.
   const Eigen::Vector2d a = ReactiveAvoidance(o, {5, 0}, {2, 0}, p);
   EXPECT_LT(a.x(), 0.0);
-  EXPECT_NEAR(a.y(), 0.0, 1e-12);
+  EXPECT_GT(a.y(), 0.0);
+  // Slightly to the right of the axis: around the right side instead.
+  EXPECT_LT(ReactiveAvoidance(o, {5, -0.5}, {2, 0}, p).y(), 0.0);
   // Moving away, or far: nothing.
   EXPECT_EQ(ReactiveAvoidance(o, {5, 0}, {-2, 0}, p), Eigen::Vector2d::Zero());
   EXPECT_EQ(ReactiveAvoidance(o, {-20, 0}, {2, 0}, p), Eigen::Vector2d::Zero());
@@ -143,17 +145,26 @@ TEST(ReactiveTest, KeepsAFlyingVehicleOffAnUnplannedObstacle) {
   FlightController c(a, ControllerParams{});
   const std::vector<Obstacle2D> o = {Obstacle2D::Circle({10, 0}, 1.0)};
   double closest = 1e9;
-  // When the reactive term is added to the commanded acceleration along the way
-  testing::Fly(&q, &c, 200.0, 20.0, [&](double t) {
+  // When the reactive term goes to the controller along the way
+  const double dt = q.options().dt_s;
+  const physics::ActiveFaults none;
+  for (int k = 0; k < 25000; ++k) {
+    const double t = k * dt;
     FlatOutput y = testing::Hold({std::min(1.0 * t, 20.0), 0.3, 5});
     y.v_W.x() = t < 20.0 ? 1.0 : 0.0;
-    const auto& s = q.state().body;
-    y.a_W.head<2>() += ReactiveAvoidance(o, s.p_W.head<2>(), s.v_W.head<2>(), ReactiveParams{});
-    closest = std::min(closest, Clearance(o, s.p_W.head<2>()));
-    return y;
-  });
-  // Then it never touches it
+    const auto& s = q.state();
+    if (k % 5 == 0) {
+      const Eigen::Vector2d dodge =
+          ReactiveAvoidance(o, s.body.p_W.head<2>(), s.body.v_W.head<2>(), ReactiveParams{});
+      c.Update(s.body, y, physics::PackVoltage(a.battery, s.battery, s.battery.current_a), 0.005,
+               dodge);
+    }
+    q.StepPwm(c.output().pwm_us, Eigen::Vector3d::Zero(), none);
+    closest = std::min(closest, Clearance(o, q.state().body.p_W.head<2>()));
+  }
+  // Then it never touches it, and it gets past to its goal
   EXPECT_GT(closest, 0.0);
+  EXPECT_LT((q.state().body.p_W - Eigen::Vector3d(20, 0.3, 5)).norm(), 0.5);
   std::cout << "[ figure ] reactive avoidance closest approach " << closest << " m\n";
 }
 

@@ -35,11 +35,13 @@ struct LqrGains {
   Eigen::Vector3d attitude_kw = Eigen::Vector3d::Zero();         ///< N m per rad/s
 };
 
+/// Defaults: the knee of the NSGA-II front of `swarm_tune --airframe thesis --population 48
+/// --generations 60 --seed 42` (docs/control.md), rounded to three digits.
 struct ObsGains {
-  Eigen::Vector3d attitude_c1 = Eigen::Vector3d(12.0, 12.0, 5.0);   ///< 1/s
-  Eigen::Vector3d attitude_c2 = Eigen::Vector3d(25.0, 25.0, 10.0);  ///< 1/s
-  Eigen::Vector3d position_c1 = Eigen::Vector3d(1.2, 1.2, 1.5);     ///< 1/s
-  Eigen::Vector3d position_c2 = Eigen::Vector3d(1.8, 1.8, 2.5);     ///< 1/s
+  Eigen::Vector3d attitude_c1 = Eigen::Vector3d(29.6, 29.6, 3.47);  ///< 1/s
+  Eigen::Vector3d attitude_c2 = Eigen::Vector3d(11.6, 11.6, 17.7);  ///< 1/s
+  Eigen::Vector3d position_c1 = Eigen::Vector3d(2.71, 2.71, 1.65);  ///< 1/s
+  Eigen::Vector3d position_c2 = Eigen::Vector3d(1.66, 1.66, 2.02);  ///< 1/s
   double position_lambda_s2 = 1.0;                                  ///< weight of e1 in V_P, 1/s^2
 };
 
@@ -89,10 +91,15 @@ class FlightController {
   /// One control update from the estimated state and the setpoint, with the pack voltage the
   /// ESCs see. Returns false, leaving the ESCs at idle, if no executable output exists
   /// (non-finite input, no voltage); the caller then fails safe.
+  /// `avoidance_W` is a reactive avoidance acceleration (ReactiveAvoidance, eq. 3.28): it has
+  /// priority over tracking, blended in as a_h = (1 - b) a_track + a_avoid with
+  /// b = |a_avoid| / max_accel_m_s2 (at most 1), so a stiff position loop cannot pull the
+  /// vehicle back into what it is dodging.
   bool Update(const physics::RigidBodyState& estimate,
               const FlatOutput& setpoint,
               double battery_voltage_v,
-              double dt_s);
+              double dt_s,
+              const Eigen::Vector2d& avoidance_W = Eigen::Vector2d::Zero());
   const ControlOutput& output() const { return out_; }
   const ControllerParams& params() const { return params_; }
   /// Forgets the derivative memory (after a mode change).

@@ -40,7 +40,8 @@ struct ReactiveParams {
 /// Reactive avoidance (eq. 3.28) as the horizontal acceleration a_v added to the position
 /// loop's command; the attitude it maps to is the roll/pitch correction phi_v, theta_v of the
 /// equation (theta_v = a_v.x / g, phi_v = -a_v.y / g in the yaw frame). Repulsion grows as
-/// (1/d - 1/d0) / d^2 inside the influence distance d0 and only acts while approaching.
+/// (1/d - 1/d0) / d^2 inside the influence distance d0 and only acts while approaching; it
+/// points away from the obstacle and around it (to the side the vehicle is on).
 Eigen::Vector2d ReactiveAvoidance(const std::vector<Obstacle2D>& obstacles,
                                   const Eigen::Vector2d& p_W,
                                   const Eigen::Vector2d& v_W,
