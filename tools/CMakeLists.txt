@@ -23,6 +23,10 @@ add_executable(swarm_tune tune/main.cpp)
 target_link_libraries(swarm_tune PRIVATE swarm::app swarm::control_tuning)
 swarm_warnings(swarm_tune)
 
+add_executable(swarm_repro repro/main.cpp repro/ch3.cpp)
+target_link_libraries(swarm_repro PRIVATE swarm::app swarm::control)
+swarm_warnings(swarm_repro)
+
 if(SWARM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -37,8 +37,8 @@ int main(int argc, char** argv) {
   }
   const control::TuningPoint hand =
       control::EvaluateGains(airframe, control::ObsGainVector::FromGains({}), 200.0);
-  std::printf("airframe %s: hand-set gains: IAE %.4f m s, energy %.4f Wh\n", airframe.name.c_str(),
-              hand.iae_m_s, hand.energy_wh);
+  std::printf("airframe %s: current default gains: IAE %.4f m s, energy %.4f Wh\n",
+              airframe.name.c_str(), hand.iae_m_s, hand.energy_wh);
   const auto t0 = std::chrono::steady_clock::now();
   const control::TuningResult r = control::TuneObsGains(airframe, params, [&](int g, double best) {
     std::printf("generation %d/%d: best IAE %.4f m s\n", g, params.generations, best);
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
                              "IAE (m s)", "energy (Wh)");
   chart.AddSeries("front", fx, fy, "#1f77b4", true);
   chart.AddSeries("chosen (knee)", {r.chosen.iae_m_s}, {r.chosen.energy_wh}, "#d62728", true);
-  chart.AddSeries("hand-set", {hand.iae_m_s}, {hand.energy_wh}, "#2ca02c", true);
+  chart.AddSeries("current defaults", {hand.iae_m_s}, {hand.energy_wh}, "#2ca02c", true);
   chart.Write(out_dir + "/front.svg");
   std::printf("%zu points on the front, %d evaluations, %.1f s wall\n", r.front.size(),
               r.evaluations, wall);

@@ -19,6 +19,21 @@ bool Finite(const physics::RigidBodyState& s) {
 
 }  // namespace
 
+Eigen::Vector3d AttitudeError(const Eigen::Quaterniond& q, const Eigen::Quaterniond& q_d) {
+  // Reduced attitude first: the shortest rotation taking the body z axis to the desired one,
+  // which is what keeps the vehicle in the air; then the remaining yaw about z_B. A large yaw
+  // error (a spinning, damaged vehicle) then never distorts the tilt correction.
+  const Eigen::Vector3d z = q * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d z_d = q_d * Eigen::Vector3d::UnitZ();
+  const Eigen::Quaterniond tilt_W = Eigen::Quaterniond::FromTwoVectors(z, z_d);
+  const Eigen::Quaterniond tilt_B = q.conjugate() * tilt_W * q;  // the same rotation, in B
+  Eigen::Quaterniond yaw = (tilt_W * q).conjugate() * q_d;       // about z_B only
+  if (yaw.w() < 0.0) yaw.coeffs() = -yaw.coeffs();               // the shorter way round
+  Eigen::Vector3d e = tilt_B.w() < 0.0 ? Eigen::Vector3d(-tilt_B.vec()) : tilt_B.vec();
+  e.z() += yaw.z();
+  return e;
+}
+
 const char* ToString(ControlLaw law) { return law == ControlLaw::kLqr ? "lqr" : "obs"; }
 
 bool ControllerParams::IsValid(std::string* error) const {
@@ -122,9 +137,7 @@ Eigen::Vector3d FlightController::AttitudeLaw(const physics::RigidBodyState& s,
                                               const Eigen::Vector3d& w_ff_B,
                                               double dt) {
   const Eigen::Vector3d& J = airframe_.inertia_kgm2;
-  Eigen::Quaterniond q_e = s.q_WB.conjugate() * q_d;
-  const double sign = q_e.w() < 0.0 ? -1.0 : 1.0;  // the shorter way round
-  const Eigen::Vector3d q_e13 = sign * q_e.vec();
+  const Eigen::Vector3d q_e13 = AttitudeError(s.q_WB, q_d);
   const Eigen::Vector3d gyro = s.w_B.cross(J.cwiseProduct(s.w_B));
   if (params_.law == ControlLaw::kLqr) {
     const LqrGains& g = params_.lqr;
@@ -144,15 +157,24 @@ void FlightController::Actuate(double thrust_n,
                                const Eigen::Vector3d& torque_B,
                                double battery_voltage_v) {
   Eigen::Vector4d wrench(thrust_n, torque_B.x(), torque_B.y(), torque_B.z());
-  Eigen::Vector4d f = mixer_.matrix().inverse() * wrench;
+  Eigen::Vector4d f = mixer_.inverse() * wrench;
   const auto fits = [&](const Eigen::Vector4d& x) {
     return x.minCoeff() >= 0.0 && x.maxCoeff() <= max_rotor_thrust_n_;
   };
   out_.saturated = !fits(f);
   if (out_.saturated) {
-    // Yaw is the least important axis: give it up first, then clamp.
-    wrench(3) = 0.0;
-    f = mixer_.matrix().inverse() * wrench;
+    // Yaw is the least important axis: keep as much of it as still fits (bisection on its
+    // share), all of it gone if even that does not help; what remains is clamped.
+    const Eigen::Vector4d yaw_part = mixer_.inverse().col(3) * wrench(3);
+    const Eigen::Vector4d rest = f - yaw_part;
+    double lo = 0.0, hi = 1.0;
+    if (fits(rest)) {
+      for (int k = 0; k < 12; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (fits(rest + mid * yaw_part) ? lo : hi) = mid;
+      }
+    }
+    f = rest + lo * yaw_part;
   }
   f = f.cwiseMax(0.0).cwiseMin(max_rotor_thrust_n_);
   out_.rotor_thrust_n = f;
@@ -176,6 +198,10 @@ bool FlightController::Update(const physics::RigidBodyState& s,
   const double m = airframe_.mass_kg;
   const double g = physics::kGravity;
   Eigen::Vector3d a = PositionLaw(s, sp);
+  // Feedforward of the body drag (eq. 2.8) at the reference velocity, still air assumed.
+  const double k_drag = 0.5 * airframe_.air_density_kg_m3 * airframe_.body_drag_area_m2 *
+                        airframe_.body_drag_coefficient / m;
+  a += k_drag * sp.v_W.norm() * sp.v_W;
   if (avoidance_W.allFinite() && avoidance_W.squaredNorm() > 0.0) {
     const double b = std::min(1.0, avoidance_W.norm() / params_.max_accel_m_s2);
     a.head<2>() = (1.0 - b) * a.head<2>() + avoidance_W;

@@ -22,6 +22,7 @@ void Train(const physics::Airframe& a,
            const ControllerParams& params,
            double rate_hz,
            bool circle,
+           double yaw_rad,
            TuningPoint* out) {
   physics::Quadrotor q(a, nullptr, physics::QuadrotorOptions{});
   const double r = 0.5, w = 2.0 * M_PI / 10.0;
@@ -42,6 +43,7 @@ void Train(const physics::Airframe& a,
       sp.a_W = Eigen::Vector3d(-r * w * w * std::cos(w * t), -r * w * w * std::sin(w * t), 0.0);
     } else {
       sp.p_W = Eigen::Vector3d(1, 1, 11);
+      sp.yaw_rad = yaw_rad;
     }
     if (k % every == 0) {
       const auto& s = q.state();
@@ -49,7 +51,10 @@ void Train(const physics::Airframe& a,
       c.Update(s.body, sp, v, every * dt);
     }
     q.StepPwm(c.output().pwm_us, Eigen::Vector3d::Zero(), none);
-    const double e = (q.state().body.p_W - sp.p_W).norm();
+    // Yaw error counts half a metre per radian.
+    const double e =
+        (q.state().body.p_W - sp.p_W).norm() +
+        0.5 * std::abs(std::remainder(YawOf(q.state().body.q_WB) - sp.yaw_rad, 2.0 * M_PI));
     if (!std::isfinite(e) || e > 20.0 || q.state().crashed) {
       out->iae_m_s += kPenalty;
       out->energy_wh += kPenalty;
@@ -109,8 +114,10 @@ TuningPoint EvaluateGains(const physics::Airframe& a,
   ControllerParams params;
   params.law = ControlLaw::kObs;
   params.obs = ObsGainVector::ToGains(x);
-  Train(a, params, rate_hz, false, &p);
-  Train(a, params, rate_hz, true, &p);
+  Train(a, params, rate_hz, false, 0.0, &p);
+  Train(a, params, rate_hz, true, 0.0, &p);
+  // Robustness: the same step with a 1 rad yaw change at half the rate.
+  Train(a, params, 0.5 * rate_hz, false, 1.0, &p);
   return p;
 }
 

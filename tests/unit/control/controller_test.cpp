@@ -162,3 +162,25 @@ TEST(ControllerTest, RefusesANonFiniteEstimate) {
 
 }  // namespace
 }  // namespace swarm::control
+
+namespace swarm::control {
+namespace {
+
+TEST(AttitudeErrorTest, TiltAndYawSeparately) {
+  const Eigen::Quaterniond id = Eigen::Quaterniond::Identity();
+  EXPECT_LT(AttitudeError(id, id).norm(), 1e-15);
+  // Pure yaw difference: only z, sin of half the angle.
+  const Eigen::Quaterniond yaw(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitZ()));
+  EXPECT_TRUE(AttitudeError(id, yaw).isApprox(Eigen::Vector3d(0, 0, std::sin(0.4)), 1e-12));
+  // A small tilt agrees with the plain quaternion error to first order.
+  const Eigen::Quaterniond tilt(Eigen::AngleAxisd(0.01, Eigen::Vector3d(1, 2, 0).normalized()));
+  EXPECT_LT((AttitudeError(id, tilt) - (id.conjugate() * tilt).vec()).norm(), 1e-6);
+  // With the yaw far off (a spinning vehicle), the tilt correction is the same as without.
+  const Eigen::Quaterniond spun(Eigen::AngleAxisd(3.0, Eigen::Vector3d::UnitZ()));
+  const Eigen::Vector3d e = AttitudeError(spun, tilt);
+  const Eigen::Vector3d tilt_only = AttitudeError(spun, spun * tilt);
+  EXPECT_NEAR(e.head<2>().norm(), tilt_only.head<2>().norm(), 1e-9);
+}
+
+}  // namespace
+}  // namespace swarm::control

@@ -38,10 +38,10 @@ struct LqrGains {
 /// Defaults: the knee of the NSGA-II front of `swarm_tune --airframe thesis --population 48
 /// --generations 60 --seed 42` (docs/control.md), rounded to three digits.
 struct ObsGains {
-  Eigen::Vector3d attitude_c1 = Eigen::Vector3d(29.6, 29.6, 3.47);  ///< 1/s
-  Eigen::Vector3d attitude_c2 = Eigen::Vector3d(11.6, 11.6, 17.7);  ///< 1/s
-  Eigen::Vector3d position_c1 = Eigen::Vector3d(2.71, 2.71, 1.65);  ///< 1/s
-  Eigen::Vector3d position_c2 = Eigen::Vector3d(1.66, 1.66, 2.02);  ///< 1/s
+  Eigen::Vector3d attitude_c1 = Eigen::Vector3d(26.8, 26.8, 11.6);  ///< 1/s
+  Eigen::Vector3d attitude_c2 = Eigen::Vector3d(15.2, 15.2, 3.38);  ///< 1/s
+  Eigen::Vector3d position_c1 = Eigen::Vector3d(1.65, 1.65, 1.56);  ///< 1/s
+  Eigen::Vector3d position_c2 = Eigen::Vector3d(1.87, 1.87, 1.82);  ///< 1/s
   double position_lambda_s2 = 1.0;                                  ///< weight of e1 in V_P, 1/s^2
 };
 
@@ -121,6 +121,10 @@ class FlightController {
   Eigen::Vector3d previous_w_d_ = Eigen::Vector3d::Zero();
   bool have_previous_ = false;
 };
+
+/// Attitude error as the vector part of a quaternion, body frame: the tilt (shortest rotation
+/// of z_B onto the desired z) plus the residual yaw about z_B.
+Eigen::Vector3d AttitudeError(const Eigen::Quaterniond& q_WB, const Eigen::Quaterniond& q_d);
 
 /// Setpoint of an emergency landing: hold (x, y) and descend at `descent_rate_m_s`.
 FlatOutput EmergencyLandingSetpoint(const Eigen::Vector2d& hold_W,

@@ -44,9 +44,10 @@ struct TuningResult {
   int evaluations = 0;
 };
 
-/// Objectives of one gain vector: IAE and energy over the training flights (a step of
-/// (1, 1, 1) m and one lap of the 1 m circle of thesis scenario 2a). Unstable gains get a
-/// large penalty rather than a NaN.
+/// Objectives of one gain vector: IAE and energy over three 10 s training flights: a step of
+/// (1, 1, 1) m, the 1 m circle of thesis scenario 2a, and the step with a 1 rad yaw change at
+/// half the control rate (robustness to slower control). Yaw error counts 0.5 m per rad.
+/// Unstable gains get a large penalty rather than a NaN.
 TuningPoint EvaluateGains(const physics::Airframe& airframe,
                           const std::vector<double>& x,
                           double control_rate_hz);

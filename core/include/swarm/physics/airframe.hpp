@@ -87,6 +87,7 @@ class Mixer {
   /// Rotor thrusts that produce a wrench, clamped to [0, max_thrust_n].
   Eigen::Vector4d Allocate(const Eigen::Vector4d& wrench, double max_thrust_n) const;
   const Eigen::Matrix4d& matrix() const { return A_; }
+  const Eigen::Matrix4d& inverse() const { return A_inv_; }
 
  private:
   Eigen::Matrix4d A_;

@@ -1,0 +1,30 @@
+// swarm_repro: reproductions of the thesis' chapters with the project's own models.
+//   build/bin/swarm_repro ch3 [--out DIR] [--thesis-gains]
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "repro.hpp"
+#include "swarm/app/process.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App cli{"reproductions of the thesis' simulation chapters"};
+  cli.require_subcommand(1);
+  std::string out = "runs/repro";
+  bool thesis_gains = false;
+  CLI::App* ch3 = cli.add_subcommand("ch3", "chapter 3: control and trajectories, 5 scenarios");
+  ch3->add_option("--out", out, "output directory (report and plots)");
+  ch3->add_flag("--thesis-gains", thesis_gains, "fly Tables 3.1/3.2 instead of our gains");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : swarm::app::kExitUsage;
+  }
+  std::string error;
+  if (!swarm::app::MakeDirs(out, &error)) {
+    std::cerr << error << "\n";
+    return swarm::app::kExitUsage;
+  }
+  if (ch3->parsed()) return swarm::repro::RunCh3(out, thesis_gains);
+  return swarm::app::kExitUsage;
+}

@@ -1,0 +1,12 @@
+// Reproductions of the thesis' simulation chapters.
+#pragma once
+
+#include <string>
+
+namespace swarm::repro {
+
+/// Chapter 3: five single-vehicle scenarios for LQR and OBS; writes ch3.md and SVG plots to
+/// out_dir. `thesis_gains` flies the thesis' Table 3.1/3.2 gains instead of ours.
+int RunCh3(const std::string& out_dir, bool thesis_gains);
+
+}  // namespace swarm::repro
