@@ -29,6 +29,13 @@ add_library(swarm::control_tuning ALIAS swarm_control_tuning)
 target_link_libraries(swarm_control_tuning PUBLIC swarm::control PRIVATE Pagmo::pagmo)
 swarm_warnings(swarm_control_tuning)
 
+add_library(swarm_planning STATIC src/planning/coverage.cpp src/planning/geometry.cpp
+                                  src/planning/partition.cpp src/planning/patterns.cpp
+                                  src/planning/rescue.cpp src/planning/sensor.cpp)
+add_library(swarm::planning ALIAS swarm_planning)
+target_link_libraries(swarm_planning PUBLIC swarm::physics Eigen3::Eigen)
+swarm_warnings(swarm_planning)
+
 add_library(swarm_coordination STATIC src/coordination/membership.cpp)
 add_library(swarm::coordination ALIAS swarm_coordination)
 target_link_libraries(swarm_coordination PUBLIC swarm::types)
@@ -47,7 +54,7 @@ target_link_libraries(swarm_comms PUBLIC swarm::types swarm::idl fastrtps fastcd
 swarm_warnings(swarm_comms)
 
 # --- Dependency rule: pure targets never reach Fast DDS, directly or through another target.
-set(SWARM_PURE_TARGETS swarm_types swarm_physics swarm_control swarm_control_tuning
+set(SWARM_PURE_TARGETS swarm_types swarm_physics swarm_control swarm_control_tuning swarm_planning
                        swarm_coordination swarm_mission)
 set(SWARM_PURE_TARGETS ${SWARM_PURE_TARGETS} PARENT_SCOPE)
 set(SWARM_FORBIDDEN_IN_PURE fastrtps fastcdr swarm_idl swarm::idl swarm_comms swarm::comms)

@@ -35,6 +35,14 @@ target_link_libraries(swarm_control_tests PRIVATE swarm::control swarm::control_
 swarm_warnings(swarm_control_tests)
 gtest_discover_tests(swarm_control_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
+# Planning: pure.
+add_executable(swarm_planning_tests
+  unit/planning/patterns_test.cpp
+  unit/planning/planning_test.cpp)
+target_link_libraries(swarm_planning_tests PRIVATE swarm::planning GTest::gtest_main)
+swarm_warnings(swarm_planning_tests)
+gtest_discover_tests(swarm_planning_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
+
 # The DDS edge: conversions, CDR round trips, QoS, two participants in one process.
 add_executable(swarm_comms_tests
   unit/convert_test.cpp

@@ -1,0 +1,85 @@
+// The shared coverage grid: which cells were swept and with what cumulative probability of
+// detection, and a probability-of-containment map updated by Bayes. Merging coverage from
+// several agents is a bitwise OR: any order, any duplicates, the same result.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "swarm/planning/geometry.hpp"
+
+namespace swarm::planning {
+
+class CoverageGrid {
+ public:
+  /// Cells of `cell_m` covering the area's bounding box from its south-west corner.
+  CoverageGrid(const Polygon& area, double cell_m);
+
+  int cols() const { return cols_; }
+  int rows() const { return rows_; }
+  double cell_m() const { return cell_m_; }
+  const Eigen::Vector2d& origin_W() const { return origin_; }
+  int CellCount() const { return cols_ * rows_; }
+  Eigen::Vector2d CellCenter(int index) const;
+  /// Index of the cell containing p, or -1 outside the grid.
+  int CellAt(const Eigen::Vector2d& p_W) const;
+  /// Cells whose centre lies in the area (the ones that count).
+  const std::vector<int>& AreaCells() const { return area_cells_; }
+
+  /// One look over a footprint with probability of detection `pod`: every cell whose centre is
+  /// inside is swept, and its cumulative POD becomes 1 - (1 - POD)(1 - pod).
+  void RecordLook(const Polygon& footprint_W, double pod);
+  bool Swept(int index) const { return (bits_[index / 8] >> (index % 8)) & 1u; }
+  double CumulativePod(int index) const { return pod_[index]; }
+  /// Fraction of the area's cells swept at least once.
+  double CoveredFraction() const;
+  /// Area cells not swept yet.
+  std::vector<int> UncoveredCells() const;
+
+  /// The swept bitset (LSB first, index = row * cols + col), as published on swarm/coverage.
+  const std::vector<std::uint8_t>& bits() const { return bits_; }
+  /// ORs another agent's bitset in; false (nothing changed) if its size does not match.
+  bool Merge(const std::vector<std::uint8_t>& other);
+
+ private:
+  Eigen::Vector2d origin_;
+  double cell_m_;
+  int cols_, rows_;
+  std::vector<std::uint8_t> bits_;
+  std::vector<double> pod_;
+  std::vector<int> area_cells_;
+  std::vector<bool> in_area_;
+};
+
+/// Probability of containment over the grid's cells for one target (it sums to 1 over the
+/// area), updated after looks by Bayes.
+class ProbabilityMap {
+ public:
+  /// Uniform over the area's cells.
+  explicit ProbabilityMap(const CoverageGrid& grid);
+  /// Circular normal around a datum (last known position) with standard deviation sigma.
+  ProbabilityMap(const CoverageGrid& grid, const Eigen::Vector2d& datum_W, double sigma_m);
+
+  double Poc(int index) const { return poc_[index]; }
+  double Total() const;
+  /// An unsuccessful look at cells with probability of detection pod (each):
+  /// POC_a' = POC_a (1 - POD_a) / (1 - sum_b POC_b POD_b), the others renormalised alike.
+  void UnsuccessfulLook(const std::vector<int>& cells, double pod);
+  /// Probability of success so far: 1 - the mass left, given the looks made.
+  double ProbabilityOfSuccess() const { return 1.0 - remaining_; }
+
+ private:
+  std::vector<double> poc_;
+  double remaining_ = 1.0;  // P(target not yet found), to report POS
+};
+
+/// POD of random search with coverage factor C: 1 - exp(-C).
+double RandomSearchPod(double coverage);
+/// POD of a parallel sweep under the inverse-cube law: erf(sqrt(pi) / 2 * C).
+double InverseCubePod(double coverage);
+/// 1 - prod (1 - POD_k).
+double CumulativePod(const std::vector<double>& pods);
+
+}  // namespace swarm::planning

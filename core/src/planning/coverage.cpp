@@ -1,0 +1,114 @@
+// Coverage grid and probability-of-containment map.
+#include "swarm/planning/coverage.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarm::planning {
+
+CoverageGrid::CoverageGrid(const Polygon& area, double cell_m) : cell_m_(cell_m) {
+  const auto [lo, hi] = Bounds(area);
+  origin_ = lo;
+  cols_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_m - 1e-9)));
+  rows_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / cell_m - 1e-9)));
+  bits_.assign((CellCount() + 7) / 8, 0);
+  pod_.assign(CellCount(), 0.0);
+  in_area_.assign(CellCount(), false);
+  for (int i = 0; i < CellCount(); ++i) {
+    if (Contains(area, CellCenter(i))) {
+      in_area_[i] = true;
+      area_cells_.push_back(i);
+    }
+  }
+}
+
+Eigen::Vector2d CoverageGrid::CellCenter(int i) const {
+  return origin_ + cell_m_ * Eigen::Vector2d(i % cols_ + 0.5, i / cols_ + 0.5);
+}
+
+int CoverageGrid::CellAt(const Eigen::Vector2d& p) const {
+  const int c = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_m_));
+  const int r = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_m_));
+  if (c < 0 || r < 0 || c >= cols_ || r >= rows_) return -1;
+  return r * cols_ + c;
+}
+
+void CoverageGrid::RecordLook(const Polygon& fp, double pod) {
+  const auto [lo, hi] = Bounds(fp);
+  const int c0 = std::max(0, static_cast<int>(std::floor((lo.x() - origin_.x()) / cell_m_)));
+  const int c1 =
+      std::min(cols_ - 1, static_cast<int>(std::floor((hi.x() - origin_.x()) / cell_m_)));
+  const int r0 = std::max(0, static_cast<int>(std::floor((lo.y() - origin_.y()) / cell_m_)));
+  const int r1 =
+      std::min(rows_ - 1, static_cast<int>(std::floor((hi.y() - origin_.y()) / cell_m_)));
+  for (int r = r0; r <= r1; ++r) {
+    for (int c = c0; c <= c1; ++c) {
+      const int i = r * cols_ + c;
+      if (!Contains(fp, CellCenter(i))) continue;
+      bits_[i / 8] |= static_cast<std::uint8_t>(1u << (i % 8));
+      pod_[i] = 1.0 - (1.0 - pod_[i]) * (1.0 - pod);
+    }
+  }
+}
+
+double CoverageGrid::CoveredFraction() const {
+  if (area_cells_.empty()) return 0.0;
+  size_t n = 0;
+  for (int i : area_cells_) n += Swept(i) ? 1 : 0;
+  return static_cast<double>(n) / static_cast<double>(area_cells_.size());
+}
+
+std::vector<int> CoverageGrid::UncoveredCells() const {
+  std::vector<int> out;
+  for (int i : area_cells_) {
+    if (!Swept(i)) out.push_back(i);
+  }
+  return out;
+}
+
+bool CoverageGrid::Merge(const std::vector<std::uint8_t>& other) {
+  if (other.size() != bits_.size()) return false;
+  for (size_t k = 0; k < bits_.size(); ++k) bits_[k] |= other[k];
+  return true;
+}
+
+ProbabilityMap::ProbabilityMap(const CoverageGrid& grid) : poc_(grid.CellCount(), 0.0) {
+  const double p = 1.0 / static_cast<double>(std::max<size_t>(1, grid.AreaCells().size()));
+  for (int i : grid.AreaCells()) poc_[i] = p;
+}
+
+ProbabilityMap::ProbabilityMap(const CoverageGrid& grid, const Eigen::Vector2d& datum, double sigma)
+    : poc_(grid.CellCount(), 0.0) {
+  double sum = 0.0;
+  for (int i : grid.AreaCells()) {
+    poc_[i] = std::exp(-(grid.CellCenter(i) - datum).squaredNorm() / (2.0 * sigma * sigma));
+    sum += poc_[i];
+  }
+  for (double& p : poc_) p /= sum;
+}
+
+double ProbabilityMap::Total() const {
+  double s = 0.0;
+  for (double p : poc_) s += p;
+  return s;
+}
+
+void ProbabilityMap::UnsuccessfulLook(const std::vector<int>& cells, double pod) {
+  double found = 0.0;  // sum_b POC_b POD_b
+  for (int i : cells) found += poc_[i] * pod;
+  const double den = 1.0 - found;
+  if (den <= 0.0) return;  // certain detection of a certain target: nothing left to update
+  for (int i : cells) poc_[i] *= (1.0 - pod);
+  for (double& p : poc_) p /= den;
+  remaining_ *= den;
+}
+
+double RandomSearchPod(double c) { return 1.0 - std::exp(-c); }
+double InverseCubePod(double c) { return std::erf(std::sqrt(M_PI) / 2.0 * c); }
+double CumulativePod(const std::vector<double>& pods) {
+  double miss = 1.0;
+  for (double p : pods) miss *= 1.0 - p;
+  return 1.0 - miss;
+}
+
+}  // namespace swarm::planning

@@ -1,0 +1,260 @@
+// Sensor model, coverage and probability maps, partitions, rescue collections.
+#include <cmath>
+#include <random>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "swarm/planning/coverage.hpp"
+#include "swarm/planning/partition.hpp"
+#include "swarm/planning/patterns.hpp"
+#include "swarm/planning/rescue.hpp"
+#include "swarm/planning/sensor.hpp"
+
+namespace swarm::planning {
+namespace {
+
+TEST(SensorTest, Table51RatesAndInterpolation) {
+  const DetectionRates at100 = RatesAtHeight(100);
+  EXPECT_DOUBLE_EQ(at100.alpha, 0.028369);
+  EXPECT_DOUBLE_EQ(at100.beta, 0.0);
+  EXPECT_FALSE(at100.clamped);
+  const DetectionRates at125 = RatesAtHeight(125);
+  EXPECT_NEAR(at125.alpha, 0.5 * (0.028369 + 0.026099), 1e-12);
+  EXPECT_NEAR(at125.beta, 0.5 * 0.046211, 1e-12);
+  const DetectionRates low = RatesAtHeight(20), high = RatesAtHeight(400);
+  EXPECT_TRUE(low.clamped);
+  EXPECT_TRUE(high.clamped);
+  EXPECT_DOUBLE_EQ(low.alpha, 0.243599);
+  EXPECT_DOUBLE_EQ(high.beta, 0.046745);
+  EXPECT_FALSE(RatesAtHeight(200).clamped);
+}
+
+TEST(SensorTest, NadirFootprintOnFlatGround) {
+  const CameraParams cam;
+  const Polygon fp =
+      Footprint(cam, {100, 200, 100}, Eigen::Quaterniond::Identity(), physics::Terrain());
+  const double side = cam.SweepWidth(100);
+  EXPECT_NEAR(side, 2 * 100 * std::tan(M_PI / 6), 1e-12);
+  EXPECT_NEAR(Area(fp), side * side, 1e-3);
+  EXPECT_TRUE(Contains(fp, {100, 200}));
+  // Over a hill the ground is nearer: a smaller footprint.
+  const physics::Terrain hill({{Eigen::Vector2d(100, 200), 50, 200, 200}});
+  EXPECT_LT(Area(Footprint(cam, {100, 200, 100}, Eigen::Quaterniond::Identity(), hill)),
+            0.5 * side * side);
+  // Rolled 20 degrees about +x (right side down): the camera looks left, to +y.
+  const Polygon tilted = Footprint(
+      cam, {100, 200, 100}, Eigen::Quaterniond(Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitX())),
+      physics::Terrain());
+  const auto [lo, hi] = Bounds(tilted);
+  EXPECT_GT(0.5 * (lo.y() + hi.y()), 200 + 10);
+}
+
+TEST(SensorTest, BayesClosedForms) {
+  for (double p : {0.01, 0.3, 0.5, 0.9}) {
+    for (double a : {0.0011, 0.028369, 0.243599}) {
+      for (double b : {0.0, 0.046211, 0.3}) {
+        EXPECT_NEAR(PosteriorAfterDetection(p, a, b), (1 - b) * p / ((1 - b) * p + a * (1 - p)),
+                    1e-12);
+        EXPECT_NEAR(PosteriorAfterNoDetection(p, a, b), b * p / (b * p + (1 - a) * (1 - p)), 1e-12);
+      }
+    }
+  }
+  // Confirmation: at 50 m (many false alarms) one detection of a 10 % prior leaves doubt and
+  // three make it likely; at 100 m one is already convincing.
+  const DetectionRates r = RatesAtHeight(50);
+  double p = PosteriorAfterDetection(0.1, r.alpha, r.beta);
+  EXPECT_LT(p, 0.4);
+  p = PosteriorAfterDetection(PosteriorAfterDetection(p, r.alpha, r.beta), r.alpha, r.beta);
+  EXPECT_GT(p, 0.85);
+  const DetectionRates r100 = RatesAtHeight(100);
+  EXPECT_GT(PosteriorAfterDetection(0.1, r100.alpha, r100.beta), 0.75);
+}
+
+TEST(SensorTest, DrawsMatchTheRates) {
+  const Polygon fp = Rectangle({0, 0}, {100, 100});
+  DetectionRates r;
+  r.alpha = 0.2;
+  r.beta = 0.1;
+  std::mt19937_64 rng(5);
+  int hits = 0, alarms = 0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    for (const auto& o : Look(fp, {{50, 50}, {500, 500}}, r, 1.0, &rng)) {
+      if (o.true_survivor) {
+        ++hits;
+        EXPECT_EQ(o.survivor_index, 0);  // the one outside is never seen
+      } else {
+        ++alarms;
+        EXPECT_TRUE(Contains(fp, o.p_W));
+      }
+    }
+  }
+  EXPECT_NEAR(hits / double(n), 0.9, 0.01);
+  EXPECT_NEAR(alarms / double(n), 0.2, 0.01);
+}
+
+TEST(CoverageTest, ClosedFormPods) {
+  EXPECT_NEAR(RandomSearchPod(1.0), 0.632, 5e-4);
+  EXPECT_NEAR(InverseCubePod(1.0), 0.790, 5e-4);
+  EXPECT_NEAR(InverseCubePod(2.0), 0.988, 5e-4);
+  EXPECT_NEAR(CumulativePod({0.5, 0.5, 0.2}), 1 - 0.5 * 0.5 * 0.8, 1e-12);
+}
+
+TEST(CoverageTest, LooksAccumulatePod) {
+  CoverageGrid g(Rectangle({0, 0}, {100, 100}), 10);
+  EXPECT_EQ(g.CellCount(), 100);
+  g.RecordLook(Rectangle({0, 0}, {50, 100}), 0.6);
+  EXPECT_NEAR(g.CoveredFraction(), 0.5, 1e-12);
+  g.RecordLook(Rectangle({0, 0}, {50, 100}), 0.5);
+  EXPECT_NEAR(g.CumulativePod(g.CellAt({5, 5})), 1 - 0.4 * 0.5, 1e-12);
+  EXPECT_EQ(g.CumulativePod(g.CellAt({95, 5})), 0.0);
+  EXPECT_EQ(g.UncoveredCells().size(), 50u);
+}
+
+TEST(CoverageTest, MergeIsOrderIndependentAndIdempotent) {
+  const Polygon area = Rectangle({0, 0}, {300, 300});
+  std::vector<CoverageGrid> agents(3, CoverageGrid(area, 5));
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0, 280);
+  for (auto& g : agents) {
+    for (int k = 0; k < 20; ++k) {
+      const Eigen::Vector2d c(u(rng), u(rng));
+      g.RecordLook(Rectangle(c, c + Eigen::Vector2d(20, 20)), 0.9);
+    }
+  }
+  std::vector<int> order = {0, 1, 2};
+  std::vector<std::uint8_t> first;
+  do {
+    CoverageGrid m(area, 5);
+    for (int i : order) ASSERT_TRUE(m.Merge(agents[i].bits()));
+    for (int i : order) ASSERT_TRUE(m.Merge(agents[i].bits()));  // duplicates change nothing
+    if (first.empty()) first = m.bits();
+    EXPECT_EQ(m.bits(), first);
+  } while (std::next_permutation(order.begin(), order.end()));
+  CoverageGrid other(Rectangle({0, 0}, {100, 100}), 5);
+  EXPECT_FALSE(other.Merge(first));  // another grid: refused
+}
+
+TEST(CoverageTest, ProbabilityMapBayes) {
+  CoverageGrid g(Rectangle({0, 0}, {100, 100}), 10);
+  ProbabilityMap m(g);
+  EXPECT_NEAR(m.Total(), 1.0, 1e-12);
+  std::vector<int> looked;
+  for (int i = 0; i < 30; ++i) looked.push_back(i);
+  const double pod = 0.8, before = m.Poc(0), other_before = m.Poc(50);
+  m.UnsuccessfulLook(looked, pod);
+  const double den = 1.0 - 0.3 * pod;
+  EXPECT_NEAR(m.Poc(0), before * (1 - pod) / den, 1e-12);
+  EXPECT_NEAR(m.Poc(50), other_before / den, 1e-12);
+  EXPECT_NEAR(m.Total(), 1.0, 1e-12);
+  EXPECT_NEAR(m.ProbabilityOfSuccess(), 0.3 * pod, 1e-12);
+  // A datum prior is peaked at the datum.
+  ProbabilityMap d(g, {55, 55}, 15);
+  EXPECT_GT(d.Poc(g.CellAt({55, 55})), d.Poc(g.CellAt({5, 5})));
+  EXPECT_NEAR(d.Total(), 1.0, 1e-12);
+}
+
+// Every area cell lies in exactly one strip.
+void ExpectExactPartition(const Polygon& area, const std::vector<Strip>& strips) {
+  CoverageGrid g(area, 5);
+  for (int i : g.AreaCells()) {
+    int n = 0;
+    for (const auto& s : strips) n += Contains(s.area_W, g.CellCenter(i)) ? 1 : 0;
+    // A centre on a shared edge counts for both: cells are 5 m, strips never split one here.
+    EXPECT_EQ(n, 1) << g.CellCenter(i).transpose();
+  }
+  double a = 0;
+  for (const auto& s : strips) a += Area(s.area_W);
+  EXPECT_NEAR(a, Area(area), 1e-6);
+}
+
+TEST(PartitionTest, EqualAndTransitAwareStrips) {
+  // A long area (legs of 500 m, transits up to 2 km): where transit matters.
+  const Polygon area = Rectangle({0, 0}, {2000, 500});
+  // All five start from a base at the south-west corner: far strips cost a long transit.
+  const std::vector<Eigen::Vector2d> starts(5, Eigen::Vector2d(0, 0));
+  const auto equal = EqualStrips(area, 5, 50, starts, 10);
+  const auto aware = TransitAwareStrips(area, starts, 50, 10);
+  ExpectExactPartition(area, equal);
+  ExpectExactPartition(area, aware);
+  double eq_max = 0, aw_max = 0, aw_min = 1e9;
+  for (const auto& s : equal) eq_max = std::max(eq_max, s.time_s);
+  for (const auto& s : aware) {
+    aw_max = std::max(aw_max, s.time_s);
+    aw_min = std::min(aw_min, s.time_s);
+  }
+  EXPECT_LT(aw_max, 0.95 * eq_max);             // the makespan improves
+  EXPECT_LT((aw_max - aw_min) / aw_max, 0.15);  // and everyone finishes near together
+  std::cout << "[ figure ] 5 agents from a corner: equal strips " << eq_max << " s, transit-aware "
+            << aw_max << " s\n";
+}
+
+TEST(PartitionTest, LowerBoundExamples) {
+  for (auto [n, t] :
+       std::vector<std::pair<int, double>>{{1, 1000}, {2, 500}, {5, 200}, {10, 100}}) {
+    EXPECT_NEAR(SearchTimeLowerBound(1e6, n, 100, 10, 0), t, 1e-9);
+  }
+  EXPECT_NEAR(SearchTimeLowerBound(1e6, 10, 100, 10, 1500), 150, 1e-9);
+}
+
+TEST(PartitionTest, RepartitionAssignsEveryCellOnceByHealth) {
+  const Polygon area = Rectangle({0, 0}, {500, 500});
+  CoverageGrid g(area, 10);
+  g.RecordLook(Rectangle({0, 0}, {200, 500}), 1.0);  // the left part is done
+  const std::vector<int> left = g.UncoveredCells();
+  const std::vector<Eigen::Vector2d> agents = {{250, 0}, {450, 0}, {300, 500}};
+  const std::vector<double> health = {1.0, 0.5, 0.0};  // the third is unfit
+  const auto parts = RepartitionCells(g, left, agents, health);
+  std::multiset<int> all;
+  for (const auto& p : parts) all.insert(p.begin(), p.end());
+  EXPECT_EQ(all.size(), left.size());
+  EXPECT_EQ(std::set<int>(all.begin(), all.end()).size(), left.size());  // never twice
+  EXPECT_TRUE(parts[2].empty());
+  EXPECT_NEAR(double(parts[0].size()) / double(left.size()), 2.0 / 3.0, 0.01);
+}
+
+TEST(RescueTest, CollectionsRespectTheRadiusAndTakeEveryone) {
+  const std::vector<Eigen::Vector2d> s = {{120, 180}, {170, 230}, {420, 860}, {470, 900},
+                                          {820, 780}, {610, 520}, {880, 150}, {920, 210},
+                                          {250, 560}, {660, 640}};
+  const auto cols = ClusterSurvivors(s, 100);
+  std::multiset<int> seen;
+  for (const auto& c : cols) {
+    EXPECT_LE(c.radius_m, 100 + 1e-9);
+    for (int m : c.members) {
+      seen.insert(m);
+      EXPECT_LE((s[m] - c.center_W).norm(), 100 + 1e-6);
+    }
+  }
+  EXPECT_EQ(seen.size(), s.size());
+  EXPECT_EQ(std::set<int>(seen.begin(), seen.end()).size(), s.size());
+  // Survivors 40-70 m apart share collections: far fewer collections than survivors.
+  EXPECT_LE(cols.size(), 7u);
+  std::cout << "[ figure ] case-study survivors: " << cols.size() << " collections\n";
+}
+
+TEST(RescueTest, SmallestEnclosingCircleKnownAnswers) {
+  const Collection a = SmallestEnclosingCircle({{0, 0}, {2, 0}, {1, 0.1}});
+  EXPECT_TRUE(a.center_W.isApprox(Eigen::Vector2d(1, 0), 1e-12));
+  EXPECT_NEAR(a.radius_m, 1.0, 1e-12);
+  const Collection b = SmallestEnclosingCircle({{0, 0}, {2, 0}, {1, std::sqrt(3.0)}});
+  EXPECT_NEAR(b.radius_m, 2.0 / std::sqrt(3.0), 1e-12);
+}
+
+TEST(RescueTest, AssignmentAndFlightLevel) {
+  std::vector<Collection> cols(2);
+  cols[0].center_W = {900, 900};
+  cols[0].members = {0, 1, 2};
+  cols[1].center_W = {100, 100};
+  cols[1].members = {3};
+  const auto who = AssignRescuers(cols, {{110, 90}, {880, 910}});
+  EXPECT_EQ(who[0], 1);
+  EXPECT_EQ(who[1], 0);
+  const physics::Terrain t({{Eigen::Vector2d(500, 500), 100, 120, 120}});
+  EXPECT_TRUE(FlightLevelClears(t, {0, 0}, {1000, 1000}, 120, 10));  // over the summit
+  EXPECT_FALSE(FlightLevelClears(t, {0, 0}, {1000, 1000}, 90, 10));
+}
+
+}  // namespace
+}  // namespace swarm::planning
