@@ -23,8 +23,8 @@ add_executable(swarm_tune tune/main.cpp)
 target_link_libraries(swarm_tune PRIVATE swarm::app swarm::control_tuning)
 swarm_warnings(swarm_tune)
 
-add_executable(swarm_repro repro/main.cpp repro/ch3.cpp)
-target_link_libraries(swarm_repro PRIVATE swarm::app swarm::control)
+add_executable(swarm_repro repro/main.cpp repro/ch3.cpp repro/ch5.cpp)
+target_link_libraries(swarm_repro PRIVATE swarm::app swarm::control swarm::planning)
 swarm_warnings(swarm_repro)
 
 if(SWARM_BUILD_BENCHMARKS)

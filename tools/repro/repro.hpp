@@ -9,4 +9,9 @@ namespace swarm::repro {
 /// out_dir. `thesis_gains` flies the thesis' Table 3.1/3.2 gains instead of ours.
 int RunCh3(const std::string& out_dir, bool thesis_gains);
 
+/// Chapter 5: one searcher flying each IAMSAR pattern over the flat, mountain and hybrid areas;
+/// writes ch5.md and a picture per search to out_dir.
+/// `ideal_battery` never drains: it measures the patterns' geometry and time alone.
+int RunCh5(const std::string& out_dir, const std::string& airframe, bool ideal_battery);
+
 }  // namespace swarm::repro

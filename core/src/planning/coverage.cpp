@@ -103,6 +103,19 @@ void ProbabilityMap::UnsuccessfulLook(const std::vector<int>& cells, double pod)
   remaining_ *= den;
 }
 
+void ProbabilityMap::Look(const std::vector<int>& cells, bool detected, double alpha, double beta) {
+  std::vector<bool> in(poc_.size(), false);
+  for (int i : cells) in[i] = true;
+  double z = 0.0;
+  for (size_t i = 0; i < poc_.size(); ++i) {
+    const double like = in[i] ? (detected ? 1.0 - beta : beta) : (detected ? alpha : 1.0 - alpha);
+    poc_[i] *= like;
+    z += poc_[i];
+  }
+  if (z <= 0.0) return;
+  for (double& p : poc_) p /= z;
+}
+
 double RandomSearchPod(double c) { return 1.0 - std::exp(-c); }
 double InverseCubePod(double c) { return std::erf(std::sqrt(M_PI) / 2.0 * c); }
 double CumulativePod(const std::vector<double>& pods) {

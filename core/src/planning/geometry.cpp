@@ -49,6 +49,18 @@ Polygon Rectangle(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
   return {{lo.x(), lo.y()}, {hi.x(), lo.y()}, {hi.x(), hi.y()}, {lo.x(), hi.y()}};
 }
 
+double DatumRadius(double ground_area_m2) { return 0.5 * std::sqrt(ground_area_m2); }
+
+Polygon DatumArea(const Eigen::Vector2d& lkp, double ground_area_m2, int sides) {
+  const double r = DatumRadius(ground_area_m2);
+  Polygon p;
+  for (int k = 0; k < sides; ++k) {
+    const double a = 2.0 * M_PI * k / sides;
+    p.push_back(lkp + r * Eigen::Vector2d(std::cos(a), std::sin(a)));
+  }
+  return p;
+}
+
 std::vector<Segment> ClipSegment(const Polygon& p,
                                  const Eigen::Vector2d& a,
                                  const Eigen::Vector2d& b) {

@@ -155,6 +155,38 @@ TEST(CoverageTest, ProbabilityMapBayes) {
   EXPECT_NEAR(d.Total(), 1.0, 1e-12);
 }
 
+TEST(CoverageTest, LooksWithFalseAlarmsAndMisses) {
+  CoverageGrid g(Rectangle({0, 0}, {100, 100}), 10);
+  ProbabilityMap m(g);
+  const std::vector<int> looked = {0, 1, 2, 3, 4};  // 5 % of the mass
+  const double a = 0.03, b = 0.05;
+  m.Look(looked, true, a, b);
+  // Closed form: looked cells (1 - b) p, others a p, normalised.
+  const double p = 0.01, z = 5 * (1 - b) * p + 95 * a * p;
+  EXPECT_NEAR(m.Poc(0), (1 - b) * p / z, 1e-12);
+  EXPECT_NEAR(m.Poc(50), a * p / z, 1e-12);
+  EXPECT_NEAR(m.Total(), 1.0, 1e-12);
+  ProbabilityMap n(g);
+  n.Look(looked, false, a, b);
+  const double z2 = 5 * b * p + 95 * (1 - a) * p;
+  EXPECT_NEAR(n.Poc(0), b * p / z2, 1e-12);
+  EXPECT_NEAR(n.Poc(50), (1 - a) * p / z2, 1e-12);
+  // With a = 0 and b = 1 - pod a miss is the unsuccessful look above.
+  ProbabilityMap u(g), v(g);
+  u.Look(looked, false, 0.0, 1.0 - 0.8);
+  v.UnsuccessfulLook(looked, 0.8);
+  EXPECT_NEAR(u.Poc(0), v.Poc(0), 1e-12);
+  EXPECT_NEAR(u.Poc(50), v.Poc(50), 1e-12);
+}
+
+TEST(GeometryTest, DatumCircle) {
+  EXPECT_DOUBLE_EQ(DatumRadius(1e6), 500.0);  // eq. 5.1
+  const Polygon d = DatumArea({100, 200}, 1e6);
+  EXPECT_NEAR(Area(d), M_PI * 500 * 500, 0.002 * M_PI * 500 * 500);  // 64-gon
+  EXPECT_TRUE(Contains(d, {100, 200}));
+  EXPECT_FALSE(Contains(d, {100, 710}));
+}
+
 // Every area cell lies in exactly one strip.
 void ExpectExactPartition(const Polygon& area, const std::vector<Strip>& strips) {
   CoverageGrid g(area, 5);

@@ -122,6 +122,7 @@ std::string SvgChart::Render(int W, int H) const {
       }
       o << "'/>";
     }
+    if (s.name.empty()) continue;  // unnamed series stay out of the legend
     o << "\n<rect x='" << L + pw + 12 << "' y='" << T + 8 + 18 * row << "' width='14' height='4' "
       << "fill='" << s.color << "'/><text x='" << L + pw + 32 << "' y='" << T + 14 + 18 * row
       << "'>" << Escape(s.name) << "</text>\n";

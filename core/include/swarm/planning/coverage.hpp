@@ -67,6 +67,10 @@ class ProbabilityMap {
   /// An unsuccessful look at cells with probability of detection pod (each):
   /// POC_a' = POC_a (1 - POD_a) / (1 - sum_b POC_b POD_b), the others renormalised alike.
   void UnsuccessfulLook(const std::vector<int>& cells, double pod);
+  /// A look over `cells` with false alarm rate alpha and missed detection rate beta, with or
+  /// without a detection: POC_a' is proportional to POC_a times P(outcome | target in a), which
+  /// is (1 - beta) or beta inside the look and alpha or (1 - alpha) outside it.
+  void Look(const std::vector<int>& cells, bool detected, double alpha, double beta);
   /// Probability of success so far: 1 - the mass left, given the looks made.
   double ProbabilityOfSuccess() const { return 1.0 - remaining_; }
 

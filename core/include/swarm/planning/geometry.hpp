@@ -19,6 +19,12 @@ bool Contains(const Polygon& p, const Eigen::Vector2d& q);
 std::pair<Eigen::Vector2d, Eigen::Vector2d> Bounds(const Polygon& p);
 Polygon Rectangle(const Eigen::Vector2d& min_W, const Eigen::Vector2d& max_W);
 
+/// Search datum (thesis eq. 5.1): radius R_a = sqrt(A_g) / 2 around the last known position for
+/// a ground sensing area A_g.
+double DatumRadius(double ground_area_m2);
+/// The datum circle as a polygon of `sides` vertices (counter-clockwise) around `lkp_W`.
+Polygon DatumArea(const Eigen::Vector2d& lkp_W, double ground_area_m2, int sides = 64);
+
 /// The parts of segment ab inside the polygon, in order from a to b.
 std::vector<Segment> ClipSegment(const Polygon& p,
                                  const Eigen::Vector2d& a,

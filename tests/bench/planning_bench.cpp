@@ -1,0 +1,48 @@
+// Cost of planning a search: partition of 1 km^2 among 10 agents with a parallel track each
+// and the coverage grid those tracks sweep.
+//   build/bin/swarm_bench_planning --benchmark_repetitions=5 --benchmark_report_aggregates_only
+#include <benchmark/benchmark.h>
+
+#include "swarm/planning/coverage.hpp"
+#include "swarm/planning/partition.hpp"
+#include "swarm/planning/patterns.hpp"
+#include "swarm/planning/rescue.hpp"
+
+namespace swarm::planning {
+namespace {
+
+void BM_PlanTenAgents(benchmark::State& state) {
+  const Polygon area = Rectangle({0, 0}, {1000, 1000});
+  const std::vector<Eigen::Vector2d> starts(10, Eigen::Vector2d(500, 0));
+  for (auto _ : state) {
+    const auto strips = TransitAwareStrips(area, starts, 100.0, 10.0);
+    std::vector<Path> paths;
+    for (const auto& s : strips) paths.push_back(ParallelTrack(s.area_W, 100.0, {500, 0}));
+    benchmark::DoNotOptimize(paths);
+  }
+  state.SetLabel("transit-aware strips + parallel tracks, 10 agents, 1 km^2, S = 100 m");
+}
+BENCHMARK(BM_PlanTenAgents)->Unit(benchmark::kMillisecond);
+
+void BM_CoverageOfATrack(benchmark::State& state) {
+  const Polygon area = Rectangle({0, 0}, {1000, 1000});
+  const Path p = ParallelTrack(area, 100.0, {0, 0});
+  for (auto _ : state) {
+    CoverageGrid g(area, 10.0);
+    for (size_t i = 1; i < p.size(); ++i) {
+      const double len = (p[i] - p[i - 1]).norm();
+      for (double s = 0.0; s <= len; s += 25.0) {
+        const Eigen::Vector2d c = p[i - 1] + (p[i] - p[i - 1]) * (s / len);
+        g.RecordLook(Rectangle(c - Eigen::Vector2d(50, 50), c + Eigen::Vector2d(50, 50)), 0.95);
+      }
+    }
+    benchmark::DoNotOptimize(g.CoveredFraction());
+  }
+  state.SetLabel("10 km of track, a look every 25 m, 10 m cells");
+}
+BENCHMARK(BM_CoverageOfATrack)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace swarm::planning
+
+BENCHMARK_MAIN();
