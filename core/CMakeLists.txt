@@ -44,7 +44,7 @@ swarm_warnings(swarm_coordination)
 add_library(swarm_mission STATIC src/mission/scenario.cpp src/mission/vehicle.cpp)
 add_library(swarm::mission ALIAS swarm_mission)
 target_link_libraries(swarm_mission PUBLIC swarm::types swarm::coordination swarm::physics
-                                    PRIVATE yaml-cpp)
+                                    swarm::planning PRIVATE yaml-cpp)
 swarm_warnings(swarm_mission)
 
 add_library(swarm_comms STATIC src/comms/convert.cpp src/comms/node.cpp src/comms/pubsub.cpp

@@ -12,6 +12,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "swarm/planning/geometry.hpp"
+
 namespace swarm::mission {
 namespace {
 
@@ -538,25 +540,7 @@ const std::vector<std::string>& KnownAirframes() {
 }
 
 bool PolygonContains(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
-  const size_t n = poly.size();
-  if (n < 3) return false;
-  bool inside = false;
-  for (size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Eigen::Vector2d& a = poly[i];
-    const Eigen::Vector2d& b = poly[j];
-    // On an edge counts as inside: an agent on the area's border is in the area.
-    const Eigen::Vector2d ab = b - a;
-    const Eigen::Vector2d ap = p - a;
-    const double cross = ab.x() * ap.y() - ab.y() * ap.x();
-    if (std::abs(cross) <= 1e-9 * std::max(1.0, ab.norm()) && ap.dot(p - b) <= 1e-12) {
-      return true;
-    }
-    if ((a.y() > p.y()) != (b.y() > p.y())) {
-      const double x_cross = a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
-      if (p.x() < x_cross) inside = !inside;
-    }
-  }
-  return inside;
+  return planning::Contains(poly, p);
 }
 
 const AgentSpec* Scenario::FindAgent(types::AgentId id) const {
@@ -576,15 +560,7 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> Scenario::AreaBounds() const {
   return {lo, hi};
 }
 
-double Scenario::AreaSize() const {
-  double twice = 0.0;
-  for (size_t i = 0; i < area_W.size(); ++i) {
-    const auto& a = area_W[i];
-    const auto& b = area_W[(i + 1) % area_W.size()];
-    twice += a.x() * b.y() - b.x() * a.y();
-  }
-  return std::abs(twice) / 2.0;
-}
+double Scenario::AreaSize() const { return planning::Area(area_W); }
 
 ScenarioError::ScenarioError(std::vector<std::string> problems)
     : std::runtime_error([&] {
