@@ -36,7 +36,9 @@ add_library(swarm::planning ALIAS swarm_planning)
 target_link_libraries(swarm_planning PUBLIC swarm::physics Eigen3::Eigen)
 swarm_warnings(swarm_planning)
 
-add_library(swarm_coordination STATIC src/coordination/membership.cpp)
+add_library(swarm_coordination STATIC src/coordination/election.cpp
+                                       src/coordination/election_swarm.cpp
+                                       src/coordination/membership.cpp)
 add_library(swarm::coordination ALIAS swarm_coordination)
 target_link_libraries(swarm_coordination PUBLIC swarm::types)
 swarm_warnings(swarm_coordination)

@@ -8,7 +8,8 @@ add_executable(swarm_unit_tests
   unit/scenario_test.cpp
   unit/membership_test.cpp
   unit/until_test.cpp
-  unit/vehicle_test.cpp)
+  unit/vehicle_test.cpp
+  unit/coordination/election_test.cpp)
 target_link_libraries(swarm_unit_tests PRIVATE swarm::mission swarm::coordination swarm_gs_lib
                                                GTest::gtest_main)
 target_compile_definitions(swarm_unit_tests PRIVATE ${SWARM_TEST_DEFS})

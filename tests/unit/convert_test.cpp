@@ -112,7 +112,7 @@ TEST(ConvertTest, ElectionRoundTripAndRejections) {
   types::ElectionMessage e{3, types::ElectionKind::kVote, 12, 5, true, 0.75, 33.5};
   EXPECT_EQ(RoundTrip<topics::Election>(e), e);
   msg::ElectionMessage m = ToIdl(e);
-  m.kind(static_cast<msg::ElectionKind>(3));
+  m.kind(static_cast<msg::ElectionKind>(5));
   EXPECT_EQ(Rejection<topics::Election>(m), "kind out of range");
   m = ToIdl(e);
   m.score(kNaN);

@@ -137,7 +137,7 @@ msg::ElectionMessage ToIdl(const types::ElectionMessage& in) {
 
 bool FromIdl(const msg::ElectionMessage& in, types::ElectionMessage* out, std::string* why) {
   if (in.sender_id() == types::kNoAgent) return Fail(why, "sender_id is 0");
-  if (!EnumInRange(in.kind(), msg::ELECTION_LEADER)) return Fail(why, "kind out of range");
+  if (!EnumInRange(in.kind(), msg::ELECTION_PRE_VOTE_REPLY)) return Fail(why, "kind out of range");
   if (in.candidate_id() == types::kNoAgent) return Fail(why, "candidate_id is 0");
   if (!InUnit(in.score())) return Fail(why, "score outside [0, 1]");
   if (!std::isfinite(in.mission_time_s())) return Fail(why, "mission_time_s is not finite");

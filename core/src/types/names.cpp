@@ -131,6 +131,10 @@ const char* ToString(ElectionKind kind) {
       return "vote";
     case ElectionKind::kLeader:
       return "leader";
+    case ElectionKind::kPreVote:
+      return "pre_vote";
+    case ElectionKind::kPreVoteReply:
+      return "pre_vote_reply";
   }
   return "?";
 }

@@ -75,7 +75,7 @@ struct AgentState {
   }
 };
 
-enum class ElectionKind : std::uint8_t { kRequestVote, kVote, kLeader };
+enum class ElectionKind : std::uint8_t { kRequestVote, kVote, kLeader, kPreVote, kPreVoteReply };
 
 struct ElectionMessage {
   AgentId sender_id = kNoAgent;
