@@ -36,11 +36,12 @@ add_library(swarm::planning ALIAS swarm_planning)
 target_link_libraries(swarm_planning PUBLIC swarm::physics Eigen3::Eigen)
 swarm_warnings(swarm_planning)
 
-add_library(swarm_coordination STATIC src/coordination/election.cpp
+add_library(swarm_coordination STATIC src/coordination/allocation.cpp
+                                       src/coordination/election.cpp
                                        src/coordination/election_swarm.cpp
                                        src/coordination/membership.cpp)
 add_library(swarm::coordination ALIAS swarm_coordination)
-target_link_libraries(swarm_coordination PUBLIC swarm::types)
+target_link_libraries(swarm_coordination PUBLIC swarm::types swarm::planning)
 swarm_warnings(swarm_coordination)
 
 add_library(swarm_mission STATIC src/mission/scenario.cpp src/mission/vehicle.cpp)

@@ -9,6 +9,7 @@ add_executable(swarm_unit_tests
   unit/membership_test.cpp
   unit/until_test.cpp
   unit/vehicle_test.cpp
+  unit/coordination/allocation_test.cpp
   unit/coordination/election_test.cpp)
 target_link_libraries(swarm_unit_tests PRIVATE swarm::mission swarm::coordination swarm_gs_lib
                                                GTest::gtest_main)

@@ -1,0 +1,46 @@
+// Task allocation and re-allocation (thesis alg. 6.1): the uncovered part of the search area
+// cut among the healthy searchers, by health, as a versioned allocation stamped with the term.
+// Deterministic in its inputs, so any agent holding the same merged coverage and roster
+// computes the same allocation: a leader dying mid-allocation loses nothing.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "swarm/planning/coverage.hpp"
+#include "swarm/types/messages.hpp"
+
+namespace swarm::coordination {
+
+struct SearcherStatus {
+  types::AgentId id = types::kNoAgent;
+  bool available = true;  ///< alive, searching, not returning or failed
+  double health = 1.0;    ///< weight of its share, 0..1
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
+};
+
+/// Allocates the uncovered cells of `grid` among the available searchers (ordered by id, so the
+/// result does not depend on the order given). Each share is a contiguous run of cells in the
+/// grid's column-by-column sweep order, sized by health; in W it is at most three rectangles
+/// (a partial column, whole columns, a partial column), so shares never overlap.
+types::Allocation ComputeAllocation(const planning::CoverageGrid& grid,
+                                    std::vector<SearcherStatus> searchers,
+                                    types::AgentId issuer,
+                                    std::uint32_t term,
+                                    std::uint32_t version,
+                                    types::SearchPattern pattern,
+                                    double mission_time_s);
+
+/// Agents whose assignment contains the cell's centre.
+std::vector<types::AgentId> OwnersOf(const types::Allocation& allocation,
+                                     const Eigen::Vector2d& p_W);
+
+/// True if every uncovered area cell of `grid` lies in exactly one assignment (the invariant
+/// the fault harness checks).
+bool PartitionsUncovered(const types::Allocation& allocation, const planning::CoverageGrid& grid);
+
+/// The newer of two allocations: higher term, then higher version.
+bool Newer(const types::Allocation& a, const types::Allocation& b);
+
+}  // namespace swarm::coordination
