@@ -17,6 +17,7 @@ target_link_libraries(swarm_physics PUBLIC Eigen3::Eigen)
 swarm_warnings(swarm_physics)
 
 add_library(swarm_control STATIC src/control/controller.cpp src/control/flatness.cpp
+                                 src/control/formation.cpp
                                  src/control/lqr.cpp src/control/obstacles.cpp
                                  src/control/path_optimizer.cpp src/control/trajectory.cpp)
 add_library(swarm::control ALIAS swarm_control)

@@ -31,7 +31,8 @@ add_executable(swarm_control_tests
   unit/control/lqr_flatness_test.cpp
   unit/control/controller_test.cpp
   unit/control/trajectory_test.cpp
-  unit/control/tuning_test.cpp)
+  unit/control/tuning_test.cpp
+  unit/control/formation_test.cpp)
 target_link_libraries(swarm_control_tests PRIVATE swarm::control swarm::control_tuning Ceres::ceres
                                                   GTest::gtest_main)
 swarm_warnings(swarm_control_tests)

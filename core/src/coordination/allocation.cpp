@@ -80,16 +80,17 @@ types::Allocation ComputeAllocation(const planning::CoverageGrid& grid,
     types::AreaAssignment a;
     a.agent_id = ids[k];
     a.pattern = pattern;
-    const auto [first, last] = std::minmax_element(
-        shares[k].begin(), shares[k].end(),
-        [&](int x, int y) { return OrderKey(grid, x) < OrderKey(grid, y); });
+    const auto [first, last] =
+        std::minmax_element(shares[k].begin(), shares[k].end(),
+                            [&](int x, int y) { return OrderKey(grid, x) < OrderKey(grid, y); });
     a.regions = Span(grid, *first, *last);
     out.assignments.push_back(std::move(a));
   }
   return out;
 }
 
-std::vector<types::AgentId> OwnersOf(const types::Allocation& allocation, const Eigen::Vector2d& p) {
+std::vector<types::AgentId> OwnersOf(const types::Allocation& allocation,
+                                     const Eigen::Vector2d& p) {
   std::vector<types::AgentId> out;
   for (const auto& a : allocation.assignments) {
     for (const auto& r : a.regions) {
