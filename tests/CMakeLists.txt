@@ -96,6 +96,7 @@ if(SWARM_BUILD_BENCHMARKS)
 endif()
 if(SWARM_BUILD_BENCHMARKS)
   add_executable(swarm_bench_planning bench/planning_bench.cpp)
-  target_link_libraries(swarm_bench_planning PRIVATE swarm::planning benchmark::benchmark)
+  target_link_libraries(swarm_bench_planning PRIVATE swarm::planning swarm::coordination
+                                                     benchmark::benchmark)
   swarm_warnings(swarm_bench_planning)
 endif()

@@ -3,6 +3,7 @@
 //   build/bin/swarm_bench_planning --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
+#include "swarm/coordination/allocation.hpp"
 #include "swarm/planning/coverage.hpp"
 #include "swarm/planning/partition.hpp"
 #include "swarm/planning/patterns.hpp"
@@ -41,6 +42,22 @@ void BM_CoverageOfATrack(benchmark::State& state) {
   state.SetLabel("10 km of track, a look every 25 m, 10 m cells");
 }
 BENCHMARK(BM_CoverageOfATrack)->Unit(benchmark::kMillisecond);
+
+// Re-allocation after a failure: half of 1 km^2 swept, the rest cut among 9 survivors.
+void BM_Reallocation(benchmark::State& state) {
+  CoverageGrid grid(Rectangle({0, 0}, {1000, 1000}), 10.0);
+  grid.RecordLook(Rectangle({0, 0}, {1000, 500}), 1.0);
+  std::vector<coordination::SearcherStatus> roster;
+  for (int i = 1; i <= 10; ++i) {
+    roster.push_back({static_cast<types::AgentId>(i), i != 2, 1.0 - 0.05 * i, {100.0 * i, 0}});
+  }
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(coordination::ComputeAllocation(
+        grid, roster, 1, 2, 7, types::SearchPattern::kParallelTrack, 300.0));
+  }
+  state.SetLabel("1 km^2, 10 m cells, 5000 uncovered, 9 searchers");
+}
+BENCHMARK(BM_Reallocation)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace swarm::planning
