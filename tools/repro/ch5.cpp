@@ -39,6 +39,7 @@ struct Result {
   int found = 0, false_alarms = 0;
   bool landed_early = false, crashed = false;
   std::vector<double> x, y;
+  std::vector<double> gap_x, gap_y;  // centres of cells never swept (every other cell)
   std::set<int> found_set;
 };
 
@@ -130,6 +131,11 @@ Result Fly(const Search& s, const physics::Airframe& a) {
   r.landed_early = landing_at >= 0.0;
   r.battery_pct = 100.0 * q.state().battery.Dic(a.battery);
   r.coverage_pct = 100.0 * grid.CoveredFraction();
+  for (int cell : grid.UncoveredCells()) {
+    if ((cell % grid.cols()) % 2 || (cell / grid.cols()) % 2) continue;
+    r.gap_x.push_back(grid.CellCenter(cell).x());
+    r.gap_y.push_back(grid.CellCenter(cell).y());
+  }
   r.found = static_cast<int>(r.found_set.size());
   return r;
 }
@@ -152,6 +158,7 @@ void Picture(const std::string& dir,
     // Each mountain's 1/e contour; one legend entry for all.
     chart.AddSeries(&p == &s.terrain.peaks().front() ? "mountain" : "", px, py, "#8c564b");
   }
+  if (!r.gap_x.empty()) chart.AddSeries("not covered", r.gap_x, r.gap_y, "#ffbb78", true);
   chart.AddSeries("track", r.x, r.y, "#1f77b4");
   std::vector<double> fx, fy, mx, my;
   for (size_t i = 0; i < s.survivors.size(); ++i) {

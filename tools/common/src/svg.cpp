@@ -110,8 +110,8 @@ std::string SvgChart::Render(int W, int H) const {
   for (const auto& s : series_) {
     if (s.points_only) {
       for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
-        o << "<circle cx='" << X(s.x[i]) << "' cy='" << Y(s.y[i]) << "' r='3' fill='" << s.color
-          << "'/>";
+        o << "<circle cx='" << X(s.x[i]) << "' cy='" << Y(s.y[i]) << "' r='" << point_radius_
+          << "' fill='" << s.color << "'/>";
       }
     } else {
       o << "<polyline fill='none' stroke-width='1.5' stroke='" << s.color << "' points='";

@@ -16,6 +16,8 @@ class SvgChart {
                  const std::vector<double>& y,
                  const std::string& color,
                  bool points_only = false);
+  /// Radius of scatter points in pixels (3 by default).
+  void SetPointRadius(double r) { point_radius_ = r; }
   /// Keeps the x and y scales equal (for tracks in metres).
   void SetEqualAxes(bool equal) { equal_ = equal; }
 
@@ -32,6 +34,7 @@ class SvgChart {
   std::string title_, x_label_, y_label_;
   std::vector<Series> series_;
   bool equal_ = false;
+  double point_radius_ = 3.0;
 };
 
 }  // namespace swarm::app
