@@ -1,5 +1,6 @@
 // swarm_repro: reproductions of the thesis' chapters with the project's own models.
 //   build/bin/swarm_repro ch3 [--out DIR] [--thesis-gains]
+//   build/bin/swarm_repro ch4 [--out DIR]
 //   build/bin/swarm_repro ch5 [--out DIR] [--airframe sar_1_5kg]
 #include <iostream>
 
@@ -16,6 +17,8 @@ int main(int argc, char** argv) {
   CLI::App* ch3 = cli.add_subcommand("ch3", "chapter 3: control and trajectories, 5 scenarios");
   ch3->add_option("--out", out, "output directory (report and plots)");
   ch3->add_flag("--thesis-gains", thesis_gains, "fly Tables 3.1/3.2 instead of our gains");
+  CLI::App* ch4 = cli.add_subcommand("ch4", "chapter 4: formation, gust, leader failure");
+  ch4->add_option("--out", out, "output directory (report and plots)");
   CLI::App* ch5 = cli.add_subcommand("ch5", "chapter 5: IAMSAR patterns with one searcher");
   ch5->add_option("--out", out, "output directory (report and pictures)");
   std::string airframe = "thesis";
@@ -34,6 +37,7 @@ int main(int argc, char** argv) {
     return swarm::app::kExitUsage;
   }
   if (ch3->parsed()) return swarm::repro::RunCh3(out, thesis_gains);
+  if (ch4->parsed()) return swarm::repro::RunCh4(out);
   if (ch5->parsed()) return swarm::repro::RunCh5(out, airframe, ideal_battery);
   return swarm::app::kExitUsage;
 }

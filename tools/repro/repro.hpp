@@ -9,6 +9,10 @@ namespace swarm::repro {
 /// out_dir. `thesis_gains` flies the thesis' Table 3.1/3.2 gains instead of ours.
 int RunCh3(const std::string& out_dir, bool thesis_gains);
 
+/// Chapter 4 (scenarios 1, 2, 4): a formation of four with the full physics, a gust, the
+/// leader's failure and election; writes ch4.md and plots to out_dir.
+int RunCh4(const std::string& out_dir);
+
 /// Chapter 5: one searcher flying each IAMSAR pattern over the flat, mountain and hybrid areas;
 /// writes ch5.md and a picture per search to out_dir.
 /// `ideal_battery` never drains: it measures the patterns' geometry and time alone.

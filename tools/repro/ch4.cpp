@@ -1,0 +1,269 @@
+// Thesis chapter 4 reproduced (scenarios 1, 2 and 4): four quadrotors with the full physics and
+// the OBS controller in a leader-follower diamond driven by the sliding-mode formation law;
+// a gust; the leader's failure, a new leader elected over a simulated network, and the switch
+// from diamond to triangle.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "repro.hpp"
+#include "swarm/app/svg.hpp"
+#include "swarm/control/controller.hpp"
+#include "swarm/control/formation.hpp"
+#include "swarm/control/trajectory.hpp"
+#include "swarm/coordination/election.hpp"
+#include "swarm/coordination/sim_network.hpp"
+#include "swarm/physics/quadrotor.hpp"
+#include "swarm/physics/wind.hpp"
+
+namespace swarm::repro {
+namespace {
+
+constexpr int kAgents = 4;
+
+struct Flight {
+  std::vector<double> t, err_max;
+  std::array<std::vector<double>, kAgents> x, y;
+  double converged_s = -1;  // errors below 0.1 m from then on
+  double min_separation_m = 1e9;
+  double recovered_s = -1;    // after the gust, or after the new topology was commanded
+  double gust_error_m = 0.0;  // largest formation error during the gust
+  types::AgentId new_leader = types::kNoAgent;
+  double elected_s = -1;
+};
+
+// The leader's path of scenario 1: (0, 0, 0) up to (0, 10, 10).
+std::unique_ptr<control::PolynomialTrajectory> LeaderPath() {
+  auto p = std::make_unique<control::PolynomialTrajectory>();
+  std::string error;
+  control::PolynomialTrajectory::MinimumSnap({{0, 0, 0.2}, {0, 10, 10}}, {1.5, 1.0}, 0.0, p.get(),
+                                             &error);
+  return p;
+}
+
+// scenario: 1 plain, 2 gust from 20 s to 25 s, 4 leader failure at 20 s.
+Flight Fly(int scenario) {
+  const physics::Airframe a = physics::ThesisAirframe();
+  std::vector<Eigen::Vector2d> offsets = {{0, 0}, {-2, -2}, {0, -4}, {2, -2}};
+  const std::vector<Eigen::Vector3d> starts = {{0, 0, 0}, {-3, 0, 0}, {-1, -1, 0}, {3, -4, 0}};
+  std::vector<std::unique_ptr<physics::Quadrotor>> q;
+  std::vector<std::unique_ptr<control::FlightController>> c;
+  for (int i = 0; i < kAgents; ++i) {
+    q.push_back(std::make_unique<physics::Quadrotor>(a, nullptr, physics::QuadrotorOptions{}));
+    q.back()->Reset(starts[i], 0.0);
+    c.push_back(std::make_unique<control::FlightController>(a, control::ControllerParams{}));
+  }
+  physics::WindParams wp;
+  if (scenario == 2) wp.gusts = {{20.0, 5.0, 1.0}};
+  physics::WindModel wind(wp, 3);
+  const auto path = LeaderPath();
+  control::SlidingModeParams smc;
+
+  // The election runs over a simulated network among the four agents, 100 ms heartbeats.
+  std::vector<types::AgentId> ids = {1, 2, 3, 4};
+  std::vector<std::unique_ptr<coordination::Election>> el;
+  for (auto id : ids) {
+    el.push_back(
+        std::make_unique<coordination::Election>(id, ids, coordination::ElectionParams{}, 11 + id));
+    el.back()->SetScore(id == 1 ? 1.0 : 0.9 - 0.1 * id);  // the thesis' leader is agent 1
+    el.back()->Start(0.0);
+  }
+  coordination::SimNetwork<types::ElectionMessage> net({}, 5);
+
+  Flight f;
+  const double dt = 1e-3, fail_at = 20.0;
+  int leader = 0;  // index of the agent flying the leader's path
+  bool failed = false;
+  std::vector<bool> alive(kAgents, true);
+  Eigen::Vector2d leader_hold = Eigen::Vector2d::Zero();
+  double topology_at = -1;
+  Eigen::Vector2d lead_shift = Eigen::Vector2d::Zero();
+  for (int k = 0; k < 45000; ++k) {
+    const double t = k * dt;
+    // Election messages.
+    std::vector<types::ElectionMessage> out;
+    for (const auto& [to, m] : net.Deliver(t)) {
+      out.clear();
+      el[to - 1]->OnMessage(m, t, &out);
+      for (const auto& o : out) net.Send(to, o, ids, t);
+    }
+    if (k % 10 == 0) {
+      for (int i = 0; i < kAgents; ++i) {
+        if (!alive[i]) continue;
+        out.clear();
+        el[i]->Tick(t, &out);
+        for (const auto& o : out) net.Send(ids[i], o, ids, t);
+      }
+    }
+    if (scenario == 4 && !failed && t >= fail_at) {
+      // The leader fails, announces it and makes an emergency landing (thesis alg. 4.2).
+      failed = true;
+      alive[leader] = false;
+      net.Crash(ids[leader]);
+      el[leader]->Leave();
+      for (int i = 0; i < kAgents; ++i) {
+        if (!alive[i]) continue;
+        out.clear();
+        el[i]->OnAnnouncedFailure(ids[leader], t, &out);
+        for (const auto& o : out) net.Send(ids[i], o, ids, t);
+      }
+      leader_hold = q[leader]->state().body.p_W.head<2>();
+    }
+    if (failed && f.new_leader == types::kNoAgent) {
+      // The survivors agree on a new leader: it takes over the path, the rest re-form.
+      types::AgentId agreed = el[1]->leader();
+      for (int i = 1; i < kAgents; ++i) {
+        if (alive[i] && el[i]->leader() != agreed) agreed = types::kNoAgent;
+      }
+      if (agreed != types::kNoAgent) {
+        f.new_leader = agreed;
+        f.elected_s = t - fail_at;
+        // The new leader carries on along the path from its own slot, not from where the
+        // failed leader is coming down.
+        lead_shift = offsets[agreed - 1];
+        leader = agreed - 1;
+        // Diamond to triangle (T(N-1)). The shape is in the leader's frame (x forward); the
+        // formation heads north (+y), so turn it by 90 degrees, and give the left slot to the
+        // follower further left so that nobody crosses.
+        auto tri = control::ShapeOffsets(control::ShapeFor(3), 3, 4.0);
+        for (auto& o : tri) o = Eigen::Vector2d(-o.y(), o.x());
+        std::vector<int> rest;
+        for (int i = 0; i < kAgents; ++i) {
+          if (alive[i] && i != leader) rest.push_back(i);
+        }
+        std::sort(rest.begin(), rest.end(), [&](int u, int v) {
+          return q[u]->state().body.p_W.x() < q[v]->state().body.p_W.x();
+        });
+        if (tri[1].x() > tri[2].x()) std::swap(tri[1], tri[2]);
+        offsets[rest[0]] = tri[1];
+        offsets[rest[1]] = tri[2];
+        topology_at = t;
+      }
+    }
+    // The leader's reference: the path, or a hover where it was once the path has ended.
+    control::FlatOutput lead = path->Evaluate(std::min(t, path->duration_s()));
+    lead.p_W.head<2>() += lead_shift;
+    const auto& ls = q[leader]->state();
+    double err_max = 0.0;
+    for (int i = 0; i < kAgents; ++i) {
+      const auto& s = q[i]->state();
+      control::FlatOutput sp;
+      if (!alive[i]) {
+        sp = control::EmergencyLandingSetpoint(leader_hold, s.body, 0.7, 0.0);
+      } else if (i == leader) {
+        sp = lead;
+      } else {
+        // Followers: the sliding-mode law toward their slot around the leader (eq. 4.14).
+        const Eigen::Vector2d acc = control::SlidingModeFormation(
+            ls.body.p_W.head<2>(), ls.body.v_W.head<2>(), lead.a_W.head<2>(), 0.0, offsets[i],
+            s.body.p_W.head<2>(), s.body.v_W.head<2>(), smc);
+        sp.p_W << ls.body.p_W.head<2>() + offsets[i], lead.p_W.z();
+        sp.v_W << ls.body.v_W.head<2>(), lead.v_W.z();
+        sp.a_W << acc, lead.a_W.z();
+        err_max = std::max(err_max, (sp.p_W.head<2>() - s.body.p_W.head<2>()).norm());
+      }
+      if (k % 5 == 0) {
+        c[i]->Update(s.body, sp, physics::PackVoltage(a.battery, s.battery, s.battery.current_a),
+                     5 * dt);
+      }
+      const Eigen::Vector3d w = wind.Step(t, dt, std::max(0.0, s.body.p_W.z()), s.body.v_W);
+      q[i]->StepPwm(c[i]->output().pwm_us, w, {});
+    }
+    // Separation in 3-D among everyone airborne, the landing leader included.
+    for (int i = 0; i < kAgents; ++i) {
+      for (int j = i + 1; j < kAgents; ++j) {
+        const auto& pi = q[i]->state().body.p_W;
+        const auto& pj = q[j]->state().body.p_W;
+        if (t > 3.0 && pi.z() > 0.5 && pj.z() > 0.5) {
+          f.min_separation_m = std::min(f.min_separation_m, (pi - pj).norm());
+        }
+      }
+    }
+    if (t >= 20.0 && t < 25.0) f.gust_error_m = std::max(f.gust_error_m, err_max);
+    if (err_max > 0.1)
+      f.converged_s = -1;
+    else if (f.converged_s < 0)
+      f.converged_s = t;
+    if (scenario == 2 && t > 25.0 && f.recovered_s < 0 && err_max < 0.1) f.recovered_s = t - 25.0;
+    if (scenario == 4 && topology_at >= 0 && f.recovered_s < 0 && err_max < 0.1) {
+      f.recovered_s = t - topology_at;
+    }
+    if (k % 50 == 0) {
+      f.t.push_back(t);
+      f.err_max.push_back(err_max);
+      for (int i = 0; i < kAgents; ++i) {
+        f.x[i].push_back(q[i]->state().body.p_W.x());
+        f.y[i].push_back(q[i]->state().body.p_W.y());
+      }
+    }
+  }
+  return f;
+}
+
+void Plot(const std::string& dir,
+          const std::string& stem,
+          const std::string& title,
+          const Flight& f) {
+  app::SvgChart err(title + ": largest formation error", "t (s)", "m");
+  err.AddSeries("max |e|", f.t, f.err_max, "#d62728");
+  err.Write(dir + "/" + stem + "_error.svg");
+  app::SvgChart top(title + ": tracks, top view", "x (m)", "y (m)");
+  const char* colors[kAgents] = {"#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd"};
+  for (int i = 0; i < kAgents; ++i) {
+    top.AddSeries("UAV " + std::to_string(i + 1), f.x[i], f.y[i], colors[i]);
+  }
+  top.SetEqualAxes(true);
+  top.Write(dir + "/" + stem + "_tracks.svg");
+}
+
+}  // namespace
+
+int RunCh4(const std::string& out_dir) {
+  std::ostringstream md;
+  md << "# Thesis chapter 4, reproduced (scenarios 1, 2, 4)\n\nFour quadrotors (airframe "
+        "`thesis`, full physics, OBS controller at 200 Hz), followers driven by the "
+        "sliding-mode formation law; converged = every follower's formation error below "
+        "0.1 m from then on.\n\n| scenario | ours | thesis |\n|---|---|---|\n";
+  const struct {
+    int id;
+    const char* title;
+    const char* thesis;
+  } runs[] = {{1, "Scenario 1: diamond, leader (0,0,0) to (0,10,10)", "errors converge in 13 s"},
+              {2, "Scenario 2: the same with a 1 m/s gust from 20 s to 25 s",
+               "errors back to zero 1 s after the gust"},
+              {4, "Scenario 4: the leader fails at 20 s",
+               "a follower becomes leader, diamond to "
+               "triangle in about 30 s"}};
+  for (const auto& r : runs) {
+    const Flight f = Fly(r.id);
+    Plot(out_dir, "ch4_s" + std::to_string(r.id), r.title, f);
+    char ours[256];
+    if (r.id == 1) {
+      std::snprintf(ours, sizeof(ours), "converged at %.1f s, min separation %.2f m", f.converged_s,
+                    f.min_separation_m);
+    } else if (r.id == 2) {
+      std::snprintf(ours, sizeof(ours),
+                    "largest error during the gust %.3f m, below 0.1 m %.1f s after it, min "
+                    "separation %.2f m",
+                    f.gust_error_m, f.recovered_s, f.min_separation_m);
+    } else {
+      std::snprintf(ours, sizeof(ours),
+                    "UAV %d elected %.0f ms after the failure; triangle formed %.1f s later; min "
+                    "separation %.2f m",
+                    f.new_leader, 1e3 * f.elected_s, f.recovered_s, f.min_separation_m);
+    }
+    std::printf("%-60s %s  (thesis: %s)\n", r.title, ours, r.thesis);
+    std::fflush(stdout);
+    md << "| " << r.title << " | " << ours << " | " << r.thesis << " |\n";
+  }
+  md << "\n![](ch4_s1_tracks.svg)\n![](ch4_s1_error.svg)\n![](ch4_s2_error.svg)\n"
+        "![](ch4_s4_tracks.svg)\n![](ch4_s4_error.svg)\n";
+  std::ofstream(out_dir + "/ch4.md") << md.str();
+  std::printf("wrote %s/ch4.md and its plots\n", out_dir.c_str());
+  return 0;
+}
+
+}  // namespace swarm::repro
