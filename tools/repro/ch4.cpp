@@ -203,6 +203,72 @@ Flight Fly(int scenario) {
   return f;
 }
 
+// Scenario 3: no leader. Four agents on a ring with one extra edge (a diagonal) agree by
+// consensus (eq. 4.7, follower form) on a 10 m square at 10 m wherever their average puts it.
+Flight FlyLeaderless() {
+  const physics::Airframe a = physics::ThesisAirframe();
+  // The thesis lists (10,-10,0) twice (sic); the fourth corner (10,10,0) is what the square
+  // needs, and two drones cannot start on one spot.
+  const std::vector<Eigen::Vector3d> starts = {
+      {10, -10, 0}, {-10, -10, 0}, {-10, 10, 0}, {10, 10, 0}};
+  const std::vector<Eigen::Vector2d> offsets = {{5, -5}, {-5, -5}, {-5, 5}, {5, 5}};
+  control::FormationGraph g;
+  g.adjacency = Eigen::MatrixXd::Zero(kAgents, kAgents);
+  for (int i = 0; i < kAgents; ++i) {
+    g.adjacency(i, (i + 1) % kAgents) = g.adjacency((i + 1) % kAgents, i) = 1.0;
+  }
+  g.adjacency(0, 2) = g.adjacency(2, 0) = 1.0;  // the extra edge
+  g.leaders = Eigen::VectorXd::Zero(kAgents);
+  std::vector<std::unique_ptr<physics::Quadrotor>> q;
+  std::vector<std::unique_ptr<control::FlightController>> c;
+  for (int i = 0; i < kAgents; ++i) {
+    q.push_back(std::make_unique<physics::Quadrotor>(a, nullptr, physics::QuadrotorOptions{}));
+    q.back()->Reset(starts[i], 0.0);
+    c.push_back(std::make_unique<control::FlightController>(a, control::ControllerParams{}));
+  }
+  Flight f;
+  const double dt = 1e-3;
+  for (int k = 0; k < 30000; ++k) {
+    const double t = k * dt;
+    std::vector<Eigen::Vector2d> x;
+    for (const auto& v : q) x.push_back(v->state().body.p_W.head<2>());
+    // The square the agents are converging on: centred at the mean of x_i - d_i.
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (int i = 0; i < kAgents; ++i) centre += (x[i] - offsets[i]) / kAgents;
+    double err_max = 0.0;
+    for (int i = 0; i < kAgents; ++i) {
+      const auto& st = q[i]->state();
+      control::FlatOutput sp;
+      const Eigen::Vector2d ref =
+          control::ConsensusReference(g, i, x, offsets, Eigen::Vector2d::Zero());
+      // Climb to 10 m over the first 5 s while converging in the plane.
+      sp.p_W << ref, std::min(10.0, 2.0 * t);
+      sp.v_W.z() = t < 5.0 ? 2.0 : 0.0;
+      if (k % 5 == 0) {
+        c[i]->Update(st.body, sp, physics::PackVoltage(a.battery, st.battery, st.battery.current_a),
+                     5 * dt);
+      }
+      q[i]->StepPwm(c[i]->output().pwm_us, Eigen::Vector3d::Zero(), {});
+      err_max = std::max(err_max, (x[i] - (centre + offsets[i])).norm());
+    }
+    if (t > 1.0) f.min_separation_m = std::min(f.min_separation_m, control::MinimumSeparation(x));
+    if (err_max > 0.1) {
+      f.converged_s = -1;
+    } else if (f.converged_s < 0) {
+      f.converged_s = t;
+    }
+    if (k % 50 == 0) {
+      f.t.push_back(t);
+      f.err_max.push_back(err_max);
+      for (int i = 0; i < kAgents; ++i) {
+        f.x[i].push_back(x[i].x());
+        f.y[i].push_back(x[i].y());
+      }
+    }
+  }
+  return f;
+}
+
 void Plot(const std::string& dir,
           const std::string& stem,
           const std::string& title,
@@ -223,7 +289,7 @@ void Plot(const std::string& dir,
 
 int RunCh4(const std::string& out_dir) {
   std::ostringstream md;
-  md << "# Thesis chapter 4, reproduced (scenarios 1, 2, 4)\n\nFour quadrotors (airframe "
+  md << "# Thesis chapter 4, reproduced (scenarios 1-4)\n\nFour quadrotors (airframe "
         "`thesis`, full physics, OBS controller at 200 Hz), followers driven by the "
         "sliding-mode formation law; converged = every follower's formation error below "
         "0.1 m from then on.\n\n| scenario | ours | thesis |\n|---|---|---|\n";
@@ -231,17 +297,19 @@ int RunCh4(const std::string& out_dir) {
     int id;
     const char* title;
     const char* thesis;
-  } runs[] = {{1, "Scenario 1: diamond, leader (0,0,0) to (0,10,10)", "errors converge in 13 s"},
-              {2, "Scenario 2: the same with a 1 m/s gust from 20 s to 25 s",
-               "errors back to zero 1 s after the gust"},
-              {4, "Scenario 4: the leader fails at 20 s",
-               "a follower becomes leader, diamond to "
-               "triangle in about 30 s"}};
+  } runs[] = {
+      {1, "Scenario 1: diamond, leader (0,0,0) to (0,10,10)", "errors converge in 13 s"},
+      {2, "Scenario 2: the same with a 1 m/s gust from 20 s to 25 s",
+       "errors back to zero 1 s after the gust"},
+      {3, "Scenario 3: leaderless square with an extra edge, 10 m apart", "errors converge in 6 s"},
+      {4, "Scenario 4: the leader fails at 20 s",
+       "a follower becomes leader, diamond to "
+       "triangle in about 30 s"}};
   for (const auto& r : runs) {
-    const Flight f = Fly(r.id);
+    const Flight f = r.id == 3 ? FlyLeaderless() : Fly(r.id);
     Plot(out_dir, "ch4_s" + std::to_string(r.id), r.title, f);
     char ours[256];
-    if (r.id == 1) {
+    if (r.id == 1 || r.id == 3) {
       std::snprintf(ours, sizeof(ours), "converged at %.1f s, min separation %.2f m", f.converged_s,
                     f.min_separation_m);
     } else if (r.id == 2) {
@@ -260,7 +328,8 @@ int RunCh4(const std::string& out_dir) {
     md << "| " << r.title << " | " << ours << " | " << r.thesis << " |\n";
   }
   md << "\n![](ch4_s1_tracks.svg)\n![](ch4_s1_error.svg)\n![](ch4_s2_error.svg)\n"
-        "![](ch4_s4_tracks.svg)\n![](ch4_s4_error.svg)\n";
+        "![](ch4_s3_tracks.svg)\n![](ch4_s3_error.svg)\n![](ch4_s4_tracks.svg)\n"
+        "![](ch4_s4_error.svg)\n";
   std::ofstream(out_dir + "/ch4.md") << md.str();
   std::printf("wrote %s/ch4.md and its plots\n", out_dir.c_str());
   return 0;
