@@ -13,6 +13,7 @@
 #include "swarm/app/svg.hpp"
 #include "swarm/control/controller.hpp"
 #include "swarm/control/formation.hpp"
+#include "swarm/control/path_optimizer.hpp"
 #include "swarm/control/trajectory.hpp"
 #include "swarm/coordination/election.hpp"
 #include "swarm/coordination/sim_network.hpp"
@@ -269,6 +270,66 @@ Flight FlyLeaderless() {
   return f;
 }
 
+// Scenario 5, obstacle case 1: a diamond heading south at 10 m, 10 m apart, meets a circular
+// obstacle (R = 10 m at (50, 50)). Each agent plans its own path to its slot at the goal
+// (Ceres, visibility-graph start): those left of the obstacle pass left, those right pass
+// right, so the diamond splits into two teams and re-forms past it (alg. 4.1, case 1).
+Flight FlyObstacleSplit(double* clearance_m, double* restored_s) {
+  const physics::Airframe a = physics::ThesisAirframe();
+  const std::vector<Eigen::Vector3d> starts = {
+      {50, 65, 10}, {60, 75, 10}, {50, 85, 10}, {40, 75, 10}};
+  const Eigen::Vector3d shift(0, -50, 0);  // the leader's goal is (50, 15)
+  const std::vector<control::Obstacle2D> obstacles = {control::Obstacle2D::Circle({50, 50}, 10)};
+  control::PathOptimizerParams pp;
+  pp.clearance_m = 2.0;
+  pp.limits = {3.0, 2.0};
+  std::vector<control::PolynomialTrajectory> plans(kAgents);
+  std::vector<std::unique_ptr<physics::Quadrotor>> q;
+  std::vector<std::unique_ptr<control::FlightController>> c;
+  for (int i = 0; i < kAgents; ++i) {
+    control::PathResult path;
+    std::string error;
+    control::PlanAroundObstacles(starts[i], starts[i] + shift, obstacles, pp, &plans[i], &path,
+                                 &error);
+    q.push_back(std::make_unique<physics::Quadrotor>(a, nullptr, physics::QuadrotorOptions{}));
+    q.back()->Reset(starts[i], 0.0);
+    q.back()->TrimHover();
+    c.push_back(std::make_unique<control::FlightController>(a, control::ControllerParams{}));
+  }
+  Flight f;
+  *clearance_m = 1e9;
+  *restored_s = -1;
+  const double dt = 1e-3;
+  for (int k = 0; k < 60000; ++k) {
+    const double t = k * dt;
+    double err_max = 0.0;
+    std::vector<Eigen::Vector2d> x;
+    for (int i = 0; i < kAgents; ++i) {
+      const auto& st = q[i]->state();
+      const control::FlatOutput sp = plans[i].Evaluate(t);
+      if (k % 5 == 0) {
+        c[i]->Update(st.body, sp, physics::PackVoltage(a.battery, st.battery, st.battery.current_a),
+                     5 * dt);
+      }
+      q[i]->StepPwm(c[i]->output().pwm_us, Eigen::Vector3d::Zero(), {});
+      x.push_back(q[i]->state().body.p_W.head<2>());
+      *clearance_m = std::min(*clearance_m, control::Clearance(obstacles, x.back()));
+      err_max = std::max(err_max, (q[i]->state().body.p_W - (starts[i] + shift)).norm());
+    }
+    f.min_separation_m = std::min(f.min_separation_m, control::MinimumSeparation(x));
+    if (*restored_s < 0 && err_max < 0.5) *restored_s = t;  // everyone in its slot past it
+    if (k % 50 == 0) {
+      f.t.push_back(t);
+      f.err_max.push_back(err_max);
+      for (int i = 0; i < kAgents; ++i) {
+        f.x[i].push_back(x[i].x());
+        f.y[i].push_back(x[i].y());
+      }
+    }
+  }
+  return f;
+}
+
 void Plot(const std::string& dir,
           const std::string& stem,
           const std::string& title,
@@ -289,7 +350,7 @@ void Plot(const std::string& dir,
 
 int RunCh4(const std::string& out_dir) {
   std::ostringstream md;
-  md << "# Thesis chapter 4, reproduced (scenarios 1-4)\n\nFour quadrotors (airframe "
+  md << "# Thesis chapter 4, reproduced (scenarios 1-4, 5 case 1)\n\nFour quadrotors (airframe "
         "`thesis`, full physics, OBS controller at 200 Hz), followers driven by the "
         "sliding-mode formation law; converged = every follower's formation error below "
         "0.1 m from then on.\n\n| scenario | ours | thesis |\n|---|---|---|\n";
@@ -327,7 +388,31 @@ int RunCh4(const std::string& out_dir) {
     std::fflush(stdout);
     md << "| " << r.title << " | " << ours << " | " << r.thesis << " |\n";
   }
-  md << "\n![](ch4_s1_tracks.svg)\n![](ch4_s1_error.svg)\n![](ch4_s2_error.svg)\n"
+  {
+    double clearance = 0, restored = 0;
+    const Flight f = FlyObstacleSplit(&clearance, &restored);
+    const char* title = "Scenario 5, case 1: diamond past a circular obstacle (R 10 m)";
+    Plot(out_dir, "ch4_s5", title, f);
+    char ours[256];
+    // Which side each agent passed on: its x where its track crosses the obstacle's centre line.
+    int left = 0, right = 0;
+    for (int i = 0; i < kAgents; ++i) {
+      for (size_t k = 1; k < f.y[i].size(); ++k) {
+        if ((f.y[i][k - 1] - 50.0) * (f.y[i][k] - 50.0) <= 0.0) {
+          (f.x[i][k] < 50.0 ? left : right)++;
+          break;
+        }
+      }
+    }
+    std::snprintf(ours, sizeof(ours),
+                  "split %d left and %d right, re-formed at the goal %.1f s after the start; "
+                  "closest to the obstacle %.2f m (2 m required), to each other %.2f m",
+                  left, right, restored, clearance, f.min_separation_m);
+    std::printf("%-60s %s  (thesis: split into two teams, then restore)\n", title, ours);
+    md << "| " << title << " | " << ours << " | split into two teams, then restore |\n";
+  }
+  md << "\n![](ch4_s5_tracks.svg)\n![](ch4_s1_tracks.svg)\n![](ch4_s1_error.svg)\n![](ch4_s2_error."
+        "svg)\n"
         "![](ch4_s3_tracks.svg)\n![](ch4_s3_error.svg)\n![](ch4_s4_tracks.svg)\n"
         "![](ch4_s4_error.svg)\n";
   std::ofstream(out_dir + "/ch4.md") << md.str();
