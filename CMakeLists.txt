@@ -23,6 +23,10 @@ set(SWARM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-st
 if(SWARM_SANITIZE)
   # GCC 12 reports false "maybe uninitialized" warnings inside libstdc++ under ASan.
   list(APPEND SWARM_WARNINGS -Wno-maybe-uninitialized)
+  # Under ASan, Eigen stops trusting malloc's 16-byte alignment and frees through its own
+  # aligned allocator, which breaks on Eigen objects made inside the (unsanitised) Ceres
+  # library. glibc's malloc is 16-byte aligned on x86-64, as Eigen assumes without ASan.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()

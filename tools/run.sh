@@ -60,6 +60,10 @@ case "$cmd" in
     deps
     build
     log "running the test suite"
+    # Sanitizer builds only: Fast DDS 2.9 itself deletes a 64-byte statistics object through a
+    # 56-byte base (StatisticsReaderImpl / RTPSReader), which ASan reports on every reader
+    # deletion; it is upstream, not ours. No effect on ordinary builds.
+    export ASAN_OPTIONS="${ASAN_OPTIONS:-new_delete_type_mismatch=0}"
     cd "$BUILD"
     ctest --output-on-failure -j"$(nproc)" "$@"
     ;;
