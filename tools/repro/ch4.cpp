@@ -34,6 +34,18 @@ struct Flight {
   double gust_error_m = 0.0;  // largest formation error during the gust
   types::AgentId new_leader = types::kNoAgent;
   double elected_s = -1;
+
+  // One sample of the plots (every 50 ms).
+  void Record(double time_s,
+              double error_m,
+              const std::vector<std::unique_ptr<physics::Quadrotor>>& q) {
+    t.push_back(time_s);
+    err_max.push_back(error_m);
+    for (int i = 0; i < kAgents; ++i) {
+      x[i].push_back(q[i]->state().body.p_W.x());
+      y[i].push_back(q[i]->state().body.p_W.y());
+    }
+  }
 };
 
 // The leader's path of scenario 1: (0, 0, 0) up to (0, 10, 10).
@@ -192,14 +204,7 @@ Flight Fly(int scenario) {
     if (scenario == 4 && topology_at >= 0 && f.recovered_s < 0 && err_max < 0.1) {
       f.recovered_s = t - topology_at;
     }
-    if (k % 50 == 0) {
-      f.t.push_back(t);
-      f.err_max.push_back(err_max);
-      for (int i = 0; i < kAgents; ++i) {
-        f.x[i].push_back(q[i]->state().body.p_W.x());
-        f.y[i].push_back(q[i]->state().body.p_W.y());
-      }
-    }
+    if (k % 50 == 0) f.Record(t, err_max, q);
   }
   return f;
 }
@@ -258,14 +263,7 @@ Flight FlyLeaderless() {
     } else if (f.converged_s < 0) {
       f.converged_s = t;
     }
-    if (k % 50 == 0) {
-      f.t.push_back(t);
-      f.err_max.push_back(err_max);
-      for (int i = 0; i < kAgents; ++i) {
-        f.x[i].push_back(x[i].x());
-        f.y[i].push_back(x[i].y());
-      }
-    }
+    if (k % 50 == 0) f.Record(t, err_max, q);
   }
   return f;
 }
@@ -318,14 +316,7 @@ Flight FlyObstacleSplit(double* clearance_m, double* restored_s) {
     }
     f.min_separation_m = std::min(f.min_separation_m, control::MinimumSeparation(x));
     if (*restored_s < 0 && err_max < 0.5) *restored_s = t;  // everyone in its slot past it
-    if (k % 50 == 0) {
-      f.t.push_back(t);
-      f.err_max.push_back(err_max);
-      for (int i = 0; i < kAgents; ++i) {
-        f.x[i].push_back(x[i].x());
-        f.y[i].push_back(x[i].y());
-      }
-    }
+    if (k % 50 == 0) f.Record(t, err_max, q);
   }
   return f;
 }
