@@ -33,7 +33,7 @@ int main() {
       "| airframe | mass kg | hover rotor speed rad/s | hover duty (full pack) | "
       "hover current A | hover power W | thrust/weight | motor time constant ms | "
       "hover to empty s |\n|---|---|---|---|---|---|---|---|---|\n");
-  for (const Airframe& a : {ThesisAirframe(), Sar15Airframe()}) {
+  for (const Airframe& a : AllAirframes()) {
     Quadrotor q(a, nullptr, QuadrotorOptions{});
     q.Reset(Eigen::Vector3d(0, 0, 5), 0.0);
     q.TrimHover();

@@ -12,6 +12,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "swarm/physics/airframe.hpp"
 #include "swarm/planning/geometry.hpp"
 
 namespace swarm::mission {
@@ -534,8 +535,11 @@ const char* ToString(Strategy strategy) {
 }
 
 const std::vector<std::string>& KnownAirframes() {
-  // Every name here resolves with physics::AirframeByName (ScenarioTest checks it).
-  static const std::vector<std::string> kNames = {"thesis", "sar_1_5kg"};
+  static const std::vector<std::string> kNames = [] {
+    std::vector<std::string> names;
+    for (const auto& a : physics::AllAirframes()) names.push_back(a.name);
+    return names;
+  }();
   return kNames;
 }
 

@@ -87,15 +87,19 @@ Airframe Sar15Airframe() {
   return a;
 }
 
+const std::vector<Airframe>& AllAirframes() {
+  static const std::vector<Airframe> kAll = {ThesisAirframe(), Sar15Airframe()};
+  return kAll;
+}
+
 bool AirframeByName(const std::string& name, Airframe* out) {
-  if (name == "thesis") {
-    *out = ThesisAirframe();
-  } else if (name == "sar_1_5kg") {
-    *out = Sar15Airframe();
-  } else {
-    return false;
+  for (const Airframe& a : AllAirframes()) {
+    if (a.name == name) {
+      *out = a;
+      return true;
+    }
   }
-  return true;
+  return false;
 }
 
 Mixer::Mixer(const Airframe& a) {

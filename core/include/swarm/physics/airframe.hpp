@@ -15,6 +15,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -73,6 +74,8 @@ Airframe ThesisAirframe();
 /// usual battery); they are a plausible airframe, not a specific product.
 Airframe Sar15Airframe();
 
+/// Every airframe, by the name scenarios use.
+const std::vector<Airframe>& AllAirframes();
 /// Looks an airframe up by the name scenarios use ("thesis", "sar_1_5kg").
 bool AirframeByName(const std::string& name, Airframe* out);
 
