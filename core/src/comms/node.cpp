@@ -2,11 +2,13 @@
 #include "swarm/comms/node.hpp"
 
 #include <cmath>
+#include <mutex>
 #include <sstream>
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <swarm/msg/swarmTypeObject.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
@@ -181,6 +183,12 @@ std::unique_ptr<Node> Node::Create(const NodeConfig& config, std::string* error)
       ConfigureLan(config, &q);
       break;
   }
+  // Every type object of the IDL goes into the process-wide factory before discovery starts.
+  // Fast DDS 2.9 builds a dynamic type for each remote endpoint it discovers, and crashes on a
+  // container whose element type it has not seen yet (eProsima/Fast-DDS#2184): a process that
+  // discovers a peer's allocation reader before creating its own would die there.
+  static std::once_flag types_registered;
+  std::call_once(types_registered, [] { ::registerswarmTypes(); });
   // StatusMask::none(): discovery callbacks still arrive, data callbacks stay with the readers
   // (a participant listener on all statuses swallows on_data_available).
   node->participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
