@@ -2,6 +2,11 @@
 #include "swarm/coordination/allocation.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <tuple>
 
 #include "swarm/planning/geometry.hpp"
 #include "swarm/planning/partition.hpp"
@@ -113,6 +118,166 @@ bool PartitionsUncovered(const types::Allocation& allocation, const planning::Co
 
 bool Newer(const types::Allocation& a, const types::Allocation& b) {
   return a.term != b.term ? a.term > b.term : a.version > b.version;
+}
+
+std::vector<types::AgentId> OwnerMap(const types::Allocation& allocation,
+                                     const planning::CoverageGrid& g) {
+  std::vector<types::AgentId> owner(static_cast<size_t>(g.CellCount()), types::kNoAgent);
+  const double s = g.cell_m();
+  const Eigen::Vector2d o = g.origin_W();
+  for (const auto& a : allocation.assignments) {
+    for (const auto& r : a.regions) {
+      if (r.vertices_W.size() < 3) continue;
+      const auto [lo, hi] = planning::Bounds(r.vertices_W);
+      const int c0 = std::max(0, static_cast<int>(std::floor((lo.x() - o.x()) / s)));
+      const int c1 = std::min(g.cols() - 1, static_cast<int>(std::floor((hi.x() - o.x()) / s)));
+      const int r0 = std::max(0, static_cast<int>(std::floor((lo.y() - o.y()) / s)));
+      const int r1 = std::min(g.rows() - 1, static_cast<int>(std::floor((hi.y() - o.y()) / s)));
+      for (int row = r0; row <= r1; ++row) {
+        for (int col = c0; col <= c1; ++col) {
+          const int cell = row * g.cols() + col;
+          auto& slot = owner[static_cast<size_t>(cell)];
+          if (slot == types::kNoAgent && planning::Contains(r.vertices_W, g.CellCenter(cell))) {
+            slot = a.agent_id;
+          }
+        }
+      }
+    }
+  }
+  return owner;
+}
+
+std::vector<types::Region> CellsToRegions(const planning::CoverageGrid& g, std::vector<int> cells) {
+  std::sort(cells.begin(), cells.end(), [&](int a, int b) {
+    const int ca = a % g.cols(), cb = b % g.cols();
+    return ca != cb ? ca < cb : a < b;
+  });
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  const double s = g.cell_m();
+  const Eigen::Vector2d o = g.origin_W();
+  std::vector<types::Region> out;
+  auto close = [&](int c0, int c1, int r0, int r1) {
+    types::Region reg;
+    reg.vertices_W = planning::Rectangle(o + s * Eigen::Vector2d(c0, r0),
+                                         o + s * Eigen::Vector2d(c1 + 1, r1 + 1));
+    out.push_back(std::move(reg));
+  };
+  // Open rectangles by row run (r0, r1) -> (first column, last column).
+  std::map<std::pair<int, int>, std::pair<int, int>> open;
+  size_t i = 0;
+  while (i < cells.size()) {
+    const int col = cells[i] % g.cols();
+    std::vector<std::pair<int, int>> runs;
+    while (i < cells.size() && cells[i] % g.cols() == col) {
+      const int r0 = cells[i] / g.cols();
+      int r1 = r0;
+      ++i;
+      while (i < cells.size() && cells[i] % g.cols() == col && cells[i] / g.cols() == r1 + 1) {
+        ++r1;
+        ++i;
+      }
+      runs.emplace_back(r0, r1);
+    }
+    // Rectangles that do not continue into this column are finished.
+    for (auto it = open.begin(); it != open.end();) {
+      const bool continues = it->second.second == col - 1 &&
+                             std::find(runs.begin(), runs.end(), it->first) != runs.end();
+      if (continues) {
+        ++it;
+      } else {
+        close(it->second.first, it->second.second, it->first.first, it->first.second);
+        it = open.erase(it);
+      }
+    }
+    for (const auto& run : runs) {
+      auto it = open.find(run);
+      if (it != open.end()) {
+        it->second.second = col;
+      } else {
+        open[run] = {col, col};
+      }
+    }
+  }
+  for (const auto& [run, span] : open) close(span.first, span.second, run.first, run.second);
+  return out;
+}
+
+std::vector<int> OrphanCells(const types::Allocation& allocation,
+                             const planning::CoverageGrid& grid,
+                             const std::vector<types::AgentId>& available) {
+  const std::set<types::AgentId> ok(available.begin(), available.end());
+  const auto owner = OwnerMap(allocation, grid);
+  std::vector<int> out;
+  for (int cell : grid.UncoveredCells()) {
+    if (!ok.count(owner[static_cast<size_t>(cell)])) out.push_back(cell);
+  }
+  return out;
+}
+
+types::Allocation Reallocate(const types::Allocation& current,
+                             const planning::CoverageGrid& grid,
+                             std::vector<SearcherStatus> searchers,
+                             double range_m,
+                             types::AgentId issuer,
+                             std::uint32_t term,
+                             std::uint32_t version,
+                             double mission_time_s) {
+  std::sort(searchers.begin(), searchers.end(),
+            [](const SearcherStatus& a, const SearcherStatus& b) { return a.id < b.id; });
+  std::vector<SearcherStatus> able;
+  for (const auto& s : searchers) {
+    if (s.available && s.health > 0.0) able.push_back(s);
+  }
+  types::Allocation out;
+  out.issuer_id = issuer;
+  out.term = term;
+  out.version = version;
+  out.mission_time_s = mission_time_s;
+  if (able.empty()) return out;
+  std::vector<types::AgentId> ids;
+  for (const auto& s : able) ids.push_back(s.id);
+  const std::vector<int> orphans = OrphanCells(current, grid, ids);
+
+  // Who takes part: the able searchers within range of an orphaned cell.
+  std::vector<size_t> takers;
+  for (size_t k = 0; k < able.size(); ++k) {
+    double nearest = orphans.empty() ? 0.0 : std::numeric_limits<double>::infinity();
+    for (int cell : orphans) {
+      nearest = std::min(nearest, (grid.CellCenter(cell) - able[k].p_W).norm());
+    }
+    if (range_m <= 0.0 || nearest <= range_m) takers.push_back(k);
+  }
+  if (takers.empty()) {
+    for (size_t k = 0; k < able.size(); ++k) takers.push_back(k);
+  }
+  std::vector<Eigen::Vector2d> where;
+  std::vector<double> weights;
+  for (size_t k : takers) {
+    where.push_back(able[k].p_W);
+    weights.push_back(able[k].health);
+  }
+  std::vector<std::vector<int>> shares(able.size());
+  if (!orphans.empty()) {
+    const auto cut = planning::RepartitionCells(grid, orphans, where, weights);
+    for (size_t j = 0; j < takers.size(); ++j) shares[takers[j]] = cut[j];
+  }
+  types::SearchPattern pattern = types::SearchPattern::kParallelTrack;
+  for (size_t k = 0; k < able.size(); ++k) {
+    types::AreaAssignment a;
+    a.agent_id = able[k].id;
+    a.pattern = pattern;
+    for (const auto& held : current.assignments) {
+      if (held.agent_id != a.agent_id) continue;
+      a.regions = held.regions;
+      if (held.pattern != types::SearchPattern::kNone) a.pattern = held.pattern;
+    }
+    for (auto& r : CellsToRegions(grid, shares[k])) a.regions.push_back(std::move(r));
+    if (a.regions.size() > kMaxRegionsPerAssignment) {
+      return ComputeAllocation(grid, searchers, issuer, term, version, pattern, mission_time_s);
+    }
+    if (!a.regions.empty()) out.assignments.push_back(std::move(a));
+  }
+  return out;
 }
 
 }  // namespace swarm::coordination

@@ -252,6 +252,10 @@ void Election::Tick(double now, std::vector<types::ElectionMessage>* out) {
     return;
   }
   if (now >= deadline_s_) {
+    if (!candidacy_) {  // votes, never campaigns
+      ResetTimeout(now);
+      return;
+    }
     StartPreVote(now, out);
     next_resend_s_ = now + 0.5 * params_.heartbeat_period_s;
     return;

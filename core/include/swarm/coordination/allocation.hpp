@@ -43,4 +43,36 @@ bool PartitionsUncovered(const types::Allocation& allocation, const planning::Co
 /// The newer of two allocations: higher term, then higher version.
 bool Newer(const types::Allocation& a, const types::Allocation& b);
 
+/// The owner of every grid cell (by its centre), kNoAgent where nobody holds it.
+std::vector<types::AgentId> OwnerMap(const types::Allocation& allocation,
+                                     const planning::CoverageGrid& grid);
+
+/// Grid cells as few cell-aligned rectangles: maximal runs of rows per column, merged across
+/// neighbouring columns with the same run. Each cell centre lies in exactly one rectangle.
+std::vector<types::Region> CellsToRegions(const planning::CoverageGrid& grid,
+                                          std::vector<int> cells);
+
+/// Uncovered area cells whose owner is not among `available` (nobody holds them, or their
+/// holder failed, was lost or went home).
+std::vector<int> OrphanCells(const types::Allocation& allocation,
+                             const planning::CoverageGrid& grid,
+                             const std::vector<types::AgentId>& available);
+
+/// Algorithm 6.1: the orphaned cells are shared among the available searchers in range (within
+/// `range_m` of an orphaned cell; every available one when `range_m` <= 0 or none is in range)
+/// by health; every available searcher keeps what it holds, the others' assignments are
+/// dropped. If a share would need more regions than the topic carries, the whole uncovered
+/// area is allocated afresh (ComputeAllocation). Either way PartitionsUncovered holds.
+types::Allocation Reallocate(const types::Allocation& current,
+                             const planning::CoverageGrid& grid,
+                             std::vector<SearcherStatus> searchers,
+                             double range_m,
+                             types::AgentId issuer,
+                             std::uint32_t term,
+                             std::uint32_t version,
+                             double mission_time_s);
+
+/// Regions one assignment may hold (the IDL bound).
+constexpr std::size_t kMaxRegionsPerAssignment = 16;
+
 }  // namespace swarm::coordination

@@ -74,6 +74,9 @@ class Election {
   /// This agent fails: it announces nothing itself here, but stops taking part.
   void Leave();
   void SetScore(double score) { score_ = score; }
+  /// Whether this agent may campaign (it always votes). Safety does not depend on it; liveness
+  /// needs a quorum of voters and at least one live agent with candidacy.
+  void SetCandidacy(bool candidacy) { candidacy_ = candidacy; }
   void Tick(double now_s, std::vector<types::ElectionMessage>* out);
 
   ElectionRole role() const { return role_; }
@@ -107,6 +110,7 @@ class Election {
   std::set<types::AgentId> votes_;
   std::set<types::AgentId> pre_votes_;
   double score_ = 1.0;
+  bool candidacy_ = true;
   double deadline_s_ = 0.0;       // election timeout
   double leader_heard_s_ = -1e9;  // last LEADER message of the current leader
   double leader_since_s_ = 0.0;
