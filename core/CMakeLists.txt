@@ -51,6 +51,14 @@ target_link_libraries(swarm_mission PUBLIC swarm::types swarm::coordination swar
                                     swarm::planning PRIVATE yaml-cpp)
 swarm_warnings(swarm_mission)
 
+add_library(swarm_brain STATIC src/brain/brain.cpp src/brain/guidance.cpp
+                               src/brain/mission_sim.cpp src/brain/runner.cpp
+                               src/brain/tracker.cpp)
+add_library(swarm::brain ALIAS swarm_brain)
+target_link_libraries(swarm_brain PUBLIC swarm::mission swarm::control swarm::coordination
+                                         swarm::planning swarm::physics swarm::types)
+swarm_warnings(swarm_brain)
+
 add_library(swarm_comms STATIC src/comms/convert.cpp src/comms/node.cpp src/comms/pubsub.cpp
                                src/comms/qos.cpp)
 add_library(swarm::comms ALIAS swarm_comms)
@@ -59,7 +67,7 @@ swarm_warnings(swarm_comms)
 
 # --- Dependency rule: pure targets never reach Fast DDS, directly or through another target.
 set(SWARM_PURE_TARGETS swarm_types swarm_physics swarm_control swarm_control_tuning swarm_planning
-                       swarm_coordination swarm_mission)
+                       swarm_coordination swarm_mission swarm_brain)
 set(SWARM_PURE_TARGETS ${SWARM_PURE_TARGETS} PARENT_SCOPE)
 set(SWARM_FORBIDDEN_IN_PURE fastrtps fastcdr swarm_idl swarm::idl swarm_comms swarm::comms)
 

@@ -31,3 +31,7 @@ swarm_warnings(swarm_repro)
 if(SWARM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+add_executable(swarm_sim sim/main.cpp)
+target_link_libraries(swarm_sim PRIVATE swarm::app swarm::brain)
+swarm_warnings(swarm_sim)

@@ -497,8 +497,9 @@ Scenario Parse(const YAML::Node& root, Checker& c) {
   c.Number(root, "coverage_cell_m", "", 0.5, 1000.0, &s.coverage_cell_m);
   c.Number(root, "max_duration_s", "", 1.0, 1e6, &s.max_duration_s);
   if (root["comms"].IsDefined() &&
-      c.Keys(root["comms"], "comms", {"state_rate_hz", "leader_relays"})) {
+      c.Keys(root["comms"], "comms", {"state_rate_hz", "leader_relays", "range_m"})) {
     c.Number(root["comms"], "state_rate_hz", "comms", 0.5, 200.0, &s.comms.state_rate_hz);
+    c.Number(root["comms"], "range_m", "comms", 0.0, 1e6, &s.comms.range_m);
     c.Bool(root["comms"], "leader_relays", "comms", &s.comms.leader_relays);
   }
   ReadWind(c, root, &s.wind);

@@ -1,6 +1,7 @@
 // A simulated agent airframe in its scenario's world.
 #include "swarm/mission/vehicle.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace swarm::mission {
@@ -34,13 +35,19 @@ int SimulatedVehicle::AdvanceTo(double t_s, int max_steps) {
   const physics::ActiveFaults none;
   int steps = 0;
   while (quad_.state().time_s + dt <= t_s + 1e-12 && steps < max_steps) {
-    const auto& s = quad_.state();
-    const double agl = s.body.p_W.z() - terrain_.Height(s.body.p_W.head<2>());
-    const Eigen::Vector3d wind = wind_.Step(s.time_s, dt, agl, s.body.v_W);
-    quad_.StepPwm({1000.0, 1000.0, 1000.0, 1000.0}, wind, none);
+    Step({1000.0, 1000.0, 1000.0, 1000.0}, none);
     ++steps;
   }
   return steps;
+}
+
+void SimulatedVehicle::Step(const std::array<double, physics::kRotors>& pwm_us,
+                            const physics::ActiveFaults& faults) {
+  const auto& s = quad_.state();
+  const double dt = quad_.options().dt_s;
+  const double agl = s.body.p_W.z() - terrain_.Height(s.body.p_W.head<2>());
+  const Eigen::Vector3d wind = wind_.Step(s.time_s, dt, std::max(0.0, agl), s.body.v_W);
+  quad_.StepPwm(pwm_us, wind, faults);
 }
 
 void SimulatedVehicle::FillState(types::AgentState* out) const {

@@ -61,6 +61,8 @@ struct AgentSpec {
 struct CommsSpec {
   double state_rate_hz = 10.0;
   bool leader_relays = false;  ///< only the leader talks to the ground station (thesis 6.5.2)
+  /// Radio range, for "in range" in re-allocation (thesis alg. 6.1); 0: unlimited.
+  double range_m = 0.0;
 };
 
 struct Scenario {

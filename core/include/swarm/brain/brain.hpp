@@ -1,0 +1,233 @@
+// One agent's brain: coordination, planning and guidance in one pure state machine. It is fed
+// with what the agent hears (states, votes, allocations, coverage, detections, rescue tasks),
+// what its camera sees and where its vehicle is, and the mission time; it returns the messages
+// to send and the flight controller's setpoint. No DDS, threads, clocks or files: the agent
+// process and the deterministic mission simulation drive the same code.
+//
+// Two time bases: flight and planning run on mission time t; the protocols (membership,
+// election, publication periods) on protocol time t / time_scale, which is wall time since the
+// epoch, so their timeouts mean the same network whatever the time scale.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "swarm/brain/guidance.hpp"
+#include "swarm/coordination/allocation.hpp"
+#include "swarm/coordination/election.hpp"
+#include "swarm/coordination/membership.hpp"
+#include "swarm/mission/scenario.hpp"
+#include "swarm/physics/terrain.hpp"
+#include "swarm/planning/coverage.hpp"
+#include "swarm/planning/sensor.hpp"
+
+namespace swarm::brain {
+
+struct BrainParams {
+  // Flight, mission time.
+  double cruise_speed_m_s = 10.0;
+  double climb_rate_m_s = 3.0;
+  double descent_rate_m_s = 2.0;
+  double touchdown_speed_m_s = 0.5;
+  double transit_clearance_m = 20.0;  ///< above the terrain on transits
+  /// Agents of one role fly their levels this far apart (by their rank in the scenario), so
+  /// crossing transits are separated vertically.
+  double layer_spacing_m = 5.0;
+  double sweep_overlap = 0.05;  ///< track spacing S = (1 - overlap) W
+  planning::CameraParams camera;
+  GuidanceParams guidance;
+  // Detection.
+  double detection_prior = 0.1;        ///< P(survivor) of a first sighting
+  double confirm_posterior = 0.95;     ///< a candidate is reported above this
+  double association_m = 15.0;         ///< sightings this close are one candidate
+  int min_sightings = 2;               ///< and it must have been seen this often
+  double min_look_agl_fraction = 0.5;  ///< no looks below this fraction of the search height
+  // Energy.
+  double low_battery_soc = 0.25;       ///< hand the task back and go home
+  double critical_battery_soc = 0.05;  ///< emergency landing where it is
+  // Rescue.
+  double collection_radius_m = 100.0;
+  double delivery_height_m = 20.0;  ///< above the terrain at the collection
+  double delivery_time_s = 10.0;    ///< hovering there
+  double rescue_clearance_m = 10.0;
+  int max_rescans = 5;  ///< re-sweeps of own cells missed by the first pass
+  // Protocols, protocol (wall) seconds.
+  double coverage_period_s = 0.2;
+  double republish_period_s = 1.0;
+  double leader_settle_s = 0.3;  ///< a new leader listens this long before re-allocating
+  /// Until then an agent never heard is not taken for dead (it may still be starting).
+  double startup_grace_s = 1.0;
+  coordination::MembershipParams membership;
+  coordination::ElectionParams election;
+};
+
+/// What the agent knows of its own vehicle.
+struct VehicleView {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+  double battery_soc = 1.0;
+  double health = 1.0;
+  bool landed = true;
+  bool crashed = false;
+};
+
+/// Messages the brain wants sent.
+struct Outbox {
+  std::vector<types::ElectionMessage> election;
+  std::vector<types::Allocation> allocation;
+  std::vector<types::CoverageState> coverage;
+  std::vector<types::Detection> detection;
+  std::vector<types::RescueTask> rescue;
+  std::vector<types::Event> event;
+  void Clear();
+  bool Empty() const;
+};
+
+/// The control decision of one step.
+struct Command {
+  control::FlatOutput setpoint;
+  bool motors_off = false;  ///< on the ground: ESCs at idle
+};
+
+class Brain {
+ public:
+  /// @throws std::invalid_argument if `self` is not in the scenario.
+  Brain(const mission::Scenario& scenario,
+        types::AgentId self,
+        std::uint32_t incarnation,
+        const BrainParams& params,
+        std::uint64_t seed);
+
+  // --- What the agent hears (t: mission time of reception).
+  void OnState(const types::AgentState& s, double t, Outbox* out);
+  void OnPeerLost(types::AgentId id, double t, Outbox* out);
+  void OnElection(const types::ElectionMessage& m, double t, Outbox* out);
+  void OnAllocation(const types::Allocation& a, double t, Outbox* out);
+  void OnCoverage(const types::CoverageState& c, double t);
+  void OnDetection(const types::Detection& d, double t);
+  void OnDetectionAck(const types::DetectionAck& a, double t);
+  void OnRescue(const types::RescueTask& r, double t, Outbox* out);
+
+  // --- What it sees: one camera look (searchers only).
+  void OnLook(const planning::Polygon& footprint_W,
+              const std::vector<planning::Observation>& seen,
+              const planning::DetectionRates& rates,
+              double t,
+              Outbox* out);
+
+  /// At control rate: the mode logic and the setpoint.
+  Command Control(const VehicleView& v, double t, double dt, Outbox* out);
+  /// At protocol rate: membership, election, allocation, rescue dispatch, publications.
+  void Tick(const VehicleView& v, double t, Outbox* out);
+
+  /// Mode, role, health, term, leader and allocation version for the state message.
+  void FillState(types::AgentState* s) const;
+
+  types::Mode mode() const;
+  bool looking() const;  ///< camera on: a searcher in the air
+  types::AgentId id() const { return self_; }
+  types::Role role() const { return spec_.role; }
+  const coordination::Election& election() const { return election_; }
+  const coordination::Membership& membership() const { return membership_; }
+  const types::Allocation& allocation() const { return allocation_; }
+  const planning::CoverageGrid& coverage() const { return grid_; }
+  const std::map<std::uint64_t, types::Detection>& detections() const { return detections_; }
+  const std::map<std::uint32_t, types::RescueTask>& rescue_tasks() const { return tasks_; }
+  bool search_complete() const { return search_complete_; }
+  double ProtocolTime(double t) const { return t / time_scale_; }
+  double search_height_m() const { return scenario_.search_height_m; }
+
+ private:
+  enum class Stage : std::uint8_t { kGround, kPath, kLoiter, kDeliver, kLand, kLanded, kEmergency };
+  enum class Purpose : std::uint8_t { kNone, kSearch, kRescue, kHome };
+  struct Candidate {
+    Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
+    double posterior = 0.0;
+    std::uint32_t looks = 0;
+    int sightings = 0;
+    bool reported = false;
+  };
+
+  void Emit(
+      Outbox* out, double t, types::Severity sev, const std::string& code, const std::string& text);
+  void HandleMemberEvents(const std::vector<coordination::MemberEvent>& events,
+                          double t,
+                          Outbox* out);
+  void Adopt(const types::Allocation& a, double t, Outbox* out);
+  const types::AreaAssignment* MyAssignment() const;
+  std::vector<int> MyUncoveredCells() const;
+  std::vector<Leg> SweepLegs(const planning::Polygon& cells_box, const Eigen::Vector3d& from);
+  bool PlanRegions(const std::vector<types::Region>& regions,
+                   const Eigen::Vector3d& from,
+                   bool append);
+  bool PlanSearch(const Eigen::Vector3d& from, double t, Outbox* out);
+  void PlanRescue(const types::RescueTask& task,
+                  const Eigen::Vector3d& from,
+                  double t,
+                  Outbox* out);
+  void GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why);
+  void OnPathDone(const VehicleView& v, double t, Outbox* out);
+  std::optional<types::RescueTask> NextTask() const;
+  void PublishTask(types::RescueTask task, types::RescueStatus status, double t, Outbox* out);
+  bool Available(types::AgentId id) const;
+  bool AliveMember(types::AgentId id) const;
+  void LeaderDuties(const VehicleView& v, double t, Outbox* out);
+  void MaybeReallocate(const VehicleView& v, double t, Outbox* out);
+  void MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out);
+  double RescueLevel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  void ConfirmCandidates(double t, Outbox* out);
+  types::Detection Relayed(types::Detection d) const;
+
+  mission::Scenario scenario_;
+  types::AgentId self_;
+  mission::AgentSpec spec_;
+  std::uint32_t incarnation_;
+  BrainParams params_;
+  double time_scale_;
+  double layer_m_ = 0.0;  // this agent's altitude layer above its role's levels
+  physics::Terrain terrain_;
+  planning::Polygon area_;
+  planning::CoverageGrid grid_;
+  coordination::Membership membership_;
+  coordination::Election election_;
+  std::map<types::AgentId, types::AgentState> peers_;
+
+  types::Allocation allocation_;
+  std::vector<types::AgentId> owner_;
+  std::vector<types::Region> planned_;  // regions whose sweep is in the plan
+  PathFollower follower_;
+  Stage stage_ = Stage::kGround;
+  Purpose purpose_ = Purpose::kNone;
+  bool flown_ = false;
+  bool low_battery_ = false;
+  bool going_home_ = false;
+  int rescans_ = 0;
+  bool search_complete_ = false;
+
+  std::vector<Candidate> candidates_;
+  std::map<std::uint64_t, types::Detection> detections_;
+  std::set<std::uint64_t> acked_;
+  std::uint32_t detection_counter_ = 0;
+
+  std::map<std::uint32_t, types::RescueTask> tasks_;
+  std::set<std::uint32_t> served_;
+  std::optional<std::uint32_t> current_task_;
+  double deliver_until_ = 0.0;
+  std::uint32_t task_counter_ = 0;
+
+  types::AgentId last_leader_ = types::kNoAgent;
+  double leader_since_p_ = 0.0;
+  std::optional<double> orphans_since_p_;
+  double next_coverage_p_ = 0.0;
+  double next_republish_p_ = 0.0;
+  std::uint32_t coverage_seq_ = 0;
+  bool coverage_dirty_ = true;
+  std::uint32_t event_seq_ = 0;
+};
+
+}  // namespace swarm::brain

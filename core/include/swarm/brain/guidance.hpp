@@ -1,0 +1,83 @@
+// Guidance: the flight plan as a 3-D polyline with a speed per leg, and a follower that moves a
+// reference point ("carrot") along it with bounded acceleration, slowing for corners and
+// waiting for a vehicle that lags. Its output is the flight controller's flat setpoint.
+// Pure and deterministic.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "swarm/control/flatness.hpp"
+#include "swarm/physics/terrain.hpp"
+#include "swarm/planning/geometry.hpp"
+#include "swarm/types/messages.hpp"
+
+namespace swarm::brain {
+
+/// One straight leg to `to_W` at up to `speed_m_s`; `mode` is what the agent reports while on it.
+struct Leg {
+  Eigen::Vector3d to_W = Eigen::Vector3d::Zero();
+  double speed_m_s = 1.0;
+  types::Mode mode = types::Mode::kTransit;
+};
+
+struct GuidanceParams {
+  double accel_m_s2 = 2.0;        ///< along-path acceleration and braking of the reference
+  double corner_speed_m_s = 0.5;  ///< through a turn sharper than 30 degrees
+  double max_lead_m = 6.0;        ///< the reference waits when this far ahead of the vehicle
+};
+
+class PathFollower {
+ public:
+  explicit PathFollower(const GuidanceParams& params = {}) : params_(params) {}
+
+  /// Starts a new plan from `from_W` (normally where the vehicle is) at rest.
+  void Set(const Eigen::Vector3d& from_W, std::vector<Leg> legs);
+  /// Appends legs to the plan being flown.
+  void Append(const std::vector<Leg>& legs);
+  /// Advances the reference by dt and returns the setpoint, yaw held at `yaw_rad`.
+  control::FlatOutput Step(const Eigen::Vector3d& vehicle_p_W, double dt, double yaw_rad);
+  /// A setpoint that holds the reference where it is.
+  control::FlatOutput Hold(double yaw_rad) const;
+
+  bool Done() const { return leg_ >= legs_.size(); }
+  /// The mode of the leg being flown (of the last leg once done).
+  types::Mode mode() const;
+  const Eigen::Vector3d& reference() const { return p_; }
+  /// Where the plan ends.
+  Eigen::Vector3d End() const { return legs_.empty() ? p_ : legs_.back().to_W; }
+  /// Length still to fly, m.
+  double Remaining() const;
+
+ private:
+  double ExitSpeed(size_t leg) const;
+
+  GuidanceParams params_;
+  std::vector<Leg> legs_;
+  size_t leg_ = 0;
+  Eigen::Vector3d p_ = Eigen::Vector3d::Zero();  // the reference
+  double speed_ = 0.0;
+  Eigen::Vector3d dir_ = Eigen::Vector3d::UnitX();
+};
+
+/// Legs from `from_W` to `to_W` avoiding the terrain: straight up (or down) to a level that
+/// clears the terrain under the straight line by `clearance_m`, across, then to `to_W`.
+std::vector<Leg> TransitLegs(const physics::Terrain& terrain,
+                             const Eigen::Vector3d& from_W,
+                             const Eigen::Vector3d& to_W,
+                             double clearance_m,
+                             double speed_m_s,
+                             double vertical_speed_m_s,
+                             types::Mode mode);
+
+/// Highest terrain over a polygon (sampled on a grid of `step_m`, corners included).
+double MaxTerrain(const physics::Terrain& terrain, const planning::Polygon& area, double step_m);
+
+/// Highest terrain under the segment a-b (sampled every `step_m`).
+double MaxTerrainAlong(const physics::Terrain& terrain,
+                       const Eigen::Vector2d& a,
+                       const Eigen::Vector2d& b,
+                       double step_m);
+
+}  // namespace swarm::brain

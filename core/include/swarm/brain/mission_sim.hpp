@@ -1,0 +1,88 @@
+// Deterministic mission simulation: every agent of a scenario (brain, controller, airframe)
+// and a ground station, stepped in lockstep over a simulated network with seeded latency,
+// loss, duplication, partitions and crashes. The same brains as the agent processes; only the
+// edge differs. One seed, one run: for tests, fault campaigns and exact reproductions.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <set>
+#include <variant>
+#include <vector>
+
+#include "swarm/brain/runner.hpp"
+#include "swarm/brain/tracker.hpp"
+#include "swarm/coordination/sim_network.hpp"
+
+namespace swarm::brain {
+
+struct MissionSimParams {
+  coordination::SimNetworkParams network;  ///< latencies in protocol (wall) seconds
+  double step_s = 0.005;                   ///< protocol seconds per lockstep step
+  RunnerParams runner;
+};
+
+using SimMessage = std::variant<types::AgentState,
+                                types::ElectionMessage,
+                                types::Allocation,
+                                types::CoverageState,
+                                types::Detection,
+                                types::DetectionAck,
+                                types::RescueTask>;
+
+class MissionSim {
+ public:
+  /// The ground station is node 0 of the network; agents are their scenario ids.
+  MissionSim(const mission::Scenario& scenario, const MissionSimParams& params, std::uint64_t seed);
+
+  /// One lockstep step: deliver due messages, advance every live agent, send what they say.
+  void Step();
+  /// Steps until the mission is complete or mission time reaches max_mission_s.
+  /// @returns true if the mission completed.
+  bool Run(double max_mission_s);
+
+  /// Kills an agent silently (SIGKILL): it stops, nobody is told.
+  void Crash(types::AgentId id);
+  void Partition(const std::map<types::AgentId, int>& group) { network_.Partition(group); }
+  void Heal() { network_.Heal(); }
+
+  double mission_time() const { return now_p_ * time_scale_; }
+  double protocol_time() const { return now_p_; }
+  const MissionTracker& tracker() const { return tracker_; }
+  const mission::Scenario& scenario() const { return scenario_; }
+  std::vector<types::AgentId> ids() const;
+  bool Alive(types::AgentId id) const { return !network_.Crashed(id); }
+  AgentRunner& agent(types::AgentId id) { return *agents_.at(id); }
+  const AgentRunner& agent(types::AgentId id) const { return *agents_.at(id); }
+
+  /// Every (term, leader) any agent ever took up: the safety check.
+  const std::map<std::uint32_t, std::set<types::AgentId>>& leaders_by_term() const {
+    return leaders_by_term_;
+  }
+  /// Smallest distance between two airborne agents seen so far, m.
+  double min_separation_m() const { return min_separation_m_; }
+  /// Allocations issued, in order (the partition invariant is checked on each).
+  const std::vector<types::Allocation>& allocations() const { return allocations_; }
+  /// Acknowledgements the ground station sent (one per detection id heard, resent on repeats).
+  std::uint64_t acks_sent() const { return acks_sent_; }
+
+ private:
+  void Send(types::AgentId from, const SimMessage& m);
+  void Deliver(types::AgentId to, const SimMessage& m);
+  void SendOutbox(types::AgentId from, Outbox* out);
+
+  mission::Scenario scenario_;
+  MissionSimParams params_;
+  double time_scale_;
+  std::map<types::AgentId, std::unique_ptr<AgentRunner>> agents_;
+  std::vector<types::AgentId> everyone_;  // agents and the ground station (0)
+  coordination::SimNetwork<SimMessage> network_;
+  MissionTracker tracker_;
+  std::map<std::uint32_t, std::set<types::AgentId>> leaders_by_term_;
+  std::vector<types::Allocation> allocations_;
+  double now_p_ = 0.0;
+  double min_separation_m_ = 1e9;
+  std::uint64_t acks_sent_ = 0;
+};
+
+}  // namespace swarm::brain

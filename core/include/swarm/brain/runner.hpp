@@ -1,0 +1,71 @@
+// One simulated agent: its brain, flight controller, camera and airframe in the scenario's
+// world, advanced together to a mission time. Physics runs at 1 kHz, control at 200 Hz and the
+// camera every look period (all mission time); the caller feeds the brain what the agent hears
+// and sends what it says. The agent process and the mission simulation both use it.
+#pragma once
+
+#include <climits>
+#include <cstdint>
+#include <memory>
+#include <random>
+
+#include "swarm/brain/brain.hpp"
+#include "swarm/control/controller.hpp"
+#include "swarm/mission/vehicle.hpp"
+
+namespace swarm::brain {
+
+struct RunnerParams {
+  double control_period_s = 0.005;  ///< mission s (200 Hz)
+  double look_period_s = 0.5;       ///< mission s between camera looks
+  double state_period_s = 0.1;      ///< protocol s between state messages
+  BrainParams brain;
+  physics::QuadrotorOptions quadrotor;
+  control::ControllerParams controller;
+};
+
+class AgentRunner {
+ public:
+  /// @throws std::invalid_argument for an agent or airframe the scenario does not have.
+  AgentRunner(const mission::Scenario& scenario,
+              types::AgentId id,
+              std::uint32_t incarnation,
+              const RunnerParams& params,
+              std::uint64_t seed);
+
+  /// Physics, control and camera up to mission time t (at most max_steps physics steps, so a
+  /// slow machine lags rather than stalls), then the brain's protocol tick.
+  /// @returns the physics steps taken.
+  int AdvanceTo(double t, Outbox* out, int max_steps = INT_MAX);
+
+  /// True when a state message is due at mission time t; MakeState then stamps it.
+  bool StateDue(double t) const;
+  types::AgentState MakeState(double t);
+
+  Brain& brain() { return brain_; }
+  const Brain& brain() const { return brain_; }
+  const mission::SimulatedVehicle& vehicle() const { return vehicle_; }
+  VehicleView View() const;
+  double time_s() const { return vehicle_.time_s(); }
+  /// Physics faults applied from now on (motor, battery, sensor); identity by default.
+  void SetFaults(const physics::ActiveFaults& faults) { faults_ = faults; }
+
+ private:
+  void Look(double t, Outbox* out);
+
+  RunnerParams params_;
+  double time_scale_;
+  mission::SimulatedVehicle vehicle_;
+  control::FlightController controller_;
+  Brain brain_;
+  std::vector<Eigen::Vector2d> survivors_W_;  // the simulated world's truth, for the camera
+  std::mt19937_64 rng_;
+  physics::ActiveFaults faults_;
+  Command command_;
+  double next_control_s_ = 0.0;
+  double next_look_s_ = 0.0;
+  double next_state_p_ = -1e9;
+  std::uint32_t state_seq_ = 0;
+};
+
+}  // namespace swarm::brain

@@ -1,0 +1,82 @@
+// The ground station's account of a mission, from what it hears: coverage, detections (each
+// counted once, by id), rescue tasks, agents' modes, leader and term; and when the mission is
+// complete. Pure: the ground station and the mission simulation feed it alike.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "swarm/mission/scenario.hpp"
+#include "swarm/planning/coverage.hpp"
+#include "swarm/types/messages.hpp"
+
+namespace swarm::brain {
+
+class MissionTracker {
+ public:
+  explicit MissionTracker(const mission::Scenario& scenario, double association_m = 15.0);
+
+  void OnState(const types::AgentState& s);
+  void OnCoverage(const types::CoverageState& c);
+  /// @returns true if the detection is new and counts (with leader_relays, only a relayed copy
+  /// counts, as the base hears only the leader); duplicates are counted and ignored.
+  bool OnDetection(const types::Detection& d);
+  void OnRescue(const types::RescueTask& r);
+  /// Agents known to be gone (lost or failed) no longer hold up the end of the mission.
+  void SetGone(types::AgentId id, bool gone);
+
+  double coverage() const { return grid_.CoveredFraction(); }
+  const planning::CoverageGrid& grid() const { return grid_; }
+  /// Mission time at which coverage reached 100 % (from the coverage message that completed it).
+  std::optional<double> search_complete_s() const { return search_complete_s_; }
+  const std::map<std::uint64_t, types::Detection>& detections() const { return detections_; }
+  std::uint64_t duplicate_detections() const { return duplicates_; }
+  std::uint64_t unrelayed_detections() const { return unrelayed_; }
+  /// Distinct survivors reported: detections closer than the association distance are one.
+  int SurvivorsReported() const;
+  /// Survivors of the scenario's truth within the association distance of a detection.
+  int TrueSurvivorsFound() const;
+  /// Detections that match no true survivor.
+  int FalseReports() const;
+  /// Mission time of the report that found the k-th true survivor, in order.
+  std::vector<double> FindTimes() const;
+  const std::map<std::uint32_t, types::RescueTask>& tasks() const { return tasks_; }
+  /// Distinct reported survivors in delivered tasks.
+  int SurvivorsRescued() const;
+  /// Survivors of the scenario's truth whose report is in a delivered task.
+  int TrueSurvivorsRescued() const;
+  const std::map<types::AgentId, types::AgentState>& agents() const { return agents_; }
+  types::AgentId leader() const { return leader_; }
+  std::uint32_t term() const { return term_; }
+  /// Agents heard, not gone, not failed.
+  int AgentsAlive() const;
+  /// Searched out, every reported survivor served, every agent on the ground (or gone).
+  bool MissionComplete() const;
+  /// When MissionComplete first held (mission time of the last sample that made it so).
+  std::optional<double> completed_s() const { return completed_s_; }
+  double last_time_s() const { return last_time_s_; }
+
+ private:
+  void Update(double t);
+  bool Rescued(std::uint64_t detection_id) const;
+
+  const mission::Scenario& scenario_;
+  double association_m_;
+  planning::CoverageGrid grid_;
+  std::optional<double> search_complete_s_;
+  std::map<std::uint64_t, types::Detection> detections_;
+  std::uint64_t duplicates_ = 0;
+  std::uint64_t unrelayed_ = 0;
+  std::map<std::uint32_t, types::RescueTask> tasks_;
+  std::map<types::AgentId, types::AgentState> agents_;
+  std::set<types::AgentId> gone_;
+  types::AgentId leader_ = types::kNoAgent;
+  std::uint32_t term_ = 0;
+  std::optional<double> completed_s_;
+  double last_time_s_ = 0.0;
+};
+
+}  // namespace swarm::brain

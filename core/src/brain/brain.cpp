@@ -1,0 +1,963 @@
+// The agent's brain.
+#include "swarm/brain/brain.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "swarm/planning/partition.hpp"
+#include "swarm/planning/patterns.hpp"
+#include "swarm/planning/rescue.hpp"
+
+namespace swarm::brain {
+namespace {
+
+using types::AgentId;
+using types::Mode;
+
+std::vector<AgentId> AllIds(const mission::Scenario& s) {
+  std::vector<AgentId> ids;
+  for (const auto& a : s.agents) ids.push_back(a.id);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+const mission::AgentSpec& SpecOf(const mission::Scenario& s, AgentId id) {
+  const auto* spec = s.FindAgent(id);
+  if (spec == nullptr)
+    throw std::invalid_argument("agent " + std::to_string(id) + " not in the scenario");
+  return *spec;
+}
+
+bool OnGround(Mode m) { return m == Mode::kIdle || m == Mode::kLanded; }
+
+bool Searching(Mode m) {
+  return m == Mode::kIdle || m == Mode::kTakeoff || m == Mode::kTransit || m == Mode::kSearch;
+}
+
+// The task's later word wins: a higher term, or the same term and a later time.
+bool TaskNewer(const types::RescueTask& a, const types::RescueTask& b) {
+  if (a.term != b.term) return a.term > b.term;
+  if (a.mission_time_s != b.mission_time_s) return a.mission_time_s > b.mission_time_s;
+  return static_cast<int>(a.status) > static_cast<int>(b.status);
+}
+
+bool Finished(types::RescueStatus s) {
+  return s == types::RescueStatus::kDelivered || s == types::RescueStatus::kAborted;
+}
+
+}  // namespace
+
+void Outbox::Clear() {
+  election.clear();
+  allocation.clear();
+  coverage.clear();
+  detection.clear();
+  rescue.clear();
+  event.clear();
+}
+
+bool Outbox::Empty() const {
+  return election.empty() && allocation.empty() && coverage.empty() && detection.empty() &&
+         rescue.empty() && event.empty();
+}
+
+// The first allocation (version 0) needs no leader: every agent computes it from the scenario.
+// Strips are transit-aware from the searchers' starts, so the agents finish together.
+types::Allocation InitialAllocation(const mission::Scenario& s,
+                                    const planning::CoverageGrid& grid,
+                                    double spacing_m,
+                                    double speed_m_s) {
+  types::Allocation a;
+  std::vector<const mission::AgentSpec*> searchers;
+  for (const auto& spec : s.agents) {
+    if (spec.role == types::Role::kSearch) searchers.push_back(&spec);
+  }
+  std::sort(searchers.begin(), searchers.end(),
+            [](const auto* x, const auto* y) { return x->id < y->id; });
+  if (searchers.empty()) return a;
+  const auto [lo, hi] = planning::Bounds(s.area_W);
+  const bool rectangle =
+      s.area_W.size() == 4 &&
+      std::abs(planning::Area(s.area_W) - (hi - lo).prod()) < 1e-6 * (hi - lo).prod();
+  if (!rectangle) {
+    std::vector<coordination::SearcherStatus> st;
+    for (const auto* sp : searchers) st.push_back({sp->id, true, 1.0, sp->start_W.head<2>()});
+    return coordination::ComputeAllocation(grid, st, types::kNoAgent, 0, 0,
+                                           types::SearchPattern::kParallelTrack, 0.0);
+  }
+  std::vector<Eigen::Vector2d> starts;
+  for (const auto* sp : searchers) starts.push_back(sp->start_W.head<2>());
+  const auto strips = planning::TransitAwareStrips(s.area_W, starts, spacing_m, speed_m_s);
+  for (size_t k = 0; k < searchers.size(); ++k) {
+    if (planning::Area(strips[k].area_W) < 1e-6) continue;
+    types::AreaAssignment as;
+    as.agent_id = searchers[k]->id;
+    as.pattern = types::SearchPattern::kParallelTrack;
+    types::Region r;
+    // A strip edge exactly through cell centres would give those cells two owners: nudge it.
+    for (Eigen::Vector2d v : strips[k].area_W) {
+      for (int axis = 0; axis < 2; ++axis) {
+        const double u = (v[axis] - grid.origin_W()[axis]) / grid.cell_m() - 0.5;
+        if (std::abs(u - std::round(u)) < 1e-9) v[axis] += 1e-6;
+      }
+      r.vertices_W.push_back(v);
+    }
+    as.regions.push_back(r);
+    a.assignments.push_back(as);
+  }
+  return a;
+}
+
+Brain::Brain(const mission::Scenario& scenario,
+             AgentId self,
+             std::uint32_t incarnation,
+             const BrainParams& params,
+             std::uint64_t seed)
+    : scenario_(scenario),
+      self_(self),
+      spec_(SpecOf(scenario, self)),
+      incarnation_(incarnation),
+      params_(params),
+      time_scale_(scenario.time_scale > 0.0 ? scenario.time_scale : 1.0),
+      terrain_(scenario.terrain),
+      area_(scenario.area_W),
+      grid_(scenario.area_W, scenario.coverage_cell_m),
+      membership_(params.membership),
+      election_(self, AllIds(scenario), params.election, seed),
+      follower_(params.guidance) {
+  int rank = 0;
+  for (const auto& a : scenario_.agents) {
+    if (a.id == self_) break;
+    if (a.role == spec_.role) ++rank;
+  }
+  layer_m_ = rank * params_.layer_spacing_m;
+  const double spacing =
+      (1.0 - params_.sweep_overlap) * params_.camera.SweepWidth(scenario_.search_height_m);
+  allocation_ = InitialAllocation(scenario_, grid_, spacing, params_.cruise_speed_m_s);
+  owner_ = coordination::OwnerMap(allocation_, grid_);
+  // The first election timeout already ranks: full battery and health, nearness to the
+  // centre of the searchers' starts.
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  int searchers = 0;
+  for (const auto& a : scenario_.agents) {
+    if (a.role != types::Role::kSearch) continue;
+    centre += a.start_W.head<2>();
+    ++searchers;
+  }
+  if (searchers > 0) centre /= searchers;
+  const auto [lo, hi] = planning::Bounds(area_);
+  election_.SetScore(coordination::PerformanceScore(
+      1.0, 1.0, (spec_.start_W.head<2>() - centre).norm(), 0.5 * (hi - lo).norm()));
+  election_.Start(0.0);
+  follower_.Set(spec_.start_W, {});
+}
+
+void Brain::Emit(
+    Outbox* out, double t, types::Severity sev, const std::string& code, const std::string& text) {
+  types::Event e;
+  e.source_id = self_;
+  e.seq = ++event_seq_;
+  e.mission_time_s = t;
+  e.severity = sev;
+  e.code = code;
+  e.text = text;
+  out->event.push_back(std::move(e));
+}
+
+// --- Hearing ---------------------------------------------------------------------------------
+
+void Brain::OnState(const types::AgentState& s, double t, Outbox* out) {
+  if (s.agent_id == self_ || scenario_.FindAgent(s.agent_id) == nullptr) return;
+  std::vector<coordination::MemberEvent> events;
+  if (membership_.OnHeard(s.agent_id, s.incarnation, s.seq, s.mode == Mode::kFailed,
+                          ProtocolTime(t), &events)) {
+    peers_[s.agent_id] = s;
+  }
+  HandleMemberEvents(events, t, out);
+}
+
+void Brain::OnPeerLost(AgentId id, double t, Outbox* out) {
+  std::vector<coordination::MemberEvent> events;
+  membership_.OnTransportLost(id, ProtocolTime(t), &events);
+  HandleMemberEvents(events, t, out);
+}
+
+void Brain::HandleMemberEvents(const std::vector<coordination::MemberEvent>& events,
+                               double t,
+                               Outbox* out) {
+  for (const auto& e : events) {
+    if (e.kind == coordination::MemberEvent::Kind::kFailed) {
+      election_.OnAnnouncedFailure(e.id, ProtocolTime(t), &out->election);
+    }
+    if (e.kind == coordination::MemberEvent::Kind::kLost ||
+        e.kind == coordination::MemberEvent::Kind::kFailed) {
+      Emit(out, t, types::Severity::kWarning,
+           "member_" + std::string(coordination::ToString(e.kind)),
+           "agent " + std::to_string(e.id) + " " + coordination::ToString(e.kind));
+    }
+  }
+}
+
+void Brain::OnElection(const types::ElectionMessage& m, double t, Outbox* out) {
+  election_.OnMessage(m, ProtocolTime(t), &out->election);
+}
+
+void Brain::OnAllocation(const types::Allocation& a, double t, Outbox* out) {
+  if (coordination::Newer(a, allocation_)) Adopt(a, t, out);
+}
+
+void Brain::OnCoverage(const types::CoverageState& c, double) {
+  if (c.cols != static_cast<std::uint32_t>(grid_.cols()) ||
+      c.rows != static_cast<std::uint32_t>(grid_.rows())) {
+    return;
+  }
+  const std::vector<std::uint8_t> before = grid_.bits();
+  if (grid_.Merge(c.swept_bits) && grid_.bits() != before) coverage_dirty_ = true;
+}
+
+void Brain::OnDetection(const types::Detection& d, double) {
+  auto& slot = detections_[d.detection_id];
+  if (slot.detection_id == 0) {
+    slot = d;
+    slot.relay_id = types::kNoAgent;
+  }
+}
+
+void Brain::OnDetectionAck(const types::DetectionAck& a, double) { acked_.insert(a.detection_id); }
+
+void Brain::OnRescue(const types::RescueTask& r, double t, Outbox* out) {
+  const auto it = tasks_.find(r.task_id);
+  if (it != tasks_.end() && !TaskNewer(r, it->second)) return;
+  if (it != tasks_.end() && Finished(it->second.status) && !Finished(r.status)) return;
+  tasks_[r.task_id] = r;
+  // A task of ours given to another rescuer: drop it (go home if it was the one being flown).
+  if (current_task_ && *current_task_ == r.task_id && r.rescuer_id != self_) {
+    current_task_.reset();
+    if (stage_ == Stage::kPath || stage_ == Stage::kDeliver) {
+      GoHome(follower_.reference(), t, out, "task " + std::to_string(r.task_id) + " reassigned");
+    }
+  }
+}
+
+// --- Allocation ------------------------------------------------------------------------------
+
+const types::AreaAssignment* Brain::MyAssignment() const {
+  for (const auto& a : allocation_.assignments) {
+    if (a.agent_id == self_) return &a;
+  }
+  return nullptr;
+}
+
+std::vector<int> Brain::MyUncoveredCells() const {
+  std::vector<int> out;
+  for (int c : grid_.UncoveredCells()) {
+    if (owner_[static_cast<size_t>(c)] == self_) out.push_back(c);
+  }
+  return out;
+}
+
+void Brain::Adopt(const types::Allocation& a, double t, Outbox* out) {
+  allocation_ = a;
+  owner_ = coordination::OwnerMap(allocation_, grid_);
+  const auto* mine = MyAssignment();
+  const std::vector<types::Region> regions = mine ? mine->regions : std::vector<types::Region>{};
+  Emit(out, t, types::Severity::kInfo, "allocation",
+       "adopted allocation v" + std::to_string(a.version) + " term " + std::to_string(a.term) +
+           " from agent " + std::to_string(a.issuer_id) + ": " + std::to_string(regions.size()) +
+           " region(s) here");
+  if (spec_.role != types::Role::kSearch || going_home_ || stage_ == Stage::kEmergency ||
+      stage_ == Stage::kLand || stage_ == Stage::kLanded) {
+    return;
+  }
+  if (stage_ == Stage::kGround) return;  // planned at take-off
+  // Keep flying what is still ours; append what is new; replan if something was taken away.
+  bool removed = false;
+  for (const auto& r : planned_) {
+    if (std::find(regions.begin(), regions.end(), r) == regions.end()) removed = true;
+  }
+  const Eigen::Vector3d from = follower_.reference();
+  if (removed) {
+    planned_.clear();
+    rescans_ = 0;
+    if (PlanRegions(regions, from, false)) {
+      stage_ = Stage::kPath;
+      purpose_ = Purpose::kSearch;
+    } else {
+      stage_ = Stage::kLoiter;
+    }
+    return;
+  }
+  std::vector<types::Region> fresh;
+  for (const auto& r : regions) {
+    if (std::find(planned_.begin(), planned_.end(), r) == planned_.end()) fresh.push_back(r);
+  }
+  if (fresh.empty()) return;
+  const bool flying = stage_ == Stage::kPath && purpose_ == Purpose::kSearch && !follower_.Done();
+  if (PlanRegions(fresh, flying ? follower_.End() : from, flying)) {
+    stage_ = Stage::kPath;
+    purpose_ = Purpose::kSearch;
+  }
+}
+
+// Sweep of a cell-aligned box: transit to its commence point, then a parallel track at the
+// search height above the box's highest terrain.
+std::vector<Leg> Brain::SweepLegs(const planning::Polygon& box, const Eigen::Vector3d& from) {
+  const double h = scenario_.search_height_m;
+  const double spacing = (1.0 - params_.sweep_overlap) * params_.camera.SweepWidth(h);
+  const double level = MaxTerrain(terrain_, box, 10.0) + h + layer_m_;
+  const planning::Path track = planning::ParallelTrack(box, spacing, from.head<2>());
+  std::vector<Leg> legs;
+  if (track.empty()) return legs;
+  legs = TransitLegs(terrain_, from, Eigen::Vector3d(track[0].x(), track[0].y(), level),
+                     params_.transit_clearance_m, params_.cruise_speed_m_s, params_.climb_rate_m_s,
+                     Mode::kTransit);
+  if (!flown_ && !legs.empty()) legs.front().mode = Mode::kTakeoff;
+  for (size_t i = 1; i < track.size(); ++i) {
+    legs.push_back({Eigen::Vector3d(track[i].x(), track[i].y(), level), params_.cruise_speed_m_s,
+                    Mode::kSearch});
+  }
+  if (track.size() == 1) legs.back().mode = Mode::kSearch;
+  return legs;
+}
+
+// Plans sweeps over the uncovered cells of `regions`, nearest first.
+bool Brain::PlanRegions(const std::vector<types::Region>& regions,
+                        const Eigen::Vector3d& from,
+                        bool append) {
+  // The box of each region's uncovered cells, clipped to the region.
+  struct Box {
+    types::Region region;
+    planning::Polygon box;
+  };
+  std::vector<Box> boxes;
+  const auto uncovered = grid_.UncoveredCells();
+  for (const auto& r : regions) {
+    if (r.vertices_W.size() < 3) continue;
+    const auto [rlo, rhi] = planning::Bounds(r.vertices_W);
+    Eigen::Vector2d lo = rhi, hi = rlo;
+    bool any = false;
+    for (int c : uncovered) {
+      const Eigen::Vector2d p = grid_.CellCenter(c);
+      if (!planning::Contains(r.vertices_W, p)) continue;
+      const Eigen::Vector2d half = Eigen::Vector2d::Constant(0.5 * grid_.cell_m());
+      lo = lo.cwiseMin(p - half);
+      hi = hi.cwiseMax(p + half);
+      any = true;
+    }
+    planned_.push_back(r);
+    if (!any) continue;
+    lo = lo.cwiseMax(rlo);
+    hi = hi.cwiseMin(rhi);
+    boxes.push_back({r, planning::Rectangle(lo, hi)});
+  }
+  std::vector<Leg> legs;
+  Eigen::Vector3d at = from;
+  while (!boxes.empty()) {
+    size_t best = 0;
+    double best_d = 1e18;
+    for (size_t k = 0; k < boxes.size(); ++k) {
+      for (const auto& v : boxes[k].box) {
+        const double d = (v - at.head<2>()).norm();
+        if (d < best_d) {
+          best_d = d;
+          best = k;
+        }
+      }
+    }
+    const auto more = SweepLegs(boxes[best].box, at);
+    legs.insert(legs.end(), more.begin(), more.end());
+    if (!more.empty()) at = more.back().to_W;
+    boxes.erase(boxes.begin() + static_cast<long>(best));
+  }
+  if (legs.empty()) return false;
+  if (append) {
+    follower_.Append(legs);
+  } else {
+    follower_.Set(from, legs);
+  }
+  return true;
+}
+
+bool Brain::PlanSearch(const Eigen::Vector3d& from, double, Outbox*) {
+  const auto* mine = MyAssignment();
+  if (mine == nullptr) return false;
+  planned_.clear();
+  if (!PlanRegions(mine->regions, from, false)) return false;
+  purpose_ = Purpose::kSearch;
+  stage_ = Stage::kPath;
+  return true;
+}
+
+// --- Rescue ----------------------------------------------------------------------------------
+
+double Brain::RescueLevel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  return std::max(scenario_.rescue_height_m,
+                  MaxTerrainAlong(terrain_, a, b, 5.0) + params_.rescue_clearance_m) +
+         layer_m_;
+}
+
+std::optional<types::RescueTask> Brain::NextTask() const {
+  for (const auto& [id, task] : tasks_) {
+    if (task.rescuer_id == self_ && !Finished(task.status) && !served_.count(id)) return task;
+  }
+  return std::nullopt;
+}
+
+void Brain::PublishTask(types::RescueTask task, types::RescueStatus status, double t, Outbox* out) {
+  task.status = status;
+  task.mission_time_s = t;
+  tasks_[task.task_id] = task;
+  out->rescue.push_back(task);
+}
+
+void Brain::PlanRescue(const types::RescueTask& task,
+                       const Eigen::Vector3d& from,
+                       double t,
+                       Outbox* out) {
+  const double level = RescueLevel(from.head<2>(), task.center_W);
+  const double drop = terrain_.Height(task.center_W) + params_.delivery_height_m;
+  std::vector<Leg> legs;
+  legs.push_back({Eigen::Vector3d(from.x(), from.y(), level), params_.climb_rate_m_s,
+                  flown_ ? Mode::kRescue : Mode::kTakeoff});
+  legs.push_back({Eigen::Vector3d(task.center_W.x(), task.center_W.y(), level),
+                  params_.cruise_speed_m_s, Mode::kRescue});
+  legs.push_back({Eigen::Vector3d(task.center_W.x(), task.center_W.y(), drop),
+                  params_.descent_rate_m_s, Mode::kRescue});
+  follower_.Set(from, legs);
+  stage_ = Stage::kPath;
+  purpose_ = Purpose::kRescue;
+  current_task_ = task.task_id;
+  PublishTask(task, types::RescueStatus::kEnRoute, t, out);
+  Emit(out, t, types::Severity::kInfo, "rescue_en_route",
+       "agent " + std::to_string(self_) + " flies task " + std::to_string(task.task_id));
+}
+
+void Brain::GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why) {
+  going_home_ = true;
+  const Eigen::Vector2d home = spec_.start_W.head<2>();
+  const double ground = terrain_.Height(home);
+  std::vector<Leg> legs;
+  if (spec_.role == types::Role::kRescue) {
+    const double level = RescueLevel(from.head<2>(), home);
+    legs.push_back(
+        {Eigen::Vector3d(from.x(), from.y(), level), params_.climb_rate_m_s, Mode::kReturnToBase});
+    legs.push_back({Eigen::Vector3d(home.x(), home.y(), level), params_.cruise_speed_m_s,
+                    Mode::kReturnToBase});
+    legs.push_back({Eigen::Vector3d(home.x(), home.y(), ground + 3.0), params_.descent_rate_m_s,
+                    Mode::kReturnToBase});
+  } else {
+    legs = TransitLegs(terrain_, from, Eigen::Vector3d(home.x(), home.y(), ground + 3.0),
+                       params_.transit_clearance_m + layer_m_, params_.cruise_speed_m_s,
+                       params_.descent_rate_m_s, Mode::kReturnToBase);
+  }
+  follower_.Set(from, legs);
+  stage_ = Stage::kPath;
+  purpose_ = Purpose::kHome;
+  next_coverage_p_ = 0.0;  // what it swept goes out now
+  Emit(out, t, types::Severity::kInfo, "return_to_base",
+       "agent " + std::to_string(self_) + " returns to base: " + why);
+}
+
+// --- Flight ----------------------------------------------------------------------------------
+
+void Brain::OnPathDone(const VehicleView& v, double t, Outbox* out) {
+  switch (purpose_) {
+    case Purpose::kSearch: {
+      const auto missed = MyUncoveredCells();
+      if (!missed.empty() && rescans_ < params_.max_rescans) {
+        ++rescans_;
+        planned_.clear();
+        const auto regions = coordination::CellsToRegions(grid_, missed);
+        std::vector<Leg> legs;
+        Eigen::Vector3d at = follower_.reference();
+        for (const auto& r : regions) {
+          const auto more = SweepLegs(r.vertices_W, at);
+          legs.insert(legs.end(), more.begin(), more.end());
+          if (!more.empty()) at = more.back().to_W;
+        }
+        if (const auto* mine = MyAssignment()) planned_ = mine->regions;
+        if (!legs.empty()) {
+          follower_.Set(follower_.reference(), legs);
+          return;
+        }
+      }
+      if (search_complete_) {
+        GoHome(follower_.reference(), t, out, "search complete");
+      } else {
+        stage_ = Stage::kLoiter;
+      }
+      return;
+    }
+    case Purpose::kRescue: {
+      if (!current_task_ || !tasks_.count(*current_task_)) {
+        GoHome(follower_.reference(), t, out, "no task");
+        return;
+      }
+      PublishTask(tasks_.at(*current_task_), types::RescueStatus::kArrived, t, out);
+      Emit(out, t, types::Severity::kInfo, "rescue_arrived",
+           "agent " + std::to_string(self_) + " over collection " + std::to_string(*current_task_));
+      stage_ = Stage::kDeliver;
+      deliver_until_ = t + params_.delivery_time_s;
+      return;
+    }
+    case Purpose::kHome:
+    case Purpose::kNone: {
+      const double ground = terrain_.Height(v.p_W.head<2>());
+      follower_.Set(follower_.reference(), {{Eigen::Vector3d(v.p_W.x(), v.p_W.y(), ground - 2.0),
+                                             params_.touchdown_speed_m_s, Mode::kLanding}});
+      stage_ = Stage::kLand;
+      return;
+    }
+  }
+}
+
+Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
+  Command cmd;
+  if (v.crashed) {
+    if (stage_ != Stage::kEmergency) {
+      stage_ = Stage::kEmergency;
+      election_.Leave();
+      Emit(out, t, types::Severity::kAlarm, "crashed",
+           "agent " + std::to_string(self_) + " crashed");
+    }
+    cmd.motors_off = true;
+    cmd.setpoint = follower_.Hold(0.0);
+    return cmd;
+  }
+  const bool airborne = !v.landed;
+  if (airborne) flown_ = true;
+  if (stage_ != Stage::kEmergency && airborne && v.battery_soc < params_.critical_battery_soc) {
+    stage_ = Stage::kEmergency;
+    election_.Leave();
+    const double ground = terrain_.Height(v.p_W.head<2>());
+    follower_.Set(v.p_W, {{Eigen::Vector3d(v.p_W.x(), v.p_W.y(), ground - 2.0),
+                           params_.descent_rate_m_s, Mode::kFailed}});
+    Emit(out, t, types::Severity::kAlarm, "emergency_landing",
+         "agent " + std::to_string(self_) + ": battery critical, landing where it is");
+  }
+  if (!low_battery_ && airborne && v.battery_soc < params_.low_battery_soc &&
+      stage_ != Stage::kEmergency) {
+    low_battery_ = true;
+    Emit(out, t, types::Severity::kWarning, "low_battery",
+         "agent " + std::to_string(self_) + ": battery low, handing its task back");
+    if (!going_home_ && stage_ != Stage::kLand)
+      GoHome(follower_.reference(), t, out, "low battery");
+  }
+  switch (stage_) {
+    case Stage::kGround: {
+      cmd.motors_off = true;
+      cmd.setpoint = follower_.Hold(0.0);
+      if (t < 0.0 || going_home_) break;
+      if (spec_.role == types::Role::kSearch && !flown_ && !search_complete_) {
+        if (PlanSearch(v.p_W, t, out)) cmd.motors_off = false;
+      } else if (spec_.role == types::Role::kRescue) {
+        if (const auto task = NextTask()) {
+          PlanRescue(*task, v.p_W, t, out);
+          cmd.motors_off = false;
+        }
+      }
+      break;
+    }
+    case Stage::kPath: {
+      cmd.setpoint = follower_.Step(v.p_W, dt, 0.0);
+      if (follower_.Done() && (v.p_W - follower_.End()).norm() < 3.0) OnPathDone(v, t, out);
+      break;
+    }
+    case Stage::kLoiter:
+      cmd.setpoint = follower_.Hold(0.0);
+      break;
+    case Stage::kDeliver:
+      cmd.setpoint = follower_.Hold(0.0);
+      if (t >= deliver_until_ && current_task_) {
+        const std::uint32_t id = *current_task_;
+        served_.insert(id);
+        current_task_.reset();
+        PublishTask(tasks_.at(id), types::RescueStatus::kDelivered, t, out);
+        Emit(out, t, types::Severity::kInfo, "rescue_delivered",
+             "agent " + std::to_string(self_) + " delivered task " + std::to_string(id));
+        if (const auto next = NextTask()) {
+          PlanRescue(*next, follower_.reference(), t, out);
+        } else {
+          GoHome(follower_.reference(), t, out, "delivered");
+        }
+      }
+      break;
+    case Stage::kLand:
+    case Stage::kEmergency:
+      cmd.setpoint = follower_.Step(v.p_W, dt, 0.0);
+      if (v.landed && flown_) {
+        cmd.motors_off = true;
+        if (stage_ == Stage::kLand) {
+          stage_ = Stage::kLanded;
+          Emit(out, t, types::Severity::kInfo, "landed",
+               "agent " + std::to_string(self_) + " landed");
+        }
+      }
+      break;
+    case Stage::kLanded:
+      cmd.motors_off = true;
+      cmd.setpoint = follower_.Hold(0.0);
+      break;
+  }
+  return cmd;
+}
+
+types::Mode Brain::mode() const {
+  switch (stage_) {
+    case Stage::kGround:
+      return flown_ ? Mode::kLanded : Mode::kIdle;
+    case Stage::kPath:
+      return follower_.mode();
+    case Stage::kLoiter:
+      return Mode::kSearch;
+    case Stage::kDeliver:
+      return Mode::kRescue;
+    case Stage::kLand:
+      return Mode::kLanding;
+    case Stage::kLanded:
+      return Mode::kLanded;
+    case Stage::kEmergency:
+      return Mode::kFailed;
+  }
+  return Mode::kIdle;
+}
+
+bool Brain::looking() const {
+  const Mode m = mode();
+  return spec_.role == types::Role::kSearch && (m == Mode::kTakeoff || m == Mode::kTransit ||
+                                                m == Mode::kSearch || m == Mode::kReturnToBase);
+}
+
+void Brain::FillState(types::AgentState* s) const {
+  s->agent_id = self_;
+  s->incarnation = incarnation_;
+  s->role = spec_.role;
+  s->mode = mode();
+  s->term = election_.term();
+  s->leader_id = election_.leader();
+  s->allocation_version = allocation_.version;
+}
+
+// --- Sensing ---------------------------------------------------------------------------------
+
+types::Detection Brain::Relayed(types::Detection d) const {
+  d.relay_id = self_;
+  return d;
+}
+
+void Brain::OnLook(const planning::Polygon& fp,
+                   const std::vector<planning::Observation>& seen,
+                   const planning::DetectionRates& rates,
+                   double t,
+                   Outbox* out) {
+  const std::vector<std::uint8_t> before = grid_.bits();
+  grid_.RecordLook(fp, 1.0 - rates.beta);
+  if (grid_.bits() != before) coverage_dirty_ = true;
+  // Each sighting strengthens the nearest candidate (or starts one); candidates in view that
+  // were not sighted weaken: Bayes with the look's false-alarm and missed-detection rates.
+  std::vector<bool> sighted(candidates_.size(), false);
+  for (const auto& o : seen) {
+    size_t best = candidates_.size();
+    double best_d = params_.association_m;
+    for (size_t k = 0; k < candidates_.size(); ++k) {
+      const double d = (candidates_[k].p_W - o.p_W).norm();
+      if (d <= best_d) {
+        best_d = d;
+        best = k;
+      }
+    }
+    if (best == candidates_.size()) {
+      candidates_.push_back({o.p_W, params_.detection_prior, 0, 0, false});
+      sighted.push_back(false);
+    }
+    if (sighted[best]) continue;
+    Candidate& c = candidates_[best];
+    c.p_W = (c.p_W * c.sightings + o.p_W) / (c.sightings + 1);
+    ++c.sightings;
+    ++c.looks;
+    c.posterior = planning::PosteriorAfterDetection(c.posterior, rates.alpha, rates.beta);
+    sighted[best] = true;
+  }
+  for (size_t k = 0; k < candidates_.size(); ++k) {
+    if (sighted[k] || !planning::Contains(fp, candidates_[k].p_W)) continue;
+    ++candidates_[k].looks;
+    candidates_[k].posterior =
+        planning::PosteriorAfterNoDetection(candidates_[k].posterior, rates.alpha, rates.beta);
+  }
+  candidates_.erase(
+      std::remove_if(candidates_.begin(), candidates_.end(),
+                     [](const Candidate& c) { return !c.reported && c.posterior < 1e-3; }),
+      candidates_.end());
+  ConfirmCandidates(t, out);
+}
+
+void Brain::ConfirmCandidates(double t, Outbox* out) {
+  for (auto& c : candidates_) {
+    if (c.reported || c.posterior < params_.confirm_posterior ||
+        c.sightings < params_.min_sightings) {
+      continue;
+    }
+    c.reported = true;
+    // Someone reported this survivor already: one report per survivor.
+    bool known = false;
+    for (const auto& [id, d] : detections_) {
+      if ((d.p_W.head<2>() - c.p_W).norm() <= params_.association_m) known = true;
+    }
+    if (known) continue;
+    types::Detection d;
+    d.detection_id = types::MakeDetectionId(self_, incarnation_, ++detection_counter_);
+    d.reporter_id = self_;
+    d.mission_time_s = t;
+    d.p_W = Eigen::Vector3d(c.p_W.x(), c.p_W.y(), terrain_.Height(c.p_W));
+    d.confidence = c.posterior;
+    d.looks = c.looks;
+    detections_[d.detection_id] = d;
+    const bool relay = election_.leader() == self_;
+    out->detection.push_back(relay ? Relayed(d) : d);
+    Emit(out, t, types::Severity::kInfo, "detection",
+         "agent " + std::to_string(self_) + " found a survivor at (" +
+             std::to_string(static_cast<int>(c.p_W.x())) + ", " +
+             std::to_string(static_cast<int>(c.p_W.y())) + ")");
+  }
+}
+
+// --- Protocols -------------------------------------------------------------------------------
+
+bool Brain::AliveMember(AgentId id) const {
+  if (id == self_) return stage_ != Stage::kEmergency;
+  const auto it = membership_.members().find(id);
+  if (it == membership_.members().end()) return false;
+  return it->second.status == coordination::MemberStatus::kAlive ||
+         it->second.status == coordination::MemberStatus::kSuspected;
+}
+
+// A searcher that can take area: alive, searching (or about to), battery not low.
+bool Brain::Available(AgentId id) const {
+  if (!AliveMember(id)) return false;
+  if (id == self_) {
+    return spec_.role == types::Role::kSearch && !going_home_ && !low_battery_ && Searching(mode());
+  }
+  const auto it = peers_.find(id);
+  return it != peers_.end() && it->second.role == types::Role::kSearch &&
+         Searching(it->second.mode) && it->second.battery_soc >= params_.low_battery_soc;
+}
+
+void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
+  if (ProtocolTime(t) < params_.startup_grace_s) {
+    for (const auto& spec : scenario_.agents) {
+      if (spec.id != self_ && !membership_.members().count(spec.id)) return;
+    }
+  }
+  std::vector<coordination::SearcherStatus> searchers;
+  std::vector<AgentId> available;
+  for (const auto& spec : scenario_.agents) {
+    if (spec.role != types::Role::kSearch || !Available(spec.id)) continue;
+    coordination::SearcherStatus s;
+    s.id = spec.id;
+    if (spec.id == self_) {
+      s.p_W = v.p_W.head<2>();
+      s.health = v.health;
+    } else {
+      s.p_W = peers_.at(spec.id).p_W.head<2>();
+      s.health = peers_.at(spec.id).health;
+    }
+    searchers.push_back(s);
+    available.push_back(spec.id);
+  }
+  if (searchers.empty()) return;
+  // Orphans must persist a moment: coverage from an agent that just finished may be in flight.
+  if (coordination::OrphanCells(allocation_, grid_, available).empty()) {
+    orphans_since_p_.reset();
+    return;
+  }
+  if (!orphans_since_p_) orphans_since_p_ = ProtocolTime(t);
+  if (ProtocolTime(t) - *orphans_since_p_ < params_.leader_settle_s) return;
+  orphans_since_p_.reset();
+  const std::uint32_t version = allocation_.version + 1;
+  const types::Allocation next = coordination::Reallocate(
+      allocation_, grid_, searchers, scenario_.comms.range_m, self_, election_.term(), version, t);
+  out->allocation.push_back(next);
+  Emit(out, t, types::Severity::kWarning, "reallocation",
+       "leader " + std::to_string(self_) + " re-allocates the uncovered area: v" +
+           std::to_string(version) + ", " + std::to_string(next.assignments.size()) +
+           " searcher(s)");
+  Adopt(next, t, out);
+}
+
+void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
+  // Survivors not in any task yet (one per survivor: reports close together are one).
+  std::vector<Eigen::Vector2d> in_tasks;
+  std::set<std::uint64_t> tasked;
+  for (const auto& [id, task] : tasks_) {
+    for (auto d : task.detection_ids) {
+      tasked.insert(d);
+      const auto it = detections_.find(d);
+      if (it != detections_.end()) in_tasks.push_back(it->second.p_W.head<2>());
+    }
+  }
+  std::vector<Eigen::Vector2d> points;
+  std::vector<std::uint64_t> ids;
+  for (const auto& [id, d] : detections_) {
+    if (tasked.count(id)) continue;
+    const Eigen::Vector2d p = d.p_W.head<2>();
+    bool dup = false;
+    for (const auto& q : in_tasks) dup = dup || (p - q).norm() <= params_.association_m;
+    for (const auto& q : points) dup = dup || (p - q).norm() <= params_.association_m;
+    if (dup) continue;
+    points.push_back(p);
+    ids.push_back(id);
+  }
+  // Rescuers free to go: alive, on the ground, holding no open task.
+  std::vector<AgentId> free;
+  std::vector<Eigen::Vector2d> where;
+  for (const auto& spec : scenario_.agents) {
+    if (spec.role != types::Role::kRescue || !AliveMember(spec.id)) continue;
+    const Mode m = spec.id == self_        ? mode()
+                   : peers_.count(spec.id) ? peers_.at(spec.id).mode
+                                           : Mode::kFailed;
+    if (!OnGround(m) && m != Mode::kReturnToBase) continue;
+    bool busy = false;
+    for (const auto& [id, task] : tasks_)
+      busy = busy || (task.rescuer_id == spec.id && !Finished(task.status));
+    if (busy) continue;
+    free.push_back(spec.id);
+    where.push_back(spec.id == self_ ? Eigen::Vector2d(v.p_W.head<2>())
+                                     : Eigen::Vector2d(peers_.at(spec.id).p_W.head<2>()));
+  }
+  // Open tasks whose rescuer died go to a free rescuer.
+  for (auto& [id, task] : tasks_) {
+    if (Finished(task.status) || AliveMember(task.rescuer_id) || free.empty()) continue;
+    size_t best = 0;
+    for (size_t k = 1; k < free.size(); ++k) {
+      if ((where[k] - task.center_W).norm() < (where[best] - task.center_W).norm()) best = k;
+    }
+    types::RescueTask r = task;
+    r.rescuer_id = free[best];
+    r.issuer_id = self_;
+    r.term = election_.term();
+    PublishTask(r, types::RescueStatus::kDispatched, t, out);
+    Emit(out, t, types::Severity::kWarning, "rescue_reassigned",
+         "task " + std::to_string(id) + " reassigned to agent " + std::to_string(free[best]));
+    free.erase(free.begin() + static_cast<long>(best));
+    where.erase(where.begin() + static_cast<long>(best));
+  }
+  if (points.empty() || free.empty()) return;
+  const auto collections = planning::ClusterSurvivors(points, params_.collection_radius_m);
+  const auto assigned = planning::AssignRescuers(collections, where);
+  for (size_t k = 0; k < collections.size(); ++k) {
+    types::RescueTask task;
+    // Unique across leaders: one leader per term, and each numbers its own.
+    task.task_id = (election_.term() << 16) | (++task_counter_ & 0xFFFFu);
+    task.issuer_id = self_;
+    task.rescuer_id = free[static_cast<size_t>(assigned[k])];
+    task.term = election_.term();
+    task.center_W = collections[k].center_W;
+    task.radius_m = collections[k].radius_m;
+    task.flight_level_m = RescueLevel(where[static_cast<size_t>(assigned[k])], task.center_W);
+    for (int m : collections[k].members) task.detection_ids.push_back(ids[static_cast<size_t>(m)]);
+    PublishTask(task, types::RescueStatus::kDispatched, t, out);
+    Emit(out, t, types::Severity::kInfo, "rescue_dispatched",
+         "task " + std::to_string(task.task_id) + ": agent " + std::to_string(task.rescuer_id) +
+             " to " + std::to_string(collections[k].members.size()) + " survivor(s)");
+  }
+}
+
+void Brain::LeaderDuties(const VehicleView& v, double t, Outbox* out) {
+  const double p = ProtocolTime(t);
+  if (p - leader_since_p_ < params_.leader_settle_s) return;
+  if (!search_complete_) MaybeReallocate(v, t, out);
+  if (search_complete_) MaybeDispatchRescue(v, t, out);
+}
+
+void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
+  const double p = ProtocolTime(t);
+  std::vector<coordination::MemberEvent> events;
+  membership_.Tick(p, &events);
+  HandleMemberEvents(events, t, out);
+
+  // Score: battery, health, nearness to the swarm's centre; rescuers rank below searchers.
+  Eigen::Vector2d centre = v.p_W.head<2>();
+  int n = 1;
+  for (const auto& [id, s] : peers_) {
+    if (!AliveMember(id)) continue;
+    centre += s.p_W.head<2>();
+    ++n;
+  }
+  centre /= n;
+  const auto [lo, hi] = planning::Bounds(area_);
+  double score = coordination::PerformanceScore(
+      v.battery_soc, v.health, (v.p_W.head<2>() - centre).norm(), 0.5 * (hi - lo).norm());
+  if (spec_.role == types::Role::kRescue) score *= 0.5;
+  election_.SetScore(score);
+  // Searchers lead (the thesis' leader is a searcher); rescuers vote, and campaign only once
+  // no searcher is left.
+  bool searcher_alive = spec_.role == types::Role::kSearch;
+  for (const auto& a : scenario_.agents) {
+    if (a.role == types::Role::kSearch && a.id != self_ &&
+        (AliveMember(a.id) ||
+         (p < params_.startup_grace_s && !membership_.members().count(a.id)))) {
+      searcher_alive = true;
+    }
+  }
+  election_.SetCandidacy(spec_.role == types::Role::kSearch || !searcher_alive);
+  election_.Tick(p, &out->election);
+  if (election_.leader() != last_leader_) {
+    last_leader_ = election_.leader();
+    if (last_leader_ == self_) leader_since_p_ = p;
+    if (last_leader_ != types::kNoAgent) {
+      Emit(out, t, types::Severity::kInfo, "leader",
+           "agent " + std::to_string(last_leader_) + " leads term " +
+               std::to_string(election_.term()));
+    }
+  }
+
+  if (!search_complete_ && grid_.CoveredFraction() >= 1.0 - 1e-12) {
+    search_complete_ = true;
+    Emit(out, t, types::Severity::kInfo, "search_complete",
+         "the whole area is covered (agent " + std::to_string(self_) + "'s view)");
+  }
+  if (!search_complete_ && t >= scenario_.max_duration_s) {
+    search_complete_ = true;
+    Emit(out, t, types::Severity::kWarning, "search_timeout",
+         "maximum mission duration reached with " +
+             std::to_string(100.0 * grid_.CoveredFraction()) + " % covered");
+  }
+  if (election_.leader() == self_ && election_.role() == coordination::ElectionRole::kLeader) {
+    LeaderDuties(v, t, out);
+  }
+  if (search_complete_ && spec_.role == types::Role::kSearch && !going_home_ &&
+      (stage_ == Stage::kLoiter || (stage_ == Stage::kPath && purpose_ == Purpose::kSearch))) {
+    GoHome(follower_.reference(), t, out, "search complete");
+  }
+
+  if (p >= next_coverage_p_ && coverage_dirty_ && spec_.role == types::Role::kSearch) {
+    types::CoverageState c;
+    c.agent_id = self_;
+    c.seq = ++coverage_seq_;
+    c.mission_time_s = t;
+    c.origin_W = grid_.origin_W();
+    c.cell_size_m = grid_.cell_m();
+    c.cols = static_cast<std::uint32_t>(grid_.cols());
+    c.rows = static_cast<std::uint32_t>(grid_.rows());
+    c.swept_bits = grid_.bits();
+    out->coverage.push_back(std::move(c));
+    coverage_dirty_ = false;
+    next_coverage_p_ = p + params_.coverage_period_s;
+  }
+  if (p >= next_republish_p_) {
+    next_republish_p_ = p + params_.republish_period_s;
+    const bool leader = election_.leader() == self_;
+    for (const auto& [id, d] : detections_) {
+      if (acked_.count(id)) continue;
+      if (leader) {
+        out->detection.push_back(Relayed(d));
+      } else if (d.reporter_id == self_) {
+        out->detection.push_back(d);
+      }
+    }
+  }
+}
+
+}  // namespace swarm::brain

@@ -1,0 +1,176 @@
+// Path following for the agent's flight plan.
+#include "swarm/brain/guidance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarm::brain {
+
+void PathFollower::Set(const Eigen::Vector3d& from_W, std::vector<Leg> legs) {
+  legs_ = std::move(legs);
+  leg_ = 0;
+  p_ = from_W;
+  speed_ = 0.0;
+  // Legs of zero length would give no direction: drop them.
+  std::vector<Leg> kept;
+  Eigen::Vector3d at = from_W;
+  for (const Leg& l : legs_) {
+    if ((l.to_W - at).norm() < 1e-6) continue;
+    kept.push_back(l);
+    at = l.to_W;
+  }
+  legs_ = std::move(kept);
+}
+
+void PathFollower::Append(const std::vector<Leg>& legs) {
+  if (Done()) {
+    Set(p_, legs);
+    return;
+  }
+  Eigen::Vector3d at = legs_.back().to_W;
+  for (const Leg& l : legs) {
+    if ((l.to_W - at).norm() < 1e-6) continue;
+    legs_.push_back(l);
+    at = l.to_W;
+  }
+}
+
+types::Mode PathFollower::mode() const {
+  if (legs_.empty()) return types::Mode::kIdle;
+  return legs_[std::min(leg_, legs_.size() - 1)].mode;
+}
+
+double PathFollower::Remaining() const {
+  if (Done()) return 0.0;
+  double d = (legs_[leg_].to_W - p_).norm();
+  for (size_t k = leg_ + 1; k < legs_.size(); ++k) d += (legs_[k].to_W - legs_[k - 1].to_W).norm();
+  return d;
+}
+
+// The speed the reference may have when it reaches the end of leg k.
+double PathFollower::ExitSpeed(size_t k) const {
+  if (k + 1 >= legs_.size()) return 0.0;
+  const Eigen::Vector3d start = k == 0 ? p_ : legs_[k - 1].to_W;
+  const Eigen::Vector3d a = (legs_[k].to_W - start).normalized();
+  const Eigen::Vector3d b = (legs_[k + 1].to_W - legs_[k].to_W).normalized();
+  const double next = std::min(legs_[k].speed_m_s, legs_[k + 1].speed_m_s);
+  return a.dot(b) >= std::cos(M_PI / 6.0) ? next : std::min(next, params_.corner_speed_m_s);
+}
+
+control::FlatOutput PathFollower::Step(const Eigen::Vector3d& vehicle_p_W,
+                                       double dt,
+                                       double yaw_rad) {
+  if (Done()) return Hold(yaw_rad);
+  const double before = speed_;
+  double budget = 0.0;  // distance to move this step
+  {
+    const Leg& l = legs_[leg_];
+    const double d = (l.to_W - p_).norm();
+    const double exit = ExitSpeed(leg_);
+    // Brake so as to reach the exit speed at the leg's end.
+    const double brake = std::sqrt(exit * exit + 2.0 * params_.accel_m_s2 * d);
+    double target = std::min(l.speed_m_s, brake);
+    if ((p_ - vehicle_p_W).norm() > params_.max_lead_m) target = 0.0;
+    if (target > speed_) {
+      speed_ = std::min(target, speed_ + params_.accel_m_s2 * dt);
+    } else {
+      speed_ = std::max(target, speed_ - params_.accel_m_s2 * dt);
+    }
+    budget = speed_ * dt;
+  }
+  // Move along the legs, passing vertices as needed.
+  while (!Done() && budget > 0.0) {
+    const Eigen::Vector3d to = legs_[leg_].to_W;
+    const double d = (to - p_).norm();
+    if (d > budget) {
+      dir_ = (to - p_) / d;
+      p_ += budget * dir_;
+      budget = 0.0;
+    } else {
+      if (d > 1e-9) dir_ = (to - p_) / d;
+      p_ = to;
+      budget -= d;
+      ++leg_;
+      if (!Done()) speed_ = std::min(speed_, legs_[leg_].speed_m_s);
+    }
+  }
+  // A leg that ends at rest finishes when the reference arrives.
+  if (!Done() && (legs_[leg_].to_W - p_).norm() < 1e-6 && speed_ < 1e-6) ++leg_;
+  control::FlatOutput sp;
+  sp.p_W = p_;
+  sp.v_W = Done() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(speed_ * dir_);
+  sp.a_W = Done() ? Eigen::Vector3d::Zero() : Eigen::Vector3d((speed_ - before) / dt * dir_);
+  sp.yaw_rad = yaw_rad;
+  return sp;
+}
+
+control::FlatOutput PathFollower::Hold(double yaw_rad) const {
+  control::FlatOutput sp;
+  sp.p_W = p_;
+  sp.yaw_rad = yaw_rad;
+  return sp;
+}
+
+double MaxTerrainAlong(const physics::Terrain& terrain,
+                       const Eigen::Vector2d& a,
+                       const Eigen::Vector2d& b,
+                       double step_m) {
+  const double len = (b - a).norm();
+  const int n = std::max(1, static_cast<int>(std::ceil(len / step_m)));
+  double top = -1e9;
+  for (int i = 0; i <= n; ++i) top = std::max(top, terrain.Height(a + (b - a) * (i / double(n))));
+  return top;
+}
+
+double MaxTerrain(const physics::Terrain& terrain, const planning::Polygon& area, double step_m) {
+  const auto [lo, hi] = planning::Bounds(area);
+  const int nx = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / step_m)));
+  const int ny = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / step_m)));
+  double top = -1e9;
+  for (int i = 0; i <= nx; ++i) {
+    for (int j = 0; j <= ny; ++j) {
+      const Eigen::Vector2d p(lo.x() + (hi.x() - lo.x()) * i / nx,
+                              lo.y() + (hi.y() - lo.y()) * j / ny);
+      top = std::max(top, terrain.Height(p));
+    }
+  }
+  return top;
+}
+
+std::vector<Leg> TransitLegs(const physics::Terrain& terrain,
+                             const Eigen::Vector3d& from_W,
+                             const Eigen::Vector3d& to_W,
+                             double clearance_m,
+                             double speed_m_s,
+                             double vertical_speed_m_s,
+                             types::Mode mode) {
+  const double clear =
+      MaxTerrainAlong(terrain, from_W.head<2>(), to_W.head<2>(), 5.0) + clearance_m;
+  const double level = std::max({from_W.z(), to_W.z(), clear});
+  std::vector<Leg> out;
+  const double d = (to_W - from_W).head<2>().norm();
+  const double climb = level - from_W.z();
+  // Over open ground (nothing on the way higher than 5 m above the start's ground) the climb
+  // is flown on the way: straight up 10 m, or as far as the slope a leg can fly needs, then
+  // a diagonal.
+  const double start_ground = terrain.Height(from_W.head<2>());
+  const bool open_ground =
+      MaxTerrainAlong(terrain, from_W.head<2>(), to_W.head<2>(), 5.0) <= start_ground + 5.0;
+  if (open_ground && to_W.z() >= from_W.z() && d > 1.0) {
+    const double slope = vertical_speed_m_s / speed_m_s;
+    const double rise = to_W.z() - from_W.z();
+    const double first = std::min(rise, std::max(10.0, rise - d * slope));
+    out.push_back(
+        {Eigen::Vector3d(from_W.x(), from_W.y(), from_W.z() + first), vertical_speed_m_s, mode});
+    out.push_back({to_W, speed_m_s, mode});
+    return out;
+  }
+  if (climb > 0.0) {
+    out.push_back({Eigen::Vector3d(from_W.x(), from_W.y(), level), vertical_speed_m_s, mode});
+  }
+  out.push_back({Eigen::Vector3d(to_W.x(), to_W.y(), level), speed_m_s, mode});
+  out.push_back({to_W, vertical_speed_m_s, mode});
+  return out;
+}
+
+}  // namespace swarm::brain

@@ -1,0 +1,124 @@
+// Deterministic mission simulation.
+#include "swarm/brain/mission_sim.hpp"
+
+namespace swarm::brain {
+namespace {
+
+template <class... F>
+struct Overload : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overload(F...) -> Overload<F...>;
+
+}  // namespace
+
+MissionSim::MissionSim(const mission::Scenario& scenario,
+                       const MissionSimParams& params,
+                       std::uint64_t seed)
+    : scenario_(scenario),
+      params_(params),
+      time_scale_(scenario.time_scale > 0.0 ? scenario.time_scale : 1.0),
+      network_(params.network, seed),
+      tracker_(scenario_) {
+  everyone_.push_back(types::kNoAgent);
+  for (const auto& a : scenario_.agents) {
+    // Incarnation 1 and a seed per agent: the run is a function of the scenario and the seed.
+    agents_[a.id] =
+        std::make_unique<AgentRunner>(scenario_, a.id, 1u, params_.runner, seed * 7919ULL + a.id);
+    everyone_.push_back(a.id);
+  }
+}
+
+std::vector<types::AgentId> MissionSim::ids() const {
+  std::vector<types::AgentId> out;
+  for (const auto& [id, a] : agents_) out.push_back(id);
+  return out;
+}
+
+void MissionSim::Crash(types::AgentId id) { network_.Crash(id); }
+
+void MissionSim::Send(types::AgentId from, const SimMessage& m) {
+  network_.Send(from, m, everyone_, now_p_);
+}
+
+void MissionSim::SendOutbox(types::AgentId from, Outbox* out) {
+  for (const auto& m : out->election) Send(from, m);
+  for (const auto& m : out->allocation) {
+    allocations_.push_back(m);
+    Send(from, m);
+  }
+  for (const auto& m : out->coverage) Send(from, m);
+  for (const auto& m : out->detection) Send(from, m);
+  for (const auto& m : out->rescue) Send(from, m);
+  out->Clear();
+}
+
+void MissionSim::Deliver(types::AgentId to, const SimMessage& m) {
+  const double t = mission_time();
+  if (to == types::kNoAgent) {  // the ground station
+    std::visit(
+        Overload{[&](const types::AgentState& s) { tracker_.OnState(s); },
+                 [&](const types::CoverageState& c) { tracker_.OnCoverage(c); },
+                 [&](const types::Detection& d) {
+                   tracker_.OnDetection(d);
+                   if (tracker_.detections().count(d.detection_id)) {
+                     types::DetectionAck ack;
+                     ack.detection_id = d.detection_id;
+                     ack.mission_time_s = t;
+                     ++acks_sent_;
+                     Send(types::kNoAgent, ack);
+                   }
+                 },
+                 [&](const types::RescueTask& r) { tracker_.OnRescue(r); }, [&](const auto&) {}},
+        m);
+    return;
+  }
+  Brain& b = agents_.at(to)->brain();
+  Outbox out;
+  std::visit(Overload{[&](const types::AgentState& s) { b.OnState(s, t, &out); },
+                      [&](const types::ElectionMessage& e) { b.OnElection(e, t, &out); },
+                      [&](const types::Allocation& a) { b.OnAllocation(a, t, &out); },
+                      [&](const types::CoverageState& c) { b.OnCoverage(c, t); },
+                      [&](const types::Detection& d) { b.OnDetection(d, t); },
+                      [&](const types::DetectionAck& a) { b.OnDetectionAck(a, t); },
+                      [&](const types::RescueTask& r) { b.OnRescue(r, t, &out); }},
+             m);
+  SendOutbox(to, &out);
+}
+
+void MissionSim::Step() {
+  now_p_ += params_.step_s;
+  for (const auto& [to, m] : network_.Deliver(now_p_)) Deliver(to, m);
+  const double t = mission_time();
+  std::vector<const AgentRunner*> airborne;
+  for (auto& [id, a] : agents_) {
+    if (network_.Crashed(id)) continue;
+    Outbox out;
+    a->AdvanceTo(t, &out);
+    SendOutbox(id, &out);
+    if (a->StateDue(t)) Send(id, a->MakeState(t));
+    const auto& e = a->brain().election();
+    if (e.role() == coordination::ElectionRole::kLeader) leaders_by_term_[e.term()].insert(id);
+    if (!a->vehicle().quadrotor().state().landed) airborne.push_back(a.get());
+  }
+  for (size_t i = 0; i < airborne.size(); ++i) {
+    for (size_t j = i + 1; j < airborne.size(); ++j) {
+      const double d = (airborne[i]->vehicle().quadrotor().state().body.p_W -
+                        airborne[j]->vehicle().quadrotor().state().body.p_W)
+                           .norm();
+      min_separation_m_ = std::min(min_separation_m_, d);
+    }
+  }
+  for (const auto& [id, a] : agents_) tracker_.SetGone(id, network_.Crashed(id));
+}
+
+bool MissionSim::Run(double max_mission_s) {
+  while (mission_time() < max_mission_s) {
+    Step();
+    if (tracker_.MissionComplete()) return true;
+  }
+  return false;
+}
+
+}  // namespace swarm::brain

@@ -1,0 +1,107 @@
+// One simulated agent, advanced on mission time.
+#include "swarm/brain/runner.hpp"
+
+#include <algorithm>
+
+#include "swarm/physics/battery.hpp"
+#include "swarm/planning/sensor.hpp"
+
+namespace swarm::brain {
+namespace {
+
+const mission::AgentSpec& SpecOf(const mission::Scenario& s, types::AgentId id) {
+  const auto* spec = s.FindAgent(id);
+  if (spec == nullptr) {
+    throw std::invalid_argument("agent " + std::to_string(id) + " not in the scenario");
+  }
+  return *spec;
+}
+
+}  // namespace
+
+AgentRunner::AgentRunner(const mission::Scenario& scenario,
+                         types::AgentId id,
+                         std::uint32_t incarnation,
+                         const RunnerParams& params,
+                         std::uint64_t seed)
+    : params_(params),
+      time_scale_(scenario.time_scale > 0.0 ? scenario.time_scale : 1.0),
+      vehicle_(scenario, SpecOf(scenario, id), params.quadrotor),
+      controller_(vehicle_.quadrotor().airframe(), params.controller),
+      brain_(scenario, id, incarnation, params.brain, seed),
+      rng_(seed ^ 0x5eed5eedULL) {
+  for (const auto& s : scenario.survivors) survivors_W_.push_back(s.p_W);
+  next_control_s_ = vehicle_.time_s();
+  next_look_s_ = vehicle_.time_s();
+}
+
+VehicleView AgentRunner::View() const {
+  const auto& s = vehicle_.quadrotor().state();
+  VehicleView v;
+  v.p_W = s.body.p_W;
+  v.v_W = s.body.v_W;
+  v.battery_soc = s.battery.Soc(vehicle_.quadrotor().airframe().battery);
+  v.health = s.crashed ? 0.0 : 1.0;
+  v.landed = s.landed;
+  v.crashed = s.crashed;
+  return v;
+}
+
+void AgentRunner::Look(double t, Outbox* out) {
+  const auto& s = vehicle_.quadrotor().state();
+  const auto& terrain = vehicle_.terrain();
+  const double agl = s.body.p_W.z() - terrain.Height(s.body.p_W.head<2>());
+  if (agl < params_.brain.min_look_agl_fraction * brain_.search_height_m()) return;
+  const planning::Polygon fp =
+      planning::Footprint(params_.brain.camera, s.body.p_W, s.body.q_WB, terrain);
+  const planning::DetectionRates rates = planning::RatesAtHeight(agl);
+  const auto seen = planning::Look(fp, survivors_W_, rates, faults_.sensor_noise, &rng_);
+  brain_.OnLook(fp, seen, rates, t, out);
+}
+
+int AgentRunner::AdvanceTo(double t, Outbox* out, int max_steps) {
+  const double dt = vehicle_.quadrotor().options().dt_s;
+  int steps = 0;
+  while (vehicle_.time_s() + dt <= t + 1e-9 && steps < max_steps) {
+    const double now = vehicle_.time_s();
+    if (now + 1e-9 >= next_control_s_) {
+      const VehicleView v = View();
+      command_ = brain_.Control(v, now, params_.control_period_s, out);
+      if (!command_.motors_off) {
+        const auto& s = vehicle_.quadrotor().state();
+        const auto& a = vehicle_.quadrotor().airframe();
+        controller_.Update(s.body, command_.setpoint,
+                           physics::PackVoltage(a.battery, s.battery, s.battery.current_a),
+                           params_.control_period_s);
+      } else {
+        controller_.Reset();
+      }
+      next_control_s_ += params_.control_period_s;
+    }
+    if (now + 1e-9 >= next_look_s_) {
+      if (brain_.looking()) Look(now, out);
+      next_look_s_ += params_.look_period_s;
+    }
+    static const std::array<double, physics::kRotors> kIdle = {1000.0, 1000.0, 1000.0, 1000.0};
+    vehicle_.Step(command_.motors_off ? kIdle : controller_.output().pwm_us, faults_);
+    ++steps;
+  }
+  brain_.Tick(View(), t, out);
+  return steps;
+}
+
+bool AgentRunner::StateDue(double t) const { return t / time_scale_ >= next_state_p_; }
+
+types::AgentState AgentRunner::MakeState(double t) {
+  const double p = t / time_scale_;
+  next_state_p_ += params_.state_period_s;
+  if (next_state_p_ <= p) next_state_p_ = p + params_.state_period_s;  // behind: no burst
+  types::AgentState s;
+  vehicle_.FillState(&s);
+  brain_.FillState(&s);
+  s.seq = ++state_seq_;
+  s.mission_time_s = t;
+  return s;
+}
+
+}  // namespace swarm::brain

@@ -1,0 +1,194 @@
+// The ground station's account of a mission.
+#include "swarm/brain/tracker.hpp"
+
+#include <algorithm>
+
+namespace swarm::brain {
+namespace {
+
+bool OnGround(types::Mode m) {
+  return m == types::Mode::kIdle || m == types::Mode::kLanded || m == types::Mode::kStaticHold;
+}
+
+}  // namespace
+
+MissionTracker::MissionTracker(const mission::Scenario& scenario, double association_m)
+    : scenario_(scenario),
+      association_m_(association_m),
+      grid_(scenario.area_W, scenario.coverage_cell_m) {}
+
+void MissionTracker::OnState(const types::AgentState& s) {
+  auto it = agents_.find(s.agent_id);
+  if (it != agents_.end() && it->second.incarnation == s.incarnation && s.seq <= it->second.seq) {
+    return;  // stale
+  }
+  agents_[s.agent_id] = s;
+  if (s.term > term_ || (s.term == term_ && s.leader_id != types::kNoAgent)) {
+    term_ = std::max(term_, s.term);
+    if (s.leader_id != types::kNoAgent) leader_ = s.leader_id;
+  }
+  Update(s.mission_time_s);
+}
+
+void MissionTracker::OnCoverage(const types::CoverageState& c) {
+  if (c.cols != static_cast<std::uint32_t>(grid_.cols()) ||
+      c.rows != static_cast<std::uint32_t>(grid_.rows())) {
+    return;
+  }
+  grid_.Merge(c.swept_bits);
+  if (!search_complete_s_ && grid_.CoveredFraction() >= 1.0 - 1e-12) {
+    search_complete_s_ = c.mission_time_s;
+  }
+  Update(c.mission_time_s);
+}
+
+bool MissionTracker::OnDetection(const types::Detection& d) {
+  if (scenario_.comms.leader_relays && d.relay_id == types::kNoAgent) {
+    ++unrelayed_;
+    return false;
+  }
+  if (detections_.count(d.detection_id)) {
+    ++duplicates_;
+    return false;
+  }
+  detections_[d.detection_id] = d;
+  Update(d.mission_time_s);
+  return true;
+}
+
+void MissionTracker::OnRescue(const types::RescueTask& r) {
+  auto it = tasks_.find(r.task_id);
+  if (it != tasks_.end()) {
+    const auto& o = it->second;
+    const bool newer = r.term != o.term ? r.term > o.term : r.mission_time_s >= o.mission_time_s;
+    // A delivered task stays delivered.
+    if (!newer || o.status == types::RescueStatus::kDelivered) return;
+  }
+  tasks_[r.task_id] = r;
+  Update(r.mission_time_s);
+}
+
+void MissionTracker::SetGone(types::AgentId id, bool gone) {
+  if (gone) {
+    gone_.insert(id);
+  } else {
+    gone_.erase(id);
+  }
+  Update(last_time_s_);
+}
+
+int MissionTracker::SurvivorsReported() const {
+  std::vector<Eigen::Vector2d> distinct;
+  for (const auto& [id, d] : detections_) {
+    const Eigen::Vector2d p = d.p_W.head<2>();
+    bool dup = false;
+    for (const auto& q : distinct) dup = dup || (p - q).norm() <= association_m_;
+    if (!dup) distinct.push_back(p);
+  }
+  return static_cast<int>(distinct.size());
+}
+
+int MissionTracker::TrueSurvivorsFound() const { return static_cast<int>(FindTimes().size()); }
+
+std::vector<double> MissionTracker::FindTimes() const {
+  std::vector<double> out;
+  for (const auto& s : scenario_.survivors) {
+    double first = -1.0;
+    for (const auto& [id, d] : detections_) {
+      if ((d.p_W.head<2>() - s.p_W).norm() <= association_m_ &&
+          (first < 0.0 || d.mission_time_s < first)) {
+        first = d.mission_time_s;
+      }
+    }
+    if (first >= 0.0) out.push_back(first);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+int MissionTracker::FalseReports() const {
+  int n = 0;
+  for (const auto& [id, d] : detections_) {
+    bool real = false;
+    for (const auto& s : scenario_.survivors) {
+      real = real || (d.p_W.head<2>() - s.p_W).norm() <= association_m_;
+    }
+    if (!real) ++n;
+  }
+  return n;
+}
+
+bool MissionTracker::Rescued(std::uint64_t detection_id) const {
+  const auto& d = detections_.at(detection_id);
+  for (const auto& [id, t] : tasks_) {
+    if (t.status != types::RescueStatus::kDelivered) continue;
+    for (auto member : t.detection_ids) {
+      if (member == detection_id) return true;
+      const auto it = detections_.find(member);
+      if (it != detections_.end() &&
+          (it->second.p_W.head<2>() - d.p_W.head<2>()).norm() <= association_m_) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+int MissionTracker::SurvivorsRescued() const {
+  std::vector<Eigen::Vector2d> distinct;
+  for (const auto& [id, d] : detections_) {
+    if (!Rescued(id)) continue;
+    const Eigen::Vector2d p = d.p_W.head<2>();
+    bool dup = false;
+    for (const auto& q : distinct) dup = dup || (p - q).norm() <= association_m_;
+    if (!dup) distinct.push_back(p);
+  }
+  return static_cast<int>(distinct.size());
+}
+
+int MissionTracker::TrueSurvivorsRescued() const {
+  int n = 0;
+  for (const auto& s : scenario_.survivors) {
+    bool served = false;
+    for (const auto& [id, d] : detections_) {
+      served = served || ((d.p_W.head<2>() - s.p_W).norm() <= association_m_ && Rescued(id));
+    }
+    if (served) ++n;
+  }
+  return n;
+}
+
+int MissionTracker::AgentsAlive() const {
+  int n = 0;
+  for (const auto& [id, s] : agents_) {
+    if (!gone_.count(id) && s.mode != types::Mode::kFailed) ++n;
+  }
+  return n;
+}
+
+bool MissionTracker::MissionComplete() const {
+  if (!search_complete_s_) return false;
+  if (agents_.size() < scenario_.agents.size() &&
+      agents_.size() + gone_.size() < scenario_.agents.size()) {
+    return false;
+  }
+  for (const auto& [id, s] : agents_) {
+    if (gone_.count(id) || s.mode == types::Mode::kFailed) continue;
+    if (!OnGround(s.mode)) return false;
+  }
+  // A search-only mission (no rescuers) ends with the report.
+  const bool rescuers = std::any_of(scenario_.agents.begin(), scenario_.agents.end(),
+                                    [](const auto& a) { return a.role == types::Role::kRescue; });
+  if (!rescuers) return true;
+  for (const auto& [id, d] : detections_) {
+    if (!Rescued(id)) return false;
+  }
+  return true;
+}
+
+void MissionTracker::Update(double t) {
+  last_time_s_ = std::max(last_time_s_, t);
+  if (!completed_s_ && MissionComplete()) completed_s_ = last_time_s_;
+}
+
+}  // namespace swarm::brain
