@@ -1,41 +1,50 @@
-// swarm_agent: one process per drone. It simulates its airframe in the scenario's world on
-// mission time, publishes the agent's state, listens to the swarm and logs who joins and who is
-// lost.
-//
-// There is no flight controller yet: an agent that starts on the ground stays there, powered and
-// idle (mode idle), its physics, battery and avionics drain simulated. One that starts in the
-// air cannot be simulated without a controller: it holds its start pose kinematically and says
-// so (mode static_hold, battery unknown).
+// swarm_agent: one process per drone. It flies its simulated airframe in the scenario's world
+// on mission time, driven by its brain (coordination, planning, guidance, control), and talks
+// to the swarm and the ground station over DDS: state (its heartbeat), election, allocation,
+// coverage, detections and rescue tasks. Everything it decides is in swarm::brain; this file
+// is the edge: DDS in and out, the clock, signals and logs.
 #include <cmath>
-#include <limits>
 #include <map>
-#include <optional>
 #include <random>
+#include <variant>
 
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
 #include "swarm/app/inbox.hpp"
 #include "swarm/app/process.hpp"
+#include "swarm/brain/runner.hpp"
 #include "swarm/comms/pubsub.hpp"
-#include "swarm/coordination/membership.hpp"
-#include "swarm/mission/vehicle.hpp"
 
 namespace {
 
 using swarm::types::AgentId;
 namespace app = swarm::app;
+namespace brain = swarm::brain;
 namespace comms = swarm::comms;
-namespace coordination = swarm::coordination;
+namespace topics = swarm::comms::topics;
+namespace types = swarm::types;
 
-struct Heard {
-  bool lost = false;  // a liveliness loss rather than a sample
-  swarm::types::AgentState state;
+struct WriterLost {
   comms::WriterKey writer{};
 };
+struct StateIn {
+  types::AgentState state;
+  comms::WriterKey writer{};
+};
+using Heard = std::variant<StateIn,
+                           WriterLost,
+                           types::ElectionMessage,
+                           types::Allocation,
+                           types::CoverageState,
+                           types::Detection,
+                           types::DetectionAck,
+                           types::RescueTask>;
 
 // How long after start-up hearing our own id from another process means we are the duplicate.
 constexpr double kDuplicateGraceS = 2.0;
+// The loop's period, wall seconds: every iteration hears, flies up to now, and speaks.
+constexpr double kLoopPeriodS = 0.01;
 
 struct Options {
   int id = 0;
@@ -44,6 +53,22 @@ struct Options {
   app::DdsOptions dds;
   std::string log_level = "info";
 };
+
+// A reader that queues every valid sample for the loop and logs rejected ones.
+template <typename Topic>
+std::unique_ptr<comms::Reader<Topic>> Listen(comms::Node* node,
+                                             app::Inbox<Heard>* inbox,
+                                             std::string* error) {
+  typename comms::Reader<Topic>::Callbacks cb;
+  cb.on_sample = [inbox](const typename Topic::Core& s, const comms::SampleMeta&) {
+    inbox->Push(s);
+  };
+  cb.on_rejected = [](const std::string& why, const comms::SampleMeta& m) {
+    spdlog::warn("rejected a {} sample from writer {}: {}", Topic::kName, comms::ToString(m.writer),
+                 why);
+  };
+  return comms::Reader<Topic>::Create(node, cb, error);
+}
 
 int Run(const Options& o) {
   swarm::mission::Scenario scenario;
@@ -66,120 +91,159 @@ int Run(const Options& o) {
     return app::kExitFailure;
   }
   app::Inbox<Heard> inbox;
-  auto writer = comms::Writer<comms::topics::State>::Create(node.get(), &error);
-  comms::Reader<comms::topics::State>::Callbacks callbacks;
-  callbacks.on_sample = [&](const swarm::types::AgentState& s, const comms::SampleMeta& m) {
-    inbox.Push({false, s, m.writer});
+  auto state_w = comms::Writer<topics::State>::Create(node.get(), &error);
+  auto election_w = state_w ? comms::Writer<topics::Election>::Create(node.get(), &error) : nullptr;
+  auto allocation_w =
+      election_w ? comms::Writer<topics::AllocationTopic>::Create(node.get(), &error) : nullptr;
+  auto coverage_w =
+      allocation_w ? comms::Writer<topics::Coverage>::Create(node.get(), &error) : nullptr;
+  auto detection_w =
+      coverage_w ? comms::Writer<topics::DetectionTopic>::Create(node.get(), &error) : nullptr;
+  auto rescue_w = detection_w ? comms::Writer<topics::Rescue>::Create(node.get(), &error) : nullptr;
+  auto event_w = rescue_w ? comms::Writer<topics::EventTopic>::Create(node.get(), &error) : nullptr;
+  if (!event_w) {
+    spdlog::error("{}", error);
+    return app::kExitFailure;
+  }
+  comms::Reader<topics::State>::Callbacks state_cb;
+  state_cb.on_sample = [&](const types::AgentState& s, const comms::SampleMeta& m) {
+    inbox.Push(StateIn{s, m.writer});
   };
-  callbacks.on_writer_lost = [&](const comms::WriterKey& w) { inbox.Push({true, {}, w}); };
-  callbacks.on_rejected = [&](const std::string& why, const comms::SampleMeta& m) {
+  state_cb.on_writer_lost = [&](const comms::WriterKey& w) { inbox.Push(WriterLost{w}); };
+  state_cb.on_rejected = [](const std::string& why, const comms::SampleMeta& m) {
     spdlog::warn("rejected a state sample from writer {}: {}", comms::ToString(m.writer), why);
   };
-  auto reader =
-      writer ? comms::Reader<comms::topics::State>::Create(node.get(), callbacks, &error) : nullptr;
-  if (!writer || !reader) {
+  auto state_r = comms::Reader<topics::State>::Create(node.get(), state_cb, &error);
+  auto election_r = state_r ? Listen<topics::Election>(node.get(), &inbox, &error) : nullptr;
+  auto allocation_r =
+      election_r ? Listen<topics::AllocationTopic>(node.get(), &inbox, &error) : nullptr;
+  auto coverage_r = allocation_r ? Listen<topics::Coverage>(node.get(), &inbox, &error) : nullptr;
+  auto detection_r =
+      coverage_r ? Listen<topics::DetectionTopic>(node.get(), &inbox, &error) : nullptr;
+  auto ack_r =
+      detection_r ? Listen<topics::DetectionAckTopic>(node.get(), &inbox, &error) : nullptr;
+  auto rescue_r = ack_r ? Listen<topics::Rescue>(node.get(), &inbox, &error) : nullptr;
+  if (!rescue_r) {
     spdlog::error("{}", error);
     return app::kExitFailure;
   }
 
   const app::MissionClock clock{o.epoch_unix_ns != 0 ? o.epoch_unix_ns : app::WallNowNs(),
                                 scenario.time_scale};
-  const double period_s = config.timing.state_period_s;
-  coordination::MembershipParams mp;
-  mp.suspect_after_s = config.timing.state_lease_s();
-  mp.lost_after_s = 2.0 * config.timing.state_lease_s() + config.participant_lease_s;
-  coordination::Membership membership(mp);
-  std::map<comms::WriterKey, AgentId> writer_agent;
-
-  swarm::types::AgentState state;
-  state.agent_id = spec->id;
-  state.incarnation = std::random_device{}();
-  state.role = spec->role;
-  state.mode = swarm::types::Mode::kStaticHold;
-  state.p_W = spec->start_W;
-  state.battery_soc = std::numeric_limits<double>::quiet_NaN();
-  state.battery_voltage_v = std::numeric_limits<double>::quiet_NaN();
-  std::optional<swarm::mission::SimulatedVehicle> vehicle;
-  const double ground = swarm::physics::Terrain(scenario.terrain).Height(spec->start_W.head<2>());
-  if (spec->start_W.z() <= ground + 0.01) {
-    vehicle.emplace(scenario, *spec);
-    vehicle->FillState(&state);
+  brain::RunnerParams params;
+  params.state_period_s = config.timing.state_period_s;
+  params.brain.membership.suspect_after_s = config.timing.state_lease_s();
+  params.brain.membership.lost_after_s =
+      2.0 * config.timing.state_lease_s() + config.participant_lease_s;
+  const std::uint32_t incarnation = std::random_device{}();
+  std::unique_ptr<brain::AgentRunner> runner;
+  try {
+    runner = std::make_unique<brain::AgentRunner>(scenario, spec->id, incarnation, params,
+                                                  scenario.seed * 1000003ULL + spec->id);
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}: agents: agent {}: {}", o.scenario, o.id, e.what());
+    return app::kExitUsage;
   }
   spdlog::info(
-      "agent {} ({}, airframe {}) up: start ({:.1f}, {:.1f}, {:.1f}) m, domain {}, "
-      "transport {}, state every {:.0f} ms, time scale {}; {}",
-      spec->id, swarm::types::ToString(spec->role), spec->airframe, spec->start_W.x(),
-      spec->start_W.y(), spec->start_W.z(), config.domain_id, comms::ToString(config.transport),
-      period_s * 1e3, scenario.time_scale,
-      vehicle ? "on the ground, idle, physics simulated"
-              : "starts airborne with no flight controller yet: holding the start pose "
-                "kinematically");
-  // Physics may catch up at most this much mission time per loop iteration; beyond, it lags.
-  const int max_steps = static_cast<int>(4.0 * period_s * scenario.time_scale / 1e-3) + 1;
-  double lag_reported_s = -1e9;
-
+      "agent {} ({}, airframe {}) up: start ({:.1f}, {:.1f}, {:.1f}) m, domain {}, transport {}, "
+      "state every {:.0f} ms, time scale {}, strategy {}",
+      spec->id, types::ToString(spec->role), spec->airframe, spec->start_W.x(), spec->start_W.y(),
+      spec->start_W.z(), config.domain_id, comms::ToString(config.transport),
+      config.timing.state_period_s * 1e3, scenario.time_scale,
+      swarm::mission::ToString(scenario.strategy));
+  if (scenario.strategy != swarm::mission::Strategy::kDistributed) {
+    spdlog::warn("strategy {} is flown as distributed search (one sub-area per searcher)",
+                 swarm::mission::ToString(scenario.strategy));
+  }
+  // Physics may catch up at most this much mission time per iteration; beyond, it lags.
+  const int max_steps = static_cast<int>(20.0 * kLoopPeriodS * scenario.time_scale / 1e-3) + 1;
+  std::map<comms::WriterKey, AgentId> writer_agent;
   const double started_s = app::MonotonicNowS();
-  double next_s = started_s;
-  double duplicate_reported_s = -1e9;
-  std::vector<coordination::MemberEvent> events;
+  double next_s = started_s, lag_reported_s = -1e9, duplicate_reported_s = -1e9;
+  types::Mode last_mode = types::Mode::kIdle;
+  brain::Outbox out;
+  auto publish = [&]() {
+    for (const auto& m : out.election) election_w->Write(m);
+    for (const auto& m : out.allocation) allocation_w->Write(m);
+    for (const auto& m : out.coverage) coverage_w->Write(m);
+    for (const auto& m : out.detection) detection_w->Write(m);
+    for (const auto& m : out.rescue) rescue_w->Write(m);
+    for (const auto& e : out.event) {
+      event_w->Write(e);
+      const auto level = e.severity == types::Severity::kAlarm     ? spdlog::level::err
+                         : e.severity == types::Severity::kWarning ? spdlog::level::warn
+                                                                   : spdlog::level::info;
+      spdlog::log(level, "t={:.1f} s {}: {}", e.mission_time_s, e.code, e.text);
+    }
+    out.Clear();
+  };
+  brain::Brain& b = runner->brain();
   while (!app::StopRequested()) {
-    state.seq += 1;
-    state.mission_time_s = clock.Now();
-    if (vehicle) {
-      vehicle->AdvanceTo(state.mission_time_s, max_steps);
-      vehicle->FillState(&state);
-      const double lag_s = state.mission_time_s - vehicle->time_s();
-      if (lag_s > 1.0 && app::MonotonicNowS() - lag_reported_s > 10.0) {
-        spdlog::warn("physics is {:.1f} mission s behind: the machine cannot keep time scale {}",
-                     lag_s, scenario.time_scale);
-        lag_reported_s = app::MonotonicNowS();
-      }
-    }
-    if (!writer->Write(state)) spdlog::warn("state sample {} not written", state.seq);
+    const double t = clock.Now();
     const double now_s = app::MonotonicNowS();
-    events.clear();
-    for (const Heard& h : inbox.Drain()) {
-      if (h.lost) {
-        const auto it = writer_agent.find(h.writer);
-        if (it != writer_agent.end()) membership.OnTransportLost(it->second, now_s, &events);
-        continue;
-      }
-      if (h.state.agent_id == spec->id) {
-        if (h.state.incarnation == state.incarnation) continue;  // our own sample
-        // Another process claims our id. Fast DDS then moves one of us to another id's ports,
-        // so nothing else would notice. At start-up we are the newcomer and leave; later we
-        // keep flying and keep saying so.
-        if (now_s - started_s < kDuplicateGraceS) {
-          spdlog::error(
-              "agent id {} is already in use by another process (incarnation {}); "
-              "not joining",
-              spec->id, h.state.incarnation);
-          return app::kExitUsage;
+    for (Heard& h : inbox.Drain()) {
+      if (auto* s = std::get_if<StateIn>(&h)) {
+        if (s->state.agent_id == spec->id) {
+          if (s->state.incarnation == incarnation) continue;  // our own sample
+          // Another process claims our id. Fast DDS then moves one of us to another id's
+          // ports, so nothing else would notice. At start-up we are the newcomer and leave.
+          if (now_s - started_s < kDuplicateGraceS) {
+            spdlog::error(
+                "agent id {} is already in use by another process (incarnation {}); "
+                "not joining",
+                spec->id, s->state.incarnation);
+            return app::kExitUsage;
+          }
+          if (now_s - duplicate_reported_s > 5.0) {
+            spdlog::error("another process also claims agent id {} (incarnation {})", spec->id,
+                          s->state.incarnation);
+            duplicate_reported_s = now_s;
+          }
+          continue;
         }
-        if (now_s - duplicate_reported_s > 5.0) {
-          spdlog::error("another process also claims agent id {} (incarnation {})", spec->id,
-                        h.state.incarnation);
-          duplicate_reported_s = now_s;
-        }
-        continue;
+        writer_agent[s->writer] = s->state.agent_id;
+        b.OnState(s->state, t, &out);
+      } else if (auto* l = std::get_if<WriterLost>(&h)) {
+        const auto it = writer_agent.find(l->writer);
+        if (it != writer_agent.end()) b.OnPeerLost(it->second, t, &out);
+      } else if (auto* e = std::get_if<types::ElectionMessage>(&h)) {
+        if (e->sender_id != spec->id) b.OnElection(*e, t, &out);
+      } else if (auto* a = std::get_if<types::Allocation>(&h)) {
+        b.OnAllocation(*a, t, &out);
+      } else if (auto* c = std::get_if<types::CoverageState>(&h)) {
+        if (c->agent_id != spec->id) b.OnCoverage(*c, t);
+      } else if (auto* d = std::get_if<types::Detection>(&h)) {
+        b.OnDetection(*d, t);
+      } else if (auto* k = std::get_if<types::DetectionAck>(&h)) {
+        b.OnDetectionAck(*k, t);
+      } else if (auto* r = std::get_if<types::RescueTask>(&h)) {
+        b.OnRescue(*r, t, &out);
       }
-      writer_agent[h.writer] = h.state.agent_id;
-      membership.OnHeard(h.state.agent_id, h.state.incarnation, h.state.seq,
-                         h.state.mode == swarm::types::Mode::kFailed, now_s, &events);
     }
-    membership.Tick(now_s, &events);
-    for (const auto& e : events) {
-      spdlog::info("agent {} {} ({} active)", e.id, coordination::ToString(e.kind),
-                   membership.CountActive());
+    runner->AdvanceTo(t, &out, max_steps);
+    publish();
+    const double lag_s = t - runner->time_s();
+    if (lag_s > 1.0 && now_s - lag_reported_s > 10.0) {
+      spdlog::warn("physics is {:.1f} mission s behind: the machine cannot keep time scale {}",
+                   lag_s, scenario.time_scale);
+      lag_reported_s = now_s;
     }
-    next_s += period_s;
+    if (runner->StateDue(t)) {
+      const types::AgentState s = runner->MakeState(t);
+      if (!state_w->Write(s)) spdlog::warn("state sample {} not written", s.seq);
+      if (s.mode != last_mode) {
+        spdlog::info("t={:.1f} s mode {} at ({:.0f}, {:.0f}, {:.0f}) m, battery {:.0f} %", t,
+                     types::ToString(s.mode), s.p_W.x(), s.p_W.y(), s.p_W.z(),
+                     100.0 * s.battery_soc);
+        last_mode = s.mode;
+      }
+    }
+    next_s += kLoopPeriodS;
     if (next_s < now_s) next_s = now_s;  // we fell behind: skip, do not burst
     app::SleepUntil(next_s);
   }
-  spdlog::info("agent {} stopping on signal {} after {} state samples", spec->id, app::StopSignal(),
-               state.seq);
-  reader.reset();
-  writer.reset();
+  spdlog::info("agent {} stopping on signal {} at mission time {:.1f} s, mode {}", spec->id,
+               app::StopSignal(), clock.Now(), types::ToString(b.mode()));
   return app::kExitOk;
 }
 

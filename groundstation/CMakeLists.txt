@@ -1,6 +1,6 @@
-add_library(swarm_gs_lib STATIC roster.cpp)
+add_library(swarm_gs_lib STATIC report.cpp roster.cpp)
 target_include_directories(swarm_gs_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swarm_gs_lib PUBLIC swarm::app swarm::coordination swarm::mission)
+target_link_libraries(swarm_gs_lib PUBLIC swarm::app swarm::brain swarm::coordination swarm::mission)
 swarm_warnings(swarm_gs_lib)
 
 add_executable(swarm_gs main.cpp)

@@ -1,18 +1,22 @@
 // swarm_gs: the ground station. This build runs headless: it prints a live roster, records
 // every sample it receives to a JSON Lines run log, and on --until (or a signal) exits with a
 // JSON summary.
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
+#include <set>
 
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include "report.hpp"
 #include "roster.hpp"
 #include "swarm/app/inbox.hpp"
 #include "swarm/app/json.hpp"
 #include "swarm/app/process.hpp"
+#include "swarm/brain/tracker.hpp"
 #include "swarm/comms/pubsub.hpp"
 
 namespace {
@@ -28,7 +32,9 @@ struct Options {
   double timeout_s = 0.0;
   std::string run_dir = ".";
   double roster_period_s = 1.0;
+  std::int64_t epoch_unix_ns = 0;
   bool quiet = false;
+  bool no_report = false;
   app::DdsOptions dds;
 };
 
@@ -37,6 +43,10 @@ struct Incoming {
   double t_s = 0.0;  // monotonic
   json sample;       // null for a liveliness loss
   std::optional<swarm::types::AgentState> state;
+  std::optional<swarm::types::CoverageState> coverage;
+  std::optional<swarm::types::Detection> detection;
+  std::optional<swarm::types::RescueTask> rescue;
+  std::optional<swarm::types::Event> event;
   bool writer_lost = false;
   bool rejected = false;
   comms::WriterKey writer{};
@@ -80,9 +90,22 @@ class Listeners {
       Incoming in;
       in.topic = Topic::kName;
       in.t_s = app::MonotonicNowS();
-      in.sample = app::ToJson(v);
       in.writer = m.writer;
       if constexpr (std::is_same_v<Topic, topics::State>) in.state = v;
+      if constexpr (std::is_same_v<Topic, topics::Coverage>) {
+        // The log keeps the size of what was swept; the bits themselves are kept in memory.
+        in.coverage = v;
+        std::size_t swept = 0;
+        for (auto byte : v.swept_bits) swept += static_cast<std::size_t>(__builtin_popcount(byte));
+        in.sample = {
+            {"agent_id", v.agent_id}, {"seq", v.seq},   {"mission_time_s", v.mission_time_s},
+            {"cols", v.cols},         {"rows", v.rows}, {"swept_cell_count", swept}};
+      } else {
+        in.sample = app::ToJson(v);
+      }
+      if constexpr (std::is_same_v<Topic, topics::DetectionTopic>) in.detection = v;
+      if constexpr (std::is_same_v<Topic, topics::Rescue>) in.rescue = v;
+      if constexpr (std::is_same_v<Topic, topics::EventTopic>) in.event = v;
       inbox_->Push(std::move(in));
     };
     cb.on_writer_lost = [this](const comms::WriterKey& w) {
@@ -171,6 +194,15 @@ int Run(const Options& o) {
   mp.suspect_after_s = config.timing.state_lease_s();
   mp.lost_after_s = 2.0 * config.timing.state_lease_s() + config.participant_lease_s;
   swarm::gs::Roster roster(scenario, mp);
+  swarm::brain::MissionTracker tracker(scenario);
+  auto ack_w = comms::Writer<topics::DetectionAckTopic>::Create(node.get(), &error);
+  if (!ack_w) {
+    std::cerr << error << "\n";
+    return app::kExitFailure;
+  }
+  const app::MissionClock clock{o.epoch_unix_ns != 0 ? o.epoch_unix_ns : app::WallNowNs(),
+                                scenario.time_scale};
+  std::set<std::uint32_t> delivered_tasks;
   std::map<comms::WriterKey, swarm::types::AgentId> writer_agent;
   json member_events = json::array();
 
@@ -208,6 +240,41 @@ int Run(const Options& o) {
         if (in.state) {
           writer_agent[in.writer] = in.state->agent_id;
           roster.OnState(*in.state, in.t_s, &events);
+          tracker.OnState(*in.state);
+        }
+        if (in.coverage) tracker.OnCoverage(*in.coverage);
+        if (in.rescue) {
+          tracker.OnRescue(*in.rescue);
+          const auto& task = tracker.tasks().at(in.rescue->task_id);
+          if (task.status == swarm::types::RescueStatus::kDelivered &&
+              delivered_tasks.insert(task.task_id).second) {
+            spdlog::info("t={:.1f} s rescue task {} delivered by agent {}", task.mission_time_s,
+                         task.task_id, task.rescuer_id);
+          }
+        }
+        if (in.event && in.event->severity != swarm::types::Severity::kInfo) {
+          spdlog::warn("t={:.1f} s agent {}: {}", in.event->mission_time_s, in.event->source_id,
+                       in.event->text);
+        }
+        if (in.detection) {
+          const bool fresh = tracker.OnDetection(*in.detection);
+          // Every copy that counts is acknowledged, so a lost acknowledgement is made good.
+          if (tracker.detections().count(in.detection->detection_id)) {
+            swarm::types::DetectionAck ack;
+            ack.detection_id = in.detection->detection_id;
+            ack.acker_id = swarm::types::kNoAgent;
+            ack.mission_time_s = clock.Now();
+            ack_w->Write(ack);
+          }
+          if (fresh) {
+            spdlog::info(
+                "t={:.1f} s survivor report {:#x} from agent {} (relay {}) at ({:.0f}, "
+                "{:.0f}): {} distinct survivor(s) reported",
+                in.detection->mission_time_s, in.detection->detection_id, in.detection->reporter_id,
+                in.detection->relay_id, in.detection->p_W.x(), in.detection->p_W.y(),
+                tracker.SurvivorsReported());
+          }
+          rec["fresh"] = fresh;
         }
       }
       log << rec.dump() << "\n";
@@ -220,14 +287,24 @@ int Run(const Options& o) {
                         {"agent_id", e.id}};
       member_events.push_back(rec);
       log << rec.dump() << "\n";
+      using Kind = swarm::coordination::MemberEvent::Kind;
+      if (e.kind == Kind::kLost || e.kind == Kind::kFailed) tracker.SetGone(e.id, true);
+      if (e.kind == Kind::kRejoined || e.kind == Kind::kRestarted) tracker.SetGone(e.id, false);
       spdlog::info("agent {} {}", e.id, swarm::coordination::ToString(e.kind));
     }
     log.flush();
     if (!o.quiet && now >= next_roster_s) {
       std::cout << roster.Render(now, now - t0) << std::flush;
+      std::printf(
+          "mission t=%6.1f s  coverage %5.1f %%  survivors reported %d/%zu, rescued %d  "
+          "agents alive %d/%zu  leader %u term %u\n",
+          std::max(0.0, clock.Now()), 100.0 * tracker.coverage(), tracker.SurvivorsReported(),
+          scenario.survivors.size(), tracker.SurvivorsRescued(), tracker.AgentsAlive(),
+          scenario.agents.size(), tracker.leader(), tracker.term());
+      std::fflush(stdout);
       next_roster_s += o.roster_period_s;
     }
-    if (until && roster.Holds(*until, now - t0)) {
+    if (until && roster.Holds(*until, now - t0, tracker.MissionComplete())) {
       reason = "until";
       break;
     }
@@ -253,13 +330,25 @@ int Run(const Options& o) {
                         {"agents", roster.ToJson(end)},
                         {"member_events", member_events},
                         {"readers", listeners.Counters()},
+                        {"mission", swarm::gs::MissionJson(scenario, tracker, clock.Now())},
                         {"run_log", log_path}};
   std::ofstream(o.run_dir + "/summary.json") << summary.dump(2) << "\n";
   log << json{{"t_s", end - t0}, {"kind", "stop"}, {"reason", reason}}.dump() << "\n";
+  log.flush();
+  if (!o.no_report) {
+    const std::string report = o.run_dir + "/report.html";
+    if (swarm::gs::WriteReport(scenario, tracker, log_path, summary, report, &error)) {
+      std::cout << "report: " << report << std::endl;
+    } else {
+      std::cerr << "report not written: " << error << "\n";
+    }
+  }
   // The terminal gets the headline figures; summary.json has everything.
   json brief = summary;
   brief.erase("member_events");
   brief.erase("readers");
+  brief["mission"].erase("detections");
+  brief["mission"].erase("rescue_tasks");
   json statuses = json::object();
   for (const auto& a : summary["agents"])
     statuses[std::to_string(a["id"].get<int>())] = a["status"];
@@ -281,7 +370,10 @@ int main(int argc, char** argv) {
                  "elapsed>=SECONDS (comma-separated)");
   cli.add_option("--timeout", o.timeout_s, "give up after SECONDS (exit code 3)")
       ->check(CLI::NonNegativeNumber);
-  cli.add_option("--run-dir", o.run_dir, "where gs_log.jsonl and summary.json go");
+  cli.add_option("--run-dir", o.run_dir, "where gs_log.jsonl, summary.json and report.html go");
+  cli.add_option("--epoch-unix-ns", o.epoch_unix_ns,
+                 "wall-clock instant of mission time 0 (default: now)");
+  cli.add_flag("--no-report", o.no_report, "do not write report.html");
   cli.add_option("--roster-period", o.roster_period_s, "seconds between roster prints")
       ->check(CLI::Range(0.05, 3600.0));
   cli.add_flag("--quiet", o.quiet, "print only the final roster and summary");

@@ -27,6 +27,8 @@ std::optional<std::vector<UntilClause>> ParseUntil(const std::string& text, std:
     const auto ge = clause.find(">=");
     if (clause == "all-discovered") {
       c.kind = UntilClause::Kind::kAllDiscovered;
+    } else if (clause == "mission-complete") {
+      c.kind = UntilClause::Kind::kMissionComplete;
     } else if (ge != std::string::npos) {
       const std::string name = clause.substr(0, ge);
       if (name == "discovered") {
@@ -45,7 +47,7 @@ std::optional<std::vector<UntilClause>> ParseUntil(const std::string& text, std:
       }
     } else {
       *error = "--until: cannot read '" + clause +
-               "' (all-discovered, discovered>=N, lost>=N, elapsed>=SECONDS)";
+               "' (all-discovered, mission-complete, discovered>=N, lost>=N, elapsed>=SECONDS)";
       return std::nullopt;
     }
     out.push_back(c);
@@ -84,9 +86,14 @@ std::size_t Roster::lost() const {
   return membership_.members().size() - membership_.CountActive();
 }
 
-bool Roster::Holds(const std::vector<UntilClause>& until, double elapsed_s) const {
+bool Roster::Holds(const std::vector<UntilClause>& until,
+                   double elapsed_s,
+                   bool mission_complete) const {
   for (const auto& c : until) {
     switch (c.kind) {
+      case UntilClause::Kind::kMissionComplete:
+        if (!mission_complete) return false;
+        break;
       case UntilClause::Kind::kAllDiscovered: {
         for (const auto& a : scenario_.agents) {
           if (membership_.members().count(a.id) == 0) return false;

@@ -17,12 +17,18 @@ namespace swarm::gs {
 
 /// One clause of --until. All clauses of a condition must hold.
 struct UntilClause {
-  enum class Kind { kAllDiscovered, kDiscoveredAtLeast, kLostAtLeast, kElapsedAtLeast };
+  enum class Kind {
+    kAllDiscovered,
+    kMissionComplete,
+    kDiscoveredAtLeast,
+    kLostAtLeast,
+    kElapsedAtLeast
+  };
   Kind kind = Kind::kAllDiscovered;
   double value = 0.0;
 };
 
-/// Parses e.g. "all-discovered", "discovered>=5", "lost>=1,elapsed>=3".
+/// Parses e.g. "all-discovered", "mission-complete", "discovered>=5", "lost>=1,elapsed>=3".
 /// @returns nullopt with *error naming the bad clause.
 std::optional<std::vector<UntilClause>> ParseUntil(const std::string& text, std::string* error);
 
@@ -43,7 +49,9 @@ class Roster {
   std::size_t discovered() const { return membership_.members().size(); }
   /// Agents declared lost or failed (and not back).
   std::size_t lost() const;
-  bool Holds(const std::vector<UntilClause>& until, double elapsed_s) const;
+  bool Holds(const std::vector<UntilClause>& until,
+             double elapsed_s,
+             bool mission_complete = false) const;
 
   /// The live table shown to the operator.
   std::string Render(double now_s, double elapsed_s, const char* title = "roster") const;

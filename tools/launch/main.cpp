@@ -23,8 +23,9 @@ struct Options {
   std::string scenario;
   int agents = 0;
   std::string run_dir;
-  std::string until = "all-discovered,elapsed>=2";
-  double timeout_s = 60.0;
+  std::string until = "mission-complete";
+  double timeout_s = 0.0;  // 0: the scenario's maximum duration at its time scale, plus a margin
+  double start_delay_s = 2.0;
   std::string bin_dir;
   bool print_commands = false;
   app::DdsOptions dds;
@@ -67,7 +68,13 @@ int Run(const Options& o) {
   const std::string run_dir = o.run_dir.empty() ? DefaultRunDir(scenario.name) : o.run_dir;
   const std::string bin =
       o.bin_dir.empty() ? fs::read_symlink("/proc/self/exe").parent_path().string() : o.bin_dir;
-  const std::string epoch = std::to_string(app::WallNowNs());
+  // Mission time 0 a moment from now, so every process is up and discovered when it starts.
+  const std::string epoch =
+      std::to_string(app::WallNowNs() + static_cast<std::int64_t>(o.start_delay_s * 1e9));
+  const double timeout_s =
+      o.timeout_s > 0.0
+          ? o.timeout_s
+          : o.start_delay_s + 30.0 + 1.2 * scenario.max_duration_s / scenario.time_scale;
   const auto dds = DdsArgs(o.dds);
 
   std::vector<swarm::launch::ChildSpec> specs;
@@ -91,7 +98,9 @@ int Run(const Options& o) {
              "--until",
              count == scenario.agents.size() ? o.until : "discovered>=" + std::to_string(count),
              "--timeout",
-             std::to_string(o.timeout_s)};
+             std::to_string(timeout_s),
+             "--epoch-unix-ns",
+             epoch};
   gs.argv.insert(gs.argv.end(), dds.begin(), dds.end());
 
   if (o.print_commands) {
@@ -183,7 +192,13 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   cli.add_option("--run-dir", o.run_dir, "run directory (default runs/<scenario>-<time>)");
   cli.add_option("--until", o.until, "ground-station exit condition (see swarm_gs --help)");
-  cli.add_option("--timeout", o.timeout_s, "give up after SECONDS")->check(CLI::PositiveNumber);
+  cli.add_option("--timeout", o.timeout_s,
+                 "give up after SECONDS (default: the scenario's max_duration_s at its time "
+                 "scale, plus a margin)")
+      ->check(CLI::PositiveNumber);
+  cli.add_option("--start-delay", o.start_delay_s,
+                 "wall seconds from launch to mission time 0 (processes start and discover)")
+      ->check(CLI::Range(0.0, 60.0));
   cli.add_option("--bin-dir", o.bin_dir, "where swarm_agent and swarm_gs are (default: here)");
   cli.add_flag("--print-commands", o.print_commands,
                "print the command of every process instead of running them (for other hosts)");

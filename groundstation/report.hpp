@@ -1,0 +1,34 @@
+// The mission report: a self-contained HTML page (inline SVG, no external files) built from the
+// ground station's run log and its account of the mission: tracks over the terrain, the
+// coverage map, the detection and rescue timeline, battery per agent, and tables beside the
+// thesis' figures.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "swarm/brain/tracker.hpp"
+#include "swarm/mission/scenario.hpp"
+
+namespace swarm::gs {
+
+/// Headline figures of the mission as JSON (for summary.json).
+nlohmann::json MissionJson(const mission::Scenario& scenario,
+                           const brain::MissionTracker& tracker,
+                           double mission_time_s);
+
+/// Lower bound on the search time for the scenario's searchers: A / (N W v) plus the transit
+/// from the farthest start to the area, with W the camera's sweep width at the search height
+/// and v the cruise speed.
+double SearchLowerBoundS(const mission::Scenario& scenario);
+
+/// Writes report.html from the run log; false with *error if it cannot.
+bool WriteReport(const mission::Scenario& scenario,
+                 const brain::MissionTracker& tracker,
+                 const std::string& run_log_path,
+                 const nlohmann::json& summary,
+                 const std::string& out_path,
+                 std::string* error);
+
+}  // namespace swarm::gs
