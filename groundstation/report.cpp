@@ -23,6 +23,7 @@ using nlohmann::json;
 const std::map<int, double> kThesisSearchS = {{2, 817.0}, {5, 330.0}, {10, 165.0}};
 const std::vector<double> kThesisRescueS = {100.0, 70.0, 100.0, 140.0, 60.0, 90.0};
 constexpr double kCruiseSpeed = 10.0;
+constexpr double kClimbRate = 5.0;
 
 std::string Fmt(double v, int digits = 1) {
   char b[64];
@@ -301,7 +302,8 @@ double SearchLowerBoundS(const mission::Scenario& s) {
     const Eigen::Vector2d p = a.start_W.head<2>();
     transit = std::max(transit, (p.cwiseMax(lo).cwiseMin(hi) - p).norm() / kCruiseSpeed);
   }
-  return s.AreaSize() / (n * w * kCruiseSpeed) + transit;
+  // Climbing to the search height is transit too (at the agents' 5 m/s).
+  return s.AreaSize() / (n * w * kCruiseSpeed) + transit + s.search_height_m / kClimbRate;
 }
 
 json MissionJson(const mission::Scenario& sc, const brain::MissionTracker& tr, double now_s) {
@@ -383,7 +385,8 @@ bool WriteReport(const mission::Scenario& sc,
     << "</tr>";
   o << "<tr><td class='l'>search time (100 % coverage), s</td><td>"
     << (tr.search_complete_s() ? Fmt(*tr.search_complete_s()) : std::string("not reached"))
-    << "</td><td>lower bound A/(N·W·v) + transit = " << Fmt(lb) << " (N = " << n
+    << "</td><td>lower bound A/(N·W·v) + transit (to the area and up to the search height) = "
+    << Fmt(lb) << " (N = " << n
     << ", W = " << Fmt(planning::CameraParams{}.SweepWidth(sc.search_height_m))
     << " m, v = " << Fmt(kCruiseSpeed, 0) << " m/s)";
   if (kThesisSearchS.count(n)) {

@@ -38,6 +38,15 @@ target_link_libraries(swarm_control_tests PRIVATE swarm::control swarm::control_
 swarm_warnings(swarm_control_tests)
 gtest_discover_tests(swarm_control_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
 
+# The agent's brain and the deterministic mission simulation: pure.
+add_executable(swarm_brain_tests
+  unit/brain/guidance_test.cpp
+  unit/brain/mission_test.cpp)
+target_link_libraries(swarm_brain_tests PRIVATE swarm::brain GTest::gtest_main)
+target_compile_definitions(swarm_brain_tests PRIVATE ${SWARM_TEST_DEFS})
+swarm_warnings(swarm_brain_tests)
+gtest_discover_tests(swarm_brain_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+
 # Planning: pure.
 add_executable(swarm_planning_tests
   unit/planning/patterns_test.cpp

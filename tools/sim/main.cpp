@@ -4,6 +4,7 @@
 // and duplication. Prints progress and a JSON result.
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   double loss = 0.0, duplicate = 0.0, max_s = 0.0, progress_s = 60.0;
   std::vector<std::string> crashes;
-  bool quiet = false;
+  bool quiet = false, trace = false;
   cli.add_option("--scenario", scenario_path, "scenario file (YAML)")->required();
   cli.add_option("--seed", seed, "seed of the run (network, sensors, elections)");
   cli.add_option("--loss", loss, "probability a message copy is lost")->check(CLI::Range(0.0, 0.9));
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
   cli.add_option("--max-time", max_s, "mission seconds before giving up (default: the scenario's)");
   cli.add_option("--progress", progress_s, "mission seconds between progress lines");
   cli.add_flag("--quiet", quiet, "only the JSON result");
+  cli.add_flag("--trace", trace, "print every agent's mode changes");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -83,8 +85,20 @@ int main(int argc, char** argv) {
   double next_progress = 0.0;
   const double wall0 = app::MonotonicNowS();
   bool complete = false;
+  std::map<swarm::types::AgentId, swarm::types::Mode> modes;
   while (sim.mission_time() < limit) {
     sim.Step();
+    if (trace) {
+      for (auto id : sim.ids()) {
+        if (!sim.Alive(id)) continue;
+        const auto m = sim.agent(id).brain().mode();
+        if (modes.count(id) && modes[id] == m) continue;
+        modes[id] = m;
+        const auto& p = sim.agent(id).vehicle().quadrotor().state().body.p_W;
+        std::printf("t=%7.1f s  agent %u %s at (%.0f, %.0f, %.0f)\n", sim.mission_time(), id,
+                    swarm::types::ToString(m), p.x(), p.y(), p.z());
+      }
+    }
     for (auto& c : plan) {
       if (c.id != 0 && sim.mission_time() >= c.at_s) {
         sim.Crash(c.id);

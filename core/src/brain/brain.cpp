@@ -301,22 +301,36 @@ void Brain::Adopt(const types::Allocation& a, double t, Outbox* out) {
   }
 }
 
-// Sweep of a cell-aligned box: transit to its commence point, then a parallel track at the
-// search height above the box's highest terrain.
+// Sweep of a cell-aligned box: transit to its commence point, then a parallel track that keeps
+// the search height above the terrain (the highest ground near the track, so slopes are taken
+// early), which keeps the footprint, and so the track spacing, what it was planned for.
 std::vector<Leg> Brain::SweepLegs(const planning::Polygon& box, const Eigen::Vector3d& from) {
   const double h = scenario_.search_height_m;
   const double spacing = (1.0 - params_.sweep_overlap) * params_.camera.SweepWidth(h);
-  const double level = MaxTerrain(terrain_, box, 10.0) + h + layer_m_;
   const planning::Path track = planning::ParallelTrack(box, spacing, from.head<2>());
   std::vector<Leg> legs;
   if (track.empty()) return legs;
-  legs = TransitLegs(terrain_, from, Eigen::Vector3d(track[0].x(), track[0].y(), level),
+  auto level = [&](const Eigen::Vector2d& p) {
+    double top = terrain_.Height(p);
+    const double r = params_.terrain_window_m;
+    for (int k = 0; k < 8; ++k) {
+      const double a = k * M_PI / 4.0;
+      top = std::max(top, terrain_.Height(p + r * Eigen::Vector2d(std::cos(a), std::sin(a))));
+    }
+    return top + h + layer_m_;
+  };
+  legs = TransitLegs(terrain_, from, Eigen::Vector3d(track[0].x(), track[0].y(), level(track[0])),
                      params_.transit_clearance_m, params_.cruise_speed_m_s, params_.climb_rate_m_s,
                      Mode::kTransit);
   if (!flown_ && !legs.empty()) legs.front().mode = Mode::kTakeoff;
   for (size_t i = 1; i < track.size(); ++i) {
-    legs.push_back({Eigen::Vector3d(track[i].x(), track[i].y(), level), params_.cruise_speed_m_s,
-                    Mode::kSearch});
+    const Eigen::Vector2d a = track[i - 1], b = track[i];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / params_.terrain_step_m)));
+    for (int k = 1; k <= n; ++k) {
+      const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / n);
+      legs.push_back(
+          {Eigen::Vector3d(p.x(), p.y(), level(p)), params_.cruise_speed_m_s, Mode::kSearch});
+    }
   }
   if (track.size() == 1) legs.back().mode = Mode::kSearch;
   return legs;

@@ -74,7 +74,8 @@ control::FlatOutput PathFollower::Step(const Eigen::Vector3d& vehicle_p_W,
     if (target > speed_) {
       speed_ = std::min(target, speed_ + params_.accel_m_s2 * dt);
     } else {
-      speed_ = std::max(target, speed_ - params_.accel_m_s2 * dt);
+      // The braking curve itself decelerates at accel; the margin absorbs the discretisation.
+      speed_ = std::max(target, speed_ - 1.5 * params_.accel_m_s2 * dt);
     }
     budget = speed_ * dt;
   }

@@ -2,6 +2,7 @@
 #include "swarm/brain/runner.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "swarm/physics/battery.hpp"
 #include "swarm/planning/sensor.hpp"
@@ -52,8 +53,12 @@ void AgentRunner::Look(double t, Outbox* out) {
   const auto& terrain = vehicle_.terrain();
   const double agl = s.body.p_W.z() - terrain.Height(s.body.p_W.head<2>());
   if (agl < params_.brain.min_look_agl_fraction * brain_.search_height_m()) return;
+  // The camera is on a gimbal that keeps it pointing straight down: only the heading turns it.
+  const Eigen::Vector3d x_B = s.body.q_WB * Eigen::Vector3d::UnitX();
+  const Eigen::Quaterniond q_gimbal(
+      Eigen::AngleAxisd(std::atan2(x_B.y(), x_B.x()), Eigen::Vector3d::UnitZ()));
   const planning::Polygon fp =
-      planning::Footprint(params_.brain.camera, s.body.p_W, s.body.q_WB, terrain);
+      planning::Footprint(params_.brain.camera, s.body.p_W, q_gimbal, terrain);
   const planning::DetectionRates rates = planning::RatesAtHeight(agl);
   const auto seen = planning::Look(fp, survivors_W_, rates, faults_.sensor_noise, &rng_);
   brain_.OnLook(fp, seen, rates, t, out);

@@ -214,6 +214,31 @@ std::vector<int> OrphanCells(const types::Allocation& allocation,
   return out;
 }
 
+namespace {
+
+// A share's cells plus the covered cells between them in each column: who holds a covered cell
+// does not matter, and filling the gaps keeps a share of a ragged remainder to few rectangles.
+std::vector<int> FillCoveredGaps(const planning::CoverageGrid& g, const std::vector<int>& cells) {
+  std::map<int, std::vector<int>> rows_by_col;
+  for (int c : cells) rows_by_col[c % g.cols()].push_back(c / g.cols());
+  std::vector<int> out;
+  for (auto& [col, rows] : rows_by_col) {
+    std::sort(rows.begin(), rows.end());
+    for (size_t i = 0; i < rows.size(); ++i) {
+      out.push_back(rows[i] * g.cols() + col);
+      if (i + 1 == rows.size()) break;
+      bool covered = true;
+      for (int r = rows[i] + 1; r < rows[i + 1] && covered; ++r)
+        covered = g.Swept(r * g.cols() + col);
+      if (!covered) continue;
+      for (int r = rows[i] + 1; r < rows[i + 1]; ++r) out.push_back(r * g.cols() + col);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 types::Allocation Reallocate(const types::Allocation& current,
                              const planning::CoverageGrid& grid,
                              std::vector<SearcherStatus> searchers,
@@ -271,7 +296,9 @@ types::Allocation Reallocate(const types::Allocation& current,
       a.regions = held.regions;
       if (held.pattern != types::SearchPattern::kNone) a.pattern = held.pattern;
     }
-    for (auto& r : CellsToRegions(grid, shares[k])) a.regions.push_back(std::move(r));
+    for (auto& r : CellsToRegions(grid, FillCoveredGaps(grid, shares[k]))) {
+      a.regions.push_back(std::move(r));
+    }
     if (a.regions.size() > kMaxRegionsPerAssignment) {
       return ComputeAllocation(grid, searchers, issuer, term, version, pattern, mission_time_s);
     }

@@ -86,3 +86,111 @@ TEST(AllocationTest, ReallocationAfterAFailureHandsOutOnlyWhatIsLeft) {
 
 }  // namespace
 }  // namespace swarm::coordination
+
+namespace swarm::coordination {
+namespace {
+
+TEST(CellsToRegionsTest, EachCellInExactlyOneRectangleAndNoOtherCell) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    planning::CoverageGrid grid(planning::Rectangle({0, 0}, {300, 200}), 10.0);
+    std::vector<int> cells;
+    for (int c = 0; c < grid.CellCount(); ++c) {
+      if (u(rng) < 0.3) cells.push_back(c);
+    }
+    const auto regions = CellsToRegions(grid, cells);
+    for (int c = 0; c < grid.CellCount(); ++c) {
+      int inside = 0;
+      for (const auto& r : regions) inside += planning::Contains(r.vertices_W, grid.CellCenter(c));
+      const bool wanted = std::find(cells.begin(), cells.end(), c) != cells.end();
+      ASSERT_EQ(inside, wanted ? 1 : 0) << "trial " << trial << " cell " << c;
+    }
+  }
+  // A solid block is one rectangle.
+  planning::CoverageGrid grid(planning::Rectangle({0, 0}, {100, 100}), 10.0);
+  std::vector<int> block;
+  for (int r = 2; r < 6; ++r) {
+    for (int c = 3; c < 8; ++c) block.push_back(r * grid.cols() + c);
+  }
+  EXPECT_EQ(CellsToRegions(grid, block).size(), 1u);
+}
+
+TEST(ReallocateTest, OrphansGoToTheAvailableAndTheRestIsKept) {
+  int fresh_count = 0;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    const double w = 300 + 700 * u(rng), h = 300 + 700 * u(rng);
+    planning::CoverageGrid grid(planning::Rectangle({0, 0}, {w, h}), 10.0 + 10.0 * u(rng));
+    const int n = 2 + static_cast<int>(6 * u(rng));
+    std::vector<SearcherStatus> all;
+    for (int i = 1; i <= n; ++i) {
+      all.push_back({static_cast<types::AgentId>(i), true, 0.5 + 0.5 * u(rng), {w * u(rng), 0}});
+    }
+    const types::Allocation first =
+        ComputeAllocation(grid, all, 1, 1, 1, types::SearchPattern::kParallelTrack, 0.0);
+    for (int k = 0; k < 20; ++k) {
+      const Eigen::Vector2d c(w * u(rng), h * u(rng));
+      grid.RecordLook(planning::Rectangle(c, c + Eigen::Vector2d(80, 80)), 0.9);
+    }
+    // Some searchers fail; the rest share their uncovered cells.
+    std::vector<SearcherStatus> now = all;
+    std::vector<types::AgentId> alive;
+    for (auto& s : now) {
+      s.available = u(rng) > 0.4;
+      if (s.available) alive.push_back(s.id);
+    }
+    const double range = u(rng) < 0.5 ? 0.0 : 200.0;
+    const types::Allocation next = Reallocate(first, grid, now, range, 2, 2, 2, 10.0);
+    if (alive.empty()) {
+      EXPECT_TRUE(next.assignments.empty());
+      continue;
+    }
+    ASSERT_TRUE(PartitionsUncovered(next, grid)) << "trial " << trial;
+    EXPECT_TRUE(OrphanCells(next, grid, alive).empty());
+    for (const auto& a : next.assignments) {
+      EXPECT_TRUE(std::find(alive.begin(), alive.end(), a.agent_id) != alive.end());
+      EXPECT_LE(a.regions.size(), kMaxRegionsPerAssignment);
+    }
+    // Unless it had to start afresh, everyone available keeps its own uncovered cells.
+    const auto before = OwnerMap(first, grid), after = OwnerMap(next, grid);
+    bool kept = true;
+    for (int c : grid.UncoveredCells()) {
+      const auto owner = before[static_cast<size_t>(c)];
+      if (std::find(alive.begin(), alive.end(), owner) != alive.end()) {
+        kept = kept && after[static_cast<size_t>(c)] == owner;
+      }
+    }
+    const bool fresh =
+        next == ComputeAllocation(grid, now, 2, 2, 2, types::SearchPattern::kParallelTrack, 10.0);
+    EXPECT_TRUE(kept || fresh) << "trial " << trial;
+    fresh_count += fresh ? 1 : 0;
+  }
+  // Starting afresh is the exception, even with ragged coverage like this.
+  EXPECT_LT(fresh_count, 30);
+}
+
+TEST(ReallocateTest, OnlySearchersInRangeTakeOver) {
+  planning::CoverageGrid grid(planning::Rectangle({0, 0}, {400, 100}), 10.0);
+  types::Allocation a;
+  types::AreaAssignment left, right;
+  left.agent_id = 1;
+  left.regions.push_back({planning::Rectangle({0, 0}, {200, 100})});
+  right.agent_id = 2;
+  right.regions.push_back({planning::Rectangle({200, 0}, {400, 100})});
+  a.assignments = {left, right};
+  // Agent 2 failed; agent 1 is near its area, agent 3 far away.
+  const std::vector<SearcherStatus> roster = {
+      {1, true, 1.0, {190, 50}}, {2, false, 1.0, {300, 50}}, {3, true, 1.0, {5000, 50}}};
+  const auto next = Reallocate(a, grid, roster, 500.0, 1, 2, 1, 0.0);
+  ASSERT_TRUE(PartitionsUncovered(next, grid));
+  for (const auto& as : next.assignments) EXPECT_NE(as.agent_id, 3) << "out of range";
+  // Nobody in range: every available searcher takes part.
+  const auto far = Reallocate(a, grid, roster, 1.0, 1, 2, 1, 0.0);
+  ASSERT_TRUE(PartitionsUncovered(far, grid));
+  EXPECT_EQ(far.assignments.size(), 2u);
+}
+
+}  // namespace
+}  // namespace swarm::coordination

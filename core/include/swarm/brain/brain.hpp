@@ -31,8 +31,12 @@ namespace swarm::brain {
 struct BrainParams {
   // Flight, mission time.
   double cruise_speed_m_s = 10.0;
-  double climb_rate_m_s = 3.0;
-  double descent_rate_m_s = 2.0;
+  double climb_rate_m_s = 5.0;
+  double descent_rate_m_s = 3.0;
+  /// Sweeps follow the terrain: the reference keeps the search height above the highest
+  /// ground within this distance, re-sampled every terrain_step_m along each leg.
+  double terrain_window_m = 25.0;
+  double terrain_step_m = 20.0;
   double touchdown_speed_m_s = 0.5;
   double transit_clearance_m = 20.0;  ///< above the terrain on transits
   /// Agents of one role fly their levels this far apart (by their rank in the scenario), so

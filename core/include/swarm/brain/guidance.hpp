@@ -23,7 +23,7 @@ struct Leg {
 };
 
 struct GuidanceParams {
-  double accel_m_s2 = 2.0;        ///< along-path acceleration and braking of the reference
+  double accel_m_s2 = 3.0;        ///< along-path acceleration and braking of the reference
   double corner_speed_m_s = 0.5;  ///< through a turn sharper than 30 degrees
   double max_lead_m = 6.0;        ///< the reference waits when this far ahead of the vehicle
 };

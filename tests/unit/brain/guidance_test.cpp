@@ -1,0 +1,101 @@
+// Guidance: the path follower alone, and flown with the full physics and controller.
+#include <gtest/gtest.h>
+
+#include "swarm/brain/guidance.hpp"
+#include "swarm/control/controller.hpp"
+#include "swarm/mission/scenario.hpp"
+#include "swarm/mission/vehicle.hpp"
+#include "swarm/physics/battery.hpp"
+
+namespace swarm::brain {
+namespace {
+
+using types::Mode;
+
+TEST(PathFollower, ReachesTheEndAtRestAndSlowsForCorners) {
+  PathFollower f;
+  f.Set({0, 0, 10}, {{{100, 0, 10}, 10.0, Mode::kSearch}, {{100, 100, 10}, 10.0, Mode::kSearch}});
+  double t = 0.0, corner_speed = 1e9;
+  control::FlatOutput sp;
+  while (!f.Done() && t < 100.0) {
+    sp = f.Step(f.reference(), 0.005, 0.0);  // a vehicle that is always on the reference
+    if (sp.p_W.y() > 1e-9 && corner_speed > 1e8) corner_speed = sp.v_W.norm();  // just past it
+    t += 0.005;
+  }
+  EXPECT_TRUE(f.Done());
+  EXPECT_NEAR((f.reference() - Eigen::Vector3d(100, 100, 10)).norm(), 0.0, 1e-9);
+  // Through the corner at the corner speed (one control step of acceleration after it).
+  EXPECT_LE(corner_speed, GuidanceParams{}.corner_speed_m_s + GuidanceParams{}.accel_m_s2 * 0.005);
+  // 200 m at 10 m/s with 3 m/s^2 ramps: 20 s plus about 3.3 s per stop.
+  EXPECT_GT(t, 20.0);
+  EXPECT_LT(t, 30.0);
+}
+
+TEST(PathFollower, WaitsForAVehicleThatLags) {
+  PathFollower f;
+  f.Set({0, 0, 10}, {{{1000, 0, 10}, 10.0, Mode::kTransit}});
+  for (int i = 0; i < 4000; ++i) f.Step({0, 0, 10}, 0.005, 0.0);  // the vehicle never moves
+  // It brakes once it is max_lead ahead, so it stops within its braking distance beyond.
+  EXPECT_LE(f.reference().x(), 2.0 * GuidanceParams{}.max_lead_m + 1.0);
+  EXPECT_GE(f.reference().x(), GuidanceParams{}.max_lead_m);
+}
+
+TEST(TransitLegs, ClimbOnTheWayOverOpenGroundAndOverAHill) {
+  const physics::Terrain flat(std::vector<physics::TerrainPeak>{});
+  auto legs = TransitLegs(flat, {0, 0, 0}, {500, 0, 100}, 20.0, 10.0, 3.0, Mode::kTransit);
+  ASSERT_EQ(legs.size(), 2u);  // up 10 m, then a diagonal
+  EXPECT_NEAR(legs[0].to_W.z(), 10.0, 1e-9);
+  const physics::Terrain hill(std::vector<physics::TerrainPeak>{{{250, 0}, 150.0, 50.0, 50.0}});
+  legs = TransitLegs(hill, {0, 0, 0}, {500, 0, 100}, 20.0, 10.0, 3.0, Mode::kTransit);
+  ASSERT_EQ(legs.size(), 3u);  // up over the hill, across, down
+  EXPECT_GE(legs[1].to_W.z(), 150.0 + 20.0 - 1e-6);
+}
+
+// The full loop: physics at 1 kHz, controller at 200 Hz, the follower as setpoint.
+struct Flight {
+  double time_s = 0.0;
+  double max_error_m = 0.0;
+};
+
+Flight Fly(const std::vector<Leg>& legs, double limit_s) {
+  mission::Scenario sc;
+  sc.area_W = {{-100, -100}, {1100, -100}, {1100, 1100}, {-100, 1100}};
+  mission::AgentSpec a;
+  a.id = 1;
+  a.start_W = {0, 0, 0};
+  sc.agents.push_back(a);
+  mission::SimulatedVehicle v(sc, a);
+  control::FlightController c(v.quadrotor().airframe(), {});
+  PathFollower f;
+  f.Set(a.start_W, legs);
+  Flight out;
+  const physics::ActiveFaults none;
+  control::FlatOutput sp;
+  for (int k = 0; k < static_cast<int>(limit_s * 1000.0); ++k) {
+    const auto& s = v.quadrotor().state();
+    if (k % 5 == 0) {
+      sp = f.Step(s.body.p_W, 0.005, 0.0);
+      const auto& b = v.quadrotor().airframe().battery;
+      c.Update(s.body, sp, physics::PackVoltage(b, s.battery, s.battery.current_a), 0.005);
+      out.max_error_m = std::max(out.max_error_m, (s.body.p_W - sp.p_W).norm());
+    }
+    v.Step(c.output().pwm_us, none);
+    if (f.Done() && (v.quadrotor().state().body.p_W - f.End()).norm() < 1.0) break;
+  }
+  out.time_s = v.time_s();
+  return out;
+}
+
+TEST(GuidedFlight, TakesOffAndCruisesAtTheCommandedSpeed) {
+  const Flight up = Fly({{{0, 0, 30}, 3.0, Mode::kTakeoff}}, 60.0);
+  EXPECT_GT(up.time_s, 30.0 / 3.0);
+  EXPECT_LT(up.time_s, 30.0 / 3.0 + 6.0);
+  const Flight across =
+      Fly({{{0, 0, 30}, 3.0, Mode::kTakeoff}, {{500, 0, 30}, 10.0, Mode::kTransit}}, 200.0);
+  // 500 m at 10 m/s is 50 s; the climb and the ramps add about 20 s.
+  EXPECT_LT(across.time_s, 50.0 + 25.0);
+  EXPECT_LT(across.max_error_m, GuidanceParams{}.max_lead_m + 2.0);
+}
+
+}  // namespace
+}  // namespace swarm::brain

@@ -1,0 +1,185 @@
+// The deterministic mission simulation: whole scenarios flown by the agents' brains over the
+// simulated network, with crashes and a lossy network; and the ground station's tracker.
+#include <gtest/gtest.h>
+
+#include "swarm/brain/mission_sim.hpp"
+#include "swarm/brain/tracker.hpp"
+#include "swarm/coordination/allocation.hpp"
+#include "swarm/mission/scenario.hpp"
+
+namespace swarm::brain {
+namespace {
+
+mission::Scenario Load(const std::string& name) {
+  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/" + name);
+}
+
+// What every completed mission must show.
+void ExpectSound(const MissionSim& sim) {
+  const auto& tr = sim.tracker();
+  EXPECT_DOUBLE_EQ(tr.coverage(), 1.0);
+  EXPECT_EQ(tr.TrueSurvivorsFound(), static_cast<int>(sim.scenario().survivors.size()));
+  EXPECT_EQ(tr.FalseReports(), 0);
+  // One report per survivor: the swarm does not report a survivor twice.
+  EXPECT_EQ(tr.detections().size(), sim.scenario().survivors.size());
+  for (const auto& [term, leaders] : sim.leaders_by_term()) {
+    EXPECT_LE(leaders.size(), 1u) << "two leaders in term " << term;
+  }
+  for (const auto& id : sim.ids()) {
+    if (!sim.Alive(id)) continue;
+    const auto mode = sim.agent(id).brain().mode();
+    EXPECT_TRUE(mode == types::Mode::kLanded || mode == types::Mode::kIdle)
+        << "agent " << id << " ends " << types::ToString(mode);
+  }
+  EXPECT_GT(sim.min_separation_m(), 5.0);
+}
+
+TEST(MissionSim, ThreeSearchersCoverTheAreaAndReportEverySurvivorOnce) {
+  MissionSim sim(Load("small_3.yaml"), {}, 1);
+  ASSERT_TRUE(sim.Run(900.0));
+  ExpectSound(sim);
+  EXPECT_TRUE(sim.allocations().empty()) << "nobody failed: the first allocation stands";
+  EXPECT_GT(sim.acks_sent(), 0u);
+}
+
+TEST(MissionSim, IsAFunctionOfItsSeed) {
+  MissionSim a(Load("small_3.yaml"), {}, 9), b(Load("small_3.yaml"), {}, 9);
+  ASSERT_TRUE(a.Run(900.0));
+  ASSERT_TRUE(b.Run(900.0));
+  EXPECT_EQ(a.mission_time(), b.mission_time());
+  ASSERT_EQ(a.tracker().detections().size(), b.tracker().detections().size());
+  auto ia = a.tracker().detections().begin(), ib = b.tracker().detections().begin();
+  for (; ia != a.tracker().detections().end(); ++ia, ++ib) EXPECT_EQ(ia->second, ib->second);
+}
+
+TEST(MissionSim, AKilledSearchersAreaIsReallocatedAndStillCovered) {
+  MissionSim sim(Load("small_3.yaml"), {}, 2);
+  while (sim.mission_time() < 60.0) sim.Step();
+  sim.Crash(2);
+  ASSERT_TRUE(sim.Run(1500.0));
+  ExpectSound(sim);
+  ASSERT_FALSE(sim.allocations().empty());
+  for (const auto& a : sim.allocations()) {
+    for (const auto& as : a.assignments) EXPECT_NE(as.agent_id, 2);
+  }
+}
+
+TEST(MissionSim, AKilledLeaderIsReplacedAndTheMissionCompletes) {
+  MissionSim sim(Load("small_3.yaml"), {}, 3);
+  types::AgentId leader = types::kNoAgent;
+  while (sim.mission_time() < 60.0 || leader == types::kNoAgent) {
+    sim.Step();
+    leader = sim.agent(1).brain().election().leader();
+    ASSERT_LT(sim.mission_time(), 300.0) << "no leader elected";
+  }
+  const std::uint32_t term = sim.agent(leader).brain().election().term();
+  sim.Crash(leader);
+  ASSERT_TRUE(sim.Run(1500.0));
+  ExpectSound(sim);
+  bool replaced = false;
+  for (const auto& [t, who] : sim.leaders_by_term()) {
+    replaced = replaced || (t > term && !who.empty() && !who.count(leader));
+  }
+  EXPECT_TRUE(replaced);
+}
+
+TEST(MissionSim, LossAndDuplicationChangeNothingThatMatters) {
+  for (std::uint64_t seed = 20; seed < 23; ++seed) {
+    MissionSimParams p;
+    p.network.loss = 0.2;
+    p.network.duplicate = 0.1;
+    MissionSim sim(Load("small_3.yaml"), p, seed);
+    ASSERT_TRUE(sim.Run(1500.0)) << "seed " << seed;
+    ExpectSound(sim);
+  }
+}
+
+TEST(MissionSim, CaseStudyFindsAndRescuesEverySurvivor) {
+  MissionSim sim(Load("case_study.yaml"), {}, 1);
+  ASSERT_TRUE(sim.Run(1800.0));
+  ExpectSound(sim);
+  EXPECT_EQ(sim.tracker().TrueSurvivorsRescued(), 10);
+  // The thesis' leader is a searcher, and so is ours.
+  const auto leader = sim.tracker().leader();
+  ASSERT_NE(sim.scenario().FindAgent(leader), nullptr);
+  EXPECT_EQ(sim.scenario().FindAgent(leader)->role, types::Role::kSearch);
+}
+
+// --- The tracker ---------------------------------------------------------------------------
+
+types::Detection Report(std::uint64_t id, double x, double y, types::AgentId relay = 0) {
+  types::Detection d;
+  d.detection_id = id;
+  d.reporter_id = types::DetectionReporter(id);
+  d.relay_id = relay;
+  d.p_W = {x, y, 0};
+  d.mission_time_s = 10.0;
+  return d;
+}
+
+TEST(MissionTracker, CountsEachReportOnceAndHonoursTheRelayRule) {
+  auto sc = Load("small_3.yaml");
+  MissionTracker tr(sc);
+  EXPECT_TRUE(tr.OnDetection(Report(types::MakeDetectionId(1, 1, 1), 60, 240)));
+  EXPECT_FALSE(tr.OnDetection(Report(types::MakeDetectionId(1, 1, 1), 60, 240)));
+  EXPECT_EQ(tr.duplicate_detections(), 1u);
+  // Another agent's report of the same survivor is a second report, not a second survivor.
+  EXPECT_TRUE(tr.OnDetection(Report(types::MakeDetectionId(2, 1, 1), 62, 241)));
+  EXPECT_EQ(tr.SurvivorsReported(), 1);
+  EXPECT_EQ(tr.TrueSurvivorsFound(), 1);
+  EXPECT_TRUE(tr.OnDetection(Report(types::MakeDetectionId(2, 1, 2), 10, 10)));
+  EXPECT_EQ(tr.FalseReports(), 1);
+
+  sc.comms.leader_relays = true;
+  MissionTracker relayed(sc);
+  EXPECT_FALSE(relayed.OnDetection(Report(types::MakeDetectionId(1, 1, 1), 60, 240)));
+  EXPECT_EQ(relayed.unrelayed_detections(), 1u);
+  EXPECT_TRUE(relayed.OnDetection(Report(types::MakeDetectionId(1, 1, 1), 60, 240, 3)));
+}
+
+TEST(MissionTracker, CompleteOnlyWhenSearchedOutServedAndLanded) {
+  const auto sc = Load("case_study.yaml");
+  MissionTracker tr(sc);
+  types::CoverageState c;
+  planning::CoverageGrid g(sc.area_W, sc.coverage_cell_m);
+  g.RecordLook(planning::Rectangle({-10, -10}, {1010, 1010}), 0.9);
+  c.cols = static_cast<std::uint32_t>(g.cols());
+  c.rows = static_cast<std::uint32_t>(g.rows());
+  c.swept_bits = g.bits();
+  c.mission_time_s = 200.0;
+  for (const auto& a : sc.agents) {
+    types::AgentState s;
+    s.agent_id = a.id;
+    s.seq = 1;
+    s.mode = types::Mode::kLanded;
+    tr.OnState(s);
+  }
+  EXPECT_FALSE(tr.MissionComplete()) << "not searched yet";
+  tr.OnCoverage(c);
+  EXPECT_TRUE(tr.MissionComplete());
+  EXPECT_EQ(tr.search_complete_s(), 200.0);
+  const auto d = Report(types::MakeDetectionId(1, 1, 1), 120, 180, 5);
+  tr.OnDetection(d);
+  EXPECT_FALSE(tr.MissionComplete()) << "a survivor not served";
+  types::RescueTask task;
+  task.task_id = 1;
+  task.rescuer_id = 6;
+  task.detection_ids = {d.detection_id};
+  task.status = types::RescueStatus::kArrived;
+  task.mission_time_s = 300.0;
+  tr.OnRescue(task);
+  EXPECT_FALSE(tr.MissionComplete());
+  task.status = types::RescueStatus::kDelivered;
+  task.mission_time_s = 310.0;
+  tr.OnRescue(task);
+  EXPECT_TRUE(tr.MissionComplete());
+  EXPECT_EQ(tr.TrueSurvivorsRescued(), 1);
+  // A stale "arrived" does not undo the delivery.
+  task.status = types::RescueStatus::kArrived;
+  task.mission_time_s = 305.0;
+  tr.OnRescue(task);
+  EXPECT_TRUE(tr.MissionComplete());
+}
+
+}  // namespace
+}  // namespace swarm::brain
