@@ -561,16 +561,20 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
   }
   switch (stage_) {
     case Stage::kGround: {
-      cmd.motors_off = true;
+      // An agent that starts in the air hovers where it is until it has something to do.
+      cmd.motors_off = !airborne;
       cmd.setpoint = follower_.Hold(0.0);
       if (t < 0.0 || going_home_) break;
-      if (spec_.role == types::Role::kSearch && !flown_ && !search_complete_) {
+      if (spec_.role == types::Role::kSearch && (!flown_ || airborne) && !search_complete_) {
         if (PlanSearch(v.p_W, t, out)) cmd.motors_off = false;
       } else if (spec_.role == types::Role::kRescue) {
         if (const auto task = NextTask()) {
           PlanRescue(*task, v.p_W, t, out);
           cmd.motors_off = false;
         }
+      } else if (spec_.role == types::Role::kSearch && airborne && search_complete_) {
+        GoHome(v.p_W, t, out, "search complete");
+        cmd.motors_off = false;
       }
       break;
     }
@@ -613,6 +617,14 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
     case Stage::kLanded:
       cmd.motors_off = true;
       cmd.setpoint = follower_.Hold(0.0);
+      // A rescuer back at base takes the next task it is given.
+      if (spec_.role == types::Role::kRescue) {
+        if (const auto task = NextTask()) {
+          going_home_ = false;
+          PlanRescue(*task, v.p_W, t, out);
+          cmd.motors_off = false;
+        }
+      }
       break;
   }
   return cmd;

@@ -28,6 +28,8 @@ SimulatedVehicle::SimulatedVehicle(const Scenario& scenario,
       wind_(scenario.wind, scenario.seed * 1000003ULL + agent.id),
       role_(agent.role) {
   quad_.Reset(agent.start_W, 0.0);
+  // An agent that starts in the air starts hovering.
+  if (!quad_.state().landed) quad_.TrimHover();
 }
 
 int SimulatedVehicle::AdvanceTo(double t_s, int max_steps) {

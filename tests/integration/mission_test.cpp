@@ -1,0 +1,195 @@
+// Whole missions with real agent processes over real DDS (private domain, loopback): the
+// swarm finds every survivor, reports each once, and completes through the death of a
+// searcher, of its leader, and of the ground station.
+#include <signal.h>
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <regex>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "../test_domain.hpp"
+#include "process_util.hpp"
+
+namespace swarm::testing {
+namespace {
+
+using nlohmann::json;
+
+std::vector<std::string> Dds() {
+  return {"--domain", std::to_string(PrivateDomain()), "--transport", "udp"};
+}
+
+std::vector<std::string> Join(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+const std::string kScenario = "tests/data/mission_3.yaml";
+
+std::vector<pid_t> ChildPids(const std::string& output) {
+  std::vector<pid_t> pids;
+  const std::regex re("started [a-z0-9 ]+ \\(pid ([0-9]+)");
+  for (auto it = std::sregex_iterator(output.begin(), output.end(), re);
+       it != std::sregex_iterator(); ++it) {
+    pids.push_back(static_cast<pid_t>(std::stoi((*it)[1])));
+  }
+  return pids;
+}
+
+// The newest state sample of the run log satisfying pred, or null.
+template <typename Pred>
+json WaitForState(const std::string& log, double timeout_s, Pred pred) {
+  const double deadline = NowS() + timeout_s;
+  while (NowS() < deadline) {
+    for (const auto& r : ReadJsonLines(log)) {
+      if (r.value("kind", "") == "sample" && r["topic"] == "swarm/state" && pred(r["sample"])) {
+        return r["sample"];
+      }
+    }
+    SleepS(0.05);
+  }
+  return nullptr;
+}
+
+// Every survivor found once, the whole area covered, nothing false.
+void ExpectFoundAll(const json& mission) {
+  EXPECT_TRUE(mission["complete"].get<bool>()) << mission.dump(1);
+  EXPECT_DOUBLE_EQ(mission["coverage"].get<double>(), 1.0);
+  EXPECT_EQ(mission["survivors_found"], 3);
+  EXPECT_EQ(mission["survivors_reported"], 3);
+  EXPECT_EQ(mission["detections"].size(), 3u) << "one report per survivor";
+  EXPECT_EQ(mission["false_reports"], 0);
+}
+
+TEST(MissionTest, ThreeAgentsFindEverySurvivorAndTheReportIsWritten) {
+  const std::string dir = TempDir("mission");
+  const auto r = RunProgram(
+      Join({Bin("swarm_launch"), "--scenario", Source(kScenario), "--run-dir", dir}, Dds()), 120.0);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json summary = json::parse(ReadFile(dir + "/summary.json"));
+  EXPECT_EQ(summary["reason"], "until");
+  ExpectFoundAll(summary["mission"]);
+  const std::string report = ReadFile(dir + "/report.html");
+  EXPECT_NE(report.find("mission complete"), std::string::npos);
+  EXPECT_GE(std::count(report.begin(), report.end(), '<'), 100);
+  EXPECT_NE(report.find("<svg"), std::string::npos);
+  for (const auto& c : json::parse(ReadFile(dir + "/launch.json"))) {
+    EXPECT_TRUE(c["clean"].get<bool>()) << c.dump();
+  }
+}
+
+// Launches the mission and kills the agent `choose` picks from a state sample, mid-search.
+json MissionWithAKill(const std::string& name,
+                      const std::function<int(const json& state)>& choose,
+                      int* killed) {
+  const std::string dir = TempDir(name);
+  const pid_t launcher =
+      Spawn(Join({Bin("swarm_launch"), "--scenario", Source(kScenario), "--run-dir", dir + "/run"},
+                 Dds()),
+            dir + "/launcher.out");
+  int victim = 0;
+  const json s = WaitForState(dir + "/run/gs_log.jsonl", 30.0, [&](const json& st) {
+    victim = choose(st);
+    return victim > 0;
+  });
+  EXPECT_FALSE(s.is_null()) << ReadFile(dir + "/launcher.out");
+  const auto pids = ChildPids(ReadFile(dir + "/launcher.out"));
+  EXPECT_EQ(pids.size(), 4u);
+  if (s.is_null() || pids.size() != 4u) {
+    kill(launcher, SIGINT);
+    WaitExit(launcher, 20.0);
+    return nullptr;
+  }
+  *killed = victim;
+  kill(pids[static_cast<size_t>(victim - 1)], SIGKILL);
+  // The mission goes on and completes without it; the launcher reports the killed child.
+  EXPECT_EQ(WaitExit(launcher, 120.0), 1) << ReadFile(dir + "/launcher.out");
+  return json::parse(ReadFile(dir + "/run/summary.json"));
+}
+
+TEST(MissionTest, AKilledSearcherStillEndsWithFullCoverageAndEverySurvivorOnce) {
+  int killed = 0;
+  // Agent 2, once it is sweeping.
+  const json summary = MissionWithAKill(
+      "kill_searcher",
+      [](const json& st) {
+        return st["agent_id"] == 2 && st["mode"] == "search" &&
+                       st["mission_time_s"].get<double>() > 40.0
+                   ? 2
+                   : 0;
+      },
+      &killed);
+  ASSERT_FALSE(summary.is_null());
+  ExpectFoundAll(summary["mission"]);
+  EXPECT_EQ(summary["lost_agents"], 1);
+}
+
+TEST(MissionTest, AKilledLeaderIsReplacedAndTheMissionCompletes) {
+  int killed = 0;
+  const json summary = MissionWithAKill(
+      "kill_leader",
+      [](const json& st) {
+        return st["mission_time_s"].get<double>() > 40.0 && st["leader_id"].get<int>() > 0
+                   ? st["leader_id"].get<int>()
+                   : 0;
+      },
+      &killed);
+  ASSERT_FALSE(summary.is_null());
+  ExpectFoundAll(summary["mission"]);
+  EXPECT_NE(summary["mission"]["leader"].get<int>(), killed);
+  EXPECT_GT(summary["mission"]["term"].get<int>(), 1);
+}
+
+TEST(MissionTest, TheSwarmOutlivesTheGroundStationAndARestartedOneCatchesUp) {
+  const std::string dir = TempDir("gs_restart");
+  const std::string scenario = Source(kScenario);
+  const std::string epoch =
+      std::to_string(static_cast<long long>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                std::chrono::system_clock::now().time_since_epoch())
+                                                .count()) +
+                     1'500'000'000LL);
+  std::vector<pid_t> agents;
+  for (int id = 1; id <= 3; ++id) {
+    agents.push_back(Spawn(Join({Bin("swarm_agent"), "--id", std::to_string(id), "--scenario",
+                                 scenario, "--epoch-unix-ns", epoch},
+                                Dds()),
+                           dir + "/agent_" + std::to_string(id) + ".log"));
+  }
+  const pid_t gs1 = Spawn(Join({Bin("swarm_gs"), "--scenario", scenario, "--run-dir", dir + "/gs1",
+                                "--quiet", "--epoch-unix-ns", epoch},
+                               Dds()),
+                          dir + "/gs1.out");
+  // The first ground station hears the swarm, then dies before the first survivor is found.
+  ASSERT_FALSE(WaitForState(dir + "/gs1/gs_log.jsonl", 20.0, [](const json& st) {
+                 return st["mission_time_s"].get<double>() > 5.0;
+               }).is_null());
+  kill(gs1, SIGKILL);
+  EXPECT_EQ(WaitExit(gs1, 5.0), 128 + SIGKILL);
+  // The swarm searches on without it; a new one starts well after survivors were reported.
+  SleepS(4.0);
+  const auto r = RunProgram(
+      Join({Bin("swarm_gs"), "--scenario", scenario, "--run-dir", dir + "/gs2", "--quiet",
+            "--until", "mission-complete", "--timeout", "90", "--epoch-unix-ns", epoch},
+           Dds()),
+      120.0);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const json summary = json::parse(ReadFile(dir + "/gs2/summary.json"));
+  ExpectFoundAll(summary["mission"]);
+  // It got reports made before it existed.
+  double first = 1e9;
+  for (const auto& d : summary["mission"]["detections"]) {
+    first = std::min(first, d["mission_time_s"].get<double>());
+  }
+  EXPECT_LT(first, 5.0 * 25.0) << "the earliest report should predate the restart";
+  for (pid_t p : agents) {
+    kill(p, SIGTERM);
+    EXPECT_EQ(WaitExit(p, 10.0), 0);
+  }
+}
+
+}  // namespace
+}  // namespace swarm::testing
