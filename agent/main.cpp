@@ -50,6 +50,7 @@ struct Options {
   int id = 0;
   std::string scenario;
   std::int64_t epoch_unix_ns = 0;
+  double time_scale = 0.0;
   app::DdsOptions dds;
   std::string log_level = "info";
 };
@@ -73,6 +74,7 @@ std::unique_ptr<comms::Reader<Topic>> Listen(comms::Node* node,
 int Run(const Options& o) {
   swarm::mission::Scenario scenario;
   if (!app::LoadScenarioOrReport(o.scenario, &scenario)) return app::kExitUsage;
+  if (o.time_scale > 0.0) scenario.time_scale = o.time_scale;
   const auto* spec = scenario.FindAgent(static_cast<AgentId>(o.id));
   if (spec == nullptr) {
     spdlog::error("{}: agents: no agent with id {} (--id)", o.scenario, o.id);
@@ -151,9 +153,10 @@ int Run(const Options& o) {
       spec->start_W.z(), config.domain_id, comms::ToString(config.transport),
       config.timing.state_period_s * 1e3, scenario.time_scale,
       swarm::mission::ToString(scenario.strategy));
-  if (scenario.strategy != swarm::mission::Strategy::kDistributed) {
-    spdlog::warn("strategy {} is flown as distributed search (one sub-area per searcher)",
-                 swarm::mission::ToString(scenario.strategy));
+  if (scenario.strategy == swarm::mission::Strategy::kHybrid) {
+    spdlog::warn(
+        "strategy hybrid is flown as distributed search (one sub-area per searcher); "
+        "its expanding/contour plan and meeting points are not implemented");
   }
   // Physics may catch up at most this much mission time per iteration; beyond, it lags.
   const int max_steps = static_cast<int>(20.0 * kLoopPeriodS * scenario.time_scale / 1e-3) + 1;
@@ -259,6 +262,10 @@ int main(int argc, char** argv) {
   cli.add_option("--scenario", o.scenario, "scenario file (YAML)")->required();
   cli.add_option("--epoch-unix-ns", o.epoch_unix_ns,
                  "wall-clock instant of mission time 0 (default: now)");
+  cli.add_option("--time-scale", o.time_scale,
+                 "mission seconds per wall second (default: the scenario's); every process of "
+                 "a mission must use the same")
+      ->check(CLI::Range(0.01, 1000.0));
   cli.add_option("--log-level", o.log_level, "trace, debug, info, warn, error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
   app::AddDdsOptions(&cli, &o.dds);

@@ -33,6 +33,7 @@ struct Options {
   std::string run_dir = ".";
   double roster_period_s = 1.0;
   std::int64_t epoch_unix_ns = 0;
+  double time_scale = 0.0;
   bool quiet = false;
   bool no_report = false;
   app::DdsOptions dds;
@@ -155,6 +156,7 @@ class Listeners {
 int Run(const Options& o) {
   swarm::mission::Scenario scenario;
   if (!app::LoadScenarioOrReport(o.scenario, &scenario)) return app::kExitUsage;
+  if (o.time_scale > 0.0) scenario.time_scale = o.time_scale;
   std::string error;
   std::optional<std::vector<swarm::gs::UntilClause>> until;
   if (!o.until.empty()) {
@@ -374,6 +376,9 @@ int main(int argc, char** argv) {
   cli.add_option("--epoch-unix-ns", o.epoch_unix_ns,
                  "wall-clock instant of mission time 0 (default: now)");
   cli.add_flag("--no-report", o.no_report, "do not write report.html");
+  cli.add_option("--time-scale", o.time_scale,
+                 "mission seconds per wall second (default: the scenario's)")
+      ->check(CLI::Range(0.01, 1000.0));
   cli.add_option("--roster-period", o.roster_period_s, "seconds between roster prints")
       ->check(CLI::Range(0.05, 3600.0));
   cli.add_flag("--quiet", o.quiet, "print only the final roster and summary");

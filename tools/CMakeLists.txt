@@ -23,9 +23,11 @@ add_executable(swarm_tune tune/main.cpp)
 target_link_libraries(swarm_tune PRIVATE swarm::app swarm::control_tuning)
 swarm_warnings(swarm_tune)
 
-add_executable(swarm_repro repro/main.cpp repro/ch3.cpp repro/ch4.cpp repro/ch5.cpp)
+add_executable(swarm_repro repro/main.cpp repro/ch3.cpp repro/ch4.cpp repro/ch5.cpp
+                           repro/ch6.cpp)
 target_link_libraries(swarm_repro PRIVATE swarm::app swarm::control swarm::planning
-                                          swarm::coordination)
+                                          swarm::coordination swarm::brain)
+target_compile_definitions(swarm_repro PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 swarm_warnings(swarm_repro)
 
 if(SWARM_BUILD_BENCHMARKS)

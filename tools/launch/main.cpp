@@ -26,6 +26,7 @@ struct Options {
   std::string until = "mission-complete";
   double timeout_s = 0.0;  // 0: the scenario's maximum duration at its time scale, plus a margin
   double start_delay_s = 2.0;
+  double time_scale = 0.0;
   std::string bin_dir;
   bool print_commands = false;
   app::DdsOptions dds;
@@ -58,6 +59,7 @@ void CleanStaleSharedMemory() {
 int Run(const Options& o) {
   swarm::mission::Scenario scenario;
   if (!app::LoadScenarioOrReport(o.scenario, &scenario)) return app::kExitUsage;
+  if (o.time_scale > 0.0) scenario.time_scale = o.time_scale;
   if (o.agents > static_cast<int>(scenario.agents.size())) {
     std::cerr << "--agents: the scenario lists " << scenario.agents.size() << " agents (got "
               << o.agents << ")\n";
@@ -75,7 +77,8 @@ int Run(const Options& o) {
       o.timeout_s > 0.0
           ? o.timeout_s
           : o.start_delay_s + 30.0 + 1.2 * scenario.max_duration_s / scenario.time_scale;
-  const auto dds = DdsArgs(o.dds);
+  auto dds = DdsArgs(o.dds);
+  if (o.time_scale > 0.0) dds.insert(dds.end(), {"--time-scale", std::to_string(o.time_scale)});
 
   std::vector<swarm::launch::ChildSpec> specs;
   for (std::size_t i = 0; i < count; ++i) {
@@ -199,6 +202,9 @@ int main(int argc, char** argv) {
   cli.add_option("--start-delay", o.start_delay_s,
                  "wall seconds from launch to mission time 0 (processes start and discover)")
       ->check(CLI::Range(0.0, 60.0));
+  cli.add_option("--time-scale", o.time_scale,
+                 "mission seconds per wall second for every process (default: the scenario's)")
+      ->check(CLI::Range(0.01, 1000.0));
   cli.add_option("--bin-dir", o.bin_dir, "where swarm_agent and swarm_gs are (default: here)");
   cli.add_flag("--print-commands", o.print_commands,
                "print the command of every process instead of running them (for other hosts)");

@@ -2,6 +2,7 @@
 //   build/bin/swarm_repro ch3 [--out DIR] [--thesis-gains]
 //   build/bin/swarm_repro ch4 [--out DIR]
 //   build/bin/swarm_repro ch5 [--out DIR] [--airframe sar_1_5kg]
+//   build/bin/swarm_repro ch6 [--out DIR]
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -26,6 +27,9 @@ int main(int argc, char** argv) {
   bool ideal_battery = false;
   ch5->add_flag("--ideal-battery", ideal_battery,
                 "a battery that never drains: the patterns' time and coverage alone");
+  CLI::App* ch6 =
+      cli.add_subcommand("ch6", "chapter 6: squadron and distributed search, case study");
+  ch6->add_option("--out", out, "output directory (report and plots)");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -39,5 +43,6 @@ int main(int argc, char** argv) {
   if (ch3->parsed()) return swarm::repro::RunCh3(out, thesis_gains);
   if (ch4->parsed()) return swarm::repro::RunCh4(out);
   if (ch5->parsed()) return swarm::repro::RunCh5(out, airframe, ideal_battery);
+  if (ch6->parsed()) return swarm::repro::RunCh6(out);
   return swarm::app::kExitUsage;
 }

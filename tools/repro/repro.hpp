@@ -18,4 +18,9 @@ int RunCh4(const std::string& out_dir);
 /// `ideal_battery` never drains: it measures the patterns' geometry and time alone.
 int RunCh5(const std::string& out_dir, const std::string& airframe, bool ideal_battery);
 
+/// Chapter 6: squadron and distributed search with 2, 5 and 10 searchers, a failure at
+/// Y = 450 m, and the full case study with its rescue, in the deterministic mission
+/// simulation; writes ch6.md, ch6.json and coverage plots to out_dir.
+int RunCh6(const std::string& out_dir);
+
 }  // namespace swarm::repro

@@ -135,7 +135,14 @@ Brain::Brain(const mission::Scenario& scenario,
   layer_m_ = rank * params_.layer_spacing_m;
   const double spacing =
       (1.0 - params_.sweep_overlap) * params_.camera.SweepWidth(scenario_.search_height_m);
-  allocation_ = InitialAllocation(scenario_, grid_, spacing, params_.cruise_speed_m_s);
+  squadron_ = scenario_.strategy == mission::Strategy::kSquadronCentralised ||
+              scenario_.strategy == mission::Strategy::kSquadronDecentralised;
+  centralised_ = scenario_.strategy == mission::Strategy::kSquadronCentralised;
+  if (squadron_) {
+    BuildSquadron(spacing);
+  } else {
+    allocation_ = InitialAllocation(scenario_, grid_, spacing, params_.cruise_speed_m_s);
+  }
   owner_ = coordination::OwnerMap(allocation_, grid_);
   // The first election timeout already ranks: full battery and health, nearness to the
   // centre of the searchers' starts.
@@ -259,6 +266,10 @@ std::vector<int> Brain::MyUncoveredCells() const {
 }
 
 void Brain::Adopt(const types::Allocation& a, double t, Outbox* out) {
+  if (centralised_ && !plan_received_ && a.issuer_id != types::kNoAgent) {
+    plan_received_ = true;
+    formation_t0_ = a.mission_time_s + formation_ready_s_;
+  }
   allocation_ = a;
   owner_ = coordination::OwnerMap(allocation_, grid_);
   const auto* mine = MyAssignment();
@@ -272,6 +283,8 @@ void Brain::Adopt(const types::Allocation& a, double t, Outbox* out) {
     return;
   }
   if (stage_ == Stage::kGround) return;  // planned at take-off
+  // In formation (or on the way to it), new shares are swept once the formation's sweep ends.
+  if (stage_ == Stage::kFormation || purpose_ == Purpose::kFormationStart) return;
   // Keep flying what is still ours; append what is new; replan if something was taken away.
   bool removed = false;
   for (const auto& r : planned_) {
@@ -310,15 +323,7 @@ std::vector<Leg> Brain::SweepLegs(const planning::Polygon& box, const Eigen::Vec
   const planning::Path track = planning::ParallelTrack(box, spacing, from.head<2>());
   std::vector<Leg> legs;
   if (track.empty()) return legs;
-  auto level = [&](const Eigen::Vector2d& p) {
-    double top = terrain_.Height(p);
-    const double r = params_.terrain_window_m;
-    for (int k = 0; k < 8; ++k) {
-      const double a = k * M_PI / 4.0;
-      top = std::max(top, terrain_.Height(p + r * Eigen::Vector2d(std::cos(a), std::sin(a))));
-    }
-    return top + h + layer_m_;
-  };
+  auto level = [&](const Eigen::Vector2d& p) { return TerrainLevel(p); };
   legs = TransitLegs(terrain_, from, Eigen::Vector3d(track[0].x(), track[0].y(), level(track[0])),
                      params_.transit_clearance_m, params_.cruise_speed_m_s, params_.climb_rate_m_s,
                      Mode::kTransit);
@@ -334,6 +339,154 @@ std::vector<Leg> Brain::SweepLegs(const planning::Polygon& box, const Eigen::Vec
   }
   if (track.size() == 1) legs.back().mode = Mode::kSearch;
   return legs;
+}
+
+// The search level at p: the search height above the highest ground nearby.
+double Brain::TerrainLevel(const Eigen::Vector2d& p) const {
+  double top = terrain_.Height(p);
+  const double r = params_.terrain_window_m;
+  for (int k = 0; k < 8; ++k) {
+    const double a = k * M_PI / 4.0;
+    top = std::max(top, terrain_.Height(p + r * Eigen::Vector2d(std::cos(a), std::sin(a))));
+  }
+  return top + scenario_.search_height_m + layer_m_;
+}
+
+// --- Squadron search -------------------------------------------------------------------------
+
+void Brain::BuildSquadron(double S) {
+  std::vector<const mission::AgentSpec*> searchers;
+  for (const auto& a : scenario_.agents) {
+    if (a.role == types::Role::kSearch) searchers.push_back(&a);
+  }
+  const int n = static_cast<int>(searchers.size());
+  if (n == 0) return;
+  const auto [lo, hi] = planning::Bounds(area_);
+  // Legs along the long axis; the formation advances across it.
+  const bool legs_along_y = (hi.y() - lo.y()) >= (hi.x() - lo.x());
+  const int a_axis = legs_along_y ? 1 : 0, c_axis = 1 - a_axis;
+  formation_u_ = Eigen::Vector2d::Zero();
+  formation_u_[c_axis] = 1.0;
+  const double width = hi[c_axis] - lo[c_axis];
+  const double wf = n * S;  // the formation's swath
+  const int passes = std::max(1, static_cast<int>(std::ceil(width / wf - 1e-9)));
+  const double c_first = lo[c_axis] + 0.5 * (width - passes * wf) + 0.5 * wf;
+  // Slots in the order of the starts across the legs, so nobody crosses on the way.
+  std::sort(searchers.begin(), searchers.end(), [&](const auto* x, const auto* y) {
+    const double px = x->start_W[c_axis], py = y->start_W[c_axis];
+    return px != py ? px < py : x->id < y->id;
+  });
+  for (int k = 0; k < n; ++k) {
+    slot_offset_m_[searchers[static_cast<size_t>(k)]->id] = (k - 0.5 * (n - 1)) * S;
+  }
+  // The reference path: legs S/2 inside the ends, alternating, joined across.
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < passes; ++i) {
+    const double c = c_first + i * wf;
+    Eigen::Vector2d a, b;
+    a[c_axis] = b[c_axis] = c;
+    a[a_axis] = lo[a_axis] + 0.5 * S;
+    b[a_axis] = hi[a_axis] - 0.5 * S;
+    if (i % 2 == 1) std::swap(a, b);
+    pts.push_back(a);
+    pts.push_back(b);
+  }
+  // Its timing: the reference flown by a follower that is always on it.
+  PathFollower ref(params_.guidance);
+  std::vector<Leg> legs;
+  for (size_t i = 1; i < pts.size(); ++i) {
+    legs.push_back(
+        {Eigen::Vector3d(pts[i].x(), pts[i].y(), 0.0), params_.cruise_speed_m_s, Mode::kSearch});
+  }
+  ref.Set(Eigen::Vector3d(pts[0].x(), pts[0].y(), 0.0), legs);
+  const double dt = 0.05;
+  double t = 0.0;
+  Eigen::Vector3d p = ref.reference();
+  formation_.push_back({0.0, p.head<2>(), Eigen::Vector2d::Zero()});
+  while (!ref.Done() && t < 1e5) {
+    const auto sp = ref.Step(p, dt, 0.0);
+    p = sp.p_W;
+    t += dt;
+    formation_.push_back({t, sp.p_W.head<2>(), sp.v_W.head<2>()});
+  }
+  // Start once every slot can be reached: climb, then straight across, with a margin.
+  double ready = 0.0;
+  for (const auto* a : searchers) {
+    const Eigen::Vector2d slot = pts[0] + slot_offset_m_[a->id] * formation_u_;
+    ready = std::max(ready, scenario_.search_height_m / params_.climb_rate_m_s +
+                                (slot - a->start_W.head<2>()).norm() / params_.cruise_speed_m_s);
+  }
+  formation_ready_s_ = 1.1 * ready + 5.0;
+  formation_t0_ = centralised_ ? 1e18 : formation_ready_s_;
+  // Ownership: each slot's swath along every pass (the coverage bookkeeping and what a
+  // re-allocation hands out if a member is lost).
+  allocation_ = types::Allocation{};
+  for (const auto* a : searchers) {
+    types::AreaAssignment as;
+    as.agent_id = a->id;
+    as.pattern = types::SearchPattern::kParallelTrack;
+    for (int i = 0; i < passes; ++i) {
+      const double c = c_first + i * wf + slot_offset_m_[a->id];
+      Eigen::Vector2d rlo, rhi;
+      rlo[a_axis] = lo[a_axis];
+      rhi[a_axis] = hi[a_axis];
+      // The outer slots reach the area's edge, so nothing is left between slot and edge.
+      rlo[c_axis] = std::max(lo[c_axis], c - 0.5 * S);
+      rhi[c_axis] = std::min(hi[c_axis], c + 0.5 * S);
+      if (i == 0 && slot_offset_m_[a->id] <= slot_offset_m_.begin()->second)
+        rlo[c_axis] = lo[c_axis];
+      if (rhi[c_axis] - rlo[c_axis] <= 1e-6) continue;
+      // Edges through cell centres would give those cells two owners: nudge them.
+      for (Eigen::Vector2d* v : {&rlo, &rhi}) {
+        const double u = ((*v)[c_axis] - grid_.origin_W()[c_axis]) / grid_.cell_m() - 0.5;
+        if (std::abs(u - std::round(u)) < 1e-9) (*v)[c_axis] += 1e-6;
+      }
+      as.regions.push_back({planning::Rectangle(rlo, rhi)});
+    }
+    if (!as.regions.empty()) allocation_.assignments.push_back(as);
+  }
+  if (centralised_) {
+    squadron_plan_ = allocation_;
+    allocation_ = types::Allocation{};  // nothing until the leader issues it
+  }
+}
+
+double Brain::slot_offset_m() const {
+  const auto it = slot_offset_m_.find(self_);
+  return it == slot_offset_m_.end() ? 0.0 : it->second;
+}
+
+Eigen::Vector2d Brain::FormationReference(double t, Eigen::Vector2d* v_W) const {
+  const double tau = std::clamp(t - formation_t0_, 0.0, formation_.back().t);
+  const double dt = formation_.size() > 1 ? formation_[1].t - formation_[0].t : 1.0;
+  const size_t i = std::min(formation_.size() - 1, static_cast<size_t>(tau / dt));
+  const size_t j = std::min(formation_.size() - 1, i + 1);
+  const double f = j == i ? 0.0 : (tau - formation_[i].t) / (formation_[j].t - formation_[i].t);
+  if (v_W) *v_W = formation_[i].v + f * (formation_[j].v - formation_[i].v);
+  return formation_[i].p + f * (formation_[j].p - formation_[i].p);
+}
+
+Command Brain::FlyFormation(const VehicleView& v, double t, Outbox* out) {
+  Command cmd;
+  Eigen::Vector2d vel = Eigen::Vector2d::Zero();
+  const Eigen::Vector2d p = FormationReference(t, &vel) + slot_offset_m() * formation_u_;
+  cmd.setpoint.p_W = Eigen::Vector3d(p.x(), p.y(), TerrainLevel(p));
+  cmd.setpoint.v_W = Eigen::Vector3d(vel.x(), vel.y(), 0.0);
+  if (t - formation_t0_ > formation_.back().t) {
+    // The formation's sweep is over: what is left of this agent's area (missed cells, shares
+    // of a lost member's swaths) is swept alone.
+    follower_.Set(v.p_W, {});
+    purpose_ = Purpose::kSearch;
+    planned_.clear();
+    const auto* mine = MyAssignment();
+    if (mine && PlanRegions(mine->regions, v.p_W, false)) {
+      stage_ = Stage::kPath;
+    } else {
+      stage_ = Stage::kPath;
+      OnPathDone(v, t, out);
+    }
+  }
+  return cmd;
 }
 
 // Plans sweeps over the uncovered cells of `regions`, nearest first.
@@ -476,6 +629,17 @@ void Brain::GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std
 
 // --- Flight ----------------------------------------------------------------------------------
 
+void Brain::Fail(const std::string& why, double t, Outbox* out) {
+  if (stage_ == Stage::kEmergency) return;
+  stage_ = Stage::kEmergency;
+  election_.Leave();
+  const Eigen::Vector3d at = follower_.reference();
+  follower_.Set(at, {{Eigen::Vector3d(at.x(), at.y(), terrain_.Height(at.head<2>()) - 2.0),
+                      params_.descent_rate_m_s, Mode::kFailed}});
+  Emit(out, t, types::Severity::kAlarm, "emergency_landing",
+       "agent " + std::to_string(self_) + ": " + why + "; landing where it is");
+}
+
 void Brain::OnPathDone(const VehicleView& v, double t, Outbox* out) {
   switch (purpose_) {
     case Purpose::kSearch: {
@@ -504,6 +668,9 @@ void Brain::OnPathDone(const VehicleView& v, double t, Outbox* out) {
       }
       return;
     }
+    case Purpose::kFormationStart:
+      stage_ = Stage::kFormation;
+      return;
     case Purpose::kRescue: {
       if (!current_task_ || !tasks_.count(*current_task_)) {
         GoHome(follower_.reference(), t, out, "no task");
@@ -565,7 +732,21 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
       cmd.motors_off = !airborne;
       cmd.setpoint = follower_.Hold(0.0);
       if (t < 0.0 || going_home_) break;
-      if (spec_.role == types::Role::kSearch && (!flown_ || airborne) && !search_complete_) {
+      if (spec_.role == types::Role::kSearch && squadron_ && centralised_ && !plan_received_) {
+        // Centralised: nobody moves before the leader's plan.
+      } else if (spec_.role == types::Role::kSearch && squadron_ && (!flown_ || airborne) &&
+                 !search_complete_ && slot_offset_m_.count(self_)) {
+        // To this agent's slot of the formation's first leg, at the search level.
+        const Eigen::Vector2d slot =
+            FormationReference(formation_t0_, nullptr) + slot_offset_m() * formation_u_;
+        follower_.Set(v.p_W, TransitLegs(terrain_, v.p_W,
+                                         Eigen::Vector3d(slot.x(), slot.y(), TerrainLevel(slot)),
+                                         params_.transit_clearance_m, params_.cruise_speed_m_s,
+                                         params_.climb_rate_m_s, Mode::kTakeoff));
+        stage_ = Stage::kPath;
+        purpose_ = Purpose::kFormationStart;
+        cmd.motors_off = false;
+      } else if (spec_.role == types::Role::kSearch && (!flown_ || airborne) && !search_complete_) {
         if (PlanSearch(v.p_W, t, out)) cmd.motors_off = false;
       } else if (spec_.role == types::Role::kRescue) {
         if (const auto task = NextTask()) {
@@ -583,6 +764,14 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
       if (follower_.Done() && (v.p_W - follower_.End()).norm() < 3.0) OnPathDone(v, t, out);
       break;
     }
+    case Stage::kFormation:
+      if (t < formation_t0_) {
+        cmd.setpoint = follower_.Hold(0.0);  // at the slot, waiting for the start
+      } else {
+        cmd = FlyFormation(v, t, out);
+        follower_.Set(cmd.setpoint.p_W, {});  // keeps the reference for a later plan
+      }
+      break;
     case Stage::kLoiter:
       cmd.setpoint = follower_.Hold(0.0);
       break;
@@ -636,6 +825,7 @@ types::Mode Brain::mode() const {
       return flown_ ? Mode::kLanded : Mode::kIdle;
     case Stage::kPath:
       return follower_.mode();
+    case Stage::kFormation:
     case Stage::kLoiter:
       return Mode::kSearch;
     case Stage::kDeliver:
@@ -695,7 +885,7 @@ void Brain::OnLook(const planning::Polygon& fp,
       }
     }
     if (best == candidates_.size()) {
-      candidates_.push_back({o.p_W, params_.detection_prior, 0, 0, false});
+      candidates_.push_back({o.p_W, params_.detection_prior, 0, 0, false, std::nullopt});
       sighted.push_back(false);
     }
     if (sighted[best]) continue;
@@ -724,6 +914,20 @@ void Brain::ConfirmCandidates(double t, Outbox* out) {
     if (c.reported || c.posterior < params_.confirm_posterior ||
         c.sightings < params_.min_sightings) {
       continue;
+    }
+    const int cell = grid_.CellAt(c.p_W);
+    const AgentId owner = cell >= 0 ? owner_[static_cast<size_t>(cell)] : types::kNoAgent;
+    if (owner != types::kNoAgent && owner != self_ && Available(owner)) {
+      if (!c.deferred_p) c.deferred_p = ProtocolTime(t);
+      bool known = false;
+      for (const auto& [id, d] : detections_) {
+        known = known || (d.p_W.head<2>() - c.p_W).norm() <= params_.association_m;
+      }
+      if (known) {
+        c.reported = true;
+        continue;
+      }
+      if (ProtocolTime(t) - *c.deferred_p < params_.defer_to_owner_s) continue;
     }
     c.reported = true;
     // Someone reported this survivor already: one report per survivor.
@@ -893,6 +1097,18 @@ void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
 void Brain::LeaderDuties(const VehicleView& v, double t, Outbox* out) {
   const double p = ProtocolTime(t);
   if (p - leader_since_p_ < params_.leader_settle_s) return;
+  if (centralised_ && !plan_received_) {
+    types::Allocation plan = squadron_plan_;
+    plan.issuer_id = self_;
+    plan.term = election_.term();
+    plan.version = 1;
+    plan.mission_time_s = t;
+    out->allocation.push_back(plan);
+    Emit(out, t, types::Severity::kInfo, "squadron_plan",
+         "leader " + std::to_string(self_) + " issues the squadron plan");
+    Adopt(plan, t, out);
+    return;
+  }
   if (!search_complete_) MaybeReallocate(v, t, out);
   if (search_complete_) MaybeDispatchRescue(v, t, out);
 }
@@ -939,6 +1155,7 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
     }
   }
 
+  ConfirmCandidates(t, out);  // deferred ones
   if (!search_complete_ && grid_.CoveredFraction() >= 1.0 - 1e-12) {
     search_complete_ = true;
     Emit(out, t, types::Severity::kInfo, "search_complete",

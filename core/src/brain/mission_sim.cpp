@@ -38,6 +38,13 @@ std::vector<types::AgentId> MissionSim::ids() const {
 
 void MissionSim::Crash(types::AgentId id) { network_.Crash(id); }
 
+void MissionSim::Fail(types::AgentId id, const std::string& why) {
+  if (network_.Crashed(id)) return;
+  Outbox out;
+  agents_.at(id)->brain().Fail(why, mission_time(), &out);
+  SendOutbox(id, &out);
+}
+
 void MissionSim::Send(types::AgentId from, const SimMessage& m) {
   network_.Send(from, m, everyone_, now_p_);
 }

@@ -105,6 +105,56 @@ TEST(MissionSim, CaseStudyFindsAndRescuesEverySurvivor) {
   EXPECT_EQ(sim.scenario().FindAgent(leader)->role, types::Role::kSearch);
 }
 
+TEST(MissionSim, SquadronSearchSweepsInFormationBothWays) {
+  for (const char* name :
+       {"ch6/squadron_decentralised_5.yaml", "ch6/squadron_centralised_5.yaml"}) {
+    MissionSim sim(Load(name), {}, 4);
+    // Once sweeping, the line abreast keeps its spacing: neighbours one track spacing apart.
+    double worst = 0.0;
+    while (sim.mission_time() < 1500.0 && !sim.tracker().MissionComplete()) {
+      sim.Step();
+      const auto& b = sim.agent(1).brain();
+      const double t = sim.mission_time();
+      if (t < b.formation_start_s() + 5.0 || t > b.formation_start_s() + 150.0) continue;
+      for (types::AgentId i = 1; i <= 5; ++i) {
+        for (types::AgentId j = 1; j <= 5; ++j) {
+          const double want =
+              std::abs(sim.agent(i).brain().slot_offset_m() - sim.agent(j).brain().slot_offset_m());
+          const Eigen::Vector3d d = sim.agent(i).vehicle().quadrotor().state().body.p_W -
+                                    sim.agent(j).vehicle().quadrotor().state().body.p_W;
+          worst = std::max(worst, std::abs(d.head<2>().norm() - want));
+        }
+      }
+    }
+    ASSERT_TRUE(sim.tracker().MissionComplete()) << name;
+    ExpectSound(sim);
+    EXPECT_LT(worst, 10.0) << name << ": formation error in metres";
+    // Decentralised, nobody issues anything; centralised, the leader issues the plan once.
+    const bool centralised = std::string(name).find("/squadron_centralised") != std::string::npos;
+    EXPECT_EQ(sim.allocations().size(), centralised ? 1u : 0u) << name;
+  }
+}
+
+TEST(MissionSim, AnAnnouncedFailureAndALowBatteryHandTheirAreaBack) {
+  // Agent 2 fails and says so; agent 3's battery drains 30 times too fast.
+  MissionSim sim(Load("small_3.yaml"), {}, 5);
+  physics::ActiveFaults drain;
+  drain.battery_drain = 30.0;
+  sim.agent(3).SetFaults(drain);
+  while (sim.mission_time() < 50.0) sim.Step();
+  sim.Fail(2, "test");
+  ASSERT_TRUE(sim.Run(2000.0));
+  const auto& tr = sim.tracker();
+  EXPECT_DOUBLE_EQ(tr.coverage(), 1.0);
+  EXPECT_EQ(tr.TrueSurvivorsFound(), 3);
+  EXPECT_GE(sim.allocations().size(), 2u) << "one re-allocation per agent handing back";
+  EXPECT_EQ(sim.agent(2).brain().mode(), types::Mode::kFailed);
+  const auto& last = sim.allocations().back();
+  ASSERT_EQ(last.assignments.size(), 1u);
+  EXPECT_EQ(last.assignments[0].agent_id, 1);
+  for (const auto& [term, leaders] : sim.leaders_by_term()) EXPECT_LE(leaders.size(), 1u);
+}
+
 // --- The tracker ---------------------------------------------------------------------------
 
 types::Detection Report(std::uint64_t id, double x, double y, types::AgentId relay = 0) {

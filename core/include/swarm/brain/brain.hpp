@@ -46,10 +46,13 @@ struct BrainParams {
   planning::CameraParams camera;
   GuidanceParams guidance;
   // Detection.
-  double detection_prior = 0.1;        ///< P(survivor) of a first sighting
-  double confirm_posterior = 0.95;     ///< a candidate is reported above this
-  double association_m = 15.0;         ///< sightings this close are one candidate
-  int min_sightings = 2;               ///< and it must have been seen this often
+  double detection_prior = 0.1;     ///< P(survivor) of a first sighting
+  double confirm_posterior = 0.95;  ///< a candidate is reported above this
+  double association_m = 15.0;      ///< sightings this close are one candidate
+  int min_sightings = 2;            ///< and it must have been seen this often
+  /// A survivor in another live searcher's cells is that searcher's to report: one report per
+  /// survivor. Others report it only if the owner has not within this time (protocol s).
+  double defer_to_owner_s = 2.0;
   double min_look_agl_fraction = 0.5;  ///< no looks below this fraction of the search height
   // Energy.
   double low_battery_soc = 0.25;       ///< hand the task back and go home
@@ -129,6 +132,14 @@ class Brain {
   /// At protocol rate: membership, election, allocation, rescue dispatch, publications.
   void Tick(const VehicleView& v, double t, Outbox* out);
 
+  /// Squadron search: when the formation starts sweeping (mission time), and the agent's
+  /// offset across the legs (0 outside squadron search).
+  double formation_start_s() const { return formation_t0_; }
+  double slot_offset_m() const;
+  /// Immediate announced failure (an emergency landing where it is), e.g. a fault that the
+  /// airframe cannot fly through.
+  void Fail(const std::string& why, double t, Outbox* out);
+
   /// Mode, role, health, term, leader and allocation version for the state message.
   void FillState(types::AgentState* s) const;
 
@@ -147,16 +158,34 @@ class Brain {
   double search_height_m() const { return scenario_.search_height_m; }
 
  private:
-  enum class Stage : std::uint8_t { kGround, kPath, kLoiter, kDeliver, kLand, kLanded, kEmergency };
-  enum class Purpose : std::uint8_t { kNone, kSearch, kRescue, kHome };
+  enum class Stage : std::uint8_t {
+    kGround,
+    kPath,
+    kFormation,  // squadron search: flying a slot of the formation
+    kLoiter,
+    kDeliver,
+    kLand,
+    kLanded,
+    kEmergency
+  };
+  enum class Purpose : std::uint8_t { kNone, kSearch, kRescue, kHome, kFormationStart };
+  struct FormationSample {
+    double t = 0.0;
+    Eigen::Vector2d p = Eigen::Vector2d::Zero(), v = Eigen::Vector2d::Zero();
+  };
   struct Candidate {
     Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
     double posterior = 0.0;
     std::uint32_t looks = 0;
     int sightings = 0;
     bool reported = false;
+    std::optional<double> deferred_p;  // confirmed, waiting for the cell owner's report
   };
 
+  void BuildSquadron(double spacing_m);
+  Eigen::Vector2d FormationReference(double t, Eigen::Vector2d* v_W) const;
+  Command FlyFormation(const VehicleView& v, double t, Outbox* out);
+  double TerrainLevel(const Eigen::Vector2d& p) const;
   void Emit(
       Outbox* out, double t, types::Severity sev, const std::string& code, const std::string& text);
   void HandleMemberEvents(const std::vector<coordination::MemberEvent>& events,
@@ -223,6 +252,21 @@ class Brain {
   std::optional<std::uint32_t> current_task_;
   double deliver_until_ = 0.0;
   std::uint32_t task_counter_ = 0;
+
+  // Squadron search (thesis 6.3.1): a line abreast that sweeps as one wide sensor. Every
+  // searcher flies its slot, offset across the legs from a reference that moves along the
+  // formation's path on mission time. Decentralised, every agent derives the plan and its
+  // start time from the scenario and takes off at once; centralised, the leader issues the
+  // plan (allocation version 1) and the formation starts a fixed time after it was issued.
+  bool squadron_ = false;
+  bool centralised_ = false;
+  bool plan_received_ = false;  // centralised: the leader's plan is in hand
+  types::Allocation squadron_plan_;
+  double formation_ready_s_ = 0.0;          // from take-off until every slot can be reached
+  std::vector<FormationSample> formation_;  // the reference, from formation_t0_
+  Eigen::Vector2d formation_u_ = Eigen::Vector2d::UnitX();  // across the legs
+  std::map<types::AgentId, double> slot_offset_m_;          // along formation_u_
+  double formation_t0_ = 0.0;
 
   types::AgentId last_leader_ = types::kNoAgent;
   double leader_since_p_ = 0.0;

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -43,6 +44,8 @@ class MissionSim {
 
   /// Kills an agent silently (SIGKILL): it stops, nobody is told.
   void Crash(types::AgentId id);
+  /// An agent fails and says so: it lands where it is, announcing the failure.
+  void Fail(types::AgentId id, const std::string& why);
   void Partition(const std::map<types::AgentId, int>& group) { network_.Partition(group); }
   void Heal() { network_.Heal(); }
 

@@ -1,0 +1,222 @@
+// Chapter 6: search with a swarm. Squadron (centralised, decentralised) and distributed
+// search with 2, 5 and 10 searchers, distributed search with agent 2 failing at Y = 450 m, and
+// the full case study with its rescue; every run is the deterministic mission simulation of
+// the same brains the agent processes fly.
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "repro.hpp"
+#include "swarm/app/process.hpp"
+#include "swarm/app/svg.hpp"
+#include "swarm/brain/mission_sim.hpp"
+#include "swarm/planning/sensor.hpp"
+
+namespace swarm::repro {
+namespace {
+
+using nlohmann::json;
+
+struct Case {
+  std::string id, scenario, label;
+  int searchers = 0;
+  bool fail_agent_2 = false;
+  double thesis_s = 0.0;  // 0: no thesis figure
+};
+
+struct Result {
+  bool complete = false;
+  double search_s = -1.0, all_found_s = -1.0, end_s = 0.0, wall_s = 0.0, bound_s = 0.0;
+  int found = 0, rescued = 0, false_reports = 0, allocations = 0;
+  double coverage = 0.0, min_sep_m = 0.0;
+  std::vector<double> t, cov;                              // coverage over time
+  std::vector<std::pair<std::uint32_t, double>> rescue_s;  // rescuer, dispatch to arrival
+  std::string failed_at;
+};
+
+double LowerBound(const mission::Scenario& s) {
+  int n = 0;
+  double transit = 0.0;
+  const auto [lo, hi] = s.AreaBounds();
+  for (const auto& a : s.agents) {
+    if (a.role != types::Role::kSearch) continue;
+    ++n;
+    const Eigen::Vector2d p = a.start_W.head<2>();
+    transit = std::max(transit, (p.cwiseMax(lo).cwiseMin(hi) - p).norm() / 10.0);
+  }
+  const double w = planning::CameraParams{}.SweepWidth(s.search_height_m);
+  return s.AreaSize() / (std::max(1, n) * w * 10.0) + transit + s.search_height_m / 5.0;
+}
+
+Result Fly(const Case& c, const std::string& root) {
+  const mission::Scenario sc = mission::LoadScenarioFile(root + "/" + c.scenario);
+  brain::MissionSim sim(sc, {}, 1);
+  Result r;
+  r.bound_s = LowerBound(sc);
+  const double wall0 = app::MonotonicNowS();
+  double next_sample = 0.0;
+  std::map<std::uint32_t, double> dispatched, arrived;
+  bool failed = false;
+  while (sim.mission_time() < sc.max_duration_s + 600.0) {
+    sim.Step();
+    const double t = sim.mission_time();
+    if (c.fail_agent_2 && !failed) {
+      const auto& p = sim.agent(2).vehicle().quadrotor().state().body.p_W;
+      if (p.y() >= 450.0 && sim.agent(2).brain().mode() == types::Mode::kSearch) {
+        sim.Fail(2, "motor failure at Y = 450 m");
+        failed = true;
+        char b[96];
+        std::snprintf(b, sizeof(b), "t = %.1f s at (%.0f, %.0f)", t, p.x(), p.y());
+        r.failed_at = b;
+      }
+    }
+    if (t >= next_sample) {
+      r.t.push_back(t);
+      r.cov.push_back(100.0 * sim.tracker().coverage());
+      next_sample += 2.0;
+    }
+    for (const auto& [id, task] : sim.tracker().tasks()) {
+      dispatched.emplace(id, task.mission_time_s);  // first heard of: its dispatch
+      if (task.status == types::RescueStatus::kArrived) arrived.emplace(id, task.mission_time_s);
+    }
+    if (sim.tracker().MissionComplete()) {
+      r.complete = true;
+      break;
+    }
+  }
+  const auto& tr = sim.tracker();
+  r.wall_s = app::MonotonicNowS() - wall0;
+  r.end_s = sim.mission_time();
+  r.search_s = tr.search_complete_s().value_or(-1.0);
+  const auto times = tr.FindTimes();
+  if (times.size() == sc.survivors.size() && !times.empty()) r.all_found_s = times.back();
+  r.found = tr.TrueSurvivorsFound();
+  r.rescued = tr.TrueSurvivorsRescued();
+  r.false_reports = tr.FalseReports();
+  r.allocations = static_cast<int>(sim.allocations().size());
+  r.coverage = tr.coverage();
+  r.min_sep_m = sim.min_separation_m();
+  // Rescue time: dispatch (the leader's word) to arrival over the collection.
+  for (const auto& [id, t] : arrived) {
+    if (dispatched.count(id))
+      r.rescue_s.emplace_back(tr.tasks().at(id).rescuer_id, t - dispatched.at(id));
+  }
+  std::sort(r.rescue_s.begin(), r.rescue_s.end());
+  return r;
+}
+
+std::string F(double v, int digits = 0) {
+  if (v < 0.0) return "–";
+  char b[32];
+  std::snprintf(b, sizeof(b), "%.*f", digits, v);
+  return b;
+}
+
+}  // namespace
+
+int RunCh6(const std::string& out_dir) {
+  const std::string root = std::string(SWARM_SOURCE_DIR) + "/tools/scenarios";
+  const std::map<int, double> thesis = {{2, 817.0}, {5, 330.0}, {10, 165.0}};
+  std::vector<Case> cases;
+  for (int n : {2, 5, 10}) {
+    for (const char* st : {"squadron_centralised", "squadron_decentralised", "distributed"}) {
+      const std::string name = std::string(st) + "_" + std::to_string(n);
+      cases.push_back({name, "ch6/" + name + ".yaml", st, n, false, thesis.at(n)});
+    }
+  }
+  for (int n : {5, 10}) {
+    cases.push_back({"distributed_" + std::to_string(n) + "_agent2_fails",
+                     "ch6/distributed_" + std::to_string(n) + ".yaml",
+                     "distributed, agent 2 fails at Y = 450 m", n, true, 0.0});
+  }
+  cases.push_back({"case_study", "case_study.yaml", "full case study (5 searchers, 6 rescuers)", 5,
+                   false, 0.0});
+
+  std::ostringstream md;
+  md << "# Chapter 6 reproduced: search and rescue with a swarm\n\n"
+     << "Every row is one run of the deterministic mission simulation (seed 1): the agents' "
+        "brains, controllers and airframes as the agent processes fly them, over a simulated "
+        "network. Search time: when the merged coverage reached 100 %. Lower bound: A/(N·W·v) "
+        "plus the transit to the area and the climb to the search height (W = "
+     << F(planning::CameraParams{}.SweepWidth(100.0), 1)
+     << " m at 100 m, v = 10 m/s, 5 m/s climb). Thesis: fig. 6.11 (time to scan the area and "
+        "find all 10 survivors).\n\n"
+     << "| case | N | search time, s | all 10 found, s | lower bound, s | ratio | thesis, s | "
+        "coverage | found | false | re-allocations | min separation, m | wall, s |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  json out = json::array();
+  std::map<int, std::vector<std::pair<std::string, Result>>> by_n;
+  Result study;
+  int failures = 0;
+  for (const auto& c : cases) {
+    std::cout << "ch6: " << c.id << " ..." << std::flush;
+    const Result r = Fly(c, root);
+    std::cout << " search " << F(r.search_s, 1) << " s, "
+              << (r.complete ? "complete" : "NOT complete") << " (" << F(r.wall_s, 1) << " s wall)"
+              << std::endl;
+    failures += r.complete ? 0 : 1;
+    md << "| " << c.label << (c.fail_agent_2 ? " (" + r.failed_at + ")" : "") << " | "
+       << c.searchers << " | " << F(r.search_s, 1) << " | " << F(r.all_found_s, 1) << " | "
+       << F(r.bound_s, 1) << " | " << (r.search_s > 0 ? F(r.search_s / r.bound_s, 2) : "–") << " | "
+       << (c.thesis_s > 0 ? F(c.thesis_s) : "–") << " | " << F(100.0 * r.coverage, 1) << " % | "
+       << r.found << " | " << r.false_reports << " | " << r.allocations << " | "
+       << F(r.min_sep_m, 1) << " | " << F(r.wall_s, 1) << " |\n";
+    out.push_back({{"case", c.id},
+                   {"searchers", c.searchers},
+                   {"complete", r.complete},
+                   {"search_time_s", r.search_s},
+                   {"all_found_s", r.all_found_s},
+                   {"lower_bound_s", r.bound_s},
+                   {"thesis_s", c.thesis_s},
+                   {"coverage", r.coverage},
+                   {"survivors_found", r.found},
+                   {"survivors_rescued", r.rescued},
+                   {"false_reports", r.false_reports},
+                   {"reallocations", r.allocations},
+                   {"min_separation_m", r.min_sep_m},
+                   {"mission_end_s", r.end_s},
+                   {"wall_s", r.wall_s}});
+    if (!c.fail_agent_2 && c.id != "case_study") by_n[c.searchers].push_back({c.label, r});
+    if (c.fail_agent_2) by_n[-c.searchers].push_back({c.label, r});
+    if (c.id == "case_study") study = r;
+  }
+  md << "\n## Case study rescue (thesis Table 6.1)\n\n"
+     << "| rescuer | rescue time (dispatch to arrival), s | thesis Table 6.1 (R1-R6), s |\n"
+     << "| --- | --- | --- |\n";
+  const std::vector<double> table61 = {100, 70, 100, 140, 60, 90};
+  for (size_t i = 0; i < study.rescue_s.size(); ++i) {
+    md << "| agent " << study.rescue_s[i].first << " (R" << i + 1 << ") | "
+       << F(study.rescue_s[i].second, 1) << " | " << (i < table61.size() ? F(table61[i]) : "–")
+       << " |\n";
+  }
+  md << "\nCase study: search " << F(study.search_s, 1) << " s, all survivors found at "
+     << F(study.all_found_s, 1) << " s, " << study.rescued << " of 10 rescued, mission over at "
+     << F(study.end_s, 1)
+     << " s. Its strategy is hybrid in the thesis (expanding square and "
+        "contour with meeting points); here it is flown as distributed search.\n";
+  // Coverage over time, one chart per swarm size.
+  const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728"};
+  md << "\n## Coverage over time\n\n";
+  for (const auto& [n, rows] : by_n) {
+    app::SvgChart chart(n > 0 ? std::to_string(n) + " searchers"
+                              : std::to_string(-n) + " searchers, agent 2 fails at Y = 450 m",
+                        "mission time, s", "coverage, %");
+    size_t k = 0;
+    for (const auto& [label, r] : rows) chart.AddSeries(label, r.t, r.cov, colors[k++ % 4]);
+    const std::string file =
+        "ch6_coverage_" + (n > 0 ? std::to_string(n) : "fail_" + std::to_string(-n)) + ".svg";
+    chart.Write(out_dir + "/" + file);
+    md << "![" << file << "](" << file << ")\n\n";
+  }
+  std::ofstream(out_dir + "/ch6.md") << md.str();
+  std::ofstream(out_dir + "/ch6.json") << out.dump(2) << "\n";
+  std::cout << md.str() << "\nch6: wrote " << out_dir << "/ch6.md, ch6.json and plots\n";
+  return failures == 0 ? app::kExitOk : app::kExitFailure;
+}
+
+}  // namespace swarm::repro
