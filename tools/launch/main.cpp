@@ -178,6 +178,9 @@ int Run(const Options& o) {
                       {"clean", c.Clean()}});
   }
   std::ofstream(run_dir + "/launch.json") << report.dump(2) << "\n";
+  if (fs::exists(run_dir + "/report.html")) {
+    std::cout << "launcher: mission report: " << run_dir << "/report.html" << std::endl;
+  }
   CleanStaleSharedMemory();
   const int gs_code = sup.children()[gs_index].exit_code;
   if (gs_code > 0) return gs_code;
