@@ -3,6 +3,7 @@
 // to the swarm and the ground station over DDS: state (its heartbeat), election, allocation,
 // coverage, detections and rescue tasks. Everything it decides is in swarm::brain; this file
 // is the edge: DDS in and out, the clock, signals and logs.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>

@@ -134,8 +134,8 @@ int RunCh6(const std::string& out_dir) {
                      "ch6/distributed_" + std::to_string(n) + ".yaml",
                      "distributed, agent 2 fails at Y = 450 m", n, true, 0.0});
   }
-  cases.push_back({"case_study", "case_study.yaml", "full case study (5 searchers, 6 rescuers)", 5,
-                   false, 0.0});
+  cases.push_back({"case_study", "case_study.yaml",
+                   "full case study, hybrid (5 searchers, 6 rescuers)", 5, false, 0.0});
 
   std::ostringstream md;
   md << "# Chapter 6 reproduced: search and rescue with a swarm\n\n"

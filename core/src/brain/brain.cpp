@@ -140,7 +140,7 @@ Brain::Brain(const mission::Scenario& scenario,
   centralised_ = scenario_.strategy == mission::Strategy::kSquadronCentralised;
   if (squadron_) {
     BuildSquadron(spacing);
-  } else {
+  } else if (scenario_.strategy != mission::Strategy::kHybrid || !BuildHybrid()) {
     allocation_ = InitialAllocation(scenario_, grid_, spacing, params_.cruise_speed_m_s);
   }
   owner_ = coordination::OwnerMap(allocation_, grid_);
@@ -320,7 +320,12 @@ void Brain::Adopt(const types::Allocation& a, double t, Outbox* out) {
 std::vector<Leg> Brain::SweepLegs(const planning::Polygon& box, const Eigen::Vector3d& from) {
   const double h = scenario_.search_height_m;
   const double spacing = (1.0 - params_.sweep_overlap) * params_.camera.SweepWidth(h);
-  const planning::Path track = planning::ParallelTrack(box, spacing, from.head<2>());
+  return TrackLegs(planning::ParallelTrack(box, spacing, from.head<2>()), from);
+}
+
+// A track flown at the search level: transit to its first point, then every leg re-sampled so
+// the reference keeps the search height above the terrain.
+std::vector<Leg> Brain::TrackLegs(const planning::Path& track, const Eigen::Vector3d& from) {
   std::vector<Leg> legs;
   if (track.empty()) return legs;
   auto level = [&](const Eigen::Vector2d& p) { return TerrainLevel(p); };
@@ -339,6 +344,58 @@ std::vector<Leg> Brain::SweepLegs(const planning::Polygon& box, const Eigen::Vec
   }
   if (track.size() == 1) legs.back().mode = Mode::kSearch;
   return legs;
+}
+
+// --- Hybrid search ---------------------------------------------------------------------------
+
+bool Brain::BuildHybrid() {
+  std::vector<const mission::AgentSpec*> searchers;
+  for (const auto& a : scenario_.agents) {
+    if (a.role == types::Role::kSearch) searchers.push_back(&a);
+  }
+  const auto& mp = scenario_.meeting_points_W;
+  if (searchers.empty() || mp.size() < searchers.size()) return false;
+  // Searcher k (in the scenario's order) meets at meeting point k. The sites are nudged off the
+  // grid so that no cell centre lies on a cell boundary (it would have two owners).
+  std::vector<Eigen::Vector2d> sites;
+  for (size_t k = 0; k < searchers.size(); ++k) {
+    const double nudge = static_cast<double>(k + 1);
+    sites.push_back(mp[k] + Eigen::Vector2d(1.3e-3 * nudge, 0.7e-3 * nudge));
+  }
+  const auto cells = planning::VoronoiCells(area_, sites);
+  const double h = scenario_.search_height_m;
+  for (size_t k = 0; k < searchers.size(); ++k) {
+    if (cells[k].empty()) continue;
+    types::AreaAssignment as;
+    as.agent_id = searchers[k]->id;
+    as.pattern = types::SearchPattern::kExpandingSquare;
+    as.regions.push_back({cells[k]});
+    allocation_.assignments.push_back(as);
+    if (searchers[k]->id == self_) {
+      hybrid_ = true;
+      hybrid_region_ = as.regions.front();
+      meeting_point_ = mp[k];
+      hybrid_datum_ = mp[k];
+      // A mountain in the cell: the square expands from its peak and the agent keeps the
+      // search height above its slopes (a contour search of the mountain).
+      for (const auto& peak : scenario_.terrain) {
+        if (peak.height_m > 0.5 * h && planning::Contains(cells[k], peak.center_W)) {
+          hybrid_datum_ = peak.center_W;
+        }
+      }
+    }
+  }
+  return !allocation_.assignments.empty();
+}
+
+std::vector<Leg> Brain::HybridLegs(const Eigen::Vector3d& from) {
+  const double spacing =
+      (1.0 - params_.sweep_overlap) * params_.camera.SweepWidth(scenario_.search_height_m);
+  planning::Path track =
+      planning::ExpandingSquare(hybrid_region_.vertices_W, hybrid_datum_, spacing, 0.0);
+  track.push_back(meeting_point_);  // then to the meeting point
+  hybrid_flown_ = true;
+  return TrackLegs(track, from);
 }
 
 // The search level at p: the search height above the highest ground nearby.
@@ -500,8 +557,17 @@ bool Brain::PlanRegions(const std::vector<types::Region>& regions,
   };
   std::vector<Box> boxes;
   const auto uncovered = grid_.UncoveredCells();
+  std::vector<Leg> legs;
+  Eigen::Vector3d at = from;
   for (const auto& r : regions) {
     if (r.vertices_W.size() < 3) continue;
+    if (hybrid_ && !hybrid_flown_ && r == hybrid_region_) {
+      planned_.push_back(r);
+      const auto more = HybridLegs(at);
+      legs.insert(legs.end(), more.begin(), more.end());
+      if (!more.empty()) at = more.back().to_W;
+      continue;
+    }
     const auto [rlo, rhi] = planning::Bounds(r.vertices_W);
     Eigen::Vector2d lo = rhi, hi = rlo;
     bool any = false;
@@ -519,8 +585,6 @@ bool Brain::PlanRegions(const std::vector<types::Region>& regions,
     hi = hi.cwiseMin(rhi);
     boxes.push_back({r, planning::Rectangle(lo, hi)});
   }
-  std::vector<Leg> legs;
-  Eigen::Vector3d at = from;
   while (!boxes.empty()) {
     size_t best = 0;
     double best_d = 1e18;
@@ -1175,6 +1239,11 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
     GoHome(follower_.reference(), t, out, "search complete");
   }
 
+  // What others must end up holding is said again every republish period, since a message can
+  // be lost (a reliable topic retransmits, but not across a partition or a restart): the
+  // merged coverage, the leader's allocation and open dispatches, each rescuer's task status.
+  const bool republish = p >= next_republish_p_;
+  if (republish) coverage_dirty_ = coverage_dirty_ || grid_.CoveredFraction() > 0.0;
   if (p >= next_coverage_p_ && coverage_dirty_ && spec_.role == types::Role::kSearch) {
     types::CoverageState c;
     c.agent_id = self_;
@@ -1189,9 +1258,15 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
     coverage_dirty_ = false;
     next_coverage_p_ = p + params_.coverage_period_s;
   }
-  if (p >= next_republish_p_) {
+  if (republish) {
     next_republish_p_ = p + params_.republish_period_s;
     const bool leader = election_.leader() == self_;
+    if (leader && allocation_.issuer_id == self_) out->allocation.push_back(allocation_);
+    for (const auto& [id, task] : tasks_) {
+      const bool mine = task.rescuer_id == self_ && task.status != types::RescueStatus::kDispatched;
+      const bool open_dispatch = leader && task.status == types::RescueStatus::kDispatched;
+      if (mine || open_dispatch) out->rescue.push_back(task);
+    }
     for (const auto& [id, d] : detections_) {
       if (acked_.count(id)) continue;
       if (leader) {

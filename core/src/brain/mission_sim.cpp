@@ -1,6 +1,8 @@
 // Deterministic mission simulation.
 #include "swarm/brain/mission_sim.hpp"
 
+#include <algorithm>
+
 namespace swarm::brain {
 namespace {
 
@@ -52,7 +54,11 @@ void MissionSim::Send(types::AgentId from, const SimMessage& m) {
 void MissionSim::SendOutbox(types::AgentId from, Outbox* out) {
   for (const auto& m : out->election) Send(from, m);
   for (const auto& m : out->allocation) {
-    allocations_.push_back(m);
+    // Re-publications of an allocation are not new allocations.
+    const bool seen = std::any_of(allocations_.begin(), allocations_.end(), [&](const auto& a) {
+      return a.issuer_id == m.issuer_id && a.term == m.term && a.version == m.version;
+    });
+    if (!seen) allocations_.push_back(m);
     Send(from, m);
   }
   for (const auto& m : out->coverage) Send(from, m);

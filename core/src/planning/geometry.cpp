@@ -111,4 +111,32 @@ std::vector<std::vector<Eigen::Vector2d>> ClipPolyline(const Polygon& p,
   return pieces;
 }
 
+Polygon ClipToHalfPlane(const Polygon& p,
+                        const Eigen::Vector2d& on_line,
+                        const Eigen::Vector2d& inward) {
+  Polygon out;
+  const size_t n = p.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = p[i];
+    const Eigen::Vector2d& b = p[(i + 1) % n];
+    const double da = (a - on_line).dot(inward), db = (b - on_line).dot(inward);
+    if (da >= 0.0) out.push_back(a);
+    if ((da >= 0.0) != (db >= 0.0)) out.push_back(a + (b - a) * (da / (da - db)));
+  }
+  return out;
+}
+
+std::vector<Polygon> VoronoiCells(const Polygon& area, const std::vector<Eigen::Vector2d>& sites) {
+  std::vector<Polygon> out;
+  for (size_t k = 0; k < sites.size(); ++k) {
+    Polygon cell = area;
+    for (size_t j = 0; j < sites.size() && cell.size() >= 3; ++j) {
+      if (j == k || (sites[j] - sites[k]).norm() < 1e-12) continue;
+      cell = ClipToHalfPlane(cell, 0.5 * (sites[k] + sites[j]), sites[k] - sites[j]);
+    }
+    out.push_back(cell.size() >= 3 ? cell : Polygon{});
+  }
+  return out;
+}
+
 }  // namespace swarm::planning

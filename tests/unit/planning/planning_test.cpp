@@ -290,3 +290,34 @@ TEST(RescueTest, AssignmentAndFlightLevel) {
 
 }  // namespace
 }  // namespace swarm::planning
+
+namespace swarm::planning {
+namespace {
+
+TEST(GeometryTest, VoronoiCellsTileTheAreaAndHoldTheirNearestPoints) {
+  const Polygon area = Rectangle({0, 0}, {1000, 1000});
+  const std::vector<Eigen::Vector2d> sites = {
+      {250, 250}, {750, 750}, {750, 250}, {250, 750}, {500, 500}};
+  const auto cells = VoronoiCells(area, sites);
+  ASSERT_EQ(cells.size(), sites.size());
+  double total = 0.0;
+  for (const auto& c : cells) total += Area(c);
+  EXPECT_NEAR(total, 1e6, 1e-6);
+  EXPECT_NEAR(Area(cells[4]), 125000.0, 1e-6);  // the centre's diamond
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1000.0);
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Vector2d p(u(rng), u(rng));
+    size_t nearest = 0;
+    for (size_t k = 1; k < sites.size(); ++k) {
+      if ((p - sites[k]).norm() < (p - sites[nearest]).norm()) nearest = k;
+    }
+    EXPECT_TRUE(Contains(cells[nearest], p)) << p.transpose();
+  }
+  // Half-plane clipping keeps the side the normal points to.
+  const Polygon left = ClipToHalfPlane(area, {400, 0}, {-1, 0});
+  EXPECT_NEAR(Area(left), 400000.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace swarm::planning

@@ -24,6 +24,7 @@
 #include "swarm/mission/scenario.hpp"
 #include "swarm/physics/terrain.hpp"
 #include "swarm/planning/coverage.hpp"
+#include "swarm/planning/patterns.hpp"
 #include "swarm/planning/sensor.hpp"
 
 namespace swarm::brain {
@@ -49,11 +50,11 @@ struct BrainParams {
   double detection_prior = 0.1;     ///< P(survivor) of a first sighting
   double confirm_posterior = 0.95;  ///< a candidate is reported above this
   double association_m = 15.0;      ///< sightings this close are one candidate
-  int min_sightings = 2;            ///< and it must have been seen this often
+  int min_sightings = 3;            ///< and it must have been seen this often
   /// A survivor in another live searcher's cells is that searcher's to report: one report per
   /// survivor. Others report it only if the owner has not within this time (protocol s).
   double defer_to_owner_s = 2.0;
-  double min_look_agl_fraction = 0.5;  ///< no looks below this fraction of the search height
+  double min_look_agl_fraction = 0.6;  ///< no looks below this fraction of the search height
   // Energy.
   double low_battery_soc = 0.25;       ///< hand the task back and go home
   double critical_battery_soc = 0.05;  ///< emergency landing where it is
@@ -183,6 +184,9 @@ class Brain {
   };
 
   void BuildSquadron(double spacing_m);
+  bool BuildHybrid();
+  std::vector<Leg> TrackLegs(const planning::Path& track, const Eigen::Vector3d& from);
+  std::vector<Leg> HybridLegs(const Eigen::Vector3d& from);
   Eigen::Vector2d FormationReference(double t, Eigen::Vector2d* v_W) const;
   Command FlyFormation(const VehicleView& v, double t, Outbox* out);
   double TerrainLevel(const Eigen::Vector2d& p) const;
@@ -267,6 +271,16 @@ class Brain {
   Eigen::Vector2d formation_u_ = Eigen::Vector2d::UnitX();  // across the legs
   std::map<types::AgentId, double> slot_offset_m_;          // along formation_u_
   double formation_t0_ = 0.0;
+
+  // Hybrid search (thesis 6.5.2): each searcher takes the Voronoi cell of its meeting point and
+  // flies an expanding square from the cell's datum (the peak of a mountain in it, flown at
+  // the search height above the slopes: a contour search; else the meeting point), then meets
+  // at its meeting point.
+  bool hybrid_ = false;
+  bool hybrid_flown_ = false;
+  types::Region hybrid_region_;
+  Eigen::Vector2d hybrid_datum_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d meeting_point_ = Eigen::Vector2d::Zero();
 
   types::AgentId last_leader_ = types::kNoAgent;
   double leader_since_p_ = 0.0;

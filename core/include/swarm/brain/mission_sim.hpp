@@ -64,7 +64,7 @@ class MissionSim {
   }
   /// Smallest distance between two airborne agents seen so far, m.
   double min_separation_m() const { return min_separation_m_; }
-  /// Allocations issued, in order (the partition invariant is checked on each).
+  /// Allocations issued, in order, each once (re-publications are not counted).
   const std::vector<types::Allocation>& allocations() const { return allocations_; }
   /// Acknowledgements the ground station sent (one per detection id heard, resent on repeats).
   std::uint64_t acks_sent() const { return acks_sent_; }

@@ -33,4 +33,14 @@ std::vector<Segment> ClipSegment(const Polygon& p,
 std::vector<std::vector<Eigen::Vector2d>> ClipPolyline(const Polygon& p,
                                                        const std::vector<Eigen::Vector2d>& line);
 
+/// The part of polygon p on the side of the line through `on_line` that `inward` points to
+/// (Sutherland-Hodgman against one half-plane).
+Polygon ClipToHalfPlane(const Polygon& p,
+                        const Eigen::Vector2d& on_line,
+                        const Eigen::Vector2d& inward);
+
+/// Voronoi cells of `sites` within the area: cell k holds the points nearer site k than any
+/// other (each cell is the area clipped by the bisectors, so it is convex if the area is).
+std::vector<Polygon> VoronoiCells(const Polygon& area, const std::vector<Eigen::Vector2d>& sites);
+
 }  // namespace swarm::planning
