@@ -26,7 +26,8 @@ struct Case {
   std::string id, scenario, label;
   int searchers = 0;
   bool fail_agent_2 = false;
-  double thesis_s = 0.0;  // 0: no thesis figure
+  double thesis_s = 0.0;     // 0: no thesis figure
+  bool distributed = false;  // fly the scenario as distributed search, whatever it says
 };
 
 struct Result {
@@ -54,7 +55,8 @@ double LowerBound(const mission::Scenario& s) {
 }
 
 Result Fly(const Case& c, const std::string& root) {
-  const mission::Scenario sc = mission::LoadScenarioFile(root + "/" + c.scenario);
+  mission::Scenario sc = mission::LoadScenarioFile(root + "/" + c.scenario);
+  if (c.distributed) sc.strategy = mission::Strategy::kDistributed;
   brain::MissionSim sim(sc, {}, 1);
   Result r;
   r.bound_s = LowerBound(sc);
@@ -136,6 +138,8 @@ int RunCh6(const std::string& out_dir) {
   }
   cases.push_back({"case_study", "case_study.yaml",
                    "full case study, hybrid (5 searchers, 6 rescuers)", 5, false, 0.0});
+  cases.push_back({"case_study_distributed", "case_study.yaml",
+                   "the case study flown as distributed search", 5, false, 0.0, true});
 
   std::ostringstream md;
   md << "# Chapter 6 reproduced: search and rescue with a swarm\n\n"
@@ -147,7 +151,7 @@ int RunCh6(const std::string& out_dir) {
      << " m at 100 m, v = 10 m/s, 5 m/s climb). Thesis: fig. 6.11 (time to scan the area and "
         "find all 10 survivors).\n\n"
      << "| case | N | search time, s | all 10 found, s | lower bound, s | ratio | thesis, s | "
-        "coverage | found | false | re-allocations | min separation, m | wall, s |\n"
+        "coverage | found | false | allocations issued | min separation, m | wall, s |\n"
      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   json out = json::array();
   std::map<int, std::vector<std::pair<std::string, Result>>> by_n;
@@ -181,7 +185,9 @@ int RunCh6(const std::string& out_dir) {
                    {"min_separation_m", r.min_sep_m},
                    {"mission_end_s", r.end_s},
                    {"wall_s", r.wall_s}});
-    if (!c.fail_agent_2 && c.id != "case_study") by_n[c.searchers].push_back({c.label, r});
+    if (!c.fail_agent_2 && c.id.rfind("case_study", 0) != 0) {
+      by_n[c.searchers].push_back({c.label, r});
+    }
     if (c.fail_agent_2) by_n[-c.searchers].push_back({c.label, r});
     if (c.id == "case_study") study = r;
   }
