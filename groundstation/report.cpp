@@ -419,7 +419,15 @@ bool WriteReport(const mission::Scenario& sc,
   o << "<h2>Map</h2><p>Tracks over the terrain (brown: height), area boundary, base (black "
     << "square), survivors (black crosses), reports (green: a true survivor; orange: a false "
     << "report), collections (dashed orange circles), cells never swept (red).</p>"
-    << MapSvg(sc, tr, d);
+    << MapSvg(sc, tr, d) << "<p class='legend'>";
+  {
+    std::size_t k = 0;
+    for (const auto& [id, v] : d.states) {
+      o << "<span style='background:" << Color(k++) << "'>&nbsp;&nbsp;&nbsp;</span> agent " << id
+        << " &nbsp; ";
+    }
+  }
+  o << "</p>";
   o << "<h2>Timeline</h2><p>Mode of each agent over mission time; green ticks: survivor "
     << "reports; orange dots: rescuers over their collection.</p>" << TimelineSvg(sc, tr, d, end_s)
     << Legend();

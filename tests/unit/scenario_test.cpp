@@ -123,6 +123,17 @@ TEST(ScenarioTest, BadRoleListsChoices) {
   EXPECT_EQ(p[0], "bad.yaml:8: agents[1].role: must be one of: rescue, search (got 'medic')");
 }
 
+TEST(ScenarioTest, RescueDispatchIsRead) {
+  const auto p = Problems(ValidWith("seed: 3", "seed: 3\nrescue_dispatch: whenever"));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("rescue_dispatch: must be one of: after_search, as_found (got 'whenever')"),
+            std::string::npos)
+      << p[0];
+  const auto s =
+      ParseScenario(ValidWith("seed: 3", "seed: 3\nrescue_dispatch: as_found"), "ok.yaml");
+  EXPECT_TRUE(s.rescue_as_found);
+}
+
 TEST(ScenarioTest, MissingRequiredFields) {
   const auto p = Problems("name: x\n");
   // area, base and agents are required

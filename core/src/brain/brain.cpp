@@ -1174,7 +1174,7 @@ void Brain::LeaderDuties(const VehicleView& v, double t, Outbox* out) {
     return;
   }
   if (!search_complete_) MaybeReallocate(v, t, out);
-  if (search_complete_) MaybeDispatchRescue(v, t, out);
+  if (search_complete_ || scenario_.rescue_as_found) MaybeDispatchRescue(v, t, out);
 }
 
 void Brain::Tick(const VehicleView& v, double t, Outbox* out) {

@@ -475,8 +475,9 @@ Scenario Parse(const YAML::Node& root, Checker& c) {
   Scenario s;
   if (!c.Keys(root, "",
               {"name", "description", "seed", "time_scale", "area", "base_enu_m", "strategy",
-               "search_height_m", "rescue_height_m", "coverage_cell_m", "max_duration_s", "comms",
-               "wind", "terrain", "obstacles", "survivors", "meeting_points_enu_m", "agents"})) {
+               "search_height_m", "rescue_height_m", "rescue_dispatch", "coverage_cell_m",
+               "max_duration_s", "comms", "wind", "terrain", "obstacles", "survivors",
+               "meeting_points_enu_m", "agents"})) {
     return s;
   }
   c.Text(root, "name", "", &s.name, true);
@@ -494,6 +495,11 @@ Scenario Parse(const YAML::Node& root, Checker& c) {
   c.Choice(root, "strategy", "", kStrategies, &s.strategy);
   c.Number(root, "search_height_m", "", 1.0, 1000.0, &s.search_height_m);
   c.Number(root, "rescue_height_m", "", 1.0, 1000.0, &s.rescue_height_m);
+  {
+    static const std::map<std::string, bool> kDispatch = {{"after_search", false},
+                                                          {"as_found", true}};
+    c.Choice(root, "rescue_dispatch", "", kDispatch, &s.rescue_as_found);
+  }
   c.Number(root, "coverage_cell_m", "", 0.5, 1000.0, &s.coverage_cell_m);
   c.Number(root, "max_duration_s", "", 1.0, 1e6, &s.max_duration_s);
   if (root["comms"].IsDefined() &&

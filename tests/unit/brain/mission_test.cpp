@@ -110,6 +110,22 @@ TEST(MissionSim, CaseStudyCompletesOverALossyNetwork) {
   }
 }
 
+TEST(MissionSim, RescuersCanGoAsSurvivorsAreReported) {
+  auto sc = Load("case_study.yaml");
+  sc.rescue_as_found = true;
+  MissionSim sim(sc, {}, 2);
+  double first_dispatch = -1.0;
+  while (sim.mission_time() < 2400.0 && !sim.tracker().MissionComplete()) {
+    sim.Step();
+    if (first_dispatch < 0.0 && !sim.tracker().tasks().empty()) first_dispatch = sim.mission_time();
+  }
+  ASSERT_TRUE(sim.tracker().MissionComplete());
+  ExpectSound(sim);
+  EXPECT_EQ(sim.tracker().TrueSurvivorsRescued(), 10);
+  ASSERT_TRUE(sim.tracker().search_complete_s());
+  EXPECT_LT(first_dispatch, *sim.tracker().search_complete_s());
+}
+
 TEST(MissionSim, CaseStudyFindsAndRescuesEverySurvivor) {
   MissionSim sim(Load("case_study.yaml"), {}, 1);
   ASSERT_TRUE(sim.Run(1800.0));

@@ -76,6 +76,8 @@ struct Scenario {
   Strategy strategy = Strategy::kDistributed;
   double search_height_m = 100.0;
   double rescue_height_m = 120.0;
+  /// Rescuers go once the search is complete (thesis 6.5.2), or as survivors are reported.
+  bool rescue_as_found = false;
   double coverage_cell_m = 10.0;
   double max_duration_s = 3600.0;
   CommsSpec comms;
