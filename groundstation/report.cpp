@@ -31,29 +31,6 @@ std::string Fmt(double v, int digits = 1) {
   return b;
 }
 
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 const char* Color(std::size_t i) {
   static const char* kColors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                   "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf",
@@ -361,18 +338,19 @@ bool WriteReport(const mission::Scenario& sc,
   const json m = MissionJson(sc, tr, end_s);
   std::ostringstream o;
   o << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>swarmsar mission report: "
-    << Escape(sc.name) << "</title><style>"
+    << app::XmlEscape(sc.name) << "</title><style>"
     << "body{font-family:sans-serif;margin:24px;max-width:1000px;color:#222}"
     << "table{border-collapse:collapse;margin:8px 0 16px}td,th{border:1px solid #ccc;"
     << "padding:3px 8px;text-align:right}th{background:#f0f0f0}td.l,th.l{text-align:left}"
     << ".ok{color:#2ca02c;font-weight:bold}.bad{color:#d62728;font-weight:bold}"
     << ".legend span{display:inline-block;width:14px}</style></head><body>";
   const bool complete = tr.MissionComplete();
-  o << "<h1>Mission report: " << Escape(sc.name) << "</h1><p>" << Escape(sc.description)
-    << "<br>Scenario file <code>" << Escape(sc.source) << "</code>, strategy "
-    << mission::ToString(sc.strategy) << ", time scale " << Fmt(sc.time_scale, 0)
-    << "×, ground station stop reason: " << Escape(summary.value("reason", "?")) << ", wall time "
-    << Fmt(summary.value("elapsed_s", 0.0)) << " s.</p>";
+  o << "<h1>Mission report: " << app::XmlEscape(sc.name) << "</h1><p>"
+    << app::XmlEscape(sc.description) << "<br>Scenario file <code>" << app::XmlEscape(sc.source)
+    << "</code>, strategy " << mission::ToString(sc.strategy) << ", time scale "
+    << Fmt(sc.time_scale, 0)
+    << "×, ground station stop reason: " << app::XmlEscape(summary.value("reason", "?"))
+    << ", wall time " << Fmt(summary.value("elapsed_s", 0.0)) << " s.</p>";
   o << "<p>Outcome: <span class='" << (complete ? "ok'>mission complete" : "bad'>not complete")
     << "</span>";
   if (tr.completed_s()) o << " at mission time " << Fmt(*tr.completed_s()) << " s";
@@ -484,10 +462,12 @@ bool WriteReport(const mission::Scenario& sc,
     if (code == "landed" || code == "rescue_en_route") continue;
     if (++shown > 300) break;
     o << "<tr><td>" << Fmt(e["mission_time_s"].get<double>()) << "</td><td>"
-      << e["source_id"].get<int>() << "</td><td class='l'>" << Escape(e.value("severity", ""))
-      << "</td><td class='l'>" << Escape(e.value("text", "")) << "</td></tr>";
+      << e["source_id"].get<int>() << "</td><td class='l'>"
+      << app::XmlEscape(e.value("severity", "")) << "</td><td class='l'>"
+      << app::XmlEscape(e.value("text", "")) << "</td></tr>";
   }
-  o << "</table><h2>Figures as JSON</h2><pre>" << Escape(m.dump(1)) << "</pre></body></html>\n";
+  o << "</table><h2>Figures as JSON</h2><pre>" << app::XmlEscape(m.dump(1))
+    << "</pre></body></html>\n";
   std::ofstream out(out_path);
   if (!out) {
     *error = out_path + ": cannot write";

@@ -30,16 +30,6 @@ std::vector<std::string> Join(std::vector<std::string> a, const std::vector<std:
 
 const std::string kScenario = "tests/data/mission_3.yaml";
 
-std::vector<pid_t> ChildPids(const std::string& output) {
-  std::vector<pid_t> pids;
-  const std::regex re("started [a-z0-9 ]+ \\(pid ([0-9]+)");
-  for (auto it = std::sregex_iterator(output.begin(), output.end(), re);
-       it != std::sregex_iterator(); ++it) {
-    pids.push_back(static_cast<pid_t>(std::stoi((*it)[1])));
-  }
-  return pids;
-}
-
 // The newest state sample of the run log satisfying pred, or null.
 template <typename Pred>
 json WaitForState(const std::string& log, double timeout_s, Pred pred) {

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -106,5 +107,15 @@ double NowS() {
 }
 
 void SleepS(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+
+std::vector<pid_t> ChildPids(const std::string& output) {
+  std::vector<pid_t> pids;
+  const std::regex re("started [a-z0-9 ]+ \\(pid ([0-9]+)");
+  for (auto it = std::sregex_iterator(output.begin(), output.end(), re);
+       it != std::sregex_iterator(); ++it) {
+    pids.push_back(static_cast<pid_t>(std::stoi((*it)[1])));
+  }
+  return pids;
+}
 
 }  // namespace swarm::testing

@@ -31,6 +31,8 @@ std::string ReadFile(const std::string& path);
 /// Every complete line of a JSON Lines file (a partly written last line is skipped).
 std::vector<nlohmann::json> ReadJsonLines(const std::string& path);
 
+/// Child pids from swarm_launch's "started ... (pid N" progress lines, in start order.
+std::vector<pid_t> ChildPids(const std::string& launcher_output);
 double NowS();  ///< monotonic clock
 void SleepS(double s);
 

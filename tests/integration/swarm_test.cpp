@@ -134,17 +134,6 @@ TEST(SwarmTest, LauncherRunsAScenarioAndEveryProcessExitsCleanly) {
   for (const auto& c : launch) EXPECT_TRUE(c["clean"].get<bool>()) << c.dump();
 }
 
-// Child pids from the launcher's progress lines.
-std::vector<pid_t> ChildPids(const std::string& output) {
-  std::vector<pid_t> pids;
-  const std::regex re("started [a-z0-9 ]+ \\(pid ([0-9]+)");
-  for (auto it = std::sregex_iterator(output.begin(), output.end(), re);
-       it != std::sregex_iterator(); ++it) {
-    pids.push_back(static_cast<pid_t>(std::stoi((*it)[1])));
-  }
-  return pids;
-}
-
 // Starts the launcher on small_3 with no end condition and waits until all three are seen.
 pid_t StartLongLaunch(const std::string& dir, std::vector<pid_t>* children) {
   const pid_t launcher =

@@ -9,9 +9,8 @@
 #include <sstream>
 
 namespace swarm::app {
-namespace {
 
-std::string Escape(const std::string& s) {
+std::string XmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
@@ -24,12 +23,20 @@ std::string Escape(const std::string& s) {
       case '&':
         out += "&amp;";
         break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
       default:
         out += c;
     }
   }
   return out;
 }
+
+namespace {
 
 // A "nice" tick step for a span (1, 2 or 5 times a power of ten).
 double TickStep(double span) {
@@ -87,7 +94,7 @@ std::string SvgChart::Render(int W, int H) const {
   o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
     << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' "
        "fill='white'/>\n";
-  o << "<text x='" << W / 2 << "' y='22' text-anchor='middle' font-size='15'>" << Escape(title_)
+  o << "<text x='" << W / 2 << "' y='22' text-anchor='middle' font-size='15'>" << XmlEscape(title_)
     << "</text>\n";
   const double xs = TickStep(x1 - x0), ys = TickStep(y1 - y0);
   for (double v = std::ceil(x0 / xs) * xs; v <= x1 + 1e-9 * xs; v += xs) {
@@ -103,9 +110,9 @@ std::string SvgChart::Render(int W, int H) const {
   o << "<rect x='" << L << "' y='" << T << "' width='" << pw << "' height='" << ph
     << "' fill='none' stroke='#444'/>\n";
   o << "<text x='" << L + pw / 2 << "' y='" << H - 10 << "' text-anchor='middle'>"
-    << Escape(x_label_) << "</text>\n";
+    << XmlEscape(x_label_) << "</text>\n";
   o << "<text transform='translate(16," << T + ph / 2 << ") rotate(-90)' text-anchor='middle'>"
-    << Escape(y_label_) << "</text>\n";
+    << XmlEscape(y_label_) << "</text>\n";
   int row = 0;
   for (const auto& s : series_) {
     if (s.points_only) {
@@ -125,7 +132,7 @@ std::string SvgChart::Render(int W, int H) const {
     if (s.name.empty()) continue;  // unnamed series stay out of the legend
     o << "\n<rect x='" << L + pw + 12 << "' y='" << T + 8 + 18 * row << "' width='14' height='4' "
       << "fill='" << s.color << "'/><text x='" << L + pw + 32 << "' y='" << T + 14 + 18 * row
-      << "'>" << Escape(s.name) << "</text>\n";
+      << "'>" << XmlEscape(s.name) << "</text>\n";
     ++row;
   }
   o << "</svg>\n";

@@ -6,6 +6,9 @@
 
 namespace swarm::app {
 
+/// Text made safe for XML and HTML content and attribute values.
+std::string XmlEscape(const std::string& text);
+
 class SvgChart {
  public:
   SvgChart(std::string title, std::string x_label, std::string y_label);
