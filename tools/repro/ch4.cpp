@@ -321,6 +321,117 @@ Flight FlyObstacleSplit(double* clearance_m, double* restored_s) {
   return f;
 }
 
+// Scenario 5, cases 2 and 3 (alg. 4.1, "switch line formation"): the diamond meets obstacles it
+// cannot pass in formation (two circles 6 m apart, case 3 also a wall). The leader flies its
+// own path around them (Ceres); once an obstacle is within 25 m of the leader, the followers
+// blend in 5 s from their diamond slots to a line behind it, each 10 m further back along the
+// track the leader actually flew (so the line goes where the leader went); once the leader is
+// past every obstacle they blend back to the diamond in 10 s, except a follower whose slot
+// would be within 2 m of an obstacle, which stays in line.
+struct LineResult {
+  Flight f;
+  double to_line_s = -1.0, to_diamond_s = -1.0;  // when the switches were commanded
+  double clearance_m = 1e9;
+  int restored = 0;  // followers back in their diamond slot at the end
+};
+
+LineResult FlyObstacleLine(int which) {
+  const physics::Airframe a = physics::ThesisAirframe();
+  const std::vector<Eigen::Vector3d> starts = {
+      {50, 75, 10}, {60, 85, 10}, {50, 95, 10}, {40, 85, 10}};
+  const Eigen::Vector3d goal(50, 30, 10);
+  std::vector<control::Obstacle2D> obstacles = {control::Obstacle2D::Circle({60, 63}, 10),
+                                                control::Obstacle2D::Circle({60, 37}, 10)};
+  if (which == 3) obstacles.push_back(control::Obstacle2D::Segment({40, 35}, {60, 35}, 0.25));
+  control::PathOptimizerParams pp;
+  pp.clearance_m = 2.0;
+  pp.limits = {3.0, 2.0};
+  control::PolynomialTrajectory lead;
+  control::PathResult path;
+  std::string error;
+  control::PlanAroundObstacles(starts[0], goal, obstacles, pp, &lead, &path, &error);
+  std::vector<Eigen::Vector2d> slot(kAgents);  // diamond offsets from the leader
+  for (int i = 0; i < kAgents; ++i) slot[i] = (starts[i] - starts[0]).head<2>();
+  // Places in the line: nearest behind the leader first.
+  const std::vector<int> place = {0, 1, 3, 2};  // UAV 2 first, then UAV 4, then UAV 3
+  std::vector<std::unique_ptr<physics::Quadrotor>> q;
+  std::vector<std::unique_ptr<control::FlightController>> c;
+  for (int i = 0; i < kAgents; ++i) {
+    q.push_back(std::make_unique<physics::Quadrotor>(a, nullptr, physics::QuadrotorOptions{}));
+    q.back()->Reset(starts[i], 0.0);
+    q.back()->TrimHover();
+    c.push_back(std::make_unique<control::FlightController>(a, control::ControllerParams{}));
+  }
+  // The leader's track as flown (breadcrumbs every 0.2 m, with their arc length).
+  std::vector<Eigen::Vector2d> crumbs = {starts[0].head<2>()};
+  std::vector<double> arc = {0.0};
+  const Eigen::Vector2d back = Eigen::Vector2d(0, 1);  // behind the start: north
+  auto along = [&](double s) -> Eigen::Vector2d {
+    if (s <= 0.0) return crumbs.front() + back * (-s);
+    const auto it = std::lower_bound(arc.begin(), arc.end(), s);
+    if (it == arc.end()) return crumbs.back();
+    const size_t j = static_cast<size_t>(it - arc.begin());
+    if (j == 0) return crumbs.front();
+    const double f = (s - arc[j - 1]) / std::max(1e-9, arc[j] - arc[j - 1]);
+    return crumbs[j - 1] + f * (crumbs[j] - crumbs[j - 1]);
+  };
+  LineResult r;
+  std::vector<Eigen::Vector2d> prev_target(kAgents);
+  for (int i = 0; i < kAgents; ++i) prev_target[i] = starts[i].head<2>();
+  const double dt = 1e-3;
+  bool past = false;
+  for (int k = 0; k < 70000; ++k) {
+    const double t = k * dt;
+    const Eigen::Vector2d lp = q[0]->state().body.p_W.head<2>();
+    if ((lp - crumbs.back()).norm() >= 0.2) {
+      arc.push_back(arc.back() + (lp - crumbs.back()).norm());
+      crumbs.push_back(lp);
+    }
+    const double near = control::Clearance(obstacles, lp);
+    if (r.to_line_s < 0 && near < 25.0) r.to_line_s = t;
+    // Past: the leader is south of every obstacle and moving away from them.
+    if (r.to_line_s >= 0 && !past && lp.y() < 34.0 && t > lead.duration_s() * 0.6) {
+      past = true;
+      r.to_diamond_s = t;
+    }
+    double err_max = 0.0;
+    std::vector<Eigen::Vector2d> x;
+    for (int i = 0; i < kAgents; ++i) {
+      const auto& st = q[i]->state();
+      control::FlatOutput sp;
+      if (i == 0) {
+        sp = lead.Evaluate(t);
+      } else {
+        const Eigen::Vector2d diamond = lp + slot[i];
+        const Eigen::Vector2d line = along(arc.back() - 10.0 * place[i]);
+        double w = 0.0;  // 0: diamond, 1: line
+        if (r.to_line_s >= 0) w = std::min(1.0, (t - r.to_line_s) / 5.0);
+        const bool blocked = control::Clearance(obstacles, goal.head<2>() + slot[i]) < 2.0;
+        if (past && !blocked) w = std::max(0.0, 1.0 - (t - r.to_diamond_s) / 10.0);
+        const Eigen::Vector2d target = (1.0 - w) * diamond + w * line;
+        sp.p_W << target, 10.0;
+        sp.v_W << (target - prev_target[i]) / dt, 0.0;
+        prev_target[i] = target;
+        err_max = std::max(err_max, (target - st.body.p_W.head<2>()).norm());
+      }
+      if (k % 5 == 0) {
+        c[i]->Update(st.body, sp, physics::PackVoltage(a.battery, st.battery, st.battery.current_a),
+                     5 * dt);
+      }
+      q[i]->StepPwm(c[i]->output().pwm_us, Eigen::Vector3d::Zero(), {});
+      x.push_back(q[i]->state().body.p_W.head<2>());
+      r.clearance_m = std::min(r.clearance_m, control::Clearance(obstacles, x.back()));
+    }
+    r.f.min_separation_m = std::min(r.f.min_separation_m, control::MinimumSeparation(x));
+    if (k % 50 == 0) r.f.Record(t, err_max, q);
+  }
+  for (int i = 1; i < kAgents; ++i) {
+    const Eigen::Vector2d p = q[i]->state().body.p_W.head<2>();
+    if ((p - (q[0]->state().body.p_W.head<2>() + slot[i])).norm() < 1.0) ++r.restored;
+  }
+  return r;
+}
+
 void Plot(const std::string& dir,
           const std::string& stem,
           const std::string& title,
@@ -402,7 +513,25 @@ int RunCh4(const std::string& out_dir) {
     std::printf("%-60s %s  (thesis: split into two teams, then restore)\n", title, ours);
     md << "| " << title << " | " << ours << " | split into two teams, then restore |\n";
   }
-  md << "\n![](ch4_s5_tracks.svg)\n![](ch4_s1_tracks.svg)\n![](ch4_s1_error.svg)\n![](ch4_s2_error."
+  for (int which : {2, 3}) {
+    const LineResult r = FlyObstacleLine(which);
+    const std::string title =
+        which == 2 ? "Scenario 5, case 2: two circles 6 m apart (the diamond cannot pass)"
+                   : "Scenario 5, case 3: case 2 and a wall from (40,35) to (60,35)";
+    Plot(out_dir, "ch4_s5c" + std::to_string(which), title, r.f);
+    char ours[320];
+    std::snprintf(ours, sizeof(ours),
+                  "diamond to line at %.1f s, back at %.1f s (%d of 3 followers in their diamond "
+                  "slot at the end); closest to an obstacle %.2f m (2 m required), to each other "
+                  "%.2f m",
+                  r.to_line_s, r.to_diamond_s, r.restored, r.clearance_m, r.f.min_separation_m);
+    const char* thesis = which == 2 ? "line in 5 s, back to the diamond in about 10 s"
+                                    : "line kept past the wall until (50, 30), then the diamond";
+    std::printf("%-60s %s  (thesis: %s)\n", title.c_str(), ours, thesis);
+    md << "| " << title << " | " << ours << " | " << thesis << " |\n";
+  }
+  md << "\n![](ch4_s5c2_tracks.svg)\n![](ch4_s5c3_tracks.svg)\n![](ch4_s5_tracks.svg)\n![](ch4_s1_"
+        "tracks.svg)\n![](ch4_s1_error.svg)\n![](ch4_s2_error."
         "svg)\n"
         "![](ch4_s3_tracks.svg)\n![](ch4_s3_error.svg)\n![](ch4_s4_tracks.svg)\n"
         "![](ch4_s4_error.svg)\n";
