@@ -57,8 +57,10 @@ std::unique_ptr<control::PolynomialTrajectory> LeaderPath() {
   return p;
 }
 
-// scenario: 1 plain, 2 gust from 20 s to 25 s, 4 leader failure at 20 s.
-Flight Fly(int scenario) {
+// scenario: 1 plain, 2 gust from 20 s to 25 s, 4 leader failure at 20 s. `favourite` (2-4):
+// the follower with the best performance score after the leader (thesis election cases 1-3:
+// Follower 1, 2 or 3 should take over); 0 for the default ranking.
+Flight Fly(int scenario, int favourite = 0) {
   const physics::Airframe a = physics::ThesisAirframe();
   std::vector<Eigen::Vector2d> offsets = {{0, 0}, {-2, -2}, {0, -4}, {2, -2}};
   const std::vector<Eigen::Vector3d> starts = {{0, 0, 0}, {-3, 0, 0}, {-1, -1, 0}, {3, -4, 0}};
@@ -81,7 +83,10 @@ Flight Fly(int scenario) {
   for (auto id : ids) {
     el.push_back(
         std::make_unique<coordination::Election>(id, ids, coordination::ElectionParams{}, 11 + id));
-    el.back()->SetScore(id == 1 ? 1.0 : 0.9 - 0.1 * id);  // the thesis' leader is agent 1
+    // The thesis' leader is agent 1; then the favourite, then the others.
+    double score = id == 1 ? 1.0 : 0.9 - 0.1 * id;
+    if (favourite != 0) score = id == 1 ? 1.0 : id == favourite ? 0.95 : 0.3;
+    el.back()->SetScore(score);
     el.back()->Start(0.0);
   }
   coordination::SimNetwork<types::ElectionMessage> net({}, 5);
@@ -489,6 +494,23 @@ int RunCh4(const std::string& out_dir) {
     std::printf("%-60s %s  (thesis: %s)\n", r.title, ours, r.thesis);
     std::fflush(stdout);
     md << "| " << r.title << " | " << ours << " | " << r.thesis << " |\n";
+  }
+  // Election cases 1-3: the follower with the best score (battery, health, position) after the
+  // failed leader takes over.
+  for (int favourite : {2, 3, 4}) {
+    const Flight f = Fly(4, favourite);
+    char title[128], ours[256];
+    std::snprintf(title, sizeof(title), "Scenario 4, election case %d: Follower %d ranks best",
+                  favourite - 1, favourite - 1);
+    std::snprintf(ours, sizeof(ours),
+                  "UAV %d elected %.0f ms after the failure; triangle formed %.1f s later; min "
+                  "separation %.2f m",
+                  f.new_leader, 1e3 * f.elected_s, f.recovered_s, f.min_separation_m);
+    char thesis[96];
+    std::snprintf(thesis, sizeof(thesis), "Follower %d (UAV %d) takes over, triangle by t = 30 s",
+                  favourite - 1, favourite);
+    std::printf("%-60s %s  (thesis: %s)\n", title, ours, thesis);
+    md << "| " << title << " | " << ours << " | " << thesis << " |\n";
   }
   {
     double clearance = 0, restored = 0;

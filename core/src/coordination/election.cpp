@@ -211,8 +211,11 @@ void Election::OnAnnouncedFailure(types::AgentId id,
   if (electorate_.erase(id) == 0) return;
   if (id == leader_) {
     leader_ = types::kNoAgent;
-    // The leader is gone for certain: no need to wait for its heartbeats to stop.
-    if (role_ == ElectionRole::kFollower) deadline_s_ = now;
+    // The leader is gone for certain: no need to wait for its heartbeats to stop. The best
+    // ranked campaigns first: each waits only its rank delay, (1 - score) of the timeout range.
+    if (role_ == ElectionRole::kFollower) {
+      deadline_s_ = now + (1.0 - score_) * (params_.timeout_max_s - params_.timeout_min_s);
+    }
   }
   if (role_ == ElectionRole::kCandidate) {
     votes_.erase(id);

@@ -181,7 +181,12 @@ TEST_F(ElectionTest, AnnouncedFailureShrinksTheQuorumAndTriggersAnElection) {
   EXPECT_EQ(e_.electorate().size(), 4u);
   EXPECT_EQ(e_.quorum(), 3u);
   EXPECT_EQ(e_.leader(), types::kNoAgent);
-  EXPECT_EQ(Tick(0.2).size(), 1u);  // at once, not after a timeout
+  // Not after a timeout: after its rank delay only, (1 - 0.5) of the 0.15 s timeout range.
+  const ElectionParams p;
+  const double rank_delay = 0.5 * (p.timeout_max_s - p.timeout_min_s);
+  EXPECT_TRUE(Tick(0.2 + rank_delay - 1e-3).empty());
+  EXPECT_EQ(Tick(0.2 + rank_delay + 1e-3).size(), 1u);
+  EXPECT_LT(rank_delay, p.timeout_min_s);
   EXPECT_EQ(e_.role(), ElectionRole::kPreCandidate);
   e_.OnAnnouncedFailure(3, 0.2, &out);
   e_.OnAnnouncedFailure(4, 0.2, &out);
