@@ -11,6 +11,7 @@
 
 #include "repro.hpp"
 #include "swarm/app/svg.hpp"
+#include "swarm/brain/guidance.hpp"
 #include "swarm/control/controller.hpp"
 #include "swarm/control/formation.hpp"
 #include "swarm/control/path_optimizer.hpp"
@@ -273,29 +274,40 @@ Flight FlyLeaderless() {
   return f;
 }
 
-// Scenario 5, obstacle case 1: a diamond heading south at 10 m, 10 m apart, meets a circular
-// obstacle (R = 10 m at (50, 50)). Each agent plans its own path to its slot at the goal
-// (Ceres, visibility-graph start): those left of the obstacle pass left, those right pass
-// right, so the diamond splits into two teams and re-forms past it (alg. 4.1, case 1).
+// Scenario 5, obstacle case 1 (alg. 4.1, "switch decentralized/distributed formation"): a
+// diamond heading south at 10 m, 10 m apart, meets a circular obstacle (R = 10 m at (50, 50)).
+// It splits into two teams with two leaders, as in the thesis: the leader and UAV 2 pass on the
+// right (east), UAV 3 (the second team's leader) and UAV 4 on the left. Each team leader flies
+// a path beside the obstacle (4 m clear of it) to its slot at the goal; its team mate holds its
+// diamond offset from it, so each pair keeps its 10 m in x and y; past the obstacle the
+// diamond is whole again at the goal.
 Flight FlyObstacleSplit(double* clearance_m, double* restored_s) {
   const physics::Airframe a = physics::ThesisAirframe();
   const std::vector<Eigen::Vector3d> starts = {
       {50, 65, 10}, {60, 75, 10}, {50, 85, 10}, {40, 75, 10}};
   const Eigen::Vector3d shift(0, -50, 0);  // the leader's goal is (50, 15)
   const std::vector<control::Obstacle2D> obstacles = {control::Obstacle2D::Circle({50, 50}, 10)};
-  control::PathOptimizerParams pp;
-  pp.clearance_m = 2.0;
-  pp.limits = {3.0, 2.0};
-  std::vector<control::PolynomialTrajectory> plans(kAgents);
+  // Team leaders (0 and 2) and who follows whom.
+  const int team_leader[kAgents] = {0, 0, 2, 2};
+  const double side[kAgents] = {+1.0, +1.0, -1.0, -1.0};  // east, west
+  std::vector<brain::PathFollower> lead(kAgents);
+  brain::GuidanceParams gp;
+  gp.accel_m_s2 = 1.0;
+  gp.corner_speed_m_s = 1.5;
+  for (int i : {0, 2}) {
+    lead[static_cast<size_t>(i)] = brain::PathFollower(gp);
+    const double x = 50.0 + side[i] * 14.0;  // 4 m clear of the obstacle
+    const Eigen::Vector3d goal = starts[static_cast<size_t>(i)] + shift;
+    lead[static_cast<size_t>(i)].Set(starts[static_cast<size_t>(i)],
+                                     {{{x, 62, 10}, 2.0, types::Mode::kTransit},
+                                      {{x, 38, 10}, 2.0, types::Mode::kTransit},
+                                      {goal, 2.0, types::Mode::kTransit}});
+  }
   std::vector<std::unique_ptr<physics::Quadrotor>> q;
   std::vector<std::unique_ptr<control::FlightController>> c;
   for (int i = 0; i < kAgents; ++i) {
-    control::PathResult path;
-    std::string error;
-    control::PlanAroundObstacles(starts[i], starts[i] + shift, obstacles, pp, &plans[i], &path,
-                                 &error);
     q.push_back(std::make_unique<physics::Quadrotor>(a, nullptr, physics::QuadrotorOptions{}));
-    q.back()->Reset(starts[i], 0.0);
+    q.back()->Reset(starts[static_cast<size_t>(i)], 0.0);
     q.back()->TrimHover();
     c.push_back(std::make_unique<control::FlightController>(a, control::ControllerParams{}));
   }
@@ -303,25 +315,44 @@ Flight FlyObstacleSplit(double* clearance_m, double* restored_s) {
   *clearance_m = 1e9;
   *restored_s = -1;
   const double dt = 1e-3;
+  std::vector<control::FlatOutput> team_sp(kAgents);
   for (int k = 0; k < 60000; ++k) {
     const double t = k * dt;
     double err_max = 0.0;
     std::vector<Eigen::Vector2d> x;
-    for (int i = 0; i < kAgents; ++i) {
-      const auto& st = q[i]->state();
-      const control::FlatOutput sp = plans[i].Evaluate(t);
+    for (int i : {0, 2}) {
       if (k % 5 == 0) {
-        c[i]->Update(st.body, sp, physics::PackVoltage(a.battery, st.battery, st.battery.current_a),
-                     5 * dt);
+        team_sp[static_cast<size_t>(i)] = lead[static_cast<size_t>(i)].Step(
+            q[static_cast<size_t>(i)]->state().body.p_W, 5 * dt, 0.0);
       }
-      q[i]->StepPwm(c[i]->output().pwm_us, Eigen::Vector3d::Zero(), {});
-      x.push_back(q[i]->state().body.p_W.head<2>());
+    }
+    for (int i = 0; i < kAgents; ++i) {
+      const auto& st = q[static_cast<size_t>(i)]->state();
+      const int l = team_leader[i];
+      control::FlatOutput sp = team_sp[static_cast<size_t>(l)];
+      if (i != l) {
+        // The team mate: its diamond offset from its team leader's reference.
+        sp.p_W += starts[static_cast<size_t>(i)] - starts[static_cast<size_t>(l)];
+        err_max = std::max(err_max, (sp.p_W - st.body.p_W).norm());
+      }
+      if (k % 5 == 0) {
+        c[static_cast<size_t>(i)]->Update(
+            st.body, sp, physics::PackVoltage(a.battery, st.battery, st.battery.current_a), 5 * dt);
+      }
+      q[static_cast<size_t>(i)]->StepPwm(c[static_cast<size_t>(i)]->output().pwm_us,
+                                         Eigen::Vector3d::Zero(), {});
+      x.push_back(q[static_cast<size_t>(i)]->state().body.p_W.head<2>());
       *clearance_m = std::min(*clearance_m, control::Clearance(obstacles, x.back()));
-      err_max = std::max(err_max, (q[i]->state().body.p_W - (starts[i] + shift)).norm());
+    }
+    double slot_err = 0.0;
+    for (int i = 0; i < kAgents; ++i) {
+      slot_err = std::max(slot_err, (q[static_cast<size_t>(i)]->state().body.p_W -
+                                     (starts[static_cast<size_t>(i)] + shift))
+                                        .norm());
     }
     f.min_separation_m = std::min(f.min_separation_m, control::MinimumSeparation(x));
-    if (*restored_s < 0 && err_max < 0.5) *restored_s = t;  // everyone in its slot past it
-    if (k % 50 == 0) f.Record(t, err_max, q);
+    if (*restored_s < 0 && slot_err < 0.5) *restored_s = t;  // everyone in its slot past it
+    if (k % 50 == 0) f.Record(t, std::max(err_max, 0.0), q);
   }
   return f;
 }
@@ -529,8 +560,9 @@ int RunCh4(const std::string& out_dir) {
       }
     }
     std::snprintf(ours, sizeof(ours),
-                  "split %d left and %d right, re-formed at the goal %.1f s after the start; "
-                  "closest to the obstacle %.2f m (2 m required), to each other %.2f m",
+                  "two teams of two, %d passed left and %d right, re-formed at the goal %.1f s "
+                  "after the start; closest to the obstacle %.2f m (2 m required), to each other "
+                  "%.2f m",
                   left, right, restored, clearance, f.min_separation_m);
     std::printf("%-60s %s  (thesis: split into two teams, then restore)\n", title, ours);
     md << "| " << title << " | " << ours << " | split into two teams, then restore |\n";
