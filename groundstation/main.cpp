@@ -94,13 +94,17 @@ class Listeners {
       in.writer = m.writer;
       if constexpr (std::is_same_v<Topic, topics::State>) in.state = v;
       if constexpr (std::is_same_v<Topic, topics::Coverage>) {
-        // The log keeps the size of what was swept; the bits themselves are kept in memory.
+        // The log keeps the bitset as base64 (a list of cells would be ten times larger).
         in.coverage = v;
         std::size_t swept = 0;
         for (auto byte : v.swept_bits) swept += static_cast<std::size_t>(__builtin_popcount(byte));
-        in.sample = {
-            {"agent_id", v.agent_id}, {"seq", v.seq},   {"mission_time_s", v.mission_time_s},
-            {"cols", v.cols},         {"rows", v.rows}, {"swept_cell_count", swept}};
+        in.sample = {{"agent_id", v.agent_id},
+                     {"seq", v.seq},
+                     {"mission_time_s", v.mission_time_s},
+                     {"cols", v.cols},
+                     {"rows", v.rows},
+                     {"swept_cell_count", swept},
+                     {"swept_bits_b64", app::Base64(v.swept_bits)}};
       } else {
         in.sample = app::ToJson(v);
       }

@@ -134,4 +134,54 @@ json ToJson(const types::Event& v) {
           {"text", v.text}};
 }
 
+namespace {
+constexpr char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+}  // namespace
+
+std::string Base64(const std::vector<std::uint8_t>& bytes) {
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    const std::uint32_t b0 = bytes[i];
+    const std::uint32_t b1 = i + 1 < bytes.size() ? bytes[i + 1] : 0u;
+    const std::uint32_t b2 = i + 2 < bytes.size() ? bytes[i + 2] : 0u;
+    const std::uint32_t n = (b0 << 16) | (b1 << 8) | b2;
+    out += kBase64[(n >> 18) & 63u];
+    out += kBase64[(n >> 12) & 63u];
+    out += i + 1 < bytes.size() ? kBase64[(n >> 6) & 63u] : '=';
+    out += i + 2 < bytes.size() ? kBase64[n & 63u] : '=';
+  }
+  return out;
+}
+
+bool FromBase64(const std::string& text, std::vector<std::uint8_t>* out) {
+  if (text.size() % 4 != 0) return false;
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(text.size() / 4 * 3);
+  for (size_t i = 0; i < text.size(); i += 4) {
+    std::uint32_t n = 0;
+    int pad = 0;
+    for (size_t k = 0; k < 4; ++k) {
+      const char c = text[i + k];
+      std::uint32_t v = 0;
+      if (c == '=') {
+        // Padding only at the end, at most two.
+        if (i + 4 != text.size() || k < 2) return false;
+        ++pad;
+      } else {
+        if (pad > 0) return false;
+        const char* at = std::char_traits<char>::find(kBase64, 64, c);
+        if (at == nullptr) return false;
+        v = static_cast<std::uint32_t>(at - kBase64);
+      }
+      n = (n << 6) | v;
+    }
+    bytes.push_back(static_cast<std::uint8_t>((n >> 16) & 255u));
+    if (pad < 2) bytes.push_back(static_cast<std::uint8_t>((n >> 8) & 255u));
+    if (pad < 1) bytes.push_back(static_cast<std::uint8_t>(n & 255u));
+  }
+  *out = std::move(bytes);
+  return true;
+}
+
 }  // namespace swarm::app

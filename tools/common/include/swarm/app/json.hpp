@@ -1,6 +1,10 @@
 // JSON forms of the core types, for run logs and summaries.
 #pragma once
 
+#include <cstdint>
+#include <string>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "swarm/types/messages.hpp"
@@ -21,5 +25,10 @@ nlohmann::json ToJson(const types::Event& v);
 
 /// NaN and infinities become null (JSON has no NaN).
 nlohmann::json Number(double v);
+
+/// Standard base64 (RFC 4648, with padding), for bitsets in run logs.
+std::string Base64(const std::vector<std::uint8_t>& bytes);
+/// The inverse; false (and *out untouched) on a character or length base64 does not allow.
+bool FromBase64(const std::string& text, std::vector<std::uint8_t>* out);
 
 }  // namespace swarm::app
