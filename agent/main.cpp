@@ -40,7 +40,8 @@ using Heard = std::variant<StateIn,
                            types::CoverageState,
                            types::Detection,
                            types::DetectionAck,
-                           types::RescueTask>;
+                           types::RescueTask,
+                           types::FaultCommand>;
 
 // How long after start-up hearing our own id from another process means we are the duplicate.
 constexpr double kDuplicateGraceS = 2.0;
@@ -54,6 +55,7 @@ struct Options {
   double time_scale = 0.0;
   app::DdsOptions dds;
   std::string log_level = "info";
+  bool accept_faults = false;
 };
 
 // A reader that queues every valid sample for the loop and logs rejected ones.
@@ -126,7 +128,8 @@ int Run(const Options& o) {
   auto ack_r =
       detection_r ? Listen<topics::DetectionAckTopic>(node.get(), &inbox, &error) : nullptr;
   auto rescue_r = ack_r ? Listen<topics::Rescue>(node.get(), &inbox, &error) : nullptr;
-  if (!rescue_r) {
+  auto fault_r = rescue_r ? Listen<topics::Fault>(node.get(), &inbox, &error) : nullptr;
+  if (!fault_r) {
     spdlog::error("{}", error);
     return app::kExitFailure;
   }
@@ -165,8 +168,14 @@ int Run(const Options& o) {
   const double started_s = app::MonotonicNowS();
   double next_s = started_s, lag_reported_s = -1e9, duplicate_reported_s = -1e9;
   types::Mode last_mode = types::Mode::kIdle;
+  std::uint32_t fault_events = 0;
+  bool muted = false;
   brain::Outbox out;
   auto publish = [&]() {
+    if (muted) {  // a comms fault: the radio says nothing
+      out.Clear();
+      return;
+    }
     for (const auto& m : out.election) election_w->Write(m);
     for (const auto& m : out.allocation) allocation_w->Write(m);
     for (const auto& m : out.coverage) coverage_w->Write(m);
@@ -185,7 +194,13 @@ int Run(const Options& o) {
   while (!app::StopRequested()) {
     const double t = clock.Now();
     const double now_s = app::MonotonicNowS();
+    const bool was_muted = muted;
+    muted = runner->CommsMuted(t);
+    if (muted != was_muted) {
+      spdlog::warn("t={:.1f} s comms fault: radio {}", t, muted ? "silent" : "back");
+    }
     for (Heard& h : inbox.Drain()) {
+      if (muted && !std::holds_alternative<types::FaultCommand>(h)) continue;  // hears nothing
       if (auto* s = std::get_if<StateIn>(&h)) {
         if (s->state.agent_id == spec->id) {
           if (s->state.incarnation == incarnation) continue;  // our own sample
@@ -222,6 +237,29 @@ int Run(const Options& o) {
         b.OnDetectionAck(*k, t);
       } else if (auto* r = std::get_if<types::RescueTask>(&h)) {
         b.OnRescue(*r, t, &out);
+      } else if (auto* f = std::get_if<types::FaultCommand>(&h)) {
+        if (f->target_id != spec->id && f->target_id != types::kNoAgent) continue;
+        types::Event ev;
+        ev.source_id = spec->id;
+        ev.seq = ++fault_events;
+        ev.mission_time_s = t;
+        const std::string what =
+            std::string(types::ToString(f->kind)) + " fault " + std::to_string(f->fault_id);
+        if (!o.accept_faults) {
+          ev.severity = types::Severity::kWarning;
+          ev.code = "fault_refused";
+          ev.text = what + " refused: this agent was not started with --accept-faults";
+        } else if (!runner->AddFault(*f)) {
+          ev.severity = types::Severity::kWarning;
+          ev.code = "fault_refused";
+          ev.text = what + " refused: no motor " + std::to_string(f->index);
+        } else {
+          ev.severity = types::Severity::kWarning;
+          ev.code = "fault_accepted";
+          ev.text = what + " accepted (magnitude " + std::to_string(f->magnitude) + ", from " +
+                    std::to_string(f->start_mission_s) + " s)";
+        }
+        out.event.push_back(ev);
       }
     }
     runner->AdvanceTo(t, &out, max_steps);
@@ -234,7 +272,7 @@ int Run(const Options& o) {
     }
     if (runner->StateDue(t)) {
       const types::AgentState s = runner->MakeState(t);
-      if (!state_w->Write(s)) spdlog::warn("state sample {} not written", s.seq);
+      if (!muted && !state_w->Write(s)) spdlog::warn("state sample {} not written", s.seq);
       if (s.mode != last_mode) {
         spdlog::info("t={:.1f} s mode {} at ({:.0f}, {:.0f}, {:.0f}) m, battery {:.0f} %", t,
                      types::ToString(s.mode), s.p_W.x(), s.p_W.y(), s.p_W.z(),
@@ -267,6 +305,8 @@ int main(int argc, char** argv) {
                  "mission seconds per wall second (default: the scenario's); every process of "
                  "a mission must use the same")
       ->check(CLI::Range(0.01, 1000.0));
+  cli.add_flag("--accept-faults", o.accept_faults,
+               "honour fault injection on swarm/fault (for test campaigns; off by default)");
   cli.add_option("--log-level", o.log_level, "trace, debug, info, warn, error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
   app::AddDdsOptions(&cli, &o.dds);

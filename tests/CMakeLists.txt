@@ -76,7 +76,7 @@ target_link_libraries(swarm_integration_tests PRIVATE swarm::mission nlohmann_js
                                                       GTest::gtest_main)
 target_compile_definitions(swarm_integration_tests PRIVATE ${SWARM_TEST_DEFS})
 swarm_warnings(swarm_integration_tests)
-add_dependencies(swarm_integration_tests swarm_agent swarm_gs swarm_launch)
+add_dependencies(swarm_integration_tests swarm_agent swarm_gs swarm_launch swarm_faults)
 gtest_discover_tests(swarm_integration_tests DISCOVERY_TIMEOUT 30
                      PROPERTIES RESOURCE_LOCK dds_loopback TIMEOUT 120)
 

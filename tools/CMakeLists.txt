@@ -37,3 +37,7 @@ endif()
 add_executable(swarm_sim sim/main.cpp)
 target_link_libraries(swarm_sim PRIVATE swarm::app swarm::brain)
 swarm_warnings(swarm_sim)
+
+add_executable(swarm_faults faults/main.cpp)
+target_link_libraries(swarm_faults PRIVATE swarm::app)
+swarm_warnings(swarm_faults)

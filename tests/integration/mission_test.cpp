@@ -134,6 +134,36 @@ TEST(MissionTest, AKilledLeaderIsReplacedAndTheMissionCompletes) {
   EXPECT_GT(summary["mission"]["term"].get<int>(), 1);
 }
 
+TEST(MissionTest, AnInjectedMotorCutBringsAnAgentDownAndTheMissionCompletes) {
+  const std::string dir = TempDir("fault");
+  const pid_t launcher = Spawn(Join({Bin("swarm_launch"), "--scenario", Source(kScenario),
+                                     "--run-dir", dir + "/run", "--accept-faults"},
+                                    Dds()),
+                               dir + "/launcher.out");
+  // Agent 2 loses motor 1 at mission time 40 s (ahead of when the command lands).
+  const auto r =
+      RunProgram(Join({Bin("swarm_faults"), "inject", "--scenario", Source(kScenario), "--target",
+                       "2", "--kind", "motor", "--index", "1", "--magnitude", "0", "--at", "40"},
+                      Dds()),
+                 30.0);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(WaitExit(launcher, 120.0), 0) << ReadFile(dir + "/launcher.out");
+  const json summary = json::parse(ReadFile(dir + "/run/summary.json"));
+  ExpectFoundAll(summary["mission"]);
+  bool accepted = false;
+  for (const auto& rec : ReadJsonLines(dir + "/run/gs_log.jsonl")) {
+    if (rec.value("topic", "") == "swarm/event" && rec["sample"]["code"] == "fault_accepted") {
+      accepted = rec["sample"]["source_id"] == 2;
+    }
+  }
+  EXPECT_TRUE(accepted);
+  for (const auto& a : summary["agents"]) {
+    if (a["id"] == 2) {
+      EXPECT_EQ(a["last_state"]["mode"], "failed") << a.dump();
+    }
+  }
+}
+
 TEST(MissionTest, TheSwarmOutlivesTheGroundStationAndARestartedOneCatchesUp) {
   const std::string dir = TempDir("gs_restart");
   const std::string scenario = Source(kScenario);

@@ -27,6 +27,7 @@ struct Options {
   double timeout_s = 0.0;  // 0: the scenario's maximum duration at its time scale, plus a margin
   double start_delay_s = 2.0;
   double time_scale = 0.0;
+  bool accept_faults = false;
   std::string bin_dir;
   bool print_commands = false;
   app::DdsOptions dds;
@@ -88,6 +89,7 @@ int Run(const Options& o) {
     s.argv = {bin + "/swarm_agent", "--id", std::to_string(a.id), "--scenario", o.scenario,
               "--epoch-unix-ns",    epoch};
     s.argv.insert(s.argv.end(), dds.begin(), dds.end());
+    if (o.accept_faults) s.argv.push_back("--accept-faults");
     s.log_path = run_dir + "/agent_" + std::to_string(a.id) + ".log";
     specs.push_back(s);
   }
@@ -205,6 +207,8 @@ int main(int argc, char** argv) {
   cli.add_option("--start-delay", o.start_delay_s,
                  "wall seconds from launch to mission time 0 (processes start and discover)")
       ->check(CLI::Range(0.0, 60.0));
+  cli.add_flag("--accept-faults", o.accept_faults,
+               "start the agents honouring fault injection (swarm_faults inject)");
   cli.add_option("--time-scale", o.time_scale,
                  "mission seconds per wall second for every process (default: the scenario's)")
       ->check(CLI::Range(0.01, 1000.0));

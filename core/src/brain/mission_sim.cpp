@@ -87,6 +87,7 @@ void MissionSim::Deliver(types::AgentId to, const SimMessage& m) {
         m);
     return;
   }
+  if (agents_.at(to)->CommsMuted(t)) return;  // its radio is off
   Brain& b = agents_.at(to)->brain();
   Outbox out;
   std::visit(Overload{[&](const types::AgentState& s) { b.OnState(s, t, &out); },
@@ -109,8 +110,13 @@ void MissionSim::Step() {
     if (network_.Crashed(id)) continue;
     Outbox out;
     a->AdvanceTo(t, &out);
+    const bool muted = a->CommsMuted(t);
+    if (muted) out.Clear();
     SendOutbox(id, &out);
-    if (a->StateDue(t)) Send(id, a->MakeState(t));
+    if (a->StateDue(t)) {
+      const types::AgentState s = a->MakeState(t);
+      if (!muted) Send(id, s);
+    }
     const auto& e = a->brain().election();
     if (e.role() == coordination::ElectionRole::kLeader) leaders_by_term_[e.term()].insert(id);
     if (!a->vehicle().quadrotor().state().landed) airborne.push_back(a.get());

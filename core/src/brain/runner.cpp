@@ -60,13 +60,61 @@ void AgentRunner::Look(double t, Outbox* out) {
   const planning::Polygon fp =
       planning::Footprint(params_.brain.camera, s.body.p_W, q_gimbal, terrain);
   const planning::DetectionRates rates = planning::RatesAtHeight(agl);
-  const auto seen = planning::Look(fp, survivors_W_, rates, faults_.sensor_noise, &rng_);
+  const auto seen = planning::Look(fp, survivors_W_, rates, sensor_noise_, &rng_);
   brain_.OnLook(fp, seen, rates, t, out);
+}
+
+bool AgentRunner::AddFault(const types::FaultCommand& f) {
+  if (f.kind == types::FaultKind::kMotor && f.index >= physics::kRotors) return false;
+  for (const auto& w : windows_) {
+    if (w.fault_id == f.fault_id) return true;  // already have it
+  }
+  windows_.push_back(f);
+  return true;
+}
+
+namespace {
+bool Active(const types::FaultCommand& f, double t) {
+  return t >= f.start_mission_s && (f.duration_s <= 0.0 || t < f.start_mission_s + f.duration_s);
+}
+}  // namespace
+
+bool AgentRunner::CommsMuted(double t) const {
+  for (const auto& w : windows_) {
+    if (w.kind == types::FaultKind::kCommsMute && Active(w, t)) return true;
+  }
+  return false;
+}
+
+physics::ActiveFaults AgentRunner::FaultsAt(double t, Outbox* out) {
+  physics::ActiveFaults f = faults_;
+  for (const auto& w : windows_) {
+    if (!Active(w, t)) continue;
+    switch (w.kind) {
+      case types::FaultKind::kMotor:
+        f.thrust_scale[w.index] *= w.magnitude;
+        break;
+      case types::FaultKind::kBatteryDrain:
+        f.battery_drain *= w.magnitude;
+        break;
+      case types::FaultKind::kSensorNoise:
+        f.sensor_noise *= w.magnitude;
+        break;
+      case types::FaultKind::kCrash:
+        brain_.Fail("fault " + std::to_string(w.fault_id) + ": crash", t, out);
+        break;
+      case types::FaultKind::kCommsMute:
+        break;  // the edge's
+    }
+  }
+  return f;
 }
 
 int AgentRunner::AdvanceTo(double t, Outbox* out, int max_steps) {
   const double dt = vehicle_.quadrotor().options().dt_s;
   int steps = 0;
+  // Fault windows are applied at this call's granularity (a loop period of the edge).
+  const physics::ActiveFaults faults = windows_.empty() ? faults_ : FaultsAt(t, out);
   while (vehicle_.time_s() + dt <= t + 1e-9 && steps < max_steps) {
     const double now = vehicle_.time_s();
     if (now + 1e-9 >= next_control_s_) {
@@ -84,11 +132,12 @@ int AgentRunner::AdvanceTo(double t, Outbox* out, int max_steps) {
       next_control_s_ += params_.control_period_s;
     }
     if (now + 1e-9 >= next_look_s_) {
+      sensor_noise_ = faults.sensor_noise;
       if (brain_.looking()) Look(now, out);
       next_look_s_ += params_.look_period_s;
     }
     static const std::array<double, physics::kRotors> kIdle = {1000.0, 1000.0, 1000.0, 1000.0};
-    vehicle_.Step(command_.motors_off ? kIdle : controller_.output().pwm_us, faults_);
+    vehicle_.Step(command_.motors_off ? kIdle : controller_.output().pwm_us, faults);
     ++steps;
   }
   brain_.Tick(View(), t, out);

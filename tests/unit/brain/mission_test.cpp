@@ -196,6 +196,43 @@ TEST(MissionSim, AnAnnouncedFailureAndALowBatteryHandTheirAreaBack) {
   for (const auto& [term, leaders] : sim.leaders_by_term()) EXPECT_LE(leaders.size(), 1u);
 }
 
+TEST(MissionSim, FaultWindowsCutAMotorAndCrashAnAgent) {
+  MissionSim sim(Load("small_3.yaml"), {}, 6);
+  types::FaultCommand motor;
+  motor.fault_id = 1;
+  motor.kind = types::FaultKind::kMotor;
+  motor.index = 2;
+  motor.magnitude = 0.0;  // cut
+  motor.start_mission_s = 60.0;
+  ASSERT_TRUE(sim.agent(2).AddFault(motor));
+  types::FaultCommand crash;
+  crash.fault_id = 2;
+  crash.kind = types::FaultKind::kCrash;
+  crash.start_mission_s = 70.0;
+  ASSERT_TRUE(sim.agent(3).AddFault(crash));
+  types::FaultCommand bad = motor;
+  bad.fault_id = 3;
+  bad.index = 4;  // the quadrotor has rotors 0-3
+  EXPECT_FALSE(sim.agent(1).AddFault(bad));
+  ASSERT_TRUE(sim.Run(3000.0));
+  // A quadrotor cannot fly on three rotors: agent 2 comes down and is failed; agent 3 lands
+  // where it is; agent 1 sweeps everything that was left.
+  EXPECT_EQ(sim.agent(2).brain().mode(), types::Mode::kFailed);
+  EXPECT_EQ(sim.agent(3).brain().mode(), types::Mode::kFailed);
+  EXPECT_TRUE(sim.agent(2).vehicle().quadrotor().state().landed ||
+              sim.agent(2).vehicle().quadrotor().state().crashed);
+  EXPECT_DOUBLE_EQ(sim.tracker().coverage(), 1.0);
+  EXPECT_EQ(sim.tracker().TrueSurvivorsFound(), 3);
+  types::FaultCommand mute;
+  mute.fault_id = 4;
+  mute.kind = types::FaultKind::kCommsMute;
+  mute.start_mission_s = 10.0;
+  mute.duration_s = 5.0;
+  ASSERT_TRUE(sim.agent(1).AddFault(mute));
+  EXPECT_TRUE(sim.agent(1).CommsMuted(12.0));
+  EXPECT_FALSE(sim.agent(1).CommsMuted(15.0));
+}
+
 // --- The tracker ---------------------------------------------------------------------------
 
 types::Detection Report(std::uint64_t id, double x, double y, types::AgentId relay = 0) {

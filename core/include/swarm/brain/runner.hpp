@@ -50,8 +50,19 @@ class AgentRunner {
   /// Physics faults applied from now on (motor, battery, sensor); identity by default.
   void SetFaults(const physics::ActiveFaults& faults) { faults_ = faults; }
 
+  /// A fault (from swarm/fault or a campaign), active from start_mission_s for duration_s
+  /// (until the end if <= 0): motor `index` (0-3, the airframe's rotor order) thrust scaled by
+  /// `magnitude` (0 cuts it); battery drain or camera noise multiplied by `magnitude`; crash:
+  /// the agent fails at once and says so. Comms mute is for the edge to honour (CommsMuted).
+  /// A repeated fault_id is ignored. @returns false (and changes nothing) for a motor index
+  /// the airframe does not have.
+  bool AddFault(const types::FaultCommand& fault);
+  /// True while a comms-mute fault is active at mission time t.
+  bool CommsMuted(double t) const;
+
  private:
   void Look(double t, Outbox* out);
+  physics::ActiveFaults FaultsAt(double t, Outbox* out);
 
   RunnerParams params_;
   double time_scale_;
@@ -60,7 +71,9 @@ class AgentRunner {
   Brain brain_;
   std::vector<Eigen::Vector2d> survivors_W_;  // the simulated world's truth, for the camera
   std::mt19937_64 rng_;
-  physics::ActiveFaults faults_;
+  physics::ActiveFaults faults_;              // set directly (SetFaults)
+  std::vector<types::FaultCommand> windows_;  // added as faults (AddFault)
+  double sensor_noise_ = 1.0;
   Command command_;
   double next_control_s_ = 0.0;
   double next_look_s_ = 0.0;

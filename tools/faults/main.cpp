@@ -1,0 +1,99 @@
+// swarm_faults: fault injection for test campaigns. `inject` publishes one fault on swarm/fault;
+// only agents started with --accept-faults honour it (the others refuse it and say so on
+// swarm/event). Process faults (SIGKILL, SIGSTOP) are the harness's, by signal.
+//   swarm_faults inject --scenario FILE --target ID --kind motor --index 2 --magnitude 0 --at 60
+#include <iostream>
+#include <map>
+#include <random>
+
+#include <CLI/CLI.hpp>
+
+#include "swarm/app/process.hpp"
+#include "swarm/comms/pubsub.hpp"
+
+namespace {
+
+namespace app = swarm::app;
+namespace comms = swarm::comms;
+namespace types = swarm::types;
+
+const std::map<std::string, types::FaultKind> kKinds = {
+    {"motor", types::FaultKind::kMotor},
+    {"battery_drain", types::FaultKind::kBatteryDrain},
+    {"sensor_noise", types::FaultKind::kSensorNoise},
+    {"comms_mute", types::FaultKind::kCommsMute},
+    {"crash", types::FaultKind::kCrash}};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  app::InstallStopSignals();
+  CLI::App cli{"swarmsar fault injection"};
+  cli.require_subcommand(1);
+  CLI::App* inject = cli.add_subcommand("inject", "publish one fault on swarm/fault");
+  std::string scenario_path, kind = "crash";
+  int target = 0, index = 0;
+  double magnitude = 0.0, at_s = 0.0, duration_s = 0.0, linger_s = 2.0;
+  app::DdsOptions dds;
+  inject->add_option("--scenario", scenario_path, "scenario file (YAML)")->required();
+  inject->add_option("--target", target, "agent id (0: every agent)")
+      ->required()
+      ->check(CLI::Range(0, 99));
+  inject->add_option("--kind", kind, "motor, battery_drain, sensor_noise, comms_mute, crash")
+      ->check(CLI::IsMember({"motor", "battery_drain", "sensor_noise", "comms_mute", "crash"}));
+  inject->add_option("--index", index, "motor index, 0-3 (motor faults)")->check(CLI::Range(0, 7));
+  inject
+      ->add_option("--magnitude", magnitude,
+                   "thrust scale (motor: 0 cuts it), or drain/noise multiplier")
+      ->check(CLI::Range(0.0, 1000.0));
+  inject->add_option("--at", at_s, "mission time the fault starts, s (default 0: at once)")
+      ->check(CLI::Range(0.0, 1e6));
+  inject->add_option("--duration", duration_s, "seconds of mission time (0: until the end)")
+      ->check(CLI::Range(0.0, 1e6));
+  inject->add_option("--linger", linger_s, "wall seconds to stay up so the fault is delivered")
+      ->check(CLI::Range(0.1, 60.0));
+  app::AddDdsOptions(inject, &dds);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : app::kExitUsage;
+  }
+  swarm::mission::Scenario scenario;
+  if (!app::LoadScenarioOrReport(scenario_path, &scenario)) return app::kExitUsage;
+  if (target != 0 && scenario.FindAgent(static_cast<types::AgentId>(target)) == nullptr) {
+    std::cerr << scenario_path << ": agents: no agent with id " << target << " (--target)\n";
+    return app::kExitUsage;
+  }
+  comms::NodeConfig config;
+  std::string error;
+  if (!app::MakeNodeConfig(dds, scenario, "faults", comms::kFirstToolParticipant + 1, &config,
+                           &error)) {
+    std::cerr << error << "\n";
+    return app::kExitUsage;
+  }
+  auto node = comms::Node::Create(config, &error);
+  auto writer = node ? comms::Writer<comms::topics::Fault>::Create(node.get(), &error) : nullptr;
+  if (!writer) {
+    std::cerr << error << "\n";
+    return app::kExitFailure;
+  }
+  types::FaultCommand f;
+  f.target_id = static_cast<types::AgentId>(target);
+  f.fault_id = std::random_device{}() | (static_cast<std::uint64_t>(std::random_device{}()) << 32);
+  f.kind = kKinds.at(kind);
+  f.index = static_cast<std::uint16_t>(index);
+  f.magnitude = magnitude;
+  f.start_mission_s = at_s;
+  f.duration_s = duration_s;
+  // Wait for the agents' readers, then write; stay a moment so reliable delivery completes.
+  const double deadline = app::MonotonicNowS() + linger_s;
+  app::SleepUntil(app::MonotonicNowS() + 0.5 * linger_s);
+  if (!writer->Write(f)) {
+    std::cerr << "swarm/fault: write failed\n";
+    return app::kExitFailure;
+  }
+  std::cout << "fault " << f.fault_id << ": " << kind << " to agent " << target << " from " << at_s
+            << " s" << std::endl;
+  app::SleepUntil(deadline);
+  return app::kExitOk;
+}
