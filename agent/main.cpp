@@ -157,10 +157,15 @@ int Run(const Options& o) {
       spec->start_W.z(), config.domain_id, comms::ToString(config.transport),
       config.timing.state_period_s * 1e3, scenario.time_scale,
       swarm::mission::ToString(scenario.strategy));
-  if (scenario.strategy == swarm::mission::Strategy::kHybrid) {
+  const auto searchers = static_cast<std::size_t>(
+      std::count_if(scenario.agents.begin(), scenario.agents.end(),
+                    [](const auto& a) { return a.role == types::Role::kSearch; }));
+  if (scenario.strategy == swarm::mission::Strategy::kHybrid &&
+      scenario.meeting_points_W.size() < searchers) {
     spdlog::warn(
-        "strategy hybrid is flown as distributed search (one sub-area per searcher); "
-        "its expanding/contour plan and meeting points are not implemented");
+        "strategy hybrid needs a meeting point per searcher ({} for {}): flying "
+        "distributed search",
+        scenario.meeting_points_W.size(), searchers);
   }
   // Physics may catch up at most this much mission time per iteration; beyond, it lags.
   const int max_steps = static_cast<int>(20.0 * kLoopPeriodS * scenario.time_scale / 1e-3) + 1;
