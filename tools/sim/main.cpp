@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
     }
   }
   const auto& tr = sim.tracker();
-  bool partition_ok = true;
+  const bool partition_ok = sim.partition_violations() == 0;
   json out_allocations = json::array();
   for (const auto& a : sim.allocations()) {
     json as;

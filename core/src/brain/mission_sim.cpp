@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "swarm/coordination/allocation.hpp"
+
 namespace swarm::brain {
 namespace {
 
@@ -58,7 +60,15 @@ void MissionSim::SendOutbox(types::AgentId from, Outbox* out) {
     const bool seen = std::any_of(allocations_.begin(), allocations_.end(), [&](const auto& a) {
       return a.issuer_id == m.issuer_id && a.term == m.term && a.version == m.version;
     });
-    if (!seen) allocations_.push_back(m);
+    if (!seen) {
+      allocations_.push_back(m);
+      // The invariant: every cell the issuer knows to be uncovered is held by exactly one
+      // assignment.
+      if (from != types::kNoAgent &&
+          !coordination::PartitionsUncovered(m, agents_.at(from)->brain().coverage())) {
+        ++partition_violations_;
+      }
+    }
     Send(from, m);
   }
   for (const auto& m : out->coverage) Send(from, m);

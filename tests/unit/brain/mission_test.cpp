@@ -36,6 +36,7 @@ void ExpectSound(const MissionSim& sim, bool lossy = false) {
         << "agent " << id << " ends " << types::ToString(mode);
   }
   EXPECT_GT(sim.min_separation_m(), 5.0);
+  EXPECT_EQ(sim.partition_violations(), 0u);
 }
 
 TEST(MissionSim, ThreeSearchersCoverTheAreaAndReportEverySurvivorOnce) {

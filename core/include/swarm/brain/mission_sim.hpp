@@ -66,6 +66,8 @@ class MissionSim {
   double min_separation_m() const { return min_separation_m_; }
   /// Allocations issued, in order, each once (re-publications are not counted).
   const std::vector<types::Allocation>& allocations() const { return allocations_; }
+  /// Allocations that did not hold every uncovered cell (in the issuer's view) exactly once.
+  std::uint64_t partition_violations() const { return partition_violations_; }
   /// Acknowledgements the ground station sent (one per detection id heard, resent on repeats).
   std::uint64_t acks_sent() const { return acks_sent_; }
 
@@ -86,6 +88,7 @@ class MissionSim {
   double now_p_ = 0.0;
   double min_separation_m_ = 1e9;
   std::uint64_t acks_sent_ = 0;
+  std::uint64_t partition_violations_ = 0;
 };
 
 }  // namespace swarm::brain
