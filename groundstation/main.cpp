@@ -2,6 +2,7 @@
 // every sample it receives to a JSON Lines run log, and on --until (or a signal) exits with a
 // JSON summary.
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -36,6 +37,7 @@ struct Options {
   double time_scale = 0.0;
   bool quiet = false;
   bool no_report = false;
+  std::string replay;  // a run log to replay instead of listening
   app::DdsOptions dds;
 };
 
@@ -157,10 +159,99 @@ class Listeners {
   std::unique_ptr<comms::Reader<topics::EventTopic>> event_;
 };
 
+// Replays a recorded run log: the mission's account rebuilt from it, summary and report
+// written anew into the run directory (never over the recorded ones).
+int Replay(const Options& o, const swarm::mission::Scenario& scenario) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path log_path(o.replay);
+  if (!fs::is_regular_file(log_path, ec)) {
+    std::cerr << o.replay << ": --replay: no such run log\n";
+    return app::kExitUsage;
+  }
+  const std::string dir =
+      o.run_dir == "." ? (log_path.parent_path() / "replay").string() : o.run_dir;
+  if (fs::exists(dir, ec) && fs::equivalent(dir, log_path.parent_path(), ec)) {
+    std::cerr << dir << ": --run-dir: the recorded run's own directory; replay writes elsewhere\n";
+    return app::kExitUsage;
+  }
+  std::string error;
+  if (!app::MakeDirs(dir, &error)) {
+    std::cerr << error << "\n";
+    return app::kExitFailure;
+  }
+  swarm::brain::MissionTracker tracker(scenario);
+  std::ifstream in(o.replay);
+  std::string line;
+  std::size_t lines = 0, used = 0, bad = 0;
+  double end_s = 0.0;
+  while (std::getline(in, line)) {
+    ++lines;
+    const json rec = json::parse(line, nullptr, false);
+    if (rec.is_discarded() || !rec.is_object()) {
+      ++bad;  // a torn last line, or not ours
+      continue;
+    }
+    const std::string kind = rec.value("kind", ""), topic = rec.value("topic", "");
+    if (kind == "member") {
+      const std::string ev = rec.value("event", "");
+      const auto id = static_cast<swarm::types::AgentId>(rec.value("agent_id", 0));
+      if (ev == "lost" || ev == "failed") tracker.SetGone(id, true);
+      if (ev == "rejoined" || ev == "restarted") tracker.SetGone(id, false);
+      ++used;
+      continue;
+    }
+    if (kind != "sample" || !rec.contains("sample")) continue;
+    const json& sm = rec["sample"];
+    bool ok = true;
+    if (topic == "swarm/state") {
+      swarm::types::AgentState s;
+      ok = app::FromJson(sm, &s);
+      if (ok) tracker.OnState(s);
+    } else if (topic == "swarm/coverage") {
+      swarm::types::CoverageState c;
+      ok = app::FromJson(sm, &c);
+      if (ok) tracker.OnCoverage(c);
+    } else if (topic == "swarm/detection") {
+      swarm::types::Detection d;
+      ok = app::FromJson(sm, &d);
+      if (ok) tracker.OnDetection(d);
+    } else if (topic == "swarm/rescue") {
+      swarm::types::RescueTask r;
+      ok = app::FromJson(sm, &r);
+      if (ok) tracker.OnRescue(r);
+    } else {
+      continue;
+    }
+    if (ok) {
+      ++used;
+      end_s = std::max(end_s, tracker.last_time_s());
+    } else {
+      ++bad;
+    }
+  }
+  const json summary = {
+      {"scenario", scenario.name}, {"source", scenario.source},
+      {"reason", "replay"},        {"replay_of", o.replay},
+      {"log_lines", lines},        {"records_used", used},
+      {"records_unreadable", bad}, {"mission", swarm::gs::MissionJson(scenario, tracker, end_s)}};
+  std::ofstream(dir + "/summary.json") << summary.dump(2) << "\n";
+  const std::string report = dir + "/report.html";
+  if (!swarm::gs::WriteReport(scenario, tracker, o.replay, summary, report, &error)) {
+    std::cerr << "report not written: " << error << "\n";
+    return app::kExitFailure;
+  }
+  std::cout << "replayed " << used << " records of " << lines << " lines (" << bad
+            << " unreadable); mission " << (tracker.MissionComplete() ? "complete" : "not complete")
+            << "; report: " << report << std::endl;
+  return app::kExitOk;
+}
+
 int Run(const Options& o) {
   swarm::mission::Scenario scenario;
   if (!app::LoadScenarioOrReport(o.scenario, &scenario)) return app::kExitUsage;
   if (o.time_scale > 0.0) scenario.time_scale = o.time_scale;
+  if (!o.replay.empty()) return Replay(o, scenario);
   std::string error;
   std::optional<std::vector<swarm::gs::UntilClause>> until;
   if (!o.until.empty()) {
@@ -380,6 +471,9 @@ int main(int argc, char** argv) {
   cli.add_option("--epoch-unix-ns", o.epoch_unix_ns,
                  "wall-clock instant of mission time 0 (default: now)");
   cli.add_flag("--no-report", o.no_report, "do not write report.html");
+  cli.add_option("--replay", o.replay,
+                 "replay a recorded gs_log.jsonl: rebuild summary.json and report.html in "
+                 "--run-dir (default: a replay/ directory beside the log)");
   cli.add_option("--time-scale", o.time_scale,
                  "mission seconds per wall second (default: the scenario's)")
       ->check(CLI::Range(0.01, 1000.0));

@@ -70,6 +70,23 @@ TEST(MissionTest, ThreeAgentsFindEverySurvivorAndTheReportIsWritten) {
   for (const auto& c : json::parse(ReadFile(dir + "/launch.json"))) {
     EXPECT_TRUE(c["clean"].get<bool>()) << c.dump();
   }
+  // A replay of the run log gives the same account of the mission, written beside it.
+  const auto replay = RunProgram(
+      {Bin("swarm_gs"), "--scenario", Source(kScenario), "--replay", dir + "/gs_log.jsonl"}, 60.0);
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  const json again = json::parse(ReadFile(dir + "/replay/summary.json"));
+  for (const char* k : {"complete", "coverage", "search_complete_s", "survivors_found",
+                        "survivors_reported", "false_reports", "leader", "term"}) {
+    EXPECT_EQ(again["mission"][k], summary["mission"][k]) << k;
+  }
+  EXPECT_EQ(again["records_unreadable"], 0);
+  EXPECT_NE(ReadFile(dir + "/replay/report.html").find("mission complete"), std::string::npos);
+  // It never writes over the recorded run.
+  EXPECT_EQ(RunProgram({Bin("swarm_gs"), "--scenario", Source(kScenario), "--replay",
+                        dir + "/gs_log.jsonl", "--run-dir", dir},
+                       60.0)
+                .exit_code,
+            2);
 }
 
 // Launches the mission and kills the agent `choose` picks from a state sample, mid-search.

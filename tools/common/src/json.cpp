@@ -184,4 +184,111 @@ bool FromBase64(const std::string& text, std::vector<std::uint8_t>* out) {
   return true;
 }
 
+namespace {
+
+// An enum from the name ToString gives it.
+template <typename E>
+bool EnumFrom(const json& j, int count, E* out) {
+  if (!j.is_string()) return false;
+  for (int k = 0; k < count; ++k) {
+    if (j.get<std::string>() == types::ToString(static_cast<E>(k))) {
+      *out = static_cast<E>(k);
+      return true;
+    }
+  }
+  return false;
+}
+
+template <typename T>
+bool Num(const json& j, const char* key, T* out) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_number()) return false;
+  *out = it->get<T>();
+  return true;
+}
+
+bool Vec3(const json& j, const char* key, Eigen::Vector3d* out) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_array() || it->size() != 3) return false;
+  for (int k = 0; k < 3; ++k) {
+    if (!(*it)[static_cast<size_t>(k)].is_number()) return false;
+    (*out)[k] = (*it)[static_cast<size_t>(k)].get<double>();
+  }
+  return true;
+}
+
+}  // namespace
+
+bool FromJson(const json& j, types::AgentState* out) {
+  if (!j.is_object()) return false;
+  types::AgentState s;
+  if (!Num(j, "agent_id", &s.agent_id) || !Num(j, "incarnation", &s.incarnation) ||
+      !Num(j, "seq", &s.seq) || !Num(j, "mission_time_s", &s.mission_time_s) ||
+      !Vec3(j, "pos_enu_m", &s.p_W) || !EnumFrom(j.value("role", json()), 2, &s.role) ||
+      !EnumFrom(j.value("mode", json()), 10, &s.mode)) {
+    return false;
+  }
+  Vec3(j, "vel_enu_m_s", &s.v_W);
+  Num(j, "battery_soc", &s.battery_soc);  // null when unknown
+  Num(j, "battery_voltage_v", &s.battery_voltage_v);
+  Num(j, "health", &s.health);
+  Num(j, "term", &s.term);
+  Num(j, "leader_id", &s.leader_id);
+  Num(j, "allocation_version", &s.allocation_version);
+  *out = s;
+  return true;
+}
+
+bool FromJson(const json& j, types::CoverageState* out) {
+  if (!j.is_object()) return false;
+  types::CoverageState c;
+  if (!Num(j, "agent_id", &c.agent_id) || !Num(j, "seq", &c.seq) ||
+      !Num(j, "mission_time_s", &c.mission_time_s) || !Num(j, "cols", &c.cols) ||
+      !Num(j, "rows", &c.rows) || !j.contains("swept_bits_b64") ||
+      !j["swept_bits_b64"].is_string() ||
+      !FromBase64(j["swept_bits_b64"].get<std::string>(), &c.swept_bits)) {
+    return false;
+  }
+  *out = c;
+  return true;
+}
+
+bool FromJson(const json& j, types::Detection* out) {
+  if (!j.is_object()) return false;
+  types::Detection d;
+  if (!Num(j, "detection_id", &d.detection_id) || !Num(j, "reporter_id", &d.reporter_id) ||
+      !Num(j, "relay_id", &d.relay_id) || !Num(j, "mission_time_s", &d.mission_time_s) ||
+      !Vec3(j, "pos_enu_m", &d.p_W)) {
+    return false;
+  }
+  Num(j, "confidence", &d.confidence);
+  Num(j, "looks", &d.looks);
+  *out = d;
+  return true;
+}
+
+bool FromJson(const json& j, types::RescueTask* out) {
+  if (!j.is_object()) return false;
+  types::RescueTask r;
+  const auto c = j.find("center_enu_m");
+  if (!Num(j, "task_id", &r.task_id) || !Num(j, "issuer_id", &r.issuer_id) ||
+      !Num(j, "rescuer_id", &r.rescuer_id) || !Num(j, "term", &r.term) ||
+      !Num(j, "mission_time_s", &r.mission_time_s) ||
+      !EnumFrom(j.value("status", json()), 5, &r.status) || c == j.end() || !c->is_array() ||
+      c->size() != 2 || !(*c)[0].is_number() || !(*c)[1].is_number()) {
+    return false;
+  }
+  r.center_W = {(*c)[0].get<double>(), (*c)[1].get<double>()};
+  Num(j, "radius_m", &r.radius_m);
+  Num(j, "flight_level_m", &r.flight_level_m);
+  const auto ids = j.find("detection_ids");
+  if (ids != j.end() && ids->is_array()) {
+    for (const auto& id : *ids) {
+      if (id.is_number_unsigned()) r.detection_ids.push_back(id.get<std::uint64_t>());
+    }
+  }
+  *out = r;
+  return true;
+}
+
 }  // namespace swarm::app

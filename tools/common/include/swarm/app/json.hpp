@@ -26,6 +26,13 @@ nlohmann::json ToJson(const types::Event& v);
 /// NaN and infinities become null (JSON has no NaN).
 nlohmann::json Number(double v);
 
+/// The inverse of ToJson for what a replay needs (run logs are ours, but may be cut short or
+/// edited): false, with *out unspecified, when a field is missing, mistyped or out of range.
+bool FromJson(const nlohmann::json& j, types::AgentState* out);
+bool FromJson(const nlohmann::json& j, types::CoverageState* out);  ///< the run log's form
+bool FromJson(const nlohmann::json& j, types::Detection* out);
+bool FromJson(const nlohmann::json& j, types::RescueTask* out);
+
 /// Standard base64 (RFC 4648, with padding), for bitsets in run logs.
 std::string Base64(const std::vector<std::uint8_t>& bytes);
 /// The inverse; false (and *out untouched) on a character or length base64 does not allow.
