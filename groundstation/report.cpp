@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "swarm/app/svg.hpp"
+#include "swarm/brain/brain.hpp"
 #include "swarm/physics/terrain.hpp"
 #include "swarm/planning/geometry.hpp"
 #include "swarm/planning/sensor.hpp"
@@ -22,8 +23,7 @@ using nlohmann::json;
 // rescue times of R1-R6 in the case study (Table 6.1).
 const std::map<int, double> kThesisSearchS = {{2, 817.0}, {5, 330.0}, {10, 165.0}};
 const std::vector<double> kThesisRescueS = {100.0, 70.0, 100.0, 140.0, 60.0, 90.0};
-constexpr double kCruiseSpeed = 10.0;
-constexpr double kClimbRate = 5.0;
+const double kCruiseSpeed = brain::BrainParams{}.cruise_speed_m_s;
 
 std::string Fmt(double v, int digits = 1) {
   char b[64];
@@ -269,20 +269,6 @@ std::string Legend() {
 
 }  // namespace
 
-double SearchLowerBoundS(const mission::Scenario& s) {
-  const int n = std::max(1, Searchers(s));
-  const double w = planning::CameraParams{}.SweepWidth(s.search_height_m);
-  double transit = 0.0;
-  for (const auto& a : s.agents) {
-    if (a.role != types::Role::kSearch) continue;
-    const auto [lo, hi] = s.AreaBounds();
-    const Eigen::Vector2d p = a.start_W.head<2>();
-    transit = std::max(transit, (p.cwiseMax(lo).cwiseMin(hi) - p).norm() / kCruiseSpeed);
-  }
-  // Climbing to the search height is transit too (at the agents' 5 m/s).
-  return s.AreaSize() / (n * w * kCruiseSpeed) + transit + s.search_height_m / kClimbRate;
-}
-
 json MissionJson(const mission::Scenario& sc, const brain::MissionTracker& tr, double now_s) {
   json dets = json::array();
   for (const auto& [id, d] : tr.detections()) {
@@ -307,7 +293,7 @@ json MissionJson(const mission::Scenario& sc, const brain::MissionTracker& tr, d
           {"completed_s", tr.completed_s() ? json(*tr.completed_s()) : json()},
           {"coverage", tr.coverage()},
           {"search_complete_s", tr.search_complete_s() ? json(*tr.search_complete_s()) : json()},
-          {"search_lower_bound_s", SearchLowerBoundS(sc)},
+          {"search_lower_bound_s", brain::SearchLowerBoundS(sc)},
           {"survivors", sc.survivors.size()},
           {"survivors_reported", tr.SurvivorsReported()},
           {"survivors_found", tr.TrueSurvivorsFound()},
@@ -358,7 +344,7 @@ bool WriteReport(const mission::Scenario& sc,
 
   // Headline table.
   const int n = Searchers(sc);
-  const double lb = SearchLowerBoundS(sc);
+  const double lb = brain::SearchLowerBoundS(sc);
   o << "<h2>Search</h2><table><tr><th class='l'>figure</th><th>this run</th><th>reference</th>"
     << "</tr>";
   o << "<tr><td class='l'>search time (100 % coverage), s</td><td>"

@@ -18,11 +18,6 @@ nlohmann::json MissionJson(const mission::Scenario& scenario,
                            const brain::MissionTracker& tracker,
                            double mission_time_s);
 
-/// Lower bound on the search time for the scenario's searchers: A / (N W v) plus the transit
-/// from the farthest start to the area and the climb to the search height, with W the
-/// camera's sweep width at the search height, v the cruise speed and a 5 m/s climb.
-double SearchLowerBoundS(const mission::Scenario& scenario);
-
 /// Writes report.html from the run log; false with *error if it cannot.
 bool WriteReport(const mission::Scenario& scenario,
                  const brain::MissionTracker& tracker,

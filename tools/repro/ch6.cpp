@@ -40,26 +40,12 @@ struct Result {
   std::string failed_at;
 };
 
-double LowerBound(const mission::Scenario& s) {
-  int n = 0;
-  double transit = 0.0;
-  const auto [lo, hi] = s.AreaBounds();
-  for (const auto& a : s.agents) {
-    if (a.role != types::Role::kSearch) continue;
-    ++n;
-    const Eigen::Vector2d p = a.start_W.head<2>();
-    transit = std::max(transit, (p.cwiseMax(lo).cwiseMin(hi) - p).norm() / 10.0);
-  }
-  const double w = planning::CameraParams{}.SweepWidth(s.search_height_m);
-  return s.AreaSize() / (std::max(1, n) * w * 10.0) + transit + s.search_height_m / 5.0;
-}
-
 Result Fly(const Case& c, const std::string& root) {
   mission::Scenario sc = mission::LoadScenarioFile(root + "/" + c.scenario);
   if (c.distributed) sc.strategy = mission::Strategy::kDistributed;
   brain::MissionSim sim(sc, {}, 1);
   Result r;
-  r.bound_s = LowerBound(sc);
+  r.bound_s = brain::SearchLowerBoundS(sc);
   const double wall0 = app::MonotonicNowS();
   double next_sample = 0.0;
   std::map<std::uint32_t, double> dispatched, arrived;

@@ -49,6 +49,22 @@ bool Finished(types::RescueStatus s) {
 
 }  // namespace
 
+double SearchLowerBoundS(const mission::Scenario& s, const BrainParams& params) {
+  int n = 0;
+  double transit = 0.0;
+  const auto [lo, hi] = s.AreaBounds();
+  for (const auto& a : s.agents) {
+    if (a.role != types::Role::kSearch) continue;
+    ++n;
+    const Eigen::Vector2d p = a.start_W.head<2>();
+    transit = std::max(transit, (p.cwiseMax(lo).cwiseMin(hi) - p).norm());
+  }
+  const double v = params.cruise_speed_m_s;
+  const double w = params.camera.SweepWidth(s.search_height_m);
+  return s.AreaSize() / (std::max(1, n) * w * v) + transit / v +
+         s.search_height_m / params.climb_rate_m_s;
+}
+
 void Outbox::Clear() {
   election.clear();
   allocation.clear();
@@ -1062,7 +1078,7 @@ void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
   }
   if (searchers.empty()) return;
   // Orphans must persist a moment: coverage from an agent that just finished may be in flight.
-  if (coordination::OrphanCells(allocation_, grid_, available).empty()) {
+  if (coordination::OrphanCells(owner_, grid_, available).empty()) {
     orphans_since_p_.reset();
     return;
   }

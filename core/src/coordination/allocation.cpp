@@ -202,16 +202,21 @@ std::vector<types::Region> CellsToRegions(const planning::CoverageGrid& g, std::
   return out;
 }
 
-std::vector<int> OrphanCells(const types::Allocation& allocation,
+std::vector<int> OrphanCells(const std::vector<types::AgentId>& owner,
                              const planning::CoverageGrid& grid,
                              const std::vector<types::AgentId>& available) {
   const std::set<types::AgentId> ok(available.begin(), available.end());
-  const auto owner = OwnerMap(allocation, grid);
   std::vector<int> out;
   for (int cell : grid.UncoveredCells()) {
     if (!ok.count(owner[static_cast<size_t>(cell)])) out.push_back(cell);
   }
   return out;
+}
+
+std::vector<int> OrphanCells(const types::Allocation& allocation,
+                             const planning::CoverageGrid& grid,
+                             const std::vector<types::AgentId>& available) {
+  return OrphanCells(OwnerMap(allocation, grid), grid, available);
 }
 
 namespace {

@@ -74,6 +74,11 @@ struct BrainParams {
   coordination::ElectionParams election;
 };
 
+/// Lower bound on a scenario's search time: A / (N W v) plus the transit from the farthest
+/// searcher start to the area and the climb to the search height, with the searchers' own
+/// sweep width W at the search height, cruise speed v and climb rate.
+double SearchLowerBoundS(const mission::Scenario& scenario, const BrainParams& params = {});
+
 /// What the agent knows of its own vehicle.
 struct VehicleView {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();

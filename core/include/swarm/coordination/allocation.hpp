@@ -63,6 +63,12 @@ std::vector<int> OrphanCells(const types::Allocation& allocation,
 /// by health; every available searcher keeps what it holds, the others' assignments are
 /// dropped. If a share would need more regions than the topic carries, the whole uncovered
 /// area is allocated afresh (ComputeAllocation). Either way PartitionsUncovered holds.
+/// The same from an owner map already computed (OwnerMap), so a caller that keeps one does not
+/// rebuild it.
+std::vector<int> OrphanCells(const std::vector<types::AgentId>& owner,
+                             const planning::CoverageGrid& grid,
+                             const std::vector<types::AgentId>& available);
+
 types::Allocation Reallocate(const types::Allocation& current,
                              const planning::CoverageGrid& grid,
                              std::vector<SearcherStatus> searchers,
