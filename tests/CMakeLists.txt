@@ -42,7 +42,8 @@ gtest_discover_tests(swarm_control_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT
 # The agent's brain and the deterministic mission simulation: pure.
 add_executable(swarm_brain_tests
   unit/brain/guidance_test.cpp
-  unit/brain/mission_test.cpp)
+  unit/brain/mission_test.cpp
+  unit/brain/command_test.cpp)
 target_link_libraries(swarm_brain_tests PRIVATE swarm::brain GTest::gtest_main)
 target_compile_definitions(swarm_brain_tests PRIVATE ${SWARM_TEST_DEFS})
 swarm_warnings(swarm_brain_tests)

@@ -33,7 +33,8 @@ const mission::AgentSpec& SpecOf(const mission::Scenario& s, AgentId id) {
 bool OnGround(Mode m) { return m == Mode::kIdle || m == Mode::kLanded; }
 
 bool Searching(Mode m) {
-  return m == Mode::kIdle || m == Mode::kTakeoff || m == Mode::kTransit || m == Mode::kSearch;
+  return m == Mode::kIdle || m == Mode::kTakeoff || m == Mode::kTransit || m == Mode::kSearch ||
+         m == Mode::kHold;
 }
 
 // The task's later word wins: a higher term, or the same term and a later time.
@@ -255,6 +256,10 @@ void Brain::OnRescue(const types::RescueTask& r, double t, Outbox* out) {
   if (it != tasks_.end() && !TaskNewer(r, it->second)) return;
   if (it != tasks_.end() && Finished(it->second.status) && !Finished(r.status)) return;
   tasks_[r.task_id] = r;
+  if (operator_stop_ && r.rescuer_id == self_ && r.status == types::RescueStatus::kDispatched) {
+    PublishTask(r, types::RescueStatus::kAborted, t, out);  // stood down: it flies no tasks
+    return;
+  }
   // A task of ours given to another rescuer: drop it (go home if it was the one being flown).
   if (current_task_ && *current_task_ == r.task_id && r.rescuer_id != self_) {
     current_task_.reset();
@@ -707,6 +712,106 @@ void Brain::GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std
        "agent " + std::to_string(self_) + " returns to base: " + why);
 }
 
+// --- Operator commands -----------------------------------------------------------------------
+
+CommandReply Brain::OnCommand(const types::MissionCommand& c,
+                              const VehicleView& v,
+                              double t,
+                              Outbox* out) {
+  using K = types::CommandKind;
+  const std::string me = "agent " + std::to_string(self_);
+  if (c.kind == K::kStart) return {false, "start is handled by the agent process"};
+  if (stage_ == Stage::kEmergency) return {false, "failed: making an emergency landing"};
+  const bool airborne = !v.landed;
+  // Standing down: the current rescue task goes back to the leader's pool.
+  auto stand_down = [&] {
+    operator_stop_ = true;
+    held_ = false;
+    if (current_task_ && tasks_.count(*current_task_)) {
+      PublishTask(tasks_.at(*current_task_), types::RescueStatus::kAborted, t, out);
+    }
+    current_task_.reset();
+  };
+  switch (c.kind) {
+    case K::kPause:
+      if (held_) return {true, "already on hold"};
+      held_ = true;
+      follower_.Stop();
+      Emit(out, t, types::Severity::kWarning, "hold", me + " on hold by the operator");
+      return {true, ""};
+    case K::kResume:
+      if (!held_) return {false, "not on hold"};
+      held_ = false;
+      Emit(out, t, types::Severity::kInfo, "resume", me + " resumes");
+      return {true, ""};
+    case K::kAbort:
+      aborted_ = true;
+      [[fallthrough]];
+    case K::kReturnToBase: {
+      const bool was_stopped = operator_stop_;
+      stand_down();
+      if (!airborne && (stage_ == Stage::kGround || stage_ == Stage::kLanded)) {
+        going_home_ = true;
+        return {true, "on the ground"};
+      }
+      if (stage_ == Stage::kLand || stage_ == Stage::kLanded || (was_stopped && going_home_)) {
+        return {true, "already returning or landing"};
+      }
+      GoHome(follower_.reference(), t, out,
+             c.kind == K::kAbort ? "mission aborted by the operator" : "operator command");
+      return {true, ""};
+    }
+    case K::kLand: {
+      stand_down();
+      going_home_ = true;
+      if (!airborne) return {true, "on the ground"};
+      if (stage_ == Stage::kLand || stage_ == Stage::kLanded ||
+          (stage_ == Stage::kPath && follower_.mode() == Mode::kLanding)) {
+        return {true, "already landing"};
+      }
+      const Eigen::Vector3d at = follower_.reference();
+      // Down to 3 m above the ground, then the touchdown (as at the base).
+      follower_.Set(at, {{Eigen::Vector3d(at.x(), at.y(), terrain_.Height(at.head<2>()) + 3.0),
+                          params_.descent_rate_m_s, Mode::kLanding}});
+      stage_ = Stage::kPath;
+      purpose_ = Purpose::kHome;
+      next_coverage_p_ = 0.0;
+      Emit(out, t, types::Severity::kWarning, "land", me + " lands where it is (operator command)");
+      return {true, ""};
+    }
+    case K::kRetask: {
+      if (aborted_) return {false, "the mission is aborted"};
+      if (spec_.role != types::Role::kSearch) return {false, "a rescuer carries no sensor"};
+      const auto& r = c.region.vertices_W;
+      if (r.size() < 3) return {false, "the region needs at least 3 vertices"};
+      Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+      for (const auto& p : r) {
+        if (!p.allFinite()) return {false, "a region vertex is not finite"};
+        centroid += p;
+      }
+      centroid /= static_cast<double>(r.size());
+      if (!planning::Contains(area_, centroid)) return {false, "the region is outside the area"};
+      planned_.clear();
+      const Eigen::Vector3d from = airborne ? follower_.reference() : v.p_W;
+      if (!PlanRegions({c.region}, from, false)) return {false, "the region is already covered"};
+      if (const auto* mine = MyAssignment()) planned_ = mine->regions;
+      held_ = false;
+      operator_stop_ = false;
+      going_home_ = false;
+      rescans_ = 0;
+      purpose_ = Purpose::kSearch;
+      stage_ = Stage::kPath;
+      Emit(out, t, types::Severity::kInfo, "retask",
+           me + " re-tasked to a region around (" + std::to_string(std::lround(centroid.x())) +
+               ", " + std::to_string(std::lround(centroid.y())) + ") m");
+      return {true, ""};
+    }
+    case K::kStart:
+      break;
+  }
+  return {false, "unknown command"};
+}
+
 // --- Flight ----------------------------------------------------------------------------------
 
 void Brain::Fail(const std::string& why, double t, Outbox* out) {
@@ -806,12 +911,17 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
     if (!going_home_ && stage_ != Stage::kLand)
       GoHome(follower_.reference(), t, out, "low battery");
   }
+  if (held_ && stage_ != Stage::kEmergency && stage_ != Stage::kLand) {
+    cmd.motors_off = !airborne;
+    cmd.setpoint = follower_.Hold(0.0);
+    return cmd;
+  }
   switch (stage_) {
     case Stage::kGround: {
       // An agent that starts in the air hovers where it is until it has something to do.
       cmd.motors_off = !airborne;
       cmd.setpoint = follower_.Hold(0.0);
-      if (t < 0.0 || going_home_) break;
+      if (t < 0.0 || going_home_ || operator_stop_) break;
       if (spec_.role == types::Role::kSearch && squadron_ && centralised_ && !plan_received_) {
         // Centralised: nobody moves before the leader's plan.
       } else if (spec_.role == types::Role::kSearch && squadron_ && (!flown_ || airborne) &&
@@ -886,8 +996,8 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
     case Stage::kLanded:
       cmd.motors_off = true;
       cmd.setpoint = follower_.Hold(0.0);
-      // A rescuer back at base takes the next task it is given.
-      if (spec_.role == types::Role::kRescue) {
+      // A rescuer back at base takes the next task it is given (unless stood down).
+      if (spec_.role == types::Role::kRescue && !operator_stop_) {
         if (const auto task = NextTask()) {
           going_home_ = false;
           PlanRescue(*task, v.p_W, t, out);
@@ -900,6 +1010,7 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
 }
 
 types::Mode Brain::mode() const {
+  if (held_ && stage_ != Stage::kEmergency && stage_ != Stage::kLand) return Mode::kHold;
   switch (stage_) {
     case Stage::kGround:
       return flown_ ? Mode::kLanded : Mode::kIdle;
@@ -975,6 +1086,15 @@ void Brain::OnLook(const planning::Polygon& fp,
     ++c.looks;
     c.posterior = planning::PosteriorAfterDetection(c.posterior, rates.alpha, rates.beta);
     sighted[best] = true;
+    if (c.sightings == 2 && !c.reported) {
+      // A second sighting: worth the operator's eye, not yet a report.
+      Emit(out, t, types::Severity::kInfo, "candidate",
+           "agent " + std::to_string(self_) + " sighted a possible survivor near (" +
+               std::to_string(std::lround(c.p_W.x())) + ", " +
+               std::to_string(std::lround(c.p_W.y())) +
+               "), P = " + std::to_string(c.posterior).substr(0, 4));
+      out->event.back().p_W = Eigen::Vector3d(c.p_W.x(), c.p_W.y(), terrain_.Height(c.p_W));
+    }
   }
   for (size_t k = 0; k < candidates_.size(); ++k) {
     if (sighted[k] || !planning::Contains(fp, candidates_[k].p_W)) continue;
@@ -1030,6 +1150,7 @@ void Brain::ConfirmCandidates(double t, Outbox* out) {
          "agent " + std::to_string(self_) + " found a survivor at (" +
              std::to_string(static_cast<int>(c.p_W.x())) + ", " +
              std::to_string(static_cast<int>(c.p_W.y())) + ")");
+    out->event.back().p_W = d.p_W;
   }
 }
 
@@ -1100,7 +1221,12 @@ void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
   // Survivors not in any task yet (one per survivor: reports close together are one).
   std::vector<Eigen::Vector2d> in_tasks;
   std::set<std::uint64_t> tasked;
+  std::set<AgentId> stood_down;  // a rescuer aborts a task only when the operator recalls it
   for (const auto& [id, task] : tasks_) {
+    if (task.status == types::RescueStatus::kAborted) {
+      stood_down.insert(task.rescuer_id);
+      continue;
+    }
     for (auto d : task.detection_ids) {
       tasked.insert(d);
       const auto it = detections_.find(d);
@@ -1123,7 +1249,8 @@ void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
   std::vector<AgentId> free;
   std::vector<Eigen::Vector2d> where;
   for (const auto& spec : scenario_.agents) {
-    if (spec.role != types::Role::kRescue || !AliveMember(spec.id)) continue;
+    if (spec.role != types::Role::kRescue || !AliveMember(spec.id) || stood_down.count(spec.id))
+      continue;
     const Mode m = spec.id == self_        ? mode()
                    : peers_.count(spec.id) ? peers_.at(spec.id).mode
                                            : Mode::kFailed;
@@ -1189,6 +1316,7 @@ void Brain::LeaderDuties(const VehicleView& v, double t, Outbox* out) {
     Adopt(plan, t, out);
     return;
   }
+  if (held_ || aborted_) return;  // the operator has frozen or stopped the mission
   if (!search_complete_) MaybeReallocate(v, t, out);
   if (search_complete_ || scenario_.rescue_as_found) MaybeDispatchRescue(v, t, out);
 }

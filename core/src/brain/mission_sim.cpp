@@ -49,6 +49,18 @@ void MissionSim::Fail(types::AgentId id, const std::string& why) {
   SendOutbox(id, &out);
 }
 
+std::vector<types::CommandAck> MissionSim::Command(const types::MissionCommand& c) {
+  std::vector<types::CommandAck> acks;
+  for (auto& [id, a] : agents_) {
+    if (network_.Crashed(id) || (c.target_id != types::kNoAgent && c.target_id != id)) continue;
+    Outbox out;
+    const CommandReply r = a->OnCommand(c, mission_time(), &out);
+    acks.push_back({id, c.command_id, r.accepted, r.reason, mission_time()});
+    SendOutbox(id, &out);
+  }
+  return acks;
+}
+
 void MissionSim::Send(types::AgentId from, const SimMessage& m) {
   network_.Send(from, m, everyone_, now_p_);
 }
@@ -74,6 +86,7 @@ void MissionSim::SendOutbox(types::AgentId from, Outbox* out) {
   for (const auto& m : out->coverage) Send(from, m);
   for (const auto& m : out->detection) Send(from, m);
   for (const auto& m : out->rescue) Send(from, m);
+  events_.insert(events_.end(), out->event.begin(), out->event.end());
   out->Clear();
 }
 

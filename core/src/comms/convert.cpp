@@ -88,8 +88,7 @@ msg::AgentState ToIdl(const types::AgentState& in) {
 bool FromIdl(const msg::AgentState& in, types::AgentState* out, std::string* why) {
   if (in.agent_id() == types::kNoAgent) return Fail(why, "agent_id is 0");
   if (!EnumInRange(in.agent_role(), msg::ROLE_RESCUE)) return Fail(why, "agent_role out of range");
-  if (!EnumInRange(in.flight_mode(), msg::MODE_FAILED))
-    return Fail(why, "flight_mode out of range");
+  if (!EnumInRange(in.flight_mode(), msg::MODE_HOLD)) return Fail(why, "flight_mode out of range");
   if (!std::isfinite(in.mission_time_s())) return Fail(why, "mission_time_s is not finite");
   if (!Finite(in.pos_enu_m().data(), 3)) return Fail(why, "pos_enu_m is not finite");
   if (!Finite(in.vel_enu_m_s().data(), 3)) return Fail(why, "vel_enu_m_s is not finite");
@@ -419,6 +418,7 @@ msg::Event ToIdl(const types::Event& in) {
   out.event_severity(static_cast<msg::Severity>(in.severity));
   out.code(in.code.substr(0, 32));
   out.text(in.text.substr(0, 256));
+  out.pos_enu_m({in.p_W.x(), in.p_W.y(), in.p_W.z()});
   return out;
 }
 
@@ -428,12 +428,18 @@ bool FromIdl(const msg::Event& in, types::Event* out, std::string* why) {
   }
   if (!std::isfinite(in.mission_time_s())) return Fail(why, "mission_time_s is not finite");
   if (in.code().size() == 0) return Fail(why, "code is empty");
+  const auto& p = in.pos_enu_m();
+  const bool nowhere = std::isnan(p[0]) && std::isnan(p[1]) && std::isnan(p[2]);
+  if (!nowhere && !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))) {
+    return Fail(why, "pos_enu_m is neither finite nor all NaN");
+  }
   out->source_id = in.source_id();
   out->seq = in.seq();
   out->mission_time_s = in.mission_time_s();
   out->severity = static_cast<types::Severity>(in.event_severity());
   out->code = in.code().to_string();
   out->text = in.text().to_string();
+  out->p_W = Eigen::Vector3d(p[0], p[1], p[2]);
   return true;
 }
 

@@ -35,6 +35,8 @@ const char* ToString(Mode mode) {
       return "landed";
     case Mode::kFailed:
       return "failed";
+    case Mode::kHold:
+      return "hold";
   }
   return "?";
 }

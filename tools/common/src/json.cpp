@@ -131,7 +131,8 @@ json ToJson(const types::Event& v) {
           {"mission_time_s", Number(v.mission_time_s)},
           {"severity", types::ToString(v.severity)},
           {"code", v.code},
-          {"text", v.text}};
+          {"text", v.text},
+          {"pos_enu_m", Vec(v.p_W)}};
 }
 
 namespace {
@@ -225,7 +226,7 @@ bool FromJson(const json& j, types::AgentState* out) {
   if (!Num(j, "agent_id", &s.agent_id) || !Num(j, "incarnation", &s.incarnation) ||
       !Num(j, "seq", &s.seq) || !Num(j, "mission_time_s", &s.mission_time_s) ||
       !Vec3(j, "pos_enu_m", &s.p_W) || !EnumFrom(j.value("role", json()), 2, &s.role) ||
-      !EnumFrom(j.value("mode", json()), 10, &s.mode)) {
+      !EnumFrom(j.value("mode", json()), 11, &s.mode)) {
     return false;
   }
   Vec3(j, "vel_enu_m_s", &s.v_W);
@@ -288,6 +289,37 @@ bool FromJson(const json& j, types::RescueTask* out) {
     }
   }
   *out = r;
+  return true;
+}
+
+bool FromJson(const json& j, types::Event* out) {
+  if (!j.is_object()) return false;
+  types::Event e;
+  if (!Num(j, "source_id", &e.source_id) || !Num(j, "seq", &e.seq) ||
+      !Num(j, "mission_time_s", &e.mission_time_s) ||
+      !EnumFrom(j.value("severity", json()), 3, &e.severity) || !j.contains("code") ||
+      !j["code"].is_string() || j["code"].get<std::string>().empty()) {
+    return false;
+  }
+  e.code = j["code"].get<std::string>();
+  if (j.contains("text") && j["text"].is_string()) e.text = j["text"].get<std::string>();
+  Vec3(j, "pos_enu_m", &e.p_W);  // null (nowhere) stays NaN
+  *out = e;
+  return true;
+}
+
+bool FromJson(const json& j, types::CommandAck* out) {
+  if (!j.is_object()) return false;
+  types::CommandAck a;
+  const auto acc = j.find("accepted");
+  if (!Num(j, "agent_id", &a.agent_id) || !Num(j, "command_id", &a.command_id) || acc == j.end() ||
+      !acc->is_boolean()) {
+    return false;
+  }
+  a.accepted = acc->get<bool>();
+  if (j.contains("reason") && j["reason"].is_string()) a.reason = j["reason"].get<std::string>();
+  Num(j, "mission_time_s", &a.mission_time_s);
+  *out = a;
   return true;
 }
 

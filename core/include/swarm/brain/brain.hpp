@@ -101,6 +101,12 @@ struct Outbox {
   bool Empty() const;
 };
 
+/// An agent's answer to an operator command.
+struct CommandReply {
+  bool accepted = false;
+  std::string reason;  ///< why not; or what was done when there was nothing to do
+};
+
 /// The control decision of one step.
 struct Command {
   control::FlatOutput setpoint;
@@ -145,6 +151,23 @@ class Brain {
   /// Immediate announced failure (an emergency landing where it is), e.g. a fault that the
   /// airframe cannot fly through.
   void Fail(const std::string& why, double t, Outbox* out);
+
+  /// An operator command (swarm/command) addressed to this agent or to everyone:
+  /// - pause: hold, hovering where it is (on the ground: not taking off) until resume; a held
+  ///   searcher keeps its area, and a held leader re-allocates and dispatches nothing;
+  /// - return to base / land (where it is): the agent stands down, hands its area back (a
+  ///   rescuer its task) and takes nothing new until re-tasked;
+  /// - abort: the mission stops: everyone returns to base, nothing is re-allocated or
+  ///   dispatched any more;
+  /// - re-task (searchers): sweep the uncovered part of the given region now, then the
+  ///   agent's own cells.
+  /// Start belongs to the edge (it sets the mission clock) and is refused here.
+  CommandReply OnCommand(const types::MissionCommand& c,
+                         const VehicleView& v,
+                         double t,
+                         Outbox* out);
+  bool held() const { return held_; }
+  bool aborted() const { return aborted_; }
 
   /// Mode, role, health, term, leader and allocation version for the state message.
   void FillState(types::AgentState* s) const;
@@ -250,6 +273,9 @@ class Brain {
   bool going_home_ = false;
   int rescans_ = 0;
   bool search_complete_ = false;
+  bool held_ = false;           // operator: hold
+  bool aborted_ = false;        // operator: the mission is aborted
+  bool operator_stop_ = false;  // operator: stood down (returned, landed, aborted)
 
   std::vector<Candidate> candidates_;
   std::map<std::uint64_t, types::Detection> detections_;

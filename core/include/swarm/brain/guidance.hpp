@@ -38,6 +38,8 @@ class PathFollower {
   void Append(const std::vector<Leg>& legs);
   /// Advances the reference by dt and returns the setpoint, yaw held at `yaw_rad`.
   control::FlatOutput Step(const Eigen::Vector3d& vehicle_p_W, double dt, double yaw_rad);
+  /// Stops the reference where it is: a later Step accelerates again from rest.
+  void Stop() { speed_ = 0.0; }
   /// A setpoint that holds the reference where it is.
   control::FlatOutput Hold(double yaw_rad) const;
 

@@ -46,6 +46,9 @@ class MissionSim {
   void Crash(types::AgentId id);
   /// An agent fails and says so: it lands where it is, announcing the failure.
   void Fail(types::AgentId id, const std::string& why);
+  /// An operator command from the ground station, applied now to its live target (every live
+  /// agent for target 0). @returns each target's acknowledgement.
+  std::vector<types::CommandAck> Command(const types::MissionCommand& c);
   void Partition(const std::map<types::AgentId, int>& group) { network_.Partition(group); }
   void Heal() { network_.Heal(); }
 
@@ -70,6 +73,8 @@ class MissionSim {
   std::uint64_t partition_violations() const { return partition_violations_; }
   /// Acknowledgements the ground station sent (one per detection id heard, resent on repeats).
   std::uint64_t acks_sent() const { return acks_sent_; }
+  /// Every event the agents said (swarm/event), in order.
+  const std::vector<types::Event>& events() const { return events_; }
 
  private:
   void Send(types::AgentId from, const SimMessage& m);
@@ -85,6 +90,7 @@ class MissionSim {
   MissionTracker tracker_;
   std::map<std::uint32_t, std::set<types::AgentId>> leaders_by_term_;
   std::vector<types::Allocation> allocations_;
+  std::vector<types::Event> events_;
   double now_p_ = 0.0;
   double min_separation_m_ = 1e9;
   std::uint64_t acks_sent_ = 0;

@@ -38,6 +38,10 @@ class AgentRunner {
   /// @returns the physics steps taken.
   int AdvanceTo(double t, Outbox* out, int max_steps = INT_MAX);
 
+  /// An operator command, answered by the brain with the vehicle as it is now.
+  CommandReply OnCommand(const types::MissionCommand& c, double t, Outbox* out) {
+    return brain_.OnCommand(c, View(), t, out);
+  }
   /// True when a state message is due at mission time t; MakeState then stamps it.
   bool StateDue(double t) const;
   types::AgentState MakeState(double t);

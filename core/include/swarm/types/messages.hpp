@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,7 @@ enum class Mode : std::uint8_t {
   kLanding,
   kLanded,
   kFailed,
+  kHold,  ///< on hold by operator command: hovering where it is (on the ground: staying there)
 };
 
 enum class SearchPattern : std::uint8_t {
@@ -248,9 +250,12 @@ struct Event {
   Severity severity = Severity::kInfo;
   std::string code;
   std::string text;
+  /// Where it happened in W (a sighting, a landing); NaN when nowhere in particular.
+  Eigen::Vector3d p_W = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   bool operator==(const Event& o) const {
+    const bool same_p = (p_W.array().isNaN().all() && o.p_W.array().isNaN().all()) || p_W == o.p_W;
     return source_id == o.source_id && seq == o.seq && mission_time_s == o.mission_time_s &&
-           severity == o.severity && code == o.code && text == o.text;
+           severity == o.severity && code == o.code && text == o.text && same_p;
   }
 };
 

@@ -32,6 +32,8 @@ bool FromJson(const nlohmann::json& j, types::AgentState* out);
 bool FromJson(const nlohmann::json& j, types::CoverageState* out);  ///< the run log's form
 bool FromJson(const nlohmann::json& j, types::Detection* out);
 bool FromJson(const nlohmann::json& j, types::RescueTask* out);
+bool FromJson(const nlohmann::json& j, types::Event* out);
+bool FromJson(const nlohmann::json& j, types::CommandAck* out);
 
 /// Standard base64 (RFC 4648, with padding), for bitsets in run logs.
 std::string Base64(const std::vector<std::uint8_t>& bytes);
