@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <random>
 #include <variant>
 
@@ -41,7 +42,8 @@ using Heard = std::variant<StateIn,
                            types::Detection,
                            types::DetectionAck,
                            types::RescueTask,
-                           types::FaultCommand>;
+                           types::FaultCommand,
+                           types::MissionCommand>;
 
 // How long after start-up hearing our own id from another process means we are the duplicate.
 constexpr double kDuplicateGraceS = 2.0;
@@ -56,6 +58,7 @@ struct Options {
   app::DdsOptions dds;
   std::string log_level = "info";
   bool accept_faults = false;
+  bool wait_start = false;
 };
 
 // A reader that queues every valid sample for the loop and logs rejected ones.
@@ -106,7 +109,9 @@ int Run(const Options& o) {
       coverage_w ? comms::Writer<topics::DetectionTopic>::Create(node.get(), &error) : nullptr;
   auto rescue_w = detection_w ? comms::Writer<topics::Rescue>::Create(node.get(), &error) : nullptr;
   auto event_w = rescue_w ? comms::Writer<topics::EventTopic>::Create(node.get(), &error) : nullptr;
-  if (!event_w) {
+  auto ack_w =
+      event_w ? comms::Writer<topics::CommandAckTopic>::Create(node.get(), &error) : nullptr;
+  if (!ack_w) {
     spdlog::error("{}", error);
     return app::kExitFailure;
   }
@@ -129,13 +134,18 @@ int Run(const Options& o) {
       detection_r ? Listen<topics::DetectionAckTopic>(node.get(), &inbox, &error) : nullptr;
   auto rescue_r = ack_r ? Listen<topics::Rescue>(node.get(), &inbox, &error) : nullptr;
   auto fault_r = rescue_r ? Listen<topics::Fault>(node.get(), &inbox, &error) : nullptr;
-  if (!fault_r) {
+  auto command_r = fault_r ? Listen<topics::Command>(node.get(), &inbox, &error) : nullptr;
+  if (!command_r) {
     spdlog::error("{}", error);
     return app::kExitFailure;
   }
 
-  const app::MissionClock clock{o.epoch_unix_ns != 0 ? o.epoch_unix_ns : app::WallNowNs(),
-                                scenario.time_scale};
+  // The mission clock: from the command line, or (--wait-start) from the start command.
+  std::optional<app::MissionClock> clock;
+  if (!o.wait_start) {
+    clock = app::MissionClock{o.epoch_unix_ns != 0 ? o.epoch_unix_ns : app::WallNowNs(),
+                              scenario.time_scale};
+  }
   brain::RunnerParams params;
   params.state_period_s = config.timing.state_period_s;
   params.brain.membership.suspect_after_s = config.timing.state_lease_s();
@@ -196,9 +206,68 @@ int Run(const Options& o) {
     out.Clear();
   };
   brain::Brain& b = runner->brain();
+  std::map<std::uint64_t, types::CommandAck> answered;  // by command id: a repeat is re-acked
+  auto answer = [&](const types::MissionCommand& c, bool accepted, const std::string& reason,
+                    double t) {
+    types::CommandAck ack{spec->id, c.command_id, accepted, reason.substr(0, 128), t};
+    answered[c.command_id] = ack;
+    if (!muted) ack_w->Write(ack);
+    spdlog::log(accepted ? spdlog::level::info : spdlog::level::warn,
+                "t={:.1f} s command {} ({}) {}{}{}", t, c.command_id, types::ToString(c.kind),
+                accepted ? "accepted" : "refused", reason.empty() ? "" : ": ", reason);
+  };
+  auto on_command = [&](const types::MissionCommand& c) {
+    if (c.target_id != spec->id && c.target_id != types::kNoAgent) return;
+    const double t = clock ? clock->Now() : 0.0;
+    if (const auto it = answered.find(c.command_id); it != answered.end()) {
+      if (!muted) ack_w->Write(it->second);  // the ground station repeats until it hears us
+      return;
+    }
+    if (c.kind == types::CommandKind::kStart) {
+      if (c.epoch_unix_ns <= 0 || !(c.time_scale >= 0.01 && c.time_scale <= 1000.0)) {
+        answer(c, false, "start needs an epoch and a time scale in [0.01, 1000]", t);
+      } else if (!clock) {
+        if (c.time_scale != scenario.time_scale) {
+          scenario.time_scale = c.time_scale;
+          runner->SetTimeScale(c.time_scale);
+        }
+        clock = app::MissionClock{c.epoch_unix_ns, c.time_scale};
+        answer(c, true, "", clock->Now());
+        spdlog::info("mission started by command {}: time scale {}, mission time now {:.1f} s",
+                     c.command_id, c.time_scale, clock->Now());
+      } else if (clock->epoch_unix_ns == c.epoch_unix_ns && clock->time_scale == c.time_scale) {
+        answer(c, true, "already started", t);
+      } else {
+        answer(c, false, "already started with another epoch or time scale", t);
+      }
+      return;
+    }
+    if (!clock) {
+      answer(c, false, "the mission has not started", t);
+      return;
+    }
+    const brain::CommandReply r = runner->OnCommand(c, t, &out);
+    answer(c, r.accepted, r.reason, t);
+  };
+  double next_waiting_state_s = started_s;
   while (!app::StopRequested()) {
-    const double t = clock.Now();
     const double now_s = app::MonotonicNowS();
+    if (!clock) {
+      // Waiting for the start command: heartbeats, commands, and nothing else moves.
+      for (Heard& h : inbox.Drain()) {
+        if (auto* c = std::get_if<types::MissionCommand>(&h)) on_command(*c);
+      }
+      if (!clock) {
+        if (now_s >= next_waiting_state_s) {
+          state_w->Write(runner->WaitingState());
+          next_waiting_state_s = now_s + config.timing.state_period_s;
+        }
+        app::SleepUntil(now_s + kLoopPeriodS);
+        continue;
+      }
+      next_s = app::MonotonicNowS();
+    }
+    const double t = clock->Now();
     const bool was_muted = muted;
     muted = runner->CommsMuted(t);
     if (muted != was_muted) {
@@ -242,6 +311,8 @@ int Run(const Options& o) {
         b.OnDetectionAck(*k, t);
       } else if (auto* r = std::get_if<types::RescueTask>(&h)) {
         b.OnRescue(*r, t, &out);
+      } else if (auto* mc = std::get_if<types::MissionCommand>(&h)) {
+        on_command(*mc);
       } else if (auto* f = std::get_if<types::FaultCommand>(&h)) {
         if (f->target_id != spec->id && f->target_id != types::kNoAgent) continue;
         types::Event ev;
@@ -265,6 +336,11 @@ int Run(const Options& o) {
                     std::to_string(f->start_mission_s) + " s)";
         }
         out.event.push_back(ev);
+        // Acknowledged like a command, under its fault id, for the console that sent it.
+        if (!muted) {
+          ack_w->Write(types::CommandAck{spec->id, f->fault_id, ev.code == "fault_accepted",
+                                         ev.text.substr(0, 128), t});
+        }
       }
     }
     runner->AdvanceTo(t, &out, max_steps);
@@ -290,7 +366,7 @@ int Run(const Options& o) {
     app::SleepUntil(next_s);
   }
   spdlog::info("agent {} stopping on signal {} at mission time {:.1f} s, mode {}", spec->id,
-               app::StopSignal(), clock.Now(), types::ToString(b.mode()));
+               app::StopSignal(), clock ? clock->Now() : 0.0, types::ToString(b.mode()));
   return app::kExitOk;
 }
 
@@ -304,12 +380,16 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::Range(1, 99));
   cli.add_option("--scenario", o.scenario, "scenario file (YAML)")->required();
-  cli.add_option("--epoch-unix-ns", o.epoch_unix_ns,
-                 "wall-clock instant of mission time 0 (default: now)");
+  auto* epoch = cli.add_option("--epoch-unix-ns", o.epoch_unix_ns,
+                               "wall-clock instant of mission time 0 (default: now)");
   cli.add_option("--time-scale", o.time_scale,
                  "mission seconds per wall second (default: the scenario's); every process of "
                  "a mission must use the same")
       ->check(CLI::Range(0.01, 1000.0));
+  cli.add_flag("--wait-start", o.wait_start,
+               "wait on the ground for the operator's start command (swarm/command), which "
+               "sets the mission epoch and time scale")
+      ->excludes(epoch);
   cli.add_flag("--accept-faults", o.accept_faults,
                "honour fault injection on swarm/fault (for test campaigns; off by default)");
   cli.add_option("--log-level", o.log_level, "trace, debug, info, warn, error")

@@ -53,6 +53,10 @@ class Roster {
              double elapsed_s,
              bool mission_complete = false) const;
 
+  const coordination::Membership& membership() const { return membership_; }
+  /// The latest accepted state of each agent heard.
+  const std::map<types::AgentId, types::AgentState>& last() const { return last_; }
+
   /// The live table shown to the operator.
   std::string Render(double now_s, double elapsed_s, const char* title = "roster") const;
   /// Per-agent summary for the exit report.

@@ -8,6 +8,7 @@ add_executable(swarm_unit_tests
   unit/scenario_test.cpp
   unit/membership_test.cpp
   unit/until_test.cpp
+  unit/console_test.cpp
   unit/json_test.cpp
   unit/vehicle_test.cpp
   unit/coordination/allocation_test.cpp

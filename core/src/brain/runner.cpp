@@ -158,4 +158,13 @@ types::AgentState AgentRunner::MakeState(double t) {
   return s;
 }
 
+types::AgentState AgentRunner::WaitingState() {
+  types::AgentState s;
+  vehicle_.FillState(&s);
+  brain_.FillState(&s);
+  s.seq = ++state_seq_;
+  s.mission_time_s = 0.0;
+  return s;
+}
+
 }  // namespace swarm::brain

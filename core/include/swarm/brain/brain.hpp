@@ -166,6 +166,11 @@ class Brain {
                          const VehicleView& v,
                          double t,
                          Outbox* out);
+  /// The mission's time scale, when a start command sets it (before the mission starts).
+  void SetTimeScale(double scale) {
+    time_scale_ = scale;
+    scenario_.time_scale = scale;
+  }
   bool held() const { return held_; }
   bool aborted() const { return aborted_; }
 

@@ -42,6 +42,14 @@ class AgentRunner {
   CommandReply OnCommand(const types::MissionCommand& c, double t, Outbox* out) {
     return brain_.OnCommand(c, View(), t, out);
   }
+  /// Before the mission starts (a start command sets the clock): the time scale it gives.
+  void SetTimeScale(double scale) {
+    time_scale_ = scale;
+    brain_.SetTimeScale(scale);
+  }
+  /// The state as it stands, stamped mission time 0, for the heartbeat of an agent waiting for
+  /// the start command (the state timer is left alone).
+  types::AgentState WaitingState();
   /// True when a state message is due at mission time t; MakeState then stamps it.
   bool StateDue(double t) const;
   types::AgentState MakeState(double t);
