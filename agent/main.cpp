@@ -321,10 +321,12 @@ int Run(const Options& o) {
         ev.mission_time_s = t;
         const std::string what =
             std::string(types::ToString(f->kind)) + " fault " + std::to_string(f->fault_id);
-        if (!o.accept_faults) {
+        if (!o.accept_faults && !scenario.fault_injection) {
           ev.severity = types::Severity::kWarning;
           ev.code = "fault_refused";
-          ev.text = what + " refused: this agent was not started with --accept-faults";
+          ev.text =
+              what +
+              " refused: this mission takes no faults (no --accept-faults, no fault_injection)";
         } else if (!runner->AddFault(*f)) {
           ev.severity = types::Severity::kWarning;
           ev.code = "fault_refused";

@@ -1,8 +1,16 @@
-add_library(swarm_gs_lib STATIC console_model.cpp map_view.cpp report.cpp roster.cpp)
+add_library(swarm_gs_lib STATIC console_model.cpp map_view.cpp replay.cpp report.cpp roster.cpp)
 target_include_directories(swarm_gs_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarm_gs_lib PUBLIC swarm::app swarm::brain swarm::coordination swarm::mission)
 swarm_warnings(swarm_gs_lib)
 
+# The terminal front end (curses).
+set(CURSES_NEED_NCURSES TRUE)
+find_package(Curses REQUIRED)
+add_library(swarm_gs_console STATIC console_ui.cpp)
+target_include_directories(swarm_gs_console PRIVATE ${CURSES_INCLUDE_DIRS})
+target_link_libraries(swarm_gs_console PUBLIC swarm_gs_lib PRIVATE ${CURSES_LIBRARIES})
+swarm_warnings(swarm_gs_console)
+
 add_executable(swarm_gs main.cpp)
-target_link_libraries(swarm_gs PRIVATE swarm_gs_lib spdlog::spdlog)
+target_link_libraries(swarm_gs PRIVATE swarm_gs_console spdlog::spdlog)
 swarm_warnings(swarm_gs)

@@ -70,8 +70,8 @@ void ConsoleModel::OnState(const types::AgentState& s, double now_s) {
   const auto before = known ? roster_.last().at(s.agent_id).seq : 0u;
   roster_.OnState(s, now_s, &pending_events_);
   const auto it = roster_.last().find(s.agent_id);
-  if (it == roster_.last().end() || (known && it->second.seq == before &&
-                                     it->second.incarnation == s.incarnation)) {
+  if (it == roster_.last().end() ||
+      (known && it->second.seq == before && it->second.incarnation == s.incarnation)) {
     return;  // stale or duplicate: the membership kept the newer one
   }
   tracker_.OnState(s);
@@ -95,9 +95,9 @@ void ConsoleModel::OnState(const types::AgentState& s, double now_s) {
   if (std::isfinite(s.battery_soc)) {
     if (!low && s.battery_soc < kLowBattery && s.mode != types::Mode::kIdle) {
       low = true;
-      Raise(now_s, s.mission_time_s, Severity::kWarning, "low_battery", s.agent_id,
-            Id(s.agent_id) + " battery " + std::to_string(std::lround(100.0 * s.battery_soc)) +
-                " %");
+      Raise(
+          now_s, s.mission_time_s, Severity::kWarning, "low_battery", s.agent_id,
+          Id(s.agent_id) + " battery " + std::to_string(std::lround(100.0 * s.battery_soc)) + " %");
     } else if (low && s.battery_soc > kLowBattery + 0.1) {
       low = false;
     }
@@ -107,8 +107,8 @@ void ConsoleModel::OnState(const types::AgentState& s, double now_s) {
     leader_ = tracker_.leader();
     term_ = tracker_.term();
     if (leader_ != types::kNoAgent) {
-      Raise(now_s, s.mission_time_s, had ? Severity::kWarning : Severity::kInfo, "leader",
-            leader_, Id(leader_) + " leads term " + std::to_string(term_));
+      Raise(now_s, s.mission_time_s, had ? Severity::kWarning : Severity::kInfo, "leader", leader_,
+            Id(leader_) + " leads term " + std::to_string(term_));
     }
   }
 }
@@ -184,18 +184,6 @@ void ConsoleModel::OnEvent(const types::Event& e, double now_s) {
   Raise(now_s, e.mission_time_s, e.severity, kind, e.source_id, e.text);
 }
 
-int ConsoleModel::SurvivorsFound() const {
-  std::vector<Eigen::Vector2d> places = sightings_;
-  for (const auto& [id, d] : tracker_.detections()) {
-    const Eigen::Vector2d p = d.p_W.head<2>();
-    if (std::none_of(places.begin(), places.end(),
-                     [&](const auto& q) { return (q - p).norm() <= kAssociationM; })) {
-      places.push_back(p);
-    }
-  }
-  return std::max(static_cast<int>(places.size()), tracker_.SurvivorsReported());
-}
-
 void ConsoleModel::OnCommandAck(const types::CommandAck& a, double now_s) {
   const auto it = commands_.find(a.command_id);
   if (it == commands_.end()) return;  // not ours (another console, a campaign tool)
@@ -248,10 +236,8 @@ void ConsoleModel::HandleMember(const std::vector<coordination::MemberEvent>& ev
         tracker_.SetGone(e.id, true);
         Raise(now_s, mission_time_s_, Severity::kAlarm, "agent_lost", e.id,
               Id(e.id) + " lost: not heard for " +
-                  std::to_string(std::lround(now_s - roster_.membership()
-                                                         .members()
-                                                         .at(e.id)
-                                                         .last_heard_s)) +
+                  std::to_string(
+                      std::lround(now_s - roster_.membership().members().at(e.id).last_heard_s)) +
                   " s");
         break;
       case Kind::kFailed:
@@ -381,8 +367,26 @@ std::vector<RosterRow> ConsoleModel::Rows(double now_s) const {
       }
     } else {
       const auto c = coverage_by_agent_.find(spec.id);
-      r.task = "search v" + std::to_string(r.state.allocation_version);
       if (c != coverage_by_agent_.end()) r.progress = c->second;
+      switch (r.state.mode) {
+        case types::Mode::kIdle:
+          r.task = "waiting";
+          break;
+        case types::Mode::kReturnToBase:
+        case types::Mode::kLanding:
+          r.task = "home";
+          break;
+        case types::Mode::kLanded:
+          r.task = "landed";
+          break;
+        case types::Mode::kFailed:
+          r.task = "failed";
+          r.progress = -1.0;
+          break;
+        default:
+          r.task = "search, alloc v" + std::to_string(r.state.allocation_version);
+          break;
+      }
     }
     rows.push_back(r);
   }

@@ -39,7 +39,7 @@ struct RosterRow {
   double speed_m_s = 0.0;
   double heading_rad = 0.0;  ///< of the velocity (of the attitude when hovering), ENU, from x
   bool leader = false;
-  std::string task;  ///< what it is doing, in a few words
+  std::string task;        ///< what it is doing, in a few words
   double progress = -1.0;  ///< 0..1 of that task; negative when not meaningful
 };
 
@@ -98,13 +98,9 @@ class ConsoleModel {
   Roster& roster() { return roster_; }
   const mission::Scenario& scenario() const { return scenario_; }
   /// Where each agent has been (W), one point every few metres, oldest first.
-  const std::map<types::AgentId, std::vector<Eigen::Vector2d>>& tracks() const {
-    return tracks_;
-  }
+  const std::map<types::AgentId, std::vector<Eigen::Vector2d>>& tracks() const { return tracks_; }
   /// Possible survivors the swarm sighted (not yet reports), W.
   const std::vector<Eigen::Vector2d>& sightings() const { return sightings_; }
-  /// Distinct places sighted or reported: the "found" count of the mission panel.
-  int SurvivorsFound() const;
   /// Rejected samples by topic.
   const std::map<std::string, std::uint64_t>& rejected() const { return rejected_; }
   std::uint64_t RejectedTotal() const;

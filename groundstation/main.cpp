@@ -1,30 +1,41 @@
-// swarm_gs: the ground station. This build runs headless: it prints a live roster, records
-// every sample it receives to a JSON Lines run log, and on --until (or a signal) exits with a
-// JSON summary.
+// swarm_gs: the ground station. On a terminal it is the operator console (roster, map, alerts,
+// one-key commands with confirmation); headless (--headless, or without a terminal) it prints
+// a live roster. Either way it records every sample it receives to a JSON Lines run log,
+// acknowledges survivor reports, and on --until (or a signal, or the operator's quit) exits
+// with a JSON summary and the mission report. --replay plays a run log back, in the console
+// at a chosen speed or headless at once, and writes the report anew.
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 
+#include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include "console_model.hpp"
+#include "console_ui.hpp"
+#include "replay.hpp"
 #include "report.hpp"
 #include "roster.hpp"
 #include "swarm/app/inbox.hpp"
 #include "swarm/app/json.hpp"
 #include "swarm/app/process.hpp"
-#include "swarm/brain/tracker.hpp"
 #include "swarm/comms/pubsub.hpp"
 
 namespace {
 
 namespace app = swarm::app;
 namespace comms = swarm::comms;
+namespace gs = swarm::gs;
 namespace topics = swarm::comms::topics;
+namespace types = swarm::types;
 using nlohmann::json;
 
 struct Options {
@@ -37,7 +48,12 @@ struct Options {
   double time_scale = 0.0;
   bool quiet = false;
   bool no_report = false;
+  bool headless = false;
+  bool console = false;
+  bool allow_faults = false;
+  double command_timeout_s = 5.0;
   std::string replay;  // a run log to replay instead of listening
+  double replay_speed = 1.0;
   app::DdsOptions dds;
 };
 
@@ -45,11 +61,12 @@ struct Incoming {
   std::string topic;
   double t_s = 0.0;  // monotonic
   json sample;       // null for a liveliness loss
-  std::optional<swarm::types::AgentState> state;
-  std::optional<swarm::types::CoverageState> coverage;
-  std::optional<swarm::types::Detection> detection;
-  std::optional<swarm::types::RescueTask> rescue;
-  std::optional<swarm::types::Event> event;
+  std::optional<types::AgentState> state;
+  std::optional<types::CoverageState> coverage;
+  std::optional<types::Detection> detection;
+  std::optional<types::RescueTask> rescue;
+  std::optional<types::Event> event;
+  std::optional<types::CommandAck> command_ack;
   bool writer_lost = false;
   bool rejected = false;
   comms::WriterKey writer{};
@@ -113,6 +130,7 @@ class Listeners {
       if constexpr (std::is_same_v<Topic, topics::DetectionTopic>) in.detection = v;
       if constexpr (std::is_same_v<Topic, topics::Rescue>) in.rescue = v;
       if constexpr (std::is_same_v<Topic, topics::EventTopic>) in.event = v;
+      if constexpr (std::is_same_v<Topic, topics::CommandAckTopic>) in.command_ack = v;
       inbox_->Push(std::move(in));
     };
     cb.on_writer_lost = [this](const comms::WriterKey& w) {
@@ -159,8 +177,26 @@ class Listeners {
   std::unique_ptr<comms::Reader<topics::EventTopic>> event_;
 };
 
+bool UseConsole(const Options& o) {
+  if (o.headless) return false;
+  return o.console || (isatty(STDIN_FILENO) && isatty(STDOUT_FILENO));
+}
+
+// In the console the terminal is the screen: logs go to a file in the run directory.
+void LogToFile(const std::string& path) {
+  try {
+    auto logger = spdlog::basic_logger_mt("gs", path);
+    spdlog::set_default_logger(logger);
+    spdlog::set_pattern("%H:%M:%S.%e [gs] %l %v");
+    spdlog::flush_every(std::chrono::seconds(1));
+  } catch (const spdlog::spdlog_ex&) {
+    spdlog::set_level(spdlog::level::off);
+  }
+}
+
 // Replays a recorded run log: the mission's account rebuilt from it, summary and report
-// written anew into the run directory (never over the recorded ones).
+// written anew into the run directory (never over the recorded ones). In the console it plays
+// at --replay-speed (the recorded pace times the speed); headless, at once.
 int Replay(const Options& o, const swarm::mission::Scenario& scenario) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -176,93 +212,221 @@ int Replay(const Options& o, const swarm::mission::Scenario& scenario) {
     return app::kExitUsage;
   }
   std::string error;
-  if (!app::MakeDirs(dir, &error)) {
+  gs::RunLogReader reader;
+  if (!app::MakeDirs(dir, &error) || !reader.Open(o.replay, &error)) {
     std::cerr << error << "\n";
     return app::kExitFailure;
   }
-  swarm::brain::MissionTracker tracker(scenario);
-  std::ifstream in(o.replay);
-  std::string line;
-  std::size_t lines = 0, used = 0, bad = 0;
+  swarm::coordination::MembershipParams mp;  // as live, from the scenario's state rate
+  {
+    comms::NodeConfig config;
+    if (app::MakeNodeConfig(o.dds, scenario, "replay", comms::kGroundStationParticipant, &config,
+                            &error)) {
+      mp.suspect_after_s = config.timing.state_lease_s();
+      mp.lost_after_s = 2.0 * config.timing.state_lease_s() + config.participant_lease_s;
+    }
+  }
+  gs::ConsoleModel model(scenario, mp, o.command_timeout_s);
+  std::size_t used = 0, records = 0;
   double end_s = 0.0;
-  while (std::getline(in, line)) {
-    ++lines;
-    const json rec = json::parse(line, nullptr, false);
-    if (rec.is_discarded() || !rec.is_object()) {
-      ++bad;  // a torn last line, or not ours
-      continue;
+  auto write_outputs = [&](bool quiet) {
+    const json summary = {{"scenario", scenario.name},
+                          {"source", scenario.source},
+                          {"reason", "replay"},
+                          {"replay_of", o.replay},
+                          {"log_lines", reader.lines()},
+                          {"records_used", used},
+                          {"records_unreadable", reader.unreadable()},
+                          {"rejected_samples", model.rejected()},
+                          {"mission", gs::MissionJson(scenario, model.tracker(), end_s)}};
+    std::ofstream(dir + "/summary.json") << summary.dump(2) << "\n";
+    const std::string report = dir + "/report.html";
+    std::string err;
+    if (!gs::WriteReport(scenario, model.tracker(), o.replay, summary, report, &err)) {
+      if (!quiet) std::cerr << "report not written: " << err << "\n";
+      return std::string("report not written: ") + err;
     }
-    const std::string kind = rec.value("kind", ""), topic = rec.value("topic", "");
-    if (kind == "member") {
-      const std::string ev = rec.value("event", "");
-      const auto id = static_cast<swarm::types::AgentId>(rec.value("agent_id", 0));
-      if (ev == "lost" || ev == "failed") tracker.SetGone(id, true);
-      if (ev == "rejoined" || ev == "restarted") tracker.SetGone(id, false);
+    return report;
+  };
+  auto feed = [&](const json& rec) {
+    ++records;
+    if (gs::FeedRecord(rec, &model)) {
       ++used;
-      continue;
+      end_s = std::max(end_s, model.tracker().last_time_s());
     }
-    if (kind != "sample" || !rec.contains("sample")) continue;
-    const json& sm = rec["sample"];
-    bool ok = true;
-    if (topic == "swarm/state") {
-      swarm::types::AgentState s;
-      ok = app::FromJson(sm, &s);
-      if (ok) tracker.OnState(s);
-    } else if (topic == "swarm/coverage") {
-      swarm::types::CoverageState c;
-      ok = app::FromJson(sm, &c);
-      if (ok) tracker.OnCoverage(c);
-    } else if (topic == "swarm/detection") {
-      swarm::types::Detection d;
-      ok = app::FromJson(sm, &d);
-      if (ok) tracker.OnDetection(d);
-    } else if (topic == "swarm/rescue") {
-      swarm::types::RescueTask r;
-      ok = app::FromJson(sm, &r);
-      if (ok) tracker.OnRescue(r);
-    } else {
-      continue;
-    }
-    if (ok) {
-      ++used;
-      end_s = std::max(end_s, tracker.last_time_s());
-    } else {
-      ++bad;
-    }
+  };
+  if (!UseConsole(o)) {
+    json rec;
+    while (reader.Next(&rec)) feed(rec);
+    const std::string report = write_outputs(false);
+    std::cout << "replayed " << used << " records of " << reader.lines() << " lines ("
+              << reader.unreadable() << " unreadable); mission "
+              << (model.tracker().MissionComplete() ? "complete" : "not complete")
+              << "; report: " << report << std::endl;
+    return app::kExitOk;
   }
-  const json summary = {
-      {"scenario", scenario.name}, {"source", scenario.source},
-      {"reason", "replay"},        {"replay_of", o.replay},
-      {"log_lines", lines},        {"records_used", used},
-      {"records_unreadable", bad}, {"mission", swarm::gs::MissionJson(scenario, tracker, end_s)}};
-  std::ofstream(dir + "/summary.json") << summary.dump(2) << "\n";
-  const std::string report = dir + "/report.html";
-  if (!swarm::gs::WriteReport(scenario, tracker, o.replay, summary, report, &error)) {
-    std::cerr << "report not written: " << error << "\n";
-    return app::kExitFailure;
+
+  LogToFile(dir + "/gs_console.log");
+  gs::ConsoleUi ui;
+  gs::UiStatus status;
+  status.replay = true;
+  status.started = true;
+  double speed = o.replay_speed;
+  bool paused = false, finished = false;
+  double replay_t = 0.0;  // recorded console time reached
+  double last_wall = app::MonotonicNowS(), next_draw = 0.0;
+  json next;
+  bool have_next = reader.Next(&next);
+  if (have_next) replay_t = next["t_s"].get<double>();
+  while (!app::StopRequested()) {
+    const double wall = app::MonotonicNowS();
+    if (!paused && !finished) replay_t += (wall - last_wall) * speed;
+    last_wall = wall;
+    while (have_next && next["t_s"].get<double>() <= replay_t) {
+      feed(next);
+      have_next = reader.Next(&next);
+    }
+    if (!have_next && !finished) {
+      finished = true;
+      status.banner = "replay finished; report: " + write_outputs(true);
+    }
+    char src[64];
+    std::snprintf(src, sizeof(src), "REPLAY x%g%s", speed, paused ? " (paused)" : "");
+    status.source = src;
+    bool quit = false;
+    for (const auto& a : ui.PollKeys(model, status)) {
+      using K = gs::OperatorAction::Kind;
+      if (a.kind == K::kQuit) quit = true;
+      if (a.kind == K::kReplayPause) paused = !paused;
+      if (a.kind == K::kReplaySpeed) speed = std::clamp(speed * a.factor, 0.125, 1024.0);
+      next_draw = 0.0;
+    }
+    if (quit) break;
+    if (wall >= next_draw) {
+      ui.Draw(model, replay_t, status);
+      next_draw = wall + 0.2;
+    }
+    app::SleepUntil(wall + 0.02);
   }
-  std::cout << "replayed " << used << " records of " << lines << " lines (" << bad
-            << " unreadable); mission " << (tracker.MissionComplete() ? "complete" : "not complete")
-            << "; report: " << report << std::endl;
+  if (!finished) write_outputs(true);
   return app::kExitOk;
 }
 
+// Commands and faults the console sends: ids unique per run and increasing; each repeated
+// every second until every target has answered (or it timed out), the start command every
+// two seconds for the whole mission, so an agent that starts late, or again, still gets it.
+class CommandBus {
+ public:
+  CommandBus(comms::Node* node, std::ofstream* log, double t0, std::string* error)
+      : log_(log), t0_(t0) {
+    command_w_ = comms::Writer<topics::Command>::Create(node, error);
+    fault_w_ = command_w_ ? comms::Writer<topics::Fault>::Create(node, error) : nullptr;
+    next_id_ = static_cast<std::uint64_t>(app::WallNowNs() / 1000000) << 16;
+  }
+  bool ok() const { return fault_w_ != nullptr; }
+
+  std::uint64_t Send(types::MissionCommand c,
+                     const std::vector<types::AgentId>& targets,
+                     const std::string& label,
+                     const std::vector<types::AgentId>& expect,
+                     gs::ConsoleModel* model,
+                     double now_s) {
+    c.command_id = ++next_id_;
+    Pending p;
+    p.label = label;
+    if (targets.empty()) {
+      c.target_id = types::kNoAgent;
+      p.commands.push_back(c);
+    } else {
+      for (auto t : targets) {
+        c.target_id = t;
+        p.commands.push_back(c);
+      }
+    }
+    p.forever = c.kind == types::CommandKind::kStart;
+    Write(p);
+    p.next_s = now_s + (p.forever ? 2.0 : 1.0);
+    model->CommandSent(c.command_id, label, expect, now_s);
+    *log_ << json{{"t_s", now_s - t0_},         {"kind", "command"},
+                  {"command_id", c.command_id}, {"label", label},
+                  {"targets", expect},          {"command", app::ToJson(p.commands.front())}}
+                 .dump()
+          << "\n";
+    spdlog::info("command {} sent: {}", c.command_id, label);
+    pending_[c.command_id] = std::move(p);
+    return c.command_id;
+  }
+
+  std::uint64_t SendFault(types::FaultCommand f,
+                          const std::string& label,
+                          gs::ConsoleModel* model,
+                          double now_s) {
+    f.fault_id = ++next_id_;
+    fault_w_->Write(f);  // reliable; a fault is not repeated (it acts once)
+    model->CommandSent(f.fault_id, label, {f.target_id}, now_s);
+    *log_ << json{{"t_s", now_s - t0_}, {"kind", "command"},        {"command_id", f.fault_id},
+                  {"label", label},     {"targets", {f.target_id}}, {"fault", app::ToJson(f)}}
+                 .dump()
+          << "\n";
+    spdlog::info("fault {} sent: {}", f.fault_id, label);
+    return f.fault_id;
+  }
+
+  // Repeats what is still unanswered (a lost command is made good).
+  void Tick(const gs::ConsoleModel& model, double now_s) {
+    for (auto it = pending_.begin(); it != pending_.end();) {
+      Pending& p = it->second;
+      const auto c = model.commands().find(it->first);
+      const bool open = c != model.commands().end() && c->second.Overall() == gs::Outcome::kPending;
+      if (!p.forever && !open) {
+        it = pending_.erase(it);
+        continue;
+      }
+      if (now_s >= p.next_s) {
+        Write(p);
+        p.next_s = now_s + (p.forever ? 2.0 : 1.0);
+      }
+      ++it;
+    }
+  }
+
+ private:
+  struct Pending {
+    std::vector<types::MissionCommand> commands;
+    std::string label;
+    bool forever = false;
+    double next_s = 0.0;
+  };
+  void Write(const Pending& p) {
+    for (const auto& c : p.commands) command_w_->Write(c);
+  }
+
+  std::ofstream* log_;
+  double t0_;
+  std::unique_ptr<comms::Writer<topics::Command>> command_w_;
+  std::unique_ptr<comms::Writer<topics::Fault>> fault_w_;
+  std::uint64_t next_id_ = 0;
+  std::map<std::uint64_t, Pending> pending_;
+};
+
 int Run(const Options& o) {
-  swarm::mission::Scenario scenario;
-  if (!app::LoadScenarioOrReport(o.scenario, &scenario)) return app::kExitUsage;
-  if (o.time_scale > 0.0) scenario.time_scale = o.time_scale;
-  if (!o.replay.empty()) return Replay(o, scenario);
+  auto scenario = std::make_unique<swarm::mission::Scenario>();
+  if (!app::LoadScenarioOrReport(o.scenario, scenario.get())) return app::kExitUsage;
+  if (o.time_scale > 0.0) scenario->time_scale = o.time_scale;
+  if (!o.replay.empty()) return Replay(o, *scenario);
   std::string error;
-  std::optional<std::vector<swarm::gs::UntilClause>> until;
-  if (!o.until.empty()) {
-    until = swarm::gs::ParseUntil(o.until, &error);
+  std::optional<std::vector<gs::UntilClause>> until;
+  std::string until_text = o.until;
+  if (until_text.empty() && o.headless) until_text = "mission-complete";
+  if (!until_text.empty()) {
+    until = gs::ParseUntil(until_text, &error);
     if (!until) {
       std::cerr << error << "\n";
       return app::kExitUsage;
     }
   }
   comms::NodeConfig config;
-  if (!app::MakeNodeConfig(o.dds, scenario, "ground_station", comms::kGroundStationParticipant,
+  if (!app::MakeNodeConfig(o.dds, *scenario, "ground_station", comms::kGroundStationParticipant,
                            &config, &error) ||
       !app::MakeDirs(o.run_dir, &error)) {
     std::cerr << error << "\n";
@@ -274,6 +438,8 @@ int Run(const Options& o) {
     std::cerr << log_path << ": cannot open the run log for writing\n";
     return app::kExitFailure;
   }
+  const bool console = UseConsole(o);
+  if (console) LogToFile(o.run_dir + "/gs_console.log");
   const double t0 = app::MonotonicNowS();
   auto node = comms::Node::Create(config, &error);
   if (!node) {
@@ -290,34 +456,133 @@ int Run(const Options& o) {
   swarm::coordination::MembershipParams mp;
   mp.suspect_after_s = config.timing.state_lease_s();
   mp.lost_after_s = 2.0 * config.timing.state_lease_s() + config.participant_lease_s;
-  swarm::gs::Roster roster(scenario, mp);
-  swarm::brain::MissionTracker tracker(scenario);
+  auto model = std::make_unique<gs::ConsoleModel>(*scenario, mp, o.command_timeout_s);
   auto ack_w = comms::Writer<topics::DetectionAckTopic>::Create(node.get(), &error);
-  if (!ack_w) {
+  CommandBus bus(node.get(), &log, t0, &error);
+  if (!ack_w || !bus.ok()) {
     std::cerr << error << "\n";
     return app::kExitFailure;
   }
-  const app::MissionClock clock{o.epoch_unix_ns != 0 ? o.epoch_unix_ns : app::WallNowNs(),
-                                scenario.time_scale};
-  std::set<std::uint32_t> delivered_tasks;
-  std::map<comms::WriterKey, swarm::types::AgentId> writer_agent;
+  app::MissionClock clock{o.epoch_unix_ns != 0 ? o.epoch_unix_ns : app::WallNowNs(),
+                          scenario->time_scale};
+  bool start_sent = false;
+  std::map<comms::WriterKey, types::AgentId> writer_agent;
   json member_events = json::array();
 
   log << json{{"t_s", 0.0},
               {"kind", "start"},
-              {"scenario", scenario.name},
-              {"source", scenario.source},
+              {"scenario", scenario->name},
+              {"source", scenario->source},
               {"domain", config.domain_id},
               {"transport", comms::ToString(config.transport)},
               {"unix_ns", app::WallNowNs()}}
              .dump()
       << "\n";
-  double next_roster_s = t0 + o.roster_period_s;
+  std::unique_ptr<gs::ConsoleUi> ui;
+  if (console) ui = std::make_unique<gs::ConsoleUi>();
+  gs::UiStatus status;
+  status.faults_allowed = o.allow_faults || scenario->fault_injection;
+  double next_roster_s = t0 + o.roster_period_s, next_draw_s = t0;
   std::string reason = "signal";
-  std::vector<swarm::coordination::MemberEvent> events;
+  std::string report_path;
+  bool reported_complete = false;
+  std::set<std::uint32_t> delivered_tasks;
+  auto write_report = [&](const json& summary) {
+    const std::string report = o.run_dir + "/report.html";
+    std::string err;
+    if (!gs::WriteReport(*scenario, model->tracker(), log_path, summary, report, &err)) {
+      spdlog::error("report not written: {}", err);
+      return std::string();
+    }
+    return report;
+  };
+  auto summary_json = [&](const std::string& why, double end) {
+    return json{{"scenario", scenario->name},
+                {"source", scenario->source},
+                {"reason", why},
+                {"until", until_text},
+                {"until_met", why == "until"},
+                {"elapsed_s", end - t0},
+                {"expected_agents", model->roster().expected()},
+                {"discovered_agents", model->roster().discovered()},
+                {"lost_agents", model->roster().lost()},
+                {"agents", model->roster().ToJson(end)},
+                {"member_events", member_events},
+                {"readers", listeners.Counters()},
+                {"rejected_samples", model->rejected()},
+                {"mission", gs::MissionJson(*scenario, model->tracker(), clock.Now())},
+                {"run_log", log_path}};
+  };
+  // An operator's action, carried out.
+  auto act = [&](const gs::OperatorAction& a, double now) {
+    using K = gs::OperatorAction::Kind;
+    switch (a.kind) {
+      case K::kQuit:
+        reason = "operator";
+        return false;
+      case K::kCommand: {
+        types::MissionCommand c;
+        c.kind = a.command;
+        c.region = a.region;
+        std::vector<types::AgentId> expect = a.targets;
+        if (a.command == types::CommandKind::kStart) {
+          clock = {app::WallNowNs() + 2'000'000'000LL, scenario->time_scale};
+          c.epoch_unix_ns = clock.epoch_unix_ns;
+          c.time_scale = clock.time_scale;
+          start_sent = true;
+          for (const auto& s : scenario->agents) expect.push_back(s.id);
+        } else if (expect.empty()) {
+          expect = model->LiveAgents();
+        }
+        bus.Send(c, a.targets, a.label, expect, model.get(), now);
+        return true;
+      }
+      case K::kFault:
+        bus.SendFault(a.fault, a.label, model.get(), now);
+        return true;
+      case K::kLoadScenario: {
+        try {
+          auto loaded =
+              std::make_unique<swarm::mission::Scenario>(swarm::mission::LoadScenarioFile(a.path));
+          std::string what = a.path + ": valid: " + loaded->name + ", " +
+                             std::to_string(loaded->agents.size()) + " agents, strategy " +
+                             swarm::mission::ToString(loaded->strategy);
+          bool same_agents = loaded->agents.size() == scenario->agents.size();
+          for (size_t k = 0; same_agents && k < loaded->agents.size(); ++k) {
+            same_agents = loaded->agents[k].id == scenario->agents[k].id &&
+                          loaded->agents[k].role == scenario->agents[k].role;
+          }
+          if (status.started) {
+            ui->Notice(what + "; not adopted: the mission is running");
+          } else if (!same_agents) {
+            ui->Notice(what + "; not adopted: its agents differ from the swarm's");
+          } else {
+            if (o.time_scale > 0.0) loaded->time_scale = o.time_scale;
+            model.reset();
+            scenario = std::move(loaded);
+            model = std::make_unique<gs::ConsoleModel>(*scenario, mp, o.command_timeout_s);
+            status.faults_allowed = o.allow_faults || scenario->fault_injection;
+            clock.time_scale = scenario->time_scale;
+            ui->Notice(what + "; adopted");
+          }
+          spdlog::info("{}", what);
+        } catch (const swarm::mission::ScenarioError& e) {
+          ui->Notice(a.path + ": " + (e.problems().empty() ? "invalid" : e.problems().front()) +
+                     (e.problems().size() > 1
+                          ? " (+" + std::to_string(e.problems().size() - 1) + " more)"
+                          : ""));
+        }
+        return true;
+      }
+      case K::kReplaySpeed:
+      case K::kReplayPause:
+        return true;
+    }
+    return true;
+  };
+
   while (true) {
     const double now = app::MonotonicNowS();
-    events.clear();
     for (Incoming& in : inbox.Drain()) {
       json rec = {
           {"t_s", in.t_s - t0}, {"topic", in.topic}, {"writer", comms::ToString(in.writer)}};
@@ -326,40 +591,45 @@ int Run(const Options& o) {
         const auto it = writer_agent.find(in.writer);
         if (it != writer_agent.end()) {
           rec["agent_id"] = it->second;
-          roster.OnTransportLost(it->second, in.t_s, &events);
+          model->OnTransportLost(it->second, in.t_s);
         }
       } else if (in.rejected) {
         rec["kind"] = "rejected";
         rec["why"] = in.sample;
+        model->OnRejected(in.topic, in.sample.is_string() ? in.sample.get<std::string>() : "?",
+                          in.t_s);
       } else {
         rec["kind"] = "sample";
         rec["sample"] = std::move(in.sample);
         if (in.state) {
           writer_agent[in.writer] = in.state->agent_id;
-          roster.OnState(*in.state, in.t_s, &events);
-          tracker.OnState(*in.state);
+          model->OnState(*in.state, in.t_s);
         }
-        if (in.coverage) tracker.OnCoverage(*in.coverage);
+        if (in.coverage) model->OnCoverage(*in.coverage, in.t_s);
         if (in.rescue) {
-          tracker.OnRescue(*in.rescue);
-          const auto& task = tracker.tasks().at(in.rescue->task_id);
-          if (task.status == swarm::types::RescueStatus::kDelivered &&
+          model->OnRescue(*in.rescue, in.t_s);
+          const auto& task = model->tracker().tasks().at(in.rescue->task_id);
+          if (task.status == types::RescueStatus::kDelivered &&
               delivered_tasks.insert(task.task_id).second) {
             spdlog::info("t={:.1f} s rescue task {} delivered by agent {}", task.mission_time_s,
                          task.task_id, task.rescuer_id);
           }
         }
-        if (in.event && in.event->severity != swarm::types::Severity::kInfo) {
-          spdlog::warn("t={:.1f} s agent {}: {}", in.event->mission_time_s, in.event->source_id,
-                       in.event->text);
+        if (in.event) {
+          model->OnEvent(*in.event, in.t_s);
+          if (in.event->severity != types::Severity::kInfo) {
+            spdlog::warn("t={:.1f} s agent {}: {}", in.event->mission_time_s, in.event->source_id,
+                         in.event->text);
+          }
         }
+        if (in.command_ack) model->OnCommandAck(*in.command_ack, in.t_s);
         if (in.detection) {
-          const bool fresh = tracker.OnDetection(*in.detection);
+          const bool fresh = model->OnDetection(*in.detection, in.t_s);
           // Every copy that counts is acknowledged, so a lost acknowledgement is made good.
-          if (tracker.detections().count(in.detection->detection_id)) {
-            swarm::types::DetectionAck ack;
+          if (model->tracker().detections().count(in.detection->detection_id)) {
+            types::DetectionAck ack;
             ack.detection_id = in.detection->detection_id;
-            ack.acker_id = swarm::types::kNoAgent;
+            ack.acker_id = types::kNoAgent;
             ack.mission_time_s = clock.Now();
             ack_w->Write(ack);
           }
@@ -369,39 +639,61 @@ int Run(const Options& o) {
                 "{:.0f}): {} distinct survivor(s) reported",
                 in.detection->mission_time_s, in.detection->detection_id, in.detection->reporter_id,
                 in.detection->relay_id, in.detection->p_W.x(), in.detection->p_W.y(),
-                tracker.SurvivorsReported());
+                model->tracker().SurvivorsReported());
           }
           rec["fresh"] = fresh;
         }
       }
       log << rec.dump() << "\n";
     }
-    roster.Tick(now, &events);
-    for (const auto& e : events) {
+    for (const auto& e : model->Tick(now)) {
       const json rec = {{"t_s", e.time_s - t0},
                         {"kind", "member"},
                         {"event", swarm::coordination::ToString(e.kind)},
                         {"agent_id", e.id}};
       member_events.push_back(rec);
       log << rec.dump() << "\n";
-      using Kind = swarm::coordination::MemberEvent::Kind;
-      if (e.kind == Kind::kLost || e.kind == Kind::kFailed) tracker.SetGone(e.id, true);
-      if (e.kind == Kind::kRejoined || e.kind == Kind::kRestarted) tracker.SetGone(e.id, false);
       spdlog::info("agent {} {}", e.id, swarm::coordination::ToString(e.kind));
     }
+    bus.Tick(*model, now);
     log.flush();
-    if (!o.quiet && now >= next_roster_s) {
-      std::cout << roster.Render(now, now - t0) << std::flush;
+    status.started = o.epoch_unix_ns != 0 || start_sent || model->mission_time_s() > 0.0;
+    const bool complete = model->tracker().MissionComplete();
+    if (complete && !reported_complete) {
+      reported_complete = true;
+      spdlog::info("mission complete at {:.1f} s", model->mission_time_s());
+      if (console && !o.no_report) {
+        report_path = write_report(summary_json("mission-complete", now));
+        status.banner = "MISSION COMPLETE at " +
+                        std::to_string(std::lround(model->mission_time_s())) +
+                        " s; report: " + report_path + "  (q quits)";
+      }
+    }
+    if (console) {
+      bool keep = true;
+      for (const auto& a : ui->PollKeys(*model, status)) {
+        keep = act(a, now) && keep;
+        next_draw_s = now;
+      }
+      if (!keep) break;
+      if (now >= next_draw_s) {  // at most 5 Hz
+        ui->Draw(*model, now, status);
+        next_draw_s = now + 0.2;
+      }
+    } else if (!o.quiet && now >= next_roster_s) {
+      const auto& tr = model->tracker();
+      std::cout << model->roster().Render(now, now - t0) << std::flush;
       std::printf(
           "mission t=%6.1f s  coverage %5.1f %%  survivors reported %d/%zu, rescued %d  "
-          "agents alive %d/%zu  leader %u term %u\n",
-          std::max(0.0, clock.Now()), 100.0 * tracker.coverage(), tracker.SurvivorsReported(),
-          scenario.survivors.size(), tracker.SurvivorsRescued(), tracker.AgentsAlive(),
-          scenario.agents.size(), tracker.leader(), tracker.term());
+          "agents alive %d/%zu  leader %u term %u  rejected %llu\n",
+          std::max(0.0, clock.Now()), 100.0 * tr.coverage(), tr.SurvivorsReported(),
+          scenario->survivors.size(), tr.SurvivorsRescued(), tr.AgentsAlive(),
+          scenario->agents.size(), tr.leader(), tr.term(),
+          static_cast<unsigned long long>(model->RejectedTotal()));
       std::fflush(stdout);
       next_roster_s += o.roster_period_s;
     }
-    if (until && roster.Holds(*until, now - t0, tracker.MissionComplete())) {
+    if (until && model->roster().Holds(*until, now - t0, complete)) {
       reason = "until";
       break;
     }
@@ -412,33 +704,17 @@ int Run(const Options& o) {
     if (app::StopRequested()) break;
     app::SleepUntil(now + 0.02);
   }
+  ui.reset();  // the terminal back to the shell before the summary
 
   const double end = app::MonotonicNowS();
-  std::cout << roster.Render(end, end - t0, "final roster");
-  const json summary = {{"scenario", scenario.name},
-                        {"source", scenario.source},
-                        {"reason", reason},
-                        {"until", o.until},
-                        {"until_met", reason == "until"},
-                        {"elapsed_s", end - t0},
-                        {"expected_agents", roster.expected()},
-                        {"discovered_agents", roster.discovered()},
-                        {"lost_agents", roster.lost()},
-                        {"agents", roster.ToJson(end)},
-                        {"member_events", member_events},
-                        {"readers", listeners.Counters()},
-                        {"mission", swarm::gs::MissionJson(scenario, tracker, clock.Now())},
-                        {"run_log", log_path}};
+  std::cout << model->roster().Render(end, end - t0, "final roster");
+  const json summary = summary_json(reason, end);
   std::ofstream(o.run_dir + "/summary.json") << summary.dump(2) << "\n";
   log << json{{"t_s", end - t0}, {"kind", "stop"}, {"reason", reason}}.dump() << "\n";
   log.flush();
   if (!o.no_report) {
-    const std::string report = o.run_dir + "/report.html";
-    if (swarm::gs::WriteReport(scenario, tracker, log_path, summary, report, &error)) {
-      std::cout << "report: " << report << std::endl;
-    } else {
-      std::cerr << "report not written: " << error << "\n";
-    }
+    report_path = write_report(summary);
+    if (!report_path.empty()) std::cout << "report: " << report_path << std::endl;
   }
   // The terminal gets the headline figures; summary.json has everything.
   json brief = summary;
@@ -459,32 +735,53 @@ int Run(const Options& o) {
 
 int main(int argc, char** argv) {
   app::InstallStopSignals();
-  CLI::App cli{"swarmsar ground station (headless): live roster, run log, summary"};
+  CLI::App cli{
+      "swarmsar ground station: the operator console on a terminal, headless otherwise; run "
+      "log, survivor acknowledgements, summary and report"};
   Options o;
   cli.add_option("--scenario", o.scenario, "scenario file (YAML)")->required();
+  cli.add_flag("--headless", o.headless,
+               "no console, for scripts: print the roster, exit when the mission is complete "
+               "(unless --until says otherwise) with a JSON summary");
+  cli.add_flag("--console", o.console, "the console even when stdin/stdout is not a terminal");
   cli.add_option("--until", o.until,
-                 "exit when all clauses hold: all-discovered, discovered>=N, lost>=N, "
-                 "elapsed>=SECONDS (comma-separated)");
+                 "exit when all clauses hold: mission-complete, all-discovered, discovered>=N, "
+                 "lost>=N, elapsed>=SECONDS (comma-separated)");
   cli.add_option("--timeout", o.timeout_s, "give up after SECONDS (exit code 3)")
       ->check(CLI::NonNegativeNumber);
   cli.add_option("--run-dir", o.run_dir, "where gs_log.jsonl, summary.json and report.html go");
   cli.add_option("--epoch-unix-ns", o.epoch_unix_ns,
-                 "wall-clock instant of mission time 0 (default: now)");
+                 "wall-clock instant of mission time 0, when the agents were given it (default: "
+                 "the console's start command sets it)");
   cli.add_flag("--no-report", o.no_report, "do not write report.html");
+  cli.add_flag("--allow-faults", o.allow_faults,
+               "offer fault injection in the console (agents still need --accept-faults or the "
+               "scenario's fault_injection)");
+  cli.add_option("--command-timeout", o.command_timeout_s,
+                 "seconds a command waits for its targets' answers before it is timed out")
+      ->check(CLI::Range(0.5, 600.0));
   cli.add_option("--replay", o.replay,
-                 "replay a recorded gs_log.jsonl: rebuild summary.json and report.html in "
-                 "--run-dir (default: a replay/ directory beside the log)");
+                 "replay a recorded gs_log.jsonl: in the console at --replay-speed, headless at "
+                 "once; summary.json and report.html are rebuilt in --run-dir (default: a "
+                 "replay/ directory beside the log)");
+  cli.add_option("--replay-speed", o.replay_speed,
+                 "console replay: recorded seconds per second (+/- change it while playing)")
+      ->check(CLI::Range(0.125, 1024.0));
   cli.add_option("--time-scale", o.time_scale,
                  "mission seconds per wall second (default: the scenario's)")
       ->check(CLI::Range(0.01, 1000.0));
-  cli.add_option("--roster-period", o.roster_period_s, "seconds between roster prints")
+  cli.add_option("--roster-period", o.roster_period_s, "headless: seconds between roster prints")
       ->check(CLI::Range(0.05, 3600.0));
-  cli.add_flag("--quiet", o.quiet, "print only the final roster and summary");
+  cli.add_flag("--quiet", o.quiet, "headless: print only the final roster and summary");
   app::AddDdsOptions(&cli, &o.dds);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : app::kExitUsage;
+  }
+  if (o.headless && o.console) {
+    std::cerr << "--headless and --console exclude each other\n";
+    return app::kExitUsage;
   }
   spdlog::set_pattern("%H:%M:%S.%e [gs] %^%l%$ %v");
   return Run(o);

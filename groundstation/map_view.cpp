@@ -83,9 +83,8 @@ MapImage RenderMap(const ConsoleModel& model, int width, int height, double now_
     for (int c = 0; c < img.width; ++c) {
       const Eigen::Vector2d p = centre(c, r);
       MapCell& cell = img.cells[static_cast<size_t>(r * img.width + c)];
-      const int shade =
-          std::clamp(static_cast<int>(terrain.Height(p) / top * (kShades - 1) + 0.5), 0,
-                     kShades - 1);
+      const int shade = std::clamp(static_cast<int>(terrain.Height(p) / top * (kShades - 1) + 0.5),
+                                   0, kShades - 1);
       cell.glyph = kShade[shade];
       if (!planning::Contains(sc.area_W, p)) {
         cell.style = MapStyle::kOutside;
@@ -108,12 +107,20 @@ MapImage RenderMap(const ConsoleModel& model, int width, int height, double now_
   }
   for (const auto& v : sc.area_W) put(v, '+', MapStyle::kBoundary);
   // Tracks.
+  // Tracks: the segments between the points, walked at half a cell.
+  auto trace = [&](const Eigen::Vector2d& p) {
+    int c = 0, r = 0;
+    if (!img.CellOf(p, &c, &r)) return;
+    MapCell& cell = img.cells[static_cast<size_t>(r * img.width + c)];
+    if (cell.style != MapStyle::kBoundary) cell = {'.', MapStyle::kTrack};
+  };
   for (const auto& [id, track] : model.tracks()) {
-    for (const auto& p : track) {
-      int c = 0, r = 0;
-      if (!img.CellOf(p, &c, &r)) continue;
-      MapCell& cell = img.cells[static_cast<size_t>(r * img.width + c)];
-      if (cell.style != MapStyle::kBoundary) cell = {'.', MapStyle::kTrack};
+    for (size_t k = 0; k < track.size(); ++k) {
+      trace(track[k]);
+      if (k == 0) continue;
+      const Eigen::Vector2d a = track[k - 1], b = track[k];
+      const int n = std::min(2000, static_cast<int>((b - a).norm() / (0.5 * img.m_per_col)));
+      for (int i = 1; i < n; ++i) trace(a + (b - a) * (static_cast<double>(i) / n));
     }
   }
   put(sc.base_W, 'B', MapStyle::kBase);
@@ -144,7 +151,7 @@ MapImage RenderMap(const ConsoleModel& model, int width, int height, double now_
     const bool down = row.status == coordination::MemberStatus::kLost ||
                       row.status == coordination::MemberStatus::kFailed ||
                       row.state.mode == types::Mode::kFailed;
-    const MapStyle style = down ? MapStyle::kAgentDown
+    const MapStyle style = down         ? MapStyle::kAgentDown
                            : row.leader ? MapStyle::kLeader
                                         : MapStyle::kAgent;
     const Eigen::Vector2d p = row.state.p_W.head<2>();

@@ -38,11 +38,13 @@ struct MapCell {
 struct MapImage {
   int width = 0;
   int height = 0;
-  std::vector<MapCell> cells;  ///< row-major, row 0 at the top (north)
+  std::vector<MapCell> cells;                      ///< row-major, row 0 at the top (north)
   Eigen::Vector2d lo_W = Eigen::Vector2d::Zero();  ///< the world window shown
   Eigen::Vector2d hi_W = Eigen::Vector2d::Zero();
   double m_per_col = 1.0;  ///< a cell is twice as tall as wide: m_per_row = 2 m_per_col
-  const MapCell& at(int col, int row) const { return cells[static_cast<size_t>(row * width + col)]; }
+  const MapCell& at(int col, int row) const {
+    return cells[static_cast<size_t>(row * width + col)];
+  }
   /// The terminal cell of a world point; false when outside the image.
   bool CellOf(const Eigen::Vector2d& p_W, int* col, int* row) const;
   /// One row as text (glyphs only).

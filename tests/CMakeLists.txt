@@ -72,6 +72,7 @@ gtest_discover_tests(swarm_comms_tests DISCOVERY_TIMEOUT 30
 add_executable(swarm_integration_tests
   integration/process_util.cpp
   integration/cli_test.cpp
+  integration/console_test.cpp
   integration/mission_test.cpp
   integration/swarm_test.cpp)
 target_link_libraries(swarm_integration_tests PRIVATE swarm::mission nlohmann_json::nlohmann_json

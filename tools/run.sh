@@ -17,6 +17,7 @@ PACKAGES=(
   libeigen3-dev libceres-dev libpagmo-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libncurses-dev tmux
 )
 
 log() { printf '\033[1m[swarmsar]\033[0m %s\n' "$*"; }

@@ -110,7 +110,8 @@ TEST(ConsoleModel, RaisesTheAlertsAnOperatorNeeds) {
   EXPECT_TRUE(m.OnDetection(d, 0.9));
   EXPECT_FALSE(m.OnDetection(d, 1.0));
   EXPECT_EQ(Count(m, "confirmation"), 1);
-  EXPECT_EQ(m.SurvivorsFound(), 1) << "the sighting and the report are one survivor";
+  EXPECT_EQ(m.tracker().SurvivorsReported(), 1);
+  EXPECT_EQ(m.tracker().TrueSurvivorsFound(), 1) << "survivor 1 of the scenario is there";
   // Re-allocation passes through; what the console raises itself is not repeated.
   types::Event realloc;
   realloc.source_id = 1;

@@ -1,7 +1,9 @@
 // swarm_launch: starts a scenario's agents and the ground station on this host, shows
 // progress, stops everything cleanly and reports how each process ended.
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -28,6 +30,7 @@ struct Options {
   double start_delay_s = 2.0;
   double time_scale = 0.0;
   bool accept_faults = false;
+  bool console = false;
   std::string bin_dir;
   bool print_commands = false;
   app::DdsOptions dds;
@@ -86,8 +89,12 @@ int Run(const Options& o) {
     const auto& a = scenario.agents[i];
     swarm::launch::ChildSpec s;
     s.name = "agent " + std::to_string(a.id);
-    s.argv = {bin + "/swarm_agent", "--id", std::to_string(a.id), "--scenario", o.scenario,
-              "--epoch-unix-ns",    epoch};
+    s.argv = {bin + "/swarm_agent", "--id", std::to_string(a.id), "--scenario", o.scenario};
+    if (o.console) {
+      s.argv.push_back("--wait-start");  // the operator starts the mission from the console
+    } else {
+      s.argv.insert(s.argv.end(), {"--epoch-unix-ns", epoch});
+    }
     s.argv.insert(s.argv.end(), dds.begin(), dds.end());
     if (o.accept_faults) s.argv.push_back("--accept-faults");
     s.log_path = run_dir + "/agent_" + std::to_string(a.id) + ".log";
@@ -106,6 +113,10 @@ int Run(const Options& o) {
              std::to_string(timeout_s),
              "--epoch-unix-ns",
              epoch};
+  if (o.console) {
+    gs.argv = {bin + "/swarm_gs", "--scenario", o.scenario, "--run-dir", run_dir, "--console"};
+    if (o.accept_faults) gs.argv.push_back("--allow-faults");
+  }
   gs.argv.insert(gs.argv.end(), dds.begin(), dds.end());
 
   if (o.print_commands) {
@@ -137,6 +148,33 @@ int Run(const Options& o) {
     }
     std::cout << "launcher: started " << s.name << " (pid " << sup.children().back().pid << ", log "
               << s.log_path << ")" << std::endl;
+  }
+  if (o.console) {
+    // The console needs the terminal: it runs in the launcher's (foreground) process group,
+    // not the agents' group, and the launcher waits for it.
+    std::cout << "launcher: agents wait for the start command: press s in the console" << std::endl;
+    const pid_t pid = fork();
+    if (pid == 0) {
+      std::vector<char*> args;
+      for (auto& a : gs.argv) args.push_back(a.data());
+      args.push_back(nullptr);
+      execv(args[0], args.data());
+      std::perror(("launcher: cannot start " + gs.argv[0]).c_str());
+      _exit(127);
+    }
+    int st = 0;
+    while (pid > 0 && waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+    }
+    std::cout << "launcher: console ended; stopping the agents" << std::endl;
+    sup.StopAll(5.0);
+    for (const auto& c : sup.children()) {
+      std::cout << "  " << c.name << " (pid " << c.pid << "): " << c.Describe() << "\n";
+    }
+    if (fs::exists(run_dir + "/report.html")) {
+      std::cout << "launcher: mission report: " << run_dir << "/report.html" << std::endl;
+    }
+    CleanStaleSharedMemory();
+    return pid > 0 && WIFEXITED(st) ? WEXITSTATUS(st) : app::kExitFailure;
   }
   if (!sup.Spawn(gs, &error)) {
     std::cerr << "launcher: " << error << "\n";
@@ -212,6 +250,9 @@ int main(int argc, char** argv) {
   cli.add_option("--time-scale", o.time_scale,
                  "mission seconds per wall second for every process (default: the scenario's)")
       ->check(CLI::Range(0.01, 1000.0));
+  cli.add_flag("--console", o.console,
+               "run the operator console in this terminal; the agents wait on the ground for "
+               "its start command (s)");
   cli.add_option("--bin-dir", o.bin_dir, "where swarm_agent and swarm_gs are (default: here)");
   cli.add_flag("--print-commands", o.print_commands,
                "print the command of every process instead of running them (for other hosts)");

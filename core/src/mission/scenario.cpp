@@ -474,10 +474,26 @@ void ReadAgents(Checker& c, const YAML::Node& root, Scenario* s) {
 Scenario Parse(const YAML::Node& root, Checker& c) {
   Scenario s;
   if (!c.Keys(root, "",
-              {"name", "description", "seed", "time_scale", "area", "base_enu_m", "strategy",
-               "search_height_m", "rescue_height_m", "rescue_dispatch", "coverage_cell_m",
-               "max_duration_s", "comms", "wind", "terrain", "obstacles", "survivors",
-               "meeting_points_enu_m", "agents"})) {
+              {"name",
+               "description",
+               "seed",
+               "time_scale",
+               "area",
+               "base_enu_m",
+               "strategy",
+               "search_height_m",
+               "rescue_height_m",
+               "rescue_dispatch",
+               "coverage_cell_m",
+               "max_duration_s",
+               "fault_injection",
+               "comms",
+               "wind",
+               "terrain",
+               "obstacles",
+               "survivors",
+               "meeting_points_enu_m",
+               "agents"})) {
     return s;
   }
   c.Text(root, "name", "", &s.name, true);
@@ -502,6 +518,7 @@ Scenario Parse(const YAML::Node& root, Checker& c) {
   }
   c.Number(root, "coverage_cell_m", "", 0.5, 1000.0, &s.coverage_cell_m);
   c.Number(root, "max_duration_s", "", 1.0, 1e6, &s.max_duration_s);
+  c.Bool(root, "fault_injection", "", &s.fault_injection);
   if (root["comms"].IsDefined() &&
       c.Keys(root["comms"], "comms", {"state_rate_hz", "leader_relays", "range_m"})) {
     c.Number(root["comms"], "state_rate_hz", "comms", 0.5, 200.0, &s.comms.state_rate_hz);

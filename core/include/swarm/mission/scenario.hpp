@@ -78,6 +78,9 @@ struct Scenario {
   double rescue_height_m = 120.0;
   /// Rescuers go once the search is complete (thesis 6.5.2), or as survivors are reported.
   bool rescue_as_found = false;
+  /// The mission allows fault injection: agents honour swarm/fault (as with --accept-faults)
+  /// and the console offers it. Off by default: a real mission takes no faults.
+  bool fault_injection = false;
   double coverage_cell_m = 10.0;
   double max_duration_s = 3600.0;
   CommsSpec comms;
