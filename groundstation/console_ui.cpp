@@ -444,8 +444,8 @@ std::vector<OperatorAction> ConsoleUi::PollKeys(const ConsoleModel& model, const
 
 void ConsoleUi::DrawRoster(const ConsoleModel& model, double now_s, int top, int rows, int cols) {
   Put(top, 0,
-      "   id role   mode           x_m     y_m   alt_m  m/s  batt   volt   link  task      "
-      "         progress",
+      "   id role   mode             x_m     y_m   alt_m  m/s  batt   volt   link  task    "
+      "           progress",
       cols, A_BOLD | A_UNDERLINE);
   const auto all = model.Rows(now_s);
   // Keep the cursor's row in view.
@@ -459,11 +459,11 @@ void ConsoleUi::DrawRoster(const ConsoleModel& model, double now_s, int top, int
     const std::string mark = std::string(first + k == cursor_ ? ">" : " ") + (sel ? "*" : " ");
     std::string text;
     if (!r.heard) {
-      text = Fmt("%s %2u %-6s %-12s %s", mark.c_str(), r.id, types::ToString(r.role), "-",
+      text = Fmt("%s %2u %-6s %-14s %s", mark.c_str(), r.id, types::ToString(r.role), "-",
                  "never heard");
     } else {
       const auto& s = r.state;
-      text = Fmt("%s %2u %-6s %-12s %7.1f %7.1f %7.1f %4.1f %4.0f%% %5.2fV %5.1fs%s %-16s %s",
+      text = Fmt("%s %2u %-6s %-14s %7.1f %7.1f %7.1f %4.1f %4.0f%% %5.2fV %5.1fs%s %-16s %s",
                  mark.c_str(), r.id, types::ToString(r.role), types::ToString(s.mode), s.p_W.x(),
                  s.p_W.y(), s.p_W.z(), r.speed_m_s, 100.0 * s.battery_soc, s.battery_voltage_v,
                  r.link_age_s, r.leader ? "L" : " ", r.task.substr(0, 16).c_str(),
