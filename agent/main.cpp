@@ -321,27 +321,22 @@ int Run(const Options& o) {
         ev.mission_time_s = t;
         const std::string what =
             std::string(types::ToString(f->kind)) + " fault " + std::to_string(f->fault_id);
+        std::string refusal;
         if (!o.accept_faults && !scenario.fault_injection) {
-          ev.severity = types::Severity::kWarning;
-          ev.code = "fault_refused";
-          ev.text =
-              what +
-              " refused: this mission takes no faults (no --accept-faults, no fault_injection)";
+          refusal = "this mission takes no faults (no --accept-faults, no fault_injection)";
         } else if (!runner->AddFault(*f)) {
-          ev.severity = types::Severity::kWarning;
-          ev.code = "fault_refused";
-          ev.text = what + " refused: no motor " + std::to_string(f->index);
-        } else {
-          ev.severity = types::Severity::kWarning;
-          ev.code = "fault_accepted";
-          ev.text = what + " accepted (magnitude " + std::to_string(f->magnitude) + ", from " +
-                    std::to_string(f->start_mission_s) + " s)";
+          refusal = "no motor " + std::to_string(f->index);
         }
+        ev.severity = types::Severity::kWarning;
+        ev.code = refusal.empty() ? "fault_accepted" : "fault_refused";
+        ev.text = refusal.empty() ? what + " accepted (magnitude " + std::to_string(f->magnitude) +
+                                        ", from " + std::to_string(f->start_mission_s) + " s)"
+                                  : what + " refused: " + refusal;
         out.event.push_back(ev);
         // Acknowledged like a command, under its fault id, for the console that sent it.
         if (!muted) {
-          ack_w->Write(types::CommandAck{spec->id, f->fault_id, ev.code == "fault_accepted",
-                                         ev.text.substr(0, 128), t});
+          ack_w->Write(
+              types::CommandAck{spec->id, f->fault_id, refusal.empty(), refusal.substr(0, 128), t});
         }
       }
     }

@@ -90,8 +90,9 @@ TEST(ConsoleTest, RosterRendersAndStartAndHoldRoundTripToEveryAgent) {
     agents.push_back(Spawn(argv, dir + "/agent_" + std::to_string(id) + ".log"));
   }
   Tmux tmux(tmux_path, "console");
-  std::vector<std::string> gs = {Bin("swarm_gs"), "--scenario", Source(kScenario),   "--run-dir",
-                                 dir + "/run",    "--console",  "--command-timeout", "20"};
+  std::vector<std::string> gs = {Bin("swarm_gs"),     "--scenario", Source(kScenario),
+                                 "--run-dir",         dir + "/run", "--console",
+                                 "--command-timeout", "20",         "--allow-faults"};
   for (const auto& d : Dds()) gs.push_back(d);
   ASSERT_TRUE(tmux.Start(gs));
   bool ok = false;
@@ -134,6 +135,19 @@ TEST(ConsoleTest, RosterRendersAndStartAndHoldRoundTripToEveryAgent) {
   tmux.Keys("y");
   screen = tmux.WaitFor(R"(resume all +done +3/3)", 30.0, &ok);
   EXPECT_TRUE(ok) << screen;
+  // A fault to agent 1 (the cursor's), which was not started to take faults: it refuses, and
+  // the console shows the refusal with its reason.
+  tmux.Keys("f");
+  screen = tmux.WaitFor(R"(fault for agent 1)", 10.0, &ok);
+  ASSERT_TRUE(ok) << screen;
+  tmux.Keys("crash 0 1 0 0");
+  tmux.Keys("Enter");
+  screen = tmux.WaitFor(R"(Inject crash)", 10.0, &ok);
+  ASSERT_TRUE(ok) << screen;
+  tmux.Keys("y");
+  screen = tmux.WaitFor(R"(crash fault 1 +failed +0/1)", 30.0, &ok);
+  EXPECT_TRUE(ok) << screen;
+  EXPECT_NE(screen.find("(1: this mission takes no"), std::string::npos) << screen;
   tmux.Keys("q");
   tmux.WaitFor(R"(Quit the console)", 10.0, &ok);
   ASSERT_TRUE(ok);
@@ -153,9 +167,13 @@ TEST(ConsoleTest, RosterRendersAndStartAndHoldRoundTripToEveryAgent) {
       accepted[r["sample"]["command_id"]].insert(r["sample"]["agent_id"].get<int>());
     }
   }
-  ASSERT_EQ(sent.size(), 3u) << "start, hold, resume; the cancelled abort was not sent";
+  ASSERT_EQ(sent.size(), 4u) << "start, hold, resume, fault; the cancelled abort was not sent";
   for (const auto& [id, label] : sent) {
-    EXPECT_EQ(accepted[id], (std::set<int>{1, 2, 3})) << label;
+    if (label.find("fault") != std::string::npos) {
+      EXPECT_TRUE(accepted[id].empty()) << label << " was refused";
+    } else {
+      EXPECT_EQ(accepted[id], (std::set<int>{1, 2, 3})) << label;
+    }
   }
   // The replay of the log gives the live figures.
   const json live = json::parse(ReadFile(dir + "/run/summary.json"));
