@@ -1,6 +1,9 @@
-// swarm_faults: fault injection for test campaigns. `inject` publishes one fault on swarm/fault;
-// only agents started with --accept-faults honour it (the others refuse it and say so on
-// swarm/event). Process faults (SIGKILL, SIGSTOP) are the harness's, by signal.
+// swarm_faults: the fault-injection harness.
+// - `sim` runs a campaign file over many seeds in deterministic simulation, checks the swarm's
+//   invariants and measures its recovery; every failing seed comes with the command that
+//   replays it exactly.
+// - `inject` publishes one fault on swarm/fault; only agents started with --accept-faults (or
+//   flying a scenario with fault_injection: true) honour it, the others refuse it.
 //   swarm_faults inject --scenario FILE --target ID --kind motor --index 2 --magnitude 0 --at 60
 #include <iostream>
 #include <map>
@@ -8,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "sim.hpp"
 #include "swarm/app/process.hpp"
 #include "swarm/comms/pubsub.hpp"
 
@@ -53,10 +57,29 @@ int main(int argc, char** argv) {
   inject->add_option("--linger", linger_s, "wall seconds to stay up so the fault is delivered")
       ->check(CLI::Range(0.1, 60.0));
   app::AddDdsOptions(inject, &dds);
+
+  CLI::App* sim =
+      cli.add_subcommand("sim", "run a campaign in deterministic simulation, over seeds");
+  swarm::faults::SimOptions so;
+  std::uint64_t one_seed = 0;
+  sim->add_option("--campaign", so.campaign, "campaign file (YAML)")->required();
+  sim->add_option("--scenario", so.scenario, "scenario file (default: the campaign's)");
+  sim->add_option("--seeds", so.seeds, "how many seeds (default: the campaign's)")
+      ->check(CLI::Range(1, 10000000));
+  sim->add_option("--first-seed", so.first_seed, "the first seed (default 1)");
+  auto* seed_opt = sim->add_option("--seed", one_seed, "run this one seed (a replay)");
+  sim->add_option("--jobs", so.jobs, "parallel runs (default 2)")->check(CLI::Range(1, 256));
+  sim->add_option("--out", so.out, "where verdict.json goes (default runs/faults/<name>-<time>)");
+  sim->add_flag("--verbose", so.verbose, "print every run: its faults and violations");
+  sim->add_flag("--quiet", so.quiet, "no progress lines");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : app::kExitUsage;
+  }
+  if (sim->parsed()) {
+    if (seed_opt->count() > 0) so.seed = one_seed;
+    return swarm::faults::RunSim(so);
   }
   swarm::mission::Scenario scenario;
   if (!app::LoadScenarioOrReport(scenario_path, &scenario)) return app::kExitUsage;

@@ -1175,14 +1175,8 @@ bool Brain::Available(AgentId id) const {
          Searching(it->second.mode) && it->second.battery_soc >= params_.low_battery_soc;
 }
 
-void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
-  if (ProtocolTime(t) < params_.startup_grace_s) {
-    for (const auto& spec : scenario_.agents) {
-      if (spec.id != self_ && !membership_.members().count(spec.id)) return;
-    }
-  }
+std::vector<coordination::SearcherStatus> Brain::AvailableSearchers(const VehicleView& v) const {
   std::vector<coordination::SearcherStatus> searchers;
-  std::vector<AgentId> available;
   for (const auto& spec : scenario_.agents) {
     if (spec.role != types::Role::kSearch || !Available(spec.id)) continue;
     coordination::SearcherStatus s;
@@ -1195,8 +1189,46 @@ void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
       s.health = peers_.at(spec.id).health;
     }
     searchers.push_back(s);
-    available.push_back(spec.id);
   }
+  return searchers;
+}
+
+// Without a leader nobody re-allocates. Each able searcher then computes the re-allocation the
+// leader would (algorithm 6.1, from its own view) and sweeps its own share, publishing nothing:
+// when a leader is back, its allocation replaces this plan.
+void Brain::TakeOverOrphans(const VehicleView& v, double t, Outbox* out) {
+  const auto searchers = AvailableSearchers(v);
+  std::vector<AgentId> available;
+  for (const auto& s : searchers) available.push_back(s.id);
+  if (searchers.empty() || coordination::OrphanCells(owner_, grid_, available).empty()) return;
+  const types::Allocation local =
+      coordination::Reallocate(allocation_, grid_, searchers, scenario_.comms.range_m, self_,
+                               election_.term(), allocation_.version + 1, t);
+  for (const auto& a : local.assignments) {
+    if (a.agent_id != self_) continue;
+    planned_.clear();
+    if (!PlanRegions(a.regions, follower_.reference(), false)) return;
+    if (const auto* mine = MyAssignment()) planned_ = mine->regions;
+    purpose_ = Purpose::kSearch;
+    stage_ = Stage::kPath;
+    rescans_ = 0;
+    Emit(out, t, types::Severity::kWarning, "leaderless_takeover",
+         "agent " + std::to_string(self_) + ": no leader for " +
+             std::to_string(std::lround(ProtocolTime(t) - *leaderless_since_p_)) +
+             " s; sweeping its share of the orphaned area");
+    return;
+  }
+}
+
+void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
+  if (ProtocolTime(t) < params_.startup_grace_s) {
+    for (const auto& spec : scenario_.agents) {
+      if (spec.id != self_ && !membership_.members().count(spec.id)) return;
+    }
+  }
+  const std::vector<coordination::SearcherStatus> searchers = AvailableSearchers(v);
+  std::vector<AgentId> available;
+  for (const auto& s : searchers) available.push_back(s.id);
   if (searchers.empty()) return;
   // Orphans must persist a moment: coverage from an agent that just finished may be in flight.
   if (coordination::OrphanCells(owner_, grid_, available).empty()) {
@@ -1377,6 +1409,16 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
   }
   if (election_.leader() == self_ && election_.role() == coordination::ElectionRole::kLeader) {
     LeaderDuties(v, t, out);
+  }
+  if (election_.leader() == types::kNoAgent) {
+    if (!leaderless_since_p_) leaderless_since_p_ = p;
+  } else {
+    leaderless_since_p_.reset();
+  }
+  if (leaderless_since_p_ && p - *leaderless_since_p_ >= params_.leaderless_takeover_s &&
+      spec_.role == types::Role::kSearch && stage_ == Stage::kLoiter && !held_ && !aborted_ &&
+      !operator_stop_ && !search_complete_ && Available(self_)) {
+    TakeOverOrphans(v, t, out);
   }
   if (search_complete_ && spec_.role == types::Role::kSearch && !going_home_ &&
       (stage_ == Stage::kLoiter || (stage_ == Stage::kPath && purpose_ == Purpose::kSearch))) {

@@ -24,7 +24,7 @@ MissionSim::MissionSim(const mission::Scenario& scenario,
       params_(params),
       time_scale_(scenario.time_scale > 0.0 ? scenario.time_scale : 1.0),
       network_(params.network, seed),
-      tracker_(scenario_) {
+      tracker_(std::make_unique<MissionTracker>(scenario_)) {
   everyone_.push_back(types::kNoAgent);
   for (const auto& a : scenario_.agents) {
     // Incarnation 1 and a seed per agent: the run is a function of the scenario and the seed.
@@ -61,6 +61,23 @@ std::vector<types::CommandAck> MissionSim::Command(const types::MissionCommand& 
   return acks;
 }
 
+void MissionSim::RestartGroundStation() {
+  if (GroundStationUp()) return;
+  network_.Revive(types::kNoAgent);
+  tracker_ = std::make_unique<MissionTracker>(scenario_);
+  // What the live writers hold, as a late joiner gets it: each agent's detections (as its
+  // leader relayed them, where only relayed copies count) and its rescue tasks.
+  for (const auto& [id, a] : agents_) {
+    if (network_.Crashed(id)) continue;
+    const Brain& b = a->brain();
+    for (auto [did, d] : b.detections()) {
+      if (scenario_.comms.leader_relays && b.election().leader() == id) d.relay_id = id;
+      Deliver(types::kNoAgent, d);
+    }
+    for (const auto& [tid, task] : b.rescue_tasks()) Deliver(types::kNoAgent, task);
+  }
+}
+
 void MissionSim::Send(types::AgentId from, const SimMessage& m) {
   network_.Send(from, m, everyone_, now_p_);
 }
@@ -94,11 +111,11 @@ void MissionSim::Deliver(types::AgentId to, const SimMessage& m) {
   const double t = mission_time();
   if (to == types::kNoAgent) {  // the ground station
     std::visit(
-        Overload{[&](const types::AgentState& s) { tracker_.OnState(s); },
-                 [&](const types::CoverageState& c) { tracker_.OnCoverage(c); },
+        Overload{[&](const types::AgentState& s) { tracker_->OnState(s); },
+                 [&](const types::CoverageState& c) { tracker_->OnCoverage(c); },
                  [&](const types::Detection& d) {
-                   tracker_.OnDetection(d);
-                   if (tracker_.detections().count(d.detection_id)) {
+                   tracker_->OnDetection(d);
+                   if (tracker_->detections().count(d.detection_id)) {
                      types::DetectionAck ack;
                      ack.detection_id = d.detection_id;
                      ack.mission_time_s = t;
@@ -106,11 +123,11 @@ void MissionSim::Deliver(types::AgentId to, const SimMessage& m) {
                      Send(types::kNoAgent, ack);
                    }
                  },
-                 [&](const types::RescueTask& r) { tracker_.OnRescue(r); }, [&](const auto&) {}},
+                 [&](const types::RescueTask& r) { tracker_->OnRescue(r); }, [&](const auto&) {}},
         m);
     return;
   }
-  if (agents_.at(to)->CommsMuted(t)) return;  // its radio is off
+  if (agents_.at(to)->CommsMuted(t) || frozen_.count(to)) return;  // radio off, or stopped
   Brain& b = agents_.at(to)->brain();
   Outbox out;
   std::visit(Overload{[&](const types::AgentState& s) { b.OnState(s, t, &out); },
@@ -130,7 +147,7 @@ void MissionSim::Step() {
   const double t = mission_time();
   std::vector<const AgentRunner*> airborne;
   for (auto& [id, a] : agents_) {
-    if (network_.Crashed(id)) continue;
+    if (network_.Crashed(id) || frozen_.count(id)) continue;
     Outbox out;
     a->AdvanceTo(t, &out);
     const bool muted = a->CommsMuted(t);
@@ -152,13 +169,13 @@ void MissionSim::Step() {
       min_separation_m_ = std::min(min_separation_m_, d);
     }
   }
-  for (const auto& [id, a] : agents_) tracker_.SetGone(id, network_.Crashed(id));
+  for (const auto& [id, a] : agents_) tracker_->SetGone(id, network_.Crashed(id));
 }
 
 bool MissionSim::Run(double max_mission_s) {
   while (mission_time() < max_mission_s) {
     Step();
-    if (tracker_.MissionComplete()) return true;
+    if (tracker_->MissionComplete()) return true;
   }
   return false;
 }

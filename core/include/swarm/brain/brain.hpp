@@ -70,6 +70,11 @@ struct BrainParams {
   double leader_settle_s = 0.3;  ///< a new leader listens this long before re-allocating
   /// Until then an agent never heard is not taken for dead (it may still be starting).
   double startup_grace_s = 1.0;
+  /// No leader for this long (no quorum can be formed: e.g. the last searchers of a swarm
+  /// whose others died silently): an able searcher with its own cells done sweeps its share of
+  /// the orphaned cells without one. Redundant at worst (a minority partition may do the
+  /// same), never unsafe: coverage merges, reports are counted once by id, layers separate.
+  double leaderless_takeover_s = 5.0;
   coordination::MembershipParams membership;
   coordination::ElectionParams election;
 };
@@ -248,6 +253,8 @@ class Brain {
   bool AliveMember(types::AgentId id) const;
   void LeaderDuties(const VehicleView& v, double t, Outbox* out);
   void MaybeReallocate(const VehicleView& v, double t, Outbox* out);
+  std::vector<coordination::SearcherStatus> AvailableSearchers(const VehicleView& v) const;
+  void TakeOverOrphans(const VehicleView& v, double t, Outbox* out);
   void MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out);
   double RescueLevel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   void ConfirmCandidates(double t, Outbox* out);
@@ -321,6 +328,7 @@ class Brain {
   types::AgentId last_leader_ = types::kNoAgent;
   double leader_since_p_ = 0.0;
   std::optional<double> orphans_since_p_;
+  std::optional<double> leaderless_since_p_;
   double next_coverage_p_ = 0.0;
   double next_republish_p_ = 0.0;
   std::uint32_t coverage_seq_ = 0;

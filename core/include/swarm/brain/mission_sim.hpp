@@ -49,12 +49,24 @@ class MissionSim {
   /// An operator command from the ground station, applied now to its live target (every live
   /// agent for target 0). @returns each target's acknowledgement.
   std::vector<types::CommandAck> Command(const types::MissionCommand& c);
+  /// Freezes an agent (SIGSTOP): it neither runs nor hears (what is sent to it is lost) until
+  /// Thaw (SIGCONT), when it catches up with mission time at once.
+  void Freeze(types::AgentId id) { frozen_.insert(id); }
+  void Thaw(types::AgentId id) { frozen_.erase(id); }
+  bool Frozen(types::AgentId id) const { return frozen_.count(id) > 0; }
+  /// The ground station dies (it hears nothing) and, later, a new one starts with an empty
+  /// account: it then receives what the agents' writers still hold (their detections and
+  /// rescue tasks, as DDS' transient-local history gives a late joiner) and what is re-sent.
+  void CrashGroundStation() { network_.Crash(types::kNoAgent); }
+  void RestartGroundStation();
+  bool GroundStationUp() const { return !network_.Crashed(types::kNoAgent); }
+  coordination::SimNetwork<SimMessage>& network() { return network_; }
   void Partition(const std::map<types::AgentId, int>& group) { network_.Partition(group); }
   void Heal() { network_.Heal(); }
 
   double mission_time() const { return now_p_ * time_scale_; }
   double protocol_time() const { return now_p_; }
-  const MissionTracker& tracker() const { return tracker_; }
+  const MissionTracker& tracker() const { return *tracker_; }
   const mission::Scenario& scenario() const { return scenario_; }
   std::vector<types::AgentId> ids() const;
   bool Alive(types::AgentId id) const { return !network_.Crashed(id); }
@@ -87,10 +99,11 @@ class MissionSim {
   std::map<types::AgentId, std::unique_ptr<AgentRunner>> agents_;
   std::vector<types::AgentId> everyone_;  // agents and the ground station (0)
   coordination::SimNetwork<SimMessage> network_;
-  MissionTracker tracker_;
+  std::unique_ptr<MissionTracker> tracker_;
   std::map<std::uint32_t, std::set<types::AgentId>> leaders_by_term_;
   std::vector<types::Allocation> allocations_;
   std::vector<types::Event> events_;
+  std::set<types::AgentId> frozen_;
   double now_p_ = 0.0;
   double min_separation_m_ = 1e9;
   std::uint64_t acks_sent_ = 0;

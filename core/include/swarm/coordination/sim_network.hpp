@@ -60,6 +60,11 @@ class SimNetwork {
   void Partition(const std::map<types::AgentId, int>& group) { group_ = group; }
   void Heal() { group_.clear(); }
   void Crash(types::AgentId id) { crashed_.insert(id); }
+  /// A crashed node back (a restarted process): it sends and receives again.
+  void Revive(types::AgentId id) { crashed_.erase(id); }
+  /// Changes loss, duplication and latency from now on.
+  void SetParams(const SimNetworkParams& params) { params_ = params; }
+  const SimNetworkParams& params() const { return params_; }
   bool Crashed(types::AgentId id) const { return crashed_.count(id) > 0; }
   bool Connected(types::AgentId a, types::AgentId b) const { return GroupOf(a) == GroupOf(b); }
 

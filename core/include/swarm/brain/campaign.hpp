@@ -1,0 +1,125 @@
+// Fault campaigns in deterministic simulation: a mission flown by MissionSim while faults from
+// the harness' vocabulary are applied (timed, or drawn from the seed), with the swarm's
+// invariants checked as it flies and the recovery figures measured. Pure: one scenario, one
+// campaign and one seed give one result, so a failing seed replays exactly.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swarm/brain/mission_sim.hpp"
+
+namespace swarm::brain {
+
+/// The fault vocabulary, the same as the real-process harness'.
+enum class FaultAction : std::uint8_t {
+  kKill,           ///< SIGKILL: the agent stops, nobody is told
+  kFreeze,         ///< SIGSTOP for the window, then SIGCONT
+  kMotor,          ///< a motor cut (magnitude 0) or scaled for the window
+  kBatteryDrain,   ///< the battery drains `magnitude` times as fast (critical when large)
+  kSensorNoise,    ///< the camera's error rates times `magnitude`
+  kCommsMute,      ///< the agent's radio off for the window
+  kCrash,          ///< the agent fails and says so (emergency landing)
+  kPartition,      ///< the network split in two for the window, then healed
+  kGroundStation,  ///< the ground station killed, restarted after the window
+};
+constexpr int kFaultActions = 9;
+const char* ToString(FaultAction a);
+std::optional<FaultAction> FaultActionFromString(const std::string& s);
+
+/// Whom a fault hits, resolved when it fires.
+enum class TargetRule : std::uint8_t { kId, kLeader, kFollower, kRandom, kSearcher, kRescuer };
+const char* ToString(TargetRule r);
+std::optional<TargetRule> TargetRuleFromString(const std::string& s);
+
+struct PlannedFault {
+  FaultAction action = FaultAction::kKill;
+  TargetRule target = TargetRule::kRandom;
+  types::AgentId id = types::kNoAgent;  ///< for TargetRule::kId
+  double at_s = 0.0;                    ///< mission time
+  double duration_s = 30.0;             ///< the window, mission s (kill and crash: for ever)
+  double magnitude = 0.0;               ///< motor scale, drain or noise factor
+  int index = 0;                        ///< motor
+};
+
+/// Faults drawn from the seed: a count in [count_min, count_max], each of an action from
+/// `actions`, at a time in [from_s, to_s], for a window in [duration_min_s, duration_max_s].
+struct RandomFaults {
+  int count_min = 0;
+  int count_max = 0;
+  double from_s = 0.0;
+  double to_s = 0.0;
+  std::vector<FaultAction> actions;
+  double duration_min_s = 5.0;
+  double duration_max_s = 60.0;
+};
+
+/// Message loss, duplication and latency, each drawn per run from its range.
+struct NetworkFaults {
+  double loss_min = 0.0, loss_max = 0.0;
+  double duplicate_min = 0.0, duplicate_max = 0.0;
+  double latency_min_s = 0.002, latency_max_s = 0.02;
+};
+
+/// The bounds the invariants hold the swarm to.
+struct InvariantBounds {
+  /// A connected majority has a leader again within this (protocol s) of losing it.
+  double leader_within_s = 3.0;
+  /// No two airborne agents closer than this, m.
+  double min_separation_m = 2.0;
+};
+
+struct Campaign {
+  std::string name = "campaign";
+  std::vector<PlannedFault> timed;
+  RandomFaults random;
+  NetworkFaults network;
+  InvariantBounds bounds;
+  /// Mission time a run may take; 0: the scenario's max_duration_s plus 300 s.
+  double max_mission_s = 0.0;
+};
+
+/// A fault as applied: its target resolved, and what was done.
+struct AppliedFault {
+  PlannedFault fault;
+  types::AgentId target = types::kNoAgent;
+  bool applied = false;  ///< false when nobody fitted the rule
+  std::string what;
+};
+
+struct Violation {
+  std::string invariant;  ///< one_leader_per_term, leader_within_bound, cells_held, ...
+  std::string detail;
+  double mission_time_s = 0.0;
+};
+
+/// Recovery figures of one run, protocol (wall) seconds: the same at every time scale.
+struct RunMetrics {
+  std::vector<double> detect_s;        ///< a silent failure until every connected peer knows
+  std::vector<double> elect_s;         ///< a connected majority without a leader, each time
+  std::vector<double> reallocate_s;    ///< a searcher's loss until an allocation without it
+  std::vector<double> coverage_lost;   ///< area fraction only the lost agent had swept
+  int duplicate_survivor_reports = 0;  ///< reports beyond one per true survivor
+};
+
+struct RunResult {
+  std::uint64_t seed = 0;
+  bool completed = false;
+  double mission_time_s = 0.0;
+  double loss = 0.0, duplicate = 0.0;
+  std::vector<AppliedFault> faults;
+  std::vector<Violation> violations;
+  RunMetrics metrics;
+  double coverage = 0.0;
+  int survivors_found = 0;
+};
+
+/// Flies one seed of the campaign.
+RunResult RunCampaignSeed(const mission::Scenario& scenario,
+                          const Campaign& campaign,
+                          std::uint64_t seed,
+                          const MissionSimParams& base = {});
+
+}  // namespace swarm::brain

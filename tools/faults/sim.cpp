@@ -1,0 +1,247 @@
+// swarm_faults sim: a campaign over seeds in deterministic simulation, in parallel, with a
+// JSON verdict, a human summary and, for every failing seed, the command that replays it.
+#include "sim.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "campaign_file.hpp"
+#include "swarm/app/process.hpp"
+
+namespace swarm::faults {
+
+namespace {
+
+using nlohmann::json;
+
+const std::vector<std::string> kInvariants = {"one_leader_per_term", "leader_within_bound",
+                                              "cells_held",          "detection_delivered",
+                                              "no_collision",        "mission_completes"};
+
+json Stats(std::vector<double> v, double scale = 1.0) {
+  if (v.empty()) return {{"n", 0}};
+  std::sort(v.begin(), v.end());
+  auto q = [&](double p) {
+    const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
+    return scale * v[std::min(v.size() - 1, k)];
+  };
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return {{"n", v.size()},
+          {"mean", scale * sum / static_cast<double>(v.size())},
+          {"p50", q(0.50)},
+          {"p99", q(0.99)},
+          {"max", scale * v.back()}};
+}
+
+std::string StatsLine(const json& s, const char* unit) {
+  if (s["n"].get<std::size_t>() == 0) return "none measured";
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "p50 %.3f  p99 %.3f  max %.3f %s  (n = %zu)",
+                s["p50"].get<double>(), s["p99"].get<double>(), s["max"].get<double>(), unit,
+                s["n"].get<std::size_t>());
+  return buf;
+}
+
+json RunJson(const brain::RunResult& r) {
+  json faults = json::array();
+  for (const auto& f : r.faults) {
+    faults.push_back({{"action", brain::ToString(f.fault.action)},
+                      {"at_s", f.fault.at_s},
+                      {"target", f.target},
+                      {"applied", f.applied},
+                      {"what", f.what}});
+  }
+  json violations = json::array();
+  for (const auto& v : r.violations) {
+    violations.push_back(
+        {{"invariant", v.invariant}, {"detail", v.detail}, {"mission_time_s", v.mission_time_s}});
+  }
+  return {{"seed", r.seed},
+          {"completed", r.completed},
+          {"mission_time_s", r.mission_time_s},
+          {"loss", r.loss},
+          {"duplicate", r.duplicate},
+          {"coverage", r.coverage},
+          {"survivors_found", r.survivors_found},
+          {"faults", faults},
+          {"violations", violations},
+          {"detect_s", r.metrics.detect_s},
+          {"elect_s", r.metrics.elect_s},
+          {"reallocate_s", r.metrics.reallocate_s},
+          {"coverage_lost", r.metrics.coverage_lost},
+          {"duplicate_survivor_reports", r.metrics.duplicate_survivor_reports}};
+}
+
+std::string DefaultOut(const std::string& name) {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::localtime(&now));
+  return "runs/faults/" + name + "-" + stamp;
+}
+
+}  // namespace
+
+int RunSim(const SimOptions& o) {
+  CampaignFile file;
+  try {
+    file = LoadCampaignFile(o.campaign);
+  } catch (const mission::ScenarioError& e) {
+    for (const auto& p : e.problems()) std::cerr << p << "\n";
+    std::cerr << o.campaign << ": " << e.problems().size() << " problem(s); campaign rejected\n";
+    return app::kExitUsage;
+  }
+  const std::string scenario_path = o.scenario.empty() ? file.scenario_path : o.scenario;
+  mission::Scenario scenario;
+  if (!app::LoadScenarioOrReport(scenario_path, &scenario)) return app::kExitUsage;
+  std::vector<std::uint64_t> seeds;
+  if (o.seed) {
+    seeds.push_back(*o.seed);
+  } else {
+    const int n = o.seeds > 0 ? o.seeds : file.seeds;
+    for (int k = 0; k < n; ++k) seeds.push_back(o.first_seed + static_cast<std::uint64_t>(k));
+  }
+  const std::string out_dir = o.out.empty() ? DefaultOut(file.campaign.name) : o.out;
+  std::string error;
+  if (!app::MakeDirs(out_dir, &error)) {
+    std::cerr << error << "\n";
+    return app::kExitFailure;
+  }
+  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(seeds.size())));
+  std::cout << "campaign " << file.campaign.name << " on " << scenario.name << " (" << scenario_path
+            << "): " << seeds.size() << " seed(s) from " << seeds.front() << ", " << jobs
+            << " job(s); verdict in " << out_dir << std::endl;
+
+  std::vector<brain::RunResult> results(seeds.size());
+  std::atomic<std::size_t> next{0}, done{0}, failing{0};
+  std::mutex print;
+  const double t0 = app::MonotonicNowS();
+  double next_progress = t0 + 2.0;
+  auto worker = [&] {
+    for (std::size_t k = next++; k < seeds.size(); k = next++) {
+      results[k] = brain::RunCampaignSeed(scenario, file.campaign, seeds[k]);
+      if (!results[k].violations.empty()) ++failing;
+      ++done;
+      std::lock_guard<std::mutex> lock(print);
+      const double now = app::MonotonicNowS();
+      if (!o.quiet && (now >= next_progress || done == seeds.size())) {
+        std::printf("  %zu/%zu seeds, %zu failing, %.1f s\n", done.load(), seeds.size(),
+                    failing.load(), now - t0);
+        std::fflush(stdout);
+        next_progress = now + 2.0;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  const double elapsed = app::MonotonicNowS() - t0;
+
+  // The verdict.
+  std::map<std::string, int> by_invariant;
+  for (const auto& name : kInvariants) by_invariant[name] = 0;
+  std::map<std::string, int> applied;
+  std::vector<double> detect, elect, realloc, lost;
+  int duplicates = 0, completed = 0;
+  json failing_runs = json::array();
+  const std::string replay_base = "swarm_faults sim --campaign " + o.campaign +
+                                  (o.scenario.empty() ? "" : " --scenario " + o.scenario);
+  for (const auto& r : results) {
+    for (const auto& f : r.faults) {
+      if (f.applied) ++applied[brain::ToString(f.fault.action)];
+    }
+    detect.insert(detect.end(), r.metrics.detect_s.begin(), r.metrics.detect_s.end());
+    elect.insert(elect.end(), r.metrics.elect_s.begin(), r.metrics.elect_s.end());
+    realloc.insert(realloc.end(), r.metrics.reallocate_s.begin(), r.metrics.reallocate_s.end());
+    lost.insert(lost.end(), r.metrics.coverage_lost.begin(), r.metrics.coverage_lost.end());
+    duplicates += r.metrics.duplicate_survivor_reports > 0;
+    completed += r.completed;
+    if (r.violations.empty()) continue;
+    for (const auto& v : r.violations) ++by_invariant[v.invariant];
+    json j = RunJson(r);
+    j["replay"] = replay_base + " --seed " + std::to_string(r.seed) + " --verbose";
+    failing_runs.push_back(j);
+  }
+  const json metrics = {{"detect_s", Stats(detect)},
+                        {"elect_s", Stats(elect)},
+                        {"reallocate_s", Stats(realloc)},
+                        {"coverage_lost_percent", Stats(lost, 100.0)}};
+  const double scale = scenario.time_scale > 0.0 ? scenario.time_scale : 1.0;
+  const json verdict = {{"campaign", file.campaign.name},
+                        {"campaign_file", o.campaign},
+                        {"scenario", scenario.name},
+                        {"scenario_file", scenario_path},
+                        {"time_scale", scale},
+                        {"seeds", seeds.size()},
+                        {"first_seed", seeds.front()},
+                        {"jobs", jobs},
+                        {"elapsed_s", elapsed},
+                        {"passed", failing_runs.empty()},
+                        {"failing_seeds", failing_runs.size()},
+                        {"completed_runs", completed},
+                        {"runs_with_duplicate_survivor_reports", duplicates},
+                        {"faults_applied", applied},
+                        {"violations_by_invariant", by_invariant},
+                        {"metrics_protocol_s", metrics},
+                        {"failing", failing_runs}};
+  std::ofstream(out_dir + "/verdict.json") << verdict.dump(2) << "\n";
+  if (o.seed) std::ofstream(out_dir + "/run.json") << RunJson(results.front()).dump(2) << "\n";
+
+  std::printf("\ncampaign %s on %s: %zu seed(s) in %.1f s (%d job(s)): %s\n",
+              file.campaign.name.c_str(), scenario.name.c_str(), seeds.size(), elapsed, jobs,
+              failing_runs.empty() ? "every invariant held"
+                                   : (std::to_string(failing_runs.size()) + " failing").c_str());
+  std::string faults;
+  for (const auto& [name, n] : applied) faults += " " + name + " " + std::to_string(n);
+  std::printf("  faults applied:%s\n", faults.empty() ? " none" : faults.c_str());
+  std::printf("  completed: %d of %zu runs; runs with two reports of one survivor: %d\n", completed,
+              seeds.size(), duplicates);
+  std::printf("  invariants violated:");
+  for (const auto& [name, n] : by_invariant) std::printf(" %s %d", name.c_str(), n);
+  std::printf("\n  recovery, protocol (wall) seconds; at time scale 1 the same:\n");
+  std::printf("    failure detected by every peer: %s\n",
+              StatsLine(metrics["detect_s"], "s").c_str());
+  std::printf("    leader again:                   %s\n",
+              StatsLine(metrics["elect_s"], "s").c_str());
+  std::printf("    area re-allocated:              %s\n",
+              StatsLine(metrics["reallocate_s"], "s").c_str());
+  std::printf("    coverage lost with an agent:    %s\n",
+              StatsLine(metrics["coverage_lost_percent"], "% of the area").c_str());
+  if (o.verbose) {
+    for (const auto& r : results) {
+      std::printf(
+          "\nseed %llu: %s at %.1f s, coverage %.3f, %d survivors found, loss %.3f, "
+          "duplication %.3f\n",
+          static_cast<unsigned long long>(r.seed), r.completed ? "complete" : "NOT complete",
+          r.mission_time_s, r.coverage, r.survivors_found, r.loss, r.duplicate);
+      for (const auto& f : r.faults) {
+        std::printf("  t=%7.1f s %-14s %s\n", f.fault.at_s, brain::ToString(f.fault.action),
+                    f.what.c_str());
+      }
+      for (const auto& v : r.violations) {
+        std::printf("  VIOLATION %s at %.1f s: %s\n", v.invariant.c_str(), v.mission_time_s,
+                    v.detail.c_str());
+      }
+    }
+  }
+  if (!failing_runs.empty()) {
+    std::printf("\nfailing seeds (each line replays one exactly):\n");
+    for (const auto& f : failing_runs) {
+      std::printf("  %s    # %s\n", f["replay"].get<std::string>().c_str(),
+                  f["violations"][0]["invariant"].get<std::string>().c_str());
+    }
+  }
+  std::printf("verdict: %s/verdict.json\n", out_dir.c_str());
+  return failing_runs.empty() ? app::kExitOk : kExitViolation;
+}
+
+}  // namespace swarm::faults
