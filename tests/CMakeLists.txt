@@ -44,7 +44,8 @@ gtest_discover_tests(swarm_control_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT
 add_executable(swarm_brain_tests
   unit/brain/guidance_test.cpp
   unit/brain/mission_test.cpp
-  unit/brain/command_test.cpp)
+  unit/brain/command_test.cpp
+  unit/brain/campaign_test.cpp)
 target_link_libraries(swarm_brain_tests PRIVATE swarm::brain GTest::gtest_main)
 target_compile_definitions(swarm_brain_tests PRIVATE ${SWARM_TEST_DEFS})
 swarm_warnings(swarm_brain_tests)
@@ -73,6 +74,7 @@ add_executable(swarm_integration_tests
   integration/process_util.cpp
   integration/cli_test.cpp
   integration/console_test.cpp
+  integration/faults_test.cpp
   integration/mission_test.cpp
   integration/swarm_test.cpp)
 target_link_libraries(swarm_integration_tests PRIVATE swarm::mission nlohmann_json::nlohmann_json
@@ -84,6 +86,13 @@ gtest_discover_tests(swarm_integration_tests DISCOVERY_TIMEOUT 30
                      PROPERTIES RESOURCE_LOCK dds_loopback TIMEOUT 120)
 
 # The dependency rule, at the source level: pure core code includes no DDS header.
+# The short fault campaign of the CI: a few hundred seeds of mixed faults in deterministic
+# simulation, every invariant checked (tools/run.sh campaign runs the long one).
+add_test(NAME faults.short_sim_campaign
+         COMMAND swarm_faults sim --campaign ${PROJECT_SOURCE_DIR}/tools/campaigns/mixed_small.yaml
+                 --seeds 200 --quiet --out ${CMAKE_BINARY_DIR}/faults/short_sim)
+set_tests_properties(faults.short_sim_campaign PROPERTIES TIMEOUT 600)
+
 add_test(NAME dependency_rule.pure_sources_include_no_dds
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pure_sources.cmake)

@@ -4,6 +4,7 @@
 #   tools/run.sh test      install what is missing, build, run the test suite
 #   tools/run.sh deps      only install the Debian packages
 #   tools/run.sh build     only configure and build (Release, in build/)
+#   tools/run.sh campaign  the long fault campaign (10 000 simulated seeds; not CI)
 # Extra arguments after "mission" go to swarm_launch (e.g. --transport shm).
 set -euo pipefail
 
@@ -75,8 +76,18 @@ case "$cmd" in
     log "launching the case-study mission (tools/scenarios/case_study.yaml)"
     "$BUILD/bin/swarm_launch" --scenario tools/scenarios/case_study.yaml "$@"
     ;;
+  campaign)
+    # The long fault campaign (not CI): 10 000 seeds of mixed faults in deterministic
+    # simulation; verdict.json and the summary in runs/faults/.
+    deps
+    build
+    cd "$ROOT"
+    log "long fault campaign: tools/campaigns/mixed_small.yaml, 10000 seeds"
+    "$BUILD/bin/swarm_faults" sim --campaign tools/campaigns/mixed_small.yaml --seeds 10000 \
+      --jobs "$(nproc)" "$@"
+    ;;
   *)
-    sed -n '2,7p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+    sed -n '2,8p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
 esac

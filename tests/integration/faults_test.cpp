@@ -1,0 +1,63 @@
+// swarm_faults sim from the command line: bad campaign files, a verdict written, and a failing
+// seed reported with a command that replays it exactly.
+#include <regex>
+
+#include <gtest/gtest.h>
+
+#include "process_util.hpp"
+
+namespace swarm::testing {
+namespace {
+
+using nlohmann::json;
+
+TEST(FaultsTest, ABadCampaignFileNamesFileLineFieldAndValue) {
+  const auto r = RunProgram({Bin("swarm_faults"), "sim", "--campaign",
+                             Source("tests/data/bad_campaign.yaml"), "--out", TempDir("badc")});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("bad_campaign.yaml:7: random.actions[1]: must be one of: kill"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("(got 'meteor')"), std::string::npos) << r.output;
+}
+
+TEST(FaultsTest, AMissingCampaignFileIsAUsageError) {
+  const auto r = RunProgram({Bin("swarm_faults"), "sim", "--campaign", "/nonexistent.yaml"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent.yaml: cannot open the campaign file"), std::string::npos)
+      << r.output;
+}
+
+TEST(FaultsTest, AFailingSeedIsPrintedWithACommandThatReplaysIt) {
+  const std::string dir = TempDir("strict");
+  const auto r =
+      RunProgram({Bin("swarm_faults"), "sim", "--campaign",
+                  Source("tests/data/strict_campaign.yaml"), "--out", dir, "--quiet"},
+                 120.0);
+  EXPECT_EQ(r.exit_code, 4) << r.output;
+  const json verdict = json::parse(ReadFile(dir + "/verdict.json"));
+  EXPECT_FALSE(verdict["passed"].get<bool>());
+  EXPECT_EQ(verdict["seeds"], 3);
+  ASSERT_GE(verdict["failing"].size(), 1u);
+  const json& first = verdict["failing"][0];
+  EXPECT_EQ(first["violations"][0]["invariant"], "leader_within_bound");
+  const std::string replay = first["replay"];
+  EXPECT_NE(r.output.find(replay), std::string::npos) << "printed: " << r.output;
+  // The replay line, run, fails the same way at the same time.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(replay, m, std::regex("--seed ([0-9]+)"))) << replay;
+  const std::string again_dir = TempDir("strict_again");
+  const auto again = RunProgram({Bin("swarm_faults"), "sim", "--campaign",
+                                 Source("tests/data/strict_campaign.yaml"), "--seed", m[1].str(),
+                                 "--verbose", "--out", again_dir},
+                                120.0);
+  EXPECT_EQ(again.exit_code, 4) << again.output;
+  const json run = json::parse(ReadFile(again_dir + "/run.json"));
+  EXPECT_EQ(run["violations"], first["violations"]);
+  EXPECT_EQ(run["faults"], first["faults"]);
+  EXPECT_EQ(run["mission_time_s"], first["mission_time_s"]);
+  EXPECT_NE(again.output.find("VIOLATION leader_within_bound"), std::string::npos) << again.output;
+}
+
+}  // namespace
+}  // namespace swarm::testing

@@ -1,0 +1,118 @@
+// Fault campaigns in deterministic simulation: faults applied as planned, invariants checked,
+// recovery measured, and the result a function of the seed.
+#include <gtest/gtest.h>
+
+#include "swarm/brain/campaign.hpp"
+#include "swarm/mission/scenario.hpp"
+
+namespace swarm::brain {
+namespace {
+
+mission::Scenario Load(const std::string& name) {
+  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/" + name);
+}
+
+PlannedFault At(FaultAction a, TargetRule r, double t, double duration = 30.0) {
+  PlannedFault f;
+  f.action = a;
+  f.target = r;
+  f.at_s = t;
+  f.duration_s = duration;
+  return f;
+}
+
+TEST(Campaign, AKilledLeaderIsReplacedAndMeasured) {
+  Campaign c;
+  c.timed = {At(FaultAction::kKill, TargetRule::kLeader, 60.0)};
+  const RunResult r = RunCampaignSeed(Load("small_3.yaml"), c, 1);
+  ASSERT_EQ(r.faults.size(), 1u);
+  EXPECT_TRUE(r.faults[0].applied);
+  EXPECT_NE(r.faults[0].target, 0);
+  EXPECT_TRUE(r.violations.empty()) << r.violations[0].invariant << ": " << r.violations[0].detail;
+  EXPECT_TRUE(r.completed);
+  EXPECT_DOUBLE_EQ(r.coverage, 1.0);
+  ASSERT_EQ(r.metrics.detect_s.size(), 1u) << "the silent death is detected";
+  EXPECT_GT(r.metrics.detect_s[0], 0.0);
+  EXPECT_LT(r.metrics.detect_s[0], 3.0);
+  ASSERT_FALSE(r.metrics.elect_s.empty()) << "a new leader is measured";
+  EXPECT_LT(r.metrics.elect_s.back(), 3.0);
+}
+
+TEST(Campaign, TheLastSearcherFinishesTheSearchWithoutAQuorum) {
+  // Two of three die, one silently: no quorum can be formed (the silent one may be alive behind
+  // a partition), so nobody can lead; the survivor takes over the orphaned cells anyway.
+  Campaign c;
+  c.timed = {At(FaultAction::kKill, TargetRule::kId, 40.0),
+             At(FaultAction::kCrash, TargetRule::kId, 60.0)};
+  c.timed[0].id = 1;
+  c.timed[1].id = 2;
+  const RunResult r = RunCampaignSeed(Load("small_3.yaml"), c, 2);
+  EXPECT_TRUE(r.violations.empty()) << r.violations[0].invariant << ": " << r.violations[0].detail;
+  EXPECT_TRUE(r.completed);
+  EXPECT_DOUBLE_EQ(r.coverage, 1.0);
+  EXPECT_EQ(r.survivors_found, 3);
+}
+
+TEST(Campaign, EveryActionOfTheVocabularyApplies) {
+  Campaign c;
+  c.timed = {At(FaultAction::kFreeze, TargetRule::kFollower, 20.0, 20.0),
+             At(FaultAction::kCommsMute, TargetRule::kRandom, 30.0, 10.0),
+             At(FaultAction::kSensorNoise, TargetRule::kSearcher, 35.0),
+             At(FaultAction::kPartition, TargetRule::kRandom, 50.0, 15.0),
+             At(FaultAction::kGroundStation, TargetRule::kRandom, 70.0, 40.0),
+             At(FaultAction::kMotor, TargetRule::kRandom, 80.0, 20.0),
+             At(FaultAction::kBatteryDrain, TargetRule::kRandom, 90.0, 60.0)};
+  c.timed[2].magnitude = 2.0;
+  c.timed[5].magnitude = 0.8;  // scaled, not cut: it flies on
+  c.timed[6].magnitude = 3.0;
+  const RunResult r = RunCampaignSeed(Load("small_3.yaml"), c, 3);
+  ASSERT_EQ(r.faults.size(), c.timed.size());
+  for (const auto& f : r.faults)
+    EXPECT_TRUE(f.applied) << ToString(f.fault.action) << ": " << f.what;
+  EXPECT_TRUE(r.violations.empty()) << r.violations[0].invariant << ": " << r.violations[0].detail;
+  EXPECT_TRUE(r.completed) << "the restarted ground station still sees the mission end";
+}
+
+TEST(Campaign, RandomFaultsAreAFunctionOfTheSeed) {
+  Campaign c;
+  c.random.count_min = 2;
+  c.random.count_max = 3;
+  c.random.from_s = 10.0;
+  c.random.to_s = 150.0;
+  c.random.actions = {FaultAction::kKill, FaultAction::kFreeze, FaultAction::kPartition};
+  c.network.loss_max = 0.1;
+  const auto sc = Load("small_3.yaml");
+  const RunResult a = RunCampaignSeed(sc, c, 11), b = RunCampaignSeed(sc, c, 11),
+                  other = RunCampaignSeed(sc, c, 12);
+  ASSERT_EQ(a.faults.size(), b.faults.size());
+  for (std::size_t k = 0; k < a.faults.size(); ++k) {
+    EXPECT_EQ(a.faults[k].what, b.faults[k].what);
+    EXPECT_EQ(a.faults[k].fault.at_s, b.faults[k].fault.at_s);
+  }
+  EXPECT_EQ(a.mission_time_s, b.mission_time_s);
+  EXPECT_EQ(a.loss, b.loss);
+  EXPECT_NE(a.loss, other.loss);
+}
+
+TEST(Campaign, AViolatedBoundIsReported) {
+  // A leader bound no election can meet: the invariant must fail, naming itself.
+  Campaign c;
+  c.timed = {At(FaultAction::kKill, TargetRule::kLeader, 60.0)};
+  c.bounds.leader_within_s = 0.01;
+  const RunResult r = RunCampaignSeed(Load("small_3.yaml"), c, 1);
+  ASSERT_FALSE(r.violations.empty());
+  EXPECT_EQ(r.violations[0].invariant, "leader_within_bound");
+}
+
+TEST(Campaign, NamesRoundTrip) {
+  for (int k = 0; k < kFaultActions; ++k) {
+    const auto a = static_cast<FaultAction>(k);
+    EXPECT_EQ(FaultActionFromString(ToString(a)), a);
+  }
+  EXPECT_FALSE(FaultActionFromString("meteor"));
+  EXPECT_EQ(TargetRuleFromString("leader"), TargetRule::kLeader);
+  EXPECT_FALSE(TargetRuleFromString("everyone"));
+}
+
+}  // namespace
+}  // namespace swarm::brain
