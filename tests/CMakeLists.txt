@@ -92,6 +92,11 @@ add_test(NAME faults.short_sim_campaign
          COMMAND swarm_faults sim --campaign ${PROJECT_SOURCE_DIR}/tools/campaigns/mixed_small.yaml
                  --seeds 200 --quiet --out ${CMAKE_BINARY_DIR}/faults/short_sim)
 set_tests_properties(faults.short_sim_campaign PROPERTIES TIMEOUT 600)
+# And a few real-process runs: agents and a ground station on loopback DDS (a domain of its own).
+add_test(NAME faults.short_live_campaign
+         COMMAND swarm_faults run --campaign ${PROJECT_SOURCE_DIR}/tools/campaigns/live_small.yaml
+                 --runs 3 --domain 77 --out ${CMAKE_BINARY_DIR}/faults/short_live)
+set_tests_properties(faults.short_live_campaign PROPERTIES TIMEOUT 600)
 
 add_test(NAME dependency_rule.pure_sources_include_no_dds
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}

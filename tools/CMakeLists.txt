@@ -38,6 +38,8 @@ add_executable(swarm_sim sim/main.cpp)
 target_link_libraries(swarm_sim PRIVATE swarm::app swarm::brain)
 swarm_warnings(swarm_sim)
 
-add_executable(swarm_faults faults/main.cpp faults/sim.cpp faults/campaign_file.cpp)
-target_link_libraries(swarm_faults PRIVATE swarm::app swarm::brain yaml-cpp Threads::Threads)
+add_executable(swarm_faults faults/main.cpp faults/sim.cpp faults/live.cpp
+                            faults/campaign_file.cpp)
+target_link_libraries(swarm_faults PRIVATE swarm::app swarm::brain swarm_launch_lib yaml-cpp
+                                           Threads::Threads)
 swarm_warnings(swarm_faults)

@@ -30,10 +30,9 @@ TEST(FaultsTest, AMissingCampaignFileIsAUsageError) {
 
 TEST(FaultsTest, AFailingSeedIsPrintedWithACommandThatReplaysIt) {
   const std::string dir = TempDir("strict");
-  const auto r =
-      RunProgram({Bin("swarm_faults"), "sim", "--campaign",
-                  Source("tests/data/strict_campaign.yaml"), "--out", dir, "--quiet"},
-                 120.0);
+  const auto r = RunProgram({Bin("swarm_faults"), "sim", "--campaign",
+                             Source("tests/data/strict_campaign.yaml"), "--out", dir, "--quiet"},
+                            120.0);
   EXPECT_EQ(r.exit_code, 4) << r.output;
   const json verdict = json::parse(ReadFile(dir + "/verdict.json"));
   EXPECT_FALSE(verdict["passed"].get<bool>());
@@ -47,10 +46,10 @@ TEST(FaultsTest, AFailingSeedIsPrintedWithACommandThatReplaysIt) {
   std::smatch m;
   ASSERT_TRUE(std::regex_search(replay, m, std::regex("--seed ([0-9]+)"))) << replay;
   const std::string again_dir = TempDir("strict_again");
-  const auto again = RunProgram({Bin("swarm_faults"), "sim", "--campaign",
-                                 Source("tests/data/strict_campaign.yaml"), "--seed", m[1].str(),
-                                 "--verbose", "--out", again_dir},
-                                120.0);
+  const auto again = RunProgram(
+      {Bin("swarm_faults"), "sim", "--campaign", Source("tests/data/strict_campaign.yaml"),
+       "--seed", m[1].str(), "--verbose", "--out", again_dir},
+      120.0);
   EXPECT_EQ(again.exit_code, 4) << again.output;
   const json run = json::parse(ReadFile(again_dir + "/run.json"));
   EXPECT_EQ(run["violations"], first["violations"]);

@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "live.hpp"
 #include "sim.hpp"
 #include "swarm/app/process.hpp"
 #include "swarm/comms/pubsub.hpp"
@@ -72,11 +73,27 @@ int main(int argc, char** argv) {
   sim->add_option("--out", so.out, "where verdict.json goes (default runs/faults/<name>-<time>)");
   sim->add_flag("--verbose", so.verbose, "print every run: its faults and violations");
   sim->add_flag("--quiet", so.quiet, "no progress lines");
+
+  CLI::App* run = cli.add_subcommand(
+      "run", "run a campaign over real agent processes and a ground station (loopback DDS)");
+  swarm::faults::LiveOptions lo;
+  run->add_option("--campaign", lo.campaign, "campaign file (YAML)")->required();
+  run->add_option("--scenario", lo.scenario, "scenario file (default: the campaign's)");
+  run->add_option("--runs", lo.runs, "how many runs (default: the campaign's)")
+      ->check(CLI::Range(1, 100000));
+  run->add_option("--first-run", lo.first_run, "the first run's number, which seeds its faults");
+  run->add_option("--time-scale", lo.time_scale, "mission s per wall s (default: the scenario's)")
+      ->check(CLI::Range(0.01, 1000.0));
+  run->add_option("--out", lo.out, "where the runs and verdict.json go");
+  run->add_option("--bin-dir", lo.bin_dir, "where swarm_agent and swarm_gs are (default: here)");
+  run->add_flag("--verbose", lo.verbose, "print every fault and violation");
+  app::AddDdsOptions(run, &lo.dds);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : app::kExitUsage;
   }
+  if (run->parsed()) return swarm::faults::RunLive(lo);
   if (sim->parsed()) {
     if (seed_opt->count() > 0) so.seed = one_seed;
     return swarm::faults::RunSim(so);

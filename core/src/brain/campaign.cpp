@@ -52,27 +52,13 @@ std::optional<TargetRule> TargetRuleFromString(const std::string& s) {
   return std::nullopt;
 }
 
-RunResult RunCampaignSeed(const mission::Scenario& scenario,
-                          const Campaign& campaign,
-                          std::uint64_t seed,
-                          const MissionSimParams& base) {
-  RunResult result;
-  result.seed = seed;
+DrawnRun DrawRun(const Campaign& campaign, std::uint64_t seed) {
+  DrawnRun d;
   std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + 17);
-  MissionSimParams params = base;
   const NetworkFaults& nf = campaign.network;
-  result.loss = Uniform(rng, nf.loss_min, nf.loss_max);
-  result.duplicate = Uniform(rng, nf.duplicate_min, nf.duplicate_max);
-  params.network.loss = result.loss;
-  params.network.duplicate = result.duplicate;
-  params.network.latency_min_s = nf.latency_min_s;
-  params.network.latency_max_s = std::max(nf.latency_min_s, nf.latency_max_s);
-  MissionSim sim(scenario, params, seed);
-  const double max_t =
-      campaign.max_mission_s > 0.0 ? campaign.max_mission_s : scenario.max_duration_s + 300.0;
-
-  // The faults of this run: the timed ones and those drawn from the seed, in time order.
-  std::vector<PlannedFault> plan = campaign.timed;
+  d.loss = Uniform(rng, nf.loss_min, nf.loss_max);
+  d.duplicate = Uniform(rng, nf.duplicate_min, nf.duplicate_max);
+  d.faults = campaign.timed;
   const RandomFaults& rf = campaign.random;
   if (!rf.actions.empty() && rf.count_max > 0) {
     const int n = std::uniform_int_distribution<int>(std::max(0, rf.count_min),
@@ -102,11 +88,34 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
         default:
           break;
       }
-      plan.push_back(f);
+      d.faults.push_back(f);
     }
   }
-  std::stable_sort(plan.begin(), plan.end(),
+  std::stable_sort(d.faults.begin(), d.faults.end(),
                    [](const PlannedFault& a, const PlannedFault& b) { return a.at_s < b.at_s; });
+  return d;
+}
+
+RunResult RunCampaignSeed(const mission::Scenario& scenario,
+                          const Campaign& campaign,
+                          std::uint64_t seed,
+                          const MissionSimParams& base) {
+  RunResult result;
+  result.seed = seed;
+  const DrawnRun drawn = DrawRun(campaign, seed);
+  std::mt19937_64 rng(seed * 0xD1B54A32D192ED03ULL + 5);  // targets, partitions
+  MissionSimParams params = base;
+  const NetworkFaults& nf = campaign.network;
+  result.loss = drawn.loss;
+  result.duplicate = drawn.duplicate;
+  params.network.loss = result.loss;
+  params.network.duplicate = result.duplicate;
+  params.network.latency_min_s = nf.latency_min_s;
+  params.network.latency_max_s = std::max(nf.latency_min_s, nf.latency_max_s);
+  MissionSim sim(scenario, params, seed);
+  const double max_t =
+      campaign.max_mission_s > 0.0 ? campaign.max_mission_s : scenario.max_duration_s + 300.0;
+  const std::vector<PlannedFault>& plan = drawn.faults;
 
   std::set<AgentId> killed;   // dead for good (kill, or a crash fault)
   std::set<AgentId> hurt;     // may come down by the fault (motor, drain, crash, kill)

@@ -116,6 +116,15 @@ struct RunResult {
   int survivors_found = 0;
 };
 
+/// What a seed draws: the network's loss and duplication, and the faults (timed and random)
+/// in time order. Both layers of the harness draw the same.
+struct DrawnRun {
+  double loss = 0.0;
+  double duplicate = 0.0;
+  std::vector<PlannedFault> faults;
+};
+DrawnRun DrawRun(const Campaign& campaign, std::uint64_t seed);
+
 /// Flies one seed of the campaign.
 RunResult RunCampaignSeed(const mission::Scenario& scenario,
                           const Campaign& campaign,

@@ -1,0 +1,15 @@
+# Real processes (swarm_faults run): three searchers on loopback DDS, one or two faults per run
+# early in the search, by signal, through the agents' fault hook, or by killing and restarting
+# the ground station. The CI runs three of these; network faults and partitions are the
+# simulated layer's (mixed_small.yaml) until the namespace harness lands.
+name: live_small
+description: three searchers, real processes, process and vehicle faults
+scenario: ../scenarios/small_3.yaml
+seeds: 200
+runs: 3
+bounds: {leader_within_s: 3, min_separation_m: 2}
+random:
+  count: [1, 2]
+  between_s: [15, 70]
+  duration_s: [5, 40]
+  actions: [kill, freeze, motor, battery_drain, comms_mute, crash, ground_station]

@@ -1,0 +1,525 @@
+// swarm_faults run: a campaign over real agent processes and a real ground station, on DDS
+// (loopback). Faults go in by signal (kill, freeze), through the agents' fault hook (motor,
+// battery, sensor, radio, crash) and by killing and restarting the ground station; the
+// invariants are then checked from the ground station's run log and summary.
+#include "live.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <random>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "../launch/supervisor.hpp"
+#include "campaign_file.hpp"
+#include "sim.hpp"
+#include "swarm/app/inbox.hpp"
+#include "swarm/app/process.hpp"
+#include "swarm/comms/pubsub.hpp"
+
+namespace swarm::faults {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using types::AgentId;
+
+std::vector<std::string> DdsArgs(const app::DdsOptions& d) {
+  return {"--domain", std::to_string(d.domain_id), "--transport", d.transport};
+}
+
+std::string DefaultOut(const std::string& name) {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::localtime(&now));
+  return "runs/faults/" + name + "-live-" + stamp;
+}
+
+struct Injected {
+  brain::PlannedFault fault;
+  AgentId target = types::kNoAgent;
+  bool applied = false;
+  double unix_s = 0.0;     // when it was applied
+  std::uint32_t term = 0;  // the term its target's swarm was in (a leader kill)
+  bool was_leader = false;
+  std::string what;
+};
+
+// What the run log says, for the invariants.
+struct LogView {
+  struct State {
+    double unix_s;
+    types::AgentState s;
+  };
+  std::vector<State> states;
+  std::vector<std::pair<double, json>> members;      // unix s, record
+  std::vector<std::pair<double, json>> allocations;  // unix s, sample
+};
+
+LogView ReadLog(const std::string& path) {
+  LogView v;
+  std::ifstream in(path);
+  std::string line;
+  double base = 0.0;  // unix seconds at the current ground station's t_s = 0
+  while (std::getline(in, line)) {
+    const json r = json::parse(line, nullptr, false);
+    if (r.is_discarded() || !r.is_object() || !r.contains("t_s")) continue;
+    const std::string kind = r.value("kind", "");
+    if (kind == "start") {  // a ground station (re)started: its clock starts again
+      base = static_cast<double>(r.value("unix_ns", std::int64_t{0})) * 1e-9;
+      continue;
+    }
+    const double t = base + r["t_s"].get<double>();
+    if (kind == "member") {
+      v.members.emplace_back(t, r);
+    } else if (kind == "sample" && r.value("topic", "") == "swarm/state") {
+      const json& s = r["sample"];
+      types::AgentState st;
+      st.agent_id = s.value("agent_id", AgentId{0});
+      st.term = s.value("term", 0u);
+      st.leader_id = s.value("leader_id", AgentId{0});
+      const auto mode = s.value("mode", std::string());
+      for (int k = 0; k <= static_cast<int>(types::Mode::kHold); ++k) {
+        if (mode == types::ToString(static_cast<types::Mode>(k))) {
+          st.mode = static_cast<types::Mode>(k);
+        }
+      }
+      if (s.contains("pos_enu_m") && s["pos_enu_m"].is_array() && s["pos_enu_m"].size() == 3 &&
+          s["pos_enu_m"][0].is_number()) {
+        st.p_W = {s["pos_enu_m"][0].get<double>(), s["pos_enu_m"][1].get<double>(),
+                  s["pos_enu_m"][2].get<double>()};
+      }
+      v.states.push_back({t, st});
+    } else if (kind == "sample" && r.value("topic", "") == "swarm/allocation") {
+      v.allocations.emplace_back(t, r["sample"]);
+    }
+  }
+  return v;
+}
+
+}  // namespace
+
+int RunLive(const LiveOptions& o) {
+  CampaignFile file;
+  try {
+    file = LoadCampaignFile(o.campaign);
+  } catch (const mission::ScenarioError& e) {
+    for (const auto& p : e.problems()) std::cerr << p << "\n";
+    std::cerr << o.campaign << ": " << e.problems().size() << " problem(s); campaign rejected\n";
+    return app::kExitUsage;
+  }
+  const std::string scenario_path = o.scenario.empty() ? file.scenario_path : o.scenario;
+  mission::Scenario scenario;
+  if (!app::LoadScenarioOrReport(scenario_path, &scenario)) return app::kExitUsage;
+  if (o.time_scale > 0.0) scenario.time_scale = o.time_scale;
+  const double scale = scenario.time_scale;
+  const int runs = o.runs > 0 ? o.runs : file.runs;
+  const std::string out_dir = o.out.empty() ? DefaultOut(file.campaign.name) : o.out;
+  const std::string bin =
+      o.bin_dir.empty() ? fs::read_symlink("/proc/self/exe").parent_path().string() : o.bin_dir;
+  std::string error;
+  comms::NodeConfig config;
+  if (!app::MakeDirs(out_dir, &error) ||
+      !app::MakeNodeConfig(o.dds, scenario, "faults", comms::kFirstToolParticipant + 2, &config,
+                           &error)) {
+    std::cerr << error << "\n";
+    return error.find("--") != std::string::npos ? app::kExitUsage : app::kExitFailure;
+  }
+  std::cout << "live campaign " << file.campaign.name << " on " << scenario.name << ": " << runs
+            << " run(s), time scale " << scale << ", domain " << o.dds.domain_id << "; results in "
+            << out_dir << std::endl;
+
+  auto node = comms::Node::Create(config, &error);
+  auto fault_w = node ? comms::Writer<comms::topics::Fault>::Create(node.get(), &error) : nullptr;
+  app::Inbox<types::AgentState> states;
+  comms::Reader<comms::topics::State>::Callbacks cb;
+  cb.on_sample = [&](const types::AgentState& s, const comms::SampleMeta&) { states.Push(s); };
+  auto state_r =
+      fault_w ? comms::Reader<comms::topics::State>::Create(node.get(), cb, &error) : nullptr;
+  if (!state_r) {
+    std::cerr << error << "\n";
+    return app::kExitFailure;
+  }
+
+  json verdict_runs = json::array();
+  std::map<std::string, int> by_invariant;
+  std::vector<double> detect, elect, realloc;
+  int failing = 0;
+  const double t_start = app::MonotonicNowS();
+  for (int run = 1; run <= runs && !app::StopRequested(); ++run) {
+    const std::uint64_t seed = o.first_run + static_cast<std::uint64_t>(run - 1);
+    const std::string dir = out_dir + "/run_" + std::to_string(seed);
+    if (!app::MakeDirs(dir, &error)) {
+      std::cerr << error << "\n";
+      return app::kExitFailure;
+    }
+    const brain::DrawnRun drawn = brain::DrawRun(file.campaign, seed);
+    std::mt19937_64 rng(seed * 0xD1B54A32D192ED03ULL + 5);
+    const std::int64_t epoch = app::WallNowNs() + 3'000'000'000LL;
+    const app::MissionClock clock{epoch, scale};
+    const double max_t = file.campaign.max_mission_s > 0.0 ? file.campaign.max_mission_s
+                                                           : scenario.max_duration_s + 300.0;
+    const double timeout_s = 3.0 + max_t / scale + 30.0;
+    std::vector<std::string> dds = DdsArgs(o.dds);
+    dds.push_back("--time-scale");
+    dds.push_back(std::to_string(scale));
+    launch::Supervisor sup;
+    std::map<AgentId, std::size_t> child_of;
+    for (const auto& a : scenario.agents) {
+      launch::ChildSpec s;
+      s.name = "agent " + std::to_string(a.id);
+      s.argv = {bin + "/swarm_agent",  "--id",           std::to_string(a.id),
+                "--scenario",          scenario_path,    "--epoch-unix-ns",
+                std::to_string(epoch), "--accept-faults"};
+      s.argv.insert(s.argv.end(), dds.begin(), dds.end());
+      s.log_path = dir + "/agent_" + std::to_string(a.id) + ".log";
+      if (!sup.Spawn(s, &error)) {
+        std::cerr << error << "\n";
+        return app::kExitFailure;
+      }
+      child_of[a.id] = sup.children().size() - 1;
+    }
+    launch::ChildSpec gs;
+    gs.name = "ground station";
+    gs.argv = {bin + "/swarm_gs",
+               "--scenario",
+               scenario_path,
+               "--run-dir",
+               dir,
+               "--headless",
+               "--until",
+               "mission-complete",
+               "--quiet",
+               "--timeout",
+               std::to_string(timeout_s),
+               "--epoch-unix-ns",
+               std::to_string(epoch)};
+    gs.argv.insert(gs.argv.end(), dds.begin(), dds.end());
+    gs.log_path = dir + "/gs.out";
+    if (!sup.Spawn(gs, &error)) {
+      std::cerr << error << "\n";
+      return app::kExitFailure;
+    }
+    std::size_t gs_index = sup.children().size() - 1;
+
+    std::map<AgentId, types::AgentState> last;
+    std::vector<Injected> injected;
+    std::map<double, std::vector<std::function<void()>>> ends;  // wall (monotonic) s
+    std::set<AgentId> hurt, gone;
+    std::size_t next = 0;
+    std::uint64_t fault_id = (static_cast<std::uint64_t>(app::WallNowNs()) / 1000) << 8;
+    bool gs_down = false;
+    const double run_t0 = app::MonotonicNowS();
+    auto leader_now = [&]() -> AgentId {
+      std::map<AgentId, int> votes;
+      for (const auto& [id, s] : last) {
+        if (!gone.count(id) && s.leader_id != types::kNoAgent) ++votes[s.leader_id];
+      }
+      AgentId best = types::kNoAgent;
+      for (const auto& [id, n] : votes) {
+        if (!gone.count(id) && (best == types::kNoAgent || n > votes[best])) best = id;
+      }
+      return best;
+    };
+    while (!app::StopRequested()) {
+      const double now = app::MonotonicNowS();
+      const double t = clock.Now();
+      for (const auto& s : states.Drain()) last[s.agent_id] = s;
+      while (next < drawn.faults.size() && drawn.faults[next].at_s <= t) {
+        const brain::PlannedFault f = drawn.faults[next++];
+        Injected in;
+        in.fault = f;
+        in.unix_s = static_cast<double>(app::WallNowNs()) * 1e-9;
+        if (f.action == brain::FaultAction::kPartition) {
+          in.what = "partition: not in this layer yet (needs network namespaces); skipped";
+          injected.push_back(in);
+          continue;
+        }
+        if (f.action == brain::FaultAction::kGroundStation) {
+          kill(sup.children()[gs_index].pid, SIGKILL);
+          gs_down = true;
+          in.applied = true;
+          in.what = "ground station killed, restarted after " +
+                    std::to_string(std::lround(f.duration_s)) + " mission s";
+          ends[now + f.duration_s / scale].push_back([&, gs] {
+            sup.Reap();
+            if (sup.Spawn(gs, &error)) gs_index = sup.children().size() - 1;
+            gs_down = false;
+          });
+          injected.push_back(in);
+          continue;
+        }
+        // The target, from what the harness hears.
+        std::vector<AgentId> c;
+        const AgentId leader = leader_now();
+        for (const auto& a : scenario.agents) {
+          if (gone.count(a.id) || !last.count(a.id) || last[a.id].mode == types::Mode::kFailed)
+            continue;
+          using R = brain::TargetRule;
+          if ((f.target == R::kId && a.id == f.id) || f.target == R::kRandom ||
+              (f.target == R::kLeader && a.id == leader) ||
+              (f.target == R::kFollower && a.id != leader) ||
+              (f.target == R::kSearcher && a.role == types::Role::kSearch) ||
+              (f.target == R::kRescuer && a.role == types::Role::kRescue)) {
+            c.push_back(a.id);
+          }
+        }
+        if (c.empty()) {
+          in.what = std::string(brain::ToString(f.action)) + ": nobody fits";
+          injected.push_back(in);
+          continue;
+        }
+        const AgentId target = c[std::uniform_int_distribution<std::size_t>(0, c.size() - 1)(rng)];
+        in.target = target;
+        in.applied = true;
+        in.was_leader = target == leader;
+        in.term = last[target].term;
+        const pid_t pid = sup.children()[child_of[target]].pid;
+        const std::string who = "agent " + std::to_string(target);
+        types::FaultCommand fc;
+        fc.target_id = target;
+        fc.fault_id = ++fault_id;
+        fc.index = static_cast<std::uint16_t>(f.index);
+        fc.magnitude = f.magnitude;
+        fc.start_mission_s = t;
+        fc.duration_s = f.duration_s;
+        switch (f.action) {
+          case brain::FaultAction::kKill:
+            kill(pid, SIGKILL);
+            gone.insert(target);
+            hurt.insert(target);
+            in.what = who + " SIGKILLed";
+            break;
+          case brain::FaultAction::kFreeze:
+            kill(pid, SIGSTOP);
+            ends[now + f.duration_s / scale].push_back([pid] { kill(pid, SIGCONT); });
+            in.what =
+                who + " SIGSTOPped for " + std::to_string(std::lround(f.duration_s)) + " mission s";
+            break;
+          default: {
+            using K = types::FaultKind;
+            const std::map<brain::FaultAction, K> kinds = {
+                {brain::FaultAction::kMotor, K::kMotor},
+                {brain::FaultAction::kBatteryDrain, K::kBatteryDrain},
+                {brain::FaultAction::kSensorNoise, K::kSensorNoise},
+                {brain::FaultAction::kCommsMute, K::kCommsMute},
+                {brain::FaultAction::kCrash, K::kCrash}};
+            fc.kind = kinds.at(f.action);
+            fault_w->Write(fc);
+            if (f.action == brain::FaultAction::kCrash ||
+                f.action == brain::FaultAction::kBatteryDrain ||
+                (f.action == brain::FaultAction::kMotor && f.magnitude < 0.5)) {
+              hurt.insert(target);
+            }
+            in.what = who + " " + brain::ToString(f.action) + " fault (swarm/fault)";
+            break;
+          }
+        }
+        injected.push_back(in);
+      }
+      while (!ends.empty() && ends.begin()->first <= now) {
+        for (auto& f : ends.begin()->second) f();
+        ends.erase(ends.begin());
+      }
+      sup.Reap();
+      if (!gs_down && !sup.children()[gs_index].running && ends.empty()) break;
+      if (now - run_t0 > timeout_s + 30.0) break;  // the ground station's own timeout failed
+      app::SleepUntil(now + 0.02);
+    }
+    for (auto& [at, fs] : ends) {
+      for (auto& f : fs) f();  // SIGCONT whatever is still stopped, before stopping it
+    }
+    sup.StopAll(5.0);
+
+    // --- The invariants, from the run log and the summary.
+    std::vector<brain::Violation> violations;
+    auto violate = [&](const std::string& inv, const std::string& detail) {
+      for (const auto& v : violations) {
+        if (v.invariant == inv) return;
+      }
+      violations.push_back({inv, detail, 0.0});
+    };
+    const LogView log = ReadLog(dir + "/gs_log.jsonl");
+    const json summary = json::parse(std::ifstream(dir + "/summary.json"), nullptr, false);
+    // One leader per term: no two agents name different leaders for the same term.
+    std::map<std::uint32_t, std::set<AgentId>> leaders;
+    for (const auto& st : log.states) {
+      if (st.s.leader_id != types::kNoAgent) leaders[st.s.term].insert(st.s.leader_id);
+    }
+    for (const auto& [term, ls] : leaders) {
+      if (ls.size() > 1) {
+        std::string who;
+        for (AgentId l : ls) who += (who.empty() ? "" : ", ") + std::to_string(l);
+        violate("one_leader_per_term", "term " + std::to_string(term) + ": leaders " + who);
+      }
+    }
+    // No collision: airborne agents apart (states close in time), and nobody unharmed failed.
+    double min_sep = 1e9;
+    for (std::size_t i = 0; i < log.states.size(); ++i) {
+      const auto& a = log.states[i];
+      if (a.s.p_W.z() < 2.0) continue;
+      for (std::size_t j = i + 1; j < log.states.size() && log.states[j].unix_s - a.unix_s < 0.05;
+           ++j) {
+        const auto& b = log.states[j];
+        if (b.s.agent_id == a.s.agent_id || b.s.p_W.z() < 2.0) continue;
+        min_sep = std::min(min_sep, (a.s.p_W - b.s.p_W).norm());
+      }
+      if (a.s.mode == types::Mode::kFailed && !hurt.count(a.s.agent_id)) {
+        violate("no_collision", "agent " + std::to_string(a.s.agent_id) + " failed unharmed");
+      }
+    }
+    if (min_sep < file.campaign.bounds.min_separation_m) {
+      violate("no_collision", "two airborne agents within " + std::to_string(min_sep) + " m");
+    }
+    const bool complete = summary.is_object() && summary.value("reason", "") == "until";
+    bool able = false;
+    for (const auto& a : scenario.agents) {
+      if (a.role == types::Role::kSearch && !hurt.count(a.id)) able = true;
+    }
+    if (able && !complete) {
+      violate("mission_completes",
+              "the ground station ended with '" +
+                  (summary.is_object() ? summary.value("reason", std::string("?"))
+                                       : std::string("no summary")) +
+                  "' with an able searcher alive");
+    }
+    if (complete) {
+      const json& m = summary["mission"];
+      if (m.value("survivors_found", -1) != static_cast<int>(scenario.survivors.size())) {
+        violate("detection_delivered", "survivors found " + m["survivors_found"].dump() + " of " +
+                                           std::to_string(scenario.survivors.size()));
+      }
+      if (m.value("coverage", 0.0) < 1.0) violate("cells_held", "coverage below 1 at the end");
+    }
+    // Recovery at the ground station, wall seconds: failure noticed, new leader, re-allocation.
+    json faults = json::array();
+    for (const auto& in : injected) {
+      faults.push_back({{"action", brain::ToString(in.fault.action)},
+                        {"at_s", in.fault.at_s},
+                        {"target", in.target},
+                        {"applied", in.applied},
+                        {"what", in.what}});
+      if (!in.applied || in.target == types::kNoAgent) continue;
+      const bool silent = in.fault.action == brain::FaultAction::kKill ||
+                          in.fault.action == brain::FaultAction::kFreeze;
+      if (silent) {
+        for (const auto& [t, r] : log.members) {
+          if (t >= in.unix_s && r.value("agent_id", 0) == in.target &&
+              r.value("event", "") == "lost") {
+            detect.push_back(t - in.unix_s);
+            break;
+          }
+        }
+      }
+      if (in.was_leader && (silent || in.fault.action == brain::FaultAction::kCrash)) {
+        for (const auto& st : log.states) {
+          if (st.unix_s >= in.unix_s && st.s.term > in.term && st.s.leader_id != types::kNoAgent &&
+              st.s.leader_id != in.target) {
+            elect.push_back(st.unix_s - in.unix_s);
+            break;
+          }
+        }
+      }
+      if (silent || in.fault.action == brain::FaultAction::kCrash) {
+        for (const auto& [t, a] : log.allocations) {
+          if (t < in.unix_s || !a.contains("assignments")) continue;
+          bool without = true;
+          for (const auto& as : a["assignments"])
+            without = without && as.value("agent_id", 0) != in.target;
+          if (without) {
+            realloc.push_back(t - in.unix_s);
+            break;
+          }
+        }
+      }
+    }
+    json vj = json::array();
+    for (const auto& v : violations) {
+      ++by_invariant[v.invariant];
+      vj.push_back({{"invariant", v.invariant}, {"detail", v.detail}});
+    }
+    failing += !violations.empty();
+    const std::string replay = "swarm_faults run --campaign " + o.campaign + " --first-run " +
+                               std::to_string(seed) + " --runs 1";
+    verdict_runs.push_back({{"run", seed},
+                            {"dir", dir},
+                            {"complete", complete},
+                            {"faults", faults},
+                            {"violations", vj},
+                            {"replay", replay}});
+    std::printf("  run %llu: %s, %zu fault(s)%s\n", static_cast<unsigned long long>(seed),
+                complete ? "mission complete" : "NOT complete", injected.size(),
+                violations.empty() ? "" : (", VIOLATED " + violations[0].invariant).c_str());
+    if (o.verbose) {
+      for (const auto& in : injected) {
+        std::printf("      t=%6.1f s %-14s %s\n", in.fault.at_s, brain::ToString(in.fault.action),
+                    in.what.c_str());
+      }
+      for (const auto& v : violations) {
+        std::printf("      VIOLATION %s: %s\n", v.invariant.c_str(), v.detail.c_str());
+      }
+    }
+    std::fflush(stdout);
+  }
+  auto stats = [](std::vector<double> v) {
+    json j = {{"n", v.size()}};
+    if (v.empty()) return j;
+    std::sort(v.begin(), v.end());
+    const auto q = [&](double p) {
+      return v[std::min(
+          v.size() - 1,
+          static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1)];
+    };
+    j["p50"] = q(0.5);
+    j["p99"] = q(0.99);
+    j["max"] = v.back();
+    return j;
+  };
+  const json verdict = {{"campaign", file.campaign.name},
+                        {"layer", "real processes"},
+                        {"scenario", scenario.name},
+                        {"time_scale", scale},
+                        {"runs", verdict_runs.size()},
+                        {"passed", failing == 0},
+                        {"failing_runs", failing},
+                        {"violations_by_invariant", by_invariant},
+                        {"metrics_wall_s",
+                         {{"detect_at_ground_station_s", stats(detect)},
+                          {"new_leader_s", stats(elect)},
+                          {"reallocate_s", stats(realloc)}}},
+                        {"elapsed_s", app::MonotonicNowS() - t_start},
+                        {"results", verdict_runs}};
+  std::ofstream(out_dir + "/verdict.json") << verdict.dump(2) << "\n";
+  std::printf(
+      "\nlive campaign %s: %zu run(s) in %.0f s: %s\n", file.campaign.name.c_str(),
+      verdict_runs.size(), app::MonotonicNowS() - t_start,
+      failing == 0 ? "every invariant held" : (std::to_string(failing) + " failing").c_str());
+  const json& m = verdict["metrics_wall_s"];
+  auto line = [](const json& st) {
+    if (st["n"].get<std::size_t>() == 0) return std::string("none measured");
+    char buf[128];
+    std::snprintf(buf, sizeof(buf), "p50 %.3f  p99 %.3f  max %.3f s  (n = %zu)",
+                  st["p50"].get<double>(), st["p99"].get<double>(), st["max"].get<double>(),
+                  st["n"].get<std::size_t>());
+    return std::string(buf);
+  };
+  std::printf("  wall seconds, at time scale %g:\n", scale);
+  std::printf("    failure noticed by the ground station: %s\n",
+              line(m["detect_at_ground_station_s"]).c_str());
+  std::printf("    new leader:                            %s\n", line(m["new_leader_s"]).c_str());
+  std::printf("    area re-allocated:                     %s\n", line(m["reallocate_s"]).c_str());
+  std::printf("verdict: %s/verdict.json\n", out_dir.c_str());
+  return failing == 0 ? app::kExitOk : kExitViolation;
+}
+
+}  // namespace swarm::faults

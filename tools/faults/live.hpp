@@ -1,0 +1,25 @@
+// swarm_faults run: fault campaigns over real processes.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "swarm/app/process.hpp"
+
+namespace swarm::faults {
+
+struct LiveOptions {
+  std::string campaign;
+  std::string scenario;  ///< overrides the campaign's
+  int runs = 0;          ///< 0: the campaign's
+  std::uint64_t first_run = 1;
+  double time_scale = 0.0;  ///< 0: the scenario's
+  std::string out;
+  std::string bin_dir;
+  bool verbose = false;
+  app::DdsOptions dds;
+};
+
+int RunLive(const LiveOptions& o);
+
+}  // namespace swarm::faults
