@@ -4,7 +4,7 @@
 #   tools/run.sh test      install what is missing, build, run the test suite
 #   tools/run.sh deps      only install the Debian packages
 #   tools/run.sh build     only configure and build (Release, in build/)
-#   tools/run.sh campaign  the long fault campaign (10 000 simulated seeds; not CI)
+#   tools/run.sh campaign  the long fault campaigns (10 000 simulated seeds, 50 real runs; not CI)
 # Extra arguments after "mission" go to swarm_launch (e.g. --transport shm).
 set -euo pipefail
 
@@ -77,14 +77,22 @@ case "$cmd" in
     "$BUILD/bin/swarm_launch" --scenario tools/scenarios/case_study.yaml "$@"
     ;;
   campaign)
-    # The long fault campaign (not CI): 10 000 seeds of mixed faults in deterministic
-    # simulation; verdict.json and the summary in runs/faults/.
+    # The long fault campaigns (not CI): 10 000 seeds of mixed faults in deterministic
+    # simulation, then 50 real-process runs; verdicts and summaries in runs/faults/.
     deps
     build
     cd "$ROOT"
-    log "long fault campaign: tools/campaigns/mixed_small.yaml, 10000 seeds"
+    stamp="$(date +%Y%m%d-%H%M%S)"
+    log "long fault campaign 1/2: tools/campaigns/mixed_small.yaml, 10000 simulated seeds"
+    sim_rc=0
     "$BUILD/bin/swarm_faults" sim --campaign tools/campaigns/mixed_small.yaml --seeds 10000 \
-      --jobs "$(nproc)" "$@"
+      --jobs "$(nproc)" --out "runs/faults/long-sim-$stamp" "$@" || sim_rc=$?
+    log "long fault campaign 2/2: tools/campaigns/live_small.yaml, 50 real-process runs"
+    live_rc=0
+    "$BUILD/bin/swarm_faults" run --campaign tools/campaigns/live_small.yaml --runs 50 \
+      --domain 76 --out "runs/faults/long-live-$stamp" || live_rc=$?
+    log "verdicts: runs/faults/long-sim-$stamp/verdict.json, runs/faults/long-live-$stamp/verdict.json"
+    [ "$sim_rc" -eq 0 ] && [ "$live_rc" -eq 0 ]
     ;;
   *)
     sed -n '2,8p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'

@@ -52,7 +52,17 @@ class Tmux {
     return RunProgram({tmux_, "-L", socket_, "capture-pane", "-p", "-t", name_}, 10.0).output;
   }
   void Keys(const std::string& keys) {
-    RunProgram({tmux_, "-L", socket_, "send-keys", "-t", name_, keys}, 10.0);
+    if (!keys.empty()) RunProgram({tmux_, "-L", socket_, "send-keys", "-t", name_, keys}, 10.0);
+  }
+  // Sends keys, then waits for the screen to match; the screen goes into *screen.
+  bool Step(const std::string& keys,
+            const std::string& pattern,
+            double timeout_s,
+            std::string* screen) {
+    Keys(keys);
+    bool found = false;
+    *screen = WaitFor(pattern, timeout_s, &found);
+    return found;
   }
   // Polls the screen until it matches; the last screen either way.
   std::string WaitFor(const std::string& pattern, double timeout_s, bool* found) {
@@ -103,57 +113,31 @@ TEST(ConsoleTest, RosterRendersAndStartAndHoldRoundTripToEveryAgent) {
   EXPECT_NE(screen.find("waiting for start"), std::string::npos) << screen;
   EXPECT_NE(screen.find("agents alive 3/3"), std::string::npos) << screen;
   // Start: confirmation asked, then every agent answers.
-  tmux.Keys("s");
-  screen = tmux.WaitFor(R"(Start the mission for all 3 agents)", 10.0, &ok);
-  ASSERT_TRUE(ok) << screen;
-  tmux.Keys("y");
-  screen = tmux.WaitFor(R"(start +done +3/3)", 30.0, &ok);
-  ASSERT_TRUE(ok) << screen;
-  screen = tmux.WaitFor(R"(\| mission +[0-9.]+ s)", 10.0, &ok);
-  EXPECT_TRUE(ok) << screen;
+  ASSERT_TRUE(tmux.Step("s", R"(Start the mission for all 3 agents)", 10.0, &screen)) << screen;
+  ASSERT_TRUE(tmux.Step("y", R"(start +done +3/3)", 30.0, &screen)) << screen;
+  EXPECT_TRUE(tmux.Step("", R"(\| mission +[0-9.]+ s)", 10.0, &screen)) << screen;
   // A refused confirmation sends nothing.
-  tmux.Keys("a");
-  screen = tmux.WaitFor(R"(ABORT the mission)", 10.0, &ok);
-  ASSERT_TRUE(ok) << screen;
-  tmux.Keys("n");
-  screen = tmux.WaitFor(R"(cancelled)", 10.0, &ok);
-  EXPECT_TRUE(ok) << screen;
+  ASSERT_TRUE(tmux.Step("a", R"(ABORT the mission)", 10.0, &screen)) << screen;
+  EXPECT_TRUE(tmux.Step("n", R"(cancelled)", 10.0, &screen)) << screen;
   // Hold everyone: done, and every row shows the hold.
-  tmux.Keys("h");
-  screen = tmux.WaitFor(R"(Hold all)", 10.0, &ok);
-  ASSERT_TRUE(ok) << screen;
-  tmux.Keys("y");
-  screen = tmux.WaitFor(R"(hold all +done +3/3)", 30.0, &ok);
-  ASSERT_TRUE(ok) << screen;
-  screen = tmux.WaitFor(R"(1 search hold[^\n]*\n[^\n]*2 search hold[^\n]*\n[^\n]*3 search hold)",
-                        20.0, &ok);
-  EXPECT_TRUE(ok) << screen;
-  // Resume, then quit: the console exits with its summary.
-  tmux.Keys("r");
-  tmux.WaitFor(R"(Resume all)", 10.0, &ok);
-  ASSERT_TRUE(ok);
-  tmux.Keys("y");
-  screen = tmux.WaitFor(R"(resume all +done +3/3)", 30.0, &ok);
-  EXPECT_TRUE(ok) << screen;
+  ASSERT_TRUE(tmux.Step("h", R"(Hold all)", 10.0, &screen)) << screen;
+  ASSERT_TRUE(tmux.Step("y", R"(hold all +done +3/3)", 30.0, &screen)) << screen;
+  EXPECT_TRUE(tmux.Step(
+      "", R"(1 search hold[^\n]*\n[^\n]*2 search hold[^\n]*\n[^\n]*3 search hold)", 20.0, &screen))
+      << screen;
+  // Resume.
+  ASSERT_TRUE(tmux.Step("r", R"(Resume all)", 10.0, &screen)) << screen;
+  EXPECT_TRUE(tmux.Step("y", R"(resume all +done +3/3)", 30.0, &screen)) << screen;
   // A fault to agent 1 (the cursor's), which was not started to take faults: it refuses, and
   // the console shows the refusal with its reason.
-  tmux.Keys("f");
-  screen = tmux.WaitFor(R"(fault for agent 1)", 10.0, &ok);
-  ASSERT_TRUE(ok) << screen;
+  ASSERT_TRUE(tmux.Step("f", R"(fault for agent 1)", 10.0, &screen)) << screen;
   tmux.Keys("crash 0 1 0 0");
-  tmux.Keys("Enter");
-  screen = tmux.WaitFor(R"(Inject crash)", 10.0, &ok);
-  ASSERT_TRUE(ok) << screen;
-  tmux.Keys("y");
-  screen = tmux.WaitFor(R"(crash fault 1 +failed +0/1)", 30.0, &ok);
-  EXPECT_TRUE(ok) << screen;
+  ASSERT_TRUE(tmux.Step("Enter", R"(Inject crash)", 10.0, &screen)) << screen;
+  EXPECT_TRUE(tmux.Step("y", R"(crash fault 1 +failed +0/1)", 30.0, &screen)) << screen;
   EXPECT_NE(screen.find("(1: this mission takes no"), std::string::npos) << screen;
-  tmux.Keys("q");
-  tmux.WaitFor(R"(Quit the console)", 10.0, &ok);
-  ASSERT_TRUE(ok);
-  tmux.Keys("y");
-  screen = tmux.WaitFor(R"("reason": "operator")", 30.0, &ok);
-  EXPECT_TRUE(ok) << screen;
+  // Quit: the console exits with its summary.
+  ASSERT_TRUE(tmux.Step("q", R"(Quit the console)", 10.0, &screen)) << screen;
+  EXPECT_TRUE(tmux.Step("y", R"("reason": "operator")", 30.0, &screen)) << screen;
   for (pid_t p : agents) kill(p, SIGINT);
   for (pid_t p : agents) EXPECT_EQ(WaitExit(p, 15.0), 0);
 

@@ -2,11 +2,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
+#include "swarm/app/process.hpp"
 #include "swarm/mission/scenario.hpp"
 
 namespace swarm::faults {
@@ -233,6 +235,22 @@ CampaignFile LoadCampaignFile(const std::string& path) {
   }
   if (!r.problems().empty()) throw mission::ScenarioError(r.problems());
   return out;
+}
+
+bool LoadCampaignAndScenario(const std::string& campaign_path,
+                             const std::string& scenario_override,
+                             CampaignFile* file,
+                             mission::Scenario* scenario,
+                             std::string* scenario_path) {
+  try {
+    *file = LoadCampaignFile(campaign_path);
+  } catch (const mission::ScenarioError& e) {
+    for (const auto& p : e.problems()) std::cerr << p << "\n";
+    std::cerr << campaign_path << ": " << e.problems().size() << " problem(s); campaign rejected\n";
+    return false;
+  }
+  *scenario_path = scenario_override.empty() ? file->scenario_path : scenario_override;
+  return app::LoadScenarioOrReport(*scenario_path, scenario);
 }
 
 }  // namespace swarm::faults

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "swarm/brain/campaign.hpp"
+#include "swarm/mission/scenario.hpp"
 
 namespace swarm::faults {
 
@@ -20,5 +21,13 @@ struct CampaignFile {
 /// Loads and checks a campaign file. @throws mission::ScenarioError with one
 /// "FILE:LINE: FIELD: reason (got VALUE)" line per problem.
 CampaignFile LoadCampaignFile(const std::string& path);
+
+/// Loads the campaign and its scenario (or `scenario_override`), printing every problem to
+/// stderr. @returns false when either is bad (the caller exits 2).
+bool LoadCampaignAndScenario(const std::string& campaign_path,
+                             const std::string& scenario_override,
+                             CampaignFile* file,
+                             mission::Scenario* scenario,
+                             std::string* scenario_path);
 
 }  // namespace swarm::faults

@@ -111,16 +111,11 @@ LogView ReadLog(const std::string& path) {
 
 int RunLive(const LiveOptions& o) {
   CampaignFile file;
-  try {
-    file = LoadCampaignFile(o.campaign);
-  } catch (const mission::ScenarioError& e) {
-    for (const auto& p : e.problems()) std::cerr << p << "\n";
-    std::cerr << o.campaign << ": " << e.problems().size() << " problem(s); campaign rejected\n";
+  mission::Scenario scenario;
+  std::string scenario_path;
+  if (!LoadCampaignAndScenario(o.campaign, o.scenario, &file, &scenario, &scenario_path)) {
     return app::kExitUsage;
   }
-  const std::string scenario_path = o.scenario.empty() ? file.scenario_path : o.scenario;
-  mission::Scenario scenario;
-  if (!app::LoadScenarioOrReport(scenario_path, &scenario)) return app::kExitUsage;
   if (o.time_scale > 0.0) scenario.time_scale = o.time_scale;
   const double scale = scenario.time_scale;
   const int runs = o.runs > 0 ? o.runs : file.runs;
@@ -265,14 +260,7 @@ int RunLive(const LiveOptions& o) {
         for (const auto& a : scenario.agents) {
           if (gone.count(a.id) || !last.count(a.id) || last[a.id].mode == types::Mode::kFailed)
             continue;
-          using R = brain::TargetRule;
-          if ((f.target == R::kId && a.id == f.id) || f.target == R::kRandom ||
-              (f.target == R::kLeader && a.id == leader) ||
-              (f.target == R::kFollower && a.id != leader) ||
-              (f.target == R::kSearcher && a.role == types::Role::kSearch) ||
-              (f.target == R::kRescuer && a.role == types::Role::kRescue)) {
-            c.push_back(a.id);
-          }
+          if (brain::FitsTarget(f.target, a.id, a.role, f.id, leader)) c.push_back(a.id);
         }
         if (c.empty()) {
           in.what = std::string(brain::ToString(f.action)) + ": nobody fits";
@@ -286,13 +274,6 @@ int RunLive(const LiveOptions& o) {
         in.term = last[target].term;
         const pid_t pid = sup.children()[child_of[target]].pid;
         const std::string who = "agent " + std::to_string(target);
-        types::FaultCommand fc;
-        fc.target_id = target;
-        fc.fault_id = ++fault_id;
-        fc.index = static_cast<std::uint16_t>(f.index);
-        fc.magnitude = f.magnitude;
-        fc.start_mission_s = t;
-        fc.duration_s = f.duration_s;
         switch (f.action) {
           case brain::FaultAction::kKill:
             kill(pid, SIGKILL);
@@ -307,14 +288,7 @@ int RunLive(const LiveOptions& o) {
                 who + " SIGSTOPped for " + std::to_string(std::lround(f.duration_s)) + " mission s";
             break;
           default: {
-            using K = types::FaultKind;
-            const std::map<brain::FaultAction, K> kinds = {
-                {brain::FaultAction::kMotor, K::kMotor},
-                {brain::FaultAction::kBatteryDrain, K::kBatteryDrain},
-                {brain::FaultAction::kSensorNoise, K::kSensorNoise},
-                {brain::FaultAction::kCommsMute, K::kCommsMute},
-                {brain::FaultAction::kCrash, K::kCrash}};
-            fc.kind = kinds.at(f.action);
+            const types::FaultCommand fc = brain::HookFault(f, target, ++fault_id, t);
             fault_w->Write(fc);
             if (f.action == brain::FaultAction::kCrash ||
                 f.action == brain::FaultAction::kBatteryDrain ||

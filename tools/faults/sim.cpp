@@ -93,16 +93,11 @@ std::string DefaultOut(const std::string& name) {
 
 int RunSim(const SimOptions& o) {
   CampaignFile file;
-  try {
-    file = LoadCampaignFile(o.campaign);
-  } catch (const mission::ScenarioError& e) {
-    for (const auto& p : e.problems()) std::cerr << p << "\n";
-    std::cerr << o.campaign << ": " << e.problems().size() << " problem(s); campaign rejected\n";
+  mission::Scenario scenario;
+  std::string scenario_path;
+  if (!LoadCampaignAndScenario(o.campaign, o.scenario, &file, &scenario, &scenario_path)) {
     return app::kExitUsage;
   }
-  const std::string scenario_path = o.scenario.empty() ? file.scenario_path : o.scenario;
-  mission::Scenario scenario;
-  if (!app::LoadScenarioOrReport(scenario_path, &scenario)) return app::kExitUsage;
   std::vector<std::uint64_t> seeds;
   if (o.seed) {
     seeds.push_back(*o.seed);

@@ -52,6 +52,56 @@ std::optional<TargetRule> TargetRuleFromString(const std::string& s) {
   return std::nullopt;
 }
 
+bool FitsTarget(
+    TargetRule rule, AgentId candidate, types::Role role, AgentId wanted, AgentId leader) {
+  switch (rule) {
+    case TargetRule::kId:
+      return candidate == wanted;
+    case TargetRule::kLeader:
+      return candidate == leader;
+    case TargetRule::kFollower:
+      return candidate != leader;
+    case TargetRule::kRandom:
+      return true;
+    case TargetRule::kSearcher:
+      return role == types::Role::kSearch;
+    case TargetRule::kRescuer:
+      return role == types::Role::kRescue;
+  }
+  return false;
+}
+
+types::FaultCommand HookFault(const PlannedFault& f,
+                              AgentId target,
+                              std::uint64_t fault_id,
+                              double t) {
+  types::FaultCommand fc;
+  fc.target_id = target;
+  fc.fault_id = fault_id;
+  fc.index = static_cast<std::uint16_t>(f.index);
+  fc.magnitude = f.magnitude;
+  fc.start_mission_s = t;
+  fc.duration_s = f.duration_s;
+  switch (f.action) {
+    case FaultAction::kMotor:
+      fc.kind = types::FaultKind::kMotor;
+      break;
+    case FaultAction::kBatteryDrain:
+      fc.kind = types::FaultKind::kBatteryDrain;
+      break;
+    case FaultAction::kSensorNoise:
+      fc.kind = types::FaultKind::kSensorNoise;
+      break;
+    case FaultAction::kCommsMute:
+      fc.kind = types::FaultKind::kCommsMute;
+      break;
+    default:
+      fc.kind = types::FaultKind::kCrash;
+      break;
+  }
+  return fc;
+}
+
 DrawnRun DrawRun(const Campaign& campaign, std::uint64_t seed) {
   DrawnRun d;
   std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ULL + 17);
@@ -140,14 +190,7 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
     const AgentId leader = leader_now();
     for (AgentId a : ids) {
       if (!alive(a) || failed(a)) continue;
-      const auto role = sim.scenario().FindAgent(a)->role;
-      if ((rule == TargetRule::kId && a == id) || rule == TargetRule::kRandom ||
-          (rule == TargetRule::kLeader && a == leader) ||
-          (rule == TargetRule::kFollower && a != leader) ||
-          (rule == TargetRule::kSearcher && role == types::Role::kSearch) ||
-          (rule == TargetRule::kRescuer && role == types::Role::kRescue)) {
-        c.push_back(a);
-      }
+      if (FitsTarget(rule, a, sim.scenario().FindAgent(a)->role, id, leader)) c.push_back(a);
     }
     if (c.empty()) return types::kNoAgent;
     return c[std::uniform_int_distribution<std::size_t>(0, c.size() - 1)(rng)];
@@ -229,13 +272,7 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
     }
     a.applied = true;
     const std::string who = "agent " + std::to_string(target);
-    types::FaultCommand fc;
-    fc.target_id = target;
-    fc.fault_id = ++fault_id;
-    fc.index = static_cast<std::uint16_t>(f.index);
-    fc.magnitude = f.magnitude;
-    fc.start_mission_s = t;
-    fc.duration_s = f.duration_s;
+    const types::FaultCommand fc = HookFault(f, target, ++fault_id, t);
     switch (f.action) {
       case FaultAction::kKill:
         watch_loss(target, true);
@@ -258,7 +295,6 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
         a.what = who + " crashed (announced)";
         break;
       case FaultAction::kMotor:
-        fc.kind = types::FaultKind::kMotor;
         sim.agent(target).AddFault(fc);
         if (f.magnitude < 0.5) {
           hurt.insert(target);
@@ -267,19 +303,16 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
         a.what = who + " motor " + std::to_string(f.index) + " x" + std::to_string(f.magnitude);
         break;
       case FaultAction::kBatteryDrain:
-        fc.kind = types::FaultKind::kBatteryDrain;
         sim.agent(target).AddFault(fc);
         hurt.insert(target);
         drained.insert(target);
         a.what = who + " battery drain x" + std::to_string(std::lround(f.magnitude));
         break;
       case FaultAction::kSensorNoise:
-        fc.kind = types::FaultKind::kSensorNoise;
         sim.agent(target).AddFault(fc);
         a.what = who + " sensor noise x" + std::to_string(f.magnitude);
         break;
       case FaultAction::kCommsMute:
-        fc.kind = types::FaultKind::kCommsMute;
         sim.agent(target).AddFault(fc);
         watch_loss(target, true);
         a.what = who + " radio silent for " + std::to_string(std::lround(f.duration_s)) + " s";

@@ -116,6 +116,20 @@ struct RunResult {
   int survivors_found = 0;
 };
 
+/// True when `candidate` (of `role`) fits the rule, given the leader and, for kId, the id.
+bool FitsTarget(TargetRule rule,
+                types::AgentId candidate,
+                types::Role role,
+                types::AgentId wanted,
+                types::AgentId leader);
+
+/// The fault-hook message of a fault (motor, battery drain, sensor noise, radio, crash) for
+/// `target`, from mission time t.
+types::FaultCommand HookFault(const PlannedFault& f,
+                              types::AgentId target,
+                              std::uint64_t fault_id,
+                              double t);
+
 /// What a seed draws: the network's loss and duplication, and the faults (timed and random)
 /// in time order. Both layers of the harness draw the same.
 struct DrawnRun {
