@@ -28,6 +28,17 @@ std::string Quote(const std::vector<std::string>& argv) {
   return s;
 }
 
+// Kills what it holds when the test ends, however it ends (an ASSERT returns early).
+struct Reaper {
+  std::vector<pid_t> pids;
+  ~Reaper() {
+    for (pid_t p : pids) {
+      if (Alive(p)) kill(p, SIGKILL);
+    }
+    for (pid_t p : pids) WaitExit(p, 5.0);
+  }
+};
+
 // Where tmux is; empty when it is not installed.
 std::string TmuxPath() {
   std::string out = RunProgram({"/bin/sh", "-c", "command -v tmux"}, 10.0).output;
@@ -92,12 +103,14 @@ TEST(ConsoleTest, RosterRendersAndStartAndHoldRoundTripToEveryAgent) {
   if (tmux_path.empty()) GTEST_SKIP() << "tmux is not installed (tools/run.sh installs it)";
   const std::string dir = TempDir("console_round_trip");
   std::vector<pid_t> agents;
+  Reaper reaper;
   for (int id = 1; id <= 3; ++id) {
     std::vector<std::string> argv = {Bin("swarm_agent"), "--id",
                                      std::to_string(id), "--scenario",
                                      Source(kScenario),  "--wait-start"};
     for (const auto& d : Dds()) argv.push_back(d);
     agents.push_back(Spawn(argv, dir + "/agent_" + std::to_string(id) + ".log"));
+    reaper.pids.push_back(agents.back());
   }
   Tmux tmux(tmux_path, "console");
   std::vector<std::string> gs = {Bin("swarm_gs"),     "--scenario", Source(kScenario),

@@ -121,9 +121,11 @@ int RunSim(const SimOptions& o) {
   std::mutex print;
   const double t0 = app::MonotonicNowS();
   double next_progress = t0 + 2.0;
+  std::vector<char> ran(seeds.size(), 0);
   auto worker = [&] {
-    for (std::size_t k = next++; k < seeds.size(); k = next++) {
+    for (std::size_t k = next++; k < seeds.size() && !app::StopRequested(); k = next++) {
       results[k] = brain::RunCampaignSeed(scenario, file.campaign, seeds[k]);
+      ran[k] = 1;
       if (!results[k].violations.empty()) ++failing;
       ++done;
       std::lock_guard<std::mutex> lock(print);
@@ -140,6 +142,21 @@ int RunSim(const SimOptions& o) {
   for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   const double elapsed = app::MonotonicNowS() - t0;
+  // Stopped by a signal: the verdict covers the seeds that ran.
+  if (app::StopRequested()) {
+    std::vector<brain::RunResult> kept;
+    std::vector<std::uint64_t> kept_seeds;
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+      if (!ran[k]) continue;
+      kept.push_back(results[k]);
+      kept_seeds.push_back(seeds[k]);
+    }
+    std::cout << "stopped by signal " << app::StopSignal() << " after " << kept.size()
+              << " seed(s); the verdict covers those" << std::endl;
+    results = std::move(kept);
+    seeds = std::move(kept_seeds);
+    if (seeds.empty()) return app::kExitFailure;
+  }
 
   // The verdict.
   std::map<std::string, int> by_invariant;
@@ -222,6 +239,14 @@ int RunSim(const SimOptions& o) {
         std::printf("  t=%7.1f s %-14s %s\n", f.fault.at_s, brain::ToString(f.fault.action),
                     f.what.c_str());
       }
+      auto list = [](const std::vector<double>& v) {
+        std::string out;
+        for (double x : v) out += (out.empty() ? "" : " ") + std::to_string(x).substr(0, 5);
+        return out.empty() ? std::string("-") : out;
+      };
+      std::printf("  detected %s | leader again %s | re-allocated %s (protocol s)\n",
+                  list(r.metrics.detect_s).c_str(), list(r.metrics.elect_s).c_str(),
+                  list(r.metrics.reallocate_s).c_str());
       for (const auto& v : r.violations) {
         std::printf("  VIOLATION %s at %.1f s: %s\n", v.invariant.c_str(), v.mission_time_s,
                     v.detail.c_str());

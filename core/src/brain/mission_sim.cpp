@@ -130,7 +130,11 @@ void MissionSim::Deliver(types::AgentId to, const SimMessage& m) {
   if (agents_.at(to)->CommsMuted(t) || frozen_.count(to)) return;  // radio off, or stopped
   Brain& b = agents_.at(to)->brain();
   Outbox out;
-  std::visit(Overload{[&](const types::AgentState& s) { b.OnState(s, t, &out); },
+  std::visit(Overload{[&](const types::AgentState& s) {
+                        last_state_p_[{to, s.agent_id}] = now_p_;
+                        lost_reported_.erase({to, s.agent_id});
+                        b.OnState(s, t, &out);
+                      },
                       [&](const types::ElectionMessage& e) { b.OnElection(e, t, &out); },
                       [&](const types::Allocation& a) { b.OnAllocation(a, t, &out); },
                       [&](const types::CoverageState& c) { b.OnCoverage(c, t); },
@@ -145,6 +149,18 @@ void MissionSim::Step() {
   now_p_ += params_.step_s;
   for (const auto& [to, m] : network_.Deliver(now_p_)) Deliver(to, m);
   const double t = mission_time();
+  // The transport's liveliness: a peer silent past the lease is reported lost, once.
+  if (params_.liveliness_lease_s > 0.0) {
+    for (const auto& [pair, last] : last_state_p_) {
+      const auto [to, from] = pair;
+      if (now_p_ - last <= params_.liveliness_lease_s || lost_reported_.count(pair)) continue;
+      if (network_.Crashed(to) || frozen_.count(to) || agents_.at(to)->CommsMuted(t)) continue;
+      lost_reported_.insert(pair);
+      Outbox out;
+      agents_.at(to)->brain().OnPeerLost(from, t, &out);
+      SendOutbox(to, &out);
+    }
+  }
   std::vector<const AgentRunner*> airborne;
   for (auto& [id, a] : agents_) {
     if (network_.Crashed(id) || frozen_.count(id)) continue;

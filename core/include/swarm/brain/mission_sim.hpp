@@ -20,6 +20,10 @@ namespace swarm::brain {
 struct MissionSimParams {
   coordination::SimNetworkParams network;  ///< latencies in protocol (wall) seconds
   double step_s = 0.005;                   ///< protocol seconds per lockstep step
+  /// The state writer's liveliness lease (3 state periods, as the DDS edge sets it): a peer
+  /// whose states stop reaching an agent for this long is reported lost to it by the
+  /// transport (Brain::OnPeerLost), before its membership timeout. 0: no transport reports.
+  double liveliness_lease_s = 0.3;
   RunnerParams runner;
 };
 
@@ -104,6 +108,10 @@ class MissionSim {
   std::vector<types::Allocation> allocations_;
   std::vector<types::Event> events_;
   std::set<types::AgentId> frozen_;
+  // (receiver, sender) -> protocol time the receiver last got the sender's state; and the
+  // pairs whose loss the transport has reported.
+  std::map<std::pair<types::AgentId, types::AgentId>, double> last_state_p_;
+  std::set<std::pair<types::AgentId, types::AgentId>> lost_reported_;
   double now_p_ = 0.0;
   double min_separation_m_ = 1e9;
   std::uint64_t acks_sent_ = 0;
