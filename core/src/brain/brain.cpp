@@ -1045,6 +1045,11 @@ void Brain::FillState(types::AgentState* s) const {
   s->term = election_.term();
   s->leader_id = election_.leader();
   s->allocation_version = allocation_.version;
+  s->unacked_reports = 0;
+  const bool leader = election_.leader() == self_;
+  for (const auto& [id, d] : detections_) {
+    if (!acked_.count(id) && (leader || d.reporter_id == self_)) ++s->unacked_reports;
+  }
 }
 
 // --- Sensing ---------------------------------------------------------------------------------
@@ -1453,6 +1458,12 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
       const bool open_dispatch = leader && task.status == types::RescueStatus::kDispatched;
       if (mine || open_dispatch) out->rescue.push_back(task);
     }
+  }
+  // Unacknowledged reports go again at the coverage rate: the ground station must have them
+  // before the mission can end.
+  if (p >= next_report_p_) {
+    next_report_p_ = p + params_.coverage_period_s;
+    const bool leader = election_.leader() == self_;
     for (const auto& [id, d] : detections_) {
       if (acked_.count(id)) continue;
       if (leader) {

@@ -473,8 +473,11 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
       if (!sim.Alive(id)) continue;
       for (const auto& [did, d] : sim.agent(id).brain().detections()) {
         if (!sim.tracker().detections().count(did)) {
-          violate("detection_delivered", "report " + std::to_string(did) + " held by agent " +
-                                             std::to_string(id) + " never reached the ground");
+          violate("detection_delivered", "report " + std::to_string(did) + " (made at " +
+                                             std::to_string(std::lround(d.mission_time_s)) +
+                                             " s) held by agent " + std::to_string(id) + " (" +
+                                             types::ToString(sim.agent(id).brain().mode()) +
+                                             ") never reached the ground station");
         }
       }
     }

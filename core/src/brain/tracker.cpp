@@ -173,7 +173,10 @@ bool MissionTracker::MissionComplete() const {
     return false;
   }
   for (const auto& [id, s] : agents_) {
-    if (gone_.count(id) || s.mode == types::Mode::kFailed) continue;
+    if (gone_.count(id)) continue;
+    // A report still held unacknowledged is on its way: not over until it is here.
+    if (s.unacked_reports > 0) return false;
+    if (s.mode == types::Mode::kFailed) continue;
     if (!OnGround(s.mode)) return false;
   }
   // A search-only mission (no rescuers) ends with the report.

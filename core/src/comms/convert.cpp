@@ -82,6 +82,7 @@ msg::AgentState ToIdl(const types::AgentState& in) {
   out.term(in.term);
   out.leader_id(in.leader_id);
   out.allocation_version(in.allocation_version);
+  out.unacked_reports(in.unacked_reports);
   return out;
 }
 
@@ -119,6 +120,7 @@ bool FromIdl(const msg::AgentState& in, types::AgentState* out, std::string* why
   out->term = in.term();
   out->leader_id = in.leader_id();
   out->allocation_version = in.allocation_version();
+  out->unacked_reports = in.unacked_reports();
   return true;
 }
 

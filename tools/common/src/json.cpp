@@ -33,7 +33,8 @@ json ToJson(const types::AgentState& v) {
           {"health", Number(v.health)},
           {"term", v.term},
           {"leader_id", v.leader_id},
-          {"allocation_version", v.allocation_version}};
+          {"allocation_version", v.allocation_version},
+          {"unacked_reports", v.unacked_reports}};
 }
 
 json ToJson(const types::ElectionMessage& v) {
@@ -236,6 +237,7 @@ bool FromJson(const json& j, types::AgentState* out) {
   Num(j, "term", &s.term);
   Num(j, "leader_id", &s.leader_id);
   Num(j, "allocation_version", &s.allocation_version);
+  Num(j, "unacked_reports", &s.unacked_reports);  // absent in older logs: 0
   *out = s;
   return true;
 }

@@ -331,6 +331,7 @@ class Brain {
   std::optional<double> leaderless_since_p_;
   double next_coverage_p_ = 0.0;
   double next_republish_p_ = 0.0;
+  double next_report_p_ = 0.0;
   std::uint32_t coverage_seq_ = 0;
   bool coverage_dirty_ = true;
   std::uint32_t event_seq_ = 0;

@@ -67,13 +67,17 @@ struct AgentState {
   std::uint32_t term = 0;
   AgentId leader_id = kNoAgent;
   std::uint32_t allocation_version = 0;
+  /// Survivor reports this agent must still get acknowledged (its own, or relayed as leader):
+  /// the mission is not over while anyone holds one.
+  std::uint32_t unacked_reports = 0;
 
   bool operator==(const AgentState& o) const {
     return agent_id == o.agent_id && incarnation == o.incarnation && seq == o.seq &&
            mission_time_s == o.mission_time_s && role == o.role && mode == o.mode && p_W == o.p_W &&
            v_W == o.v_W && q_WB.coeffs() == o.q_WB.coeffs() && battery_soc == o.battery_soc &&
            battery_voltage_v == o.battery_voltage_v && health == o.health && term == o.term &&
-           leader_id == o.leader_id && allocation_version == o.allocation_version;
+           leader_id == o.leader_id && allocation_version == o.allocation_version &&
+           unacked_reports == o.unacked_reports;
   }
 };
 
