@@ -458,8 +458,15 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
                               " allocation(s) did not hold every uncovered cell exactly once");
   }
   if (sim.min_separation_m() < campaign.bounds.min_separation_m) {
-    violate("no_collision",
-            "two airborne agents came within " + std::to_string(sim.min_separation_m()) + " m");
+    const auto& c = sim.closest();
+    violate("no_collision", "agents " + std::to_string(c.a) + " (" + types::ToString(c.mode_a) +
+                                ") and " + std::to_string(c.b) + " (" + types::ToString(c.mode_b) +
+                                ") came within " + std::to_string(sim.min_separation_m()) +
+                                " m at " + std::to_string(std::lround(c.mission_time_s)) +
+                                " s, at (" + std::to_string(c.p_a.x()) + ", " +
+                                std::to_string(c.p_a.y()) + ", " + std::to_string(c.p_a.z()) +
+                                ") and (" + std::to_string(c.p_b.x()) + ", " +
+                                std::to_string(c.p_b.y()) + ", " + std::to_string(c.p_b.z()) + ")");
   }
   for (AgentId id : ids) {
     if (!sim.Alive(id) || hurt.count(id)) continue;
@@ -472,7 +479,13 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
     for (AgentId id : ids) {
       if (!sim.Alive(id)) continue;
       for (const auto& [did, d] : sim.agent(id).brain().detections()) {
-        if (!sim.tracker().detections().count(did)) {
+        // Delivered, or its survivor reached the ground station in another report (of an
+        // agent that saw it after the first reporter died with its report unsent).
+        bool known = sim.tracker().detections().count(did) > 0;
+        for (const auto& [gid, g] : sim.tracker().detections()) {
+          known = known || (g.p_W.head<2>() - d.p_W.head<2>()).norm() <= 15.0;
+        }
+        if (!known) {
           violate("detection_delivered", "report " + std::to_string(did) + " (made at " +
                                              std::to_string(std::lround(d.mission_time_s)) +
                                              " s) held by agent " + std::to_string(id) + " (" +

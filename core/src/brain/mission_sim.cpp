@@ -182,7 +182,16 @@ void MissionSim::Step() {
       const double d = (airborne[i]->vehicle().quadrotor().state().body.p_W -
                         airborne[j]->vehicle().quadrotor().state().body.p_W)
                            .norm();
-      min_separation_m_ = std::min(min_separation_m_, d);
+      if (d < min_separation_m_) {
+        min_separation_m_ = d;
+        closest_ = {airborne[i]->brain().id(),
+                    airborne[j]->brain().id(),
+                    t,
+                    airborne[i]->brain().mode(),
+                    airborne[j]->brain().mode(),
+                    airborne[i]->vehicle().quadrotor().state().body.p_W,
+                    airborne[j]->vehicle().quadrotor().state().body.p_W};
+      }
     }
   }
   for (const auto& [id, a] : agents_) tracker_->SetGone(id, network_.Crashed(id));

@@ -83,6 +83,14 @@ class MissionSim {
   }
   /// Smallest distance between two airborne agents seen so far, m.
   double min_separation_m() const { return min_separation_m_; }
+  /// The pair that came closest, when, and in which modes.
+  struct Closest {
+    types::AgentId a = types::kNoAgent, b = types::kNoAgent;
+    double mission_time_s = 0.0;
+    types::Mode mode_a = types::Mode::kIdle, mode_b = types::Mode::kIdle;
+    Eigen::Vector3d p_a = Eigen::Vector3d::Zero(), p_b = Eigen::Vector3d::Zero();
+  };
+  const Closest& closest() const { return closest_; }
   /// Allocations issued, in order, each once (re-publications are not counted).
   const std::vector<types::Allocation>& allocations() const { return allocations_; }
   /// Allocations that did not hold every uncovered cell (in the issuer's view) exactly once.
@@ -114,6 +122,7 @@ class MissionSim {
   std::set<std::pair<types::AgentId, types::AgentId>> lost_reported_;
   double now_p_ = 0.0;
   double min_separation_m_ = 1e9;
+  Closest closest_;
   std::uint64_t acks_sent_ = 0;
   std::uint64_t partition_violations_ = 0;
 };
