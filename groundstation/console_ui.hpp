@@ -84,7 +84,6 @@ class ConsoleUi {
   std::string question_;
   std::string text_;
   std::string notice_;
-  std::vector<types::AgentId> ids_;  // roster order, for the cursor
 };
 
 }  // namespace swarm::gs
