@@ -1,5 +1,6 @@
 # Process plumbing shared by every program, the launcher and the benchmarks.
-add_library(swarm_app STATIC common/src/process.cpp common/src/json.cpp common/src/svg.cpp)
+add_library(swarm_app STATIC common/src/process.cpp common/src/json.cpp common/src/svg.cpp
+                             common/src/netlab.cpp)
 add_library(swarm::app ALIAS swarm_app)
 target_include_directories(swarm_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
 target_link_libraries(swarm_app PUBLIC swarm::comms swarm::mission CLI11::CLI11
