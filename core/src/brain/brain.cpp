@@ -229,6 +229,13 @@ void Brain::OnElection(const types::ElectionMessage& m, double t, Outbox* out) {
 }
 
 void Brain::OnAllocation(const types::Allocation& a, double t, Outbox* out) {
+  // An allocation of an older term from someone other than the leader this agent follows comes
+  // from a deposed leader (one cut off, muted or frozen while the others elected anew): it is
+  // history, whatever this agent last adopted.
+  if (a.term < election_.term() && election_.leader() != types::kNoAgent &&
+      a.issuer_id != election_.leader()) {
+    return;
+  }
   if (coordination::Newer(a, allocation_)) Adopt(a, t, out);
 }
 
@@ -1231,17 +1238,47 @@ void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
       if (spec.id != self_ && !membership_.members().count(spec.id)) return;
     }
   }
+  // A leader that no longer hears a quorum (cut off or muted, not yet stepped down by
+  // check-quorum) may be the deposed one: it hands out nothing. The last searchers of a swarm
+  // without a quorum take over without a leader (TakeOverOrphans).
+  std::size_t heard = 1;  // itself
+  for (const auto& [id, m] : membership_.members()) {
+    heard += id != self_ && m.status == coordination::MemberStatus::kAlive;
+  }
+  if (heard < election_.quorum()) {
+    orphans_since_p_.reset();
+    return;
+  }
   const std::vector<coordination::SearcherStatus> searchers = AvailableSearchers(v);
   std::vector<AgentId> available;
   for (const auto& s : searchers) available.push_back(s.id);
   if (searchers.empty()) return;
-  // Orphans must persist a moment: coverage from an agent that just finished may be in flight.
-  if (coordination::OrphanCells(owner_, grid_, available).empty()) {
+  // Orphans must persist a moment: coverage from their owner may still be in flight. Nothing
+  // is in flight from an owner unavailable, or silent, for that long (a lost one was silent for
+  // the liveliness lease before it was found lost), so its cells go at once.
+  const std::vector<int> orphans = coordination::OrphanCells(owner_, grid_, available);
+  if (orphans.empty()) {
     orphans_since_p_.reset();
     return;
   }
-  if (!orphans_since_p_) orphans_since_p_ = ProtocolTime(t);
-  if (ProtocolTime(t) - *orphans_since_p_ < params_.leader_settle_s) return;
+  const double p = ProtocolTime(t);
+  if (!orphans_since_p_) orphans_since_p_ = p;
+  bool ripe = p - *orphans_since_p_ >= params_.orphan_persistence_s;
+  if (!ripe) {
+    std::set<AgentId> owners;
+    for (int cell : orphans) owners.insert(owner_[static_cast<size_t>(cell)]);
+    ripe = true;
+    for (AgentId o : owners) {
+      const auto it = membership_.members().find(o);
+      const auto since = unavailable_since_p_.find(o);
+      const bool silent = it != membership_.members().end() &&
+                          p - it->second.last_heard_s >= params_.orphan_persistence_s;
+      const bool gone_long =
+          since != unavailable_since_p_.end() && p - since->second >= params_.orphan_persistence_s;
+      ripe = ripe && (silent || gone_long);
+    }
+  }
+  if (!ripe) return;
   orphans_since_p_.reset();
   const std::uint32_t version = allocation_.version + 1;
   const types::Allocation next = coordination::Reallocate(
@@ -1411,6 +1448,19 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
     Emit(out, t, types::Severity::kWarning, "search_timeout",
          "maximum mission duration reached with " +
              std::to_string(100.0 * grid_.CoveredFraction()) + " % covered");
+  }
+  // When each searcher stopped being available, as this agent sees it (for orphan persistence:
+  // kept by every agent, so that a new leader knows how long cells have been orphaned).
+  {
+    std::set<AgentId> now_available;
+    for (const auto& a : AvailableSearchers(v)) now_available.insert(a.id);
+    for (const auto& a : scenario_.agents) {
+      if (now_available.count(a.id)) {
+        unavailable_since_p_.erase(a.id);
+      } else {
+        unavailable_since_p_.emplace(a.id, p);
+      }
+    }
   }
   if (election_.leader() == self_ && election_.role() == coordination::ElectionRole::kLeader) {
     LeaderDuties(v, t, out);

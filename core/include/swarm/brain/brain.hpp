@@ -67,7 +67,13 @@ struct BrainParams {
   // Protocols, protocol (wall) seconds.
   double coverage_period_s = 0.2;
   double republish_period_s = 1.0;
-  double leader_settle_s = 0.3;  ///< a new leader listens this long before re-allocating
+  /// A new leader listens this long before re-allocating: one coverage period, so that a leader
+  /// just back from a partition has everyone's sweeps.
+  double leader_settle_s = 0.2;
+  /// Uncovered cells of an agent no longer available wait this long (from when the leader saw
+  /// them orphaned, or from their owner's last word) before re-allocation: its last coverage
+  /// may still be in flight. Above the coverage period.
+  double orphan_persistence_s = 0.3;
   /// Until then an agent never heard is not taken for dead (it may still be starting).
   double startup_grace_s = 1.0;
   /// No leader for this long (no quorum can be formed: e.g. the last searchers of a swarm
@@ -328,6 +334,8 @@ class Brain {
   types::AgentId last_leader_ = types::kNoAgent;
   double leader_since_p_ = 0.0;
   std::optional<double> orphans_since_p_;
+  /// Searchers not available (as this agent sees them), since when (protocol s).
+  std::map<types::AgentId, double> unavailable_since_p_;
   std::optional<double> leaderless_since_p_;
   double next_coverage_p_ = 0.0;
   double next_republish_p_ = 0.0;
