@@ -85,18 +85,34 @@ add_dependencies(swarm_integration_tests swarm_agent swarm_gs swarm_launch swarm
 gtest_discover_tests(swarm_integration_tests DISCOVERY_TIMEOUT 30
                      PROPERTIES RESOURCE_LOCK dds_loopback TIMEOUT 120)
 
+# The laboratory network of namespaces (skips where this process may not make them).
+add_executable(swarm_netlab_tests integration/netlab_test.cpp)
+target_link_libraries(swarm_netlab_tests PRIVATE swarm::app GTest::gtest_main)
+swarm_warnings(swarm_netlab_tests)
+gtest_discover_tests(swarm_netlab_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
+
 # The dependency rule, at the source level: pure core code includes no DDS header.
 # The short fault campaign of the CI: a few hundred seeds of mixed faults in deterministic
 # simulation, every invariant checked (tools/run.sh campaign runs the long one).
+# The campaigns refuse to write over an earlier run: each ctest starts from empty directories.
+add_test(NAME faults.clean_outputs COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/faults)
+set_tests_properties(faults.clean_outputs PROPERTIES FIXTURES_SETUP faults_out)
 add_test(NAME faults.short_sim_campaign
          COMMAND swarm_faults sim --campaign ${PROJECT_SOURCE_DIR}/tools/campaigns/mixed_small.yaml
                  --seeds 200 --quiet --out ${CMAKE_BINARY_DIR}/faults/short_sim)
-set_tests_properties(faults.short_sim_campaign PROPERTIES TIMEOUT 600)
+set_tests_properties(faults.short_sim_campaign PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED faults_out)
 # And a few real-process runs: agents and a ground station on loopback DDS (a domain of its own).
 add_test(NAME faults.short_live_campaign
          COMMAND swarm_faults run --campaign ${PROJECT_SOURCE_DIR}/tools/campaigns/live_small.yaml
                  --runs 3 --domain 77 --out ${CMAKE_BINARY_DIR}/faults/short_live)
-set_tests_properties(faults.short_live_campaign PROPERTIES TIMEOUT 600)
+set_tests_properties(faults.short_live_campaign PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED faults_out)
+# And two on a laboratory network of namespaces, a host per process: a partition and a lossy
+# network in every run (skipped where this process may not make namespaces).
+add_test(NAME faults.short_netns_campaign
+         COMMAND swarm_faults run --campaign ${PROJECT_SOURCE_DIR}/tools/campaigns/live_netns.yaml
+                 --runs 2 --netns --domain 79 --out ${CMAKE_BINARY_DIR}/faults/short_netns)
+set_tests_properties(faults.short_netns_campaign PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
+                                                     FIXTURES_REQUIRED faults_out)
 
 add_test(NAME dependency_rule.pure_sources_include_no_dds
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}

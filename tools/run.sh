@@ -18,7 +18,7 @@ PACKAGES=(
   libeigen3-dev libceres-dev libpagmo-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libncurses-dev tmux
+  libncurses-dev tmux iproute2 nftables
 )
 
 log() { printf '\033[1m[swarmsar]\033[0m %s\n' "$*"; }
@@ -78,21 +78,27 @@ case "$cmd" in
     ;;
   campaign)
     # The long fault campaigns (not CI): 10 000 seeds of mixed faults in deterministic
-    # simulation, then 50 real-process runs; verdicts and summaries in runs/faults/.
+    # simulation, 50 real-process runs on loopback, then 50 on a laboratory network of
+    # namespaces (partitions, loss; needs root, skipped otherwise); verdicts in runs/faults/.
     deps
     build
     cd "$ROOT"
     stamp="$(date +%Y%m%d-%H%M%S)"
-    log "long fault campaign 1/2: tools/campaigns/mixed_small.yaml, 10000 simulated seeds"
+    log "long fault campaign 1/3: tools/campaigns/mixed_small.yaml, 10000 simulated seeds"
     sim_rc=0
     "$BUILD/bin/swarm_faults" sim --campaign tools/campaigns/mixed_small.yaml --seeds 10000 \
       --jobs "$(nproc)" --out "runs/faults/long-sim-$stamp" "$@" || sim_rc=$?
-    log "long fault campaign 2/2: tools/campaigns/live_small.yaml, 50 real-process runs"
+    log "long fault campaign 2/3: tools/campaigns/live_small.yaml, 50 real-process runs"
     live_rc=0
     "$BUILD/bin/swarm_faults" run --campaign tools/campaigns/live_small.yaml --runs 50 \
       --domain 76 --out "runs/faults/long-live-$stamp" || live_rc=$?
-    log "verdicts: runs/faults/long-sim-$stamp/verdict.json, runs/faults/long-live-$stamp/verdict.json"
-    [ "$sim_rc" -eq 0 ] && [ "$live_rc" -eq 0 ]
+    log "long fault campaign 3/3: tools/campaigns/live_netns.yaml, 50 runs, a host per process"
+    netns_rc=0
+    "$BUILD/bin/swarm_faults" run --campaign tools/campaigns/live_netns.yaml --runs 50 --netns \
+      --domain 75 --out "runs/faults/long-netns-$stamp" || netns_rc=$?
+    [ "$netns_rc" -eq 77 ] && { log "namespaces not permitted here: part 3 skipped"; netns_rc=0; }
+    log "verdicts: runs/faults/long-{sim,live,netns}-$stamp/verdict.json"
+    [ "$sim_rc" -eq 0 ] && [ "$live_rc" -eq 0 ] && [ "$netns_rc" -eq 0 ]
     ;;
   *)
     sed -n '2,8p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'

@@ -152,8 +152,8 @@ CampaignFile LoadCampaignFile(const std::string& path) {
     throw mission::ScenarioError({path + ":1: the campaign file must be a mapping"});
   }
   r.Keys(root, "",
-         {"name", "description", "scenario", "seeds", "runs", "max_mission_s", "network", "bounds",
-          "faults", "random"});
+         {"name", "description", "scenario", "seeds", "runs", "time_scale", "max_mission_s",
+          "network", "bounds", "faults", "random"});
   brain::Campaign& c = out.campaign;
   if (root["name"].IsDefined()) c.name = root["name"].Scalar();
   if (!root["scenario"].IsDefined() || !root["scenario"].IsScalar()) {
@@ -165,6 +165,7 @@ CampaignFile LoadCampaignFile(const std::string& path) {
   r.Integer(root, "seeds", "", 1, 10000000, &out.seeds);
   r.Integer(root, "runs", "", 1, 100000, &out.runs);
   r.Number(root, "max_mission_s", "", 1.0, 1e6, &c.max_mission_s);
+  r.Number(root, "time_scale", "", 0.01, 1000.0, &out.time_scale);
   if (const YAML::Node n = root["network"]; n.IsDefined()) {
     r.Keys(n, "network", {"loss", "duplicate", "latency_ms"});
     r.Range(n, "loss", "network", 0.0, 0.9, &c.network.loss_min, &c.network.loss_max);
@@ -250,7 +251,9 @@ bool LoadCampaignAndScenario(const std::string& campaign_path,
     return false;
   }
   *scenario_path = scenario_override.empty() ? file->scenario_path : scenario_override;
-  return app::LoadScenarioOrReport(*scenario_path, scenario);
+  if (!app::LoadScenarioOrReport(*scenario_path, scenario)) return false;
+  if (file->time_scale > 0.0) scenario->time_scale = file->time_scale;
+  return true;
 }
 
 }  // namespace swarm::faults

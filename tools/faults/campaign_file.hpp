@@ -14,8 +14,9 @@ struct CampaignFile {
   std::string path;
   std::string scenario_path;  ///< resolved against the campaign file's directory
   brain::Campaign campaign;
-  int seeds = 100;  ///< deterministic simulation: seeds per campaign
-  int runs = 3;     ///< real processes: runs per campaign
+  int seeds = 100;          ///< deterministic simulation: seeds per campaign
+  int runs = 3;             ///< real processes: runs per campaign
+  double time_scale = 0.0;  ///< mission s per wall s, both layers (0: the scenario's)
 };
 
 /// Loads and checks a campaign file. @throws mission::ScenarioError with one

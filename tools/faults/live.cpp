@@ -1,7 +1,8 @@
 // swarm_faults run: a campaign over real agent processes and a real ground station, on DDS
-// (loopback). Faults go in by signal (kill, freeze), through the agents' fault hook (motor,
-// battery, sensor, radio, crash) and by killing and restarting the ground station; the
-// invariants are then checked from the ground station's run log and summary.
+// (loopback, or with --netns a laboratory network of namespaces, a host per process). Faults go
+// in by signal (kill, freeze), through the agents' fault hook (motor, battery, sensor, radio,
+// crash), by killing and restarting the ground station, and in the lab's network (partitions,
+// loss); the invariants are then checked from the ground station's run log and summary.
 #include "live.hpp"
 
 #include <signal.h>
@@ -23,6 +24,7 @@
 #include "campaign_file.hpp"
 #include "sim.hpp"
 #include "swarm/app/inbox.hpp"
+#include "swarm/app/netlab.hpp"
 #include "swarm/app/process.hpp"
 #include "swarm/comms/pubsub.hpp"
 
@@ -35,8 +37,14 @@ using nlohmann::json;
 using types::AgentId;
 
 std::vector<std::string> DdsArgs(const app::DdsOptions& d) {
-  return {"--domain", std::to_string(d.domain_id), "--transport", d.transport};
+  std::vector<std::string> a = {"--domain", std::to_string(d.domain_id), "--transport",
+                                d.transport};
+  for (const auto& i : d.lan_interfaces) a.insert(a.end(), {"--lan-interface", i});
+  for (const auto& p : d.lan_peers) a.insert(a.end(), {"--lan-peer", p});
+  return a;
 }
+
+std::string AgentHost(AgentId id) { return "agent" + std::to_string(id); }
 
 std::string DefaultOut(const std::string& name) {
   char stamp[32];
@@ -130,9 +138,56 @@ int RunLive(const LiveOptions& o) {
     std::cerr << error << "\n";
     return error.find("--") != std::string::npos ? app::kExitUsage : app::kExitFailure;
   }
+  // Nothing already recorded is touched: a run directory that holds an earlier run stops the
+  // campaign before it starts (the ground station would append to its log).
+  for (int run = 1; run <= runs; ++run) {
+    const fs::path dir =
+        fs::path(out_dir) /
+        ("run_" + std::to_string(o.first_run + static_cast<std::uint64_t>(run - 1)));
+    std::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_empty(dir, ec)) {
+      std::cerr << dir.string() << ": holds an earlier run; choose another --out (nothing was "
+                << "changed)\n";
+      return app::kExitUsage;
+    }
+  }
+  // The laboratory network: a host for the harness, one for the ground station and one per
+  // agent. The harness moves onto its host before it starts a thread.
+  std::unique_ptr<app::NetLab> lab;
+  auto dds_of = [&](const std::string& host) {
+    app::DdsOptions d = o.dds;
+    if (lab) {
+      d.transport = "lan";
+      d.lan_interfaces = {lab->host(host)->address};
+    }
+    return d;
+  };
+  auto exec_on = [&](const std::string& host, std::vector<std::string> argv) {
+    if (!lab) return argv;
+    std::vector<std::string> full = lab->Exec(host);
+    full.insert(full.end(), argv.begin(), argv.end());
+    return full;
+  };
+  if (o.netns) {
+    std::string why;
+    if (!app::NetLab::Available(&why)) {
+      std::cerr << "--netns: " << why << "; nothing run (skipped)\n";
+      return kExitSkipped;
+    }
+    std::vector<std::string> hosts = {"harness", "gs"};
+    for (const auto& a : scenario.agents) hosts.push_back(AgentHost(a.id));
+    lab = app::NetLab::Create(hosts, &error);
+    if (!lab || !lab->Enter("harness", &error) ||
+        !app::MakeNodeConfig(dds_of("harness"), scenario, "faults",
+                             comms::kFirstToolParticipant + 2, &config, &error)) {
+      std::cerr << error << "\n";
+      return app::kExitFailure;
+    }
+  }
   std::cout << "live campaign " << file.campaign.name << " on " << scenario.name << ": " << runs
-            << " run(s), time scale " << scale << ", domain " << o.dds.domain_id << "; results in "
-            << out_dir << std::endl;
+            << " run(s), time scale " << scale << ", domain " << o.dds.domain_id
+            << (lab ? ", a host per process (network namespaces, 10.213.0.0/24)" : ", loopback")
+            << "; results in " << out_dir << std::endl;
 
   auto node = comms::Node::Create(config, &error);
   auto fault_w = node ? comms::Writer<comms::topics::Fault>::Create(node.get(), &error) : nullptr;
@@ -148,7 +203,7 @@ int RunLive(const LiveOptions& o) {
 
   json verdict_runs = json::array();
   std::map<std::string, int> by_invariant;
-  std::vector<double> detect, elect, realloc;
+  std::vector<double> detect, elect, realloc, leaderless;
   int failing = 0;
   const double t_start = app::MonotonicNowS();
   for (int run = 1; run <= runs && !app::StopRequested(); ++run) {
@@ -165,9 +220,22 @@ int RunLive(const LiveOptions& o) {
     const double max_t = file.campaign.max_mission_s > 0.0 ? file.campaign.max_mission_s
                                                            : scenario.max_duration_s + 300.0;
     const double timeout_s = 3.0 + max_t / scale + 30.0;
-    std::vector<std::string> dds = DdsArgs(o.dds);
-    dds.push_back("--time-scale");
-    dds.push_back(std::to_string(scale));
+    // The run's network: loss (and, with netem, duplication and delay) on every lab host.
+    std::string network = "loopback: no network faults";
+    if (lab) {
+      const auto& nf = file.campaign.network;
+      if (!lab->Impair(drawn.loss, drawn.duplicate,
+                       500.0 * (nf.latency_min_s + std::max(nf.latency_min_s, nf.latency_max_s)),
+                       &network, &error)) {
+        std::cerr << error << "\n";
+        return app::kExitFailure;
+      }
+    }
+    auto dds_args = [&](const std::string& host) {
+      std::vector<std::string> a = DdsArgs(dds_of(host));
+      a.insert(a.end(), {"--time-scale", std::to_string(scale)});
+      return a;
+    };
     launch::Supervisor sup;
     std::map<AgentId, std::size_t> child_of;
     for (const auto& a : scenario.agents) {
@@ -176,7 +244,9 @@ int RunLive(const LiveOptions& o) {
       s.argv = {bin + "/swarm_agent",  "--id",           std::to_string(a.id),
                 "--scenario",          scenario_path,    "--epoch-unix-ns",
                 std::to_string(epoch), "--accept-faults"};
+      const auto dds = dds_args(AgentHost(a.id));
       s.argv.insert(s.argv.end(), dds.begin(), dds.end());
+      s.argv = exec_on(AgentHost(a.id), s.argv);
       s.log_path = dir + "/agent_" + std::to_string(a.id) + ".log";
       if (!sup.Spawn(s, &error)) {
         std::cerr << error << "\n";
@@ -199,7 +269,9 @@ int RunLive(const LiveOptions& o) {
                std::to_string(timeout_s),
                "--epoch-unix-ns",
                std::to_string(epoch)};
-    gs.argv.insert(gs.argv.end(), dds.begin(), dds.end());
+    const auto gs_dds = dds_args("gs");
+    gs.argv.insert(gs.argv.end(), gs_dds.begin(), gs_dds.end());
+    gs.argv = exec_on("gs", gs.argv);
     gs.log_path = dir + "/gs.out";
     if (!sup.Spawn(gs, &error)) {
       std::cerr << error << "\n";
@@ -211,6 +283,9 @@ int RunLive(const LiveOptions& o) {
     std::vector<Injected> injected;
     std::map<double, std::vector<std::function<void()>>> ends;  // wall (monotonic) s
     std::set<AgentId> hurt, gone;
+    std::vector<brain::Absence> absent;  // out of reach: killed, frozen, muted, cut off
+    std::vector<std::size_t> cut_off;    // the absences of the partition in force
+    std::vector<std::pair<double, double>> gs_outages;  // unix s
     std::size_t next = 0;
     std::uint64_t fault_id = (static_cast<std::uint64_t>(app::WallNowNs()) / 1000) << 8;
     bool gs_down = false;
@@ -236,7 +311,46 @@ int RunLive(const LiveOptions& o) {
         in.fault = f;
         in.unix_s = static_cast<double>(app::WallNowNs()) * 1e-9;
         if (f.action == brain::FaultAction::kPartition) {
-          in.what = "partition: not in this layer yet (needs network namespaces); skipped";
+          // As in the simulation: a random minority of the live agents (at least one) cut off
+          // from the others and the ground station; the harness hears everyone.
+          std::vector<AgentId> live;
+          for (const auto& a : scenario.agents) {
+            if (!gone.count(a.id)) live.push_back(a.id);
+          }
+          if (!lab) {
+            in.what = "partition: needs the network lab (--netns); skipped";
+          } else if (live.size() < 2) {
+            in.what = "partition: fewer than 2 agents alive";
+          } else {
+            std::shuffle(live.begin(), live.end(), rng);
+            const auto n = std::uniform_int_distribution<std::size_t>(1, live.size() / 2)(rng);
+            // A new partition replaces the one in force (and any heal heals all), as in the
+            // simulation: the earlier one's absences end now.
+            for (std::size_t w : cut_off) absent[w].to = std::min(absent[w].to, in.unix_s);
+            cut_off.clear();
+            std::vector<std::string> cut, rest = {"gs"};
+            in.what = "partition: {";
+            for (std::size_t k = 0; k < live.size(); ++k) {
+              (k < n ? cut : rest).push_back(AgentHost(live[k]));
+              if (k < n) {
+                in.what += (k ? "," : "") + std::to_string(live[k]);
+                cut_off.push_back(absent.size());
+                absent.push_back({live[k], in.unix_s, in.unix_s + f.duration_s / scale});
+              }
+            }
+            in.what += "} cut off for " + std::to_string(std::lround(f.duration_s)) + " mission s";
+            if (!lab->Partition({cut, rest}, &error)) {
+              std::cerr << error << "\n";
+              return app::kExitFailure;
+            }
+            in.applied = true;
+            ends[now + f.duration_s / scale].push_back([&] {
+              if (!lab->Heal(&error)) std::cerr << error << "\n";
+              const double healed = static_cast<double>(app::WallNowNs()) * 1e-9;
+              for (std::size_t w : cut_off) absent[w].to = std::min(absent[w].to, healed);
+              cut_off.clear();
+            });
+          }
           injected.push_back(in);
           continue;
         }
@@ -246,6 +360,7 @@ int RunLive(const LiveOptions& o) {
           in.applied = true;
           in.what = "ground station killed, restarted after " +
                     std::to_string(std::lround(f.duration_s)) + " mission s";
+          gs_outages.emplace_back(in.unix_s, in.unix_s + f.duration_s / scale);
           ends[now + f.duration_s / scale].push_back([&, gs] {
             sup.Reap();
             if (sup.Spawn(gs, &error)) gs_index = sup.children().size() - 1;
@@ -279,10 +394,12 @@ int RunLive(const LiveOptions& o) {
             kill(pid, SIGKILL);
             gone.insert(target);
             hurt.insert(target);
+            absent.push_back({target, in.unix_s, 1e300});
             in.what = who + " SIGKILLed";
             break;
           case brain::FaultAction::kFreeze:
             kill(pid, SIGSTOP);
+            absent.push_back({target, in.unix_s, in.unix_s + f.duration_s / scale});
             ends[now + f.duration_s / scale].push_back([pid] { kill(pid, SIGCONT); });
             in.what =
                 who + " SIGSTOPped for " + std::to_string(std::lround(f.duration_s)) + " mission s";
@@ -290,6 +407,9 @@ int RunLive(const LiveOptions& o) {
           default: {
             const types::FaultCommand fc = brain::HookFault(f, target, ++fault_id, t);
             fault_w->Write(fc);
+            if (f.action == brain::FaultAction::kCommsMute) {
+              absent.push_back({target, in.unix_s, in.unix_s + f.duration_s / scale});
+            }
             if (f.action == brain::FaultAction::kCrash ||
                 f.action == brain::FaultAction::kBatteryDrain ||
                 (f.action == brain::FaultAction::kMotor && f.magnitude < 0.5)) {
@@ -314,6 +434,10 @@ int RunLive(const LiveOptions& o) {
       for (auto& f : fs) f();  // SIGCONT whatever is still stopped, before stopping it
     }
     sup.StopAll(5.0);
+    if (lab && (!lab->Heal(&error) || !lab->ClearImpairment(&error))) {
+      std::cerr << error << "\n";
+      return app::kExitFailure;
+    }
 
     // --- The invariants, from the run log and the summary.
     std::vector<brain::Violation> violations;
@@ -336,6 +460,30 @@ int RunLive(const LiveOptions& o) {
         for (AgentId l : ls) who += (who.empty() ? "" : ", ") + std::to_string(l);
         violate("one_leader_per_term", "term " + std::to_string(term) + ": leaders " + who);
       }
+    }
+    // A leader within the bound: while the agents within reach (alive, and not frozen, muted
+    // or cut off) are more than half the electorate (every agent but those that announced
+    // their failure), most of them follow one of their own, again within leader_within_s
+    // (protocol seconds: wall seconds here). Judged from the states the ground station logged,
+    // so not while it was down, nor in the second after it came back.
+    {
+      std::vector<brain::ObservedState> seen;
+      for (const auto& st : log.states) {
+        seen.push_back(
+            {st.unix_s, st.s.agent_id, st.s.leader_id, st.s.mode == types::Mode::kFailed});
+      }
+      std::vector<AgentId> ids;
+      for (const auto& a : scenario.agents) ids.push_back(a.id);
+      const double worst = brain::LongestLeaderlessSpell(seen, ids, absent, gs_outages);
+      const double bound = file.campaign.bounds.leader_within_s;
+      if (worst > bound) {
+        char detail[160];
+        std::snprintf(detail, sizeof(detail),
+                      "agents within reach, a quorum, without a leader for %.2f s (bound %.2f s)",
+                      worst, bound);
+        violate("leader_within_bound", detail);
+      }
+      leaderless.push_back(worst);
     }
     // No collision: airborne agents apart (states close in time), and nobody unharmed failed.
     double min_sep = 1e9;
@@ -424,10 +572,11 @@ int RunLive(const LiveOptions& o) {
     }
     failing += !violations.empty();
     const std::string replay = "swarm_faults run --campaign " + o.campaign + " --first-run " +
-                               std::to_string(seed) + " --runs 1";
+                               std::to_string(seed) + " --runs 1" + (lab ? " --netns" : "");
     verdict_runs.push_back({{"run", seed},
                             {"dir", dir},
                             {"complete", complete},
+                            {"network", network},
                             {"faults", faults},
                             {"violations", vj},
                             {"replay", replay}});
@@ -470,7 +619,8 @@ int RunLive(const LiveOptions& o) {
                         {"metrics_wall_s",
                          {{"detect_at_ground_station_s", stats(detect)},
                           {"new_leader_s", stats(elect)},
-                          {"reallocate_s", stats(realloc)}}},
+                          {"reallocate_s", stats(realloc)},
+                          {"longest_leaderless_with_quorum_s", stats(leaderless)}}},
                         {"elapsed_s", app::MonotonicNowS() - t_start},
                         {"results", verdict_runs}};
   std::ofstream(out_dir + "/verdict.json") << verdict.dump(2) << "\n";
@@ -492,6 +642,8 @@ int RunLive(const LiveOptions& o) {
               line(m["detect_at_ground_station_s"]).c_str());
   std::printf("    new leader:                            %s\n", line(m["new_leader_s"]).c_str());
   std::printf("    area re-allocated:                     %s\n", line(m["reallocate_s"]).c_str());
+  std::printf("    longest leaderless spell with quorum:  %s\n",
+              line(m["longest_leaderless_with_quorum_s"]).c_str());
   std::printf("verdict: %s/verdict.json\n", out_dir.c_str());
   return failing == 0 ? app::kExitOk : kExitViolation;
 }

@@ -17,8 +17,14 @@ struct LiveOptions {
   std::string out;
   std::string bin_dir;
   bool verbose = false;
+  /// Each agent, the ground station and the harness on a host of its own (network namespaces):
+  /// partitions and network loss then act on real packets. Needs root.
+  bool netns = false;
   app::DdsOptions dds;
 };
+
+/// `swarm_faults run --netns` where namespaces cannot be made: nothing was run.
+constexpr int kExitSkipped = 77;
 
 int RunLive(const LiveOptions& o);
 

@@ -75,7 +75,9 @@ int main(int argc, char** argv) {
   sim->add_flag("--quiet", so.quiet, "no progress lines");
 
   CLI::App* run = cli.add_subcommand(
-      "run", "run a campaign over real agent processes and a ground station (loopback DDS)");
+      "run",
+      "run a campaign over real agent processes and a ground station (loopback DDS, or a "
+      "network of namespaces with --netns)");
   swarm::faults::LiveOptions lo;
   run->add_option("--campaign", lo.campaign, "campaign file (YAML)")->required();
   run->add_option("--scenario", lo.scenario, "scenario file (default: the campaign's)");
@@ -87,6 +89,9 @@ int main(int argc, char** argv) {
   run->add_option("--out", lo.out, "where the runs and verdict.json go");
   run->add_option("--bin-dir", lo.bin_dir, "where swarm_agent and swarm_gs are (default: here)");
   run->add_flag("--verbose", lo.verbose, "print every fault and violation");
+  run->add_flag("--netns", lo.netns,
+                "a host per process in network namespaces (root): partitions and loss act on "
+                "real packets; exit 77 where namespaces cannot be made");
   app::AddDdsOptions(run, &lo.dds);
   try {
     cli.parse(argc, argv);

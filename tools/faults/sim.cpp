@@ -78,6 +78,7 @@ json RunJson(const brain::RunResult& r) {
           {"detect_s", r.metrics.detect_s},
           {"elect_s", r.metrics.elect_s},
           {"reallocate_s", r.metrics.reallocate_s},
+          {"reallocate_with_quorum_s", r.metrics.reallocate_with_quorum_s},
           {"coverage_lost", r.metrics.coverage_lost},
           {"duplicate_survivor_reports", r.metrics.duplicate_survivor_reports}};
 }
@@ -162,7 +163,7 @@ int RunSim(const SimOptions& o) {
   std::map<std::string, int> by_invariant;
   for (const auto& name : kInvariants) by_invariant[name] = 0;
   std::map<std::string, int> applied;
-  std::vector<double> detect, elect, realloc, lost;
+  std::vector<double> detect, elect, realloc, realloc_q, lost;
   int duplicates = 0, completed = 0;
   json failing_runs = json::array();
   const std::string replay_base = "swarm_faults sim --campaign " + o.campaign +
@@ -174,6 +175,8 @@ int RunSim(const SimOptions& o) {
     detect.insert(detect.end(), r.metrics.detect_s.begin(), r.metrics.detect_s.end());
     elect.insert(elect.end(), r.metrics.elect_s.begin(), r.metrics.elect_s.end());
     realloc.insert(realloc.end(), r.metrics.reallocate_s.begin(), r.metrics.reallocate_s.end());
+    realloc_q.insert(realloc_q.end(), r.metrics.reallocate_with_quorum_s.begin(),
+                     r.metrics.reallocate_with_quorum_s.end());
     lost.insert(lost.end(), r.metrics.coverage_lost.begin(), r.metrics.coverage_lost.end());
     duplicates += r.metrics.duplicate_survivor_reports > 0;
     completed += r.completed;
@@ -186,6 +189,7 @@ int RunSim(const SimOptions& o) {
   const json metrics = {{"detect_s", Stats(detect)},
                         {"elect_s", Stats(elect)},
                         {"reallocate_s", Stats(realloc)},
+                        {"reallocate_with_quorum_s", Stats(realloc_q)},
                         {"coverage_lost_percent", Stats(lost, 100.0)}};
   const double scale = scenario.time_scale > 0.0 ? scenario.time_scale : 1.0;
   const json verdict = {{"campaign", file.campaign.name},
@@ -226,6 +230,8 @@ int RunSim(const SimOptions& o) {
               StatsLine(metrics["elect_s"], "s").c_str());
   std::printf("    area re-allocated:              %s\n",
               StatsLine(metrics["reallocate_s"], "s").c_str());
+  std::printf("      counting time with a quorum:  %s\n",
+              StatsLine(metrics["reallocate_with_quorum_s"], "s").c_str());
   std::printf("    coverage lost with an agent:    %s\n",
               StatsLine(metrics["coverage_lost_percent"], "% of the area").c_str());
   if (o.verbose) {
@@ -244,9 +250,11 @@ int RunSim(const SimOptions& o) {
         for (double x : v) out += (out.empty() ? "" : " ") + std::to_string(x).substr(0, 5);
         return out.empty() ? std::string("-") : out;
       };
-      std::printf("  detected %s | leader again %s | re-allocated %s (protocol s)\n",
-                  list(r.metrics.detect_s).c_str(), list(r.metrics.elect_s).c_str(),
-                  list(r.metrics.reallocate_s).c_str());
+      std::printf(
+          "  detected %s | leader again %s | re-allocated %s, counting time with a quorum %s "
+          "(protocol s)\n",
+          list(r.metrics.detect_s).c_str(), list(r.metrics.elect_s).c_str(),
+          list(r.metrics.reallocate_s).c_str(), list(r.metrics.reallocate_with_quorum_s).c_str());
       for (const auto& v : r.violations) {
         std::printf("  VIOLATION %s at %.1f s: %s\n", v.invariant.c_str(), v.mission_time_s,
                     v.detail.c_str());

@@ -1,5 +1,7 @@
 #include "swarm/brain/campaign.hpp"
 
+#include "swarm/coordination/allocation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -25,6 +27,7 @@ struct Watch {
   bool detect = false;      // silent: wait for every connected peer to know
   bool reallocate = false;  // a searcher with cells left: wait for an allocation without it
   std::size_t allocations = 0;
+  double with_quorum_s = 0.0;  // of the wait, the time a quorum was connected
 };
 
 double Uniform(std::mt19937_64& rng, double lo, double hi) {
@@ -100,6 +103,66 @@ types::FaultCommand HookFault(const PlannedFault& f,
       break;
   }
   return fc;
+}
+
+double LongestLeaderlessSpell(const std::vector<ObservedState>& states,
+                              const std::vector<AgentId>& agents,
+                              const std::vector<Absence>& absences,
+                              const std::vector<std::pair<double, double>>& blind,
+                              double stale_s,
+                              double step_s) {
+  if (states.empty() || !(step_s > 0.0)) return 0.0;
+  std::map<AgentId, const ObservedState*> latest;
+  std::set<AgentId> failed;
+  bool had_leader = false;
+  double leaderless_since = -1.0, worst = 0.0;
+  std::size_t k = 0;
+  const double t0 = states.front().t;
+  const double t_end = states.back().t - stale_s;  // the last states say nothing after
+  for (long i = 0; t0 + static_cast<double>(i) * step_s < t_end; ++i) {
+    const double t = t0 + static_cast<double>(i) * step_s;
+    for (; k < states.size() && states[k].t <= t; ++k) {
+      latest[states[k].agent] = &states[k];
+      if (states[k].failed) failed.insert(states[k].agent);
+    }
+    bool dark = false;
+    for (const auto& [from, to] : blind) dark = dark || (t >= from && t <= to + stale_s);
+    if (dark) {
+      leaderless_since = -1.0;
+      continue;
+    }
+    std::vector<AgentId> reach;
+    std::size_t electorate = 0;
+    for (AgentId a : agents) {
+      if (failed.count(a)) continue;
+      ++electorate;
+      bool away = false;
+      for (const auto& w : absences) away = away || (w.agent == a && t >= w.from && t <= w.to);
+      if (!away) reach.push_back(a);
+    }
+    if (2 * reach.size() <= electorate) {
+      leaderless_since = -1.0;  // no quorum within reach: nothing is owed
+      continue;
+    }
+    bool led = false;
+    for (AgentId l : reach) {
+      std::size_t follow = 0;
+      for (AgentId m : reach) {
+        const auto it = latest.find(m);
+        follow += it != latest.end() && t - it->second->t < stale_s && it->second->leader == l;
+      }
+      led = led || 2 * follow > reach.size();
+    }
+    if (led) {
+      had_leader = true;
+      leaderless_since = -1.0;
+    } else if (leaderless_since < 0.0) {
+      leaderless_since = t;
+    } else if (had_leader) {
+      worst = std::max(worst, t - leaderless_since);
+    }
+  }
+  return worst;
 }
 
 DrawnRun DrawRun(const Campaign& campaign, std::uint64_t seed) {
@@ -218,9 +281,16 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
     w.victim = victim;
     w.p0 = sim.protocol_time();
     w.detect = silent;
+    // A re-allocation is owed when the victim still held uncovered cells (as it saw them); an
+    // agent whose own share was done leaves nothing to hand on.
     const Brain& b = sim.agent(victim).brain();
-    w.reallocate =
-        b.role() == types::Role::kSearch && !b.search_complete() && sim.tracker().coverage() < 1.0;
+    std::vector<AgentId> others;
+    for (AgentId a : ids) {
+      if (a != victim) others.push_back(a);
+    }
+    w.reallocate = b.role() == types::Role::kSearch && !b.search_complete() &&
+                   sim.tracker().coverage() < 1.0 &&
+                   !coordination::OrphanCells(b.allocation(), b.coverage(), others).empty();
     w.allocations = sim.allocations().size();
     watches.push_back(w);
     result.metrics.coverage_lost.push_back(coverage_only(victim));
@@ -343,6 +413,7 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
       for (auto& f : ends.begin()->second) f();
       ends.erase(ends.begin());
     }
+    const double last_p = sim.protocol_time();
     sim.Step();
     const double p = sim.protocol_time();
 
@@ -421,6 +492,7 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
         done = !it->detect;
       }
       if (it->reallocate) {
+        if (!majority.empty()) it->with_quorum_s += p - last_p;
         const auto& allocs = sim.allocations();
         for (std::size_t k = it->allocations; k < allocs.size() && it->reallocate; ++k) {
           const bool without =
@@ -428,6 +500,7 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
                            [&](const auto& as) { return as.agent_id == it->victim; });
           if (without) {
             result.metrics.reallocate_s.push_back(p - it->p0);
+            result.metrics.reallocate_with_quorum_s.push_back(it->with_quorum_s);
             it->reallocate = false;
           }
         }

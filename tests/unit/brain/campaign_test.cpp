@@ -1,5 +1,8 @@
 // Fault campaigns in deterministic simulation: faults applied as planned, invariants checked,
 // recovery measured, and the result a function of the seed.
+#include <functional>
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "swarm/brain/campaign.hpp"
@@ -112,6 +115,58 @@ TEST(Campaign, NamesRoundTrip) {
   EXPECT_FALSE(FaultActionFromString("meteor"));
   EXPECT_EQ(TargetRuleFromString("leader"), TargetRule::kLeader);
   EXPECT_FALSE(TargetRuleFromString("everyone"));
+}
+
+using types::AgentId;
+
+// States at 10 Hz from agents 1..3, each naming the leader f(agent, t) gives.
+std::vector<ObservedState> Observed(double until,
+                                    const std::function<AgentId(AgentId, double)>& f,
+                                    const std::set<AgentId>& silent_after_2s = {}) {
+  std::vector<ObservedState> out;
+  for (int i = 0; i * 0.1 <= until; ++i) {
+    const double t = i * 0.1;
+    for (AgentId a = 1; a <= 3; ++a) {
+      if (silent_after_2s.count(a) && t > 2.0) continue;
+      out.push_back({t, a, f(a, t), false});
+    }
+  }
+  return out;
+}
+
+TEST(LeaderFromLog, AReplacedLeaderWithinTheBoundIsAShortSpell) {
+  // Leader 1 killed at 2 s; 2 and 3 name nobody until 2.4 s, then 2.
+  const auto states = Observed(6.0,
+                               [](AgentId, double t) -> AgentId {
+                                 return t < 2.0 ? 1 : t < 2.4 ? types::kNoAgent : 2;
+                               },
+                               {1});
+  const double spell = LongestLeaderlessSpell(states, {1, 2, 3}, {{1, 2.0, 1e300}}, {});
+  EXPECT_NEAR(spell, 0.4, 0.11);
+}
+
+TEST(LeaderFromLog, AQuorumWithoutALeaderIsALongSpell) {
+  // Leader 1 killed at 2 s and nobody takes over: 2 of 3 within reach, a quorum, leaderless.
+  const auto states = Observed(
+      10.0, [](AgentId, double t) -> AgentId { return t < 2.0 ? 1 : types::kNoAgent; }, {1});
+  EXPECT_GT(LongestLeaderlessSpell(states, {1, 2, 3}, {{1, 2.0, 1e300}}, {}), 6.5);
+  // The dead leader still named by the others is no leader: it is out of reach.
+  const auto stale = Observed(10.0, [](AgentId, double) -> AgentId { return 1; }, {1});
+  EXPECT_GT(LongestLeaderlessSpell(stale, {1, 2, 3}, {{1, 2.0, 1e300}}, {}), 6.5);
+}
+
+TEST(LeaderFromLog, NothingIsOwedWithoutAQuorumOrWhileBlind) {
+  const auto states = Observed(
+      10.0, [](AgentId, double t) -> AgentId { return t < 2.0 ? 1 : types::kNoAgent; }, {1});
+  // 1 killed and 2 frozen: 3 alone is no quorum of 3.
+  EXPECT_LT(LongestLeaderlessSpell(states, {1, 2, 3}, {{1, 2.0, 1e300}, {2, 2.0, 1e300}}, {}),
+            0.06);
+  // The observer down from 2 s: nothing seen, nothing judged.
+  EXPECT_LT(LongestLeaderlessSpell(states, {1, 2, 3}, {{1, 2.0, 1e300}}, {{2.0, 20.0}}), 0.06);
+  // An agent that announced its failure leaves the electorate: 2 and 3 leaderless are owed one.
+  auto failed = states;
+  for (auto& s : failed) s.failed = s.agent == 1 && s.t > 1.5;
+  EXPECT_GT(LongestLeaderlessSpell(failed, {1, 2, 3}, {}, {}), 6.5);
 }
 
 }  // namespace

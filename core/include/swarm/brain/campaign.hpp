@@ -97,9 +97,12 @@ struct Violation {
 
 /// Recovery figures of one run, protocol (wall) seconds: the same at every time scale.
 struct RunMetrics {
-  std::vector<double> detect_s;        ///< a silent failure until every connected peer knows
-  std::vector<double> elect_s;         ///< a connected majority without a leader, each time
-  std::vector<double> reallocate_s;    ///< a searcher's loss until an allocation without it
+  std::vector<double> detect_s;      ///< a silent failure until every connected peer knows
+  std::vector<double> elect_s;       ///< a connected majority without a leader, each time
+  std::vector<double> reallocate_s;  ///< a searcher's loss until an allocation without it
+  /// The same waits counting only the time a quorum was connected (one that could act): a
+  /// second fault that leaves no quorum stops this clock, not the one above.
+  std::vector<double> reallocate_with_quorum_s;
   std::vector<double> coverage_lost;   ///< area fraction only the lost agent had swept
   int duplicate_survivor_reports = 0;  ///< reports beyond one per true survivor
 };
@@ -138,6 +141,30 @@ struct DrawnRun {
   std::vector<PlannedFault> faults;
 };
 DrawnRun DrawRun(const Campaign& campaign, std::uint64_t seed);
+
+/// The leader invariant judged from observed states (a real run's log), not from the agents'
+/// insides: at each instant, the agents within reach are those not absent (killed, frozen,
+/// muted, cut off) and not failed as they announced. While they are more than half the
+/// electorate (every agent but the announced failures), more than half of them must name one
+/// of their own as leader in a state under `stale_s` old. @returns the longest spell without
+/// one after the first leader, in the states' time unit; nothing is owed while `blind` (the
+/// observer was down).
+struct ObservedState {
+  double t = 0.0;
+  types::AgentId agent = types::kNoAgent;
+  types::AgentId leader = types::kNoAgent;
+  bool failed = false;
+};
+struct Absence {
+  types::AgentId agent = types::kNoAgent;
+  double from = 0.0, to = 0.0;
+};
+double LongestLeaderlessSpell(const std::vector<ObservedState>& states,  // in time order
+                              const std::vector<types::AgentId>& agents,
+                              const std::vector<Absence>& absences,
+                              const std::vector<std::pair<double, double>>& blind,
+                              double stale_s = 1.0,
+                              double step_s = 0.05);
 
 /// Flies one seed of the campaign.
 RunResult RunCampaignSeed(const mission::Scenario& scenario,
