@@ -1,5 +1,6 @@
 // Fault campaigns in deterministic simulation: faults applied as planned, invariants checked,
 // recovery measured, and the result a function of the seed.
+#include <algorithm>
 #include <functional>
 #include <set>
 
@@ -10,6 +11,8 @@
 
 namespace swarm::brain {
 namespace {
+
+using types::AgentId;
 
 mission::Scenario Load(const std::string& name) {
   return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/" + name);
@@ -54,6 +57,46 @@ TEST(Campaign, TheLastSearcherFinishesTheSearchWithoutAQuorum) {
   EXPECT_TRUE(r.completed);
   EXPECT_DOUBLE_EQ(r.coverage, 1.0);
   EXPECT_EQ(r.survivors_found, 3);
+}
+
+TEST(Campaign, ALeaderBackFromSilenceHandsOutNothingStale) {
+  // The leader's radio is off for a few tenths of a protocol second: the others elect a new
+  // leader; the muted one found them lost meanwhile. Back on the air, it must not re-allocate
+  // the area to itself, and nobody may adopt an allocation of its old term.
+  const mission::Scenario scenario = Load("small_3.yaml");
+  MissionSim sim(scenario, MissionSimParams{}, 110);
+  while (sim.mission_time() < 27.6) sim.Step();
+  AgentId leader = types::kNoAgent;
+  for (const auto& a : scenario.agents) {
+    if (sim.agent(a.id).brain().election().role() == coordination::ElectionRole::kLeader) {
+      leader = a.id;
+    }
+  }
+  ASSERT_NE(leader, types::kNoAgent);
+  const std::size_t before = sim.allocations().size();
+  ASSERT_TRUE(sim.agent(leader).AddFault(
+      HookFault(At(FaultAction::kCommsMute, TargetRule::kId, 27.6, 14.0), leader, 1,
+                sim.mission_time())));
+  std::uint32_t newest_term = 0;
+  while (sim.mission_time() < 90.0) {
+    sim.Step();
+    for (const auto& a : scenario.agents) {
+      if (a.id != leader) {
+        newest_term = std::max(newest_term, sim.agent(a.id).brain().election().term());
+      }
+    }
+  }
+  ASSERT_GT(newest_term, 1u) << "the others elected a new leader";
+  for (std::size_t k = before; k < sim.allocations().size(); ++k) {
+    EXPECT_NE(sim.allocations()[k].issuer_id, leader)
+        << "allocation v" << sim.allocations()[k].version << " term "
+        << sim.allocations()[k].term << " from the muted leader";
+  }
+  for (const auto& a : scenario.agents) {
+    EXPECT_TRUE(sim.agent(a.id).brain().allocation().issuer_id != leader ||
+                sim.agent(a.id).brain().allocation().term >= newest_term)
+        << "agent " << a.id << " follows a stale allocation";
+  }
 }
 
 TEST(Campaign, EveryActionOfTheVocabularyApplies) {
@@ -117,7 +160,6 @@ TEST(Campaign, NamesRoundTrip) {
   EXPECT_FALSE(TargetRuleFromString("everyone"));
 }
 
-using types::AgentId;
 
 // States at 10 Hz from agents 1..3, each naming the leader f(agent, t) gives.
 std::vector<ObservedState> Observed(double until,
