@@ -28,6 +28,19 @@ TEST(FaultsTest, AMissingCampaignFileIsAUsageError) {
       << r.output;
 }
 
+// Seeds the long campaign found failing, each fixed in the swarm: a muted leader back on the
+// air (110), a leader cut off when the allocation it missed was issued (1656), homeward transits
+// over another's base while it descended (3017, 7443, 3211). Replayed, every invariant holds.
+TEST(FaultsTest, TheSeedsTheLongCampaignFoundReplayClean) {
+  for (const char* seed : {"110", "1656", "3017", "3211", "7443"}) {
+    const auto r = RunProgram(
+        {Bin("swarm_faults"), "sim", "--campaign", Source("tools/campaigns/mixed_small.yaml"),
+         "--seed", seed, "--verbose", "--out", TempDir(std::string("seed") + seed)},
+        120.0);
+    EXPECT_EQ(r.exit_code, 0) << "seed " << seed << ":\n" << r.output;
+  }
+}
+
 TEST(FaultsTest, AFailingSeedIsPrintedWithACommandThatReplaysIt) {
   const std::string dir = TempDir("strict");
   const auto r = RunProgram({Bin("swarm_faults"), "sim", "--campaign",

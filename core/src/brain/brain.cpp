@@ -693,24 +693,50 @@ void Brain::PlanRescue(const types::RescueTask& task,
        "agent " + std::to_string(self_) + " flies task " + std::to_string(task.task_id));
 }
 
+Eigen::Vector2d Brain::ApproachPoint() const {
+  // The bases' line, seen from the area: every agent comes home over a point `approach_m`
+  // beyond the furthest base, towards the area, then straight to its own base at its own
+  // level, and only then descends. A segment between two points beyond that line stays beyond
+  // it, so no one's homeward transit overflies another's base while it descends through the
+  // layers there.
+  const Eigen::Vector2d home = spec_.start_W.head<2>();
+  Eigen::Vector2d bases = Eigen::Vector2d::Zero(), area = Eigen::Vector2d::Zero();
+  for (const auto& a : scenario_.agents) bases += a.start_W.head<2>();
+  bases /= static_cast<double>(std::max<std::size_t>(1, scenario_.agents.size()));
+  for (const auto& v : area_) area += v;
+  area /= static_cast<double>(std::max<std::size_t>(1, area_.size()));
+  const Eigen::Vector2d towards = area - bases;
+  if (towards.norm() < 1.0 || scenario_.agents.size() < 2) return home;
+  const Eigen::Vector2d n = towards.normalized();
+  double furthest = -1e18;
+  for (const auto& a : scenario_.agents) furthest = std::max(furthest, a.start_W.head<2>().dot(n));
+  return home + (furthest - home.dot(n) + params_.approach_m) * n;
+}
+
 void Brain::GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why) {
   going_home_ = true;
   const Eigen::Vector2d home = spec_.start_W.head<2>();
+  const Eigen::Vector2d approach = ApproachPoint();
   const double ground = terrain_.Height(home);
+  const double level =
+      spec_.role == types::Role::kRescue
+          ? std::max(RescueLevel(from.head<2>(), approach), RescueLevel(approach, home))
+          : std::max({from.z(),
+                      MaxTerrainAlong(terrain_, from.head<2>(), approach, 5.0) +
+                          params_.transit_clearance_m + layer_m_,
+                      MaxTerrainAlong(terrain_, approach, home, 5.0) + params_.transit_clearance_m +
+                          layer_m_});
   std::vector<Leg> legs;
-  if (spec_.role == types::Role::kRescue) {
-    const double level = RescueLevel(from.head<2>(), home);
+  if (from.z() < level) {
     legs.push_back(
         {Eigen::Vector3d(from.x(), from.y(), level), params_.climb_rate_m_s, Mode::kReturnToBase});
-    legs.push_back({Eigen::Vector3d(home.x(), home.y(), level), params_.cruise_speed_m_s,
-                    Mode::kReturnToBase});
-    legs.push_back({Eigen::Vector3d(home.x(), home.y(), ground + 3.0), params_.descent_rate_m_s,
-                    Mode::kReturnToBase});
-  } else {
-    legs = TransitLegs(terrain_, from, Eigen::Vector3d(home.x(), home.y(), ground + 3.0),
-                       params_.transit_clearance_m + layer_m_, params_.cruise_speed_m_s,
-                       params_.descent_rate_m_s, Mode::kReturnToBase);
   }
+  legs.push_back({Eigen::Vector3d(approach.x(), approach.y(), level), params_.cruise_speed_m_s,
+                  Mode::kReturnToBase});
+  legs.push_back(
+      {Eigen::Vector3d(home.x(), home.y(), level), params_.cruise_speed_m_s, Mode::kReturnToBase});
+  legs.push_back({Eigen::Vector3d(home.x(), home.y(), ground + 3.0), params_.descent_rate_m_s,
+                  Mode::kReturnToBase});
   follower_.Set(from, legs);
   stage_ = Stage::kPath;
   purpose_ = Purpose::kHome;
@@ -1256,14 +1282,24 @@ void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
   // Orphans must persist a moment: coverage from their owner may still be in flight. Nothing
   // is in flight from an owner unavailable, or silent, for that long (a lost one was silent for
   // the liveliness lease before it was found lost), so its cells go at once.
+  // A leader whose allocation is of an older term re-issues it under its own, orphans or not:
+  // followers may hold a newer one it never received (it was cut off when it was issued), and
+  // only one of the leader's term puts everyone on the same allocation again. Not when everyone
+  // still holds the plan every agent computed alike (version 0): nothing can differ then.
+  bool inherited = allocation_.term < election_.term() && allocation_.version > 0;
+  if (allocation_.term < election_.term() && !inherited) {
+    for (const auto& [id, s] : peers_) {
+      if (AliveMember(id) && s.allocation_version != allocation_.version) inherited = true;
+    }
+  }
   const std::vector<int> orphans = coordination::OrphanCells(owner_, grid_, available);
-  if (orphans.empty()) {
+  if (orphans.empty() && !inherited) {
     orphans_since_p_.reset();
     return;
   }
   const double p = ProtocolTime(t);
   if (!orphans_since_p_) orphans_since_p_ = p;
-  bool ripe = p - *orphans_since_p_ >= params_.orphan_persistence_s;
+  bool ripe = inherited || p - *orphans_since_p_ >= params_.orphan_persistence_s;
   if (!ripe) {
     std::set<AgentId> owners;
     for (int cell : orphans) owners.insert(owner_[static_cast<size_t>(cell)]);

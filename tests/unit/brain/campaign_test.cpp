@@ -74,9 +74,8 @@ TEST(Campaign, ALeaderBackFromSilenceHandsOutNothingStale) {
   }
   ASSERT_NE(leader, types::kNoAgent);
   const std::size_t before = sim.allocations().size();
-  ASSERT_TRUE(sim.agent(leader).AddFault(
-      HookFault(At(FaultAction::kCommsMute, TargetRule::kId, 27.6, 14.0), leader, 1,
-                sim.mission_time())));
+  ASSERT_TRUE(sim.agent(leader).AddFault(HookFault(
+      At(FaultAction::kCommsMute, TargetRule::kId, 27.6, 14.0), leader, 1, sim.mission_time())));
   std::uint32_t newest_term = 0;
   while (sim.mission_time() < 90.0) {
     sim.Step();
@@ -89,8 +88,8 @@ TEST(Campaign, ALeaderBackFromSilenceHandsOutNothingStale) {
   ASSERT_GT(newest_term, 1u) << "the others elected a new leader";
   for (std::size_t k = before; k < sim.allocations().size(); ++k) {
     EXPECT_NE(sim.allocations()[k].issuer_id, leader)
-        << "allocation v" << sim.allocations()[k].version << " term "
-        << sim.allocations()[k].term << " from the muted leader";
+        << "allocation v" << sim.allocations()[k].version << " term " << sim.allocations()[k].term
+        << " from the muted leader";
   }
   for (const auto& a : scenario.agents) {
     EXPECT_TRUE(sim.agent(a.id).brain().allocation().issuer_id != leader ||
@@ -159,7 +158,6 @@ TEST(Campaign, NamesRoundTrip) {
   EXPECT_EQ(TargetRuleFromString("leader"), TargetRule::kLeader);
   EXPECT_FALSE(TargetRuleFromString("everyone"));
 }
-
 
 // States at 10 Hz from agents 1..3, each naming the leader f(agent, t) gives.
 std::vector<ObservedState> Observed(double until,

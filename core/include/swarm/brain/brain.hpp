@@ -64,6 +64,9 @@ struct BrainParams {
   double delivery_time_s = 10.0;    ///< hovering there
   double rescue_clearance_m = 10.0;
   int max_rescans = 5;  ///< re-sweeps of own cells missed by the first pass
+  /// Agents come home over a point this far beyond the line of bases (towards the area), then
+  /// straight to their own base at their own level, and descend there.
+  double approach_m = 15.0;
   // Protocols, protocol (wall) seconds.
   double coverage_period_s = 0.2;
   double republish_period_s = 1.0;
@@ -251,6 +254,7 @@ class Brain {
                   const Eigen::Vector3d& from,
                   double t,
                   Outbox* out);
+  Eigen::Vector2d ApproachPoint() const;
   void GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why);
   void OnPathDone(const VehicleView& v, double t, Outbox* out);
   std::optional<types::RescueTask> NextTask() const;
