@@ -133,11 +133,24 @@ int Run(const Options& o) {
   auto ack_r =
       detection_r ? Listen<topics::DetectionAckTopic>(node.get(), &inbox, &error) : nullptr;
   auto rescue_r = ack_r ? Listen<topics::Rescue>(node.get(), &inbox, &error) : nullptr;
-  auto fault_r = rescue_r ? Listen<topics::Fault>(node.get(), &inbox, &error) : nullptr;
-  auto command_r = fault_r ? Listen<topics::Command>(node.get(), &inbox, &error) : nullptr;
+  auto command_r = rescue_r ? Listen<topics::Command>(node.get(), &inbox, &error) : nullptr;
   if (!command_r) {
     spdlog::error("{}", error);
     return app::kExitFailure;
+  }
+  // Under DDS-Security, reading swarm/fault is a grant of its own (swarm_pki --allow-faults):
+  // without it the agent flies on, taking no faults.
+  const bool wants_faults = o.accept_faults || scenario.fault_injection;
+  std::unique_ptr<comms::Reader<topics::Fault>> fault_r;
+  if (wants_faults || config.security_dir.empty()) {
+    fault_r = Listen<topics::Fault>(node.get(), &inbox, &error);
+  }
+  if (!fault_r) {
+    if (config.security_dir.empty()) {
+      spdlog::error("{}", error);
+      return app::kExitFailure;
+    }
+    spdlog::info("no permission to read swarm/fault: this agent takes no faults");
   }
 
   // The mission clock: from the command line, or (--wait-start) from the start command.

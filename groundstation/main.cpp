@@ -317,13 +317,26 @@ int Replay(const Options& o, const swarm::mission::Scenario& scenario) {
 // two seconds for the whole mission, so an agent that starts late, or again, still gets it.
 class CommandBus {
  public:
-  CommandBus(comms::Node* node, std::ofstream* log, double t0, std::string* error)
+  CommandBus(comms::Node* node, std::ofstream* log, double t0, bool faults, std::string* error)
       : log_(log), t0_(t0) {
     command_w_ = comms::Writer<topics::Command>::Create(node, error);
-    fault_w_ = command_w_ ? comms::Writer<topics::Fault>::Create(node, error) : nullptr;
+    // Under DDS-Security, publishing swarm/fault is a grant of its own (swarm_pki
+    // --allow-faults): without it the console sends no faults.
+    if (command_w_ && (faults || node->config().security_dir.empty())) {
+      std::string fault_error;
+      fault_w_ = comms::Writer<topics::Fault>::Create(node, &fault_error);
+      if (!fault_w_ && node->config().security_dir.empty()) {
+        *error = fault_error;
+        error_free_ = false;
+      } else if (!fault_w_) {
+        spdlog::info("no permission to publish swarm/fault: the console sends no faults");
+      }
+    }
     next_id_ = static_cast<std::uint64_t>(app::WallNowNs() / 1000000) << 16;
   }
-  bool ok() const { return fault_w_ != nullptr; }
+  bool ok() const { return command_w_ != nullptr && error_free_; }
+  /// False under DDS-Security without the fault grant: the console then offers no faults.
+  bool faults_permitted() const { return fault_w_ != nullptr; }
 
   std::uint64_t Send(types::MissionCommand c,
                      const std::vector<types::AgentId>& targets,
@@ -362,7 +375,8 @@ class CommandBus {
                           gs::ConsoleModel* model,
                           double now_s) {
     f.fault_id = ++next_id_;
-    fault_w_->Write(f);  // reliable; a fault is not repeated (it acts once)
+    if (!fault_w_) return 0;  // not permitted (the console does not offer it then)
+    fault_w_->Write(f);       // reliable; a fault is not repeated (it acts once)
     model->CommandSent(f.fault_id, label, {f.target_id}, now_s);
     *log_ << json{{"t_s", now_s - t0_}, {"kind", "command"},        {"command_id", f.fault_id},
                   {"label", label},     {"targets", {f.target_id}}, {"fault", app::ToJson(f)}}
@@ -405,6 +419,7 @@ class CommandBus {
   double t0_;
   std::unique_ptr<comms::Writer<topics::Command>> command_w_;
   std::unique_ptr<comms::Writer<topics::Fault>> fault_w_;
+  bool error_free_ = true;
   std::uint64_t next_id_ = 0;
   std::map<std::uint64_t, Pending> pending_;
 };
@@ -458,7 +473,7 @@ int Run(const Options& o) {
   mp.lost_after_s = 2.0 * config.timing.state_lease_s() + config.participant_lease_s;
   auto model = std::make_unique<gs::ConsoleModel>(*scenario, mp, o.command_timeout_s);
   auto ack_w = comms::Writer<topics::DetectionAckTopic>::Create(node.get(), &error);
-  CommandBus bus(node.get(), &log, t0, &error);
+  CommandBus bus(node.get(), &log, t0, o.allow_faults || scenario->fault_injection, &error);
   if (!ack_w || !bus.ok()) {
     std::cerr << error << "\n";
     return app::kExitFailure;
@@ -481,7 +496,7 @@ int Run(const Options& o) {
   std::unique_ptr<gs::ConsoleUi> ui;
   if (console) ui = std::make_unique<gs::ConsoleUi>();
   gs::UiStatus status;
-  status.faults_allowed = o.allow_faults || scenario->fault_injection;
+  status.faults_allowed = (o.allow_faults || scenario->fault_injection) && bus.faults_permitted();
   double next_roster_s = t0 + o.roster_period_s, next_draw_s = t0;
   std::string reason = "signal";
   std::string report_path;
@@ -561,7 +576,8 @@ int Run(const Options& o) {
             model.reset();
             scenario = std::move(loaded);
             model = std::make_unique<gs::ConsoleModel>(*scenario, mp, o.command_timeout_s);
-            status.faults_allowed = o.allow_faults || scenario->fault_injection;
+            status.faults_allowed =
+                (o.allow_faults || scenario->fault_injection) && bus.faults_permitted();
             clock.time_scale = scenario->time_scale;
             ui->Notice(what + "; adopted");
           }

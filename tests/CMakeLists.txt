@@ -85,6 +85,15 @@ add_dependencies(swarm_integration_tests swarm_agent swarm_gs swarm_launch swarm
 gtest_discover_tests(swarm_integration_tests DISCOVERY_TIMEOUT 30
                      PROPERTIES RESOURCE_LOCK dds_loopback TIMEOUT 120)
 
+# DDS-Security: the PKI swarm_pki makes, outsiders shut out, grants, a secured mission.
+add_executable(swarm_security_tests integration/security_test.cpp)
+target_link_libraries(swarm_security_tests PRIVATE swarm::comms swarm::app GTest::gtest_main)
+target_compile_definitions(swarm_security_tests PRIVATE ${SWARM_TEST_DEFS})
+swarm_warnings(swarm_security_tests)
+add_dependencies(swarm_security_tests swarm_pki swarm_agent swarm_gs swarm_launch)
+gtest_discover_tests(swarm_security_tests DISCOVERY_TIMEOUT 30
+                     PROPERTIES RESOURCE_LOCK dds_loopback TIMEOUT 200)
+
 # The laboratory network of namespaces (skips where this process may not make them).
 add_executable(swarm_netlab_tests integration/netlab_test.cpp)
 target_link_libraries(swarm_netlab_tests PRIVATE swarm::app GTest::gtest_main)

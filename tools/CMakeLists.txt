@@ -16,6 +16,10 @@ add_executable(swarm_launch launch/main.cpp)
 target_link_libraries(swarm_launch PRIVATE swarm_launch_lib)
 swarm_warnings(swarm_launch)
 
+add_executable(swarm_pki pki/main.cpp)
+target_link_libraries(swarm_pki PRIVATE swarm::app)
+swarm_warnings(swarm_pki)
+
 add_executable(swarm_airframes airframes/main.cpp)
 target_link_libraries(swarm_airframes PRIVATE swarm::physics)
 swarm_warnings(swarm_airframes)

@@ -18,7 +18,7 @@ PACKAGES=(
   libeigen3-dev libceres-dev libpagmo-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libncurses-dev tmux iproute2 nftables
+  libncurses-dev tmux iproute2 nftables openssl
 )
 
 log() { printf '\033[1m[swarmsar]\033[0m %s\n' "$*"; }

@@ -48,6 +48,7 @@ std::vector<std::string> DdsArgs(const app::DdsOptions& d) {
                                 d.transport};
   for (const auto& i : d.lan_interfaces) a.insert(a.end(), {"--lan-interface", i});
   for (const auto& p : d.lan_peers) a.insert(a.end(), {"--lan-peer", p});
+  if (!d.security.empty()) a.insert(a.end(), {"--security", d.security});
   return a;
 }
 

@@ -2,6 +2,7 @@
 #include "swarm/comms/node.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <mutex>
 #include <sstream>
 
@@ -11,6 +12,8 @@
 #include <swarm/msg/swarmTypeObject.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+
+#include "swarm/comms/security.hpp"
 
 namespace swarm::comms {
 namespace dds = eprosima::fastdds::dds;
@@ -171,6 +174,28 @@ std::unique_ptr<Node> Node::Create(const NodeConfig& config, std::string* error)
   auto& discovery = q.wire_protocol().builtin.discovery_config;
   discovery.leaseDuration = ToDuration(config.participant_lease_s);
   discovery.leaseDuration_announcementperiod = ToDuration(config.announcement_period_s);
+  if (!config.security_dir.empty()) {
+    const std::string identity = config.security_identity.empty()
+                                     ? security::IdentityFor(config.participant_id)
+                                     : config.security_identity;
+    if (!security::CheckFiles(config.security_dir, identity, error)) return nullptr;
+    const std::string dir =
+        "file://" + std::filesystem::absolute(config.security_dir).string() + "/";
+    auto& p = q.properties().properties();
+    p.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+    p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", dir + security::kCaCert);
+    p.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate",
+                   dir + security::CertFile(identity));
+    p.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", dir + security::KeyFile(identity));
+    p.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+    p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca",
+                   dir + security::kCaCert);
+    p.emplace_back("dds.sec.access.builtin.Access-Permissions.governance",
+                   dir + security::kGovernance);
+    p.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions",
+                   dir + security::PermissionsFile(identity));
+    p.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  }
   switch (config.transport) {
     case Transport::kUdpLoopback:
       ConfigureUdpLoopback(config, &q);
@@ -196,8 +221,11 @@ std::unique_ptr<Node> Node::Create(const NodeConfig& config, std::string* error)
   if (node->participant_ == nullptr) {
     if (error) {
       *error = "cannot create the DDS participant (domain " + std::to_string(config.domain_id) +
-               ", participant id " + std::to_string(config.participant_id) +
-               "): is another process using that id?";
+               ", participant id " + std::to_string(config.participant_id) + "): " +
+               (config.security_dir.empty()
+                    ? "is another process using that id?"
+                    : "is another process using that id, or do the security files of " +
+                          config.security_dir + " not match (subject, CA, signatures, dates)?");
     }
     return nullptr;
   }

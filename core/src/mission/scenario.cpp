@@ -520,10 +520,18 @@ Scenario Parse(const YAML::Node& root, Checker& c) {
   c.Number(root, "max_duration_s", "", 1.0, 1e6, &s.max_duration_s);
   c.Bool(root, "fault_injection", "", &s.fault_injection);
   if (root["comms"].IsDefined() &&
-      c.Keys(root["comms"], "comms", {"state_rate_hz", "leader_relays", "range_m"})) {
+      c.Keys(root["comms"], "comms", {"state_rate_hz", "leader_relays", "range_m", "security"})) {
     c.Number(root["comms"], "state_rate_hz", "comms", 0.5, 200.0, &s.comms.state_rate_hz);
     c.Number(root["comms"], "range_m", "comms", 0.0, 1e6, &s.comms.range_m);
     c.Bool(root["comms"], "leader_relays", "comms", &s.comms.leader_relays);
+    if (const YAML::Node sec = root["comms"]["security"]; sec.IsDefined()) {
+      if (!sec.IsScalar() || sec.Scalar().empty()) {
+        c.Problem(sec, "comms.security", "must be the directory swarm_pki made",
+                  Checker::Shown(sec));
+      } else {
+        s.comms.security_dir = sec.Scalar();  // relative to the file: resolved on loading
+      }
+    }
   }
   ReadWind(c, root, &s.wind);
   ReadTerrain(c, root, &s);
@@ -622,7 +630,13 @@ Scenario LoadScenarioFile(const std::string& path) {
   if (!in) throw ScenarioError({path + ":0: (file): cannot be read"});
   std::ostringstream text;
   text << in.rdbuf();
-  return ParseScenario(text.str(), path);
+  Scenario s = ParseScenario(text.str(), path);
+  if (!s.comms.security_dir.empty() && s.comms.security_dir.front() != '/') {
+    const auto slash = path.find_last_of('/');
+    if (slash != std::string::npos)
+      s.comms.security_dir = path.substr(0, slash + 1) + s.comms.security_dir;
+  }
+  return s;
 }
 
 }  // namespace swarm::mission

@@ -60,6 +60,12 @@ void AddDdsOptions(CLI::App* app, DdsOptions* o) {
       ->check(CLI::IsMember({"udp", "shm", "lan"}));
   app->add_option("--lan-interface", o->lan_interfaces,
                   "lan: address of an interface to use (repeatable; default all)");
+  app->add_option("--security", o->security,
+                  "DDS-Security with the PKI directory swarm_pki made (default: the scenario's "
+                  "comms.security, or off)")
+      ->envname("SWARM_SECURITY");
+  app->add_option("--security-identity", o->security_identity,
+                  "identity in that directory (default: gs, agentN or tools, by role)");
   app->add_option("--lan-peer", o->lan_peers,
                   "lan: address of a peer host for unicast discovery (repeatable; default "
                   "multicast)");
@@ -83,6 +89,8 @@ bool MakeNodeConfig(const DdsOptions& o,
     *error = "--lan-interface and --lan-peer need --transport lan";
     return false;
   }
+  c->security_dir = o.security.empty() ? scenario.comms.security_dir : o.security;
+  c->security_identity = o.security_identity;
   c->lan_interfaces = o.lan_interfaces;
   c->lan_peers = o.lan_peers;
   int max_id = 1;

@@ -43,6 +43,10 @@ struct NodeConfig {
   int max_agent_id = 16;  ///< highest agent id to announce to (loopback discovery)
   std::vector<std::string> lan_interfaces;  ///< kLan: interface addresses to use (empty: all)
   std::vector<std::string> lan_peers;       ///< kLan: peer host addresses (empty: multicast)
+  /// DDS-Security (PKI-DH, Access-Permissions, AES-GCM-GMAC) with the files swarm_pki made in
+  /// this directory; empty: no security.
+  std::string security_dir;
+  std::string security_identity;  ///< empty: security::IdentityFor(participant_id)
   double participant_lease_s = 1.0;
   double announcement_period_s = 0.25;
   QosTiming timing;

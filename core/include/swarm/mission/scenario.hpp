@@ -63,6 +63,9 @@ struct CommsSpec {
   bool leader_relays = false;  ///< only the leader talks to the ground station (thesis 6.5.2)
   /// Radio range, for "in range" in re-allocation (thesis alg. 6.1); 0: unlimited.
   double range_m = 0.0;
+  /// DDS-Security on, with the PKI directory swarm_pki made (relative to the scenario file
+  /// when loaded from one); empty: off.
+  std::string security_dir;
 };
 
 struct Scenario {

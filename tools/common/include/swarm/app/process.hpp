@@ -45,6 +45,8 @@ struct DdsOptions {
   std::string transport = "udp";
   std::vector<std::string> lan_interfaces;
   std::vector<std::string> lan_peers;
+  std::string security;           ///< PKI directory (swarm_pki); empty: the scenario's, or off
+  std::string security_identity;  ///< empty: by participant id (gs, agentN, tools)
 };
 void AddDdsOptions(CLI::App* app, DdsOptions* options);
 /// Fills a node configuration; false with *error on a bad option value.
