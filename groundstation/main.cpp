@@ -72,6 +72,10 @@ struct Incoming {
   comms::WriterKey writer{};
 };
 
+// Before a mission is declared complete: the detection writers matched have not changed for
+// this long, nor has the ground station been up for less (wall s).
+constexpr double kHistorySettleS = 1.0;
+
 // Readers for every topic the ground station records.
 class Listeners {
  public:
@@ -87,6 +91,9 @@ class Listeners {
            Add<topics::CommandAckTopic>(&command_ack_, error) &&
            Add<topics::EventTopic>(&event_, error);
   }
+
+  /// Agents' detection writers matched: each one's transient-local history is on its way.
+  int DetectionWriters() const { return detection_ ? detection_->matched_writers() : 0; }
 
   json Counters() const {
     json out = json::object();
@@ -161,7 +168,8 @@ class Listeners {
                          {"rejected", c.rejected},
                          {"lost_by_transport", c.lost_by_transport},
                          {"deadline_missed", c.deadline_missed},
-                         {"writers_lost", c.writers_lost}};
+                         {"writers_lost", c.writers_lost},
+                         {"undecodable", c.undecodable}};
   }
 
   comms::Node* node_;
@@ -501,6 +509,8 @@ int Run(const Options& o) {
   std::string reason = "signal";
   std::string report_path;
   bool reported_complete = false;
+  int detection_writers = 0;
+  double writers_changed_s = 0.0;
   std::set<std::uint32_t> delivered_tasks;
   auto write_report = [&](const json& summary) {
     const std::string report = o.run_dir + "/report.html";
@@ -674,7 +684,19 @@ int Run(const Options& o) {
     bus.Tick(*model, now);
     log.flush();
     status.started = o.epoch_unix_ns != 0 || start_sent || model->mission_time_s() > 0.0;
-    const bool complete = model->tracker().MissionComplete();
+    // A ground station (re)started late hears the reports made before it through the
+    // detection writers' transient-local history. It declares nothing complete before it has
+    // matched every live agent's writer and given the history a moment to arrive: otherwise a
+    // restart after the last report ends the mission a report short.
+    const int writers = listeners.DetectionWriters();
+    if (writers != detection_writers) {
+      detection_writers = writers;
+      writers_changed_s = now;
+    }
+    const bool history_heard = writers >= model->tracker().AgentsAlive() &&
+                               now - writers_changed_s >= kHistorySettleS &&
+                               now - t0 >= kHistorySettleS;
+    const bool complete = model->tracker().MissionComplete() && history_heard;
     if (complete && !reported_complete) {
       reported_complete = true;
       spdlog::info("mission complete at {:.1f} s", model->mission_time_s());

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The project's entry point on a fresh Debian 12 machine:
 #   tools/run.sh mission   install what is missing, build, run the case-study mission
-#   tools/run.sh test      install what is missing, build, run the test suite
+#   tools/run.sh test      install what is missing, build, run the test suite and a fuzz smoke run
 #   tools/run.sh deps      only install the Debian packages
 #   tools/run.sh build     only configure and build (Release, in build/)
-#   tools/run.sh campaign  the long fault campaigns (10 000 simulated seeds, 50 real runs; not CI)
+#   tools/run.sh campaign  the long fault campaigns (10 000 simulated seeds, 50 + 50 real runs)
+#   tools/run.sh fuzz [S]  the fuzz harnesses, S seconds each (default 300; not CI)
 # Extra arguments after "mission" go to swarm_launch (e.g. --transport shm).
 set -euo pipefail
 
@@ -18,7 +19,7 @@ PACKAGES=(
   libeigen3-dev libceres-dev libpagmo-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libncurses-dev tmux iproute2 nftables openssl
+  libncurses-dev tmux iproute2 nftables openssl clang libclang-rt-14-dev
 )
 
 log() { printf '\033[1m[swarmsar]\033[0m %s\n' "$*"; }
@@ -53,6 +54,39 @@ build() {
   log "build done"
 }
 
+# The libFuzzer harnesses (tests/fuzz): a clang build of their own in build-fuzz/ (coverage,
+# ASan, UBSan), seeded with the scenarios and one valid sample of every topic; each harness
+# runs for $1 seconds. A crash leaves its input in build-fuzz/crash-* and fails the run.
+fuzz() {
+  local secs="${1:-300}"
+  local fb="$ROOT/build-fuzz"
+  log "fuzz build (clang, libFuzzer, ASan, UBSan) in $fb"
+  mkdir -p "$fb"
+  if ! CC=clang CXX=clang++ cmake -S "$ROOT" -B "$fb" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DSWARM_FUZZ=ON -DSWARM_BUILD_BENCHMARKS=OFF >"$fb/configure.log" 2>&1 ||
+     ! cmake --build "$fb" -j"$(nproc)" --target swarm_fuzz_scenario swarm_fuzz_samples \
+      swarm_fuzz_seeds >"$fb/build.log" 2>&1; then
+    tail -n 60 "$fb/configure.log" "$fb/build.log" 2>/dev/null
+    log "fuzz build failed"
+    exit 1
+  fi
+  mkdir -p "$fb/corpus/scenario" "$fb/corpus/samples"
+  cp "$ROOT"/tools/scenarios/*.yaml "$ROOT"/tools/scenarios/ch6/*.yaml "$ROOT"/tests/data/*.yaml \
+    "$fb/corpus/scenario/"
+  "$fb/bin/swarm_fuzz_seeds" "$fb/corpus/samples" >/dev/null
+  local rc=0
+  for h in scenario samples; do
+    log "fuzzing $h for ${secs} s (corpus $fb/corpus/$h)"
+    "$fb/bin/swarm_fuzz_$h" -max_total_time="$secs" -max_len=16384 -timeout=10 \
+      -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$fb/crash-$h-" \
+      "$fb/corpus/$h" >"$fb/fuzz_$h.log" 2>&1 || rc=1
+    grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb" "$fb/fuzz_$h.log" |
+      sed "s/^/    $h: /" || true
+    [ "$rc" -eq 0 ] || { tail -n 40 "$fb/fuzz_$h.log"; log "fuzz $h found a crash"; exit 1; }
+  done
+  log "fuzzing done: no crash"
+}
+
 cmd="${1:-}"
 shift || true
 case "$cmd" in
@@ -66,8 +100,13 @@ case "$cmd" in
     # 56-byte base (StatisticsReaderImpl / RTPSReader), which ASan reports on every reader
     # deletion; it is upstream, not ours. No effect on ordinary builds.
     export ASAN_OPTIONS="${ASAN_OPTIONS:-new_delete_type_mismatch=0}"
-    cd "$BUILD"
-    ctest --output-on-failure -j"$(nproc)" "$@"
+    (cd "$BUILD" && ctest --output-on-failure -j"$(nproc)" "$@")
+    # A fuzz smoke run of every harness (the long one: tools/run.sh fuzz).
+    fuzz "${SWARM_FUZZ_SECONDS:-20}"
+    ;;
+  fuzz)
+    deps
+    fuzz "${1:-300}"
     ;;
   mission)
     deps
@@ -101,7 +140,7 @@ case "$cmd" in
     [ "$sim_rc" -eq 0 ] && [ "$live_rc" -eq 0 ] && [ "$netns_rc" -eq 0 ]
     ;;
   *)
-    sed -n '2,8p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+    sed -n '2,9p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
 esac

@@ -60,7 +60,16 @@ struct Count {
       std::lock_guard<std::mutex> lock(mutex);
       ++by_agent[s.agent_id];
     };
+    cb.on_rejected = [this](const std::string& why, const SampleMeta&) {
+      std::lock_guard<std::mutex> lock(mutex);
+      rejections.push_back(why);
+    };
     return cb;
+  }
+  std::vector<std::string> rejections;
+  std::size_t Rejected() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return rejections.size();
   }
   int From(types::AgentId id) {
     std::lock_guard<std::mutex> lock(mutex);
@@ -156,6 +165,32 @@ TEST(Security, OutsidersNeitherHearNorAreHeard) {
   EXPECT_GT(at_stranger.From(2), 0);
   fs::remove_all(pki);
   fs::remove_all(foreign);
+}
+
+TEST(Security, AnAgentSpeakingForAnotherIsRejectedAndCounted) {
+  const std::string pki = MakePki("impersonation");
+  std::string error;
+  auto agent2 = Node::Create(Config(2, pki), &error);
+  auto gs = Node::Create(Config(0, pki), &error);
+  ASSERT_TRUE(agent2 && gs) << error;
+  Count at_gs;
+  auto gs_r = Reader<topics::State>::Create(gs.get(), at_gs.Callbacks(), &error);
+  auto w = Writer<topics::State>::Create(agent2.get(), &error);
+  ASSERT_TRUE(gs_r && w) << error;
+  std::uint32_t seq = 0;
+  for (int i = 0; i < 200 && (at_gs.From(2) < 5 || at_gs.Rejected() < 5); ++i) {
+    w->Write(State(2, ++seq));  // its own state
+    w->Write(State(1, seq));    // agent 1's, forged
+    std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_GE(at_gs.From(2), 5) << "agent 2's own states arrive";
+  EXPECT_EQ(at_gs.From(1), 0) << "agent 2 spoke for agent 1 and was believed";
+  ASSERT_GE(at_gs.Rejected(), 5u);
+  EXPECT_NE(at_gs.rejections[0].find("speaks for agent 1 but its writer authenticated as 'agent2'"),
+            std::string::npos)
+      << at_gs.rejections[0];
+  EXPECT_EQ(gs_r->counters().rejected, at_gs.Rejected());
+  fs::remove_all(pki);
 }
 
 TEST(Security, OnlyGroundStationsCommandAndFaultsAreAGrantOfTheirOwn) {

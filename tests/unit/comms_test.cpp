@@ -2,6 +2,7 @@
 // are rejected and counted, and nothing is announced beyond loopback.
 #include <chrono>
 #include <condition_variable>
+#include <cstring>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -167,6 +168,24 @@ TEST(QosTest, StateLivelinessAndDeadlineFollowThePeriod) {
   EXPECT_EQ(d.resource_limits().max_instances, 4096);
   // More than Fast DDS' default of 10 instances: an 11-agent swarm must all be delivered.
   EXPECT_GE(ReaderQos(QosClass::kState, t).resource_limits().max_instances, 100);
+}
+
+// Found by the fuzzer: a payload whose encapsulation header is garbage makes Fast CDR throw a
+// BadParamException the generated code does not catch, which would end the process in the
+// middleware's thread. The readers' type support drops and counts it instead.
+TEST(GuardedType, AnUndecodablePayloadIsDroppedAndCountedNotThrown) {
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(16);
+  const unsigned char bad[8] = {0x7f, 0x33, 0, 0, 1, 2, 3, 4};
+  std::memcpy(payload.data, bad, sizeof(bad));
+  payload.length = sizeof(bad);
+  msg::AgentState sample;
+  msg::AgentStatePubSubType raw;
+  EXPECT_THROW(raw.deserialize(&payload, &sample), eprosima::fastcdr::exception::Exception)
+      << "the generated type support lets it through (if this fails, upstream fixed it)";
+  Guarded<msg::AgentStatePubSubType> guarded;
+  const auto before = Guarded<msg::AgentStatePubSubType>::undecodable();
+  EXPECT_FALSE(guarded.deserialize(&payload, &sample));
+  EXPECT_EQ(Guarded<msg::AgentStatePubSubType>::undecodable(), before + 1);
 }
 
 }  // namespace

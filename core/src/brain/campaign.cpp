@@ -138,7 +138,11 @@ double LongestLeaderlessSpell(const std::vector<ObservedState>& states,
       ++electorate;
       bool away = false;
       for (const auto& w : absences) away = away || (w.agent == a && t >= w.from && t <= w.to);
-      if (!away) reach.push_back(a);
+      // Unheard is not leaderless: an agent the observer has no fresh state of says nothing
+      // of the swarm (it stays in the electorate, out of reach).
+      const auto it = latest.find(a);
+      const bool heard = it != latest.end() && t - it->second->t < stale_s;
+      if (!away && heard) reach.push_back(a);
     }
     if (2 * reach.size() <= electorate) {
       leaderless_since = -1.0;  // no quorum within reach: nothing is owed

@@ -1,6 +1,7 @@
 // The participant factory: transports, discovery peers and leases for every swarm process.
 #include "swarm/comms/node.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <mutex>
@@ -8,6 +9,7 @@
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/config.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <swarm/msg/swarmTypeObject.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -140,6 +142,17 @@ bool NodeConfig::IsValid(std::string* error) const {
   return timing.IsValid(error);
 }
 
+namespace {
+// The CN of a subject name, in RFC 2253 ("CN=agent3,O=swarmsar,C=ES") or OpenSSL's one-line
+// ("/C=ES/O=swarmsar/CN=agent3") form.
+std::string CommonName(const std::string& subject) {
+  const auto at = subject.find("CN=");
+  if (at == std::string::npos) return "";
+  const auto end = subject.find_first_of(",/", at + 3);
+  return subject.substr(at + 3, end == std::string::npos ? std::string::npos : end - at - 3);
+}
+}  // namespace
+
 class Node::DiscoveryListener : public dds::DomainParticipantListener {
  public:
   explicit DiscoveryListener(Node* node) : node_(node) {}
@@ -155,6 +168,19 @@ class Node::DiscoveryListener : public dds::DomainParticipantListener {
       for (const auto& l : info.info.default_locators.multicast) locs.push_back(ToText(l));
       node_->discovered_[name] = locs;
     }
+#if HAVE_SECURITY
+    std::array<std::uint8_t, 12> prefix{};
+    std::copy(info.info.m_guid.guidPrefix.value, info.info.m_guid.guidPrefix.value + 12,
+              prefix.begin());
+    if (info.status == rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT ||
+        info.status == rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT) {
+      node_->identities_.erase(prefix);
+    } else {
+      for (const auto& p : info.info.identity_token_.properties()) {
+        if (p.name() == "dds.cert.sn") node_->identities_[prefix] = CommonName(p.value());
+      }
+    }
+#endif
   }
 
  private:
@@ -179,6 +205,7 @@ std::unique_ptr<Node> Node::Create(const NodeConfig& config, std::string* error)
                                      ? security::IdentityFor(config.participant_id)
                                      : config.security_identity;
     if (!security::CheckFiles(config.security_dir, identity, error)) return nullptr;
+    node->own_identity_ = identity;
     const std::string dir =
         "file://" + std::filesystem::absolute(config.security_dir).string() + "/";
     auto& p = q.properties().properties();
@@ -236,6 +263,17 @@ std::unique_ptr<Node> Node::Create(const NodeConfig& config, std::string* error)
     return nullptr;
   }
   return node;
+}
+
+std::string Node::AuthenticatedIdentity(const std::array<std::uint8_t, 16>& writer_guid) const {
+  if (!secured() || participant_ == nullptr) return "";
+  std::array<std::uint8_t, 12> prefix{};
+  std::copy(writer_guid.begin(), writer_guid.begin() + 12, prefix.begin());
+  const auto& own = participant_->guid().guidPrefix.value;
+  if (std::equal(prefix.begin(), prefix.end(), own)) return own_identity_;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = identities_.find(prefix);
+  return it == identities_.end() ? "" : it->second;
 }
 
 Node::~Node() {

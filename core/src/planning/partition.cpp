@@ -57,7 +57,8 @@ std::vector<Strip> TransitAwareStrips(const Polygon& area,
                                       double S,
                                       double v) {
   const int n = static_cast<int>(starts.size());
-  const auto [lo, hi] = Bounds(area);
+  const auto bounds = Bounds(area);  // not a structured binding: the lambda below captures it
+  const Eigen::Vector2d lo = bounds.first, hi = bounds.second;
   const bool cut_x = (hi.x() - lo.x()) >= (hi.y() - lo.y());
   const double a0 = cut_x ? lo.x() : lo.y(), a1 = cut_x ? hi.x() : hi.y();
   const int legs = std::max(n, static_cast<int>(std::ceil((a1 - a0) / S - 1e-9)));

@@ -201,6 +201,12 @@ TEST(LeaderFromLog, NothingIsOwedWithoutAQuorumOrWhileBlind) {
   // 1 killed and 2 frozen: 3 alone is no quorum of 3.
   EXPECT_LT(LongestLeaderlessSpell(states, {1, 2, 3}, {{1, 2.0, 1e300}, {2, 2.0, 1e300}}, {}),
             0.06);
+  // 1 killed and 2 not heard by the observer any more (not known absent): 3 alone is what can
+  // be judged, and it is no quorum. Unheard is not leaderless (2's last state stays fresh for
+  // the staleness second, so the spell is under it).
+  const auto unheard = Observed(
+      10.0, [](AgentId, double t) -> AgentId { return t < 2.0 ? 1 : types::kNoAgent; }, {1, 2});
+  EXPECT_LT(LongestLeaderlessSpell(unheard, {1, 2, 3}, {{1, 2.0, 1e300}}, {}), 1.0);
   // The observer down from 2 s: nothing seen, nothing judged.
   EXPECT_LT(LongestLeaderlessSpell(states, {1, 2, 3}, {{1, 2.0, 1e300}}, {{2.0, 20.0}}), 0.06);
   // An agent that announced its failure leaves the electorate: 2 and 3 leaderless are owed one.

@@ -144,9 +144,10 @@ DrawnRun DrawRun(const Campaign& campaign, std::uint64_t seed);
 
 /// The leader invariant judged from observed states (a real run's log), not from the agents'
 /// insides: at each instant, the agents within reach are those not absent (killed, frozen,
-/// muted, cut off) and not failed as they announced. While they are more than half the
-/// electorate (every agent but the announced failures), more than half of them must name one
-/// of their own as leader in a state under `stale_s` old. @returns the longest spell without
+/// muted, cut off), not failed as they announced, and heard (a state under `stale_s` old: an
+/// agent the observer cannot hear says nothing of the swarm). While they are more than half
+/// the electorate (every agent but the announced failures), more than half of them must name
+/// one of their own as leader. @returns the longest spell without
 /// one after the first leader, in the states' time unit; nothing is owed while `blind` (the
 /// observer was down).
 struct ObservedState {

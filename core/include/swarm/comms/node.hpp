@@ -1,6 +1,7 @@
 // One DDS participant per process, with the swarm's transport and discovery settings.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -78,6 +79,11 @@ class Node {
   /// "UDPv4:127.0.0.1:7411" or "SHM:...". Lets tests prove that nothing goes beyond loopback.
   std::map<std::string, std::vector<std::string>> DiscoveredLocators() const;
 
+  /// Under DDS-Security, the identity (its certificate's CN, as "agent3") a writer's
+  /// participant authenticated with, by the writer's GUID; "" when unknown or security is off.
+  std::string AuthenticatedIdentity(const std::array<std::uint8_t, 16>& writer_guid) const;
+  bool secured() const { return !config_.security_dir.empty(); }
+
  private:
   class DiscoveryListener;
   explicit Node(const NodeConfig& config);
@@ -90,6 +96,8 @@ class Node {
   mutable std::mutex mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, std::vector<std::string>> discovered_;
+  std::map<std::array<std::uint8_t, 12>, std::string> identities_;  ///< by GUID prefix
+  std::string own_identity_;
 };
 
 }  // namespace swarm::comms

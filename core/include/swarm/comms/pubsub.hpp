@@ -11,8 +11,10 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
+#include <fastcdr/exceptions/Exception.h>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -37,10 +39,33 @@ struct SampleMeta {
 struct ReaderCounters {
   std::uint64_t accepted = 0;
   std::uint64_t rejected = 0;           ///< failed validation
+  std::uint64_t undecodable = 0;        ///< not even CDR (this topic's type, whole process)
   std::uint64_t lost_by_transport = 0;  ///< samples the middleware reports lost
   std::uint64_t deadline_missed = 0;
   std::uint64_t writers_lost = 0;  ///< liveliness losses
   std::string last_rejection;
+};
+
+/// The generated type support, hardened: Fast CDR throws on some malformed payloads (a bad
+/// encapsulation header, for one) where the generated code catches only a short buffer, and an
+/// exception out of deserialize() would end the process in the middleware's thread. Here any
+/// CDR error is a sample that cannot be decoded: dropped, and counted per type.
+template <typename PubSub>
+class Guarded : public PubSub {
+ public:
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    try {
+      return PubSub::deserialize(payload, data);
+    } catch (const eprosima::fastcdr::exception::Exception&) {
+      undecodable_.fetch_add(1, std::memory_order_relaxed);
+      return false;
+    }
+  }
+  /// Samples of this type, in this process, that could not be decoded.
+  static std::uint64_t undecodable() { return undecodable_.load(std::memory_order_relaxed); }
+
+ private:
+  static inline std::atomic<std::uint64_t> undecodable_{0};
 };
 
 template <typename Topic>
@@ -51,7 +76,8 @@ class Writer {
   /// @returns nullptr with *error set on failure.
   static std::unique_ptr<Writer> Create(Node* node, std::string* error) {
     eprosima::fastdds::dds::Topic* topic = node->GetTopic(
-        Topic::kName, eprosima::fastdds::dds::TypeSupport(new typename Topic::PubSub()), error);
+        Topic::kName, eprosima::fastdds::dds::TypeSupport(new Guarded<typename Topic::PubSub>()),
+        error);
     if (topic == nullptr) return nullptr;
     auto* w = node->publisher()->create_datawriter(
         topic, WriterQos(Topic::kQos, node->config().timing), nullptr);
@@ -85,6 +111,27 @@ class Writer {
   std::atomic<std::uint64_t> failures_{0};
 };
 
+/// The agent a sample speaks for, which under DDS-Security must be the identity its writer
+/// authenticated with: its state, coverage, election messages, events and command answers, and
+/// the allocations it issues. Detections may be relayed and rescue tasks are written by the
+/// leader and the rescuer, so they claim no writer.
+inline std::optional<types::AgentId> ClaimedAgent(const types::AgentState& s) { return s.agent_id; }
+inline std::optional<types::AgentId> ClaimedAgent(const types::CoverageState& c) {
+  return c.agent_id;
+}
+inline std::optional<types::AgentId> ClaimedAgent(const types::ElectionMessage& m) {
+  return m.sender_id;
+}
+inline std::optional<types::AgentId> ClaimedAgent(const types::Event& e) { return e.source_id; }
+inline std::optional<types::AgentId> ClaimedAgent(const types::CommandAck& a) { return a.agent_id; }
+inline std::optional<types::AgentId> ClaimedAgent(const types::Allocation& a) {
+  return a.issuer_id;
+}
+template <typename T>
+std::optional<types::AgentId> ClaimedAgent(const T&) {
+  return std::nullopt;
+}
+
 template <typename Topic>
 class Reader : private eprosima::fastdds::dds::DataReaderListener {
  public:
@@ -101,7 +148,8 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
 
   static std::unique_ptr<Reader> Create(Node* node, Callbacks callbacks, std::string* error) {
     eprosima::fastdds::dds::Topic* topic = node->GetTopic(
-        Topic::kName, eprosima::fastdds::dds::TypeSupport(new typename Topic::PubSub()), error);
+        Topic::kName, eprosima::fastdds::dds::TypeSupport(new Guarded<typename Topic::PubSub>()),
+        error);
     if (topic == nullptr) return nullptr;
     std::unique_ptr<Reader> r(new Reader(node, std::move(callbacks)));
     r->reader_ =
@@ -126,11 +174,31 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
     std::lock_guard<std::mutex> lock(mutex_);
     ReaderCounters c = counters_;
     c.accepted = accepted_.load(std::memory_order_relaxed);
+    c.undecodable = Guarded<typename Topic::PubSub>::undecodable();
     return c;
+  }
+
+  /// Writers this reader is matched with now.
+  int matched_writers() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return status.current_count;
   }
 
  private:
   Reader(Node* node, Callbacks callbacks) : node_(node), callbacks_(std::move(callbacks)) {}
+
+  // Under DDS-Security, a sample that speaks for an agent comes from that agent's identity.
+  bool Authentic(const Core& value, const WriterKey& writer, std::string* why) const {
+    if (!node_->secured()) return true;
+    const std::optional<types::AgentId> claimed = ClaimedAgent(value);
+    if (!claimed || *claimed == types::kNoAgent) return true;
+    const std::string identity = node_->AuthenticatedIdentity(writer);
+    if (identity == "agent" + std::to_string(*claimed)) return true;
+    *why = "speaks for agent " + std::to_string(*claimed) + " but its writer authenticated as " +
+           (identity.empty() ? std::string("nobody known") : "'" + identity + "'");
+    return false;
+  }
 
   static WriterKey KeyOf(const eprosima::fastdds::dds::InstanceHandle_t& h) {
     WriterKey k{};
@@ -149,7 +217,7 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
       meta.source_timestamp_ns = info.source_timestamp.to_ns();
       Core value;
       std::string why;
-      if (FromIdl(sample, &value, &why)) {
+      if (FromIdl(sample, &value, &why) && Authentic(value, meta.writer, &why)) {
         accepted_.fetch_add(1, std::memory_order_relaxed);
         if (callbacks_.on_sample) callbacks_.on_sample(value, meta);
       } else {
