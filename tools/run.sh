@@ -74,6 +74,8 @@ fuzz() {
   cp "$ROOT"/tools/scenarios/*.yaml "$ROOT"/tools/scenarios/ch6/*.yaml "$ROOT"/tests/data/*.yaml \
     "$fb/corpus/scenario/"
   "$fb/bin/swarm_fuzz_seeds" "$fb/corpus/samples" >/dev/null
+  # Inputs that once crashed a harness stay in its corpus (tests/fuzz/regressions/).
+  cp "$ROOT"/tests/fuzz/regressions/samples/* "$fb/corpus/samples/"
   local rc=0
   for h in scenario samples; do
     log "fuzzing $h for ${secs} s (corpus $fb/corpus/$h)"

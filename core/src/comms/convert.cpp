@@ -97,7 +97,8 @@ bool FromIdl(const msg::AgentState& in, types::AgentState* out, std::string* why
   if (!Finite(q.data(), 4)) return Fail(why, "att_q_wb is not finite");
   const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   if (std::abs(qn - 1.0) > 1e-3) return Fail(why, "att_q_wb is not a unit quaternion");
-  // NaN is "not simulated / unknown" for the battery; anything else must be in range.
+  // NaN is "not simulated / unknown" for the battery (charge and voltage); anything else must
+  // be in range.
   if (!std::isnan(in.battery_soc()) && !InUnit(in.battery_soc())) {
     return Fail(why, "battery_soc outside [0, 1]");
   }
@@ -339,11 +340,12 @@ msg::MissionCommand ToIdl(const types::MissionCommand& in) {
 
 bool FromIdl(const msg::MissionCommand& in, types::MissionCommand* out, std::string* why) {
   if (!EnumInRange(in.kind(), msg::CMD_RESUME)) return Fail(why, "kind out of range");
-  if (in.kind() == msg::CMD_START) {
-    if (in.epoch_unix_ns() <= 0) return Fail(why, "start command without an epoch");
-    if (!std::isfinite(in.time_scale()) || in.time_scale() <= 0.0 || in.time_scale() > 1000.0) {
-      return Fail(why, "time_scale outside (0, 1000]");
-    }
+  if (in.kind() == msg::CMD_START && in.epoch_unix_ns() <= 0) {
+    return Fail(why, "start command without an epoch");
+  }
+  // Only the start uses it, but no command carries a number that is not one.
+  if (!std::isfinite(in.time_scale()) || in.time_scale() <= 0.0 || in.time_scale() > 1000.0) {
+    return Fail(why, "time_scale outside (0, 1000]");
   }
   types::Region region;
   if (!FromIdlRegion(in.retask_region(), &region, why)) return false;

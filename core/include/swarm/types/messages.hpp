@@ -51,6 +51,10 @@ struct Region {
 };
 
 /// One agent's periodic state; it is also the agent's heartbeat.
+/// Equal, or both NaN: NaN is "unknown" (a battery not simulated), and two unknowns are the
+/// same state.
+inline bool SameOrUnknown(double a, double b) { return a == b || (a != a && b != b); }
+
 struct AgentState {
   AgentId agent_id = kNoAgent;
   std::uint32_t incarnation = 0;
@@ -74,10 +78,11 @@ struct AgentState {
   bool operator==(const AgentState& o) const {
     return agent_id == o.agent_id && incarnation == o.incarnation && seq == o.seq &&
            mission_time_s == o.mission_time_s && role == o.role && mode == o.mode && p_W == o.p_W &&
-           v_W == o.v_W && q_WB.coeffs() == o.q_WB.coeffs() && battery_soc == o.battery_soc &&
-           battery_voltage_v == o.battery_voltage_v && health == o.health && term == o.term &&
-           leader_id == o.leader_id && allocation_version == o.allocation_version &&
-           unacked_reports == o.unacked_reports;
+           v_W == o.v_W && q_WB.coeffs() == o.q_WB.coeffs() &&
+           SameOrUnknown(battery_soc, o.battery_soc) &&
+           SameOrUnknown(battery_voltage_v, o.battery_voltage_v) && health == o.health &&
+           term == o.term && leader_id == o.leader_id &&
+           allocation_version == o.allocation_version && unacked_reports == o.unacked_reports;
   }
 };
 
