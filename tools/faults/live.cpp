@@ -36,15 +36,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using types::AgentId;
 
-std::vector<std::string> DdsArgs(const app::DdsOptions& d) {
-  std::vector<std::string> a = {"--domain", std::to_string(d.domain_id), "--transport",
-                                d.transport};
-  for (const auto& i : d.lan_interfaces) a.insert(a.end(), {"--lan-interface", i});
-  for (const auto& p : d.lan_peers) a.insert(a.end(), {"--lan-peer", p});
-  if (!d.security.empty()) a.insert(a.end(), {"--security", d.security});
-  return a;
-}
-
 std::string AgentHost(AgentId id) { return "agent" + std::to_string(id); }
 
 std::string DefaultOut(const std::string& name) {
@@ -233,7 +224,7 @@ int RunLive(const LiveOptions& o) {
       }
     }
     auto dds_args = [&](const std::string& host) {
-      std::vector<std::string> a = DdsArgs(dds_of(host));
+      std::vector<std::string> a = app::DdsArgs(dds_of(host));
       a.insert(a.end(), {"--time-scale", std::to_string(scale)});
       return a;
     };

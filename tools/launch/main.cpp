@@ -43,15 +43,6 @@ std::string DefaultRunDir(const std::string& name) {
   return "runs/" + name + "-" + stamp;
 }
 
-std::vector<std::string> DdsArgs(const app::DdsOptions& d) {
-  std::vector<std::string> a = {"--domain", std::to_string(d.domain_id), "--transport",
-                                d.transport};
-  for (const auto& i : d.lan_interfaces) a.insert(a.end(), {"--lan-interface", i});
-  for (const auto& p : d.lan_peers) a.insert(a.end(), {"--lan-peer", p});
-  if (!d.security.empty()) a.insert(a.end(), {"--security", d.security});
-  return a;
-}
-
 // Shared memory segments of processes killed with SIGKILL stay in /dev/shm and can stop later
 // runs from matching; the Fast DDS tool removes those whose owner is gone.
 void CleanStaleSharedMemory() {
@@ -82,7 +73,7 @@ int Run(const Options& o) {
       o.timeout_s > 0.0
           ? o.timeout_s
           : o.start_delay_s + 30.0 + 1.2 * scenario.max_duration_s / scenario.time_scale;
-  auto dds = DdsArgs(o.dds);
+  auto dds = app::DdsArgs(o.dds);
   if (o.time_scale > 0.0) dds.insert(dds.end(), {"--time-scale", std::to_string(o.time_scale)});
 
   std::vector<swarm::launch::ChildSpec> specs;

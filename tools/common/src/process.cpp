@@ -71,6 +71,16 @@ void AddDdsOptions(CLI::App* app, DdsOptions* o) {
                   "multicast)");
 }
 
+// Not the identity: each child takes its own, by role.
+std::vector<std::string> DdsArgs(const DdsOptions& d) {
+  std::vector<std::string> a = {"--domain", std::to_string(d.domain_id), "--transport",
+                                d.transport};
+  for (const auto& i : d.lan_interfaces) a.insert(a.end(), {"--lan-interface", i});
+  for (const auto& p : d.lan_peers) a.insert(a.end(), {"--lan-peer", p});
+  if (!d.security.empty()) a.insert(a.end(), {"--security", d.security});
+  return a;
+}
+
 bool MakeNodeConfig(const DdsOptions& o,
                     const mission::Scenario& scenario,
                     const std::string& name,

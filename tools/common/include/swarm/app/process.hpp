@@ -49,6 +49,9 @@ struct DdsOptions {
   std::string security_identity;  ///< empty: by participant id (gs, agentN, tools)
 };
 void AddDdsOptions(CLI::App* app, DdsOptions* options);
+/// The command-line arguments that give a child process the same options (all but the
+/// security identity: each child takes its own, by role).
+std::vector<std::string> DdsArgs(const DdsOptions& options);
 /// Fills a node configuration; false with *error on a bad option value.
 bool MakeNodeConfig(const DdsOptions& options,
                     const mission::Scenario& scenario,
