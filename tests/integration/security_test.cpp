@@ -15,7 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "../test_domain.hpp"
-#include "swarm/app/netlab.hpp"
+#include "swarm/app/process.hpp"
 #include "swarm/comms/pubsub.hpp"
 #include "swarm/comms/security.hpp"
 

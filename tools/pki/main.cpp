@@ -18,7 +18,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include "swarm/app/netlab.hpp"
 #include "swarm/app/process.hpp"
 #include "swarm/comms/security.hpp"
 #include "swarm/mission/scenario.hpp"

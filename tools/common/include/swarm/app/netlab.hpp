@@ -10,11 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace swarm::app {
+#include "swarm/app/process.hpp"
 
-/// Runs argv (no shell), waiting for it. @returns its exit status (127 when it cannot run);
-/// *output (if given) gets its stdout and stderr.
-int RunCommand(const std::vector<std::string>& argv, std::string* output = nullptr);
+namespace swarm::app {
 
 class NetLab {
  public:

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -52,6 +53,10 @@ void AddDdsOptions(CLI::App* app, DdsOptions* options);
 /// The command-line arguments that give a child process the same options (all but the
 /// security identity: each child takes its own, by role).
 std::vector<std::string> DdsArgs(const DdsOptions& options);
+/// Runs argv (no shell), waiting for it. @returns its exit status (127 when it cannot run);
+/// *output (if given) gets its stdout and stderr.
+int RunCommand(const std::vector<std::string>& argv, std::string* output = nullptr);
+
 /// Fills a node configuration; false with *error on a bad option value.
 bool MakeNodeConfig(const DdsOptions& options,
                     const mission::Scenario& scenario,
