@@ -17,6 +17,8 @@
 #include "swarm/app/process.hpp"
 #include "swarm/brain/runner.hpp"
 #include "swarm/comms/pubsub.hpp"
+#include "swarm/comms/rejections.hpp"
+#include "swarm/coordination/claim_screen.hpp"
 
 namespace {
 
@@ -34,8 +36,13 @@ struct StateIn {
   types::AgentState state;
   comms::WriterKey writer{};
 };
+struct Rejected {
+  std::string topic;
+  std::string why;
+};
 using Heard = std::variant<StateIn,
                            WriterLost,
+                           Rejected,
                            types::ElectionMessage,
                            types::Allocation,
                            types::CoverageState,
@@ -49,6 +56,10 @@ using Heard = std::variant<StateIn,
 constexpr double kDuplicateGraceS = 2.0;
 // The loop's period, wall seconds: every iteration hears, flies up to now, and speaks.
 constexpr double kLoopPeriodS = 0.01;
+// Rejected samples are reported on swarm/event at most this often per topic (wall s).
+constexpr double kRejectionReportS = 5.0;
+// Events the edge raises (faults taken, samples rejected) are numbered apart from the brain's.
+constexpr std::uint32_t kEdgeEventSeq0 = 0x80000000u;
 
 struct Options {
   int id = 0;
@@ -61,7 +72,17 @@ struct Options {
   bool wait_start = false;
 };
 
-// A reader that queues every valid sample for the loop and logs rejected ones.
+// Rejected samples are logged here and queued for the loop, which reports them as events.
+template <typename Topic>
+typename comms::Reader<Topic>::OnRejected QueueRejections(app::Inbox<Heard>* inbox) {
+  return [inbox](const std::string& why, const comms::SampleMeta& m) {
+    spdlog::warn("rejected a {} sample from writer {}: {}", Topic::kName, comms::ToString(m.writer),
+                 why);
+    inbox->Push(Rejected{Topic::kName, why});
+  };
+}
+
+// A reader that queues every valid sample for the loop, and every rejected one.
 template <typename Topic>
 std::unique_ptr<comms::Reader<Topic>> Listen(comms::Node* node,
                                              app::Inbox<Heard>* inbox,
@@ -70,10 +91,7 @@ std::unique_ptr<comms::Reader<Topic>> Listen(comms::Node* node,
   cb.on_sample = [inbox](const typename Topic::Core& s, const comms::SampleMeta&) {
     inbox->Push(s);
   };
-  cb.on_rejected = [](const std::string& why, const comms::SampleMeta& m) {
-    spdlog::warn("rejected a {} sample from writer {}: {}", Topic::kName, comms::ToString(m.writer),
-                 why);
-  };
+  cb.on_rejected = QueueRejections<Topic>(inbox);
   return comms::Reader<Topic>::Create(node, cb, error);
 }
 
@@ -120,9 +138,7 @@ int Run(const Options& o) {
     inbox.Push(StateIn{s, m.writer});
   };
   state_cb.on_writer_lost = [&](const comms::WriterKey& w) { inbox.Push(WriterLost{w}); };
-  state_cb.on_rejected = [](const std::string& why, const comms::SampleMeta& m) {
-    spdlog::warn("rejected a state sample from writer {}: {}", comms::ToString(m.writer), why);
-  };
+  state_cb.on_rejected = QueueRejections<topics::State>(&inbox);
   auto state_r = comms::Reader<topics::State>::Create(node.get(), state_cb, &error);
   auto election_r = state_r ? Listen<topics::Election>(node.get(), &inbox, &error) : nullptr;
   auto allocation_r =
@@ -196,7 +212,18 @@ int Run(const Options& o) {
   const double started_s = app::MonotonicNowS();
   double next_s = started_s, lag_reported_s = -1e9, duplicate_reported_s = -1e9;
   types::Mode last_mode = types::Mode::kIdle;
-  std::uint32_t fault_events = 0;
+  std::uint32_t edge_events = kEdgeEventSeq0;
+  // What no single sample shows: states and leader claims going back in term.
+  swarm::coordination::ClaimScreen screen;
+  comms::RejectionDigest rejections(kRejectionReportS);
+  // A sample the screen does not believe is rejected like one the validator refused.
+  auto screened = [&](const auto& sample, const char* topic) {
+    const std::optional<std::string> why = screen.Check(sample);
+    if (!why) return true;
+    spdlog::warn("rejected a {} sample: {}", topic, *why);
+    rejections.Note(topic, *why);
+    return false;
+  };
   bool muted = false;
   brain::Outbox out;
   auto publish = [&]() {
@@ -262,6 +289,20 @@ int Run(const Options& o) {
     const brain::CommandReply r = runner->OnCommand(c, t, &out);
     answer(c, r.accepted, r.reason, t);
   };
+  // Rejections since the last report, on swarm/event: the operator learns someone sends
+  // what the swarm does not believe, without one event per sample.
+  auto report_rejections = [&](double now_s, double t) {
+    for (const comms::RejectionSummary& r : rejections.Due(now_s)) {
+      types::Event ev;
+      ev.source_id = spec->id;
+      ev.seq = ++edge_events;
+      ev.mission_time_s = t;
+      ev.severity = types::Severity::kWarning;
+      ev.code = "sample_rejected";
+      ev.text = r.Text();
+      if (!muted) event_w->Write(ev);
+    }
+  };
   double next_waiting_state_s = started_s;
   while (!app::StopRequested()) {
     const double now_s = app::MonotonicNowS();
@@ -269,7 +310,16 @@ int Run(const Options& o) {
       // Waiting for the start command: heartbeats, commands, and nothing else moves.
       for (Heard& h : inbox.Drain()) {
         if (auto* c = std::get_if<types::MissionCommand>(&h)) on_command(*c);
+        if (auto* rj = std::get_if<Rejected>(&h)) rejections.Note(rj->topic, rj->why);
+        // The screen learns every agent's term before the start, and judges what it hears.
+        if (auto* s = std::get_if<StateIn>(&h); s && s->state.agent_id != spec->id) {
+          screened(s->state, topics::State::kName);
+        }
+        if (auto* e = std::get_if<types::ElectionMessage>(&h); e && e->sender_id != spec->id) {
+          screened(*e, topics::Election::kName);
+        }
       }
+      report_rejections(now_s, 0.0);
       if (!clock) {
         if (now_s >= next_waiting_state_s) {
           state_w->Write(runner->WaitingState());
@@ -288,7 +338,9 @@ int Run(const Options& o) {
     }
     for (Heard& h : inbox.Drain()) {
       if (muted && !std::holds_alternative<types::FaultCommand>(h)) continue;  // hears nothing
-      if (auto* s = std::get_if<StateIn>(&h)) {
+      if (auto* rj = std::get_if<Rejected>(&h)) {
+        rejections.Note(rj->topic, rj->why);
+      } else if (auto* s = std::get_if<StateIn>(&h)) {
         if (s->state.agent_id == spec->id) {
           if (s->state.incarnation == incarnation) continue;  // our own sample
           // Another process claims our id. Fast DDS then moves one of us to another id's
@@ -307,13 +359,16 @@ int Run(const Options& o) {
           }
           continue;
         }
+        if (!screened(s->state, topics::State::kName)) continue;
         writer_agent[s->writer] = s->state.agent_id;
         b.OnState(s->state, t, &out);
       } else if (auto* l = std::get_if<WriterLost>(&h)) {
         const auto it = writer_agent.find(l->writer);
         if (it != writer_agent.end()) b.OnPeerLost(it->second, t, &out);
       } else if (auto* e = std::get_if<types::ElectionMessage>(&h)) {
-        if (e->sender_id != spec->id) b.OnElection(*e, t, &out);
+        if (e->sender_id != spec->id && screened(*e, topics::Election::kName)) {
+          b.OnElection(*e, t, &out);
+        }
       } else if (auto* a = std::get_if<types::Allocation>(&h)) {
         b.OnAllocation(*a, t, &out);
       } else if (auto* c = std::get_if<types::CoverageState>(&h)) {
@@ -330,7 +385,7 @@ int Run(const Options& o) {
         if (f->target_id != spec->id && f->target_id != types::kNoAgent) continue;
         types::Event ev;
         ev.source_id = spec->id;
-        ev.seq = ++fault_events;
+        ev.seq = ++edge_events;
         ev.mission_time_s = t;
         const std::string what =
             std::string(types::ToString(f->kind)) + " fault " + std::to_string(f->fault_id);
@@ -355,6 +410,7 @@ int Run(const Options& o) {
     }
     runner->AdvanceTo(t, &out, max_steps);
     publish();
+    report_rejections(now_s, t);
     const double lag_s = t - runner->time_s();
     if (lag_s > 1.0 && now_s - lag_reported_s > 10.0) {
       spdlog::warn("physics is {:.1f} mission s behind: the machine cannot keep time scale {}",

@@ -39,6 +39,7 @@ swarm_warnings(swarm_planning)
 
 add_library(swarm_coordination STATIC src/coordination/allocation.cpp
                                        src/coordination/election.cpp
+                                       src/coordination/claim_screen.cpp
                                        src/coordination/election_swarm.cpp
                                        src/coordination/membership.cpp)
 add_library(swarm::coordination ALIAS swarm_coordination)
@@ -60,6 +61,7 @@ target_link_libraries(swarm_brain PUBLIC swarm::mission swarm::control swarm::co
 swarm_warnings(swarm_brain)
 
 add_library(swarm_comms STATIC src/comms/convert.cpp src/comms/node.cpp src/comms/pubsub.cpp
+                               src/comms/rejections.cpp
                                src/comms/qos.cpp src/comms/security.cpp)
 add_library(swarm::comms ALIAS swarm_comms)
 target_link_libraries(swarm_comms PUBLIC swarm::types swarm::idl fastrtps fastcdr)

@@ -28,6 +28,7 @@
 #include "swarm/app/json.hpp"
 #include "swarm/app/process.hpp"
 #include "swarm/comms/pubsub.hpp"
+#include "swarm/coordination/claim_screen.hpp"
 
 namespace {
 
@@ -42,7 +43,8 @@ struct Options {
   std::string scenario;
   std::string until;
   double timeout_s = 0.0;
-  std::string run_dir = ".";
+  std::string run_dir;  // empty: runs/<scenario>-<time>, or for a replay beside the log
+  bool resume = false;
   double roster_period_s = 1.0;
   std::int64_t epoch_unix_ns = 0;
   double time_scale = 0.0;
@@ -62,6 +64,7 @@ struct Incoming {
   double t_s = 0.0;  // monotonic
   json sample;       // null for a liveliness loss
   std::optional<types::AgentState> state;
+  std::optional<types::ElectionMessage> election;
   std::optional<types::CoverageState> coverage;
   std::optional<types::Detection> detection;
   std::optional<types::RescueTask> rescue;
@@ -119,6 +122,7 @@ class Listeners {
       in.t_s = app::MonotonicNowS();
       in.writer = m.writer;
       if constexpr (std::is_same_v<Topic, topics::State>) in.state = v;
+      if constexpr (std::is_same_v<Topic, topics::Election>) in.election = v;
       if constexpr (std::is_same_v<Topic, topics::Coverage>) {
         // The log keeps the bitset as base64 (a list of cells would be ten times larger).
         in.coverage = v;
@@ -214,7 +218,7 @@ int Replay(const Options& o, const swarm::mission::Scenario& scenario) {
     return app::kExitUsage;
   }
   const std::string dir =
-      o.run_dir == "." ? (log_path.parent_path() / "replay").string() : o.run_dir;
+      o.run_dir.empty() ? (log_path.parent_path() / "replay").string() : o.run_dir;
   if (fs::exists(dir, ec) && fs::equivalent(dir, log_path.parent_path(), ec)) {
     std::cerr << dir << ": --run-dir: the recorded run's own directory; replay writes elsewhere\n";
     return app::kExitUsage;
@@ -432,7 +436,7 @@ class CommandBus {
   std::map<std::uint64_t, Pending> pending_;
 };
 
-int Run(const Options& o) {
+int Run(Options o) {
   auto scenario = std::make_unique<swarm::mission::Scenario>();
   if (!app::LoadScenarioOrReport(o.scenario, scenario.get())) return app::kExitUsage;
   if (o.time_scale > 0.0) scenario->time_scale = o.time_scale;
@@ -450,8 +454,26 @@ int Run(const Options& o) {
   }
   comms::NodeConfig config;
   if (!app::MakeNodeConfig(o.dds, *scenario, "ground_station", comms::kGroundStationParticipant,
-                           &config, &error) ||
-      !app::MakeDirs(o.run_dir, &error)) {
+                           &config, &error)) {
+    std::cerr << error << "\n";
+    return app::kExitUsage;
+  }
+  if (o.run_dir.empty()) {
+    o.run_dir = app::DefaultRunDir(scenario->name);
+    std::cerr << "ground station: recording the run in " << o.run_dir << "\n";
+  }
+  // What a ground station recorded is never written over: a directory that holds another
+  // run's log is refused, unless --resume says this is that run, carried on.
+  {
+    std::error_code ec;
+    const std::string recorded = o.run_dir + "/gs_log.jsonl";
+    if (!o.resume && std::filesystem::exists(recorded, ec)) {
+      std::cerr << recorded << ": --run-dir: holds an earlier run's log; choose another "
+                << "directory, or --resume to carry that run on (nothing was changed)\n";
+      return app::kExitUsage;
+    }
+  }
+  if (!app::MakeDirs(o.run_dir, &error)) {
     std::cerr << error << "\n";
     return app::kExitUsage;
   }
@@ -490,6 +512,7 @@ int Run(const Options& o) {
                           scenario->time_scale};
   bool start_sent = false;
   std::map<comms::WriterKey, types::AgentId> writer_agent;
+  swarm::coordination::ClaimScreen screen;  // what no honest agent says, across samples
   json member_events = json::array();
 
   log << json{{"t_s", 0.0},
@@ -498,6 +521,7 @@ int Run(const Options& o) {
               {"source", scenario->source},
               {"domain", config.domain_id},
               {"transport", comms::ToString(config.transport)},
+              {"resumed", o.resume},
               {"unix_ns", app::WallNowNs()}}
              .dump()
       << "\n";
@@ -612,6 +636,14 @@ int Run(const Options& o) {
     for (Incoming& in : inbox.Drain()) {
       json rec = {
           {"t_s", in.t_s - t0}, {"topic", in.topic}, {"writer", comms::ToString(in.writer)}};
+      // States and leader claims going back in term are rejected like invalid samples.
+      std::optional<std::string> disbelieved;
+      if (in.state) disbelieved = screen.Check(*in.state);
+      if (in.election) disbelieved = screen.Check(*in.election);
+      if (disbelieved) {
+        in.rejected = true;
+        in.sample = *disbelieved;
+      }
       if (in.writer_lost) {
         rec["kind"] = "writer_lost";
         const auto it = writer_agent.find(in.writer);
@@ -787,7 +819,12 @@ int main(int argc, char** argv) {
                  "lost>=N, elapsed>=SECONDS (comma-separated)");
   cli.add_option("--timeout", o.timeout_s, "give up after SECONDS (exit code 3)")
       ->check(CLI::NonNegativeNumber);
-  cli.add_option("--run-dir", o.run_dir, "where gs_log.jsonl, summary.json and report.html go");
+  cli.add_option("--run-dir", o.run_dir,
+                 "where gs_log.jsonl, summary.json and report.html go (default: "
+                 "runs/<scenario>-<time>); one that holds a run's log is refused");
+  cli.add_flag("--resume", o.resume,
+               "carry on the run recorded in --run-dir (a ground station restarted after it "
+               "stopped): its log is appended to; summary.json and report.html are rewritten");
   cli.add_option("--epoch-unix-ns", o.epoch_unix_ns,
                  "wall-clock instant of mission time 0, when the agents were given it (default: "
                  "the console's start command sets it)");

@@ -12,8 +12,11 @@ add_executable(swarm_unit_tests
   unit/json_test.cpp
   unit/vehicle_test.cpp
   unit/coordination/allocation_test.cpp
-  unit/coordination/election_test.cpp)
+  unit/coordination/election_test.cpp
+  unit/coordination/claim_screen_test.cpp
+  unit/campaign_file_test.cpp)
 target_link_libraries(swarm_unit_tests PRIVATE swarm::mission swarm::coordination swarm_gs_lib
+                                               swarm_campaign_file
                                                GTest::gtest_main)
 target_compile_definitions(swarm_unit_tests PRIVATE ${SWARM_TEST_DEFS})
 swarm_warnings(swarm_unit_tests)
@@ -62,6 +65,7 @@ gtest_discover_tests(swarm_planning_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOU
 # The DDS edge: conversions, CDR round trips, QoS, two participants in one process.
 add_executable(swarm_comms_tests
   unit/convert_test.cpp
+  unit/rejections_test.cpp
   unit/comms_test.cpp)
 target_link_libraries(swarm_comms_tests PRIVATE swarm::comms swarm::app GTest::gtest_main)
 target_compile_definitions(swarm_comms_tests PRIVATE ${SWARM_TEST_DEFS})
@@ -86,7 +90,7 @@ gtest_discover_tests(swarm_integration_tests DISCOVERY_TIMEOUT 30
                      PROPERTIES RESOURCE_LOCK dds_loopback TIMEOUT 120)
 
 # DDS-Security: the PKI swarm_pki makes, outsiders shut out, grants, a secured mission.
-add_executable(swarm_security_tests integration/security_test.cpp)
+add_executable(swarm_security_tests integration/security_test.cpp integration/hostile_test.cpp)
 target_link_libraries(swarm_security_tests PRIVATE swarm::comms swarm::app GTest::gtest_main)
 target_compile_definitions(swarm_security_tests PRIVATE ${SWARM_TEST_DEFS})
 swarm_warnings(swarm_security_tests)

@@ -43,8 +43,13 @@ add_executable(swarm_sim sim/main.cpp)
 target_link_libraries(swarm_sim PRIVATE swarm::app swarm::brain)
 swarm_warnings(swarm_sim)
 
-add_executable(swarm_faults faults/main.cpp faults/sim.cpp faults/live.cpp
-                            faults/campaign_file.cpp)
-target_link_libraries(swarm_faults PRIVATE swarm::app swarm::brain swarm_launch_lib yaml-cpp
-                                           Threads::Threads)
+# Campaign files: a library of their own, for the harness and its fuzzer.
+add_library(swarm_campaign_file STATIC faults/campaign_file.cpp)
+target_include_directories(swarm_campaign_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/faults)
+target_link_libraries(swarm_campaign_file PUBLIC swarm::brain swarm::mission PRIVATE swarm::app yaml-cpp)
+swarm_warnings(swarm_campaign_file)
+
+add_executable(swarm_faults faults/main.cpp faults/sim.cpp faults/live.cpp)
+target_link_libraries(swarm_faults PRIVATE swarm::app swarm::brain swarm_campaign_file
+                                           swarm_launch_lib yaml-cpp Threads::Threads)
 swarm_warnings(swarm_faults)

@@ -2,6 +2,8 @@
 // exit code 2.
 #include <signal.h>
 
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "../test_domain.hpp"
@@ -31,6 +33,54 @@ TEST(CliTest, LauncherRejectsABadScenarioAndStartsNothing) {
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(kExpected), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("started"), std::string::npos) << r.output;
+}
+
+// A run directory that holds a run is refused before anything is written, and its files are
+// left as they were.
+TEST(CliTest, GroundStationAndLauncherRefuseARunDirectoryThatHoldsARun) {
+  const std::string dir = TempDir("recorded");
+  const std::string log = "{\"t_s\": 0.0, \"kind\": \"start\"}\n";
+  {
+    std::ofstream(dir + "/gs_log.jsonl") << log;
+    std::ofstream(dir + "/summary.json") << "{}\n";
+  }
+  const std::string small = Source("tools/scenarios/small_3.yaml");
+  auto r = RunProgram({Bin("swarm_gs"), "--scenario", small, "--run-dir", dir, "--headless",
+                       "--timeout", "5", "--domain", std::to_string(PrivateDomain())});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(dir + "/gs_log.jsonl: --run-dir: holds an earlier run's log"),
+            std::string::npos)
+      << r.output;
+  r = RunProgram({Bin("swarm_launch"), "--scenario", small, "--run-dir", dir, "--domain",
+                  std::to_string(PrivateDomain())});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(dir + ": --run-dir: holds an earlier run"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("started"), std::string::npos) << r.output;
+  // An agent's log alone is a run too, for the launcher (it would truncate it).
+  const std::string agents_only = TempDir("agents_only");
+  std::ofstream(agents_only + "/agent_2.log") << "earlier\n";
+  r = RunProgram({Bin("swarm_launch"), "--scenario", small, "--run-dir", agents_only});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("agent_2.log"), std::string::npos) << r.output;
+  EXPECT_EQ(ReadFile(dir + "/gs_log.jsonl"), log);
+  EXPECT_EQ(ReadFile(dir + "/summary.json"), "{}\n");
+  EXPECT_EQ(ReadFile(agents_only + "/agent_2.log"), "earlier\n");
+}
+
+// --resume carries a recorded run on: the log keeps what it had and grows.
+TEST(CliTest, AResumedGroundStationAppendsToTheRunLog) {
+  const std::string dir = TempDir("resumed");
+  const std::string log = "{\"t_s\": 0.0, \"kind\": \"start\"}\n";
+  std::ofstream(dir + "/gs_log.jsonl") << log;
+  const auto r =
+      RunProgram({Bin("swarm_gs"), "--scenario", Source("tools/scenarios/small_3.yaml"),
+                  "--run-dir", dir, "--resume", "--headless", "--quiet", "--until", "elapsed>=0.2",
+                  "--no-report", "--domain", std::to_string(PrivateDomain())});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const std::string after = ReadFile(dir + "/gs_log.jsonl");
+  EXPECT_EQ(after.substr(0, log.size()), log);
+  EXPECT_NE(after.find("\"resumed\":true", log.size()), std::string::npos) << after;
 }
 
 TEST(CliTest, AgentNotInTheScenario) {

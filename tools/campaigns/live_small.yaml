@@ -1,7 +1,7 @@
 # Real processes (swarm_faults run): three searchers on loopback DDS, one or two faults per run
 # early in the search, by signal, through the agents' fault hook, or by killing and restarting
-# the ground station. The CI runs three of these; network faults and partitions are the
-# simulated layer's (mixed_small.yaml) until the namespace harness lands.
+# the ground station. The CI runs three of these. Partitions and network loss over real
+# processes need a network of namespaces: live_netns.yaml (swarm_faults run --netns).
 name: live_small
 description: three searchers, real processes, process and vehicle faults
 scenario: ../scenarios/small_3.yaml

@@ -2,7 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -24,7 +26,15 @@ class Reader {
   void Problem(const YAML::Node& at, const std::string& field, const std::string& why) {
     std::ostringstream os;
     os << path_ << ":" << (at.IsDefined() ? at.Mark().line + 1 : 0) << ": " << field << ": " << why;
-    if (at.IsDefined() && at.IsScalar()) os << " (got '" << at.Scalar() << "')";
+    if (at.IsDefined() && at.IsScalar()) {
+      os << " (got '" << at.Scalar() << "')";
+    } else if (at.IsDefined() && at.IsSequence()) {
+      YAML::Emitter e;
+      e << YAML::Flow << at;
+      std::string v = e.good() ? e.c_str() : "a list";
+      if (v.size() > 60) v = v.substr(0, 57) + "...";
+      os << " (got " << v << ")";
+    }
     problems_.push_back(os.str());
   }
   void Keys(const YAML::Node& map, const std::string& path, const std::set<std::string>& allowed) {
@@ -108,8 +118,15 @@ class Reader {
       Problem(n, field, "must be a [min, max] pair of numbers");
     }
   }
+  // A section that must be a mapping: false (and a problem) if it is something else.
+  bool Mapping(const YAML::Node& n, const std::string& field) {
+    if (n.IsMap()) return true;
+    Problem(n, field, "must be a mapping of keys to values");
+    return false;
+  }
   std::optional<FaultAction> Action(const YAML::Node& n, const std::string& field) {
-    const auto a = n.IsScalar() ? brain::FaultActionFromString(n.Scalar()) : std::nullopt;
+    const auto a =
+        n.IsDefined() && n.IsScalar() ? brain::FaultActionFromString(n.Scalar()) : std::nullopt;
     if (!a) Problem(n, field, "must be one of: " + Actions());
     return a;
   }
@@ -122,7 +139,7 @@ class Reader {
   }
   static std::string Fmt(double v) {
     std::ostringstream os;
-    os << v;
+    os << std::setprecision(15) << v;  // 10000000, not 1e+07
     return os.str();
   }
   const std::vector<std::string>& problems() const { return problems_; }
@@ -132,21 +149,10 @@ class Reader {
   std::vector<std::string> problems_;
 };
 
-}  // namespace
-
-CampaignFile LoadCampaignFile(const std::string& path) {
+CampaignFile CheckCampaign(const YAML::Node& root, const std::string& path) {
   namespace fs = std::filesystem;
   CampaignFile out;
   out.path = path;
-  YAML::Node root;
-  try {
-    std::ifstream in(path);
-    if (!in) throw mission::ScenarioError({path + ": cannot open the campaign file"});
-    root = YAML::Load(in);
-  } catch (const YAML::Exception& e) {
-    throw mission::ScenarioError(
-        {path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg});
-  }
   Reader r(path);
   if (!root.IsMap()) {
     throw mission::ScenarioError({path + ":1: the campaign file must be a mapping"});
@@ -156,8 +162,10 @@ CampaignFile LoadCampaignFile(const std::string& path) {
           "network", "bounds", "faults", "random"});
   brain::Campaign& c = out.campaign;
   if (root["name"].IsDefined()) c.name = root["name"].Scalar();
-  if (!root["scenario"].IsDefined() || !root["scenario"].IsScalar()) {
-    r.Problem(root["scenario"], "scenario", "required: the scenario file, relative to this file");
+  if (!root["scenario"].IsDefined() || !root["scenario"].IsScalar() ||
+      root["scenario"].Scalar().empty()) {
+    r.Problem(root["scenario"].IsDefined() ? root["scenario"] : root, "scenario",
+              "required: the scenario file, relative to this file");
   } else {
     const fs::path s(root["scenario"].Scalar());
     out.scenario_path = s.is_absolute() ? s.string() : (fs::path(path).parent_path() / s).string();
@@ -166,7 +174,7 @@ CampaignFile LoadCampaignFile(const std::string& path) {
   r.Integer(root, "runs", "", 1, 100000, &out.runs);
   r.Number(root, "max_mission_s", "", 1.0, 1e6, &c.max_mission_s);
   r.Number(root, "time_scale", "", 0.01, 1000.0, &out.time_scale);
-  if (const YAML::Node n = root["network"]; n.IsDefined()) {
+  if (const YAML::Node n = root["network"]; n.IsDefined() && r.Mapping(n, "network")) {
     r.Keys(n, "network", {"loss", "duplicate", "latency_ms"});
     r.Range(n, "loss", "network", 0.0, 0.9, &c.network.loss_min, &c.network.loss_max);
     r.Range(n, "duplicate", "network", 0.0, 0.9, &c.network.duplicate_min,
@@ -176,7 +184,7 @@ CampaignFile LoadCampaignFile(const std::string& path) {
     c.network.latency_min_s = lo * 1e-3;
     c.network.latency_max_s = hi * 1e-3;
   }
-  if (const YAML::Node n = root["bounds"]; n.IsDefined()) {
+  if (const YAML::Node n = root["bounds"]; n.IsDefined() && r.Mapping(n, "bounds")) {
     r.Keys(n, "bounds", {"leader_within_s", "min_separation_m"});
     r.Number(n, "leader_within_s", "bounds", 0.01, 3600.0, &c.bounds.leader_within_s);
     r.Number(n, "min_separation_m", "bounds", 0.0, 100.0, &c.bounds.min_separation_m);
@@ -186,9 +194,14 @@ CampaignFile LoadCampaignFile(const std::string& path) {
     for (std::size_t k = 0; list.IsSequence() && k < list.size(); ++k) {
       const YAML::Node f = list[k];
       const std::string at = "faults[" + std::to_string(k) + "]";
+      if (!r.Mapping(f, at)) continue;
       r.Keys(f, at, {"action", "target", "id", "at_s", "duration_s", "magnitude", "index"});
       brain::PlannedFault p;
-      if (const auto a = r.Action(f["action"], at + ".action")) p.action = *a;
+      if (!f["action"].IsDefined()) {
+        r.Problem(f, at + ".action", "required: one of " + Reader::Actions());
+      } else if (const auto a = r.Action(f["action"], at + ".action")) {
+        p.action = *a;
+      }
       if (f["target"].IsDefined()) {
         const auto t = f["target"].IsScalar() ? brain::TargetRuleFromString(f["target"].Scalar())
                                               : std::nullopt;
@@ -213,7 +226,7 @@ CampaignFile LoadCampaignFile(const std::string& path) {
       c.timed.push_back(p);
     }
   }
-  if (const YAML::Node n = root["random"]; n.IsDefined()) {
+  if (const YAML::Node n = root["random"]; n.IsDefined() && r.Mapping(n, "random")) {
     r.Keys(n, "random", {"count", "between_s", "duration_s", "actions"});
     double lo = 0, hi = 0;
     r.Range(n, "count", "random", 0.0, 100.0, &lo, &hi);
@@ -236,6 +249,33 @@ CampaignFile LoadCampaignFile(const std::string& path) {
   }
   if (!r.problems().empty()) throw mission::ScenarioError(r.problems());
   return out;
+}
+
+}  // namespace
+
+CampaignFile LoadCampaignFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw mission::ScenarioError({path + ": cannot open the campaign file"});
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return ParseCampaignFile(text, path);
+}
+
+CampaignFile ParseCampaignFile(const std::string& text, const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw mission::ScenarioError(
+        {path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg});
+  }
+  // Every shape is checked before it is read; should one slip through, it is still a problem
+  // with the file and line, not an exception out of the harness.
+  try {
+    return CheckCampaign(root, path);
+  } catch (const YAML::Exception& e) {
+    throw mission::ScenarioError(
+        {path + ":" + std::to_string(e.mark.line + 1) + ": malformed campaign file: " + e.msg});
+  }
 }
 
 bool LoadCampaignAndScenario(const std::string& campaign_path,

@@ -22,6 +22,8 @@ struct CampaignFile {
 /// Loads and checks a campaign file. @throws mission::ScenarioError with one
 /// "FILE:LINE: FIELD: reason (got VALUE)" line per problem.
 CampaignFile LoadCampaignFile(const std::string& path);
+/// The same, from the file's text; path names it in the problems and resolves the scenario.
+CampaignFile ParseCampaignFile(const std::string& text, const std::string& path);
 
 /// Loads the campaign and its scenario (or `scenario_override`), printing every problem to
 /// stderr. @returns false when either is bad (the caller exits 2).

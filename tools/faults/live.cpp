@@ -353,8 +353,9 @@ int RunLive(const LiveOptions& o) {
           in.what = "ground station killed, restarted after " +
                     std::to_string(std::lround(f.duration_s)) + " mission s";
           gs_outages.emplace_back(in.unix_s, in.unix_s + f.duration_s / scale);
-          ends[now + f.duration_s / scale].push_back([&, gs] {
+          ends[now + f.duration_s / scale].push_back([&, gs]() mutable {
             sup.Reap();
+            gs.argv.push_back("--resume");  // the same run, carried on
             if (sup.Spawn(gs, &error)) gs_index = sup.children().size() - 1;
             gs_down = false;
           });

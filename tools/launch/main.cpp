@@ -36,13 +36,6 @@ struct Options {
   app::DdsOptions dds;
 };
 
-std::string DefaultRunDir(const std::string& name) {
-  char stamp[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::localtime(&now));
-  return "runs/" + name + "-" + stamp;
-}
-
 // Shared memory segments of processes killed with SIGKILL stay in /dev/shm and can stop later
 // runs from matching; the Fast DDS tool removes those whose owner is gone.
 void CleanStaleSharedMemory() {
@@ -63,7 +56,7 @@ int Run(const Options& o) {
   }
   const std::size_t count =
       o.agents > 0 ? static_cast<std::size_t>(o.agents) : scenario.agents.size();
-  const std::string run_dir = o.run_dir.empty() ? DefaultRunDir(scenario.name) : o.run_dir;
+  const std::string run_dir = o.run_dir.empty() ? app::DefaultRunDir(scenario.name) : o.run_dir;
   const std::string bin =
       o.bin_dir.empty() ? fs::read_symlink("/proc/self/exe").parent_path().string() : o.bin_dir;
   // Mission time 0 a moment from now, so every process is up and discovered when it starts.
@@ -122,6 +115,11 @@ int Run(const Options& o) {
   }
 
   std::string error;
+  if (const std::string recorded = app::RecordedRunIn(run_dir); !recorded.empty()) {
+    std::cerr << run_dir << ": --run-dir: holds an earlier run (" << recorded
+              << "); choose another directory (nothing was changed)\n";
+    return app::kExitUsage;
+  }
   if (!app::MakeDirs(run_dir, &error)) {
     std::cerr << error << "\n";
     return app::kExitFailure;

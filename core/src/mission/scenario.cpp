@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <set>
@@ -97,7 +98,7 @@ class Checker {
     }
     if (!(v >= lo && v <= hi)) {
       std::ostringstream r;
-      r << "must be in [" << lo << ", " << hi << "]";
+      r << std::setprecision(15) << "must be in [" << lo << ", " << hi << "]";
       Problem(n, field, r.str(), n.Scalar());
       return;
     }

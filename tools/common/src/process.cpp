@@ -175,4 +175,30 @@ bool MakeDirs(const std::string& path, std::string* error) {
   return true;
 }
 
+std::string DefaultRunDir(const std::string& name) {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", &local);
+  return "runs/" + name + "-" + stamp;
+}
+
+std::string RecordedRunIn(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return "";
+  for (const char* name : {"gs_log.jsonl", "summary.json", "launch.json", "verdict.json"}) {
+    const fs::path p = fs::path(dir) / name;
+    if (fs::exists(p, ec)) return p.string();
+  }
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string file = entry.path().filename().string();
+    if (file.rfind("agent_", 0) == 0 && entry.path().extension() == ".log") {
+      return entry.path().string();
+    }
+  }
+  return "";
+}
+
 }  // namespace swarm::app

@@ -17,6 +17,9 @@ namespace swarm::types {
 using AgentId = std::uint16_t;
 /// Agent id 0: "nobody" as a leader, "everyone" as a command target.
 constexpr AgentId kNoAgent = 0;
+/// The highest election term a sample may carry. An honest swarm moves one term per election,
+/// so this is never reached; a forged term near 2^32 would make the next election wrap to 0.
+constexpr std::uint32_t kMaxTerm = 1u << 30;
 
 enum class Role : std::uint8_t { kSearch, kRescue };
 

@@ -71,4 +71,12 @@ bool LoadScenarioOrReport(const std::string& path, mission::Scenario* scenario);
 /// Creates a directory and its parents; false with *error on failure.
 bool MakeDirs(const std::string& path, std::string* error);
 
+/// A fresh run directory for a mission of that name: runs/<name>-<local time>.
+std::string DefaultRunDir(const std::string& name);
+
+/// What in directory dir shows it already holds a run (the ground station's log, a launch or
+/// campaign record, an agent's log): empty when nothing does. A run directory is never reused,
+/// so that nothing recorded is appended to or overwritten.
+std::string RecordedRunIn(const std::string& dir);
+
 }  // namespace swarm::app
