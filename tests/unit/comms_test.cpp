@@ -1,7 +1,13 @@
 // Two participants in one process over the real transports: samples arrive, hostile samples
 // are rejected and counted, and nothing is announced beyond loopback.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <condition_variable>
+#include <cstdlib>
 #include <cstring>
 #include <thread>
 
@@ -137,6 +143,100 @@ INSTANTIATE_TEST_SUITE_P(Transports,
                          [](const auto& param_info) {
                            return std::string(ToString(param_info.param));
                          });
+
+// A Fast DDS discovery server on loopback (fast-discovery-server from fastdds-tools).
+class DiscoveryServer {
+ public:
+  DiscoveryServer(int id, std::uint16_t port) {
+    pid_ = fork();
+    if (pid_ == 0) {
+      const int null = open("/dev/null", O_WRONLY);
+      dup2(null, 1);
+      dup2(null, 2);
+      const std::string i = std::to_string(id), p = std::to_string(port);
+      execlp("fast-discovery-server", "fast-discovery-server", "-i", i.c_str(), "-l", "127.0.0.1",
+             "-p", p.c_str(), nullptr);
+      _exit(127);
+    }
+  }
+  ~DiscoveryServer() { Stop(); }
+  void Stop() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGTERM);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+bool HaveDiscoveryServer() {
+  return std::system("command -v fast-discovery-server >/dev/null") == 0;
+}
+
+// Writes states from `from` until `to`'s sink has one, or `tries` x 50 ms pass.
+bool Reaches(Node* from, Sink* to, uint32_t tries = 200) {
+  std::string error;
+  auto w = Writer<topics::State>::Create(from, &error);
+  if (!w) return false;
+  for (uint32_t seq = 1; seq <= tries; ++seq) {
+    w->Write(State(seq));
+    if (to->WaitFor([&] { return !to->samples.empty(); }, 50ms)) return true;
+  }
+  return false;
+}
+
+TEST(DiscoveryServerTest, ClientsMatchThroughThePrimaryAndThenTheBackup) {
+  if (!HaveDiscoveryServer()) GTEST_SKIP() << "fast-discovery-server not installed (fastdds-tools)";
+  const auto port = static_cast<std::uint16_t>(11811 + 2 * swarm::testing::PrivateDomain());
+  const std::string primary = "127.0.0.1:" + std::to_string(port);
+  const std::string backup = "127.0.0.1:" + std::to_string(port + 1);
+  auto client = [&](int id) {
+    NodeConfig c = Config(id, Transport::kUdpLoopback);
+    c.discovery_servers = {primary, backup};
+    return c;
+  };
+  std::string error;
+  auto a = Node::Create(client(kFirstToolParticipant + 4), &error);
+  auto b = Node::Create(client(kFirstToolParticipant + 5), &error);
+  ASSERT_TRUE(a && b) << error;
+  Sink at_b;
+  auto reader_b = Reader<topics::State>::Create(b.get(), at_b.Callbacks(), &error);
+  ASSERT_TRUE(reader_b) << error;
+  // Clients announce to the servers only: with none up, they never meet.
+  EXPECT_FALSE(Reaches(a.get(), &at_b, 30)) << "clients met without a discovery server";
+  DiscoveryServer server0(0, port), server1(1, static_cast<std::uint16_t>(port + 1));
+  EXPECT_TRUE(Reaches(a.get(), &at_b)) << "two clients of the same servers never matched";
+
+  // The primary goes; a client that joins now is discovered through the backup.
+  server0.Stop();
+  auto c = Node::Create(client(kFirstToolParticipant + 6), &error);
+  ASSERT_TRUE(c) << error;
+  Sink at_c;
+  auto reader_c = Reader<topics::State>::Create(c.get(), at_c.Callbacks(), &error);
+  ASSERT_TRUE(reader_c) << error;
+  EXPECT_TRUE(Reaches(a.get(), &at_c)) << "a late client never matched through the backup";
+}
+
+TEST(NodeConfigTest, RejectsBadDiscoveryServers) {
+  NodeConfig c;
+  c.participant_id = 1;
+  std::string error;
+  c.discovery_servers = {"127.0.0.1:11811", "10.0.0.2:11812"};
+  EXPECT_TRUE(c.IsValid(&error)) << error;
+  c.discovery_servers = {"localhost:11811"};
+  EXPECT_FALSE(c.IsValid(&error));
+  EXPECT_EQ(error, "discovery server must be IPv4:port, got 'localhost:11811'");
+  c.discovery_servers = {"127.0.0.1:70000"};
+  EXPECT_FALSE(c.IsValid(&error));
+  c.discovery_servers = {"127.0.0.1"};
+  EXPECT_FALSE(c.IsValid(&error));
+  c.discovery_servers = {"127.0.0.1:11811"};
+  c.transport = Transport::kShm;
+  EXPECT_FALSE(c.IsValid(&error));
+  EXPECT_NE(error.find("not shm"), std::string::npos) << error;
+}
 
 TEST(NodeConfigTest, RejectsBadValues) {
   NodeConfig c;

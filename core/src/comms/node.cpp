@@ -7,6 +7,7 @@
 #include <mutex>
 #include <sstream>
 
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/config.h>
@@ -77,6 +78,25 @@ void ConfigureUdpLoopback(const NodeConfig& c, dds::DomainParticipantQos* q) {
   }
 }
 
+// A discovery client of every server listed: announcements go to the servers only, which
+// pass each client the others' (Fast DDS Discovery Server, fast-discovery-server).
+void ConfigureDiscoveryClient(const NodeConfig& c, dds::DomainParticipantQos* q) {
+  auto& builtin = q->wire_protocol().builtin;
+  builtin.discovery_config.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
+  builtin.discovery_config.discoveryServer_client_syncperiod = ToDuration(0.25);
+  builtin.initialPeersList.clear();
+  for (std::size_t id = 0; id < c.discovery_servers.size(); ++id) {
+    std::string ip;
+    std::uint16_t port = 0;
+    ParseServerAddress(c.discovery_servers[id], &ip, &port);  // checked in IsValid
+    eprosima::fastdds::rtps::RemoteServerAttributes server;
+    eprosima::fastdds::rtps::get_server_client_default_guidPrefix(static_cast<int>(id),
+                                                                  server.guidPrefix);
+    server.metatrafficUnicastLocatorList.push_back(Udp(ip, port));
+    builtin.discovery_config.m_DiscoveryServers.push_back(server);
+  }
+}
+
 void ConfigureLan(const NodeConfig& c, dds::DomainParticipantQos* q) {
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList = c.lan_interfaces;
@@ -93,6 +113,21 @@ void ConfigureLan(const NodeConfig& c, dds::DomainParticipantQos* q) {
 }
 
 }  // namespace
+
+bool ParseServerAddress(const std::string& text, std::string* ip, std::uint16_t* port) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0) return false;
+  const std::string host = text.substr(0, colon), digits = text.substr(colon + 1);
+  if (!IPLocator::isIPv4(host) || digits.empty() || digits.size() > 5 ||
+      digits.find_first_not_of("0123456789") != std::string::npos) {
+    return false;
+  }
+  const unsigned long p = std::stoul(digits);
+  if (p == 0 || p > 65535) return false;
+  *ip = host;
+  *port = static_cast<std::uint16_t>(p);
+  return true;
+}
 
 bool ParseTransport(const std::string& text, Transport* out) {
   if (text == "udp") {
@@ -135,6 +170,21 @@ bool NodeConfig::IsValid(std::string* error) const {
   }
   if (max_agent_id < 1 || max_agent_id >= kFirstToolParticipant) {
     return fail("max agent id must be in [1, 99], got " + std::to_string(max_agent_id));
+  }
+  for (const auto& server : discovery_servers) {
+    std::string ip;
+    std::uint16_t port = 0;
+    if (!ParseServerAddress(server, &ip, &port)) {
+      return fail("discovery server must be IPv4:port, got '" + server + "'");
+    }
+  }
+  if (!discovery_servers.empty() && transport == Transport::kShm) {
+    return fail("discovery servers are reached over UDP: use transport udp or lan, not shm");
+  }
+  if (!discovery_servers.empty() && !security_dir.empty()) {
+    return fail(
+        "discovery servers with DDS-Security are not supported yet (the server has no "
+        "identity): use multicast or unicast discovery on a secured swarm");
   }
   if (!(participant_lease_s > announcement_period_s && announcement_period_s > 0.0)) {
     return fail("participant lease must exceed the announcement period");
@@ -235,6 +285,7 @@ std::unique_ptr<Node> Node::Create(const NodeConfig& config, std::string* error)
       ConfigureLan(config, &q);
       break;
   }
+  if (!config.discovery_servers.empty()) ConfigureDiscoveryClient(config, &q);
   // Every type object of the IDL goes into the process-wide factory before discovery starts.
   // Fast DDS 2.9 builds a dynamic type for each remote endpoint it discovers, and crashes on a
   // container whose element type it has not seen yet (eProsima/Fast-DDS#2184): a process that

@@ -113,6 +113,10 @@ void AddDdsOptions(CLI::App* app, DdsOptions* o) {
   app->add_option("--lan-peer", o->lan_peers,
                   "lan: address of a peer host for unicast discovery (repeatable; default "
                   "multicast)");
+  app->add_option("--discovery-server", o->discovery_servers,
+                  "IPv4:PORT of a Fast DDS discovery server (fast-discovery-server -i N, N the "
+                  "position here: the primary first, then backups; repeatable): discovery goes "
+                  "through the servers instead of to every peer");
 }
 
 // Not the identity: each child takes its own, by role.
@@ -121,6 +125,7 @@ std::vector<std::string> DdsArgs(const DdsOptions& d) {
                                 d.transport};
   for (const auto& i : d.lan_interfaces) a.insert(a.end(), {"--lan-interface", i});
   for (const auto& p : d.lan_peers) a.insert(a.end(), {"--lan-peer", p});
+  for (const auto& s : d.discovery_servers) a.insert(a.end(), {"--discovery-server", s});
   if (!d.security.empty()) a.insert(a.end(), {"--security", d.security});
   return a;
 }
@@ -147,6 +152,7 @@ bool MakeNodeConfig(const DdsOptions& o,
   c->security_identity = o.security_identity;
   c->lan_interfaces = o.lan_interfaces;
   c->lan_peers = o.lan_peers;
+  c->discovery_servers = o.discovery_servers;
   int max_id = 1;
   for (const auto& a : scenario.agents) max_id = std::max<int>(max_id, a.id);
   c->max_agent_id = max_id;

@@ -25,6 +25,9 @@ enum class Transport {
   kShm,          ///< shared memory only: never leaves the host
   kLan,          ///< UDPv4 on the listed interfaces, unicast peers or multicast discovery
 };
+/// Parses "IPv4:port" (a discovery server's address); false otherwise.
+bool ParseServerAddress(const std::string& text, std::string* ip, std::uint16_t* port);
+
 /// Parses "udp", "shm" or "lan"; false otherwise.
 bool ParseTransport(const std::string& text, Transport* out);
 const char* ToString(Transport transport);
@@ -44,6 +47,11 @@ struct NodeConfig {
   int max_agent_id = 16;  ///< highest agent id to announce to (loopback discovery)
   std::vector<std::string> lan_interfaces;  ///< kLan: interface addresses to use (empty: all)
   std::vector<std::string> lan_peers;       ///< kLan: peer host addresses (empty: multicast)
+  /// Fast DDS Discovery Server: "IPv4:port" of each server, the position in the list being
+  /// the server's id (0 the primary, 1 a backup, ...), as `fast-discovery-server -i ID` uses.
+  /// Non-empty: this participant is a discovery client and sends no announcements to peers
+  /// (udp and lan transports).
+  std::vector<std::string> discovery_servers;
   /// DDS-Security (PKI-DH, Access-Permissions, AES-GCM-GMAC) with the files swarm_pki made in
   /// this directory; empty: no security.
   std::string security_dir;

@@ -46,6 +46,7 @@ struct DdsOptions {
   std::string transport = "udp";
   std::vector<std::string> lan_interfaces;
   std::vector<std::string> lan_peers;
+  std::vector<std::string> discovery_servers;  ///< IPv4:port, primary first
   std::string security;           ///< PKI directory (swarm_pki); empty: the scenario's, or off
   std::string security_identity;  ///< empty: by participant id (gs, agentN, tools)
 };
