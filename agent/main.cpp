@@ -70,6 +70,7 @@ struct Options {
   std::string log_level = "info";
   bool accept_faults = false;
   bool wait_start = false;
+  double clock_offset_ms = 0.0;
 };
 
 // Rejected samples are logged here and queued for the loop, which reports them as events.
@@ -458,6 +459,10 @@ int main(int argc, char** argv) {
       ->excludes(epoch);
   cli.add_flag("--accept-faults", o.accept_faults,
                "honour fault injection on swarm/fault (for test campaigns; off by default)");
+  cli.add_option("--clock-offset-ms", o.clock_offset_ms,
+                 "run this process' wall clock that far ahead of the host's (tests of hosts "
+                 "whose clocks disagree)")
+      ->check(CLI::Range(-60000.0, 60000.0));
   cli.add_option("--log-level", o.log_level, "trace, debug, info, warn, error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
   app::AddDdsOptions(&cli, &o.dds);
@@ -468,5 +473,10 @@ int main(int argc, char** argv) {
   }
   spdlog::set_pattern("%H:%M:%S.%e [agent " + std::to_string(o.id) + "] %^%l%$ %v");
   spdlog::set_level(spdlog::level::from_str(o.log_level));
+  if (o.clock_offset_ms != 0.0) {
+    app::SetWallClockOffsetNs(static_cast<std::int64_t>(o.clock_offset_ms * 1e6));
+    spdlog::warn("this agent's clock runs {} ms ahead of the host's (--clock-offset-ms)",
+                 o.clock_offset_ms);
+  }
   return Run(o);
 }

@@ -45,6 +45,7 @@ struct Options {
   double timeout_s = 0.0;
   std::string run_dir;  // empty: runs/<scenario>-<time>, or for a replay beside the log
   bool resume = false;
+  bool start_when_discovered = false;
   double roster_period_s = 1.0;
   std::int64_t epoch_unix_ns = 0;
   double time_scale = 0.0;
@@ -713,6 +714,17 @@ int Run(Options o) {
       log << rec.dump() << "\n";
       spdlog::info("agent {} {}", e.id, swarm::coordination::ToString(e.kind));
     }
+    // Agents waiting on the ground (--wait-start) are started by this ground station once it
+    // has discovered every one: how a swarm spread over hosts starts without a shared epoch
+    // given to each by hand.
+    if (o.start_when_discovered && !start_sent && o.epoch_unix_ns == 0 &&
+        model->roster().discovered() >= model->roster().expected()) {
+      gs::OperatorAction start;
+      start.command = types::CommandKind::kStart;
+      start.label = "start (every agent discovered)";
+      spdlog::info("all {} agents discovered: starting the mission", model->roster().expected());
+      act(start, now);
+    }
     bus.Tick(*model, now);
     log.flush();
     status.started = o.epoch_unix_ns != 0 || start_sent || model->mission_time_s() > 0.0;
@@ -822,6 +834,9 @@ int main(int argc, char** argv) {
   cli.add_option("--run-dir", o.run_dir,
                  "where gs_log.jsonl, summary.json and report.html go (default: "
                  "runs/<scenario>-<time>); one that holds a run's log is refused");
+  cli.add_flag("--start-when-discovered", o.start_when_discovered,
+               "send the start command once every agent of the scenario is discovered (for "
+               "agents started with --wait-start, e.g. on other hosts)");
   cli.add_flag("--resume", o.resume,
                "carry on the run recorded in --run-dir (a ground station restarted after it "
                "stopped): its log is appended to; summary.json and report.html are rewritten");

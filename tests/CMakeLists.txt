@@ -89,6 +89,15 @@ add_dependencies(swarm_integration_tests swarm_agent swarm_gs swarm_launch swarm
 gtest_discover_tests(swarm_integration_tests DISCOVERY_TIMEOUT 30
                      PROPERTIES RESOURCE_LOCK dds_loopback TIMEOUT 120)
 
+# Across hosts on a laboratory network of namespaces (skips where they cannot be made).
+add_executable(swarm_multihost_tests integration/process_util.cpp integration/multihost_test.cpp)
+target_link_libraries(swarm_multihost_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(swarm_multihost_tests PRIVATE ${SWARM_TEST_DEFS})
+swarm_warnings(swarm_multihost_tests)
+add_dependencies(swarm_multihost_tests swarm_agent swarm_gs swarm_launch swarm_discovery)
+gtest_discover_tests(swarm_multihost_tests DISCOVERY_TIMEOUT 30
+                     PROPERTIES RESOURCE_LOCK dds_loopback TIMEOUT 200)
+
 # DDS-Security: the PKI swarm_pki makes, outsiders shut out, grants, a secured mission.
 add_executable(swarm_security_tests integration/security_test.cpp integration/hostile_test.cpp)
 target_link_libraries(swarm_security_tests PRIVATE swarm::comms swarm::app GTest::gtest_main)

@@ -7,14 +7,18 @@ target_link_libraries(swarm_app PUBLIC swarm::comms swarm::mission CLI11::CLI11
                                         nlohmann_json::nlohmann_json)
 swarm_warnings(swarm_app)
 
-add_library(swarm_launch_lib STATIC launch/supervisor.cpp)
+add_library(swarm_launch_lib STATIC launch/supervisor.cpp launch/placement.cpp)
 target_include_directories(swarm_launch_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/launch)
-target_link_libraries(swarm_launch_lib PUBLIC swarm::app)
+target_link_libraries(swarm_launch_lib PUBLIC swarm::app swarm::mission PRIVATE yaml-cpp)
 swarm_warnings(swarm_launch_lib)
 
 add_executable(swarm_launch launch/main.cpp)
 target_link_libraries(swarm_launch PRIVATE swarm_launch_lib)
 swarm_warnings(swarm_launch)
+
+add_executable(swarm_discovery discovery/main.cpp)
+target_link_libraries(swarm_discovery PRIVATE swarm::app)
+swarm_warnings(swarm_discovery)
 
 add_executable(swarm_pki pki/main.cpp)
 target_link_libraries(swarm_pki PRIVATE swarm::app)

@@ -83,6 +83,64 @@ TEST(CliTest, AResumedGroundStationAppendsToTheRunLog) {
   EXPECT_NE(after.find("\"resumed\":true", log.size()), std::string::npos) << after;
 }
 
+// Placed on hosts, the launcher prints (or writes as a script per host) the exact command of
+// every process: each speaks on its host's address and finds the others as the profile says.
+TEST(CliTest, LauncherPrintsAndWritesTheCommandsOfEveryHost) {
+  const std::string scenario = Source("tests/data/nine_agents.yaml");
+  const std::string hosts = Source("tests/data/three_hosts.yaml");
+  auto r = RunProgram({Bin("swarm_launch"), "--scenario", scenario, "--hosts", hosts, "--discovery",
+                       "unicast", "--print-commands", "--run-dir", "/tmp/x"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* host : {"ground", "alpha", "bravo", "charlie"}) {
+    EXPECT_NE(r.output.find(std::string("on host ") + host), std::string::npos) << host;
+  }
+  EXPECT_NE(r.output.find("swarm_agent --id 4 --scenario " + scenario +
+                          " --wait-start --domain 42 --transport lan --lan-interface "
+                          "192.168.10.12 --lan-peer 192.168.10.1 --lan-peer 192.168.10.11 "
+                          "--lan-peer 192.168.10.13"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("--clock-offset-ms 300"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--start-when-discovered"), std::string::npos) << r.output;
+  const std::string dir = TempDir("scripts");
+  r = RunProgram({Bin("swarm_launch"), "--scenario", scenario, "--hosts", hosts, "--discovery",
+                  "server", "--write-scripts", dir});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string ground = ReadFile(dir + "/ground.sh");
+  EXPECT_NE(ground.find("swarm_discovery --id 0 --listen 192.168.10.1:11811"), std::string::npos)
+      << ground;
+  EXPECT_NE(ground.find("--discovery-server 192.168.10.1:11811 --discovery-server "
+                        "192.168.10.11:11812"),
+            std::string::npos)
+      << ground;
+  EXPECT_NE(ReadFile(dir + "/alpha.sh").find("swarm_discovery --id 1"), std::string::npos);
+  EXPECT_NE(ReadFile(dir + "/charlie.sh").find("--id 9"), std::string::npos);
+}
+
+TEST(CliTest, ABadPlacementNamesFileLineFieldAndValue) {
+  const std::string dir = TempDir("badhosts");
+  std::ofstream(dir + "/hosts.yaml")
+      << "hosts:\n  - {name: ground, ground_station: true, address: 10.0.0.1}\n"
+      << "  - {name: a, address: 10.0.0.2, agents: [1, 2, 3, 4, 5]}\n"
+      << "  - {name: b, address: 10.0.0.300, agents: [5, 6, 7, 8, 9, 12]}\n";
+  const auto r =
+      RunProgram({Bin("swarm_launch"), "--scenario", Source("tests/data/nine_agents.yaml"),
+                  "--hosts", dir + "/hosts.yaml", "--print-commands"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("hosts.yaml:4: hosts[2].address: must be an IPv4 address (got "
+                          "'10.0.0.300')"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("hosts.yaml:4: hosts[2].agents[0]: agent already placed on host a "
+                          "(got '5')"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("hosts[2].agents[5]: no such agent in the scenario nine_agents (got "
+                          "'12')"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST(CliTest, AgentNotInTheScenario) {
   const auto r = RunProgram(
       {Bin("swarm_agent"), "--id", "9", "--scenario", Source("tools/scenarios/small_3.yaml")});

@@ -3,17 +3,22 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "placement.hpp"
 #include "supervisor.hpp"
+#include "swarm/app/netlab.hpp"
 #include "swarm/app/process.hpp"
 
 namespace {
@@ -34,7 +39,57 @@ struct Options {
   std::string bin_dir;
   bool print_commands = false;
   app::DdsOptions dds;
+  // Across hosts (--hosts): where each process runs, how they discover one another, and, on
+  // a laboratory network, what happens to the links.
+  std::string hosts;
+  std::string discovery = "multicast";
+  std::string write_scripts;
+  bool netns = false;
+  std::vector<std::string> link_down;  // HOST:AT_S:FOR_S, mission seconds
 };
+
+// A process of a placed mission: which host runs it, and its exact command.
+struct Placed {
+  std::string host;
+  std::string name;
+  std::vector<std::string> argv;
+  std::string log;
+};
+
+struct LinkCut {
+  std::string host;
+  double at_s = 0.0, for_s = 0.0;  // mission seconds
+};
+
+std::string ShellQuote(const std::string& a) {
+  if (!a.empty() && a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789-_./:=,@+") == std::string::npos) {
+    return a;
+  }
+  std::string q = "'";
+  for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string CommandLine(const std::vector<std::string>& argv) {
+  std::string line;
+  for (const auto& a : argv) line += (line.empty() ? "" : " ") + ShellQuote(a);
+  return line;
+}
+
+// The epoch of the first start command the ground station sent, from its run log; 0 if none.
+std::int64_t StartEpoch(const std::string& log_path) {
+  std::ifstream in(log_path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find("\"command\"") == std::string::npos) continue;
+    const auto rec = nlohmann::json::parse(line, nullptr, false);
+    if (rec.is_discarded() || rec.value("kind", "") != "command") continue;
+    const auto& c = rec["command"];
+    if (c.is_object() && c.value("kind", "") == "start") return c.value("epoch_unix_ns", 0LL);
+  }
+  return 0;
+}
 
 // Shared memory segments of processes killed with SIGKILL stay in /dev/shm and can stop later
 // runs from matching; the Fast DDS tool removes those whose owner is gone.
@@ -45,10 +100,284 @@ void CleanStaleSharedMemory() {
   }
 }
 
+// A mission across hosts: the placement file says which host runs what. The commands are
+// printed, written as a script per host, or (--netns) run on a laboratory network with a
+// namespace per host.
+int RunPlaced(const Options& o, const swarm::mission::Scenario& scenario) {
+  namespace launch = swarm::launch;
+  launch::Placement placement;
+  try {
+    placement = launch::LoadPlacement(o.hosts, scenario);
+  } catch (const swarm::mission::ScenarioError& e) {
+    for (const auto& p : e.problems()) std::cerr << p << "\n";
+    std::cerr << o.hosts << ": " << e.problems().size() << " problem(s); placement rejected\n";
+    return app::kExitUsage;
+  }
+  if (o.discovery == "server" && placement.DiscoveryServers().empty()) {
+    std::cerr << o.hosts << ": --discovery server: no host runs a discovery server (give one "
+              << "discovery_server: 0)\n";
+    return app::kExitUsage;
+  }
+  std::vector<LinkCut> cuts;
+  for (const auto& spec : o.link_down) {
+    LinkCut c;
+    const auto a = spec.find(':'), b = spec.rfind(':');
+    bool ok = a != std::string::npos && b != a;
+    if (ok) {
+      c.host = spec.substr(0, a);
+      try {
+        c.at_s = std::stod(spec.substr(a + 1, b - a - 1));
+        c.for_s = std::stod(spec.substr(b + 1));
+      } catch (const std::exception&) {
+        ok = false;
+      }
+    }
+    const bool known = std::any_of(placement.hosts.begin(), placement.hosts.end(),
+                                   [&](const auto& h) { return h.name == c.host; });
+    if (!ok || !known || !(c.at_s >= 0.0) || !(c.for_s > 0.0)) {
+      std::cerr << "--link-down: must be HOST:AT_S:FOR_S with a host of " << o.hosts
+                << " and mission seconds (got '" << spec << "')\n";
+      return app::kExitUsage;
+    }
+    cuts.push_back(c);
+  }
+  if (!cuts.empty() && !o.netns) {
+    std::cerr << "--link-down needs --netns (a laboratory network)\n";
+    return app::kExitUsage;
+  }
+  std::unique_ptr<app::NetLab> lab;
+  std::map<std::string, std::string> address;  // host -> its address on the (lab) network
+  std::string error;
+  if (o.netns) {
+    std::string why;
+    if (!app::NetLab::Available(&why)) {
+      std::cerr << "launcher: --netns: cannot build a laboratory network here: " << why << "\n";
+      return 77;  // skipped, for ctest
+    }
+    std::vector<std::string> names;
+    for (const auto& h : placement.hosts) names.push_back(h.name);
+    lab = app::NetLab::Create(names, &error);
+    if (!lab) {
+      std::cerr << "launcher: " << error << "\n";
+      return app::kExitFailure;
+    }
+    for (const auto& h : lab->hosts()) address[h.name] = h.address;
+  } else {
+    for (std::size_t k = 0; k < placement.hosts.size(); ++k) {
+      const auto& h = placement.hosts[k];
+      if (h.address.empty()) {
+        std::cerr << o.hosts << ": hosts[" << k << "].address: required to place processes on "
+                  << "host " << h.name << " (or run on a laboratory network with --netns)\n";
+        return app::kExitUsage;
+      }
+      address[h.name] = h.address;
+    }
+  }
+  // Absolute paths: each host runs its commands from wherever it is (the build and the
+  // scenario must be at the same paths on every host).
+  const std::string run_dir =
+      fs::absolute(o.run_dir.empty() ? app::DefaultRunDir(scenario.name) : o.run_dir).string();
+  const std::string scenario_path = fs::absolute(o.scenario).string();
+  const std::string bin =
+      o.bin_dir.empty() ? fs::read_symlink("/proc/self/exe").parent_path().string() : o.bin_dir;
+  const double timeout_s =
+      o.timeout_s > 0.0 ? o.timeout_s : 60.0 + 1.2 * scenario.max_duration_s / scenario.time_scale;
+  // Every process of a host speaks on that host's address, and finds the others as the
+  // discovery profile says.
+  auto dds_for = [&](const std::string& host) {
+    app::DdsOptions d = o.dds;
+    d.transport = "lan";
+    d.lan_interfaces = {address[host]};
+    d.lan_peers.clear();
+    d.discovery_servers.clear();
+    if (o.discovery == "unicast") {
+      for (const auto& h : placement.hosts) {
+        if (h.name != host) d.lan_peers.push_back(address[h.name]);
+      }
+    } else if (o.discovery == "server") {
+      for (const auto* h : placement.DiscoveryServers()) {
+        d.discovery_servers.push_back(
+            address[h->name] + ":" +
+            std::to_string(launch::DiscoveryServerPort(*h->discovery_server)));
+      }
+    }
+    auto args = app::DdsArgs(d);
+    if (o.time_scale > 0.0) args.insert(args.end(), {"--time-scale", std::to_string(o.time_scale)});
+    return args;
+  };
+  std::vector<Placed> procs;
+  if (o.discovery == "server") {
+    for (const auto* h : placement.DiscoveryServers()) {
+      const int id = *h->discovery_server;
+      procs.push_back({h->name,
+                       "discovery server " + std::to_string(id),
+                       {bin + "/swarm_discovery", "--id", std::to_string(id), "--listen",
+                        address[h->name] + ":" + std::to_string(launch::DiscoveryServerPort(id)),
+                        "--domain", std::to_string(o.dds.domain_id)},
+                       run_dir + "/discovery_server_" + std::to_string(id) + ".log"});
+    }
+  }
+  for (const auto& h : placement.hosts) {
+    for (int id : h.agents) {
+      Placed p{h.name,
+               "agent " + std::to_string(id),
+               {bin + "/swarm_agent", "--id", std::to_string(id), "--scenario", scenario_path,
+                "--wait-start"},
+               run_dir + "/agent_" + std::to_string(id) + ".log"};
+      const auto dds = dds_for(h.name);
+      p.argv.insert(p.argv.end(), dds.begin(), dds.end());
+      if (o.accept_faults) p.argv.push_back("--accept-faults");
+      if (h.clock_offset_ms != 0.0) {
+        p.argv.insert(p.argv.end(), {"--clock-offset-ms", std::to_string(h.clock_offset_ms)});
+      }
+      procs.push_back(p);
+    }
+  }
+  const launch::HostPlacement* ground = placement.GroundStation();
+  Placed gs{ground->name,
+            "ground station",
+            {bin + "/swarm_gs", "--scenario", scenario_path, "--run-dir", run_dir, "--headless",
+             "--start-when-discovered", "--until", o.until, "--timeout", std::to_string(timeout_s)},
+            run_dir + "/gs.out"};
+  {
+    const auto dds = dds_for(ground->name);
+    gs.argv.insert(gs.argv.end(), dds.begin(), dds.end());
+  }
+  procs.push_back(gs);
+
+  if (o.print_commands || !o.write_scripts.empty()) {
+    if (!o.write_scripts.empty() && !app::MakeDirs(o.write_scripts, &error)) {
+      std::cerr << error << "\n";
+      return app::kExitFailure;
+    }
+    for (const auto& h : placement.hosts) {
+      std::ostringstream script;
+      script << "#!/bin/sh\n# " << scenario.name << " on host " << h.name << " (" << address[h.name]
+             << "), discovery " << o.discovery << "; made by swarm_launch\n"
+             << "trap 'kill 0' INT TERM\n"
+             << "mkdir -p " << ShellQuote(run_dir) << "\n";
+      bool any = false;
+      for (const auto& p : procs) {
+        if (p.host != h.name) continue;
+        const bool last_here = &p == &procs.back();
+        script << CommandLine(p.argv) << " >" << ShellQuote(p.log) << " 2>&1"
+               << (last_here ? "\n" : " &\n");
+        any = true;
+      }
+      if (!any) continue;
+      if (h.name != ground->name) script << "wait\n";
+      if (o.print_commands) std::cout << script.str() << "\n";
+      if (!o.write_scripts.empty()) {
+        const std::string path = o.write_scripts + "/" + h.name + ".sh";
+        std::ofstream(path) << script.str();
+        fs::permissions(path, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                  fs::perms::others_read | fs::perms::others_exec);
+        std::cerr << "launcher: wrote " << path << "\n";
+      }
+    }
+    return app::kExitOk;
+  }
+  if (!o.netns) {
+    std::cerr << "--hosts: give --print-commands or --write-scripts DIR (to run on those "
+              << "hosts), or --netns (to run here on a laboratory network)\n";
+    return app::kExitUsage;
+  }
+  if (const std::string recorded = app::RecordedRunIn(run_dir); !recorded.empty()) {
+    std::cerr << run_dir << ": --run-dir: holds an earlier run (" << recorded
+              << "); choose another directory (nothing was changed)\n";
+    return app::kExitUsage;
+  }
+  if (!app::MakeDirs(run_dir, &error)) {
+    std::cerr << error << "\n";
+    return app::kExitFailure;
+  }
+  std::cout << "launcher: scenario " << scenario.name << " on " << placement.hosts.size()
+            << " hosts of a laboratory network, discovery " << o.discovery << ", run directory "
+            << run_dir << std::endl;
+  for (const auto& h : lab->hosts()) {
+    std::cout << "  host " << h.name << ": " << h.address << " (namespace " << h.ns << ")\n";
+  }
+  swarm::launch::Supervisor sup;
+  std::size_t gs_index = 0;
+  for (const auto& p : procs) {
+    swarm::launch::ChildSpec spec;
+    spec.name = p.name + " on " + p.host;
+    spec.argv = lab->Exec(p.host);
+    spec.argv.insert(spec.argv.end(), p.argv.begin(), p.argv.end());
+    spec.log_path = p.log;
+    if (!sup.Spawn(spec, &error)) {
+      std::cerr << "launcher: " << error << "\n";
+      sup.StopAll(3.0);
+      return app::kExitFailure;
+    }
+    gs_index = sup.children().size() - 1;
+    std::cout << "launcher: started " << spec.name << " (pid " << sup.children().back().pid << ")"
+              << std::endl;
+  }
+  // Links cut at mission times: the mission's epoch is the start command's.
+  std::int64_t epoch = 0;
+  std::vector<std::pair<double, std::pair<std::string, bool>>> link_events;  // unix s
+  bool stopping = false;
+  while (sup.children()[gs_index].running) {
+    for (std::size_t i : sup.Reap()) {
+      if (i != gs_index) {
+        std::cout << "launcher: " << sup.children()[i].name
+                  << " ended early: " << sup.children()[i].Describe() << std::endl;
+      }
+    }
+    if (epoch == 0 && !cuts.empty()) {
+      epoch = StartEpoch(run_dir + "/gs_log.jsonl");
+      if (epoch != 0) {
+        const double e = static_cast<double>(epoch) * 1e-9;
+        for (const auto& c : cuts) {
+          link_events.push_back({e + c.at_s / scenario.time_scale, {c.host, false}});
+          link_events.push_back({e + (c.at_s + c.for_s) / scenario.time_scale, {c.host, true}});
+        }
+        std::sort(link_events.begin(), link_events.end());
+      }
+    }
+    const double now_unix = static_cast<double>(app::WallNowNs()) * 1e-9;
+    while (!link_events.empty() && link_events.front().first <= now_unix) {
+      const auto [host, up] = link_events.front().second;
+      link_events.erase(link_events.begin());
+      if (!lab->SetLink(host, up, &error)) std::cerr << "launcher: " << error << "\n";
+      const double t = (now_unix - static_cast<double>(epoch) * 1e-9) * scenario.time_scale;
+      std::cout << "launcher: t=" << static_cast<int>(t) << " s host " << host << "'s link "
+                << (up ? "up" : "down") << std::endl;
+    }
+    if (app::StopRequested() && !stopping) {
+      std::cout << "launcher: stop requested; stopping the ground station" << std::endl;
+      sup.Stop(gs_index);
+      stopping = true;
+    }
+    usleep(50 * 1000);
+  }
+  std::cout << "launcher: ground station ended (" << sup.children()[gs_index].Describe()
+            << "); stopping the others" << std::endl;
+  sup.StopAll(5.0);
+  nlohmann::json report = nlohmann::json::array();
+  bool all_clean = true;
+  for (const auto& c : sup.children()) {
+    std::cout << "  " << c.name << " (pid " << c.pid << "): " << c.Describe()
+              << (c.Clean() ? "" : "  <-- not clean") << "\n";
+    all_clean = all_clean && c.Clean();
+    report.push_back({{"name", c.name},
+                      {"pid", c.pid},
+                      {"exit_code", c.exit_code},
+                      {"signal", c.term_signal},
+                      {"clean", c.Clean()}});
+  }
+  std::ofstream(run_dir + "/launch.json") << report.dump(2) << "\n";
+  const int gs_code = sup.children()[gs_index].exit_code;
+  if (gs_code > 0) return gs_code;
+  return all_clean ? app::kExitOk : app::kExitFailure;
+}
+
 int Run(const Options& o) {
   swarm::mission::Scenario scenario;
   if (!app::LoadScenarioOrReport(o.scenario, &scenario)) return app::kExitUsage;
   if (o.time_scale > 0.0) scenario.time_scale = o.time_scale;
+  if (!o.hosts.empty()) return RunPlaced(o, scenario);
   if (o.agents > static_cast<int>(scenario.agents.size())) {
     std::cerr << "--agents: the scenario lists " << scenario.agents.size() << " agents (got "
               << o.agents << ")\n";
@@ -247,6 +576,22 @@ int main(int argc, char** argv) {
   cli.add_flag("--print-commands", o.print_commands,
                "print the command of every process instead of running them (for other hosts)");
   app::AddDdsOptions(&cli, &o.dds);
+  cli.add_option("--hosts", o.hosts,
+                 "placement file: which host runs which agents, the ground station and "
+                 "discovery servers (docs/deployment.md); with --print-commands or "
+                 "--write-scripts, or --netns");
+  cli.add_option("--discovery", o.discovery,
+                 "with --hosts: multicast (default), unicast (every host is a listed peer) or "
+                 "server (through the placement's discovery servers)")
+      ->check(CLI::IsMember({"multicast", "unicast", "server"}));
+  cli.add_option("--write-scripts", o.write_scripts,
+                 "with --hosts: write DIR/<host>.sh, the commands each host runs");
+  cli.add_flag("--netns", o.netns,
+               "with --hosts: run every host here, in a network namespace of its own on a "
+               "private bridge (root; nothing touches this machine's interfaces)");
+  cli.add_option("--link-down", o.link_down,
+                 "with --netns: HOST:AT_S:FOR_S takes that host's link down at mission time "
+                 "AT_S for FOR_S mission seconds (repeatable)");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

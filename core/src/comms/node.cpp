@@ -97,6 +97,21 @@ void ConfigureDiscoveryClient(const NodeConfig& c, dds::DomainParticipantQos* q)
   }
 }
 
+// A discovery server: clients announce to it at its well-known address, and it passes each
+// client the others' announcements. Its GUID prefix is the one clients derive from its id.
+void ConfigureDiscoveryServer(const NodeConfig& c, dds::DomainParticipantQos* q) {
+  auto& builtin = q->wire_protocol().builtin;
+  builtin.discovery_config.discoveryProtocol = rtps::DiscoveryProtocol_t::SERVER;
+  eprosima::fastdds::rtps::get_server_client_default_guidPrefix(c.serve_discovery_id,
+                                                                q->wire_protocol().prefix);
+  std::string ip;
+  std::uint16_t port = 0;
+  ParseServerAddress(c.serve_discovery_at, &ip, &port);  // checked in IsValid
+  builtin.metatrafficUnicastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.push_back(Udp(ip, port));
+  builtin.initialPeersList.clear();
+}
+
 void ConfigureLan(const NodeConfig& c, dds::DomainParticipantQos* q) {
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList = c.lan_interfaces;
@@ -177,6 +192,17 @@ bool NodeConfig::IsValid(std::string* error) const {
     if (!ParseServerAddress(server, &ip, &port)) {
       return fail("discovery server must be IPv4:port, got '" + server + "'");
     }
+  }
+  if (serve_discovery_id >= 0) {
+    std::string ip;
+    std::uint16_t port = 0;
+    if (serve_discovery_id > 255 || !ParseServerAddress(serve_discovery_at, &ip, &port)) {
+      return fail(
+          "a discovery server needs an id in [0, 255] and an IPv4:port to listen on, "
+          "got " +
+          std::to_string(serve_discovery_id) + " and '" + serve_discovery_at + "'");
+    }
+    if (transport == Transport::kShm) return fail("a discovery server listens on UDP, not shm");
   }
   if (!discovery_servers.empty() && transport == Transport::kShm) {
     return fail("discovery servers are reached over UDP: use transport udp or lan, not shm");
@@ -285,7 +311,11 @@ std::unique_ptr<Node> Node::Create(const NodeConfig& config, std::string* error)
       ConfigureLan(config, &q);
       break;
   }
-  if (!config.discovery_servers.empty()) ConfigureDiscoveryClient(config, &q);
+  if (config.serve_discovery_id >= 0) {
+    ConfigureDiscoveryServer(config, &q);
+  } else if (!config.discovery_servers.empty()) {
+    ConfigureDiscoveryClient(config, &q);
+  }
   // Every type object of the IDL goes into the process-wide factory before discovery starts.
   // Fast DDS 2.9 builds a dynamic type for each remote endpoint it discovers, and crashes on a
   // container whose element type it has not seen yet (eProsima/Fast-DDS#2184): a process that

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -31,10 +32,19 @@ void InstallStopSignals() {
 bool StopRequested() { return g_stop_signal != 0; }
 int StopSignal() { return static_cast<int>(g_stop_signal); }
 
+namespace {
+std::atomic<std::int64_t> g_wall_offset_ns{0};
+}  // namespace
+
 std::int64_t WallNowNs() {
   timespec ts{};
   clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec +
+         g_wall_offset_ns.load(std::memory_order_relaxed);
+}
+
+void SetWallClockOffsetNs(std::int64_t offset_ns) {
+  g_wall_offset_ns.store(offset_ns, std::memory_order_relaxed);
 }
 
 double MonotonicNowS() {

@@ -52,6 +52,12 @@ struct NodeConfig {
   /// Non-empty: this participant is a discovery client and sends no announcements to peers
   /// (udp and lan transports).
   std::vector<std::string> discovery_servers;
+  /// >= 0: this participant *is* discovery server number `serve_discovery_id`, listening on
+  /// `serve_discovery_at` ("IPv4:port"). It registers the swarm's types before it hears
+  /// anyone, which fastdds-tools' fast-discovery-server does not (it crashes building the
+  /// dynamic type of the first allocation endpoint it is told of: eProsima/Fast-DDS#2184).
+  int serve_discovery_id = -1;
+  std::string serve_discovery_at;
   /// DDS-Security (PKI-DH, Access-Permissions, AES-GCM-GMAC) with the files swarm_pki made in
   /// this directory; empty: no security.
   std::string security_dir;

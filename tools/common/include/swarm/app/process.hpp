@@ -27,6 +27,9 @@ int StopSignal();
 
 /// Wall clock (CLOCK_REALTIME) in ns since 1970; monotonic clock in seconds.
 std::int64_t WallNowNs();
+/// Makes this process' wall clock (WallNowNs) run offset_ns ahead of the host's: a host whose
+/// clock disagrees, for tests on one machine (namespaces share the clock).
+void SetWallClockOffsetNs(std::int64_t offset_ns);
 double MonotonicNowS();
 /// Sleeps until the monotonic clock reads t_s, or a stop signal arrives.
 void SleepUntil(double t_s);

@@ -1,0 +1,204 @@
+// Placement files: see placement.hpp.
+#include "placement.hpp"
+
+#include <arpa/inet.h>
+
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+namespace swarm::launch {
+namespace {
+
+class Checker {
+ public:
+  explicit Checker(std::string path) : path_(std::move(path)) {}
+  void Problem(const YAML::Node& at, const std::string& field, const std::string& why) {
+    std::ostringstream os;
+    os << path_ << ":" << (at.IsDefined() ? at.Mark().line + 1 : 1) << ": " << field << ": " << why;
+    if (at.IsDefined() && at.IsScalar()) os << " (got '" << at.Scalar() << "')";
+    problems_.push_back(os.str());
+  }
+  std::vector<std::string> problems_;
+
+ private:
+  std::string path_;
+};
+
+bool IsIPv4(const std::string& text) {
+  in_addr a{};
+  return inet_pton(AF_INET, text.c_str(), &a) == 1;
+}
+
+}  // namespace
+
+const HostPlacement* Placement::GroundStation() const {
+  for (const auto& h : hosts) {
+    if (h.ground_station) return &h;
+  }
+  return nullptr;
+}
+
+std::vector<const HostPlacement*> Placement::DiscoveryServers() const {
+  std::map<int, const HostPlacement*> by_id;
+  for (const auto& h : hosts) {
+    if (h.discovery_server) by_id[*h.discovery_server] = &h;
+  }
+  std::vector<const HostPlacement*> out;
+  for (const auto& [id, h] : by_id) out.push_back(h);
+  return out;
+}
+
+Placement LoadPlacement(const std::string& path, const mission::Scenario& scenario) {
+  std::ifstream in(path);
+  if (!in) throw mission::ScenarioError({path + ": cannot open the placement file"});
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return ParsePlacement(text, path, scenario);
+}
+
+Placement ParsePlacement(const std::string& text,
+                         const std::string& path,
+                         const mission::Scenario& scenario) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw mission::ScenarioError(
+        {path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg});
+  }
+  Checker c(path);
+  Placement out;
+  out.path = path;
+  const YAML::Node hosts = root.IsMap() ? root["hosts"] : YAML::Node();
+  if (!hosts.IsDefined() || !hosts.IsSequence() || hosts.size() == 0) {
+    throw mission::ScenarioError({path + ":1: hosts: required: a list of hosts"});
+  }
+  std::map<int, std::string> placed;  // agent -> host
+  std::set<std::string> names, addresses;
+  std::set<int> server_ids;
+  try {
+    for (std::size_t k = 0; k < hosts.size(); ++k) {
+      const YAML::Node h = hosts[k];
+      const std::string at = "hosts[" + std::to_string(k) + "]";
+      if (!h.IsMap()) {
+        c.Problem(h, at, "must be a mapping (name, address, agents, ...)");
+        continue;
+      }
+      for (const auto& kv : h) {
+        static const std::set<std::string> known = {
+            "name", "address", "agents", "ground_station", "discovery_server", "clock_offset_ms"};
+        if (!known.count(kv.first.Scalar())) {
+          c.Problem(kv.first, at + "." + kv.first.Scalar(),
+                    "unknown key; expected one of: address, agents, clock_offset_ms, "
+                    "discovery_server, ground_station, name");
+        }
+      }
+      HostPlacement p;
+      if (!h["name"].IsDefined() || !h["name"].IsScalar() || h["name"].Scalar().empty()) {
+        c.Problem(h, at + ".name", "required: the host's name");
+      } else {
+        p.name = h["name"].Scalar();
+        if (p.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-_") !=
+            std::string::npos) {
+          c.Problem(h["name"], at + ".name", "letters (lower case), digits, - and _ only");
+        } else if (!names.insert(p.name).second) {
+          c.Problem(h["name"], at + ".name", "two hosts with one name");
+        }
+      }
+      if (h["address"].IsDefined()) {
+        p.address = h["address"].IsScalar() ? h["address"].Scalar() : "";
+        if (!IsIPv4(p.address)) {
+          c.Problem(h["address"], at + ".address", "must be an IPv4 address");
+        } else if (!addresses.insert(p.address).second) {
+          c.Problem(h["address"], at + ".address", "two hosts with one address");
+        }
+      }
+      if (const YAML::Node a = h["agents"]; a.IsDefined()) {
+        if (!a.IsSequence()) {
+          c.Problem(a, at + ".agents", "must be a list of agent ids");
+        } else {
+          for (std::size_t i = 0; i < a.size(); ++i) {
+            const std::string field = at + ".agents[" + std::to_string(i) + "]";
+            int id = 0;
+            try {
+              id = a[i].as<int>();
+            } catch (const YAML::Exception&) {
+              c.Problem(a[i], field, "must be an agent id");
+              continue;
+            }
+            if (!scenario.FindAgent(static_cast<types::AgentId>(id)) || id < 1) {
+              c.Problem(a[i], field, "no such agent in the scenario " + scenario.name);
+            } else if (placed.count(id)) {
+              c.Problem(a[i], field, "agent already placed on host " + placed[id]);
+            } else {
+              placed[id] = p.name;
+              p.agents.push_back(id);
+            }
+          }
+        }
+      }
+      if (const YAML::Node g = h["ground_station"]; g.IsDefined()) {
+        try {
+          p.ground_station = g.as<bool>();
+        } catch (const YAML::Exception&) {
+          c.Problem(g, at + ".ground_station", "must be true or false");
+        }
+      }
+      if (const YAML::Node d = h["discovery_server"]; d.IsDefined()) {
+        try {
+          const int id = d.as<int>();
+          if (id < 0 || id > 9) {
+            c.Problem(d, at + ".discovery_server", "must be a server id in [0, 9]");
+          } else if (!server_ids.insert(id).second) {
+            c.Problem(d, at + ".discovery_server", "two servers with one id");
+          } else {
+            p.discovery_server = id;
+          }
+        } catch (const YAML::Exception&) {
+          c.Problem(d, at + ".discovery_server", "must be a server id in [0, 9]");
+        }
+      }
+      if (const YAML::Node o = h["clock_offset_ms"]; o.IsDefined()) {
+        try {
+          p.clock_offset_ms = o.as<double>();
+          if (!(p.clock_offset_ms >= -60000.0 && p.clock_offset_ms <= 60000.0)) {
+            c.Problem(o, at + ".clock_offset_ms", "must be in [-60000, 60000]");
+          }
+        } catch (const YAML::Exception&) {
+          c.Problem(o, at + ".clock_offset_ms", "must be a number of milliseconds");
+        }
+      }
+      out.hosts.push_back(p);
+    }
+  } catch (const YAML::Exception& e) {
+    c.Problem(YAML::Node(), "hosts", "malformed: " + e.msg);
+  }
+  std::size_t ground = 0;
+  for (const auto& h : out.hosts) ground += h.ground_station ? 1 : 0;
+  if (ground != 1) {
+    c.Problem(
+        hosts, "hosts",
+        "exactly one host must have ground_station: true (found " + std::to_string(ground) + ")");
+  }
+  for (const auto& a : scenario.agents) {
+    if (!placed.count(a.id)) {
+      c.Problem(hosts, "hosts", "agent " + std::to_string(a.id) + " of the scenario is on no host");
+    }
+  }
+  for (std::size_t id = 0; id < server_ids.size(); ++id) {
+    if (!server_ids.count(static_cast<int>(id))) {
+      c.Problem(hosts, "hosts",
+                "discovery server ids must be 0, 1, ... without gaps (no server " +
+                    std::to_string(id) + ")");
+      break;
+    }
+  }
+  if (!c.problems_.empty()) throw mission::ScenarioError(c.problems_);
+  return out;
+}
+
+}  // namespace swarm::launch
