@@ -237,6 +237,7 @@ TEST(ConvertTest, RescueRoundTripAndRejections) {
   r.issuer_id = 5;
   r.rescuer_id = 8;
   r.term = 3;
+  r.revision = 6;
   r.status = types::RescueStatus::kArrived;
   r.mission_time_s = 900;
   r.center_W = {150, 200};

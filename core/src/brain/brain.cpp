@@ -37,9 +37,12 @@ bool Searching(Mode m) {
          m == Mode::kHold;
 }
 
-// The task's later word wins: a higher term, or the same term and a later time.
+// The task's later word wins: a higher term; in one term, a higher revision (each update is
+// one more than the last its writer knew of). Only two updates made from the same revision
+// (the leader and the rescuer at once) fall back to their times, clocks that may disagree.
 bool TaskNewer(const types::RescueTask& a, const types::RescueTask& b) {
   if (a.term != b.term) return a.term > b.term;
+  if (a.revision != b.revision) return a.revision > b.revision;
   if (a.mission_time_s != b.mission_time_s) return a.mission_time_s > b.mission_time_s;
   return static_cast<int>(a.status) > static_cast<int>(b.status);
 }
@@ -667,6 +670,10 @@ std::optional<types::RescueTask> Brain::NextTask() const {
 void Brain::PublishTask(types::RescueTask task, types::RescueStatus status, double t, Outbox* out) {
   task.status = status;
   task.mission_time_s = t;
+  const auto known = tasks_.find(task.task_id);
+  task.revision =
+      (known != tasks_.end() ? std::max(known->second.revision, task.revision) : task.revision) +
+      1;
   tasks_[task.task_id] = task;
   out->rescue.push_back(task);
 }

@@ -60,7 +60,10 @@ void MissionTracker::OnRescue(const types::RescueTask& r) {
   auto it = tasks_.find(r.task_id);
   if (it != tasks_.end()) {
     const auto& o = it->second;
-    const bool newer = r.term != o.term ? r.term > o.term : r.mission_time_s >= o.mission_time_s;
+    // As the agents order them: term, then revision, then (two updates of one revision) time.
+    const bool newer = r.term != o.term           ? r.term > o.term
+                       : r.revision != o.revision ? r.revision > o.revision
+                                                  : r.mission_time_s >= o.mission_time_s;
     // A delivered task stays delivered.
     if (!newer || o.status == types::RescueStatus::kDelivered) return;
   }

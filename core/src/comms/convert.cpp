@@ -299,6 +299,7 @@ msg::RescueTask ToIdl(const types::RescueTask& in) {
   out.issuer_id(in.issuer_id);
   out.rescuer_id(in.rescuer_id);
   out.term(in.term);
+  out.revision(in.revision);
   out.status(static_cast<msg::RescueStatus>(in.status));
   out.mission_time_s(in.mission_time_s);
   out.center_enu_m(ToArray(in.center_W));
@@ -326,6 +327,7 @@ bool FromIdl(const msg::RescueTask& in, types::RescueTask* out, std::string* why
   out->issuer_id = in.issuer_id();
   out->rescuer_id = in.rescuer_id();
   out->term = in.term();
+  out->revision = in.revision();
   out->status = static_cast<types::RescueStatus>(in.status());
   out->mission_time_s = in.mission_time_s();
   out->center_W = Eigen::Vector2d(in.center_enu_m()[0], in.center_enu_m()[1]);

@@ -266,6 +266,37 @@ TEST(MissionTracker, CountsEachReportOnceAndHonoursTheRelayRule) {
   EXPECT_TRUE(relayed.OnDetection(Report(types::MakeDetectionId(1, 1, 1), 60, 240, 3)));
 }
 
+// A rescuer whose clock is behind the leader's answers a dispatch with an earlier time: the
+// revision, not the clock, says which word is later.
+TEST(MissionTracker, RescueUpdatesAreOrderedByRevisionNotByTheWritersClocks) {
+  auto sc = Load("small_3.yaml");
+  MissionTracker tr(sc);
+  types::RescueTask t;
+  t.task_id = 7;
+  t.issuer_id = 1;
+  t.rescuer_id = 2;
+  t.term = 3;
+  t.revision = 1;
+  t.status = types::RescueStatus::kDispatched;
+  t.mission_time_s = 100.0;  // the leader's clock
+  tr.OnRescue(t);
+  types::RescueTask answer = t;
+  answer.revision = 2;
+  answer.status = types::RescueStatus::kEnRoute;
+  answer.mission_time_s = 94.0;  // the rescuer's clock, 6 s behind
+  tr.OnRescue(answer);
+  EXPECT_EQ(tr.tasks().at(7).status, types::RescueStatus::kEnRoute);
+  // The dispatch heard again (a republication of revision 1) does not undo the answer.
+  tr.OnRescue(t);
+  EXPECT_EQ(tr.tasks().at(7).status, types::RescueStatus::kEnRoute);
+  // A new term still wins whatever its revision.
+  types::RescueTask again = t;
+  again.term = 4;
+  again.rescuer_id = 3;
+  tr.OnRescue(again);
+  EXPECT_EQ(tr.tasks().at(7).rescuer_id, 3);
+}
+
 TEST(MissionTracker, CompleteOnlyWhenSearchedOutServedAndLanded) {
   const auto sc = Load("case_study.yaml");
   MissionTracker tr(sc);

@@ -97,6 +97,7 @@ json ToJson(const types::RescueTask& v) {
           {"issuer_id", v.issuer_id},
           {"rescuer_id", v.rescuer_id},
           {"term", v.term},
+          {"revision", v.revision},
           {"status", types::ToString(v.status)},
           {"mission_time_s", Number(v.mission_time_s)},
           {"center_enu_m", Vec(v.center_W)},
@@ -282,6 +283,7 @@ bool FromJson(const json& j, types::RescueTask* out) {
     return false;
   }
   r.center_W = {(*c)[0].get<double>(), (*c)[1].get<double>()};
+  Num(j, "revision", &r.revision);  // absent in logs recorded before revisions
   Num(j, "radius_m", &r.radius_m);
   Num(j, "flight_level_m", &r.flight_level_m);
   const auto ids = j.find("detection_ids");

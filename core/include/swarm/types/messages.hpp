@@ -187,6 +187,9 @@ struct RescueTask {
   AgentId issuer_id = kNoAgent;
   AgentId rescuer_id = kNoAgent;
   std::uint32_t term = 0;
+  /// One more than the revision of the last update its writer knew of: updates of a task by
+  /// different agents are ordered without comparing their clocks.
+  std::uint32_t revision = 0;
   RescueStatus status = RescueStatus::kDispatched;
   double mission_time_s = 0.0;
   Eigen::Vector2d center_W = Eigen::Vector2d::Zero();
@@ -195,8 +198,8 @@ struct RescueTask {
   std::vector<std::uint64_t> detection_ids;
   bool operator==(const RescueTask& o) const {
     return task_id == o.task_id && issuer_id == o.issuer_id && rescuer_id == o.rescuer_id &&
-           term == o.term && status == o.status && mission_time_s == o.mission_time_s &&
-           center_W == o.center_W && radius_m == o.radius_m && flight_level_m == o.flight_level_m &&
+           term == o.term && revision == o.revision && status == o.status &&
+           mission_time_s == o.mission_time_s && center_W == o.center_W && radius_m == o.radius_m && flight_level_m == o.flight_level_m &&
            detection_ids == o.detection_ids;
   }
 };
