@@ -304,9 +304,23 @@ int Run(const Options& o) {
       if (!muted) event_w->Write(ev);
     }
   };
+  // Discovery, reported once: when this agent's state reader has matched every peer's writer.
+  const int peers = static_cast<int>(scenario.agents.size()) - 1;
+  bool all_matched = peers <= 0;
+  double next_match_check_s = started_s;
+  auto check_matched = [&](double now_s) {
+    if (all_matched || now_s < next_match_check_s) return;
+    next_match_check_s = now_s + 0.1;
+    if (state_r->matched_writers() - 1 >= peers) {  // our own writer is matched too
+      all_matched = true;
+      spdlog::info("discovery: all {} peers' state writers matched {:.2f} s after start", peers,
+                   now_s - started_s);
+    }
+  };
   double next_waiting_state_s = started_s;
   while (!app::StopRequested()) {
     const double now_s = app::MonotonicNowS();
+    check_matched(now_s);
     if (!clock) {
       // Waiting for the start command: heartbeats, commands, and nothing else moves.
       for (Heard& h : inbox.Drain()) {

@@ -18,7 +18,9 @@ foreach(idl ${SWARM_IDL_FILES})
     OUTPUT ${outputs}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${SWARM_IDL_OUT}/swarm/msg
     COMMAND ${FASTDDSGEN} -replace -typeobject -d ${SWARM_IDL_OUT}/swarm/msg ${idl}
-    DEPENDS ${idl}
+    COMMAND ${CMAKE_COMMAND} -DFILE=${SWARM_IDL_OUT}/swarm/msg/${stem}.cxx -P
+            ${CMAKE_CURRENT_SOURCE_DIR}/unregister_in_constructors.cmake
+    DEPENDS ${idl} ${CMAKE_CURRENT_SOURCE_DIR}/unregister_in_constructors.cmake
     COMMENT "fastddsgen ${stem}.idl"
     VERBATIM)
   list(APPEND SWARM_IDL_SOURCES ${outputs})
