@@ -201,6 +201,7 @@ void Brain::OnState(const types::AgentState& s, double t, Outbox* out) {
   if (membership_.OnHeard(s.agent_id, s.incarnation, s.seq, s.mode == Mode::kFailed,
                           ProtocolTime(t), &events)) {
     peers_[s.agent_id] = s;
+    election_.OnFollowerState(s.agent_id, s.term, s.leader_id, ProtocolTime(t));
   }
   HandleMemberEvents(events, t, out);
 }

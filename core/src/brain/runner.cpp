@@ -18,6 +18,17 @@ const mission::AgentSpec& SpecOf(const mission::Scenario& s, types::AgentId id) 
   return *spec;
 }
 
+// Followers acknowledge the leader with the states they send anyway (each names its term and
+// leader), not with a vote per heartbeat that every agent would hear: with N agents that was
+// N^2 election messages per heartbeat period for the swarm. The leader then counts a follower
+// heard within a few state periods.
+BrainParams WithStateAcks(const RunnerParams& p) {
+  BrainParams b = p.brain;
+  b.election.ack_by_message = false;
+  b.election.quorum_window_s = std::max(b.election.timeout_max_s, 3.5 * p.state_period_s);
+  return b;
+}
+
 }  // namespace
 
 AgentRunner::AgentRunner(const mission::Scenario& scenario,
@@ -29,7 +40,7 @@ AgentRunner::AgentRunner(const mission::Scenario& scenario,
       time_scale_(scenario.time_scale > 0.0 ? scenario.time_scale : 1.0),
       vehicle_(scenario, SpecOf(scenario, id), params.quadrotor),
       controller_(vehicle_.quadrotor().airframe(), params.controller),
-      brain_(scenario, id, incarnation, params.brain, seed),
+      brain_(scenario, id, incarnation, WithStateAcks(params), seed),
       rng_(seed ^ 0x5eed5eedULL) {
   for (const auto& s : scenario.survivors) survivors_W_.push_back(s.p_W);
   next_control_s_ = vehicle_.time_s();

@@ -199,8 +199,11 @@ void Election::OnMessage(const types::ElectionMessage& m,
       leader_ = m.sender_id;
       leader_heard_s_ = now;
       ResetTimeout(now);
-      // Acknowledge, so the leader knows it still has a quorum (check-quorum).
-      out->push_back(Make(types::ElectionKind::kVote, m.sender_id, true, now));
+      // Acknowledge, so the leader knows it still has a quorum (check-quorum); or let this
+      // agent's states, which name its leader and term, say so (ack_by_message false).
+      if (params_.ack_by_message) {
+        out->push_back(Make(types::ElectionKind::kVote, m.sender_id, true, now));
+      }
       break;
   }
 }
@@ -231,6 +234,15 @@ void Election::Leave() {
   leader_ = types::kNoAgent;
 }
 
+void Election::OnFollowerState(types::AgentId id,
+                               std::uint32_t term,
+                               types::AgentId leader,
+                               double now) {
+  if (role_ != ElectionRole::kLeader || leader != self_ || term != term_) return;
+  if (id == self_ || electorate_.count(id) == 0) return;
+  acks_[id] = now;
+}
+
 void Election::Tick(double now, std::vector<types::ElectionMessage>* out) {
   if (role_ == ElectionRole::kOut) return;
   if (role_ == ElectionRole::kLeader) {
@@ -238,9 +250,9 @@ void Election::Tick(double now, std::vector<types::ElectionMessage>* out) {
     // Check-quorum: a leader that has not heard a quorum acknowledge it for an election
     // timeout steps down, so that a cut-off leader stops holding its side (whose agents would
     // otherwise ignore every candidate) and the swarm can elect again once the cut heals.
-    if (now - leader_since_s_ > params_.timeout_max_s) {
+    if (now - leader_since_s_ > params_.QuorumWindow()) {
       std::size_t recent = 1;  // itself
-      for (const auto& [id, t] : acks_) recent += now - t <= params_.timeout_max_s ? 1 : 0;
+      for (const auto& [id, t] : acks_) recent += now - t <= params_.QuorumWindow() ? 1 : 0;
       if (recent < quorum()) {
         role_ = ElectionRole::kFollower;
         leader_ = types::kNoAgent;

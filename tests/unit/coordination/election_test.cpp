@@ -101,6 +101,47 @@ TEST_F(ElectionTest, QuorumOfVotesMakesALeader) {
   EXPECT_EQ(Tick(1.13).size(), 1u);
 }
 
+// Acknowledged by states: followers send no vote per heartbeat, and the leader holds on
+// while a quorum's states name it, and steps down once they stop.
+TEST(ElectionAckByState, FollowersStatesKeepTheLeaderAndTheirSilenceDeposesIt) {
+  ElectionParams params;
+  params.ack_by_message = false;
+  params.quorum_window_s = 0.35;
+  Election leader(1, {1, 2, 3, 4, 5}, params, 3), follower(2, {1, 2, 3, 4, 5}, params, 4);
+  leader.SetScore(0.5);
+  leader.Start(0.0);
+  follower.Start(0.0);
+  CampaignToCandidate(&leader, 1.0);
+  std::vector<ElectionMessage> out;
+  for (types::AgentId v : {types::AgentId{2}, types::AgentId{3}}) {
+    leader.OnMessage(Msg(v, ElectionKind::kVote, 1, 1, true), 1.01, &out);
+  }
+  ASSERT_EQ(leader.role(), ElectionRole::kLeader);
+  // A follower hearing the heartbeat follows it and says nothing back.
+  out.clear();
+  follower.OnMessage(Msg(1, ElectionKind::kLeader, 1, 1), 1.02, &out);
+  EXPECT_EQ(follower.leader(), 1);
+  EXPECT_TRUE(out.empty()) << "an acknowledgement was sent by message";
+  // States of agents 2 and 3 naming leader 1 in term 1, every 0.1 s: still leader at 3 s.
+  double t = 1.02;
+  for (; t < 3.0; t += 0.1) {
+    leader.OnFollowerState(2, 1, 1, t);
+    leader.OnFollowerState(3, 1, 1, t);
+    leader.OnFollowerState(4, 0, 1, t);  // an older term does not count
+    leader.OnFollowerState(5, 1, 2, t);  // nor a state naming another leader
+    out.clear();
+    leader.Tick(t, &out);
+  }
+  EXPECT_EQ(leader.role(), ElectionRole::kLeader);
+  // Only agent 2's states now: two of five is no quorum, and it steps down within the window.
+  for (const double end = t + 0.5; t < end; t += 0.1) {
+    leader.OnFollowerState(2, 1, 1, t);
+    out.clear();
+    leader.Tick(t, &out);
+  }
+  EXPECT_EQ(leader.role(), ElectionRole::kFollower);
+}
+
 TEST_F(ElectionTest, OneVotePerTerm) {
   auto out = Recv(Msg(2, ElectionKind::kRequestVote, 4, 2, false, 0.9), 0.1);
   ASSERT_EQ(out.size(), 1u);

@@ -42,6 +42,16 @@ struct ElectionParams {
   double heartbeat_period_s = 0.1;  ///< the leader's LEADER messages
   double timeout_min_s = 0.18;      ///< election timeout, randomised in [min, max]
   double timeout_max_s = 0.33;
+  /// How followers tell the leader they follow it (check-quorum). True: each answers every
+  /// LEADER message with an acknowledging vote, on the election topic every agent hears, so
+  /// with N agents every one hears N - 1 acknowledgements per heartbeat (N^2 messages for the
+  /// swarm). False: the caller passes each follower's state (which names its term and leader
+  /// already) to OnFollowerState, and nobody sends acknowledgements.
+  bool ack_by_message = true;
+  /// A leader that has not heard a quorum acknowledge it within this window steps down.
+  /// 0: timeout_max_s. With acknowledgements by state it must cover a few state periods.
+  double quorum_window_s = 0.0;
+  double QuorumWindow() const { return quorum_window_s > 0.0 ? quorum_window_s : timeout_max_s; }
   bool IsValid(std::string* error) const;
 };
 
@@ -77,6 +87,9 @@ class Election {
   /// Whether this agent may campaign (it always votes). Safety does not depend on it; liveness
   /// needs a quorum of voters and at least one live agent with candidacy.
   void SetCandidacy(bool candidacy) { candidacy_ = candidacy; }
+  /// A follower's state: when it names this agent as the leader of this term, it counts as
+  /// that follower's acknowledgement (with ack_by_message false).
+  void OnFollowerState(types::AgentId id, std::uint32_t term, types::AgentId leader, double now);
   void Tick(double now_s, std::vector<types::ElectionMessage>* out);
 
   ElectionRole role() const { return role_; }
