@@ -9,7 +9,11 @@
 #   - packets and bytes per second per agent: on lo (everything between processes of the host)
 #     and, with --transport lan, on eth0 (what the host would put on the LAN: multicast).
 #
-#   tools/bench/scale.sh [--transport udp|shm|lan] [--window S] [--settle S] [N ...]
+#   tools/bench/scale.sh [--transport udp|shm|lan] [--discovery-server] [--state-rate HZ]
+#                        [--stagger-ms MS] [--window S] [--settle S] [N ...]
+# --discovery-server runs swarm_discovery in the namespace and makes every process its client;
+# --state-rate sets the scenario's comms.state_rate_hz (default 10); --stagger-ms starts the
+# agents that far apart (default 0: all at once, the worst case for discovery).
 # Needs root (ip netns). Not part of CI: each N runs for settle + window seconds.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -18,11 +22,17 @@ TRANSPORT=udp
 WINDOW=20
 SETTLE=15
 SIZES=()
+DS=0
+STATE_RATE=10
+STAGGER_MS=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --transport) TRANSPORT="$2"; shift 2 ;;
     --window) WINDOW="$2"; shift 2 ;;
     --settle) SETTLE="$2"; shift 2 ;;
+    --discovery-server) DS=1; shift ;;
+    --state-rate) STATE_RATE="$2"; shift 2 ;;
+    --stagger-ms) STAGGER_MS="$2"; shift 2 ;;
     -h|--help) sed -n 2,14p "$0"; exit 0 ;;
     *) SIZES+=("$1"); shift ;;
   esac
@@ -54,6 +64,10 @@ ip -n "$NS" link set eth0 up multicast on
 ip -n "$NS" route add 224.0.0.0/4 dev eth0
 dds=(--domain 7 --transport "$TRANSPORT")
 [ "$TRANSPORT" = lan ] && dds+=(--lan-interface 10.214.0.1)
+if [ "$DS" = 1 ]; then
+  if [ "$TRANSPORT" = lan ]; then ds_at=10.214.0.1:11811; else ds_at=127.0.0.1:11811; fi
+  dds+=(--discovery-server "$ds_at")
+fi
 
 counters() {  # rx_bytes rx_packets of lo, tx_bytes tx_packets of eth0
   ip netns exec "$NS" cat /proc/net/dev | awk '
@@ -67,27 +81,34 @@ results="$OUT/results.jsonl"
 for n in "${SIZES[@]}"; do
   run="$OUT/n$n"
   mkdir -p "$run"
-  python3 - "$n" "$run/scenario.yaml" <<'PY'
+  python3 - "$n" "$run/scenario.yaml" "$STATE_RATE" <<'PY'
 import math, sys
-n, path = int(sys.argv[1]), sys.argv[2]
+n, path, rate = int(sys.argv[1]), sys.argv[2], float(sys.argv[3])
 side = 200 * math.ceil(math.sqrt(n))
 with open(path, "w") as f:
     f.write(f"name: scale_{n}\nseed: 5\ntime_scale: 1\nstrategy: distributed\n")
     f.write(f"area: {{x_min_m: 0, y_min_m: 0, x_max_m: {side}, y_max_m: {side}}}\n")
     f.write(f"base_enu_m: [{side / 2}, 0]\nsearch_height_m: 50\ncoverage_cell_m: 10\n")
-    f.write("max_duration_s: 3600\nsurvivors: []\nagents:\n")
+    f.write(f"max_duration_s: 3600\ncomms: {{state_rate_hz: {rate}}}\nsurvivors: []\nagents:\n")
     for i in range(n):
         f.write(f"  - {{id: {i + 1}, role: search, start_enu_m: [{side / 2 - n * 2.5 + 5 * i}, 5, 0]}}\n")
 PY
   pids=()
-  epoch=$(( $(date +%s%N) + 3000000000 ))
+  if [ "$DS" = 1 ]; then
+    ip netns exec "$NS" "$BIN/swarm_discovery" --id 0 --listen "$ds_at" --domain 7 \
+      >"$run/discovery.log" 2>&1 &
+    pids+=($!)
+    sleep 0.5
+  fi
+  epoch=$(( $(date +%s%N) + 3000000000 + n * STAGGER_MS * 1000000 ))
   start=$(date +%s.%N)
   for ((i = 1; i <= n; i++)); do
+    [ "$STAGGER_MS" -gt 0 ] && sleep "$(awk -v m="$STAGGER_MS" 'BEGIN {print m / 1000}')"
     ip netns exec "$NS" "$BIN/swarm_agent" --id "$i" --scenario "$run/scenario.yaml" \
       --epoch-unix-ns "$epoch" "${dds[@]}" >"$run/agent_$i.log" 2>&1 &
     pids+=($!)
   done
-  agents=("${pids[@]}")
+  agents=("${pids[@]:$DS}")
   ip netns exec "$NS" "$BIN/swarm_gs" --scenario "$run/scenario.yaml" --run-dir "$run/gs" \
     --headless --quiet --no-report --until "elapsed>=$((SETTLE + WINDOW + 5))" \
     --epoch-unix-ns "$epoch" "${dds[@]}" >"$run/gs.out" 2>&1 &
@@ -110,8 +131,9 @@ PY
   wait "$gs" || true
   for p in "${agents[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
   for p in "${agents[@]}"; do wait "$p" 2>/dev/null || true; done
+  if [ "$DS" = 1 ]; then kill -TERM "${pids[0]}" 2>/dev/null || true; wait "${pids[0]}" 2>/dev/null || true; fi
   pids=()
-  python3 - "$n" "$run" "$start" "$t0" "$t1" "$(getconf CLK_TCK)" "$TRANSPORT" \
+  python3 - "$n" "$run" "$start" "$t0" "$t1" "$(getconf CLK_TCK)" "$TRANSPORT$([ "$DS" = 1 ] && echo +ds)@${STATE_RATE}Hz" \
     "$lo_b0" "$lo_p0" "$e_b0" "$e_p0" "$lo_b1" "$lo_p1" "$e_b1" "$e_p1" \
     "${cpus[*]}" "${rsss[*]}" >>"$results" <<'PY'
 import glob, json, re, sys
@@ -146,7 +168,7 @@ done
 python3 - "$results" <<'PY'
 import json, sys
 rows = [json.loads(l) for l in open(sys.argv[1])]
-cols = [("agents", "N"), ("gs_heard_all_s", "gs heard all s"), ("agents_matched_all_s", "all matched s"),
+cols = [("transport", "profile"), ("agents", "N"), ("gs_heard_all_s", "gs heard all s"), ("agents_matched_all_s", "all matched s"),
         ("cpu_pct_mean", "cpu %/agent"), ("rss_mib_mean", "RSS MiB"), ("state_rx_per_agent_s", "state Hz"),
         ("deadline_missed", "deadlines missed"), ("lo_pkts_per_agent_s", "lo pkt/s/agent"),
         ("wire_pkts_per_agent_s", "wire pkt/s/agent"), ("wire_kB_per_agent_s", "wire kB/s/agent")]

@@ -45,6 +45,7 @@ void CoverageGrid::RecordLook(const Polygon& fp, double pod) {
     for (int c = c0; c <= c1; ++c) {
       const int i = r * cols_ + c;
       if (!Contains(fp, CellCenter(i))) continue;
+      if (!Swept(i) && in_area_[static_cast<std::size_t>(i)]) ++swept_area_cells_;
       bits_[i / 8] |= static_cast<std::uint8_t>(1u << (i % 8));
       pod_[i] = 1.0 - (1.0 - pod_[i]) * (1.0 - pod);
     }
@@ -53,9 +54,7 @@ void CoverageGrid::RecordLook(const Polygon& fp, double pod) {
 
 double CoverageGrid::CoveredFraction() const {
   if (area_cells_.empty()) return 0.0;
-  size_t n = 0;
-  for (int i : area_cells_) n += Swept(i) ? 1 : 0;
-  return static_cast<double>(n) / static_cast<double>(area_cells_.size());
+  return static_cast<double>(swept_area_cells_) / static_cast<double>(area_cells_.size());
 }
 
 std::vector<int> CoverageGrid::UncoveredCells() const {
@@ -68,7 +67,15 @@ std::vector<int> CoverageGrid::UncoveredCells() const {
 
 bool CoverageGrid::Merge(const std::vector<std::uint8_t>& other) {
   if (other.size() != bits_.size()) return false;
-  for (size_t k = 0; k < bits_.size(); ++k) bits_[k] |= other[k];
+  for (size_t k = 0; k < bits_.size(); ++k) {
+    const auto fresh = static_cast<std::uint8_t>(other[k] & ~bits_[k]);
+    if (fresh == 0) continue;
+    for (int b = 0; b < 8; ++b) {
+      const std::size_t i = 8 * k + static_cast<std::size_t>(b);
+      if (((fresh >> b) & 1u) && i < in_area_.size() && in_area_[i]) ++swept_area_cells_;
+    }
+    bits_[k] |= other[k];
+  }
   return true;
 }
 

@@ -112,6 +112,33 @@ TEST(CoverageTest, LooksAccumulatePod) {
   EXPECT_EQ(g.UncoveredCells().size(), 50u);
 }
 
+// The covered fraction is kept as cells are swept and merged: it always equals a count of the
+// swept area cells, on a triangle whose bounding box has cells outside the area.
+TEST(CoverageTest, TheKeptFractionEqualsACountAfterLooksAndMerges) {
+  const Polygon area = {{0, 0}, {300, 0}, {0, 300}};
+  CoverageGrid a(area, 5), b(area, 5);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-20, 300);
+  auto counted = [](const CoverageGrid& g) {
+    std::size_t n = 0;
+    for (int i : g.AreaCells()) n += g.Swept(i) ? 1 : 0;
+    return static_cast<double>(n) / static_cast<double>(g.AreaCells().size());
+  };
+  for (int k = 0; k < 60; ++k) {
+    const Eigen::Vector2d c(u(rng), u(rng));
+    (k % 2 ? a : b).RecordLook(Rectangle(c, c + Eigen::Vector2d(30, 25)), 0.9);
+    if (k % 7 == 0) {
+      ASSERT_TRUE(a.Merge(b.bits()));
+    }
+    ASSERT_EQ(a.CoveredFraction(), counted(a)) << k;
+    ASSERT_EQ(b.CoveredFraction(), counted(b)) << k;
+  }
+  ASSERT_TRUE(b.Merge(a.bits()));
+  ASSERT_TRUE(b.Merge(a.bits()));  // twice: nothing counted twice
+  EXPECT_EQ(b.CoveredFraction(), counted(b));
+  EXPECT_GT(b.CoveredFraction(), 0.0);
+}
+
 TEST(CoverageTest, MergeIsOrderIndependentAndIdempotent) {
   const Polygon area = Rectangle({0, 0}, {300, 300});
   std::vector<CoverageGrid> agents(3, CoverageGrid(area, 5));

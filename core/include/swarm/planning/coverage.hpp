@@ -33,7 +33,8 @@ class CoverageGrid {
   void RecordLook(const Polygon& footprint_W, double pod);
   bool Swept(int index) const { return (bits_[index / 8] >> (index % 8)) & 1u; }
   double CumulativePod(int index) const { return pod_[index]; }
-  /// Fraction of the area's cells swept at least once.
+  /// Fraction of the area's cells swept at least once (O(1): the count is kept as cells are
+  /// swept and merged).
   double CoveredFraction() const;
   /// Area cells not swept yet.
   std::vector<int> UncoveredCells() const;
@@ -51,6 +52,7 @@ class CoverageGrid {
   std::vector<double> pod_;
   std::vector<int> area_cells_;
   std::vector<bool> in_area_;
+  std::size_t swept_area_cells_ = 0;  ///< kept as bits are set: the fraction is asked every tick
 };
 
 /// Probability of containment over the grid's cells for one target (it sums to 1 over the
