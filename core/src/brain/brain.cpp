@@ -673,8 +673,7 @@ void Brain::PublishTask(types::RescueTask task, types::RescueStatus status, doub
   task.mission_time_s = t;
   const auto known = tasks_.find(task.task_id);
   task.revision =
-      (known != tasks_.end() ? std::max(known->second.revision, task.revision) : task.revision) +
-      1;
+      (known != tasks_.end() ? std::max(known->second.revision, task.revision) : task.revision) + 1;
   tasks_[task.task_id] = task;
   out->rescue.push_back(task);
 }

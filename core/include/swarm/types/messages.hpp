@@ -199,8 +199,8 @@ struct RescueTask {
   bool operator==(const RescueTask& o) const {
     return task_id == o.task_id && issuer_id == o.issuer_id && rescuer_id == o.rescuer_id &&
            term == o.term && revision == o.revision && status == o.status &&
-           mission_time_s == o.mission_time_s && center_W == o.center_W && radius_m == o.radius_m && flight_level_m == o.flight_level_m &&
-           detection_ids == o.detection_ids;
+           mission_time_s == o.mission_time_s && center_W == o.center_W && radius_m == o.radius_m &&
+           flight_level_m == o.flight_level_m && detection_ids == o.detection_ids;
   }
 };
 
