@@ -446,6 +446,7 @@ int Run(const Options& o) {
     if (next_s < now_s) next_s = now_s;  // we fell behind: skip, do not burst
     app::SleepUntil(next_s);
   }
+  app::ExitIfTeardownHangs(5.0, app::kExitOk);
   spdlog::info("agent {} stopping on signal {} at mission time {:.1f} s, mode {}", spec->id,
                app::StopSignal(), clock ? clock->Now() : 0.0, types::ToString(b.mode()));
   return app::kExitOk;

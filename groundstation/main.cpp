@@ -810,7 +810,9 @@ int Run(Options o) {
   brief["agents"] = statuses;
   brief["summary_file"] = o.run_dir + "/summary.json";
   std::cout << brief.dump(1) << std::endl;
-  return reason == "timeout" ? app::kExitCondition : app::kExitOk;
+  const int code = reason == "timeout" ? app::kExitCondition : app::kExitOk;
+  app::ExitIfTeardownHangs(5.0, code);  // everything is written; only the middleware is left
+  return code;
 }
 
 }  // namespace

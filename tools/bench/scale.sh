@@ -130,7 +130,11 @@ PY
   done
   wait "$gs" || true
   for p in "${agents[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
+  # An agent that has not exited 10 s after SIGTERM is killed (and counted).
+  ( sleep 10; for p in "${agents[@]}"; do kill -KILL "$p" 2>/dev/null && echo "scale.sh: agent pid $p killed: no exit 10 s after SIGTERM" >&2; done ) &
+  reaper=$!
   for p in "${agents[@]}"; do wait "$p" 2>/dev/null || true; done
+  kill "$reaper" 2>/dev/null || true
   if [ "$DS" = 1 ]; then kill -TERM "${pids[0]}" 2>/dev/null || true; wait "${pids[0]}" 2>/dev/null || true; fi
   pids=()
   python3 - "$n" "$run" "$start" "$t0" "$t1" "$(getconf CLK_TCK)" "$TRANSPORT$([ "$DS" = 1 ] && echo +ds)@${STATE_RATE}Hz" \

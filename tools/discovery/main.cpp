@@ -69,6 +69,7 @@ int Run(const Options& o) {
     app::SleepUntil(app::MonotonicNowS() + 0.5);
   }
   std::cout << "discovery server " << o.id << " stopping" << std::endl;
+  app::ExitIfTeardownHangs(5.0, app::kExitOk);
   return app::kExitOk;
 }
 

@@ -33,6 +33,11 @@ uint32_t UserUnicastPort(int domain, int participant) {
   return static_cast<uint32_t>(7400 + 250 * domain + 11 + 2 * participant);
 }
 
+// The group every swarm reader on a multicast LAN listens on for user data, at the RTPS
+// well-known user multicast port of the domain (PB + DG*domain + d2).
+constexpr const char* kUserMulticastGroup = "239.255.0.1";
+uint32_t UserMulticastPort(int domain) { return static_cast<uint32_t>(7400 + 250 * domain + 1); }
+
 rtps::Locator_t Udp(const std::string& address, uint32_t port) {
   rtps::Locator_t loc;
   loc.kind = LOCATOR_KIND_UDPv4;
@@ -124,6 +129,13 @@ void ConfigureLan(const NodeConfig& c, dds::DomainParticipantQos* q) {
     loc.kind = LOCATOR_KIND_UDPv4;
     IPLocator::setIPv4(loc, host);
     q->wire_protocol().builtin.initialPeersList.push_back(loc);
+  }
+  // Where the network carries multicast, user data does too: every reader also listens on the
+  // swarm's group, and a writer sends each sample once to the group rather than once to each
+  // reader (a state at 10 Hz was 10(N - 1) datagrams a second per agent).
+  if (c.lan_peers.empty() && c.discovery_servers.empty()) {
+    q->wire_protocol().default_multicast_locator_list.push_back(
+        Udp(kUserMulticastGroup, UserMulticastPort(c.domain_id)));
   }
 }
 

@@ -6,11 +6,14 @@
 
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 #include <vector>
 
 namespace swarm::app {
@@ -179,6 +182,19 @@ bool LoadScenarioOrReport(const std::string& path, mission::Scenario* scenario) 
     std::cerr << path << ": " << e.problems().size() << " problem(s); scenario rejected\n";
     return false;
   }
+}
+
+void ExitIfTeardownHangs(double grace_s, int exit_code) {
+  std::thread([grace_s, exit_code] {
+    std::this_thread::sleep_for(std::chrono::duration<double>(grace_s));
+    std::fflush(nullptr);
+    std::fprintf(stderr,
+                 "teardown did not finish within %.0f s (a Fast DDS 2.9 deadlock, "
+                 "eProsima/Fast-DDS#6502): exiting with %d\n",
+                 grace_s, exit_code);
+    std::fflush(stderr);
+    _exit(exit_code);
+  }).detach();
 }
 
 bool MakeDirs(const std::string& path, std::string* error) {

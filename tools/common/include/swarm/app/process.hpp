@@ -72,6 +72,13 @@ bool MakeNodeConfig(const DdsOptions& options,
 /// Loads a scenario or prints every problem to stderr and returns false.
 bool LoadScenarioOrReport(const std::string& path, mission::Scenario* scenario);
 
+/// Call once the work is done and only teardown is left: if the process has not exited
+/// grace_s later, it says so on stderr and exits with exit_code. Fast DDS 2.9 can deadlock
+/// between its event thread and a receive thread when a remote endpoint goes while a
+/// participant's liveliness is checked (eProsima/Fast-DDS#6502, open upstream); it was met
+/// when many agents stopped at once, and deleting the participant then waits for ever.
+void ExitIfTeardownHangs(double grace_s, int exit_code);
+
 /// Creates a directory and its parents; false with *error on failure.
 bool MakeDirs(const std::string& path, std::string* error);
 
