@@ -48,6 +48,34 @@ struct Options {
   std::vector<std::string> link_down;  // HOST:AT_S:FOR_S, mission seconds
 };
 
+// How each child ended, printed and written to run_dir/launch.json. @returns whether every
+// one ended cleanly.
+bool ReportExits(const swarm::launch::Supervisor& sup, const std::string& run_dir) {
+  nlohmann::json report = nlohmann::json::array();
+  bool all_clean = true;
+  for (const auto& c : sup.children()) {
+    std::cout << "  " << c.name << " (pid " << c.pid << "): " << c.Describe()
+              << (c.Clean() ? "" : "  <-- not clean") << "\n";
+    all_clean = all_clean && c.Clean();
+    report.push_back({{"name", c.name},
+                      {"pid", c.pid},
+                      {"exit_code", c.exit_code},
+                      {"signal", c.term_signal},
+                      {"clean", c.Clean()}});
+  }
+  std::ofstream(run_dir + "/launch.json") << report.dump(2) << "\n";
+  return all_clean;
+}
+
+// A run directory is never reused: true (and the reason on stderr) if it holds a run.
+bool HoldsARun(const std::string& run_dir) {
+  const std::string recorded = app::RecordedRunIn(run_dir);
+  if (recorded.empty()) return false;
+  std::cerr << run_dir << ": --run-dir: holds an earlier run (" << recorded
+            << "); choose another directory (nothing was changed)\n";
+  return true;
+}
+
 // A process of a placed mission: which host runs it, and its exact command.
 struct Placed {
   std::string host;
@@ -282,11 +310,7 @@ int RunPlaced(const Options& o, const swarm::mission::Scenario& scenario) {
               << "hosts), or --netns (to run here on a laboratory network)\n";
     return app::kExitUsage;
   }
-  if (const std::string recorded = app::RecordedRunIn(run_dir); !recorded.empty()) {
-    std::cerr << run_dir << ": --run-dir: holds an earlier run (" << recorded
-              << "); choose another directory (nothing was changed)\n";
-    return app::kExitUsage;
-  }
+  if (HoldsARun(run_dir)) return app::kExitUsage;
   if (!app::MakeDirs(run_dir, &error)) {
     std::cerr << error << "\n";
     return app::kExitFailure;
@@ -355,19 +379,7 @@ int RunPlaced(const Options& o, const swarm::mission::Scenario& scenario) {
   std::cout << "launcher: ground station ended (" << sup.children()[gs_index].Describe()
             << "); stopping the others" << std::endl;
   sup.StopAll(5.0);
-  nlohmann::json report = nlohmann::json::array();
-  bool all_clean = true;
-  for (const auto& c : sup.children()) {
-    std::cout << "  " << c.name << " (pid " << c.pid << "): " << c.Describe()
-              << (c.Clean() ? "" : "  <-- not clean") << "\n";
-    all_clean = all_clean && c.Clean();
-    report.push_back({{"name", c.name},
-                      {"pid", c.pid},
-                      {"exit_code", c.exit_code},
-                      {"signal", c.term_signal},
-                      {"clean", c.Clean()}});
-  }
-  std::ofstream(run_dir + "/launch.json") << report.dump(2) << "\n";
+  const bool all_clean = ReportExits(sup, run_dir);
   const int gs_code = sup.children()[gs_index].exit_code;
   if (gs_code > 0) return gs_code;
   return all_clean ? app::kExitOk : app::kExitFailure;
@@ -444,11 +456,7 @@ int Run(const Options& o) {
   }
 
   std::string error;
-  if (const std::string recorded = app::RecordedRunIn(run_dir); !recorded.empty()) {
-    std::cerr << run_dir << ": --run-dir: holds an earlier run (" << recorded
-              << "); choose another directory (nothing was changed)\n";
-    return app::kExitUsage;
-  }
+  if (HoldsARun(run_dir)) return app::kExitUsage;
   if (!app::MakeDirs(run_dir, &error)) {
     std::cerr << error << "\n";
     return app::kExitFailure;
@@ -523,20 +531,8 @@ int Run(const Options& o) {
             << "); stopping the agents" << std::endl;
   sup.StopAll(5.0);
 
-  nlohmann::json report = nlohmann::json::array();
   std::cout << "launcher: exit status of every process\n";
-  bool all_clean = true;
-  for (const auto& c : sup.children()) {
-    std::cout << "  " << c.name << " (pid " << c.pid << "): " << c.Describe()
-              << (c.Clean() ? "" : "  <-- not clean") << "\n";
-    all_clean = all_clean && c.Clean();
-    report.push_back({{"name", c.name},
-                      {"pid", c.pid},
-                      {"exit_code", c.exit_code},
-                      {"signal", c.term_signal},
-                      {"clean", c.Clean()}});
-  }
-  std::ofstream(run_dir + "/launch.json") << report.dump(2) << "\n";
+  const bool all_clean = ReportExits(sup, run_dir);
   if (fs::exists(run_dir + "/report.html")) {
     std::cout << "launcher: mission report: " << run_dir << "/report.html" << std::endl;
   }
