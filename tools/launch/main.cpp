@@ -9,6 +9,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -65,6 +66,32 @@ bool ReportExits(const swarm::launch::Supervisor& sup, const std::string& run_di
   }
   std::ofstream(run_dir + "/launch.json") << report.dump(2) << "\n";
   return all_clean;
+}
+
+// Waits for the ground station to end: tells of children that end early, stops the ground
+// station on Ctrl-C (which ends the mission), and runs `each` every 50 ms. Then stops the rest.
+void SuperviseUntilGroundStationEnds(swarm::launch::Supervisor* sup,
+                                     std::size_t gs_index,
+                                     const std::function<void()>& each) {
+  bool stopping = false;
+  while (sup->children()[gs_index].running) {
+    for (std::size_t i : sup->Reap()) {
+      if (i != gs_index) {
+        std::cout << "launcher: " << sup->children()[i].name
+                  << " ended early: " << sup->children()[i].Describe() << std::endl;
+      }
+    }
+    if (each) each();
+    if (app::StopRequested() && !stopping) {
+      std::cout << "launcher: stop requested; stopping the ground station" << std::endl;
+      sup->Stop(gs_index);
+      stopping = true;
+    }
+    usleep(50 * 1000);
+  }
+  std::cout << "launcher: ground station ended (" << sup->children()[gs_index].Describe()
+            << "); stopping the others" << std::endl;
+  sup->StopAll(5.0);
 }
 
 // A run directory is never reused: true (and the reason on stderr) if it holds a run.
@@ -341,14 +368,7 @@ int RunPlaced(const Options& o, const swarm::mission::Scenario& scenario) {
   // Links cut at mission times: the mission's epoch is the start command's.
   std::int64_t epoch = 0;
   std::vector<std::pair<double, std::pair<std::string, bool>>> link_events;  // unix s
-  bool stopping = false;
-  while (sup.children()[gs_index].running) {
-    for (std::size_t i : sup.Reap()) {
-      if (i != gs_index) {
-        std::cout << "launcher: " << sup.children()[i].name
-                  << " ended early: " << sup.children()[i].Describe() << std::endl;
-      }
-    }
+  SuperviseUntilGroundStationEnds(&sup, gs_index, [&] {
     if (epoch == 0 && !cuts.empty()) {
       epoch = StartEpoch(run_dir + "/gs_log.jsonl");
       if (epoch != 0) {
@@ -369,16 +389,7 @@ int RunPlaced(const Options& o, const swarm::mission::Scenario& scenario) {
       std::cout << "launcher: t=" << static_cast<int>(t) << " s host " << host << "'s link "
                 << (up ? "up" : "down") << std::endl;
     }
-    if (app::StopRequested() && !stopping) {
-      std::cout << "launcher: stop requested; stopping the ground station" << std::endl;
-      sup.Stop(gs_index);
-      stopping = true;
-    }
-    usleep(50 * 1000);
-  }
-  std::cout << "launcher: ground station ended (" << sup.children()[gs_index].Describe()
-            << "); stopping the others" << std::endl;
-  sup.StopAll(5.0);
+  });
   const bool all_clean = ReportExits(sup, run_dir);
   const int gs_code = sup.children()[gs_index].exit_code;
   if (gs_code > 0) return gs_code;
@@ -512,24 +523,7 @@ int Run(const Options& o) {
   std::cout << "launcher: started the ground station (pid " << sup.children().back().pid
             << "); waiting for: " << gs.argv[6] << std::endl;
 
-  bool stopping = false;
-  while (sup.children()[gs_index].running) {
-    for (std::size_t i : sup.Reap()) {
-      if (i != gs_index) {
-        std::cout << "launcher: " << sup.children()[i].name
-                  << " ended early: " << sup.children()[i].Describe() << std::endl;
-      }
-    }
-    if (app::StopRequested() && !stopping) {
-      std::cout << "launcher: stop requested; stopping the ground station" << std::endl;
-      sup.Stop(gs_index);
-      stopping = true;
-    }
-    usleep(50 * 1000);
-  }
-  std::cout << "launcher: ground station ended (" << sup.children()[gs_index].Describe()
-            << "); stopping the agents" << std::endl;
-  sup.StopAll(5.0);
+  SuperviseUntilGroundStationEnds(&sup, gs_index, nullptr);
 
   std::cout << "launcher: exit status of every process\n";
   const bool all_clean = ReportExits(sup, run_dir);

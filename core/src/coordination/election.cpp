@@ -12,6 +12,10 @@ bool ElectionParams::IsValid(std::string* error) const {
     if (error) *error = "election: heartbeat < timeout min < timeout max, all positive";
     return false;
   }
+  if (!(quorum_window_s == 0.0 || quorum_window_s >= heartbeat_period_s)) {
+    if (error) *error = "election: the quorum window is 0 (the timeout) or at least a heartbeat";
+    return false;
+  }
   return true;
 }
 
