@@ -46,6 +46,10 @@ Policy PolicyOf(QosClass cls, const QosTiming& t) {
 
 template <typename Qos>
 void ApplyCommon(const Policy& p, Qos* q) {
+  // The transport alone decides where samples go. Fast DDS's data sharing (on by default for
+  // plain types between endpoints it takes to be on one host) bypasses it through /dev/shm,
+  // which network namespaces share: an agent of the multi-host test died of SIGBUS with it.
+  q->data_sharing().off();
   q->reliability().kind =
       p.reliable ? dds::RELIABLE_RELIABILITY_QOS : dds::BEST_EFFORT_RELIABILITY_QOS;
   q->durability().kind =
