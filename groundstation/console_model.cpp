@@ -115,7 +115,8 @@ void ConsoleModel::OnState(const types::AgentState& s, double now_s) {
 
 void ConsoleModel::OnCoverage(const types::CoverageState& c, double) {
   tracker_.OnCoverage(c);
-  if (c.cols == 0 || c.rows == 0) return;
+  // Per agent, what its last snapshot knew swept (a window tells only its recent sweeps).
+  if (c.cols == 0 || c.rows == 0 || !c.IsSnapshot()) return;
   std::size_t swept = 0;
   for (auto byte : c.swept_bits) swept += static_cast<std::size_t>(__builtin_popcount(byte));
   coverage_by_agent_[c.agent_id] =

@@ -135,6 +135,7 @@ class Listeners {
                      {"cols", v.cols},
                      {"rows", v.rows},
                      {"swept_cell_count", swept},
+                     {"first_byte", v.first_byte},
                      {"swept_bits_b64", app::Base64(v.swept_bits)}};
       } else {
         in.sample = app::ToJson(v);

@@ -49,7 +49,8 @@ add_executable(swarm_brain_tests
   unit/brain/guidance_test.cpp
   unit/brain/mission_test.cpp
   unit/brain/command_test.cpp
-  unit/brain/campaign_test.cpp)
+  unit/brain/campaign_test.cpp
+  unit/brain/coverage_publication_test.cpp)
 target_link_libraries(swarm_brain_tests PRIVATE swarm::brain GTest::gtest_main)
 target_compile_definitions(swarm_brain_tests PRIVATE ${SWARM_TEST_DEFS})
 swarm_warnings(swarm_brain_tests)

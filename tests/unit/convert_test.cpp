@@ -187,9 +187,24 @@ TEST(ConvertTest, CoverageRoundTripAndRejections) {
   c.swept_bits[1249] = 0xFF;
   EXPECT_EQ(RoundTrip<topics::Coverage>(c), c);
 
+  types::CoverageState w = c;  // a window of the last 10 bytes
+  w.first_byte = 1240;
+  w.swept_bits.assign(10, 0x11);
+  EXPECT_EQ(RoundTrip<topics::Coverage>(w), w);
+  EXPECT_FALSE(w.IsSnapshot());
+  EXPECT_TRUE(c.IsSnapshot());
+
   msg::CoverageState m = ToIdl(c);
-  m.swept_bits().pop_back();
-  EXPECT_EQ(Rejection<topics::Coverage>(m), "swept_bits size does not match cols * rows");
+  m.swept_bits().push_back(0);
+  EXPECT_EQ(Rejection<topics::Coverage>(m), "swept_bits run past the bitset of cols * rows");
+  m = ToIdl(w);
+  m.first_byte(1241);
+  EXPECT_EQ(Rejection<topics::Coverage>(m), "swept_bits run past the bitset of cols * rows");
+  m.first_byte(0xFFFFFFFFu);  // no wrap-around
+  EXPECT_EQ(Rejection<topics::Coverage>(m), "swept_bits run past the bitset of cols * rows");
+  m = ToIdl(c);
+  m.swept_bits().clear();
+  EXPECT_EQ(Rejection<topics::Coverage>(m), "swept_bits is empty");
   m = ToIdl(c);
   m.cols(0);
   EXPECT_EQ(Rejection<topics::Coverage>(m), "grid size out of range");

@@ -219,6 +219,12 @@ void Brain::HandleMemberEvents(const std::vector<coordination::MemberEvent>& eve
     if (e.kind == coordination::MemberEvent::Kind::kFailed) {
       election_.OnAnnouncedFailure(e.id, ProtocolTime(t), &out->election);
     }
+    // One that (re)joins learns the map from everyone's next snapshot, not in a second.
+    if (e.kind == coordination::MemberEvent::Kind::kJoined ||
+        e.kind == coordination::MemberEvent::Kind::kRejoined ||
+        e.kind == coordination::MemberEvent::Kind::kRestarted) {
+      snapshot_due_ = true;
+    }
     if (e.kind == coordination::MemberEvent::Kind::kLost ||
         e.kind == coordination::MemberEvent::Kind::kFailed) {
       Emit(out, t, types::Severity::kWarning,
@@ -248,8 +254,9 @@ void Brain::OnCoverage(const types::CoverageState& c, double) {
       c.rows != static_cast<std::uint32_t>(grid_.rows())) {
     return;
   }
-  const std::vector<std::uint8_t> before = grid_.bits();
-  if (grid_.Merge(c.swept_bits) && grid_.bits() != before) coverage_dirty_ = true;
+  // What others swept is merged, not repeated: each agent publishes windows of its own sweeps,
+  // and everything it knows in a snapshot every republish period.
+  grid_.MergeWindow(c.first_byte, c.swept_bits);
 }
 
 void Brain::OnDetection(const types::Detection& d, double) {
@@ -588,7 +595,6 @@ bool Brain::PlanRegions(const std::vector<types::Region>& regions,
     planning::Polygon box;
   };
   std::vector<Box> boxes;
-  const auto uncovered = grid_.UncoveredCells();
   std::vector<Leg> legs;
   Eigen::Vector3d at = from;
   for (const auto& r : regions) {
@@ -603,9 +609,8 @@ bool Brain::PlanRegions(const std::vector<types::Region>& regions,
     const auto [rlo, rhi] = planning::Bounds(r.vertices_W);
     Eigen::Vector2d lo = rhi, hi = rlo;
     bool any = false;
-    for (int c : uncovered) {
+    for (int c : grid_.UncoveredCellsIn(r.vertices_W)) {
       const Eigen::Vector2d p = grid_.CellCenter(c);
-      if (!planning::Contains(r.vertices_W, p)) continue;
       const Eigen::Vector2d half = Eigen::Vector2d::Constant(0.5 * grid_.cell_m());
       lo = lo.cwiseMin(p - half);
       hi = hi.cwiseMax(p + half);
@@ -1104,9 +1109,7 @@ void Brain::OnLook(const planning::Polygon& fp,
                    const planning::DetectionRates& rates,
                    double t,
                    Outbox* out) {
-  const std::vector<std::uint8_t> before = grid_.bits();
-  grid_.RecordLook(fp, 1.0 - rates.beta);
-  if (grid_.bits() != before) coverage_dirty_ = true;
+  if (grid_.RecordLook(fp, 1.0 - rates.beta) > 0) coverage_dirty_ = true;
   // Each sighting strengthens the nearest candidate (or starts one); candidates in view that
   // were not sighted weaken: Bayes with the look's false-alarm and missed-detection rates.
   std::vector<bool> sighted(candidates_.size(), false);
@@ -1472,6 +1475,7 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
   election_.Tick(p, &out->election);
   if (election_.leader() != last_leader_) {
     last_leader_ = election_.leader();
+    snapshot_due_ = true;  // a new leader (perhaps back from a partition) hears every sweep
     if (last_leader_ == self_) leader_since_p_ = p;
     if (last_leader_ != types::kNoAgent) {
       Emit(out, t, types::Severity::kInfo, "leader",
@@ -1526,20 +1530,36 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
   // What others must end up holding is said again every republish period, since a message can
   // be lost (a reliable topic retransmits, but not across a partition or a restart): the
   // merged coverage, the leader's allocation and open dispatches, each rescuer's task status.
+  // Coverage: at most one sample per coverage period. A window of the bytes this agent's own
+  // looks swept since its last sample; or a snapshot of everything it knows swept, each
+  // republish period and when a leader or a member is new. Windows keep the traffic of a large
+  // swarm small (a snapshot of a 2 km square is 5 kB); snapshots carry what a lost window or
+  // a partition kept from others.
   const bool republish = p >= next_republish_p_;
-  if (republish) coverage_dirty_ = coverage_dirty_ || grid_.CoveredFraction() > 0.0;
-  if (p >= next_coverage_p_ && coverage_dirty_ && spec_.role == types::Role::kSearch) {
+  if (republish) snapshot_due_ = true;
+  if (spec_.role != types::Role::kSearch) {
+    snapshot_due_ = coverage_dirty_ = false;
+  } else if (p >= next_coverage_p_ && (snapshot_due_ || coverage_dirty_)) {
     types::CoverageState c;
     c.agent_id = self_;
-    c.seq = ++coverage_seq_;
     c.mission_time_s = t;
     c.origin_W = grid_.origin_W();
     c.cell_size_m = grid_.cell_m();
     c.cols = static_cast<std::uint32_t>(grid_.cols());
     c.rows = static_cast<std::uint32_t>(grid_.rows());
-    c.swept_bits = grid_.bits();
-    out->coverage.push_back(std::move(c));
-    coverage_dirty_ = false;
+    const auto [first, end] = grid_.TakeLookWindow();
+    if (snapshot_due_) {
+      if (grid_.CoveredFraction() > 0.0) c.swept_bits = grid_.bits();
+    } else if (end > first) {
+      c.first_byte = static_cast<std::uint32_t>(first);
+      c.swept_bits.assign(grid_.bits().begin() + static_cast<std::ptrdiff_t>(first),
+                          grid_.bits().begin() + static_cast<std::ptrdiff_t>(end));
+    }
+    if (!c.swept_bits.empty()) {
+      c.seq = ++coverage_seq_;
+      out->coverage.push_back(std::move(c));
+    }
+    snapshot_due_ = coverage_dirty_ = false;
     next_coverage_p_ = p + params_.coverage_period_s;
   }
   if (republish) {

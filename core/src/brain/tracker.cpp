@@ -35,7 +35,7 @@ void MissionTracker::OnCoverage(const types::CoverageState& c) {
       c.rows != static_cast<std::uint32_t>(grid_.rows())) {
     return;
   }
-  grid_.Merge(c.swept_bits);
+  grid_.MergeWindow(c.first_byte, c.swept_bits);
   if (!search_complete_s_ && grid_.CoveredFraction() >= 1.0 - 1e-12) {
     search_complete_s_ = c.mission_time_s;
   }

@@ -215,6 +215,7 @@ msg::CoverageState ToIdl(const types::CoverageState& in) {
   out.cols(in.cols);
   out.rows(in.rows);
   out.swept_bits(in.swept_bits);
+  out.first_byte(in.first_byte);
   return out;
 }
 
@@ -229,8 +230,9 @@ bool FromIdl(const msg::CoverageState& in, types::CoverageState* out, std::strin
   if (in.cols() == 0 || in.rows() == 0 || cells > kMaxCoverageBytes * 8) {
     return Fail(why, "grid size out of range");
   }
-  if (in.swept_bits().size() != (cells + 7) / 8) {
-    return Fail(why, "swept_bits size does not match cols * rows");
+  if (in.swept_bits().empty()) return Fail(why, "swept_bits is empty");
+  if (static_cast<std::uint64_t>(in.first_byte()) + in.swept_bits().size() > (cells + 7) / 8) {
+    return Fail(why, "swept_bits run past the bitset of cols * rows");
   }
   out->agent_id = in.agent_id();
   out->seq = in.seq();
@@ -240,6 +242,7 @@ bool FromIdl(const msg::CoverageState& in, types::CoverageState* out, std::strin
   out->cols = in.cols();
   out->rows = in.rows();
   out->swept_bits = in.swept_bits();
+  out->first_byte = in.first_byte();
   return true;
 }
 

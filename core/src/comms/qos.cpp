@@ -27,7 +27,10 @@ Policy PolicyOf(QosClass cls, const QosTiming& t) {
     case QosClass::kAllocation:
       return {true, true, 1, false, 0.0};
     case QosClass::kCoverage:
-      return {true, true, 1, false, 0.0};
+      // Best effort: a lost window is carried by the sender's next snapshot (each republish
+      // period), and reliability would add a heartbeat and an acknowledgement per reader to
+      // every sample. Keep last 8: windows of one agent are not superseded by the next.
+      return {false, false, 8, false, 0.0};
     case QosClass::kDetection:
       return {true, true, 1, false, 0.0};
     case QosClass::kAck:

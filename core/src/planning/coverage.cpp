@@ -33,7 +33,8 @@ int CoverageGrid::CellAt(const Eigen::Vector2d& p) const {
   return r * cols_ + c;
 }
 
-void CoverageGrid::RecordLook(const Polygon& fp, double pod) {
+int CoverageGrid::RecordLook(const Polygon& fp, double pod) {
+  int fresh = 0;
   const auto [lo, hi] = Bounds(fp);
   const int c0 = std::max(0, static_cast<int>(std::floor((lo.x() - origin_.x()) / cell_m_)));
   const int c1 =
@@ -45,11 +46,29 @@ void CoverageGrid::RecordLook(const Polygon& fp, double pod) {
     for (int c = c0; c <= c1; ++c) {
       const int i = r * cols_ + c;
       if (!Contains(fp, CellCenter(i))) continue;
-      if (!Swept(i) && in_area_[static_cast<std::size_t>(i)]) ++swept_area_cells_;
+      if (!Swept(i) && in_area_[static_cast<std::size_t>(i)]) {
+        ++swept_area_cells_;
+        ++fresh;
+        const auto byte = static_cast<std::size_t>(i / 8);
+        if (look_first_ == look_end_) {
+          look_first_ = byte;
+          look_end_ = byte + 1;
+        } else {
+          look_first_ = std::min(look_first_, byte);
+          look_end_ = std::max(look_end_, byte + 1);
+        }
+      }
       bits_[i / 8] |= static_cast<std::uint8_t>(1u << (i % 8));
       pod_[i] = 1.0 - (1.0 - pod_[i]) * (1.0 - pod);
     }
   }
+  return fresh;
+}
+
+std::pair<std::size_t, std::size_t> CoverageGrid::TakeLookWindow() {
+  const std::pair<std::size_t, std::size_t> w{look_first_, look_end_};
+  look_first_ = look_end_ = 0;
+  return w;
 }
 
 double CoverageGrid::CoveredFraction() const {
@@ -65,16 +84,52 @@ std::vector<int> CoverageGrid::UncoveredCells() const {
   return out;
 }
 
-bool CoverageGrid::Merge(const std::vector<std::uint8_t>& other) {
-  if (other.size() != bits_.size()) return false;
-  for (size_t k = 0; k < bits_.size(); ++k) {
-    const auto fresh = static_cast<std::uint8_t>(other[k] & ~bits_[k]);
-    if (fresh == 0) continue;
+std::vector<int> CoverageGrid::UncoveredCellsIn(const Polygon& poly) const {
+  std::vector<int> out;
+  if (poly.size() < 3) return out;
+  const auto [lo, hi] = Bounds(poly);
+  const int c0 = std::max(0, static_cast<int>(std::floor((lo.x() - origin_.x()) / cell_m_)));
+  const int c1 =
+      std::min(cols_ - 1, static_cast<int>(std::floor((hi.x() - origin_.x()) / cell_m_)));
+  const int r0 = std::max(0, static_cast<int>(std::floor((lo.y() - origin_.y()) / cell_m_)));
+  const int r1 =
+      std::min(rows_ - 1, static_cast<int>(std::floor((hi.y() - origin_.y()) / cell_m_)));
+  for (int r = r0; r <= r1; ++r) {
+    for (int c = c0; c <= c1; ++c) {
+      const int i = r * cols_ + c;
+      if (in_area_[static_cast<std::size_t>(i)] && !Swept(i) && Contains(poly, CellCenter(i))) {
+        out.push_back(i);
+      }
+    }
+  }
+  return out;
+}
+
+bool CoverageGrid::Merge(const std::vector<std::uint8_t>& other, std::size_t* fresh) {
+  if (other.size() != bits_.size()) {
+    if (fresh) *fresh = 0;
+    return false;
+  }
+  return MergeWindow(0, other, fresh);
+}
+
+bool CoverageGrid::MergeWindow(std::size_t first_byte,
+                               const std::vector<std::uint8_t>& bytes,
+                               std::size_t* fresh) {
+  if (fresh) *fresh = 0;
+  if (first_byte > bits_.size() || bytes.size() > bits_.size() - first_byte) return false;
+  for (std::size_t j = 0; j < bytes.size(); ++j) {
+    const std::size_t k = first_byte + j;
+    const auto gained = static_cast<std::uint8_t>(bytes[j] & ~bits_[k]);
+    if (gained == 0) continue;
     for (int b = 0; b < 8; ++b) {
       const std::size_t i = 8 * k + static_cast<std::size_t>(b);
-      if (((fresh >> b) & 1u) && i < in_area_.size() && in_area_[i]) ++swept_area_cells_;
+      if (((gained >> b) & 1u) && i < in_area_.size() && in_area_[i]) {
+        ++swept_area_cells_;
+        if (fresh) ++*fresh;
+      }
     }
-    bits_[k] |= other[k];
+    bits_[k] |= bytes[j];
   }
   return true;
 }

@@ -163,6 +163,56 @@ TEST(CoverageTest, MergeIsOrderIndependentAndIdempotent) {
   EXPECT_FALSE(other.Merge(first));  // another grid: refused
 }
 
+TEST(CoverageTest, LookWindowsMergedElsewhereRebuildTheGrid) {
+  // An agent publishes only the bytes its own looks swept since its last sample; a grid that
+  // merges every window holds what the agent's own grid holds.
+  const Polygon area = {{0, 0}, {400, 0}, {400, 300}, {0, 300}};
+  CoverageGrid own(area, 5), other(area, 5);
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-30, 400);
+  std::size_t total_window_bytes = 0;
+  for (int k = 0; k < 40; ++k) {
+    const Eigen::Vector2d c(u(rng), u(rng));
+    const int fresh = own.RecordLook(Rectangle(c, c + Eigen::Vector2d(25, 25)), 0.9);
+    const auto [first, end] = own.TakeLookWindow();
+    ASSERT_EQ(fresh > 0, end > first) << k;
+    if (end == first) continue;
+    const std::vector<std::uint8_t> window(own.bits().begin() + static_cast<long>(first),
+                                           own.bits().begin() + static_cast<long>(end));
+    total_window_bytes += window.size();
+    std::size_t gained = 0;
+    ASSERT_TRUE(other.MergeWindow(first, window, &gained));
+    ASSERT_EQ(static_cast<int>(gained), fresh) << k;
+    ASSERT_EQ(other.bits(), own.bits()) << k;
+    ASSERT_EQ(other.CoveredFraction(), own.CoveredFraction());
+  }
+  EXPECT_EQ(own.TakeLookWindow().first, own.TakeLookWindow().second) << "taken: empty";
+  EXPECT_LT(total_window_bytes, 40 * own.bits().size() / 4) << "windows are not snapshots";
+  // Windows that run past the bitset change nothing.
+  const auto before = other.bits();
+  EXPECT_FALSE(other.MergeWindow(other.bits().size(), {0xFF}));
+  EXPECT_FALSE(other.MergeWindow(1, std::vector<std::uint8_t>(other.bits().size(), 0xFF)));
+  EXPECT_EQ(other.bits(), before);
+}
+
+TEST(CoverageTest, UncoveredCellsInAPolygonAreTheUncoveredCellsItContains) {
+  const Polygon area = {{0, 0}, {300, 0}, {0, 300}};
+  CoverageGrid g(area, 10);
+  g.RecordLook(Rectangle({0, 0}, {120, 90}), 1.0);
+  const std::vector<Polygon> regions = {Rectangle({50, 50}, {250, 130}),
+                                        {{-50, -50}, {200, 20}, {40, 400}},  // past the grid
+                                        Rectangle({0, 0}, {100, 80})};       // all swept
+  for (const auto& r : regions) {
+    std::vector<int> expected;
+    for (int c : g.UncoveredCells()) {
+      if (Contains(r, g.CellCenter(c))) expected.push_back(c);
+    }
+    EXPECT_EQ(g.UncoveredCellsIn(r), expected);
+  }
+  EXPECT_TRUE(g.UncoveredCellsIn(regions[2]).empty());
+  EXPECT_FALSE(g.UncoveredCellsIn(regions[0]).empty());
+}
+
 TEST(CoverageTest, ProbabilityMapBayes) {
   CoverageGrid g(Rectangle({0, 0}, {100, 100}), 10);
   ProbabilityMap m(g);

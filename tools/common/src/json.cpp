@@ -73,6 +73,7 @@ json ToJson(const types::CoverageState& v) {
           {"cell_size_m", Number(v.cell_size_m)},
           {"cols", v.cols},
           {"rows", v.rows},
+          {"first_byte", v.first_byte},
           {"swept_cells", swept}};
 }
 
@@ -253,6 +254,7 @@ bool FromJson(const json& j, types::CoverageState* out) {
       !FromBase64(j["swept_bits_b64"].get<std::string>(), &c.swept_bits)) {
     return false;
   }
+  Num(j, "first_byte", &c.first_byte);  // absent in older logs: a snapshot
   *out = c;
   return true;
 }

@@ -68,10 +68,11 @@ struct BrainParams {
   /// straight to their own base at their own level, and descend there.
   double approach_m = 15.0;
   // Protocols, protocol (wall) seconds.
-  double coverage_period_s = 0.2;
-  double republish_period_s = 1.0;
-  /// A new leader listens this long before re-allocating: one coverage period, so that a leader
-  /// just back from a partition has everyone's sweeps.
+  double coverage_period_s = 0.2;   ///< at most one coverage sample (window or snapshot)
+  double republish_period_s = 1.0;  ///< coverage snapshots, allocations and tasks said again
+  /// A new leader listens this long before re-allocating: one coverage period, in which every
+  /// searcher sends it a snapshot (they do when the leader changes), so that a leader just back
+  /// from a partition has everyone's sweeps.
   double leader_settle_s = 0.2;
   /// Uncovered cells of an agent no longer available wait this long (from when the leader saw
   /// them orphaned, or from their owner's last word) before re-allocation: its last coverage
@@ -345,7 +346,8 @@ class Brain {
   double next_republish_p_ = 0.0;
   double next_report_p_ = 0.0;
   std::uint32_t coverage_seq_ = 0;
-  bool coverage_dirty_ = true;
+  bool coverage_dirty_ = false;  // own looks swept new cells since the last sample
+  bool snapshot_due_ = false;    // the next sample is a snapshot
   std::uint32_t event_seq_ = 0;
 };
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,8 +30,13 @@ class CoverageGrid {
   const std::vector<int>& AreaCells() const { return area_cells_; }
 
   /// One look over a footprint with probability of detection `pod`: every cell whose centre is
-  /// inside is swept, and its cumulative POD becomes 1 - (1 - POD)(1 - pod).
-  void RecordLook(const Polygon& footprint_W, double pod);
+  /// inside is swept, and its cumulative POD becomes 1 - (1 - POD)(1 - pod). Returns the
+  /// number of area cells swept for the first time; their bytes join the look window.
+  int RecordLook(const Polygon& footprint_W, double pod);
+  /// The bytes of the bitset that looks swept for the first time since the last call, as
+  /// [first, end) (empty: first == end), and a fresh window: what an agent publishes of its
+  /// own sweeps.
+  std::pair<std::size_t, std::size_t> TakeLookWindow();
   bool Swept(int index) const { return (bits_[index / 8] >> (index % 8)) & 1u; }
   double CumulativePod(int index) const { return pod_[index]; }
   /// Fraction of the area's cells swept at least once (O(1): the count is kept as cells are
@@ -38,11 +44,20 @@ class CoverageGrid {
   double CoveredFraction() const;
   /// Area cells not swept yet.
   std::vector<int> UncoveredCells() const;
+  /// Area cells not swept yet whose centre lies in `poly`, in index order. It visits only the
+  /// cells of the polygon's bounding box: planning asks it per region.
+  std::vector<int> UncoveredCellsIn(const Polygon& poly) const;
 
   /// The swept bitset (LSB first, index = row * cols + col), as published on swarm/coverage.
   const std::vector<std::uint8_t>& bits() const { return bits_; }
   /// ORs another agent's bitset in; false (nothing changed) if its size does not match.
-  bool Merge(const std::vector<std::uint8_t>& other);
+  /// `fresh`, if given, receives the number of area cells it swept for the first time.
+  bool Merge(const std::vector<std::uint8_t>& other, std::size_t* fresh = nullptr);
+  /// ORs in bytes [first_byte, first_byte + bytes.size()) of another agent's bitset; false
+  /// (nothing changed) if they run past the end.
+  bool MergeWindow(std::size_t first_byte,
+                   const std::vector<std::uint8_t>& bytes,
+                   std::size_t* fresh = nullptr);
 
  private:
   Eigen::Vector2d origin_;
@@ -53,6 +68,7 @@ class CoverageGrid {
   std::vector<int> area_cells_;
   std::vector<bool> in_area_;
   std::size_t swept_area_cells_ = 0;  ///< kept as bits are set: the fraction is asked every tick
+  std::size_t look_first_ = 0, look_end_ = 0;  ///< the look window, bytes [first, end)
 };
 
 /// Probability of containment over the grid's cells for one target (it sums to 1 over the

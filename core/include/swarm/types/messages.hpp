@@ -4,6 +4,7 @@
 // rotate the body frame B (FLU) into W, times are mission seconds.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -136,11 +137,18 @@ struct CoverageState {
   double cell_size_m = 0.0;
   std::uint32_t cols = 0;
   std::uint32_t rows = 0;
-  std::vector<std::uint8_t> swept_bits;  ///< ceil(cols * rows / 8) bytes, LSB first
+  /// Bytes [first_byte, first_byte + size) of the bitset, LSB first: the whole of it in a
+  /// snapshot, a window around the sender's own new sweeps otherwise.
+  std::vector<std::uint8_t> swept_bits;
+  std::uint32_t first_byte = 0;
+  std::size_t BitsetBytes() const {
+    return static_cast<std::size_t>((static_cast<std::uint64_t>(cols) * rows + 7) / 8);
+  }
+  bool IsSnapshot() const { return first_byte == 0 && swept_bits.size() == BitsetBytes(); }
   bool operator==(const CoverageState& o) const {
     return agent_id == o.agent_id && seq == o.seq && mission_time_s == o.mission_time_s &&
            origin_W == o.origin_W && cell_size_m == o.cell_size_m && cols == o.cols &&
-           rows == o.rows && swept_bits == o.swept_bits;
+           rows == o.rows && swept_bits == o.swept_bits && first_byte == o.first_byte;
   }
 };
 
