@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "swarm/app/process.hpp"
+#include "swarm/mission/scenario.hpp"
 
 namespace swarm::app {
 namespace {
@@ -32,6 +33,41 @@ TEST(ExitIfTeardownHangs, AQuickExitIsNotDisturbed) {
   int status = 0;
   ASSERT_EQ(waitpid(child, &status, 0), child);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+}
+
+TEST(MakeNodeConfig, ALargeSwarmsStatesAndAnnouncementsComeLessOften) {
+  const std::string head = R"(name: big
+area: {x_min_m: 0, y_min_m: 0, x_max_m: 1000, y_max_m: 1000}
+base_enu_m: [500, 0]
+agents:
+)";
+  auto scenario_of = [&](int n, const std::string& comms) {
+    std::string text = head;
+    if (!comms.empty()) text = "comms: " + comms + "\n" + text;
+    for (int i = 1; i <= n; ++i) {
+      text += "  - {id: " + std::to_string(i) + ", role: search, start_enu_m: [" +
+              std::to_string(5 * i) + ", 5, 0]}\n";
+    }
+    return mission::ParseScenario(text, "big.yaml");
+  };
+  DdsOptions o;
+  comms::NodeConfig small, large;
+  std::string error;
+  ASSERT_TRUE(MakeNodeConfig(o, scenario_of(25, ""), "agent", 1, &small, &error)) << error;
+  ASSERT_TRUE(MakeNodeConfig(o, scenario_of(75, ""), "agent", 1, &large, &error)) << error;
+  EXPECT_DOUBLE_EQ(small.timing.state_period_s, 0.1);
+  EXPECT_DOUBLE_EQ(large.timing.state_period_s, 0.3);
+  EXPECT_DOUBLE_EQ(large.participant_lease_s, 3.0 * small.participant_lease_s);
+  EXPECT_DOUBLE_EQ(large.announcement_period_s, 3.0 * small.announcement_period_s);
+  comms::NodeConfig raised;
+  ASSERT_TRUE(
+      MakeNodeConfig(o, scenario_of(75, "{full_rate_agents: 100}"), "agent", 1, &raised, &error));
+  EXPECT_DOUBLE_EQ(raised.timing.state_period_s, 0.1);
+  // A period the state QoS cannot take is refused with the fields that made it.
+  comms::NodeConfig slow;
+  EXPECT_FALSE(MakeNodeConfig(o, scenario_of(75, "{state_rate_hz: 1}"), "agent", 1, &slow, &error));
+  EXPECT_NE(error.find("comms.state_rate_hz"), std::string::npos) << error;
+  EXPECT_NE(error.find("75 agents"), std::string::npos) << error;
 }
 
 }  // namespace

@@ -16,6 +16,26 @@ namespace {
 using types::AgentId;
 using types::Mode;
 
+// A large swarm speaks less often (comms.full_rate_agents): the brain's own periods, and the
+// waits built on them, grow with the traffic scale. The edge scales the state period.
+BrainParams ScaledForSwarm(BrainParams p, double scale) {
+  p.coverage_period_s *= scale;
+  p.republish_period_s *= scale;
+  p.leader_settle_s *= scale;
+  p.orphan_persistence_s *= scale;
+  p.startup_grace_s *= scale;
+  // The leader's heartbeats and the timeouts that wait for them: a large swarm on busy
+  // computers must not take a late heartbeat for a dead leader (a campaign costs N^2 votes).
+  p.election.heartbeat_period_s *= scale;
+  p.election.timeout_min_s *= scale;
+  p.election.timeout_max_s *= scale;
+  // A window set by the caller is built on the state period, which the edge scaled already.
+  if (p.election.quorum_window_s > 0.0) {
+    p.election.quorum_window_s = std::max(p.election.quorum_window_s, p.election.timeout_max_s);
+  }
+  return p;
+}
+
 std::vector<AgentId> AllIds(const mission::Scenario& s) {
   std::vector<AgentId> ids;
   for (const auto& a : s.agents) ids.push_back(a.id);
@@ -139,7 +159,7 @@ Brain::Brain(const mission::Scenario& scenario,
       self_(self),
       spec_(SpecOf(scenario, self)),
       incarnation_(incarnation),
-      params_(params),
+      params_(ScaledForSwarm(params, scenario.TrafficScale())),
       time_scale_(scenario.time_scale > 0.0 ? scenario.time_scale : 1.0),
       terrain_(scenario.terrain),
       area_(scenario.area_W),

@@ -25,6 +25,13 @@ MissionSim::MissionSim(const mission::Scenario& scenario,
       time_scale_(scenario.time_scale > 0.0 ? scenario.time_scale : 1.0),
       network_(params.network, seed),
       tracker_(std::make_unique<MissionTracker>(scenario_)) {
+  // A large swarm speaks less often, as the agent processes do (comms.full_rate_agents): the
+  // state period, the lease and the membership timeouts built on it.
+  const double scale = scenario_.TrafficScale();
+  params_.runner.state_period_s *= scale;
+  params_.liveliness_lease_s *= scale;
+  params_.runner.brain.membership.suspect_after_s *= scale;
+  params_.runner.brain.membership.lost_after_s *= scale;
   everyone_.push_back(types::kNoAgent);
   for (const auto& a : scenario_.agents) {
     // Incarnation 1 and a seed per agent: the run is a function of the scenario and the seed.

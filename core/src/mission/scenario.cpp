@@ -444,7 +444,7 @@ void ReadAgents(Checker& c, const YAML::Node& root, Scenario* s) {
     spec.line = Checker::LineOf(a);
     long long id = 0;
     // Ids map to DDS participant ids (ports 7410 + 2*id), so they stay below 100.
-    c.Integer(a, "id", path, 1, 99, &id, true);
+    c.Integer(a, "id", path, 1, 100, &id, true);  // the DDS participant id: comms::kMaxAgentId
     spec.id = static_cast<types::AgentId>(id);
     if (id != 0 && !ids.insert(static_cast<int>(id)).second) {
       c.Problem(a["id"], path + ".id", "duplicate agent id", a["id"].Scalar());
@@ -521,8 +521,12 @@ Scenario Parse(const YAML::Node& root, Checker& c) {
   c.Number(root, "max_duration_s", "", 1.0, 1e6, &s.max_duration_s);
   c.Bool(root, "fault_injection", "", &s.fault_injection);
   if (root["comms"].IsDefined() &&
-      c.Keys(root["comms"], "comms", {"state_rate_hz", "leader_relays", "range_m", "security"})) {
+      c.Keys(root["comms"], "comms",
+             {"state_rate_hz", "leader_relays", "range_m", "security", "full_rate_agents"})) {
     c.Number(root["comms"], "state_rate_hz", "comms", 0.5, 200.0, &s.comms.state_rate_hz);
+    long long full_rate = s.comms.full_rate_agents;
+    c.Integer(root["comms"], "full_rate_agents", "comms", 1, 1000000, &full_rate);
+    s.comms.full_rate_agents = static_cast<int>(full_rate);
     c.Number(root["comms"], "range_m", "comms", 0.0, 1e6, &s.comms.range_m);
     c.Bool(root["comms"], "leader_relays", "comms", &s.comms.leader_relays);
     if (const YAML::Node sec = root["comms"]["security"]; sec.IsDefined()) {
@@ -578,6 +582,12 @@ const std::vector<std::string>& KnownAirframes() {
 
 bool PolygonContains(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
   return planning::Contains(poly, p);
+}
+
+double Scenario::TrafficScale() const {
+  if (comms.full_rate_agents < 1) return 1.0;
+  return std::max(1.0,
+                  static_cast<double>(agents.size()) / static_cast<double>(comms.full_rate_agents));
 }
 
 const AgentSpec* Scenario::FindAgent(types::AgentId id) const {

@@ -169,7 +169,19 @@ bool MakeNodeConfig(const DdsOptions& o,
   int max_id = 1;
   for (const auto& a : scenario.agents) max_id = std::max<int>(max_id, a.id);
   c->max_agent_id = max_id;
-  c->timing.state_period_s = 1.0 / scenario.comms.state_rate_hz;
+  // A large swarm speaks less often, each agent as often as every other (see
+  // comms.full_rate_agents): its states, and its participant's announcements and lease.
+  const double scale = scenario.TrafficScale();
+  c->timing.state_period_s = scale / scenario.comms.state_rate_hz;
+  c->participant_lease_s *= scale;
+  c->announcement_period_s *= scale;
+  if (!c->timing.IsValid(nullptr)) {
+    *error = "comms.state_rate_hz " + std::to_string(scenario.comms.state_rate_hz) + " with " +
+             std::to_string(scenario.agents.size()) + " agents (comms.full_rate_agents " +
+             std::to_string(scenario.comms.full_rate_agents) + ") makes a state period of " +
+             std::to_string(c->timing.state_period_s) + " s, above 2 s";
+    return false;
+  }
   return c->IsValid(error);
 }
 

@@ -67,7 +67,10 @@ struct BrainParams {
   /// Agents come home over a point this far beyond the line of bases (towards the area), then
   /// straight to their own base at their own level, and descend there.
   double approach_m = 15.0;
-  // Protocols, protocol (wall) seconds.
+  // Protocols, protocol (wall) seconds. Above comms.full_rate_agents agents the brain
+  // multiplies the periods and waits below that are built on its own publications (coverage,
+  // republish, leader settle, orphan persistence, startup grace) and the election's heartbeat
+  // period and timeouts by the scenario's traffic scale.
   double coverage_period_s = 0.2;   ///< at most one coverage sample (window or snapshot)
   double republish_period_s = 1.0;  ///< coverage snapshots, allocations and tasks said again
   /// A new leader listens this long before re-allocating: one coverage period, in which every

@@ -66,6 +66,13 @@ struct CommsSpec {
   /// DDS-Security on, with the PKI directory swarm_pki made (relative to the scenario file
   /// when loaded from one); empty: off.
   std::string security_dir;
+  /// Up to this many agents every periodic message runs at its configured rate. Above, each
+  /// period (states, coverage, snapshots, participant announcements) and each timeout built on
+  /// one grows as agents / full_rate_agents, so that what one agent hears per second stays
+  /// what it hears in a swarm of full_rate_agents (it hears every other agent): failures are
+  /// then detected that much later. 25 suits processes sharing one 2-core machine; agents on
+  /// their own computers may raise it as far as their radio allows.
+  int full_rate_agents = 25;
 };
 
 struct Scenario {
@@ -100,6 +107,8 @@ struct Scenario {
   std::pair<Eigen::Vector2d, Eigen::Vector2d> AreaBounds() const;
   /// Area of the search polygon, m^2.
   double AreaSize() const;
+  /// The factor on every periodic message's period: max(1, agents / comms.full_rate_agents).
+  double TrafficScale() const;
 };
 
 /// Airframe names a scenario may use.
