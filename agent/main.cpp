@@ -87,13 +87,14 @@ typename comms::Reader<Topic>::OnRejected QueueRejections(app::Inbox<Heard>* inb
 template <typename Topic>
 std::unique_ptr<comms::Reader<Topic>> Listen(comms::Node* node,
                                              app::Inbox<Heard>* inbox,
-                                             std::string* error) {
+                                             std::string* error,
+                                             AgentId addressed_to = types::kNoAgent) {
   typename comms::Reader<Topic>::Callbacks cb;
   cb.on_sample = [inbox](const typename Topic::Core& s, const comms::SampleMeta&) {
     inbox->Push(s);
   };
   cb.on_rejected = QueueRejections<Topic>(inbox);
-  return comms::Reader<Topic>::Create(node, cb, error);
+  return comms::Reader<Topic>::Create(node, cb, error, addressed_to);
 }
 
 int Run(const Options& o) {
@@ -141,7 +142,9 @@ int Run(const Options& o) {
   state_cb.on_writer_lost = [&](const comms::WriterKey& w) { inbox.Push(WriterLost{w}); };
   state_cb.on_rejected = QueueRejections<topics::State>(&inbox);
   auto state_r = comms::Reader<topics::State>::Create(node.get(), state_cb, &error);
-  auto election_r = state_r ? Listen<topics::Election>(node.get(), &inbox, &error) : nullptr;
+  // Votes and pre-vote replies reach the candidate they answer, not every agent.
+  auto election_r =
+      state_r ? Listen<topics::Election>(node.get(), &inbox, &error, spec->id) : nullptr;
   auto allocation_r =
       election_r ? Listen<topics::AllocationTopic>(node.get(), &inbox, &error) : nullptr;
   auto coverage_r = allocation_r ? Listen<topics::Coverage>(node.get(), &inbox, &error) : nullptr;
@@ -460,7 +463,7 @@ int main(int argc, char** argv) {
   Options o;
   cli.add_option("--id", o.id, "agent id, as listed in the scenario")
       ->required()
-      ->check(CLI::Range(1, 99));
+      ->check(CLI::Range(1, comms::kMaxAgentId));
   cli.add_option("--scenario", o.scenario, "scenario file (YAML)")->required();
   auto* epoch = cli.add_option("--epoch-unix-ns", o.epoch_unix_ns,
                                "wall-clock instant of mission time 0 (default: now)");

@@ -5,15 +5,18 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
 #include <cstring>
+#include <set>
 #include <thread>
 
 #include <gtest/gtest.h>
 
 #include "../test_domain.hpp"
+#include "swarm/comms/addressed_filter.hpp"
 #include "swarm/comms/pubsub.hpp"
 
 namespace swarm::comms {
@@ -219,6 +222,88 @@ TEST(DiscoveryServerTest, ClientsMatchThroughThePrimaryAndThenTheBackup) {
   EXPECT_TRUE(Reaches(a.get(), &at_c)) << "a late client never matched through the backup";
 }
 
+// Election messages seen by one reader, in order.
+struct ElectionSink {
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::vector<types::ElectionMessage> got;
+  Reader<topics::Election>::Callbacks Callbacks() {
+    Reader<topics::Election>::Callbacks cb;
+    cb.on_sample = [this](const types::ElectionMessage& m, const SampleMeta&) {
+      std::lock_guard<std::mutex> lock(mutex);
+      got.push_back(m);
+      cv.notify_all();
+    };
+    return cb;
+  }
+  bool WaitForTerm(std::uint32_t term, std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(mutex);
+    return cv.wait_for(lock, timeout, [&] {
+      return std::any_of(got.begin(), got.end(), [&](const auto& m) { return m.term == term; });
+    });
+  }
+};
+
+TEST(AddressedElectionReader, AnswersReachTheirCandidateAloneEverythingElseEveryone) {
+  std::string error;
+  auto w = Node::Create(Config(kFirstToolParticipant + 7, Transport::kUdpLoopback), &error);
+  auto two = Node::Create(Config(kFirstToolParticipant + 8, Transport::kUdpLoopback), &error);
+  auto three = Node::Create(Config(kFirstToolParticipant + 9, Transport::kUdpLoopback), &error);
+  ASSERT_TRUE(w && two && three) << error;
+  ElectionSink at2, at3, observer;
+  auto writer = Writer<topics::Election>::Create(w.get(), &error);
+  auto r2 = Reader<topics::Election>::Create(two.get(), at2.Callbacks(), &error, 2);
+  auto r3 = Reader<topics::Election>::Create(three.get(), at3.Callbacks(), &error, 3);
+  auto all = Reader<topics::Election>::Create(three.get(), observer.Callbacks(), &error);
+  ASSERT_TRUE(writer && r2 && r3 && all) << error;
+  EXPECT_EQ(Reader<topics::State>::Create(two.get(), {}, &error, 2), nullptr);
+  EXPECT_NE(error.find("only the election topic"), std::string::npos) << error;
+
+  auto message = [](types::ElectionKind kind, std::uint32_t term, types::AgentId candidate) {
+    types::ElectionMessage m;
+    m.sender_id = 1;
+    m.kind = kind;
+    m.term = term;
+    m.candidate_id = candidate;
+    m.granted = true;
+    m.score = 0.5;
+    return m;
+  };
+  // Leader messages (term 1) until every reader has matched and heard one.
+  bool matched = false;
+  for (int i = 0; i < 100 && !matched; ++i) {
+    ASSERT_TRUE(writer->Write(message(types::ElectionKind::kLeader, 1, 1)));
+    matched = at2.WaitForTerm(1, 50ms) && at3.WaitForTerm(1, 50ms) && observer.WaitForTerm(1, 50ms);
+  }
+  ASSERT_TRUE(matched) << "the readers never matched";
+  ASSERT_TRUE(writer->Write(message(types::ElectionKind::kVote, 2, 2)));
+  ASSERT_TRUE(writer->Write(message(types::ElectionKind::kPreVoteReply, 3, 3)));
+  ASSERT_TRUE(writer->Write(message(types::ElectionKind::kPreVote, 4, 1)));
+  ASSERT_TRUE(writer->Write(message(types::ElectionKind::kRequestVote, 5, 1)));
+  ASSERT_TRUE(at2.WaitForTerm(5, 5000ms) && at3.WaitForTerm(5, 5000ms) &&
+              observer.WaitForTerm(5, 5000ms));
+  auto terms = [](ElectionSink* sink) {
+    std::lock_guard<std::mutex> lock(sink->mutex);
+    std::set<std::uint32_t> t;
+    for (const auto& m : sink->got) t.insert(m.term);
+    return t;
+  };
+  EXPECT_EQ(terms(&at2), (std::set<std::uint32_t>{1, 2, 4, 5})) << "2 hears its vote only";
+  EXPECT_EQ(terms(&at3), (std::set<std::uint32_t>{1, 3, 4, 5})) << "3 hears its reply only";
+  EXPECT_EQ(terms(&observer), (std::set<std::uint32_t>{1, 2, 3, 4, 5}));
+}
+
+TEST(AddressedElectionReader, TheFilterPassesAnswersToTheirCandidateOnly) {
+  using K = types::ElectionKind;
+  for (const auto kind : {K::kVote, K::kPreVoteReply}) {
+    EXPECT_TRUE(AddressedTo(static_cast<std::uint32_t>(kind), 4, 4));
+    EXPECT_FALSE(AddressedTo(static_cast<std::uint32_t>(kind), 5, 4));
+  }
+  for (const auto kind : {K::kLeader, K::kRequestVote, K::kPreVote}) {
+    EXPECT_TRUE(AddressedTo(static_cast<std::uint32_t>(kind), 5, 4));
+  }
+}
+
 TEST(NodeConfigTest, RejectsBadDiscoveryServers) {
   NodeConfig c;
   c.participant_id = 1;
@@ -247,11 +332,15 @@ TEST(NodeConfigTest, RejectsBadValues) {
   EXPECT_FALSE(c.IsValid(&error));
   EXPECT_EQ(error, "domain id must be in [0, 200], got 201");
   c.domain_id = 1;
-  c.participant_id = 110;
+  c.participant_id = 120;
   EXPECT_FALSE(c.IsValid(&error));
+  EXPECT_EQ(error, "participant id must be in [0, 119], got 120");
   c.participant_id = 1;
   c.max_agent_id = 100;
+  EXPECT_TRUE(c.IsValid(&error)) << "100 agents: " << error;
+  c.max_agent_id = 101;
   EXPECT_FALSE(c.IsValid(&error));
+  EXPECT_EQ(error, "max agent id must be in [1, 100], got 101");
 }
 
 TEST(QosTest, StateLivelinessAndDeadlineFollowThePeriod) {

@@ -101,6 +101,23 @@ TEST(ScenarioTest, OutOfRange) {
   EXPECT_EQ(p[0], "bad.yaml:3: time_scale: must be in [0.01, 1000] (got -4)");
 }
 
+TEST(ScenarioTest, ALargeSwarmSpeaksLessOftenAboveFullRateAgents) {
+  Scenario s = ParseScenario(kValid, "good.yaml");
+  EXPECT_EQ(s.comms.full_rate_agents, 25);
+  EXPECT_DOUBLE_EQ(s.TrafficScale(), 1.0);
+  while (s.agents.size() < 100) s.agents.push_back(s.agents[0]);
+  EXPECT_DOUBLE_EQ(s.TrafficScale(), 4.0);
+  s.comms.full_rate_agents = 200;
+  EXPECT_DOUBLE_EQ(s.TrafficScale(), 1.0);
+  const Scenario raised =
+      ParseScenario(ValidWith("agents:", "comms: {full_rate_agents: 1}\nagents:"), "good.yaml");
+  EXPECT_EQ(raised.comms.full_rate_agents, 1);
+  EXPECT_DOUBLE_EQ(raised.TrafficScale(), 2.0);
+  const auto p = Problems(ValidWith("agents:", "comms: {full_rate_agents: 0}\nagents:"));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0], "bad.yaml:6: comms.full_rate_agents: must be in [1, 1000000] (got 0)");
+}
+
 TEST(ScenarioTest, DuplicateAgentId) {
   const auto p = Problems(ValidWith("id: 2,", "id: 1,"));
   ASSERT_EQ(p.size(), 1u);
@@ -159,7 +176,7 @@ TEST(ScenarioTest, InvertedAreaBounds) {
 TEST(ScenarioTest, AgentIdAboveParticipantRange) {
   const auto p = Problems(ValidWith("id: 2,", "id: 120,"));
   ASSERT_EQ(p.size(), 1u);
-  EXPECT_EQ(p[0], "bad.yaml:8: agents[1].id: must be in [1, 99] (got 120)");
+  EXPECT_EQ(p[0], "bad.yaml:8: agents[1].id: must be in [1, 100] (got 120)");
 }
 
 TEST(ScenarioTest, SyntaxErrorHasALine) {

@@ -10,10 +10,15 @@
 #     and, with --transport lan, on eth0 (what the host would put on the LAN: multicast).
 #
 #   tools/bench/scale.sh [--transport udp|shm|lan] [--discovery-server] [--state-rate HZ]
-#                        [--stagger-ms MS] [--window S] [--settle S] [N ...]
+#                        [--full-rate-agents K] [--stagger-ms MS] [--start-when-discovered]
+#                        [--start-after S] [--window S] [--settle S] [N ...]
 # --discovery-server runs swarm_discovery in the namespace and makes every process its client;
-# --state-rate sets the scenario's comms.state_rate_hz (default 10); --stagger-ms starts the
-# agents that far apart (default 0: all at once, the worst case for discovery).
+# --state-rate sets the scenario's comms.state_rate_hz (default 10); --full-rate-agents its
+# comms.full_rate_agents (default 25: above, periods grow as N / 25); --stagger-ms starts the
+# agents that far apart (default 0: all at once, the worst case for discovery);
+# --start-when-discovered has the agents wait on the ground until the ground station has heard
+# every one and starts the mission (as swarm_launch --hosts does), instead of a fixed epoch;
+# --start-after S puts that epoch S seconds after the last agent starts (default 3).
 # Needs root (ip netns). Not part of CI: each N runs for settle + window seconds.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -25,6 +30,9 @@ SIZES=()
 DS=0
 STATE_RATE=10
 STAGGER_MS=0
+FULL_RATE=25
+WAIT_START=0
+START_AFTER=3
 while [ $# -gt 0 ]; do
   case "$1" in
     --transport) TRANSPORT="$2"; shift 2 ;;
@@ -33,7 +41,10 @@ while [ $# -gt 0 ]; do
     --discovery-server) DS=1; shift ;;
     --state-rate) STATE_RATE="$2"; shift 2 ;;
     --stagger-ms) STAGGER_MS="$2"; shift 2 ;;
-    -h|--help) sed -n 2,14p "$0"; exit 0 ;;
+    --full-rate-agents) FULL_RATE="$2"; shift 2 ;;
+    --start-when-discovered) WAIT_START=1; shift ;;
+    --start-after) START_AFTER="$2"; shift 2 ;;
+    -h|--help) sed -n 2,20p "$0"; exit 0 ;;
     *) SIZES+=("$1"); shift ;;
   esac
 done
@@ -81,17 +92,19 @@ results="$OUT/results.jsonl"
 for n in "${SIZES[@]}"; do
   run="$OUT/n$n"
   mkdir -p "$run"
-  python3 - "$n" "$run/scenario.yaml" "$STATE_RATE" <<'PY'
+  python3 - "$n" "$run/scenario.yaml" "$STATE_RATE" "$FULL_RATE" <<'PY'
 import math, sys
-n, path, rate = int(sys.argv[1]), sys.argv[2], float(sys.argv[3])
-side = 200 * math.ceil(math.sqrt(n))
+n, path, rate, full = int(sys.argv[1]), sys.argv[2], float(sys.argv[3]), int(sys.argv[4])
+# A strip of 100 m x 600 m per searcher, the searchers abreast below their strips: every
+# agent has its own share to fly (a square of 200 sqrt(N) m left most of 50 agents none).
+width, depth = 100 * n, 600
 with open(path, "w") as f:
     f.write(f"name: scale_{n}\nseed: 5\ntime_scale: 1\nstrategy: distributed\n")
-    f.write(f"area: {{x_min_m: 0, y_min_m: 0, x_max_m: {side}, y_max_m: {side}}}\n")
-    f.write(f"base_enu_m: [{side / 2}, 0]\nsearch_height_m: 50\ncoverage_cell_m: 10\n")
-    f.write(f"max_duration_s: 3600\ncomms: {{state_rate_hz: {rate}}}\nsurvivors: []\nagents:\n")
+    f.write(f"area: {{x_min_m: 0, y_min_m: 0, x_max_m: {width}, y_max_m: {depth}}}\n")
+    f.write(f"base_enu_m: [{width / 2}, 0]\nsearch_height_m: 50\ncoverage_cell_m: 10\n")
+    f.write(f"max_duration_s: 3600\ncomms: {{state_rate_hz: {rate}, full_rate_agents: {full}}}\nsurvivors: []\nagents:\n")
     for i in range(n):
-        f.write(f"  - {{id: {i + 1}, role: search, start_enu_m: [{side / 2 - n * 2.5 + 5 * i}, 5, 0]}}\n")
+        f.write(f"  - {{id: {i + 1}, role: search, start_enu_m: [{50 + 100 * i}, 5, 0]}}\n")
 PY
   pids=()
   if [ "$DS" = 1 ]; then
@@ -100,18 +113,25 @@ PY
     pids+=($!)
     sleep 0.5
   fi
-  epoch=$(( $(date +%s%N) + 3000000000 + n * STAGGER_MS * 1000000 ))
+  epoch=$(( $(date +%s%N) + START_AFTER * 1000000000 + n * STAGGER_MS * 1000000 ))
+  if [ "$WAIT_START" = 1 ]; then
+    agent_start=(--wait-start)
+    gs_start=(--start-when-discovered)
+  else
+    agent_start=(--epoch-unix-ns "$epoch")
+    gs_start=(--epoch-unix-ns "$epoch")
+  fi
   start=$(date +%s.%N)
   for ((i = 1; i <= n; i++)); do
     [ "$STAGGER_MS" -gt 0 ] && sleep "$(awk -v m="$STAGGER_MS" 'BEGIN {print m / 1000}')"
     ip netns exec "$NS" "$BIN/swarm_agent" --id "$i" --scenario "$run/scenario.yaml" \
-      --epoch-unix-ns "$epoch" "${dds[@]}" >"$run/agent_$i.log" 2>&1 &
+      "${agent_start[@]}" "${dds[@]}" >"$run/agent_$i.log" 2>&1 &
     pids+=($!)
   done
   agents=("${pids[@]:$DS}")
   ip netns exec "$NS" "$BIN/swarm_gs" --scenario "$run/scenario.yaml" --run-dir "$run/gs" \
     --headless --quiet --no-report --until "elapsed>=$((SETTLE + WINDOW + 5))" \
-    --epoch-unix-ns "$epoch" "${dds[@]}" >"$run/gs.out" 2>&1 &
+    "${gs_start[@]}" "${dds[@]}" >"$run/gs.out" 2>&1 &
   gs=$!
   pids+=("$gs")
   sleep "$SETTLE"
@@ -137,7 +157,7 @@ PY
   kill "$reaper" 2>/dev/null || true
   if [ "$DS" = 1 ]; then kill -TERM "${pids[0]}" 2>/dev/null || true; wait "${pids[0]}" 2>/dev/null || true; fi
   pids=()
-  python3 - "$n" "$run" "$start" "$t0" "$t1" "$(getconf CLK_TCK)" "$TRANSPORT$([ "$DS" = 1 ] && echo +ds)@${STATE_RATE}Hz" \
+  python3 - "$n" "$run" "$start" "$t0" "$t1" "$(getconf CLK_TCK)" "$TRANSPORT$([ "$DS" = 1 ] && echo +ds)@${STATE_RATE}Hz/$FULL_RATE" \
     "$lo_b0" "$lo_p0" "$e_b0" "$e_p0" "$lo_b1" "$lo_p1" "$e_b1" "$e_p1" \
     "${cpus[*]}" "${rsss[*]}" >>"$results" <<'PY'
 import glob, json, re, sys

@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
   auto* sc = init->add_option("--scenario", scenario_path, "an identity for each of its agents");
   init->add_option("--agents", agents, "agent ids (instead of --scenario)")
       ->excludes(sc)
-      ->check(CLI::Range(1, 99));
+      ->check(CLI::Range(1, swarm::comms::kMaxAgentId));
   init->add_option("--ground-stations", ground_stations, "ground-station identities: gs, gs2...")
       ->check(CLI::Range(1, 9));
   init->add_option("--days", k.days, "validity of new certificates and permissions")

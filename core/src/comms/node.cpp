@@ -15,7 +15,9 @@
 #include <swarm/msg/swarmTypeObject.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 
+#include "swarm/comms/addressed_filter.hpp"
 #include "swarm/comms/security.hpp"
 
 namespace swarm::comms {
@@ -195,8 +197,9 @@ bool NodeConfig::IsValid(std::string* error) const {
     return fail("participant id must be in [0, " + std::to_string(kLastToolParticipant) +
                 "], got " + std::to_string(participant_id));
   }
-  if (max_agent_id < 1 || max_agent_id >= kFirstToolParticipant) {
-    return fail("max agent id must be in [1, 99], got " + std::to_string(max_agent_id));
+  if (max_agent_id < 1 || max_agent_id > kMaxAgentId) {
+    return fail("max agent id must be in [1, " + std::to_string(kMaxAgentId) + "], got " +
+                std::to_string(max_agent_id));
   }
   for (const auto& server : discovery_servers) {
     std::string ip;
@@ -349,6 +352,14 @@ std::unique_ptr<Node> Node::Create(const NodeConfig& config, std::string* error)
     }
     return nullptr;
   }
+  // Every participant can evaluate the election's addressed filter, so its writers filter for
+  // the readers that ask for it.
+  if (node->participant_->register_content_filter_factory(kAddressedFilterClass,
+                                                          AddressedFilterFactory::Instance()) !=
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    if (error) *error = "cannot register the election's content filter";
+    return nullptr;
+  }
   node->publisher_ = node->participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   node->subscriber_ = node->participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (node->publisher_ == nullptr || node->subscriber_ == nullptr) {
@@ -379,6 +390,13 @@ dds::Topic* Node::GetTopic(const std::string& name, dds::TypeSupport type, std::
   std::lock_guard<std::mutex> lock(mutex_);
   const auto it = topics_.find(name);
   if (it != topics_.end()) return it->second;
+  // Endpoints announce their type by name only. With the type object and type information in
+  // every endpoint announcement, each process built a dynamic type for every remote endpoint
+  // it discovered: at 40 agents that was a quarter of an agent's CPU while the swarm
+  // discovered itself, and the swarm never finished. Every process of the swarm is built from
+  // one IDL, so the name is enough to match.
+  type->auto_fill_type_object(false);
+  type->auto_fill_type_information(false);
   if (type.register_type(participant_) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
     if (error) *error = "cannot register type " + type.get_type_name();
     return nullptr;
@@ -390,6 +408,18 @@ dds::Topic* Node::GetTopic(const std::string& name, dds::TypeSupport type, std::
     return nullptr;
   }
   topics_[name] = topic;
+  return topic;
+}
+
+dds::TopicDescription* Node::AddressedTopic(dds::Topic* related,
+                                            types::AgentId self,
+                                            std::string* error) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::string name = related->get_name() + "/to_" + std::to_string(self);
+  if (auto* existing = participant_->lookup_topicdescription(name)) return existing;
+  dds::ContentFilteredTopic* topic = participant_->create_contentfilteredtopic(
+      name, related, kAddressedFilterExpression, {std::to_string(self)}, kAddressedFilterClass);
+  if (topic == nullptr && error) *error = "cannot create the filtered topic " + name;
   return topic;
 }
 

@@ -112,6 +112,12 @@ dds::DataWriterQos WriterQos(QosClass cls, const QosTiming& t) {
     q.liveliness().announcement_period = ToDuration(t.state_period_s);
     q.deadline().period = ToDuration(t.state_deadline_s());
   }
+  if (cls == QosClass::kElection) {
+    // Writer-side filtering for every agent's addressed reader (Fast DDS filters for at most
+    // this many readers per writer; beyond, they filter what they receive).
+    q.writer_resource_limits().reader_filters_allocation =
+        eprosima::fastrtps::ResourceLimitedContainerConfig(0, kMaxInstances, 1);
+  }
   if (PolicyOf(cls, t).reliable) {
     // Election and allocation traffic must not wait for the default 3 s heartbeat to repair
     // a lost sample.

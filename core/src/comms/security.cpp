@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include "swarm/comms/node.hpp"
 #include "swarm/comms/topics.hpp"
 
 namespace swarm::comms::security {
@@ -15,7 +16,8 @@ std::string PermissionsFile(const std::string& identity) {
 
 std::string IdentityFor(int participant_id) {
   if (participant_id == 0) return kGroundStationIdentity;
-  if (participant_id >= 1 && participant_id <= 99) return "agent" + std::to_string(participant_id);
+  if (participant_id >= 1 && participant_id <= kMaxAgentId)
+    return "agent" + std::to_string(participant_id);
   return kToolsIdentity;
 }
 

@@ -16,6 +16,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "swarm/comms/qos.hpp"
+#include "swarm/types/messages.hpp"
 
 namespace swarm::comms {
 
@@ -32,11 +33,13 @@ bool ParseServerAddress(const std::string& text, std::string* ip, std::uint16_t*
 bool ParseTransport(const std::string& text, Transport* out);
 const char* ToString(Transport transport);
 
-/// Participant ids (and so ports) are fixed: the ground station is 0, agent N is N (1..99),
-/// tools take 100..109. Metatraffic unicast port = 7400 + 250*domain + 10 + 2*participant_id.
+/// Participant ids (and so ports) are fixed: the ground station is 0, agent N is N (1..100),
+/// tools take 110..119. Metatraffic unicast port = 7400 + 250*domain + 10 + 2*participant_id
+/// (at most 7648 + 250*domain: every port stays inside its domain's 250).
 constexpr int kGroundStationParticipant = 0;
-constexpr int kFirstToolParticipant = 100;
-constexpr int kLastToolParticipant = 109;
+constexpr int kMaxAgentId = 100;
+constexpr int kFirstToolParticipant = 110;
+constexpr int kLastToolParticipant = 119;
 constexpr int kMaxDomain = 200;
 
 struct NodeConfig {
@@ -88,6 +91,12 @@ class Node {
   eprosima::fastdds::dds::Topic* GetTopic(const std::string& name,
                                           eprosima::fastdds::dds::TypeSupport type,
                                           std::string* error);
+
+  /// A content-filtered view of `related` (the election topic) for agent `self`: every message
+  /// but answers to other candidates (see addressed_filter.hpp). Created on first use.
+  eprosima::fastdds::dds::TopicDescription* AddressedTopic(eprosima::fastdds::dds::Topic* related,
+                                                           types::AgentId self,
+                                                           std::string* error);
 
   /// Locators that discovered remote participants announced, by participant name, as
   /// "UDPv4:127.0.0.1:7411" or "SHM:...". Lets tests prove that nothing goes beyond loopback.

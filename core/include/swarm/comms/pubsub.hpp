@@ -13,6 +13,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include <fastcdr/exceptions/Exception.h>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -146,15 +147,31 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
     OnRejected on_rejected;
   };
 
-  static std::unique_ptr<Reader> Create(Node* node, Callbacks callbacks, std::string* error) {
+  /// `addressed_to` (election topic only): the reader of that agent gets no answers addressed
+  /// to other candidates, and their writers do not send them (Node::AddressedTopic).
+  static std::unique_ptr<Reader> Create(Node* node,
+                                        Callbacks callbacks,
+                                        std::string* error,
+                                        types::AgentId addressed_to = types::kNoAgent) {
     eprosima::fastdds::dds::Topic* topic = node->GetTopic(
         Topic::kName, eprosima::fastdds::dds::TypeSupport(new Guarded<typename Topic::PubSub>()),
         error);
     if (topic == nullptr) return nullptr;
+    eprosima::fastdds::dds::TopicDescription* description = topic;
+    if (addressed_to != types::kNoAgent) {
+      if (!std::is_same_v<typename Topic::Core, types::ElectionMessage>) {
+        if (error)
+          *error =
+              std::string("only the election topic is filtered by address, not ") + Topic::kName;
+        return nullptr;
+      }
+      description = node->AddressedTopic(topic, addressed_to, error);
+      if (description == nullptr) return nullptr;
+    }
     std::unique_ptr<Reader> r(new Reader(node, std::move(callbacks)));
-    r->reader_ =
-        node->subscriber()->create_datareader(topic, ReaderQos(Topic::kQos, node->config().timing),
-                                              r.get(), eprosima::fastdds::dds::StatusMask::all());
+    r->reader_ = node->subscriber()->create_datareader(
+        description, ReaderQos(Topic::kQos, node->config().timing), r.get(),
+        eprosima::fastdds::dds::StatusMask::all());
     if (r->reader_ == nullptr) {
       if (error) *error = std::string("cannot create a reader on ") + Topic::kName;
       return nullptr;

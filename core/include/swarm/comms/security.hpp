@@ -16,7 +16,7 @@ std::string KeyFile(const std::string& identity);          ///< "<identity>_key.
 std::string CertFile(const std::string& identity);         ///< "<identity>_cert.pem"
 std::string PermissionsFile(const std::string& identity);  ///< "permissions_<identity>.smime"
 
-/// The identity of a participant id: 0 "gs", 1-99 "agentN", tools (100-109) "tools".
+/// The identity of a participant id: 0 "gs", 1-100 "agentN", tools (110-119) "tools".
 std::string IdentityFor(int participant_id);
 
 /// Topics an identity may publish and read. Agents publish their state, election, allocation
