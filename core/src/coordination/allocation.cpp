@@ -123,18 +123,12 @@ bool Newer(const types::Allocation& a, const types::Allocation& b) {
 std::vector<types::AgentId> OwnerMap(const types::Allocation& allocation,
                                      const planning::CoverageGrid& g) {
   std::vector<types::AgentId> owner(static_cast<size_t>(g.CellCount()), types::kNoAgent);
-  const double s = g.cell_m();
-  const Eigen::Vector2d o = g.origin_W();
   for (const auto& a : allocation.assignments) {
     for (const auto& r : a.regions) {
       if (r.vertices_W.size() < 3) continue;
-      const auto [lo, hi] = planning::Bounds(r.vertices_W);
-      const int c0 = std::max(0, static_cast<int>(std::floor((lo.x() - o.x()) / s)));
-      const int c1 = std::min(g.cols() - 1, static_cast<int>(std::floor((hi.x() - o.x()) / s)));
-      const int r0 = std::max(0, static_cast<int>(std::floor((lo.y() - o.y()) / s)));
-      const int r1 = std::min(g.rows() - 1, static_cast<int>(std::floor((hi.y() - o.y()) / s)));
-      for (int row = r0; row <= r1; ++row) {
-        for (int col = c0; col <= c1; ++col) {
+      const auto span = g.Spanned(r.vertices_W);
+      for (int row = span.r0; row <= span.r1; ++row) {
+        for (int col = span.c0; col <= span.c1; ++col) {
           const int cell = row * g.cols() + col;
           auto& slot = owner[static_cast<size_t>(cell)];
           if (slot == types::kNoAgent && planning::Contains(r.vertices_W, g.CellCenter(cell))) {

@@ -33,17 +33,22 @@ int CoverageGrid::CellAt(const Eigen::Vector2d& p) const {
   return r * cols_ + c;
 }
 
+CoverageGrid::CellSpan CoverageGrid::Spanned(const Polygon& poly) const {
+  CellSpan span;
+  if (poly.empty()) return span;
+  const auto [lo, hi] = Bounds(poly);
+  span.c0 = std::max(0, static_cast<int>(std::floor((lo.x() - origin_.x()) / cell_m_)));
+  span.c1 = std::min(cols_ - 1, static_cast<int>(std::floor((hi.x() - origin_.x()) / cell_m_)));
+  span.r0 = std::max(0, static_cast<int>(std::floor((lo.y() - origin_.y()) / cell_m_)));
+  span.r1 = std::min(rows_ - 1, static_cast<int>(std::floor((hi.y() - origin_.y()) / cell_m_)));
+  return span;
+}
+
 int CoverageGrid::RecordLook(const Polygon& fp, double pod) {
   int fresh = 0;
-  const auto [lo, hi] = Bounds(fp);
-  const int c0 = std::max(0, static_cast<int>(std::floor((lo.x() - origin_.x()) / cell_m_)));
-  const int c1 =
-      std::min(cols_ - 1, static_cast<int>(std::floor((hi.x() - origin_.x()) / cell_m_)));
-  const int r0 = std::max(0, static_cast<int>(std::floor((lo.y() - origin_.y()) / cell_m_)));
-  const int r1 =
-      std::min(rows_ - 1, static_cast<int>(std::floor((hi.y() - origin_.y()) / cell_m_)));
-  for (int r = r0; r <= r1; ++r) {
-    for (int c = c0; c <= c1; ++c) {
+  const CellSpan span = Spanned(fp);
+  for (int r = span.r0; r <= span.r1; ++r) {
+    for (int c = span.c0; c <= span.c1; ++c) {
       const int i = r * cols_ + c;
       if (!Contains(fp, CellCenter(i))) continue;
       if (!Swept(i) && in_area_[static_cast<std::size_t>(i)]) {
@@ -87,15 +92,9 @@ std::vector<int> CoverageGrid::UncoveredCells() const {
 std::vector<int> CoverageGrid::UncoveredCellsIn(const Polygon& poly) const {
   std::vector<int> out;
   if (poly.size() < 3) return out;
-  const auto [lo, hi] = Bounds(poly);
-  const int c0 = std::max(0, static_cast<int>(std::floor((lo.x() - origin_.x()) / cell_m_)));
-  const int c1 =
-      std::min(cols_ - 1, static_cast<int>(std::floor((hi.x() - origin_.x()) / cell_m_)));
-  const int r0 = std::max(0, static_cast<int>(std::floor((lo.y() - origin_.y()) / cell_m_)));
-  const int r1 =
-      std::min(rows_ - 1, static_cast<int>(std::floor((hi.y() - origin_.y()) / cell_m_)));
-  for (int r = r0; r <= r1; ++r) {
-    for (int c = c0; c <= c1; ++c) {
+  const CellSpan span = Spanned(poly);
+  for (int r = span.r0; r <= span.r1; ++r) {
+    for (int c = span.c0; c <= span.c1; ++c) {
       const int i = r * cols_ + c;
       if (in_area_[static_cast<std::size_t>(i)] && !Swept(i) && Contains(poly, CellCenter(i))) {
         out.push_back(i);

@@ -26,6 +26,12 @@ class CoverageGrid {
   Eigen::Vector2d CellCenter(int index) const;
   /// Index of the cell containing p, or -1 outside the grid.
   int CellAt(const Eigen::Vector2d& p_W) const;
+  /// The columns and rows of the grid that a polygon's bounding box spans, clipped to the grid
+  /// (empty, c0 > c1 or r0 > r1, when it misses the grid).
+  struct CellSpan {
+    int c0 = 0, c1 = -1, r0 = 0, r1 = -1;
+  };
+  CellSpan Spanned(const Polygon& poly) const;
   /// Cells whose centre lies in the area (the ones that count).
   const std::vector<int>& AreaCells() const { return area_cells_; }
 
