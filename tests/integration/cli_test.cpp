@@ -3,6 +3,8 @@
 #include <signal.h>
 
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -66,6 +68,28 @@ TEST(CliTest, GroundStationAndLauncherRefuseARunDirectoryThatHoldsARun) {
   EXPECT_EQ(ReadFile(dir + "/gs_log.jsonl"), log);
   EXPECT_EQ(ReadFile(dir + "/summary.json"), "{}\n");
   EXPECT_EQ(ReadFile(agents_only + "/agent_2.log"), "earlier\n");
+}
+
+// A large swarm's processes start apart (by default above comms.full_rate_agents agents).
+TEST(CliTest, TheLauncherStartsAgentsApartWhenAsked) {
+  const std::string dir = TempDir("stagger");
+  const auto r =
+      RunProgram({Bin("swarm_launch"), "--scenario", Source("tools/scenarios/small_3.yaml"),
+                  "--run-dir", dir + "/run", "--stagger-ms", "400", "--start-delay", "1", "--until",
+                  "elapsed>=1", "--domain", std::to_string(PrivateDomain())});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("agents start 400 ms apart; mission time 0 in 2.2 s"), std::string::npos)
+      << r.output;
+  // Each agent's first log line ("HH:MM:SS.mmm [agent N] ... up: ...") tells when it started.
+  std::vector<double> up_s;
+  for (int id : {1, 2, 3}) {
+    const std::string log = ReadFile(dir + "/run/agent_" + std::to_string(id) + ".log");
+    ASSERT_GE(log.size(), 12u) << "agent " << id;
+    up_s.push_back(3600.0 * std::stod(log.substr(0, 2)) + 60.0 * std::stod(log.substr(3, 2)) +
+                   std::stod(log.substr(6, 6)));
+  }
+  EXPECT_GE(up_s[1] - up_s[0], 0.35);
+  EXPECT_GE(up_s[2] - up_s[1], 0.35);
 }
 
 // --resume carries a recorded run on: the log keeps what it had and grows.

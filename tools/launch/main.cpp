@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -34,6 +36,7 @@ struct Options {
   std::string until = "mission-complete";
   double timeout_s = 0.0;  // 0: the scenario's maximum duration at its time scale, plus a margin
   double start_delay_s = 2.0;
+  int stagger_ms = -1;  // -1: 0 up to comms.full_rate_agents agents, 300 ms above
   double time_scale = 0.0;
   bool accept_faults = false;
   bool console = false;
@@ -411,13 +414,19 @@ int Run(const Options& o) {
   const std::string run_dir = o.run_dir.empty() ? app::DefaultRunDir(scenario.name) : o.run_dir;
   const std::string bin =
       o.bin_dir.empty() ? fs::read_symlink("/proc/self/exe").parent_path().string() : o.bin_dir;
-  // Mission time 0 a moment from now, so every process is up and discovered when it starts.
-  const std::string epoch =
-      std::to_string(app::WallNowNs() + static_cast<std::int64_t>(o.start_delay_s * 1e9));
-  const double timeout_s =
-      o.timeout_s > 0.0
-          ? o.timeout_s
-          : o.start_delay_s + 30.0 + 1.2 * scenario.max_duration_s / scenario.time_scale;
+  // A large swarm's processes start apart: 50 agents started at once on a 2-core machine never
+  // finished discovering one another (docs/benchmarks.md), 300 ms apart they did.
+  const int stagger_ms = o.stagger_ms >= 0 ? o.stagger_ms
+                         : count > static_cast<std::size_t>(scenario.comms.full_rate_agents) ? 300
+                                                                                             : 0;
+  const double starting_s = 1e-3 * stagger_ms * static_cast<double>(count);
+  // Mission time 0 a moment after the last start, so every process is up and discovered then.
+  const std::string epoch = std::to_string(
+      app::WallNowNs() + static_cast<std::int64_t>((o.start_delay_s + starting_s) * 1e9));
+  const double timeout_s = o.timeout_s > 0.0
+                               ? o.timeout_s
+                               : o.start_delay_s + starting_s + 30.0 +
+                                     1.2 * scenario.max_duration_s / scenario.time_scale;
   auto dds = app::DdsArgs(o.dds);
   if (o.time_scale > 0.0) dds.insert(dds.end(), {"--time-scale", std::to_string(o.time_scale)});
 
@@ -477,8 +486,15 @@ int Run(const Options& o) {
             << " agents, domain " << o.dds.domain_id << ", transport " << o.dds.transport
             << ", run directory " << run_dir << std::endl;
 
+  if (stagger_ms > 0) {
+    std::cout << "launcher: agents start " << stagger_ms << " ms apart; mission time 0 in "
+              << o.start_delay_s + starting_s << " s" << std::endl;
+  }
   swarm::launch::Supervisor sup;
   for (const auto& s : specs) {
+    if (stagger_ms > 0 && !sup.children().empty()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(stagger_ms));
+    }
     if (!sup.Spawn(s, &error)) {
       std::cerr << "launcher: " << error << "\n";
       sup.StopAll(3.0);
@@ -552,8 +568,13 @@ int main(int argc, char** argv) {
                  "scale, plus a margin)")
       ->check(CLI::PositiveNumber);
   cli.add_option("--start-delay", o.start_delay_s,
-                 "wall seconds from launch to mission time 0 (processes start and discover)")
+                 "wall seconds from the last agent's start to mission time 0 (processes start "
+                 "and discover)")
       ->check(CLI::Range(0.0, 60.0));
+  cli.add_option("--stagger-ms", o.stagger_ms,
+                 "milliseconds between agent starts (default: 0 up to the scenario's "
+                 "comms.full_rate_agents agents, 300 above)")
+      ->check(CLI::Range(0, 10000));
   cli.add_flag("--accept-faults", o.accept_faults,
                "start the agents honouring fault injection (swarm_faults inject)");
   cli.add_option("--time-scale", o.time_scale,
