@@ -13,8 +13,13 @@ namespace {
 using namespace swarm;
 using namespace swarm::comms;
 
+int written = 0;
+
 template <typename Topic>
-void Write(const std::string& dir, std::uint8_t topic, const typename Topic::Core& core) {
+void Write(const std::string& dir,
+           std::uint8_t topic,
+           const typename Topic::Core& core,
+           const std::string& variant = "") {
   typename Topic::PubSub type;
   typename Topic::Idl idl = ToIdl(core);
   eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&idl)());
@@ -22,9 +27,10 @@ void Write(const std::string& dir, std::uint8_t topic, const typename Topic::Cor
     std::cerr << "cannot serialize a " << Topic::kName << " sample\n";
     std::exit(1);
   }
-  std::ofstream out(dir + "/seed_" + std::to_string(topic), std::ios::binary);
+  std::ofstream out(dir + "/seed_" + std::to_string(topic) + variant, std::ios::binary);
   out.put(static_cast<char>(topic));
   out.write(reinterpret_cast<const char*>(payload.data), payload.length);
+  ++written;
 }
 
 }  // namespace
@@ -64,6 +70,10 @@ int main(int argc, char** argv) {
   c.cell_size_m = 10;
   c.swept_bits = {0x0f};
   Write<topics::Coverage>(dir, 3, c);
+  c.cols = 40;  // a window: bytes 3 and 4 of a 10-byte bitset
+  c.first_byte = 3;
+  c.swept_bits = {0xf0, 0x01};
+  Write<topics::Coverage>(dir, 3, c, "_window");
   types::Detection d;
   d.detection_id = 99;
   d.reporter_id = 1;
@@ -98,6 +108,6 @@ int main(int argc, char** argv) {
   ev.code = "leader";
   ev.text = "agent 2 leads term 4";
   Write<topics::EventTopic>(dir, 10, ev);
-  std::cout << "11 seeds in " << dir << "\n";
+  std::cout << written << " seeds in " << dir << "\n";
   return 0;
 }
