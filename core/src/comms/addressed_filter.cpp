@@ -21,14 +21,15 @@ class AddressedFilter final : public dds::IContentFilter {
                 const FilterSampleInfo&,
                 const GUID_t&) const override {
     msg::ElectionMessage m;
-    msg::ElectionMessagePubSubType type;
     // A sample that does not decode passes: its reader counts and rejects it.
-    if (!type.deserialize(const_cast<SerializedPayload*>(&payload), &m)) return true;
+    if (!type_.deserialize(const_cast<SerializedPayload*>(&payload), &m)) return true;
     return AddressedTo(static_cast<std::uint32_t>(m.kind()), m.candidate_id(), self_);
   }
 
  private:
   std::uint16_t self_;
+  // Made once per filter, not per sample: writers evaluate every sample for every reader.
+  mutable msg::ElectionMessagePubSubType type_;
 };
 #pragma GCC diagnostic pop
 
