@@ -324,6 +324,7 @@ int Run(const Options& o) {
   while (!app::StopRequested()) {
     const double now_s = app::MonotonicNowS();
     check_matched(now_s);
+    state_r->PollSilence();  // peers silent for the lease: WriterLost in the inbox
     if (!clock) {
       // Waiting for the start command: heartbeats, commands, and nothing else moves.
       for (Heard& h : inbox.Drain()) {

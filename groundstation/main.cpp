@@ -96,6 +96,11 @@ class Listeners {
            Add<topics::EventTopic>(&event_, error);
   }
 
+  /// Agents silent for the state lease: a writer_lost record each.
+  void PollSilence() {
+    if (state_) state_->PollSilence();
+  }
+
   /// Agents' detection writers matched: each one's transient-local history is on its way.
   int DetectionWriters() const { return detection_ ? detection_->matched_writers() : 0; }
 
@@ -635,6 +640,7 @@ int Run(Options o) {
 
   while (true) {
     const double now = app::MonotonicNowS();
+    listeners.PollSilence();
     for (Incoming& in : inbox.Drain()) {
       json rec = {
           {"t_s", in.t_s - t0}, {"topic", in.topic}, {"writer", comms::ToString(in.writer)}};

@@ -68,6 +68,7 @@ gtest_discover_tests(swarm_planning_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOU
 add_executable(swarm_comms_tests
   unit/convert_test.cpp
   unit/rejections_test.cpp
+  unit/silence_watch_test.cpp
   unit/comms_test.cpp)
 target_link_libraries(swarm_comms_tests PRIVATE swarm::comms swarm::app GTest::gtest_main)
 target_compile_definitions(swarm_comms_tests PRIVATE ${SWARM_TEST_DEFS})

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <set>
 #include <thread>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -107,6 +108,57 @@ TEST_P(CommsTest, SamplesFlowAndHostileOnesAreCounted) {
   EXPECT_EQ(c.accepted, delivered);
   reader.reset();
   writer.reset();
+}
+
+TEST_P(CommsTest, AStateWriterFallenSilentIsReportedLostOnceAfterTheLease) {
+  std::string error;
+  auto a = Node::Create(Config(kFirstToolParticipant + 4, GetParam()), &error);
+  auto b = Node::Create(Config(kFirstToolParticipant + 5, GetParam()), &error);
+  ASSERT_TRUE(a && b) << error;
+  Sink sink;
+  std::vector<WriterKey> lost;
+  auto cb = sink.Callbacks();
+  cb.on_writer_lost = [&](const WriterKey& w) { lost.push_back(w); };
+  auto writer = Writer<topics::State>::Create(a.get(), &error);
+  auto reader = Reader<topics::State>::Create(b.get(), cb, &error);
+  ASSERT_TRUE(writer && reader) << error;
+  const double lease_s = b->config().timing.state_lease_s();
+
+  // While the writer speaks every half period, it is never lost.
+  uint32_t seq = 0;
+  const auto period = std::chrono::duration<double>(b->config().timing.state_period_s / 2);
+  for (int i = 0; i < 40; ++i) {
+    writer->Write(State(++seq));
+    std::this_thread::sleep_for(period);
+    reader->PollSilence();
+  }
+  ASSERT_FALSE(sink.samples.empty());
+  EXPECT_TRUE(lost.empty()) << "lost while writing";
+
+  // When it falls silent (alive, matched, writing nothing), it is lost after the lease, once.
+  const auto silent_at = std::chrono::steady_clock::now();
+  std::chrono::duration<double> lost_after{0};
+  for (int i = 0; i < 300 && lost.empty(); ++i) {
+    std::this_thread::sleep_for(10ms);
+    reader->PollSilence();
+    lost_after = std::chrono::steady_clock::now() - silent_at;
+  }
+  ASSERT_EQ(lost.size(), 1u) << "not reported lost within 3 s";
+  EXPECT_GE(lost_after.count(), lease_s - period.count() - 0.01) << "lost before the lease";
+  for (int i = 0; i < 30; ++i) {
+    std::this_thread::sleep_for(10ms);
+    reader->PollSilence();
+  }
+  EXPECT_EQ(lost.size(), 1u) << "one silence, one report";
+  const ReaderCounters c = reader->counters();
+  EXPECT_EQ(c.writers_lost, 1u);
+  EXPECT_GE(c.deadline_missed, 1u) << "the deadline passed before the lease did";
+
+  // Heard again, it is watched again.
+  writer->Write(State(++seq));
+  ASSERT_TRUE(sink.WaitFor([&] { return sink.samples.back().seq == seq; }));
+  reader->PollSilence();
+  EXPECT_EQ(lost.size(), 1u);
 }
 
 TEST_P(CommsTest, AnnouncedLocatorsStayOnThisHost) {
@@ -343,13 +395,25 @@ TEST(NodeConfigTest, RejectsBadValues) {
   EXPECT_EQ(error, "max agent id must be in [1, 100], got 101");
 }
 
-TEST(QosTest, StateLivelinessAndDeadlineFollowThePeriod) {
+TEST(QosTest, StatesCarryNoMiddlewareTimersTheirReadersWatchSilence) {
   QosTiming t;
   t.state_period_s = 0.1;
+  EXPECT_DOUBLE_EQ(t.state_lease_s(), 0.3);
+  EXPECT_DOUBLE_EQ(t.state_deadline_s(), 0.2);
+  // No deadline and no liveliness lease: Fast DDS would restart a timer on its event thread
+  // for every state written and received. Readers watch silence instead (SilenceWatch).
+  for (const auto& [deadline, liveliness, lease] :
+       {std::tuple{WriterQos(QosClass::kState, t).deadline(),
+                   WriterQos(QosClass::kState, t).liveliness().kind,
+                   WriterQos(QosClass::kState, t).liveliness().lease_duration},
+        std::tuple{ReaderQos(QosClass::kState, t).deadline(),
+                   ReaderQos(QosClass::kState, t).liveliness().kind,
+                   ReaderQos(QosClass::kState, t).liveliness().lease_duration}}) {
+    EXPECT_EQ(deadline.period, eprosima::fastrtps::c_TimeInfinite);
+    EXPECT_EQ(liveliness, eprosima::fastdds::dds::AUTOMATIC_LIVELINESS_QOS);
+    EXPECT_EQ(lease, eprosima::fastrtps::c_TimeInfinite);
+  }
   const auto w = WriterQos(QosClass::kState, t);
-  EXPECT_EQ(w.liveliness().kind, eprosima::fastdds::dds::MANUAL_BY_TOPIC_LIVELINESS_QOS);
-  EXPECT_EQ(w.liveliness().lease_duration.to_ns(), 300000000);
-  EXPECT_EQ(w.deadline().period.to_ns(), 200000000);
   EXPECT_EQ(w.reliability().kind, eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS);
   const auto d = ReaderQos(QosClass::kDetection, t);
   EXPECT_EQ(d.reliability().kind, eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS);

@@ -104,14 +104,10 @@ dds::DataWriterQos WriterQos(QosClass cls, const QosTiming& t) {
   dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
   ApplyCommon(PolicyOf(cls, t), &q);
   if (cls == QosClass::kDetection) LimitDetections(&q);
-  if (cls == QosClass::kState) {
-    // Every write asserts liveliness; a writer silent for 3 periods is reported lost. AUTOMATIC
-    // liveliness does not report killed remote writers in Fast DDS 2.9.1, MANUAL_BY_TOPIC does.
-    q.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
-    q.liveliness().lease_duration = ToDuration(t.state_lease_s());
-    q.liveliness().announcement_period = ToDuration(t.state_period_s);
-    q.deadline().period = ToDuration(t.state_deadline_s());
-  }
+  // The state topic has no DDS deadline or liveliness lease: its readers watch each writer's
+  // silence themselves (Reader::PollSilence, SilenceWatch), with the same deadline (2 periods)
+  // and lease (3 periods). Fast DDS restarted two timers on its event thread for every state
+  // written and received, and woke that thread each time: a third of an agent's CPU at 25.
   if (cls == QosClass::kElection) {
     // Writer-side filtering for every agent's addressed reader (Fast DDS filters for at most
     // this many readers per writer; beyond, they filter what they receive).
@@ -130,11 +126,6 @@ dds::DataReaderQos ReaderQos(QosClass cls, const QosTiming& t) {
   dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
   ApplyCommon(PolicyOf(cls, t), &q);
   if (cls == QosClass::kDetection) LimitDetections(&q);
-  if (cls == QosClass::kState) {
-    q.liveliness().kind = dds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
-    q.liveliness().lease_duration = ToDuration(t.state_lease_s());
-    q.deadline().period = ToDuration(t.state_deadline_s());
-  }
   return q;
 }
 

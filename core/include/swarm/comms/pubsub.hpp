@@ -7,6 +7,7 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -23,12 +24,11 @@
 
 #include "swarm/comms/convert.hpp"
 #include "swarm/comms/node.hpp"
+#include "swarm/comms/silence_watch.hpp"
 #include "swarm/comms/topics.hpp"
 
 namespace swarm::comms {
 
-/// Identifies the DataWriter a sample came from (its GUID), within this process' view.
-using WriterKey = std::array<std::uint8_t, 16>;
 std::string ToString(const WriterKey& key);
 
 struct SampleMeta {
@@ -42,8 +42,8 @@ struct ReaderCounters {
   std::uint64_t rejected = 0;           ///< failed validation
   std::uint64_t undecodable = 0;        ///< not even CDR (this topic's type, whole process)
   std::uint64_t lost_by_transport = 0;  ///< samples the middleware reports lost
-  std::uint64_t deadline_missed = 0;
-  std::uint64_t writers_lost = 0;  ///< liveliness losses
+  std::uint64_t deadline_missed = 0;    ///< state topic: deadlines passed without a sample
+  std::uint64_t writers_lost = 0;       ///< state topic: writers silent for the lease
   std::string last_rejection;
 };
 
@@ -143,7 +143,7 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
 
   struct Callbacks {
     OnSample on_sample;
-    OnWriterLost on_writer_lost;  ///< liveliness lost (state topic)
+    OnWriterLost on_writer_lost;  ///< state topic: silent for the lease (from PollSilence)
     OnRejected on_rejected;
   };
 
@@ -169,6 +169,10 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
       if (description == nullptr) return nullptr;
     }
     std::unique_ptr<Reader> r(new Reader(node, std::move(callbacks)));
+    if constexpr (Topic::kQos == QosClass::kState) {
+      r->silence_.emplace(node->config().timing.state_deadline_s(),
+                          node->config().timing.state_lease_s());
+    }
     r->reader_ = node->subscriber()->create_datareader(
         description, ReaderQos(Topic::kQos, node->config().timing), r.get(),
         eprosima::fastdds::dds::StatusMask::all());
@@ -192,7 +196,25 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
     ReaderCounters c = counters_;
     c.accepted = accepted_.load(std::memory_order_relaxed);
     c.undecodable = Guarded<typename Topic::PubSub>::undecodable();
+    if (silence_) c.deadline_missed = silence_->deadlines_missed();
     return c;
+  }
+
+  /// State topic: reports each writer silent for the lease (3 periods) to on_writer_lost, in
+  /// the calling thread, once per silence, and counts the deadlines (2 periods) that passed
+  /// without a sample. Call it often (every loop iteration): it is the failure detector the
+  /// DDS liveliness and deadline QoS would be, without a middleware timer per sample.
+  void PollSilence() {
+    if (!silence_) return;
+    std::vector<WriterKey> lost;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      lost = silence_->Lost(Now());
+      counters_.writers_lost += lost.size();
+    }
+    if (callbacks_.on_writer_lost) {
+      for (const WriterKey& w : lost) callbacks_.on_writer_lost(w);
+    }
   }
 
   /// Writers this reader is matched with now.
@@ -204,6 +226,11 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
 
  private:
   Reader(Node* node, Callbacks callbacks) : node_(node), callbacks_(std::move(callbacks)) {}
+
+  static double Now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  }
 
   // Under DDS-Security, a sample that speaks for an agent comes from that agent's identity.
   bool Authentic(const Core& value, const WriterKey& writer, std::string* why) const {
@@ -236,6 +263,10 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
       std::string why;
       if (FromIdl(sample, &value, &why) && Authentic(value, meta.writer, &why)) {
         accepted_.fetch_add(1, std::memory_order_relaxed);
+        if (silence_) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          silence_->Heard(meta.writer, Now());
+        }
         if (callbacks_.on_sample) callbacks_.on_sample(value, meta);
       } else {
         {
@@ -248,28 +279,10 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
     }
   }
 
-  void on_liveliness_changed(
-      eprosima::fastdds::dds::DataReader*,
-      const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
-    if (status.not_alive_count_change <= 0) return;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      counters_.writers_lost += static_cast<std::uint64_t>(status.not_alive_count_change);
-    }
-    if (callbacks_.on_writer_lost) callbacks_.on_writer_lost(KeyOf(status.last_publication_handle));
-  }
-
   void on_sample_lost(eprosima::fastdds::dds::DataReader*,
                       const eprosima::fastdds::dds::SampleLostStatus& status) override {
     std::lock_guard<std::mutex> lock(mutex_);
     counters_.lost_by_transport += static_cast<std::uint64_t>(status.total_count_change);
-  }
-
-  void on_requested_deadline_missed(
-      eprosima::fastdds::dds::DataReader*,
-      const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override {
-    std::lock_guard<std::mutex> lock(mutex_);
-    counters_.deadline_missed += static_cast<std::uint64_t>(status.total_count_change);
   }
 
   Node* node_;
@@ -278,6 +291,7 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
   std::atomic<std::uint64_t> accepted_{0};  // the hot path: no lock per sample
   mutable std::mutex mutex_;
   ReaderCounters counters_;
+  std::optional<SilenceWatch> silence_;  // state topic only; guarded by mutex_
 };
 
 }  // namespace swarm::comms
