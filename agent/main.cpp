@@ -56,6 +56,10 @@ using Heard = std::variant<StateIn,
 constexpr double kDuplicateGraceS = 2.0;
 // The loop's period, wall seconds: every iteration hears, flies up to now, and speaks.
 constexpr double kLoopPeriodS = 0.01;
+// How late the kernel may wake this process' threads: the loop steps physics to the clock, so
+// a late wake costs nothing, and timers of many agents on one host expire together. At 50
+// agents on the 2-core bench machine, 2.4 % to 2.0 % of a core per agent.
+constexpr double kTimerSlackS = 0.002;
 // Rejected samples are reported on swarm/event at most this often per topic (wall s).
 constexpr double kRejectionReportS = 5.0;
 // Events the edge raises (faults taken, samples rejected) are numbered apart from the brain's.
@@ -460,6 +464,7 @@ int Run(const Options& o) {
 
 int main(int argc, char** argv) {
   app::InstallStopSignals();
+  app::SetTimerSlack(kTimerSlackS);  // before any thread: every DDS thread inherits it
   CLI::App cli{"swarmsar agent: one process per drone"};
   Options o;
   cli.add_option("--id", o.id, "agent id, as listed in the scenario")

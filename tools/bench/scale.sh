@@ -2,8 +2,9 @@
 # How far the swarm scales on one machine: N agent processes at time scale 1, each N of the
 # list in turn, all in a network namespace of their own (so the wire can be counted and nothing
 # else is on it) with an observer (the ground station, headless). For each N it reports:
-#   - discovery: when the ground station had heard every agent, and when the slowest agent had
-#     matched every peer's state writer (s after start);
+#   - discovery: when the ground station (started first) had heard every agent, in s after the
+#     last agent started, and when the slowest agent had matched every peer's state writer (s
+#     after its own start);
 #   - CPU (% of one core) and RSS (MiB) per agent, mean and max, over the steady window;
 #   - state samples the ground station received per second per agent, and deadlines it missed;
 #   - packets and bytes per second per agent: on lo (everything between processes of the host)
@@ -121,6 +122,14 @@ PY
     agent_start=(--epoch-unix-ns "$epoch")
     gs_start=(--epoch-unix-ns "$epoch")
   fi
+  # The ground station first, as an operator's would be: it hears each agent join.
+  gs_t0=$(date +%s.%N)
+  ip netns exec "$NS" "$BIN/swarm_gs" --scenario "$run/scenario.yaml" --run-dir "$run/gs" \
+    --headless --quiet --no-report \
+    --until "elapsed>=$((SETTLE + WINDOW + 5 + n * STAGGER_MS / 1000 + 1))" \
+    "${gs_start[@]}" "${dds[@]}" >"$run/gs.out" 2>&1 &
+  gs=$!
+  pids+=("$gs")
   start=$(date +%s.%N)
   for ((i = 1; i <= n; i++)); do
     [ "$STAGGER_MS" -gt 0 ] && sleep "$(awk -v m="$STAGGER_MS" 'BEGIN {print m / 1000}')"
@@ -128,12 +137,8 @@ PY
       "${agent_start[@]}" "${dds[@]}" >"$run/agent_$i.log" 2>&1 &
     pids+=($!)
   done
-  agents=("${pids[@]:$DS}")
-  ip netns exec "$NS" "$BIN/swarm_gs" --scenario "$run/scenario.yaml" --run-dir "$run/gs" \
-    --headless --quiet --no-report --until "elapsed>=$((SETTLE + WINDOW + 5))" \
-    "${gs_start[@]}" "${dds[@]}" >"$run/gs.out" 2>&1 &
-  gs=$!
-  pids+=("$gs")
+  agents=("${pids[@]:$((DS + 1))}")
+  last_start=$(date +%s.%N)
   sleep "$SETTLE"
   read -r lo_b0 lo_p0 e_b0 e_p0 < <(counters)
   declare -A c0=()
@@ -157,12 +162,15 @@ PY
   kill "$reaper" 2>/dev/null || true
   if [ "$DS" = 1 ]; then kill -TERM "${pids[0]}" 2>/dev/null || true; wait "${pids[0]}" 2>/dev/null || true; fi
   pids=()
-  python3 - "$n" "$run" "$start" "$t0" "$t1" "$(getconf CLK_TCK)" "$TRANSPORT$([ "$DS" = 1 ] && echo +ds)@${STATE_RATE}Hz/$FULL_RATE" \
+  python3 - "$n" "$run" "$start" "$gs_t0" "$last_start" "$t0" "$t1" "$(getconf CLK_TCK)" "$TRANSPORT$([ "$DS" = 1 ] && echo +ds)@${STATE_RATE}Hz/$FULL_RATE" \
     "$lo_b0" "$lo_p0" "$e_b0" "$e_p0" "$lo_b1" "$lo_p1" "$e_b1" "$e_p1" \
     "${cpus[*]}" "${rsss[*]}" >>"$results" <<'PY'
 import glob, json, re, sys
-(n, run, start, t0, t1, hz, transport, lb0, lp0, eb0, ep0, lb1, lp1, eb1, ep1, cpus, rsss) = sys.argv[1:]
+(n, run, start, gs_t0, last_start, t0, t1, hz, transport, lb0, lp0, eb0, ep0, lb1, lp1, eb1, ep1, cpus, rsss) = sys.argv[1:]
 n, start, t0, t1, hz = int(n), float(start), float(t0), float(t1), float(hz)
+# The ground station's clock starts with it, before the agents: "heard all" counts from the
+# last agent's start.
+gs_offset = float(last_start) - float(gs_t0)
 w = t1 - t0
 cpu = [int(c) / hz / w * 100 for c in cpus.split()]
 rss = [int(r) / 1024 for r in rsss.split()]
@@ -176,7 +184,7 @@ state = summary["readers"]["swarm/state"]
 per = lambda a, b: (int(b) - int(a)) / w / n
 print(json.dumps({
     "agents": n, "transport": transport, "window_s": round(w, 1),
-    "gs_heard_all_s": round(max(joined), 2) if len(joined) >= n else None,
+    "gs_heard_all_s": round(max(joined) - gs_offset, 2) if len(joined) >= n else None,
     "agents_matched_all_s": round(max(matched), 2) if None not in matched else None,
     "agents_not_matched": sum(m is None for m in matched),
     "cpu_pct_mean": round(sum(cpu) / n, 1), "cpu_pct_max": round(max(cpu), 1),

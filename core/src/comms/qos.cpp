@@ -23,7 +23,12 @@ Policy PolicyOf(QosClass cls, const QosTiming& t) {
     case QosClass::kState:
       return {false, false, 1, false, 0.0};
     case QosClass::kElection:
-      return {true, false, 32, false, 0.0};
+      // Best effort: the protocol repairs its own losses (the leader heartbeats every period, a
+      // candidate campaigns again when its election times out). Reliable, every writer
+      // heartbeated each of its readers every 100 ms while any had a sample unacknowledged: at
+      // 100 agents, 41 000 heartbeats a second once the first election began, and the swarm
+      // starved.
+      return {false, false, 32, false, 0.0};
     case QosClass::kAllocation:
       return {true, true, 1, false, 0.0};
     case QosClass::kCoverage:

@@ -1,6 +1,7 @@
 // Signals, clocks, child commands and shared options of the swarmsar processes.
 #include "swarm/app/process.hpp"
 
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -64,6 +65,11 @@ void SleepUntil(double t_s) {
     const int rc = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
     if (rc != EINTR) break;
   }
+}
+
+bool SetTimerSlack(double slack_s) {
+  const auto ns = static_cast<unsigned long>(slack_s * 1e9);
+  return prctl(PR_SET_TIMERSLACK, ns, 0UL, 0UL, 0UL) == 0;
 }
 
 int RunCommand(const std::vector<std::string>& argv, std::string* output) {
