@@ -239,10 +239,14 @@ void Brain::HandleMemberEvents(const std::vector<coordination::MemberEvent>& eve
     if (e.kind == coordination::MemberEvent::Kind::kFailed) {
       election_.OnAnnouncedFailure(e.id, ProtocolTime(t), &out->election);
     }
-    // One that (re)joins learns the map from everyone's next snapshot, not in a second.
-    if (e.kind == coordination::MemberEvent::Kind::kJoined ||
-        e.kind == coordination::MemberEvent::Kind::kRejoined ||
-        e.kind == coordination::MemberEvent::Kind::kRestarted) {
+    // One that (re)joins learns the map from the leader's next sample, a snapshot of all the
+    // leader merged; the others' come each republish period. When every searcher answered each
+    // join, a swarm that lost and regained many members at once (a stalled host) sent N
+    // snapshots of the whole grid to N readers for each of them.
+    if ((e.kind == coordination::MemberEvent::Kind::kJoined ||
+         e.kind == coordination::MemberEvent::Kind::kRejoined ||
+         e.kind == coordination::MemberEvent::Kind::kRestarted) &&
+        election_.leader() == self_) {
       snapshot_due_ = true;
     }
     if (e.kind == coordination::MemberEvent::Kind::kLost ||

@@ -25,6 +25,11 @@ void Look(Brain* b, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double
   b->OnLook(planning::Rectangle(lo, hi), {}, planning::DetectionRates{0.0, 0.1, false}, t, &out);
 }
 
+types::AgentState Idle(types::AgentId id,
+                       std::uint32_t seq,
+                       std::uint32_t term = 0,
+                       types::AgentId leader = types::kNoAgent);
+
 TEST(CoveragePublication, WindowsOfOwnSweepsSnapshotsOfEverythingEachRepublishPeriod) {
   auto sc = Load("small_3.yaml");
   sc.time_scale = 1.0;  // protocol time is mission time
@@ -60,18 +65,82 @@ TEST(CoveragePublication, WindowsOfOwnSweepsSnapshotsOfEverythingEachRepublishPe
   EXPECT_EQ(b.coverage().bits(), a.coverage().bits());
   EXPECT_GT(sent[0].seq, 0u);
 
-  // A member new to a: its next sample is a snapshot, so the newcomer has the map at once.
-  types::AgentState s;
-  s.agent_id = sc.agents[2].id;
-  s.incarnation = 1;
-  s.seq = 1;
-  s.mode = types::Mode::kIdle;
+  // A member new to a follower: the follower leaves it to the leader's snapshot.
   Outbox out;
-  a.OnState(s, 2.5, &out);
-  sent = Tick(&a, 2.55);
+  a.OnState(Idle(sc.agents[2].id, 1), 2.5, &out);
+  EXPECT_TRUE(Tick(&a, 2.55).empty()) << "a follows nobody's lead: not its snapshot to send";
+}
+
+// An agent's state on the ground, following `leader` in `term`.
+types::AgentState Idle(types::AgentId id,
+                       std::uint32_t seq,
+                       std::uint32_t term,
+                       types::AgentId leader) {
+  types::AgentState s;
+  s.agent_id = id;
+  s.incarnation = 1;
+  s.seq = seq;
+  s.mode = types::Mode::kIdle;
+  s.term = term;
+  s.leader_id = leader;
+  return s;
+}
+
+TEST(CoveragePublication, ANewMemberGetsTheLeadersSnapshotAtOnce) {
+  auto sc = Load("small_3.yaml");
+  sc.time_scale = 1.0;
+  Brain a(sc, sc.agents[0].id, 1, BrainParams{}, 1);
+  const types::AgentId b = sc.agents[1].id, newcomer = sc.agents[2].id;
+  // a campaigns; b (heard through its states) grants every pre-vote and vote: a leads.
+  double t = 0.0;
+  std::uint32_t seq = 0;
+  for (; t < 20.0 && a.election().leader() != sc.agents[0].id; t += 0.01) {
+    Outbox out;
+    if (t >= 0.1 * seq) a.OnState(Idle(b, ++seq), t, &out);
+    a.Tick(VehicleView{}, t, &out);
+    for (const auto& m : out.election) {
+      if (m.kind != types::ElectionKind::kPreVote && m.kind != types::ElectionKind::kRequestVote) {
+        continue;
+      }
+      types::ElectionMessage r;
+      r.sender_id = b;
+      r.kind = m.kind == types::ElectionKind::kPreVote ? types::ElectionKind::kPreVoteReply
+                                                       : types::ElectionKind::kVote;
+      r.term = m.term;
+      r.candidate_id = m.candidate_id;
+      r.granted = true;
+      Outbox ignored;
+      a.OnElection(r, t, &ignored);
+    }
+  }
+  const types::AgentId self = sc.agents[0].id;
+  ASSERT_EQ(a.election().leader(), self) << "a was never elected";
+  const Eigen::Vector2d o = a.coverage().origin_W();
+  Look(&a, o, o + Eigen::Vector2d(40, 40), t);
+  // b follows; a publishes its snapshot each republish period. Find when one went out.
+  auto tick = [&](double at) {
+    Outbox out;
+    if (at >= 0.1 * seq) a.OnState(Idle(b, ++seq, a.election().term(), self), at, &out);
+    return Tick(&a, at);
+  };
+  double republished = -1.0;
+  for (int snapshots = 0; t < 30.0 && snapshots < 2; t += 0.01) {
+    for (const auto& c : tick(t)) {
+      if (c.IsSnapshot()) ++snapshots, republished = t;
+    }
+  }
+  ASSERT_GT(republished, 0.0) << "no periodic snapshot";
+  ASSERT_EQ(a.election().leader(), self);
+  // Quiet until the next republish, a period later: nothing new.
+  for (; t < republished + 0.3; t += 0.01) EXPECT_TRUE(tick(t).empty()) << "at " << t;
+
+  // A member new to the leader: its next sample is a snapshot, so the newcomer has the map.
+  Outbox out;
+  a.OnState(Idle(newcomer, 1, a.election().term(), self), t, &out);
+  std::vector<types::CoverageState> sent;
+  for (; t < republished + 0.6 && sent.empty(); t += 0.01) sent = tick(t);
   ASSERT_EQ(sent.size(), 1u);
   EXPECT_TRUE(sent[0].IsSnapshot());
-  EXPECT_TRUE(Tick(&a, 2.8).empty());
 }
 
 }  // namespace
