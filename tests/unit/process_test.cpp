@@ -2,6 +2,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "swarm/app/process.hpp"
@@ -33,6 +36,35 @@ TEST(ExitIfTeardownHangs, AQuickExitIsNotDisturbed) {
   int status = 0;
   ASSERT_EQ(waitpid(child, &status, 0), child);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+}
+
+// A crash leaves the stack on stderr, and still ends the process by its signal.
+[[gnu::noinline]] void Crash() { raise(SIGSEGV); }
+
+TEST(InstallCrashReport, AFatalSignalWritesTheStackAndEndsTheProcessByIt) {
+  int fds[2];
+  ASSERT_EQ(pipe(fds), 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    dup2(fds[1], STDERR_FILENO);
+    close(fds[0]);
+    InstallCrashReport();
+    Crash();
+    _exit(0);
+  }
+  close(fds[1]);
+  std::string err;
+  char buf[4096];
+  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;) err.append(buf, static_cast<size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status)) << status;
+  EXPECT_EQ(WTERMSIG(status), SIGSEGV);
+  EXPECT_NE(err.find("fatal signal 11"), std::string::npos) << err;
+  EXPECT_NE(err.find("#0 "), std::string::npos) << err;
+  EXPECT_NE(err.find("swarm_unit_tests +0x"), std::string::npos) << "frames name their module";
 }
 
 TEST(MakeNodeConfig, ALargeSwarmsStatesAndAnnouncementsComeLessOften) {

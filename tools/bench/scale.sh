@@ -181,6 +181,13 @@ for path in glob.glob(f"{run}/agent_*.log"):
 summary = json.load(open(f"{run}/gs/summary.json"))
 joined = [e["t_s"] for e in summary.get("member_events", []) if e["event"] == "joined"]
 state = summary["readers"]["swarm/state"]
+# States the ground station logged in the window, on its clock.
+lo_t, hi_t = t0 - float(gs_t0), t1 - float(gs_t0)
+heard = 0
+for line in open(f"{run}/gs/gs_log.jsonl"):
+    if '"swarm/state"' in line:
+        r = json.loads(line)
+        heard += r.get("topic") == "swarm/state" and r.get("kind") == "sample" and lo_t <= r["t_s"] <= hi_t
 per = lambda a, b: (int(b) - int(a)) / w / n
 print(json.dumps({
     "agents": n, "transport": transport, "window_s": round(w, 1),
@@ -189,7 +196,7 @@ print(json.dumps({
     "agents_not_matched": sum(m is None for m in matched),
     "cpu_pct_mean": round(sum(cpu) / n, 1), "cpu_pct_max": round(max(cpu), 1),
     "rss_mib_mean": round(sum(rss) / n, 1), "rss_mib_max": round(max(rss), 1),
-    "state_rx_per_agent_s": round(state["accepted"] / (summary["elapsed_s"]) / n, 2),
+    "state_rx_per_agent_s": round(heard / w / n, 2),
     "deadline_missed": state["deadline_missed"],
     "lo_pkts_per_agent_s": round(per(lp0, lp1), 1), "lo_kB_per_agent_s": round(per(lb0, lb1) / 1e3, 1),
     "wire_pkts_per_agent_s": round(per(ep0, ep1), 1), "wire_kB_per_agent_s": round(per(eb0, eb1) / 1e3, 1),

@@ -1,6 +1,8 @@
 // Signals, clocks, child commands and shared options of the swarmsar processes.
 #include "swarm/app/process.hpp"
 
+#include <dlfcn.h>
+#include <execinfo.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -9,6 +11,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -23,7 +26,46 @@ volatile std::sig_atomic_t g_stop_signal = 0;
 void OnStopSignal(int sig) { g_stop_signal = sig; }
 }  // namespace
 
+namespace {
+// A fatal signal leaves its stack in the log: each frame as its module and the offset in it,
+// which `addr2line -f -C -e MODULE OFFSET` turns into a function and a line. Then the signal
+// takes its default course (exit status, core dump).
+void OnFatalSignal(int sig) {
+  char line[512];
+  int n = std::snprintf(line, sizeof line, "fatal signal %d (%s); stack:\n", sig, strsignal(sig));
+  if (n > 0) (void)!write(STDERR_FILENO, line, static_cast<std::size_t>(n));
+  void* frames[48];
+  const int depth = backtrace(frames, 48);
+  for (int i = 0; i < depth; ++i) {
+    Dl_info info{};
+    if (dladdr(frames[i], &info) != 0 && info.dli_fname != nullptr) {
+      const auto offset = reinterpret_cast<std::uintptr_t>(frames[i]) -
+                          reinterpret_cast<std::uintptr_t>(info.dli_fbase);
+      n = std::snprintf(line, sizeof line, "  #%d %s +0x%zx (%s)\n", i, info.dli_fname,
+                        static_cast<std::size_t>(offset),
+                        info.dli_sname != nullptr ? info.dli_sname : "?");
+    } else {
+      n = std::snprintf(line, sizeof line, "  #%d %p\n", i, frames[i]);
+    }
+    if (n > 0) (void)!write(STDERR_FILENO, line, static_cast<std::size_t>(n));
+  }
+  std::signal(sig, SIG_DFL);
+  raise(sig);
+}
+}  // namespace
+
+void InstallCrashReport() {
+  void* warm[1];
+  backtrace(warm, 1);  // loads the unwinder now, not in the handler
+  struct sigaction sa {};
+  sa.sa_handler = OnFatalSignal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) sigaction(sig, &sa, nullptr);
+}
+
 void InstallStopSignals() {
+  InstallCrashReport();
   struct sigaction sa {};
   sa.sa_handler = OnStopSignal;
   sigemptyset(&sa.sa_mask);

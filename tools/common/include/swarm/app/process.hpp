@@ -19,8 +19,12 @@ constexpr int kExitFailure = 1;    ///< runtime failure (DDS, I/O)
 constexpr int kExitUsage = 2;      ///< bad command line or bad input file
 constexpr int kExitCondition = 3;  ///< a --until condition was not met in time
 
-/// SIGINT and SIGTERM set a flag instead of killing the process.
+/// SIGINT and SIGTERM set a flag instead of killing the process; a fatal signal is reported
+/// first (InstallCrashReport).
 void InstallStopSignals();
+/// SIGSEGV, SIGBUS, SIGFPE, SIGILL and SIGABRT write the stack to stderr (module and offset of
+/// each frame, for addr2line) before the signal's default action.
+void InstallCrashReport();
 bool StopRequested();
 /// The signal that asked to stop, 0 if none.
 int StopSignal();
