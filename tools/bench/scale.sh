@@ -183,11 +183,23 @@ joined = [e["t_s"] for e in summary.get("member_events", []) if e["event"] == "j
 state = summary["readers"]["swarm/state"]
 # States the ground station logged in the window, on its clock.
 lo_t, hi_t = t0 - float(gs_t0), t1 - float(gs_t0)
-heard = 0
+# Deadlines missed in the window: each gap between two states of an agent longer than the
+# deadline (2 periods, the period scaled above full_rate_agents) misses one per deadline.
+rate, full = (float(x) for x in transport.split("@")[1].split("Hz/"))
+deadline = 2.0 / rate * max(1.0, n / full)
+heard, missed_window, last = 0, 0, {}
 for line in open(f"{run}/gs/gs_log.jsonl"):
     if '"swarm/state"' in line:
         r = json.loads(line)
-        heard += r.get("topic") == "swarm/state" and r.get("kind") == "sample" and lo_t <= r["t_s"] <= hi_t
+        if r.get("topic") != "swarm/state" or r.get("kind") != "sample":
+            continue
+        a, t = r["sample"]["agent_id"], r["t_s"]
+        if lo_t <= t <= hi_t:
+            heard += 1
+            gap = t - last.get(a, t)
+            if gap > deadline:
+                missed_window += int((gap - deadline) // deadline) + 1
+        last[a] = t
 per = lambda a, b: (int(b) - int(a)) / w / n
 print(json.dumps({
     "agents": n, "transport": transport, "window_s": round(w, 1),
@@ -197,7 +209,7 @@ print(json.dumps({
     "cpu_pct_mean": round(sum(cpu) / n, 1), "cpu_pct_max": round(max(cpu), 1),
     "rss_mib_mean": round(sum(rss) / n, 1), "rss_mib_max": round(max(rss), 1),
     "state_rx_per_agent_s": round(heard / w / n, 2),
-    "deadline_missed": state["deadline_missed"],
+    "deadline_missed": state["deadline_missed"], "deadline_missed_window": missed_window,
     "lo_pkts_per_agent_s": round(per(lp0, lp1), 1), "lo_kB_per_agent_s": round(per(lb0, lb1) / 1e3, 1),
     "wire_pkts_per_agent_s": round(per(ep0, ep1), 1), "wire_kB_per_agent_s": round(per(eb0, eb1) / 1e3, 1),
 }))
@@ -209,7 +221,7 @@ import json, sys
 rows = [json.loads(l) for l in open(sys.argv[1])]
 cols = [("transport", "profile"), ("agents", "N"), ("gs_heard_all_s", "gs heard all s"), ("agents_matched_all_s", "all matched s"),
         ("cpu_pct_mean", "cpu %/agent"), ("rss_mib_mean", "RSS MiB"), ("state_rx_per_agent_s", "state Hz"),
-        ("deadline_missed", "deadlines missed"), ("lo_pkts_per_agent_s", "lo pkt/s/agent"),
+        ("deadline_missed", "deadlines missed (run)"), ("deadline_missed_window", "in the window"), ("lo_pkts_per_agent_s", "lo pkt/s/agent"),
         ("wire_pkts_per_agent_s", "wire pkt/s/agent"), ("wire_kB_per_agent_s", "wire kB/s/agent")]
 print("| " + " | ".join(c[1] for c in cols) + " |")
 print("|" + " --- |" * len(cols))
