@@ -288,7 +288,7 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
   Node* node_;
   Callbacks callbacks_;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
-  std::atomic<std::uint64_t> accepted_{0};  // the hot path: no lock per sample
+  std::atomic<std::uint64_t> accepted_{0};  // no lock per sample (but the state silence watch)
   mutable std::mutex mutex_;
   ReaderCounters counters_;
   std::optional<SilenceWatch> silence_;  // state topic only; guarded by mutex_
