@@ -35,16 +35,17 @@ NodeConfig Config(int participant_id, Transport transport) {
   return c;
 }
 
-// Collects delivered samples and rejections from a state reader.
-struct Sink {
+// Collects delivered samples and rejections from a reader of Topic.
+template <typename Topic>
+struct SinkOf {
   std::mutex mutex;
   std::condition_variable cv;
-  std::vector<types::AgentState> samples;
+  std::vector<typename Topic::Core> samples;
   std::vector<std::string> rejections;
 
-  Reader<topics::State>::Callbacks Callbacks() {
-    Reader<topics::State>::Callbacks cb;
-    cb.on_sample = [this](const types::AgentState& s, const SampleMeta&) {
+  typename Reader<Topic>::Callbacks Callbacks() {
+    typename Reader<Topic>::Callbacks cb;
+    cb.on_sample = [this](const typename Topic::Core& s, const SampleMeta&) {
       std::lock_guard<std::mutex> lock(mutex);
       samples.push_back(s);
       cv.notify_all();
@@ -62,6 +63,7 @@ struct Sink {
     return cv.wait_for(lock, timeout, pred);
   }
 };
+using Sink = SinkOf<topics::State>;
 
 types::AgentState State(uint32_t seq) {
   types::AgentState s;
@@ -275,24 +277,14 @@ TEST(DiscoveryServerTest, ClientsMatchThroughThePrimaryAndThenTheBackup) {
 }
 
 // Election messages seen by one reader, in order.
-struct ElectionSink {
-  std::mutex mutex;
-  std::condition_variable cv;
-  std::vector<types::ElectionMessage> got;
-  Reader<topics::Election>::Callbacks Callbacks() {
-    Reader<topics::Election>::Callbacks cb;
-    cb.on_sample = [this](const types::ElectionMessage& m, const SampleMeta&) {
-      std::lock_guard<std::mutex> lock(mutex);
-      got.push_back(m);
-      cv.notify_all();
-    };
-    return cb;
-  }
+struct ElectionSink : SinkOf<topics::Election> {
   bool WaitForTerm(std::uint32_t term, std::chrono::milliseconds timeout) {
-    std::unique_lock<std::mutex> lock(mutex);
-    return cv.wait_for(lock, timeout, [&] {
-      return std::any_of(got.begin(), got.end(), [&](const auto& m) { return m.term == term; });
-    });
+    return WaitFor(
+        [&] {
+          return std::any_of(samples.begin(), samples.end(),
+                             [&](const auto& m) { return m.term == term; });
+        },
+        timeout);
   }
 };
 
@@ -337,7 +329,7 @@ TEST(AddressedElectionReader, AnswersReachTheirCandidateAloneEverythingElseEvery
   auto terms = [](ElectionSink* sink) {
     std::lock_guard<std::mutex> lock(sink->mutex);
     std::set<std::uint32_t> t;
-    for (const auto& m : sink->got) t.insert(m.term);
+    for (const auto& m : sink->samples) t.insert(m.term);
     return t;
   };
   EXPECT_EQ(terms(&at2), (std::set<std::uint32_t>{1, 2, 4, 5})) << "2 hears its vote only";
