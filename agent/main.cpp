@@ -186,8 +186,7 @@ int Run(const Options& o) {
   brain::RunnerParams params;
   params.state_period_s = config.timing.state_period_s;
   params.brain.membership.suspect_after_s = config.timing.state_lease_s();
-  params.brain.membership.lost_after_s =
-      2.0 * config.timing.state_lease_s() + config.participant_lease_s;
+  params.brain.membership.lost_after_s = app::MemberLostAfterS(config);
   const std::uint32_t incarnation = std::random_device{}();
   std::unique_ptr<brain::AgentRunner> runner;
   try {

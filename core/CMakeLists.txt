@@ -61,7 +61,7 @@ target_link_libraries(swarm_brain PUBLIC swarm::mission swarm::control swarm::co
 swarm_warnings(swarm_brain)
 
 add_library(swarm_comms STATIC src/comms/addressed_filter.cpp src/comms/convert.cpp src/comms/node.cpp src/comms/pubsub.cpp
-                               src/comms/rejections.cpp src/comms/silence_watch.cpp
+                               src/comms/rejections.cpp src/comms/silence_watch.cpp src/comms/static_discovery.cpp
                                src/comms/qos.cpp src/comms/security.cpp)
 add_library(swarm::comms ALIAS swarm_comms)
 target_link_libraries(swarm_comms PUBLIC swarm::types swarm::idl fastrtps fastcdr)

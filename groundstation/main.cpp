@@ -242,7 +242,7 @@ int Replay(const Options& o, const swarm::mission::Scenario& scenario) {
     if (app::MakeNodeConfig(o.dds, scenario, "replay", comms::kGroundStationParticipant, &config,
                             &error)) {
       mp.suspect_after_s = config.timing.state_lease_s();
-      mp.lost_after_s = 2.0 * config.timing.state_lease_s() + config.participant_lease_s;
+      mp.lost_after_s = app::MemberLostAfterS(config);
     }
   }
   gs::ConsoleModel model(scenario, mp, o.command_timeout_s);
@@ -507,7 +507,7 @@ int Run(Options o) {
 
   swarm::coordination::MembershipParams mp;
   mp.suspect_after_s = config.timing.state_lease_s();
-  mp.lost_after_s = 2.0 * config.timing.state_lease_s() + config.participant_lease_s;
+  mp.lost_after_s = app::MemberLostAfterS(config);
   auto model = std::make_unique<gs::ConsoleModel>(*scenario, mp, o.command_timeout_s);
   auto ack_w = comms::Writer<topics::DetectionAckTopic>::Create(node.get(), &error);
   CommandBus bus(node.get(), &log, t0, o.allow_faults || scenario->fault_injection, &error);

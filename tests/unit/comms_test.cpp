@@ -19,6 +19,7 @@
 #include "../test_domain.hpp"
 #include "swarm/comms/addressed_filter.hpp"
 #include "swarm/comms/pubsub.hpp"
+#include "swarm/comms/static_discovery.hpp"
 
 namespace swarm::comms {
 namespace {
@@ -288,11 +289,20 @@ struct ElectionSink : SinkOf<topics::Election> {
   }
 };
 
-TEST(AddressedElectionReader, AnswersReachTheirCandidateAloneEverythingElseEveryone) {
+// Under simple discovery the writer filters for each addressed reader; under static discovery
+// it knows no reader's filter, and each reader filters what it receives.
+class AddressedElectionReader : public ::testing::TestWithParam<bool> {};
+
+TEST_P(AddressedElectionReader, AnswersReachTheirCandidateAloneEverythingElseEveryone) {
   std::string error;
-  auto w = Node::Create(Config(kFirstToolParticipant + 7, Transport::kUdpLoopback), &error);
-  auto two = Node::Create(Config(kFirstToolParticipant + 8, Transport::kUdpLoopback), &error);
-  auto three = Node::Create(Config(kFirstToolParticipant + 9, Transport::kUdpLoopback), &error);
+  auto config = [](int id) {
+    NodeConfig c = Config(id, Transport::kUdpLoopback);
+    c.static_discovery = GetParam();
+    return c;
+  };
+  auto w = Node::Create(config(kFirstToolParticipant + 7), &error);
+  auto two = Node::Create(config(kFirstToolParticipant + 8), &error);
+  auto three = Node::Create(config(kFirstToolParticipant + 9), &error);
   ASSERT_TRUE(w && two && three) << error;
   ElectionSink at2, at3, observer;
   auto writer = Writer<topics::Election>::Create(w.get(), &error);
@@ -337,7 +347,85 @@ TEST(AddressedElectionReader, AnswersReachTheirCandidateAloneEverythingElseEvery
   EXPECT_EQ(terms(&observer), (std::set<std::uint32_t>{1, 2, 3, 4, 5}));
 }
 
-TEST(AddressedElectionReader, TheFilterPassesAnswersToTheirCandidateOnly) {
+INSTANTIATE_TEST_SUITE_P(Discovery,
+                         AddressedElectionReader,
+                         ::testing::Values(false, true),
+                         [](const auto& param_info) {
+                           return param_info.param ? "static" : "simple";
+                         });
+
+class StaticDiscoveryTest : public ::testing::TestWithParam<Transport> {};
+
+TEST_P(StaticDiscoveryTest, ListedEndpointsMatchWithoutEndpointAnnouncementsLateOnesToo) {
+  auto config = [](int id) {
+    NodeConfig c = Config(id, GetParam());
+    c.static_discovery = true;
+    return c;
+  };
+  std::string error;
+  auto a = Node::Create(config(kFirstToolParticipant), &error);
+  auto b = Node::Create(config(kFirstToolParticipant + 1), &error);
+  ASSERT_TRUE(a && b) << error;
+  Sink at_b;
+  auto state_reader = Reader<topics::State>::Create(b.get(), at_b.Callbacks(), &error);
+  ASSERT_TRUE(state_reader) << error;
+  EXPECT_TRUE(Reaches(a.get(), &at_b)) << "listed state endpoints never matched";
+  const auto peers = b->DiscoveredLocators();
+  EXPECT_EQ(peers.count(StaticParticipantName(kFirstToolParticipant)), 1u)
+      << "the peer is not named by its id";
+
+  // An event written before its reader exists reaches that reader when it is created: the
+  // endpoint made after the participant's first announcement is matched, and as durable.
+  auto event_writer = Writer<topics::EventTopic>::Create(a.get(), &error);
+  ASSERT_TRUE(event_writer) << error;
+  types::Event e;
+  e.source_id = 3;
+  e.seq = 7;
+  e.code = "test";
+  e.text = "written before its reader";
+  ASSERT_TRUE(event_writer->Write(e));
+  SinkOf<topics::EventTopic> events;
+  auto event_reader = Reader<topics::EventTopic>::Create(b.get(), events.Callbacks(), &error);
+  ASSERT_TRUE(event_reader) << error;
+  ASSERT_TRUE(events.WaitFor([&] { return !events.samples.empty(); }, 10000ms))
+      << "a late reader never got the durable event";
+  EXPECT_EQ(events.samples[0].text, "written before its reader");
+
+  // A participant under simple discovery matches none of them: the two do not mix.
+  auto simple = Node::Create(Config(kFirstToolParticipant + 2, GetParam()), &error);
+  ASSERT_TRUE(simple) << error;
+  Sink at_simple;
+  auto simple_reader = Reader<topics::State>::Create(simple.get(), at_simple.Callbacks(), &error);
+  ASSERT_TRUE(simple_reader) << error;
+  EXPECT_FALSE(Reaches(a.get(), &at_simple, 20));
+}
+
+INSTANTIATE_TEST_SUITE_P(Transports,
+                         StaticDiscoveryTest,
+                         ::testing::Values(Transport::kUdpLoopback, Transport::kShm),
+                         [](const auto& param_info) {
+                           return std::string(ToString(param_info.param));
+                         });
+
+TEST(StaticDiscoveryIds, AreUniqueAndPositiveAcrossTheSwarm) {
+  std::set<std::uint16_t> ids;
+  for (int p = 0; p <= kLastToolParticipant; ++p) {
+    for (int t = 0; t < topics::kCount; ++t) {
+      for (bool reader : {false, true}) {
+        const auto id = StaticUserId(p, t, reader);
+        EXPECT_GT(id, 0);
+        EXPECT_LE(id, 32767) << "Fast DDS reads user ids as int16";
+        EXPECT_TRUE(ids.insert(id).second) << "participant " << p << " topic " << t;
+      }
+    }
+  }
+  const std::string xml = StaticEndpointXml({0, 7}, QosTiming{});
+  EXPECT_NE(xml.find("<name>swarm.p7</name>"), std::string::npos);
+  EXPECT_NE(xml.find("<topicName>swarm/allocation</topicName>"), std::string::npos);
+  EXPECT_EQ(xml.find("swarm.p1<"), std::string::npos) << "an unlisted participant";
+}
+
+TEST(AddressedFilter, PassesAnswersToTheirCandidateOnly) {
   using K = types::ElectionKind;
   for (const auto kind : {K::kVote, K::kPreVoteReply}) {
     EXPECT_TRUE(AddressedTo(static_cast<std::uint32_t>(kind), 4, 4));
@@ -365,6 +453,26 @@ TEST(NodeConfigTest, RejectsBadDiscoveryServers) {
   c.transport = Transport::kShm;
   EXPECT_FALSE(c.IsValid(&error));
   EXPECT_NE(error.find("not shm"), std::string::npos) << error;
+}
+
+TEST(NodeConfigTest, StaticDiscoveryNeedsAFixedIdNoServerNoSecurity) {
+  NodeConfig c;
+  c.participant_id = 1;
+  c.static_discovery = true;
+  std::string error;
+  EXPECT_TRUE(c.IsValid(&error)) << error;
+  c.discovery_servers = {"127.0.0.1:11811"};
+  EXPECT_FALSE(c.IsValid(&error));
+  EXPECT_NE(error.find("do not mix"), std::string::npos) << error;
+  c.discovery_servers.clear();
+  c.security_dir = "pki";
+  EXPECT_FALSE(c.IsValid(&error));
+  EXPECT_NE(error.find("DDS-Security"), std::string::npos) << error;
+  c.security_dir.clear();
+  c.transport = Transport::kLan;
+  c.participant_id = -1;
+  EXPECT_FALSE(c.IsValid(&error));
+  EXPECT_EQ(error, "static discovery needs a fixed participant id");
 }
 
 TEST(NodeConfigTest, RejectsBadValues) {

@@ -95,6 +95,20 @@ agents:
   ASSERT_TRUE(
       MakeNodeConfig(o, scenario_of(75, "{full_rate_agents: 100}"), "agent", 1, &raised, &error));
   EXPECT_DOUBLE_EQ(raised.timing.state_period_s, 0.1);
+  // Static discovery reaches the node, and refuses a discovery server by the flags' names.
+  DdsOptions static_options;
+  static_options.static_discovery = true;
+  comms::NodeConfig known;
+  ASSERT_TRUE(MakeNodeConfig(static_options, scenario_of(25, ""), "agent", 1, &known, &error))
+      << error;
+  EXPECT_TRUE(known.static_discovery);
+  // It announces its participant less often, and notices a lost member as soon.
+  EXPECT_DOUBLE_EQ(known.announcement_period_s,
+                   kStaticAnnouncementFactor * small.announcement_period_s);
+  EXPECT_DOUBLE_EQ(MemberLostAfterS(known), MemberLostAfterS(small));
+  static_options.discovery_servers = {"127.0.0.1:11811"};
+  EXPECT_FALSE(MakeNodeConfig(static_options, scenario_of(25, ""), "agent", 1, &known, &error));
+  EXPECT_NE(error.find("--static-discovery and --discovery-server"), std::string::npos) << error;
   // A period the state QoS cannot take is refused with the fields that made it.
   comms::NodeConfig slow;
   EXPECT_FALSE(MakeNodeConfig(o, scenario_of(75, "{state_rate_hz: 1}"), "agent", 1, &slow, &error));

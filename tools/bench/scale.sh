@@ -10,10 +10,13 @@
 #   - packets and bytes per second per agent: on lo (everything between processes of the host)
 #     and, with --transport lan, on eth0 (what the host would put on the LAN: multicast).
 #
-#   tools/bench/scale.sh [--transport udp|shm|lan] [--discovery-server] [--state-rate HZ]
+#   tools/bench/scale.sh [--transport udp|shm|lan] [--discovery-server | --static-discovery]
+#                        [--state-rate HZ]
 #                        [--full-rate-agents K] [--stagger-ms MS] [--start-when-discovered]
 #                        [--start-after S] [--window S] [--settle S] [N ...]
 # --discovery-server runs swarm_discovery in the namespace and makes every process its client;
+# --static-discovery has every process match endpoints from the topic list (no endpoint
+# announcements, see docs/topics.md);
 # --state-rate sets the scenario's comms.state_rate_hz (default 10); --full-rate-agents its
 # comms.full_rate_agents (default 25: above, periods grow as N / 25); --stagger-ms starts the
 # agents that far apart (default 0: all at once, the worst case for discovery);
@@ -29,6 +32,7 @@ WINDOW=20
 SETTLE=15
 SIZES=()
 DS=0
+STATIC=0
 STATE_RATE=10
 STAGGER_MS=0
 FULL_RATE=25
@@ -40,12 +44,13 @@ while [ $# -gt 0 ]; do
     --window) WINDOW="$2"; shift 2 ;;
     --settle) SETTLE="$2"; shift 2 ;;
     --discovery-server) DS=1; shift ;;
+    --static-discovery) STATIC=1; shift ;;
     --state-rate) STATE_RATE="$2"; shift 2 ;;
     --stagger-ms) STAGGER_MS="$2"; shift 2 ;;
     --full-rate-agents) FULL_RATE="$2"; shift 2 ;;
     --start-when-discovered) WAIT_START=1; shift ;;
     --start-after) START_AFTER="$2"; shift 2 ;;
-    -h|--help) sed -n 2,20p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,24p "$0"; exit 0 ;;
     *) SIZES+=("$1"); shift ;;
   esac
 done
@@ -80,6 +85,7 @@ if [ "$DS" = 1 ]; then
   if [ "$TRANSPORT" = lan ]; then ds_at=10.214.0.1:11811; else ds_at=127.0.0.1:11811; fi
   dds+=(--discovery-server "$ds_at")
 fi
+[ "$STATIC" = 1 ] && dds+=(--static-discovery)
 
 counters() {  # rx_bytes rx_packets of lo, tx_bytes tx_packets of eth0
   ip netns exec "$NS" cat /proc/net/dev | awk '
@@ -162,7 +168,7 @@ PY
   kill "$reaper" 2>/dev/null || true
   if [ "$DS" = 1 ]; then kill -TERM "${pids[0]}" 2>/dev/null || true; wait "${pids[0]}" 2>/dev/null || true; fi
   pids=()
-  python3 - "$n" "$run" "$start" "$gs_t0" "$last_start" "$t0" "$t1" "$(getconf CLK_TCK)" "$TRANSPORT$([ "$DS" = 1 ] && echo +ds)@${STATE_RATE}Hz/$FULL_RATE" \
+  python3 - "$n" "$run" "$start" "$gs_t0" "$last_start" "$t0" "$t1" "$(getconf CLK_TCK)" "$TRANSPORT$([ "$DS" = 1 ] && echo +ds)$([ "$STATIC" = 1 ] && echo +static)@${STATE_RATE}Hz/$FULL_RATE" \
     "$lo_b0" "$lo_p0" "$e_b0" "$e_p0" "$lo_b1" "$lo_p1" "$e_b1" "$e_p1" \
     "${cpus[*]}" "${rsss[*]}" >>"$results" <<'PY'
 import glob, json, re, sys

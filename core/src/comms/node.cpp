@@ -19,6 +19,7 @@
 
 #include "swarm/comms/addressed_filter.hpp"
 #include "swarm/comms/security.hpp"
+#include "swarm/comms/static_discovery.hpp"
 
 namespace swarm::comms {
 namespace dds = eprosima::fastdds::dds;
@@ -65,6 +66,29 @@ std::string ToText(const rtps::Locator_t& loc) {
   return os.str();
 }
 
+// Every participant id that may exist in this swarm but this one: the ground station, agents
+// 1..max, the tools.
+std::vector<int> PeerIds(const NodeConfig& c) {
+  std::vector<int> peers;
+  for (int id = 0; id <= c.max_agent_id; ++id) peers.push_back(id);
+  for (int id = kFirstToolParticipant; id <= kLastToolParticipant; ++id) peers.push_back(id);
+  peers.erase(std::remove(peers.begin(), peers.end(), c.participant_id), peers.end());
+  return peers;
+}
+
+// Static endpoint discovery: participant discovery as configured, endpoints from the list of
+// every peer's possible endpoints. Each participant announces which of its listed endpoints
+// exist in a property per endpoint, in the reduced format.
+void ConfigureStaticDiscovery(const NodeConfig& c, dds::DomainParticipantQos* q) {
+  auto& discovery = q->wire_protocol().builtin.discovery_config;
+  discovery.use_SIMPLE_EndpointDiscoveryProtocol = false;
+  discovery.use_STATIC_EndpointDiscoveryProtocol = true;
+  discovery.static_edp_xml_config(("data://" + StaticEndpointXml(PeerIds(c), c.timing)).c_str());
+  q->properties().properties().emplace_back("dds.discovery.static_edp.exchange_format",
+                                            "v1_Reduced");
+  q->name(StaticParticipantName(c.participant_id));
+}
+
 // Loopback discovery: announce to the fixed ports of every participant that may exist (ground
 // station, agents 1..max, tools), never to multicast.
 void ConfigureUdpLoopback(const NodeConfig& c, dds::DomainParticipantQos* q) {
@@ -76,11 +100,7 @@ void ConfigureUdpLoopback(const NodeConfig& c, dds::DomainParticipantQos* q) {
       Udp("127.0.0.1", MetatrafficUnicastPort(c.domain_id, c.participant_id)));
   q->wire_protocol().default_unicast_locator_list.push_back(
       Udp("127.0.0.1", UserUnicastPort(c.domain_id, c.participant_id)));
-  std::vector<int> peers;
-  for (int id = 0; id <= c.max_agent_id; ++id) peers.push_back(id);
-  for (int id = kFirstToolParticipant; id <= kLastToolParticipant; ++id) peers.push_back(id);
-  for (int id : peers) {
-    if (id == c.participant_id) continue;
+  for (int id : PeerIds(c)) {
     builtin.initialPeersList.push_back(Udp("127.0.0.1", MetatrafficUnicastPort(c.domain_id, id)));
   }
 }
@@ -227,6 +247,17 @@ bool NodeConfig::IsValid(std::string* error) const {
         "discovery servers with DDS-Security are not supported yet (the server has no "
         "identity): use multicast or unicast discovery on a secured swarm");
   }
+  if (static_discovery) {
+    if (participant_id < 0) return fail("static discovery needs a fixed participant id");
+    if (!discovery_servers.empty() || serve_discovery_id >= 0) {
+      return fail(
+          "static discovery and discovery servers do not mix: a server discovers endpoints "
+          "itself");
+    }
+    if (!security_dir.empty()) {
+      return fail("static discovery with DDS-Security is not supported: use simple discovery");
+    }
+  }
   if (!(participant_lease_s > announcement_period_s && announcement_period_s > 0.0)) {
     return fail("participant lease must exceed the announcement period");
   }
@@ -326,7 +357,9 @@ std::unique_ptr<Node> Node::Create(const NodeConfig& config, std::string* error)
       ConfigureLan(config, &q);
       break;
   }
-  if (config.serve_discovery_id >= 0) {
+  if (config.static_discovery) {
+    ConfigureStaticDiscovery(config, &q);
+  } else if (config.serve_discovery_id >= 0) {
     ConfigureDiscoveryServer(config, &q);
   } else if (!config.discovery_servers.empty()) {
     ConfigureDiscoveryClient(config, &q);

@@ -178,6 +178,12 @@ void AddDdsOptions(CLI::App* app, DdsOptions* o) {
                   "IPv4:PORT of a Fast DDS discovery server (fast-discovery-server -i N, N the "
                   "position here: the primary first, then backups; repeatable): discovery goes "
                   "through the servers instead of to every peer");
+  app->add_flag("--static-discovery", o->static_discovery,
+                "match endpoints from the swarm's topic list instead of announcing them (Fast "
+                "DDS static EDP; every process of the swarm must use it): a large swarm "
+                "discovers itself with a fraction of the traffic. Not with --discovery-server "
+                "or --security")
+      ->envname("SWARM_STATIC_DISCOVERY");
 }
 
 // Not the identity: each child takes its own, by role.
@@ -188,6 +194,7 @@ std::vector<std::string> DdsArgs(const DdsOptions& d) {
   for (const auto& p : d.lan_peers) a.insert(a.end(), {"--lan-peer", p});
   for (const auto& s : d.discovery_servers) a.insert(a.end(), {"--discovery-server", s});
   if (!d.security.empty()) a.insert(a.end(), {"--security", d.security});
+  if (d.static_discovery) a.push_back("--static-discovery");
   return a;
 }
 
@@ -214,6 +221,13 @@ bool MakeNodeConfig(const DdsOptions& o,
   c->lan_interfaces = o.lan_interfaces;
   c->lan_peers = o.lan_peers;
   c->discovery_servers = o.discovery_servers;
+  c->static_discovery = o.static_discovery;
+  if (o.static_discovery && !o.discovery_servers.empty()) {
+    *error =
+        "--static-discovery and --discovery-server do not mix: a discovery server discovers "
+        "endpoints itself";
+    return false;
+  }
   int max_id = 1;
   for (const auto& a : scenario.agents) max_id = std::max<int>(max_id, a.id);
   c->max_agent_id = max_id;
@@ -223,6 +237,13 @@ bool MakeNodeConfig(const DdsOptions& o,
   c->timing.state_period_s = scale / scenario.comms.state_rate_hz;
   c->participant_lease_s *= scale;
   c->announcement_period_s *= scale;
+  if (c->static_discovery) {
+    // Participant announcements carry no endpoint news under static discovery, only that the
+    // participant is there (members' failures are seen from their states' silence): send
+    // them less often. At 50 agents they were 40 % of the datagrams on the host.
+    c->participant_lease_s *= kStaticAnnouncementFactor;
+    c->announcement_period_s *= kStaticAnnouncementFactor;
+  }
   if (!c->timing.IsValid(nullptr)) {
     *error = "comms.state_rate_hz " + std::to_string(scenario.comms.state_rate_hz) + " with " +
              std::to_string(scenario.agents.size()) + " agents (comms.full_rate_agents " +
@@ -231,6 +252,12 @@ bool MakeNodeConfig(const DdsOptions& o,
     return false;
   }
   return c->IsValid(error);
+}
+
+double MemberLostAfterS(const comms::NodeConfig& c) {
+  const double lease = c.static_discovery ? c.participant_lease_s / kStaticAnnouncementFactor
+                                          : c.participant_lease_s;
+  return 2.0 * c.timing.state_lease_s() + lease;
 }
 
 bool LoadScenarioOrReport(const std::string& path, mission::Scenario* scenario) {

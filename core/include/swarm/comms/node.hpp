@@ -60,6 +60,11 @@ struct NodeConfig {
   /// anyone, which fastdds-tools' fast-discovery-server does not (it crashes building the
   /// dynamic type of the first allocation endpoint it is told of: eProsima/Fast-DDS#2184).
   int serve_discovery_id = -1;
+  /// Endpoints are not discovered but known (static_discovery.hpp): participants find one
+  /// another as usual, and match endpoints from the topic list. Needs a fixed participant id,
+  /// no discovery server and no security. The participant is then named by its id
+  /// (StaticParticipantName), `name` staying for people.
+  bool static_discovery = false;
   std::string serve_discovery_at;
   /// DDS-Security (PKI-DH, Access-Permissions, AES-GCM-GMAC) with the files swarm_pki made in
   /// this directory; empty: no security.

@@ -25,6 +25,7 @@
 #include "swarm/comms/convert.hpp"
 #include "swarm/comms/node.hpp"
 #include "swarm/comms/silence_watch.hpp"
+#include "swarm/comms/static_discovery.hpp"
 #include "swarm/comms/topics.hpp"
 
 namespace swarm::comms {
@@ -80,8 +81,16 @@ class Writer {
         Topic::kName, eprosima::fastdds::dds::TypeSupport(new Guarded<typename Topic::PubSub>()),
         error);
     if (topic == nullptr) return nullptr;
-    auto* w = node->publisher()->create_datawriter(
-        topic, WriterQos(Topic::kQos, node->config().timing), nullptr);
+    auto qos = WriterQos(Topic::kQos, node->config().timing);
+    if (node->config().static_discovery) {
+      if (topics::kIndex<Topic> < 0) {
+        if (error) *error = std::string("static discovery knows no topic ") + Topic::kName;
+        return nullptr;
+      }
+      qos.endpoint().user_defined_id = static_cast<std::int16_t>(
+          StaticUserId(node->config().participant_id, topics::kIndex<Topic>, false));
+    }
+    auto* w = node->publisher()->create_datawriter(topic, qos, nullptr);
     if (w == nullptr) {
       if (error) *error = std::string("cannot create a writer on ") + Topic::kName;
       return nullptr;
@@ -173,9 +182,17 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
       r->silence_.emplace(node->config().timing.state_deadline_s(),
                           node->config().timing.state_lease_s());
     }
-    r->reader_ = node->subscriber()->create_datareader(
-        description, ReaderQos(Topic::kQos, node->config().timing), r.get(),
-        eprosima::fastdds::dds::StatusMask::all());
+    auto qos = ReaderQos(Topic::kQos, node->config().timing);
+    if (node->config().static_discovery) {
+      if (topics::kIndex<Topic> < 0) {
+        if (error) *error = std::string("static discovery knows no topic ") + Topic::kName;
+        return nullptr;
+      }
+      qos.endpoint().user_defined_id = static_cast<std::int16_t>(
+          StaticUserId(node->config().participant_id, topics::kIndex<Topic>, true));
+    }
+    r->reader_ = node->subscriber()->create_datareader(description, qos, r.get(),
+                                                       eprosima::fastdds::dds::StatusMask::all());
     if (r->reader_ == nullptr) {
       if (error) *error = std::string("cannot create a reader on ") + Topic::kName;
       return nullptr;

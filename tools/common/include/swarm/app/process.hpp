@@ -60,6 +60,7 @@ struct DdsOptions {
   std::vector<std::string> lan_interfaces;
   std::vector<std::string> lan_peers;
   std::vector<std::string> discovery_servers;  ///< IPv4:port, primary first
+  bool static_discovery = false;               ///< endpoints known, not discovered
   std::string security;           ///< PKI directory (swarm_pki); empty: the scenario's, or off
   std::string security_identity;  ///< empty: by participant id (gs, agentN, tools)
 };
@@ -78,6 +79,14 @@ bool MakeNodeConfig(const DdsOptions& options,
                     int participant_id,
                     comms::NodeConfig* config,
                     std::string* error);
+
+/// Under static discovery, participants announce themselves this many times less often.
+constexpr double kStaticAnnouncementFactor = 4.0;
+
+/// The silence after which a member is lost: two state leases, and the participant lease of
+/// simple discovery as a margin (static discovery's longer lease is no reason to notice a
+/// failure later).
+double MemberLostAfterS(const comms::NodeConfig& config);
 
 /// Loads a scenario or prints every problem to stderr and returns false.
 bool LoadScenarioOrReport(const std::string& path, mission::Scenario* scenario);
