@@ -198,9 +198,12 @@ int Run(const Options& o) {
   }
   spdlog::info(
       "agent {} ({}, airframe {}) up: start ({:.1f}, {:.1f}, {:.1f}) m, domain {}, transport {}, "
-      "state every {:.0f} ms, time scale {}, strategy {}",
+      "{} discovery, state every {:.0f} ms, time scale {}, strategy {}",
       spec->id, types::ToString(spec->role), spec->airframe, spec->start_W.x(), spec->start_W.y(),
       spec->start_W.z(), config.domain_id, comms::ToString(config.transport),
+      config.static_discovery             ? "static"
+      : !config.discovery_servers.empty() ? "server"
+                                          : "simple",
       config.timing.state_period_s * 1e3, scenario.time_scale,
       swarm::mission::ToString(scenario.strategy));
   const auto searchers = static_cast<std::size_t>(

@@ -92,12 +92,14 @@ TEST(MissionTest, ThreeAgentsFindEverySurvivorAndTheReportIsWritten) {
 // Launches the mission and kills the agent `choose` picks from a state sample, mid-search.
 json MissionWithAKill(const std::string& name,
                       const std::function<int(const json& state)>& choose,
-                      int* killed) {
+                      int* killed,
+                      const std::vector<std::string>& dds = Dds(),
+                      std::string* run_dir = nullptr) {
   const std::string dir = TempDir(name);
-  const pid_t launcher =
-      Spawn(Join({Bin("swarm_launch"), "--scenario", Source(kScenario), "--run-dir", dir + "/run"},
-                 Dds()),
-            dir + "/launcher.out");
+  if (run_dir) *run_dir = dir + "/run";
+  const pid_t launcher = Spawn(
+      Join({Bin("swarm_launch"), "--scenario", Source(kScenario), "--run-dir", dir + "/run"}, dds),
+      dir + "/launcher.out");
   int victim = 0;
   const json s = WaitForState(dir + "/run/gs_log.jsonl", 30.0, [&](const json& st) {
     victim = choose(st);
@@ -146,6 +148,30 @@ TEST(MissionTest, AKilledLeaderIsReplacedAndTheMissionCompletes) {
       },
       &killed);
   ASSERT_FALSE(summary.is_null());
+  ExpectFoundAll(summary["mission"]);
+  EXPECT_NE(summary["mission"]["leader"].get<int>(), killed);
+  EXPECT_GT(summary["mission"]["term"].get<int>(), 1);
+}
+
+// The same under static discovery, every process of the swarm started with the flag by the
+// launcher: endpoints matched from the topic list, and a leader lost all the same.
+TEST(MissionTest, UnderStaticDiscoveryAKilledLeaderIsReplacedAndTheMissionCompletes) {
+  int killed = 0;
+  std::string run;
+  const json summary = MissionWithAKill(
+      "static_kill_leader",
+      [](const json& st) {
+        return st["mission_time_s"].get<double>() > 40.0 && st["leader_id"].get<int>() > 0
+                   ? st["leader_id"].get<int>()
+                   : 0;
+      },
+      &killed, Join(Dds(), {"--static-discovery"}), &run);
+  ASSERT_FALSE(summary.is_null());
+  for (int id = 1; id <= 3; ++id) {
+    EXPECT_NE(ReadFile(run + "/agent_" + std::to_string(id) + ".log").find("static discovery"),
+              std::string::npos)
+        << "agent " << id << " was not started with static discovery";
+  }
   ExpectFoundAll(summary["mission"]);
   EXPECT_NE(summary["mission"]["leader"].get<int>(), killed);
   EXPECT_GT(summary["mission"]["term"].get<int>(), 1);
