@@ -126,6 +126,18 @@ TEST(CliTest, LauncherPrintsAndWritesTheCommandsOfEveryHost) {
       << r.output;
   EXPECT_NE(r.output.find("--clock-offset-ms 300"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--start-when-discovered"), std::string::npos) << r.output;
+  // Static discovery goes to every process of every host, and refuses a discovery server.
+  r = RunProgram({Bin("swarm_launch"), "--scenario", scenario, "--hosts", hosts, "--discovery",
+                  "unicast", "--static-discovery", "--print-commands"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("--lan-peer 192.168.10.13 --static-discovery"), std::string::npos)
+      << r.output;
+  r = RunProgram({Bin("swarm_launch"), "--scenario", scenario, "--hosts", hosts, "--discovery",
+                  "server", "--static-discovery", "--print-commands"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--discovery server and --static-discovery do not mix"),
+            std::string::npos)
+      << r.output;
   const std::string dir = TempDir("scripts");
   r = RunProgram({Bin("swarm_launch"), "--scenario", scenario, "--hosts", hosts, "--discovery",
                   "server", "--write-scripts", dir});

@@ -171,6 +171,11 @@ int RunPlaced(const Options& o, const swarm::mission::Scenario& scenario) {
     std::cerr << o.hosts << ": " << e.problems().size() << " problem(s); placement rejected\n";
     return app::kExitUsage;
   }
+  if (o.discovery == "server" && o.dds.static_discovery) {
+    std::cerr << "--discovery server and --static-discovery do not mix: a discovery server "
+              << "discovers endpoints itself (use --discovery multicast or unicast)\n";
+    return app::kExitUsage;
+  }
   if (o.discovery == "server" && placement.DiscoveryServers().empty()) {
     std::cerr << o.hosts << ": --discovery server: no host runs a discovery server (give one "
               << "discovery_server: 0)\n";
