@@ -137,16 +137,16 @@ TEST(MissionTest, AKilledSearcherStillEndsWithFullCoverageAndEverySurvivorOnce) 
   EXPECT_EQ(summary["lost_agents"], 1);
 }
 
+// The leader, once the mission is 40 s in.
+int TheLeaderMidSearch(const json& st) {
+  return st["mission_time_s"].get<double>() > 40.0 && st["leader_id"].get<int>() > 0
+             ? st["leader_id"].get<int>()
+             : 0;
+}
+
 TEST(MissionTest, AKilledLeaderIsReplacedAndTheMissionCompletes) {
   int killed = 0;
-  const json summary = MissionWithAKill(
-      "kill_leader",
-      [](const json& st) {
-        return st["mission_time_s"].get<double>() > 40.0 && st["leader_id"].get<int>() > 0
-                   ? st["leader_id"].get<int>()
-                   : 0;
-      },
-      &killed);
+  const json summary = MissionWithAKill("kill_leader", TheLeaderMidSearch, &killed);
   ASSERT_FALSE(summary.is_null());
   ExpectFoundAll(summary["mission"]);
   EXPECT_NE(summary["mission"]["leader"].get<int>(), killed);
@@ -158,14 +158,8 @@ TEST(MissionTest, AKilledLeaderIsReplacedAndTheMissionCompletes) {
 TEST(MissionTest, UnderStaticDiscoveryAKilledLeaderIsReplacedAndTheMissionCompletes) {
   int killed = 0;
   std::string run;
-  const json summary = MissionWithAKill(
-      "static_kill_leader",
-      [](const json& st) {
-        return st["mission_time_s"].get<double>() > 40.0 && st["leader_id"].get<int>() > 0
-                   ? st["leader_id"].get<int>()
-                   : 0;
-      },
-      &killed, Join(Dds(), {"--static-discovery"}), &run);
+  const json summary = MissionWithAKill("static_kill_leader", TheLeaderMidSearch, &killed,
+                                        Join(Dds(), {"--static-discovery"}), &run);
   ASSERT_FALSE(summary.is_null());
   for (int id = 1; id <= 3; ++id) {
     EXPECT_NE(ReadFile(run + "/agent_" + std::to_string(id) + ".log").find("static discovery"),

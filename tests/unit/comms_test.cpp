@@ -402,7 +402,7 @@ TEST_P(StaticDiscoveryTest, ListedEndpointsMatchWithoutEndpointAnnouncementsLate
 
 INSTANTIATE_TEST_SUITE_P(Transports,
                          StaticDiscoveryTest,
-                         ::testing::Values(Transport::kUdpLoopback, Transport::kShm),
+                         ::testing::Values(Transport::kUdpLoopback),
                          [](const auto& param_info) {
                            return std::string(ToString(param_info.param));
                          });
@@ -469,7 +469,15 @@ TEST(NodeConfigTest, StaticDiscoveryNeedsAFixedIdNoServerNoSecurity) {
   EXPECT_FALSE(c.IsValid(&error));
   EXPECT_NE(error.find("DDS-Security"), std::string::npos) << error;
   c.security_dir.clear();
+  // Only unicast discovery over UDP: Fast DDS 2.9 can crash with two receive threads.
+  c.transport = Transport::kShm;
+  EXPECT_FALSE(c.IsValid(&error));
+  EXPECT_NE(error.find("Fast-DDS#4029"), std::string::npos) << error;
   c.transport = Transport::kLan;
+  EXPECT_FALSE(c.IsValid(&error)) << "multicast discovery";
+  EXPECT_NE(error.find("unicast discovery over UDP"), std::string::npos) << error;
+  c.lan_peers = {"10.0.0.2"};
+  EXPECT_TRUE(c.IsValid(&error)) << error;
   c.participant_id = -1;
   EXPECT_FALSE(c.IsValid(&error));
   EXPECT_EQ(error, "static discovery needs a fixed participant id");

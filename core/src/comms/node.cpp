@@ -257,6 +257,18 @@ bool NodeConfig::IsValid(std::string* error) const {
     if (!security_dir.empty()) {
       return fail("static discovery with DDS-Security is not supported: use simple discovery");
     }
+    // Fast DDS 2.9 matches a new participant's listed endpoints after releasing the lock on its
+    // data, so a second announcement of it processed meanwhile on another receive thread can
+    // crash the process (eProsima/Fast-DDS#4029, fixed upstream by #4220). Participant
+    // announcements reach one receive thread only with unicast discovery over UDP; multicast
+    // discovery (lan without peers) and shared memory listen on two. Measured: 1 agent of 9
+    // crashed so in 1 of 5 runs of the multi-host test with multicast.
+    if (transport == Transport::kShm || (transport == Transport::kLan && lan_peers.empty())) {
+      return fail(
+          "static discovery needs unicast discovery over UDP (transport udp, or lan with "
+          "peers): with multicast discovery or shared memory, Fast DDS 2.9 can crash in it "
+          "(eProsima/Fast-DDS#4029)");
+    }
   }
   if (!(participant_lease_s > announcement_period_s && announcement_period_s > 0.0)) {
     return fail("participant lease must exceed the announcement period");

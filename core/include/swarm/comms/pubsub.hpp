@@ -70,6 +70,20 @@ class Guarded : public PubSub {
   static inline std::atomic<std::uint64_t> undecodable_{0};
 };
 
+/// Under static discovery, gives an endpoint of Topic the user id its peers know it by (see
+/// static_discovery.hpp); false with *error for a topic not in topics::All.
+template <typename Topic, typename Qos>
+bool NumberForStaticDiscovery(const Node& node, bool reader, Qos* qos, std::string* error) {
+  if (!node.config().static_discovery) return true;
+  if (topics::kIndex<Topic> < 0) {
+    if (error) *error = std::string("static discovery knows no topic ") + Topic::kName;
+    return false;
+  }
+  qos->endpoint().user_defined_id = static_cast<std::int16_t>(
+      StaticUserId(node.config().participant_id, topics::kIndex<Topic>, reader));
+  return true;
+}
+
 template <typename Topic>
 class Writer {
  public:
@@ -82,14 +96,7 @@ class Writer {
         error);
     if (topic == nullptr) return nullptr;
     auto qos = WriterQos(Topic::kQos, node->config().timing);
-    if (node->config().static_discovery) {
-      if (topics::kIndex<Topic> < 0) {
-        if (error) *error = std::string("static discovery knows no topic ") + Topic::kName;
-        return nullptr;
-      }
-      qos.endpoint().user_defined_id = static_cast<std::int16_t>(
-          StaticUserId(node->config().participant_id, topics::kIndex<Topic>, false));
-    }
+    if (!NumberForStaticDiscovery<Topic>(*node, false, &qos, error)) return nullptr;
     auto* w = node->publisher()->create_datawriter(topic, qos, nullptr);
     if (w == nullptr) {
       if (error) *error = std::string("cannot create a writer on ") + Topic::kName;
@@ -183,14 +190,7 @@ class Reader : private eprosima::fastdds::dds::DataReaderListener {
                           node->config().timing.state_lease_s());
     }
     auto qos = ReaderQos(Topic::kQos, node->config().timing);
-    if (node->config().static_discovery) {
-      if (topics::kIndex<Topic> < 0) {
-        if (error) *error = std::string("static discovery knows no topic ") + Topic::kName;
-        return nullptr;
-      }
-      qos.endpoint().user_defined_id = static_cast<std::int16_t>(
-          StaticUserId(node->config().participant_id, topics::kIndex<Topic>, true));
-    }
+    if (!NumberForStaticDiscovery<Topic>(*node, true, &qos, error)) return nullptr;
     r->reader_ = node->subscriber()->create_datareader(description, qos, r.get(),
                                                        eprosima::fastdds::dds::StatusMask::all());
     if (r->reader_ == nullptr) {
