@@ -28,13 +28,28 @@ struct Outcome {
 
 // Runs nine_agents.yaml on three_hosts.yaml with bravo's link down from mission time 40 s for
 // 60 s. Returns false (and skips) where no lab can be made.
-bool RunAcrossHosts(const std::string& discovery, Outcome* out) {
-  const std::string dir = TempDir("multihost_" + discovery) + "/run";
-  const CommandResult r = RunProgram(
-      {Bin("swarm_launch"), "--scenario", Source("tests/data/nine_agents.yaml"), "--hosts",
-       Source("tests/data/three_hosts.yaml"), "--netns", "--discovery", discovery, "--run-dir", dir,
-       "--domain", std::to_string(PrivateDomain()), "--link-down", "bravo:40:60"},
-      180.0);
+bool RunAcrossHosts(const std::string& discovery,
+                    Outcome* out,
+                    const std::vector<std::string>& extra = {}) {
+  const std::string dir =
+      TempDir("multihost_" + discovery + (extra.empty() ? "" : "_" + extra.front().substr(2))) +
+      "/run";
+  std::vector<std::string> argv = {Bin("swarm_launch"),
+                                   "--scenario",
+                                   Source("tests/data/nine_agents.yaml"),
+                                   "--hosts",
+                                   Source("tests/data/three_hosts.yaml"),
+                                   "--netns",
+                                   "--discovery",
+                                   discovery,
+                                   "--run-dir",
+                                   dir,
+                                   "--domain",
+                                   std::to_string(PrivateDomain()),
+                                   "--link-down",
+                                   "bravo:40:60"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  const CommandResult r = RunProgram(argv, 180.0);
   out->output = r.output;
   if (r.exit_code == kSkipped) return false;
   EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -93,6 +108,22 @@ void ExpectTheSwarmCarriedOn(const Outcome& o) {
 TEST(MultiHost, MulticastDiscoveryAHostCutOffAndHealed) {
   Outcome o;
   if (!RunAcrossHosts("multicast", &o)) GTEST_SKIP() << o.output;
+  ExpectTheSwarmCarriedOn(o);
+}
+
+// Unicast to the hosts listed: the agents of one host find one another through its own
+// address too (they did not, and a leader counting too few members never re-allocated).
+TEST(MultiHost, UnicastDiscoveryAHostCutOffAndHealed) {
+  Outcome o;
+  if (!RunAcrossHosts("unicast", &o)) GTEST_SKIP() << o.output;
+  ExpectTheSwarmCarriedOn(o);
+}
+
+// Participants found by unicast, endpoints from the topic list: the same across hosts, through
+// a cut and a heal.
+TEST(MultiHost, StaticDiscoveryAHostCutOffAndHealed) {
+  Outcome o;
+  if (!RunAcrossHosts("unicast", &o, {"--static-discovery"})) GTEST_SKIP() << o.output;
   ExpectTheSwarmCarriedOn(o);
 }
 

@@ -146,7 +146,19 @@ void ConfigureLan(const NodeConfig& c, dds::DomainParticipantQos* q) {
   // With peers listed, discovery is unicast to them (no port: Fast DDS tries the well-known
   // ports of participant ids 0..maxInitialPeersRange-1). Without, the standard multicast.
   udp->maxInitialPeersRange = static_cast<uint32_t>(kLastToolParticipant + 1);
-  for (const auto& host : c.lan_peers) {
+  // This host is a peer too: the other processes on it are found only through its own address
+  // (the peers listed are the other hosts). Without it, the three agents of one host never
+  // heard one another, and their leader, counting too few members for a quorum, re-allocated
+  // nothing when another host was cut off.
+  std::vector<std::string> peers = c.lan_peers;
+  if (!peers.empty()) {
+    const std::vector<std::string> own =
+        c.lan_interfaces.empty() ? std::vector<std::string>{"127.0.0.1"} : c.lan_interfaces;
+    for (const auto& address : own) {
+      if (std::find(peers.begin(), peers.end(), address) == peers.end()) peers.push_back(address);
+    }
+  }
+  for (const auto& host : peers) {
     rtps::Locator_t loc;
     loc.kind = LOCATOR_KIND_UDPv4;
     IPLocator::setIPv4(loc, host);
