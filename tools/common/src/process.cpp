@@ -181,8 +181,9 @@ void AddDdsOptions(CLI::App* app, DdsOptions* o) {
   app->add_flag("--static-discovery", o->static_discovery,
                 "match endpoints from the swarm's topic list instead of announcing them (Fast "
                 "DDS static EDP; every process of the swarm must use it): a large swarm "
-                "discovers itself with a fraction of the traffic. Not with --discovery-server "
-                "or --security")
+                "discovers itself with a fraction of the traffic. Needs unicast discovery over "
+                "UDP (--transport udp, or lan with --lan-peer); not with --discovery-server or "
+                "--security")
       ->envname("SWARM_STATIC_DISCOVERY");
 }
 
