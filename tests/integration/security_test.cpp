@@ -194,18 +194,23 @@ TEST(Security, AnAgentSpeakingForAnotherIsRejectedAndCounted) {
 }
 
 TEST(Security, OnlyGroundStationsCommandAndFaultsAreAGrantOfTheirOwn) {
-  const std::string pki = MakePki("grants");
   std::string error;
-  auto agent = Node::Create(Config(1, pki), &error);
-  auto gs = Node::Create(Config(0, pki), &error);
-  auto tools = Node::Create(Config(kFirstToolParticipant, pki), &error);
-  ASSERT_TRUE(agent && gs && tools) << error;
-  EXPECT_TRUE(Writer<topics::Command>::Create(gs.get(), &error)) << error;
-  EXPECT_FALSE(Writer<topics::Command>::Create(agent.get(), &error)) << "an agent may not command";
-  EXPECT_FALSE(Writer<topics::Fault>::Create(tools.get(), &error))
-      << "fault injection is not granted by default";
-  EXPECT_FALSE(Writer<topics::Fault>::Create(gs.get(), &error));
-  fs::remove_all(pki);
+  {
+    // The participants of one authority are gone before those of the next are made, so no
+    // handshake across authorities runs here (OutsidersNeitherHearNorAreHeard tests that).
+    const std::string pki = MakePki("grants");
+    auto agent = Node::Create(Config(1, pki), &error);
+    auto gs = Node::Create(Config(0, pki), &error);
+    auto tools = Node::Create(Config(kFirstToolParticipant, pki), &error);
+    ASSERT_TRUE(agent && gs && tools) << error;
+    EXPECT_TRUE(Writer<topics::Command>::Create(gs.get(), &error)) << error;
+    EXPECT_FALSE(Writer<topics::Command>::Create(agent.get(), &error))
+        << "an agent may not command";
+    EXPECT_FALSE(Writer<topics::Fault>::Create(tools.get(), &error))
+        << "fault injection is not granted by default";
+    EXPECT_FALSE(Writer<topics::Fault>::Create(gs.get(), &error));
+    fs::remove_all(pki);
+  }
 
   const std::string with_faults = MakePki("grants_faults", true);
   auto tools2 = Node::Create(Config(kFirstToolParticipant + 1, with_faults), &error);
