@@ -512,13 +512,14 @@ int Run(const Options& o) {
     // The console needs the terminal: it runs in the launcher's (foreground) process group,
     // not the agents' group, and the launcher waits for it.
     std::cout << "launcher: agents wait for the start command: press s in the console" << std::endl;
+    std::vector<char*> args;  // built before the fork, as the child may not allocate
+    for (auto& a : gs.argv) args.push_back(a.data());
+    args.push_back(nullptr);
+    const std::string cannot_start = "launcher: cannot start " + gs.argv[0];
     const pid_t pid = fork();
     if (pid == 0) {
-      std::vector<char*> args;
-      for (auto& a : gs.argv) args.push_back(a.data());
-      args.push_back(nullptr);
       execv(args[0], args.data());
-      std::perror(("launcher: cannot start " + gs.argv[0]).c_str());
+      std::perror(cannot_start.c_str());
       _exit(127);
     }
     int st = 0;

@@ -116,6 +116,11 @@ bool SetTimerSlack(double slack_s) {
 
 int RunCommand(const std::vector<std::string>& argv, std::string* output) {
   if (argv.empty()) return 127;
+  // Built before the fork: between fork and exec the child of a threaded process may only make
+  // async-signal-safe calls, and allocating is not one.
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
   int fds[2];
   if (pipe(fds) != 0) return 127;
   const pid_t pid = fork();
@@ -129,9 +134,6 @@ int RunCommand(const std::vector<std::string>& argv, std::string* output) {
     dup2(fds[1], STDERR_FILENO);
     close(fds[0]);
     close(fds[1]);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
     execvp(args[0], args.data());
     _exit(127);
   }
