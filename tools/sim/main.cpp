@@ -42,6 +42,16 @@ bool ParseCrash(const std::string& text, Crash* c) {
   }
 }
 
+// The two airborne agents that came closest: who, when, in which modes and where.
+json ClosestJson(const brain::MissionSim::Closest& c) {
+  if (c.a == swarm::types::kNoAgent) return json();
+  const auto at = [](const Eigen::Vector3d& p) { return json::array({p.x(), p.y(), p.z()}); };
+  return {{"agents", {c.a, c.b}},
+          {"mission_time_s", c.mission_time_s},
+          {"modes", {swarm::types::ToString(c.mode_a), swarm::types::ToString(c.mode_b)}},
+          {"p_enu_m", {at(c.p_a), at(c.p_b)}}};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -156,6 +166,7 @@ int main(int argc, char** argv) {
       {"allocations", out_allocations},
       {"terms_with_two_leaders", leaders_violations},
       {"min_separation_m", sim.min_separation_m()},
+      {"closest_pair", ClosestJson(sim.closest())},
       {"partition_ok", partition_ok},
       {"wall_s", app::MonotonicNowS() - wall0}};
   for (const auto& [id, st] : tr.agents()) {
