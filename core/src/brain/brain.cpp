@@ -73,6 +73,26 @@ bool Finished(types::RescueStatus s) {
 
 }  // namespace
 
+int LayerRank(const mission::Scenario& scenario, AgentId id) {
+  const types::Role lower = scenario.rescue_height_m < scenario.search_height_m
+                                ? types::Role::kRescue
+                                : types::Role::kSearch;
+  const types::Role* role = nullptr;
+  for (const auto& a : scenario.agents) {
+    if (a.id == id) role = &a.role;
+  }
+  if (role == nullptr) return 0;
+  int rank = 0;
+  for (const auto& a : scenario.agents) {
+    if (a.id == id) break;
+    if (a.role == *role) ++rank;
+  }
+  if (*role == lower) return rank;
+  int band = 0;  // the lower role's agents
+  for (const auto& a : scenario.agents) band += a.role == lower ? 1 : 0;
+  return band + rank;
+}
+
 double SearchLowerBoundS(const mission::Scenario& s, const BrainParams& params) {
   int n = 0;
   double transit = 0.0;
@@ -167,12 +187,7 @@ Brain::Brain(const mission::Scenario& scenario,
       membership_(params.membership),
       election_(self, AllIds(scenario), params.election, seed),
       follower_(params.guidance) {
-  int rank = 0;
-  for (const auto& a : scenario_.agents) {
-    if (a.id == self_) break;
-    if (a.role == spec_.role) ++rank;
-  }
-  layer_m_ = rank * params_.layer_spacing_m;
+  layer_m_ = LayerRank(scenario_, self_) * params_.layer_spacing_m;
   const double spacing =
       (1.0 - params_.sweep_overlap) * params_.camera.SweepWidth(scenario_.search_height_m);
   squadron_ = scenario_.strategy == mission::Strategy::kSquadronCentralised ||
@@ -1236,6 +1251,19 @@ bool Brain::AliveMember(AgentId id) const {
          it->second.status == coordination::MemberStatus::kSuspected;
 }
 
+// A task's rescuer is gone once it announced its failure, or once it has been silent for the
+// membership's lost_after_s: not as soon as the transport's lease reports it lost, after a few
+// missed states, which a lossy link gives a live rescuer too. At 5 % loss a leader handed such
+// a rescuer's task on as it hovered over the survivors: it turned home undelivered, and a
+// second rescuer flew the 800 m out again.
+bool Brain::RescuerGone(AgentId id, double t) const {
+  if (AliveMember(id)) return false;
+  const auto it = membership_.members().find(id);
+  if (it == membership_.members().end() || it->second.status == coordination::MemberStatus::kFailed)
+    return true;
+  return ProtocolTime(t) - it->second.last_heard_s >= params_.membership.lost_after_s;
+}
+
 // A searcher that can take area: alive, searching (or about to), battery not low.
 bool Brain::Available(AgentId id) const {
   if (!AliveMember(id)) return false;
@@ -1407,9 +1435,9 @@ void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
     where.push_back(spec.id == self_ ? Eigen::Vector2d(v.p_W.head<2>())
                                      : Eigen::Vector2d(peers_.at(spec.id).p_W.head<2>()));
   }
-  // Open tasks whose rescuer died go to a free rescuer.
+  // Open tasks whose rescuer is gone go to a free rescuer.
   for (auto& [id, task] : tasks_) {
-    if (Finished(task.status) || AliveMember(task.rescuer_id) || free.empty()) continue;
+    if (Finished(task.status) || free.empty() || !RescuerGone(task.rescuer_id, t)) continue;
     size_t best = 0;
     for (size_t k = 1; k < free.size(); ++k) {
       if ((where[k] - task.center_W).norm() < (where[best] - task.center_W).norm()) best = k;

@@ -1,5 +1,7 @@
 // The deterministic mission simulation: whole scenarios flown by the agents' brains over the
 // simulated network, with crashes and a lossy network; and the ground station's tracker.
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "swarm/brain/mission_sim.hpp"
@@ -109,6 +111,66 @@ TEST(MissionSim, CaseStudyCompletesOverALossyNetwork) {
     ExpectSound(sim, true);
     EXPECT_EQ(sim.tracker().TrueSurvivorsRescued(), 10) << "seed " << seed;
   }
+}
+
+TEST(Layers, AreUniqueInTheSwarmAndEachRoleHoldsOneBand) {
+  auto sc = Load("case_study.yaml");  // searchers 1-5, rescuers 6-11; rescuers fly higher
+  std::set<int> searchers, rescuers;
+  for (const auto& a : sc.agents) {
+    (a.role == types::Role::kSearch ? searchers : rescuers).insert(LayerRank(sc, a.id));
+  }
+  EXPECT_EQ(searchers, (std::set<int>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(rescuers, (std::set<int>{5, 6, 7, 8, 9, 10}));
+  EXPECT_EQ(LayerRank(sc, 6), 5) << "the first rescuer is above the last searcher";
+
+  sc.rescue_height_m = sc.search_height_m - 30.0;  // rescuers lower: they take the first band
+  EXPECT_EQ(LayerRank(sc, 6), 0);
+  EXPECT_EQ(LayerRank(sc, 11), 5);
+  EXPECT_EQ(LayerRank(sc, 1), 6);
+  EXPECT_EQ(LayerRank(sc, 5), 10);
+}
+
+TEST(MissionSim, ASearcherGoingHomeAndARescuerDoNotShareALevel) {
+  // With layers ranked per role, searcher 5's top layer (100 + 4 x 5 m) was rescuer 6's first
+  // (120 m): on this seed they crossed 3.3 m apart.
+  MissionSimParams p;
+  p.network.loss = 0.05;
+  MissionSim sim(Load("case_study.yaml"), p, 6);
+  ASSERT_TRUE(sim.Run(2400.0));
+  ExpectSound(sim, true);
+}
+
+int Reassignments(const MissionSim& sim) {
+  int n = 0;
+  for (const auto& e : sim.events()) n += e.code == "rescue_reassigned" ? 1 : 0;
+  return n;
+}
+
+TEST(MissionSim, AKilledRescuersTaskIsFlownByAnotherRescuer) {
+  MissionSim sim(Load("case_study.yaml"), {}, 1);
+  while (sim.agent(6).brain().mode() != types::Mode::kRescue) {
+    sim.Step();
+    ASSERT_LT(sim.mission_time(), 1800.0) << "rescuer 6 never sent";
+  }
+  const double until = sim.mission_time() + 30.0;  // on its way out
+  while (sim.mission_time() < until) sim.Step();
+  sim.Crash(6);
+  ASSERT_TRUE(sim.Run(2400.0));
+  ExpectSound(sim);
+  EXPECT_EQ(sim.tracker().TrueSurvivorsRescued(), 10);
+  EXPECT_EQ(Reassignments(sim), 1);
+}
+
+TEST(MissionSim, ALossyLinkDoesNotTakeALiveRescuersTask) {
+  // At 5 % loss three states of rescuer 9 in a row missed the leader as it hovered over its
+  // survivors; the transport's lease reported it lost, and its task went to another rescuer.
+  MissionSimParams p;
+  p.network.loss = 0.05;
+  MissionSim sim(Load("case_study.yaml"), p, 6);
+  ASSERT_TRUE(sim.Run(2400.0));
+  ExpectSound(sim, true);
+  EXPECT_EQ(sim.tracker().TrueSurvivorsRescued(), 10);
+  EXPECT_EQ(Reassignments(sim), 0);
 }
 
 TEST(MissionSim, RescuersCanGoAsSurvivorsAreReported) {

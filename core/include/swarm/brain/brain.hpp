@@ -97,6 +97,13 @@ struct BrainParams {
 /// sweep width W at the search height, cruise speed v and climb rate.
 double SearchLowerBoundS(const mission::Scenario& scenario, const BrainParams& params = {});
 
+/// An agent's altitude layer, in layer spacings above its role's levels. Layers are unique in
+/// the swarm and each role holds one band of them: the role flying lower (searchers, unless the
+/// scenario's rescue height is below its search height) takes the first band, the other the
+/// band after it, each in scenario order. So over level ground no two agents share a level: a
+/// searcher's top layer and a rescuer's first cannot meet, as per-role ranks let them.
+int LayerRank(const mission::Scenario& scenario, types::AgentId id);
+
 /// What the agent knows of its own vehicle.
 struct VehicleView {
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
@@ -265,6 +272,7 @@ class Brain {
   void PublishTask(types::RescueTask task, types::RescueStatus status, double t, Outbox* out);
   bool Available(types::AgentId id) const;
   bool AliveMember(types::AgentId id) const;
+  bool RescuerGone(types::AgentId id, double t) const;
   void LeaderDuties(const VehicleView& v, double t, Outbox* out);
   void MaybeReallocate(const VehicleView& v, double t, Outbox* out);
   std::vector<coordination::SearcherStatus> AvailableSearchers(const VehicleView& v) const;
