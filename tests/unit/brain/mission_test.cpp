@@ -130,16 +130,6 @@ TEST(Layers, AreUniqueInTheSwarmAndEachRoleHoldsOneBand) {
   EXPECT_EQ(LayerRank(sc, 5), 10);
 }
 
-TEST(MissionSim, ASearcherGoingHomeAndARescuerDoNotShareALevel) {
-  // With layers ranked per role, searcher 5's top layer (100 + 4 x 5 m) was rescuer 6's first
-  // (120 m): on this seed they crossed 3.3 m apart.
-  MissionSimParams p;
-  p.network.loss = 0.05;
-  MissionSim sim(Load("case_study.yaml"), p, 6);
-  ASSERT_TRUE(sim.Run(2400.0));
-  ExpectSound(sim, true);
-}
-
 int Reassignments(const MissionSim& sim) {
   int n = 0;
   for (const auto& e : sim.events()) n += e.code == "rescue_reassigned" ? 1 : 0;
@@ -161,14 +151,16 @@ TEST(MissionSim, AKilledRescuersTaskIsFlownByAnotherRescuer) {
   EXPECT_EQ(Reassignments(sim), 1);
 }
 
-TEST(MissionSim, ALossyLinkDoesNotTakeALiveRescuersTask) {
-  // At 5 % loss three states of rescuer 9 in a row missed the leader as it hovered over its
-  // survivors; the transport's lease reported it lost, and its task went to another rescuer.
+TEST(MissionSim, AtFivePercentLossLevelsStayApartAndLiveRescuersKeepTheirTasks) {
+  // Seed 6 found both. With layers ranked per role, searcher 5's top layer (100 + 4 x 5 m) was
+  // rescuer 6's first (120 m): going home, it crossed that rescuer 3.3 m apart. And three
+  // states of rescuer 9 in a row missed the leader as it hovered over its survivors: the
+  // transport's lease reported it lost, and its task went to another rescuer.
   MissionSimParams p;
   p.network.loss = 0.05;
   MissionSim sim(Load("case_study.yaml"), p, 6);
   ASSERT_TRUE(sim.Run(2400.0));
-  ExpectSound(sim, true);
+  ExpectSound(sim, true);  // separation above 5 m among them
   EXPECT_EQ(sim.tracker().TrueSurvivorsRescued(), 10);
   EXPECT_EQ(Reassignments(sim), 0);
 }
