@@ -165,6 +165,7 @@ void ConsoleModel::OnRescue(const types::RescueTask& r, double now_s) {
 }
 
 void ConsoleModel::OnEvent(const types::Event& e, double now_s) {
+  tracker_.OnEvent(e);
   // What the console raises from other samples is not repeated from the agents' events.
   if (e.code == "leader" || e.code == "low_battery" || e.code == "detection" ||
       e.code == "rescue_delivered" || e.code == "rescue_dispatched" ||

@@ -293,6 +293,7 @@ json MissionJson(const mission::Scenario& sc, const brain::MissionTracker& tr, d
           {"completed_s", tr.completed_s() ? json(*tr.completed_s()) : json()},
           {"coverage", tr.coverage()},
           {"search_complete_s", tr.search_complete_s() ? json(*tr.search_complete_s()) : json()},
+          {"search_ended_short_s", tr.search_ended_s() ? json(*tr.search_ended_s()) : json()},
           {"search_lower_bound_s", brain::SearchLowerBoundS(sc)},
           {"survivors", sc.survivors.size()},
           {"survivors_reported", tr.SurvivorsReported()},
@@ -360,6 +361,10 @@ bool WriteReport(const mission::Scenario& sc,
   if (tr.search_complete_s()) {
     o << "<tr><td class='l'>search time / lower bound</td><td>"
       << Fmt(*tr.search_complete_s() / lb, 2) << "</td><td>target ≤ 1.10</td></tr>";
+  }
+  if (tr.search_ended_s()) {
+    o << "<tr><td class='l'>search ended short, s</td><td>" << Fmt(*tr.search_ended_s())
+      << "</td><td>every searcher gone or landed before the area was covered</td></tr>";
   }
   o << "<tr><td class='l'>coverage</td><td>" << Fmt(100.0 * tr.coverage()) << " %</td><td>100 %"
     << "</td></tr>";

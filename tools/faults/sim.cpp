@@ -164,7 +164,7 @@ int RunSim(const SimOptions& o) {
   for (const auto& name : kInvariants) by_invariant[name] = 0;
   std::map<std::string, int> applied;
   std::vector<double> detect, elect, realloc, realloc_q, lost;
-  int duplicates = 0, completed = 0;
+  int duplicates = 0, completed = 0, short_of_area = 0;
   json failing_runs = json::array();
   const std::string replay_base = "swarm_faults sim --campaign " + o.campaign +
                                   (o.scenario.empty() ? "" : " --scenario " + o.scenario);
@@ -180,6 +180,7 @@ int RunSim(const SimOptions& o) {
     lost.insert(lost.end(), r.metrics.coverage_lost.begin(), r.metrics.coverage_lost.end());
     duplicates += r.metrics.duplicate_survivor_reports > 0;
     completed += r.completed;
+    short_of_area += r.completed && r.coverage < 1.0;
     if (r.violations.empty()) continue;
     for (const auto& v : r.violations) ++by_invariant[v.invariant];
     json j = RunJson(r);
@@ -204,6 +205,7 @@ int RunSim(const SimOptions& o) {
                         {"passed", failing_runs.empty()},
                         {"failing_seeds", failing_runs.size()},
                         {"completed_runs", completed},
+                        {"completed_short_of_the_area", short_of_area},
                         {"runs_with_duplicate_survivor_reports", duplicates},
                         {"faults_applied", applied},
                         {"violations_by_invariant", by_invariant},
@@ -219,8 +221,10 @@ int RunSim(const SimOptions& o) {
   std::string faults;
   for (const auto& [name, n] : applied) faults += " " + name + " " + std::to_string(n);
   std::printf("  faults applied:%s\n", faults.empty() ? " none" : faults.c_str());
-  std::printf("  completed: %d of %zu runs; runs with two reports of one survivor: %d\n", completed,
-              seeds.size(), duplicates);
+  std::printf(
+      "  completed: %d of %zu runs (%d with the search ended short: no searcher left able); "
+      "runs with two reports of one survivor: %d\n",
+      completed, seeds.size(), short_of_area, duplicates);
   std::printf("  invariants violated:");
   for (const auto& [name, n] : by_invariant) std::printf(" %s %d", name.c_str(), n);
   std::printf("\n  recovery, protocol (wall) seconds; at time scale 1 the same:\n");

@@ -155,6 +155,7 @@ int main(int argc, char** argv) {
       {"complete", complete},
       {"mission_time_s", sim.mission_time()},
       {"search_complete_s", tr.search_complete_s() ? json(*tr.search_complete_s()) : json()},
+      {"search_ended_short_s", tr.search_ended_s() ? json(*tr.search_ended_s()) : json()},
       {"coverage", tr.coverage()},
       {"survivors", scenario.survivors.size()},
       {"survivors_found", tr.TrueSurvivorsFound()},

@@ -24,6 +24,7 @@ BrainParams ScaledForSwarm(BrainParams p, double scale) {
   p.leader_settle_s *= scale;
   p.orphan_persistence_s *= scale;
   p.startup_grace_s *= scale;
+  p.search_exhausted_after_s *= scale;
   // The leader's heartbeats and the timeouts that wait for them: a large swarm on busy
   // computers must not take a late heartbeat for a dead leader (a campaign costs N^2 votes).
   p.election.heartbeat_period_s *= scale;
@@ -1547,6 +1548,19 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
     Emit(out, t, types::Severity::kWarning, "search_timeout",
          "maximum mission duration reached with " +
              std::to_string(100.0 * grid_.CoveredFraction()) + " % covered");
+  }
+  if (!search_complete_ && !aborted_ && grid_.CoveredFraction() > 0.0 &&
+      AvailableSearchers(v).empty()) {
+    if (!exhausted_since_p_) exhausted_since_p_ = p;
+    if (p - *exhausted_since_p_ >= params_.search_exhausted_after_s) {
+      search_complete_ = true;
+      Emit(out, t, types::Severity::kWarning, "search_exhausted",
+           "no searcher can search any more, with " +
+               std::to_string(100.0 * grid_.CoveredFraction()) +
+               " % covered: the rescue goes ahead with what was found");
+    }
+  } else {
+    exhausted_since_p_.reset();
   }
   // When each searcher stopped being available, as this agent sees it (for orphan persistence:
   // kept by every agent, so that a new leader knows how long cells have been orphaned).

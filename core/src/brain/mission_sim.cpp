@@ -111,6 +111,7 @@ void MissionSim::SendOutbox(types::AgentId from, Outbox* out) {
   for (const auto& m : out->detection) Send(from, m);
   for (const auto& m : out->rescue) Send(from, m);
   events_.insert(events_.end(), out->event.begin(), out->event.end());
+  for (const auto& e : out->event) tracker_->OnEvent(e);  // a reliable topic: all arrive
   out->Clear();
 }
 

@@ -38,6 +38,7 @@ void MissionTracker::OnCoverage(const types::CoverageState& c) {
   grid_.MergeWindow(c.first_byte, c.swept_bits);
   if (!search_complete_s_ && grid_.CoveredFraction() >= 1.0 - 1e-12) {
     search_complete_s_ = c.mission_time_s;
+    search_ended_s_.reset();  // a late sweep (a lost one's, heard again) finished it
   }
   Update(c.mission_time_s);
 }
@@ -170,7 +171,7 @@ int MissionTracker::AgentsAlive() const {
 }
 
 bool MissionTracker::MissionComplete() const {
-  if (!search_complete_s_) return false;
+  if (!search_complete_s_ && !search_ended_s_) return false;
   if (agents_.size() < scenario_.agents.size() &&
       agents_.size() + gone_.size() < scenario_.agents.size()) {
     return false;
@@ -192,8 +193,28 @@ bool MissionTracker::MissionComplete() const {
   return true;
 }
 
+void MissionTracker::OnEvent(const types::Event& e) {
+  if (e.code != "search_exhausted" || exhausted_said_) return;
+  exhausted_said_ = true;
+  Update(e.mission_time_s);
+}
+
+bool MissionTracker::NoSearcherLeft() const {
+  if (!exhausted_said_ || grid_.CoveredFraction() <= 0.0) return false;
+  for (const auto& a : scenario_.agents) {
+    if (a.role != types::Role::kSearch || gone_.count(a.id)) continue;
+    const auto it = agents_.find(a.id);
+    if (it == agents_.end()) return false;
+    if (it->second.mode != types::Mode::kLanded && it->second.mode != types::Mode::kFailed) {
+      return false;
+    }
+  }
+  return true;
+}
+
 void MissionTracker::Update(double t) {
   last_time_s_ = std::max(last_time_s_, t);
+  if (!search_complete_s_ && !search_ended_s_ && NoSearcherLeft()) search_ended_s_ = last_time_s_;
   if (!completed_s_ && MissionComplete()) completed_s_ = last_time_s_;
 }
 

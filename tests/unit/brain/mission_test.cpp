@@ -165,6 +165,41 @@ TEST(MissionSim, AtFivePercentLossLevelsStayApartAndLiveRescuersKeepTheirTasks) 
   EXPECT_EQ(Reassignments(sim), 0);
 }
 
+TEST(MissionSim, WhenNoSearcherIsLeftTheRescueGoesAheadWithWhatWasFound) {
+  // A searcher killed early over a lossy network: the other four run low on battery and go
+  // home with a few cells unswept. The rescue waited for max_duration_s (1800 s), and the
+  // mission never completed.
+  MissionSimParams p;
+  p.network.loss = 0.09;
+  p.network.duplicate = 0.05;
+  MissionSim sim(Load("case_study.yaml"), p, 1);
+  while (sim.mission_time() < 159.6) sim.Step();
+  sim.Crash(1);
+  ASSERT_TRUE(sim.Run(2100.0));
+  const auto& tr = sim.tracker();
+  EXPECT_LT(tr.coverage(), 1.0);
+  EXPECT_FALSE(tr.search_complete_s());
+  ASSERT_TRUE(tr.search_ended_s());
+  EXPECT_EQ(tr.TrueSurvivorsFound(), 10);
+  EXPECT_EQ(tr.TrueSurvivorsRescued(), 10);
+  for (const auto& [id, task] : tr.tasks()) {
+    EXPECT_LT(task.mission_time_s, 1800.0) << "task " << id << " still open at max_duration_s";
+  }
+  double first_exhausted = 1e9;
+  int exhausted = 0;
+  for (const auto& e : sim.events()) {
+    if (e.code == "search_exhausted") {
+      ++exhausted;
+      first_exhausted = std::min(first_exhausted, e.mission_time_s);
+    }
+    EXPECT_NE(e.code, "search_timeout");
+  }
+  EXPECT_GT(exhausted, 0);
+  EXPECT_LT(first_exhausted, *tr.search_ended_s()) << "the swarm knew before the last landed";
+  for (const auto& [term, leaders] : sim.leaders_by_term()) EXPECT_LE(leaders.size(), 1u);
+  EXPECT_GT(sim.min_separation_m(), 5.0);
+}
+
 TEST(MissionSim, RescuersCanGoAsSurvivorsAreReported) {
   auto sc = Load("case_study.yaml");
   sc.rescue_as_found = true;
@@ -349,6 +384,61 @@ TEST(MissionTracker, RescueUpdatesAreOrderedByRevisionNotByTheWritersClocks) {
   again.rescuer_id = 3;
   tr.OnRescue(again);
   EXPECT_EQ(tr.tasks().at(7).rescuer_id, 3);
+}
+
+TEST(MissionTracker, TheSearchEndsShortOnceSaidSoAndEverySearcherIsDownOrGone) {
+  const auto sc = Load("case_study.yaml");  // searchers 1-5
+  MissionTracker tr(sc);
+  std::uint32_t seq = 0;
+  const auto state = [&](types::AgentId id, types::Mode mode) {
+    types::AgentState s;
+    s.agent_id = id;
+    s.seq = ++seq;
+    s.mode = mode;
+    tr.OnState(s);
+  };
+  types::Event exhausted;
+  exhausted.source_id = 2;
+  exhausted.code = "search_exhausted";
+  exhausted.mission_time_s = 290.0;
+  for (const auto& a : sc.agents) state(a.id, types::Mode::kLanded);
+  tr.OnEvent(exhausted);
+  EXPECT_FALSE(tr.search_ended_s()) << "nothing swept: the search has not begun";
+  planning::CoverageGrid g(sc.area_W, sc.coverage_cell_m);
+  g.RecordLook(planning::Rectangle({-10, -10}, {500, 1010}), 0.9);  // half the area
+  types::CoverageState c;
+  c.cols = static_cast<std::uint32_t>(g.cols());
+  c.rows = static_cast<std::uint32_t>(g.rows());
+  c.swept_bits = g.bits();
+  c.mission_time_s = 300.0;
+  state(3, types::Mode::kReturnToBase);
+  tr.OnCoverage(c);
+  EXPECT_FALSE(tr.search_ended_s()) << "searcher 3 is still in the air";
+  EXPECT_FALSE(tr.MissionComplete());
+  tr.SetGone(3, true);
+  ASSERT_TRUE(tr.search_ended_s()) << "the last one in the air is gone";
+  EXPECT_TRUE(tr.MissionComplete());
+  g.RecordLook(planning::Rectangle({-10, -10}, {1010, 1010}), 0.9);  // its sweeps, heard late
+  c.swept_bits = g.bits();
+  tr.OnCoverage(c);
+  EXPECT_TRUE(tr.search_complete_s());
+  EXPECT_FALSE(tr.search_ended_s());
+
+  // Every searcher down with half the area swept, and nobody said they were spent: an abort.
+  MissionTracker aborted(sc);
+  for (const auto& a : sc.agents) {
+    types::AgentState s;
+    s.agent_id = a.id;
+    s.seq = 1;
+    s.mode = types::Mode::kLanded;
+    aborted.OnState(s);
+  }
+  g = planning::CoverageGrid(sc.area_W, sc.coverage_cell_m);
+  g.RecordLook(planning::Rectangle({-10, -10}, {500, 1010}), 0.9);
+  c.swept_bits = g.bits();
+  aborted.OnCoverage(c);
+  EXPECT_FALSE(aborted.search_ended_s());
+  EXPECT_FALSE(aborted.MissionComplete());
 }
 
 TEST(MissionTracker, CompleteOnlyWhenSearchedOutServedAndLanded) {

@@ -88,6 +88,11 @@ struct BrainParams {
   /// the orphaned cells without one. Redundant at worst (a minority partition may do the
   /// same), never unsafe: coverage merges, reports are counted once by id, layers separate.
   double leaderless_takeover_s = 5.0;
+  /// Once something is swept, no searcher able to search any more (each gone, going home,
+  /// landed or low on battery) for this long: the search is over short of the whole area, and
+  /// the rescue goes ahead with what was found, not at max_duration_s. Landed searchers never
+  /// take off again, so only a lost one heard again could have searched on (protocol s).
+  double search_exhausted_after_s = 2.0;
   coordination::MembershipParams membership;
   coordination::ElectionParams election;
 };
@@ -350,6 +355,7 @@ class Brain {
   types::AgentId last_leader_ = types::kNoAgent;
   double leader_since_p_ = 0.0;
   std::optional<double> orphans_since_p_;
+  std::optional<double> exhausted_since_p_;  // no searcher able since (protocol s)
   /// Searchers not available (as this agent sees them), since when (protocol s).
   std::map<types::AgentId, double> unavailable_since_p_;
   std::optional<double> leaderless_since_p_;

@@ -25,6 +25,8 @@ class MissionTracker {
   /// counts, as the base hears only the leader); duplicates are counted and ignored.
   bool OnDetection(const types::Detection& d);
   void OnRescue(const types::RescueTask& r);
+  /// Agents' events: `search_exhausted` says no searcher can search any more.
+  void OnEvent(const types::Event& e);
   /// Agents known to be gone (lost or failed) no longer hold up the end of the mission.
   void SetGone(types::AgentId id, bool gone);
 
@@ -32,6 +34,11 @@ class MissionTracker {
   const planning::CoverageGrid& grid() const { return grid_; }
   /// Mission time at which coverage reached 100 % (from the coverage message that completed it).
   std::optional<double> search_complete_s() const { return search_complete_s_; }
+  /// Mission time at which the search ended short of the whole area: an agent said no searcher
+  /// could search any more (`search_exhausted`: not after an abort), and every searcher is
+  /// gone, failed or landed (a landed searcher never takes off again), so no one will sweep
+  /// again. Unset once the area is searched out.
+  std::optional<double> search_ended_s() const { return search_ended_s_; }
   const std::map<std::uint64_t, types::Detection>& detections() const { return detections_; }
   std::uint64_t duplicate_detections() const { return duplicates_; }
   std::uint64_t unrelayed_detections() const { return unrelayed_; }
@@ -53,7 +60,8 @@ class MissionTracker {
   std::uint32_t term() const { return term_; }
   /// Agents heard, not gone, not failed.
   int AgentsAlive() const;
-  /// Searched out, every reported survivor served, every agent on the ground (or gone).
+  /// Searched out (or the search ended short), every reported survivor served, every agent on
+  /// the ground (or gone).
   bool MissionComplete() const;
   /// When MissionComplete first held (mission time of the last sample that made it so).
   std::optional<double> completed_s() const { return completed_s_; }
@@ -62,11 +70,14 @@ class MissionTracker {
  private:
   void Update(double t);
   bool Rescued(std::uint64_t detection_id) const;
+  bool NoSearcherLeft() const;
 
   const mission::Scenario& scenario_;
   double association_m_;
   planning::CoverageGrid grid_;
   std::optional<double> search_complete_s_;
+  std::optional<double> search_ended_s_;
+  bool exhausted_said_ = false;
   std::map<std::uint64_t, types::Detection> detections_;
   std::uint64_t duplicates_ = 0;
   std::uint64_t unrelayed_ = 0;
