@@ -386,6 +386,17 @@ TEST(MissionTracker, RescueUpdatesAreOrderedByRevisionNotByTheWritersClocks) {
   EXPECT_EQ(tr.tasks().at(7).rescuer_id, 3);
 }
 
+// Every agent of the scenario heard once, landed.
+void AllLanded(const mission::Scenario& sc, MissionTracker* tr) {
+  for (const auto& a : sc.agents) {
+    types::AgentState s;
+    s.agent_id = a.id;
+    s.seq = 1;
+    s.mode = types::Mode::kLanded;
+    tr->OnState(s);
+  }
+}
+
 TEST(MissionTracker, TheSearchEndsShortOnceSaidSoAndEverySearcherIsDownOrGone) {
   const auto sc = Load("case_study.yaml");  // searchers 1-5
   MissionTracker tr(sc);
@@ -426,13 +437,7 @@ TEST(MissionTracker, TheSearchEndsShortOnceSaidSoAndEverySearcherIsDownOrGone) {
 
   // Every searcher down with half the area swept, and nobody said they were spent: an abort.
   MissionTracker aborted(sc);
-  for (const auto& a : sc.agents) {
-    types::AgentState s;
-    s.agent_id = a.id;
-    s.seq = 1;
-    s.mode = types::Mode::kLanded;
-    aborted.OnState(s);
-  }
+  AllLanded(sc, &aborted);
   g = planning::CoverageGrid(sc.area_W, sc.coverage_cell_m);
   g.RecordLook(planning::Rectangle({-10, -10}, {500, 1010}), 0.9);
   c.swept_bits = g.bits();
@@ -451,13 +456,7 @@ TEST(MissionTracker, CompleteOnlyWhenSearchedOutServedAndLanded) {
   c.rows = static_cast<std::uint32_t>(g.rows());
   c.swept_bits = g.bits();
   c.mission_time_s = 200.0;
-  for (const auto& a : sc.agents) {
-    types::AgentState s;
-    s.agent_id = a.id;
-    s.seq = 1;
-    s.mode = types::Mode::kLanded;
-    tr.OnState(s);
-  }
+  AllLanded(sc, &tr);
   EXPECT_FALSE(tr.MissionComplete()) << "not searched yet";
   tr.OnCoverage(c);
   EXPECT_TRUE(tr.MissionComplete());
