@@ -52,7 +52,7 @@ target_link_libraries(swarm_mission PUBLIC swarm::types swarm::coordination swar
                                     swarm::planning PRIVATE yaml-cpp)
 swarm_warnings(swarm_mission)
 
-add_library(swarm_brain STATIC src/brain/brain.cpp src/brain/guidance.cpp
+add_library(swarm_brain STATIC src/brain/brain.cpp src/brain/deconfliction.cpp src/brain/guidance.cpp
                                src/brain/mission_sim.cpp src/brain/runner.cpp
                                src/brain/tracker.cpp src/brain/campaign.cpp)
 add_library(swarm::brain ALIAS swarm_brain)

@@ -46,6 +46,7 @@ gtest_discover_tests(swarm_control_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT
 
 # The agent's brain and the deterministic mission simulation: pure.
 add_executable(swarm_brain_tests
+  unit/brain/deconfliction_test.cpp
   unit/brain/guidance_test.cpp
   unit/brain/mission_test.cpp
   unit/brain/command_test.cpp

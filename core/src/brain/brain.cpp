@@ -965,6 +965,50 @@ void Brain::OnPathDone(const VehicleView& v, double t, Outbox* out) {
 }
 
 Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
+  // The plan is flown, followed and re-planned from where the agent would be without the
+  // climb: the climb is a layer on top (else the path follower waits for a vehicle that is
+  // above its reference, and a path's end is never reached while giving way).
+  VehicleView planned = v;
+  planned.p_W.z() -= climb_m_;
+  Command cmd = ControlPlanned(planned, t, dt, out);
+  // Give way upwards to lower-ranked traffic ahead: only while flying a plan, holding or
+  // delivering (not landing, not in an emergency, not frozen by the operator); a climb under
+  // way is flown out smoothly at the climb and descent rates.
+  double want = 0.0;
+  const bool steer =
+      !v.landed && !cmd.motors_off && !held_ &&
+      (stage_ == Stage::kPath || stage_ == Stage::kLoiter || stage_ == Stage::kDeliver);
+  if (steer) {
+    std::vector<Traffic> traffic;
+    for (const auto& [id, s] : peers_) {
+      const double age = t - s.mission_time_s;
+      if (!AliveMember(id) || age > params_.deconfliction.max_age_s || age < -1.0) continue;
+      if (s.mode == Mode::kIdle || s.mode == Mode::kLanded || s.mode == Mode::kStaticHold) continue;
+      traffic.push_back({id, LayerRank(scenario_, id), s.p_W + std::max(age, 0.0) * s.v_W, s.v_W});
+    }
+    want = ClimbToClear(cmd.setpoint.p_W, cmd.setpoint.v_W, LayerRank(scenario_, self_), traffic,
+                        params_.deconfliction);
+  }
+  // Down again at the descent rate; within 10 m of the ground (an operator's landing, an
+  // emergency) at a rate the landing's own touchdown speed can bear on top of it.
+  const double agl = v.p_W.z() - terrain_.Height(v.p_W.head<2>());
+  const double down =
+      steer || agl > 10.0 ? params_.descent_rate_m_s : 0.5 * params_.touchdown_speed_m_s;
+  const double before = climb_m_;
+  climb_m_ = want > climb_m_ ? std::min(want, climb_m_ + params_.climb_rate_m_s * dt)
+                             : std::max(want, climb_m_ - down * dt);
+  if (climb_m_ > 0.0 && !cmd.motors_off) {
+    cmd.setpoint.p_W.z() += climb_m_;
+    if (dt > 0.0) cmd.setpoint.v_W.z() += (climb_m_ - before) / dt;
+  }
+  if (before == 0.0 && climb_m_ > 0.0) {
+    Emit(out, t, types::Severity::kInfo, "give_way",
+         "agent " + std::to_string(self_) + " climbs clear of traffic below it");
+  }
+  return cmd;
+}
+
+Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox* out) {
   Command cmd;
   if (v.crashed) {
     if (stage_ != Stage::kEmergency) {
@@ -1036,7 +1080,11 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
     }
     case Stage::kPath: {
       cmd.setpoint = follower_.Step(v.p_W, dt, 0.0);
-      if (follower_.Done() && (v.p_W - follower_.End()).norm() < 3.0) OnPathDone(v, t, out);
+      // Home, the landing waits until any climb for traffic is flown out.
+      if (follower_.Done() && (v.p_W - follower_.End()).norm() < 3.0 &&
+          (purpose_ != Purpose::kHome || climb_m_ < 0.5)) {
+        OnPathDone(v, t, out);
+      }
       break;
     }
     case Stage::kFormation:

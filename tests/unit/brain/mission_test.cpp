@@ -200,6 +200,20 @@ TEST(MissionSim, WhenNoSearcherIsLeftTheRescueGoesAheadWithWhatWasFound) {
   EXPECT_GT(sim.min_separation_m(), 5.0);
 }
 
+TEST(MissionSim, CrossingAgentsGiveWayUpwards) {
+  // On this seed two rescuers crossed on adjacent layers 5.03 m apart, the layer spacing less
+  // their tracking error. The higher-ranked one now climbs clear of the other.
+  MissionSimParams p;
+  p.network.loss = 0.05;
+  MissionSim sim(Load("case_study.yaml"), p, 9);
+  ASSERT_TRUE(sim.Run(2400.0));
+  ExpectSound(sim, true);
+  EXPECT_GT(sim.min_separation_m(), 8.0);
+  int gave_way = 0;
+  for (const auto& e : sim.events()) gave_way += e.code == "give_way" ? 1 : 0;
+  EXPECT_GT(gave_way, 0);
+}
+
 TEST(MissionSim, RescuersCanGoAsSurvivorsAreReported) {
   auto sc = Load("case_study.yaml");
   sc.rescue_as_found = true;

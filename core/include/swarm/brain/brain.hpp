@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "swarm/brain/deconfliction.hpp"
 #include "swarm/brain/guidance.hpp"
 #include "swarm/coordination/allocation.hpp"
 #include "swarm/coordination/election.hpp"
@@ -95,6 +96,7 @@ struct BrainParams {
   double search_exhausted_after_s = 2.0;
   coordination::MembershipParams membership;
   coordination::ElectionParams election;
+  DeconflictionParams deconfliction;
 };
 
 /// Lower bound on a scenario's search time: A / (N W v) plus the transit from the farthest
@@ -278,6 +280,7 @@ class Brain {
   bool Available(types::AgentId id) const;
   bool AliveMember(types::AgentId id) const;
   bool RescuerGone(types::AgentId id, double t) const;
+  Command ControlPlanned(const VehicleView& v, double t, double dt, Outbox* out);
   void LeaderDuties(const VehicleView& v, double t, Outbox* out);
   void MaybeReallocate(const VehicleView& v, double t, Outbox* out);
   std::vector<coordination::SearcherStatus> AvailableSearchers(const VehicleView& v) const;
@@ -356,6 +359,7 @@ class Brain {
   double leader_since_p_ = 0.0;
   std::optional<double> orphans_since_p_;
   std::optional<double> exhausted_since_p_;  // no searcher able since (protocol s)
+  double climb_m_ = 0.0;                     // giving way: above the planned level
   /// Searchers not available (as this agent sees them), since when (protocol s).
   std::map<types::AgentId, double> unavailable_since_p_;
   std::optional<double> leaderless_since_p_;

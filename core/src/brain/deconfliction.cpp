@@ -1,0 +1,42 @@
+// Vertical conflict resolution.
+#include "swarm/brain/deconfliction.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarm::brain {
+
+double ClimbToClear(const Eigen::Vector3d& p_W,
+                    const Eigen::Vector3d& v_W,
+                    int rank,
+                    const std::vector<Traffic>& traffic,
+                    const DeconflictionParams& params) {
+  double climb = 0.0;
+  for (const auto& o : traffic) {
+    if (o.rank >= rank) continue;  // that one gives way to this one, or is this one
+    // When, within the horizon, the two are closer than protect_h_m across, their relative
+    // motion taken as straight: |dp + t dv| < R for t in (t1, t2).
+    const Eigen::Vector2d dp = (o.p_W - p_W).head<2>();
+    const Eigen::Vector2d dv = (o.v_W - v_W).head<2>();
+    const double a = dv.squaredNorm(), b = 2.0 * dp.dot(dv);
+    const double c = dp.squaredNorm() - params.protect_h_m * params.protect_h_m;
+    double t1 = 0.0, t2 = params.horizon_s;
+    if (a < 1e-9) {
+      if (c >= 0.0) continue;  // no relative motion across, and not close
+    } else {
+      const double disc = b * b - 4.0 * a * c;
+      if (disc <= 0.0) continue;
+      t1 = std::max(t1, (-b - std::sqrt(disc)) / (2.0 * a));
+      t2 = std::min(t2, (-b + std::sqrt(disc)) / (2.0 * a));
+      if (t1 > t2) continue;
+    }
+    // protect_v_m above that peer through the whole time: the gap changes linearly, so its
+    // ends are the worst.
+    for (const double t : {t1, t2}) {
+      climb = std::max(climb, o.p_W.z() - p_W.z() + t * (o.v_W.z() - v_W.z()) + params.protect_v_m);
+    }
+  }
+  return std::clamp(climb, 0.0, params.max_climb_m);
+}
+
+}  // namespace swarm::brain
