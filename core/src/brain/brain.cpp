@@ -188,7 +188,8 @@ Brain::Brain(const mission::Scenario& scenario,
       membership_(params.membership),
       election_(self, AllIds(scenario), params.election, seed),
       follower_(params.guidance) {
-  layer_m_ = LayerRank(scenario_, self_) * params_.layer_spacing_m;
+  for (const auto& a : scenario_.agents) ranks_[a.id] = LayerRank(scenario_, a.id);
+  layer_m_ = ranks_.at(self_) * params_.layer_spacing_m;
   const double spacing =
       (1.0 - params_.sweep_overlap) * params_.camera.SweepWidth(scenario_.search_height_m);
   squadron_ = scenario_.strategy == mission::Strategy::kSquadronCentralised ||
@@ -984,9 +985,9 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
       const double age = t - s.mission_time_s;
       if (!AliveMember(id) || age > params_.deconfliction.max_age_s || age < -1.0) continue;
       if (s.mode == Mode::kIdle || s.mode == Mode::kLanded || s.mode == Mode::kStaticHold) continue;
-      traffic.push_back({id, LayerRank(scenario_, id), s.p_W + std::max(age, 0.0) * s.v_W, s.v_W});
+      traffic.push_back({id, ranks_.at(id), s.p_W + std::max(age, 0.0) * s.v_W, s.v_W});
     }
-    want = ClimbToClear(cmd.setpoint.p_W, cmd.setpoint.v_W, LayerRank(scenario_, self_), traffic,
+    want = ClimbToClear(cmd.setpoint.p_W, cmd.setpoint.v_W, ranks_.at(self_), traffic,
                         params_.deconfliction);
   }
   // Down again at the descent rate; within 10 m of the ground (an operator's landing, an

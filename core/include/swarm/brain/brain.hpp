@@ -360,6 +360,7 @@ class Brain {
   std::optional<double> orphans_since_p_;
   std::optional<double> exhausted_since_p_;  // no searcher able since (protocol s)
   double climb_m_ = 0.0;                     // giving way: above the planned level
+  std::map<types::AgentId, int> ranks_;      // every agent's LayerRank
   /// Searchers not available (as this agent sees them), since when (protocol s).
   std::map<types::AgentId, double> unavailable_since_p_;
   std::optional<double> leaderless_since_p_;
