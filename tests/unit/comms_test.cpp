@@ -16,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fastdds/dds/core/StackAllocatedSequence.hpp>
+
 #include "../test_domain.hpp"
 #include "swarm/comms/addressed_filter.hpp"
 #include "swarm/comms/pubsub.hpp"
@@ -434,6 +436,44 @@ TEST(AddressedFilter, PassesAnswersToTheirCandidateOnly) {
   for (const auto kind : {K::kLeader, K::kRequestVote, K::kPreVote}) {
     EXPECT_TRUE(AddressedTo(static_cast<std::uint32_t>(kind), 5, 4));
   }
+}
+
+// A payload Fast CDR cannot even begin to read: an unknown encapsulation kind, then bytes.
+// Fast CDR throws on it, in whichever Fast DDS thread evaluates the filter.
+eprosima::fastrtps::rtps::SerializedPayload_t MalformedPayload() {
+  eprosima::fastrtps::rtps::SerializedPayload_t p(24);
+  const unsigned char bytes[24] = {0x7f, 0x7f, 0x00, 0x00, 0xde, 0xad, 0xbe, 0xef,
+                                   0xff, 0xff, 0xff, 0xff, 0x01, 0x02, 0x03, 0x04,
+                                   0xff, 0xff, 0xff, 0x7f, 0x00, 0x00, 0x00, 0x00};
+  std::memcpy(p.data, bytes, sizeof(bytes));
+  p.length = sizeof(bytes);
+  p.encapsulation = 0x7f7f;
+  return p;
+}
+
+TEST(AddressedFilter, AMalformedPayloadNeitherThrowsNorIsFilteredOut) {
+  namespace dds = eprosima::fastdds::dds;
+  // Given the filter of agent 4's election reader
+  dds::IContentFilter* filter = nullptr;
+  dds::StackAllocatedSequence<const char*, 1> params;
+  params.length(1);
+  params[0] = "4";
+  msg::ElectionMessagePubSubType type;
+  ASSERT_EQ(AddressedFilterFactory::Instance()->create_content_filter(
+                kAddressedFilterClass, type.getName(), nullptr, kAddressedFilterExpression, params,
+                filter),
+            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  ASSERT_NE(filter, nullptr);
+  // When it evaluates a payload that is not CDR at all
+  const std::uint64_t before = Guarded<msg::ElectionMessagePubSubType>::undecodable();
+  auto payload = MalformedPayload();
+  bool passed = false;
+  EXPECT_NO_THROW(passed = filter->evaluate(payload, {}, eprosima::fastrtps::rtps::GUID_t()));
+  // Then nothing escapes, the sample passes on to its reader (which rejects and counts it),
+  // and the undecodable sample is counted
+  EXPECT_TRUE(passed);
+  EXPECT_EQ(Guarded<msg::ElectionMessagePubSubType>::undecodable(), before + 1);
+  AddressedFilterFactory::Instance()->delete_content_filter(kAddressedFilterClass, filter);
 }
 
 TEST(NodeConfigTest, RejectsBadDiscoveryServers) {

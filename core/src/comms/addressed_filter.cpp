@@ -6,6 +6,8 @@
 
 #include <swarm/msg/swarmPubSubTypes.h>
 
+#include "swarm/comms/pubsub.hpp"
+
 namespace swarm::comms {
 namespace dds = eprosima::fastdds::dds;
 using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
@@ -21,7 +23,9 @@ class AddressedFilter final : public dds::IContentFilter {
                 const FilterSampleInfo&,
                 const GUID_t&) const override {
     msg::ElectionMessage m;
-    // A sample that does not decode passes: its reader counts and rejects it.
+    // A sample that does not decode passes: its reader counts and rejects it. This runs in
+    // a Fast DDS thread (the writer's or the receiver's), so the type support is the guarded
+    // one: a malformed payload makes Fast CDR throw, and nothing may escape from here.
     if (!type_.deserialize(const_cast<SerializedPayload*>(&payload), &m)) return true;
     return AddressedTo(static_cast<std::uint32_t>(m.kind()), m.candidate_id(), self_);
   }
@@ -29,7 +33,7 @@ class AddressedFilter final : public dds::IContentFilter {
  private:
   std::uint16_t self_;
   // Made once per filter, not per sample: writers evaluate every sample for every reader.
-  mutable msg::ElectionMessagePubSubType type_;
+  mutable Guarded<msg::ElectionMessagePubSubType> type_;
 };
 #pragma GCC diagnostic pop
 

@@ -61,6 +61,9 @@ class Guarded : public PubSub {
     } catch (const eprosima::fastcdr::exception::Exception&) {
       undecodable_.fetch_add(1, std::memory_order_relaxed);
       return false;
+    } catch (const std::exception&) {  // e.g. an allocation a hostile length asks for
+      undecodable_.fetch_add(1, std::memory_order_relaxed);
+      return false;
     }
   }
   /// Samples of this type, in this process, that could not be decoded.
