@@ -19,6 +19,7 @@
 #include "swarm/comms/pubsub.hpp"
 #include "swarm/comms/rejections.hpp"
 #include "swarm/coordination/claim_screen.hpp"
+#include "swarm/coordination/duplicate_id.hpp"
 
 namespace {
 
@@ -36,6 +37,10 @@ struct StateIn {
   types::AgentState state;
   comms::WriterKey writer{};
 };
+struct ElectionIn {
+  types::ElectionMessage message;
+  comms::WriterKey writer{};
+};
 struct Rejected {
   std::string topic;
   std::string why;
@@ -43,7 +48,7 @@ struct Rejected {
 using Heard = std::variant<StateIn,
                            WriterLost,
                            Rejected,
-                           types::ElectionMessage,
+                           ElectionIn,
                            types::Allocation,
                            types::CoverageState,
                            types::Detection,
@@ -52,8 +57,6 @@ using Heard = std::variant<StateIn,
                            types::FaultCommand,
                            types::MissionCommand>;
 
-// How long after start-up hearing our own id from another process means we are the duplicate.
-constexpr double kDuplicateGraceS = 2.0;
 // The loop's period, wall seconds: every iteration hears, flies up to now, and speaks.
 constexpr double kLoopPeriodS = 0.01;
 // How late the kernel may wake this process' threads: the loop steps physics to the clock, so
@@ -147,8 +150,14 @@ int Run(const Options& o) {
   state_cb.on_rejected = QueueRejections<topics::State>(&inbox);
   auto state_r = comms::Reader<topics::State>::Create(node.get(), state_cb, &error);
   // Votes and pre-vote replies reach the candidate they answer, not every agent.
+  comms::Reader<topics::Election>::Callbacks election_cb;
+  election_cb.on_sample = [&](const types::ElectionMessage& e, const comms::SampleMeta& m) {
+    inbox.Push(ElectionIn{e, m.writer});
+  };
+  election_cb.on_rejected = QueueRejections<topics::Election>(&inbox);
   auto election_r =
-      state_r ? Listen<topics::Election>(node.get(), &inbox, &error, spec->id) : nullptr;
+      state_r ? comms::Reader<topics::Election>::Create(node.get(), election_cb, &error, spec->id)
+              : nullptr;
   auto allocation_r =
       election_r ? Listen<topics::AllocationTopic>(node.get(), &inbox, &error) : nullptr;
   auto coverage_r = allocation_r ? Listen<topics::Coverage>(node.get(), &inbox, &error) : nullptr;
@@ -221,14 +230,35 @@ int Run(const Options& o) {
   std::map<comms::WriterKey, AgentId> writer_agent;
   const double started_s = app::MonotonicNowS();
   double next_s = started_s, lag_reported_s = -1e9, duplicate_reported_s = -1e9;
+  // Another process claims our id (Fast DDS then moves one of us to another id's ports, so
+  // nothing else would notice): true when this process is the one that must leave.
+  auto is_duplicate = [&](const types::AgentState& other, double now_s) {
+    const auto verdict = swarm::coordination::JudgeDuplicate({runner->state_seq(), incarnation},
+                                                             {other.seq, other.incarnation});
+    if (verdict == swarm::coordination::DuplicateVerdict::kLeave) {
+      spdlog::error(
+          "agent id {} is already in use by another process (incarnation {}, {} states said "
+          "against our {}); this process leaves",
+          spec->id, other.incarnation, other.seq, runner->state_seq());
+      return true;
+    }
+    if (now_s - duplicate_reported_s > 5.0) {
+      spdlog::error("another process also claims agent id {} (incarnation {}); it must leave",
+                    spec->id, other.incarnation);
+      duplicate_reported_s = now_s;
+    }
+    return false;
+  };
   types::Mode last_mode = types::Mode::kIdle;
   std::uint32_t edge_events = kEdgeEventSeq0;
-  // What no single sample shows: states and leader claims going back in term.
+  brain::Brain& b = runner->brain();
+  // What no single sample shows: terms going back or jumping out of reach.
   swarm::coordination::ClaimScreen screen;
   comms::RejectionDigest rejections(kRejectionReportS);
   // A sample the screen does not believe is rejected like one the validator refused.
-  auto screened = [&](const auto& sample, const char* topic) {
-    const std::optional<std::string> why = screen.Check(sample);
+  auto screened = [&](const auto& sample, const char* topic, const auto&... writer) {
+    screen.SetOwnTerm(b.election().term());
+    const std::optional<std::string> why = screen.Check(sample, writer...);
     if (!why) return true;
     spdlog::warn("rejected a {} sample: {}", topic, *why);
     rejections.Note(topic, *why);
@@ -255,7 +285,6 @@ int Run(const Options& o) {
     }
     out.Clear();
   };
-  brain::Brain& b = runner->brain();
   std::map<std::uint64_t, types::CommandAck> answered;  // by command id: a repeat is re-acked
   auto answer = [&](const types::MissionCommand& c, bool accepted, const std::string& reason,
                     double t) {
@@ -338,10 +367,12 @@ int Run(const Options& o) {
         if (auto* rj = std::get_if<Rejected>(&h)) rejections.Note(rj->topic, rj->why);
         // The screen learns every agent's term before the start, and judges what it hears.
         if (auto* s = std::get_if<StateIn>(&h); s && s->state.agent_id != spec->id) {
-          screened(s->state, topics::State::kName);
+          screened(s->state, topics::State::kName, s->writer);
+        } else if (s && s->state.incarnation != incarnation && is_duplicate(s->state, now_s)) {
+          return app::kExitUsage;
         }
-        if (auto* e = std::get_if<types::ElectionMessage>(&h); e && e->sender_id != spec->id) {
-          screened(*e, topics::Election::kName);
+        if (auto* e = std::get_if<ElectionIn>(&h); e && e->message.sender_id != spec->id) {
+          screened(e->message, topics::Election::kName, e->writer);
         }
       }
       report_rejections(now_s, 0.0);
@@ -368,34 +399,22 @@ int Run(const Options& o) {
       } else if (auto* s = std::get_if<StateIn>(&h)) {
         if (s->state.agent_id == spec->id) {
           if (s->state.incarnation == incarnation) continue;  // our own sample
-          // Another process claims our id. Fast DDS then moves one of us to another id's
-          // ports, so nothing else would notice. At start-up we are the newcomer and leave.
-          if (now_s - started_s < kDuplicateGraceS) {
-            spdlog::error(
-                "agent id {} is already in use by another process (incarnation {}); "
-                "not joining",
-                spec->id, s->state.incarnation);
-            return app::kExitUsage;
-          }
-          if (now_s - duplicate_reported_s > 5.0) {
-            spdlog::error("another process also claims agent id {} (incarnation {})", spec->id,
-                          s->state.incarnation);
-            duplicate_reported_s = now_s;
-          }
+          if (is_duplicate(s->state, now_s)) return app::kExitUsage;
           continue;
         }
-        if (!screened(s->state, topics::State::kName)) continue;
+        if (!screened(s->state, topics::State::kName, s->writer)) continue;
         writer_agent[s->writer] = s->state.agent_id;
         b.OnState(s->state, t, &out);
       } else if (auto* l = std::get_if<WriterLost>(&h)) {
         const auto it = writer_agent.find(l->writer);
         if (it != writer_agent.end()) b.OnPeerLost(it->second, t, &out);
-      } else if (auto* e = std::get_if<types::ElectionMessage>(&h)) {
-        if (e->sender_id != spec->id && screened(*e, topics::Election::kName)) {
-          b.OnElection(*e, t, &out);
+      } else if (auto* e = std::get_if<ElectionIn>(&h)) {
+        if (e->message.sender_id != spec->id &&
+            screened(e->message, topics::Election::kName, e->writer)) {
+          b.OnElection(e->message, t, &out);
         }
       } else if (auto* a = std::get_if<types::Allocation>(&h)) {
-        b.OnAllocation(*a, t, &out);
+        if (screened(*a, topics::AllocationTopic::kName)) b.OnAllocation(*a, t, &out);
       } else if (auto* c = std::get_if<types::CoverageState>(&h)) {
         if (c->agent_id != spec->id) b.OnCoverage(*c, t);
       } else if (auto* d = std::get_if<types::Detection>(&h)) {

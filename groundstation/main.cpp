@@ -644,10 +644,11 @@ int Run(Options o) {
     for (Incoming& in : inbox.Drain()) {
       json rec = {
           {"t_s", in.t_s - t0}, {"topic", in.topic}, {"writer", comms::ToString(in.writer)}};
-      // States and leader claims going back in term are rejected like invalid samples.
+      // States and election messages whose terms go back or jump out of reach are rejected
+      // like invalid samples.
       std::optional<std::string> disbelieved;
-      if (in.state) disbelieved = screen.Check(*in.state);
-      if (in.election) disbelieved = screen.Check(*in.election);
+      if (in.state) disbelieved = screen.Check(*in.state, in.writer);
+      if (in.election) disbelieved = screen.Check(*in.election, in.writer);
       if (disbelieved) {
         in.rejected = true;
         in.sample = *disbelieved;

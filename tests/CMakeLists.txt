@@ -14,6 +14,7 @@ add_executable(swarm_unit_tests
   unit/coordination/allocation_test.cpp
   unit/coordination/election_test.cpp
   unit/coordination/claim_screen_test.cpp
+  unit/coordination/duplicate_id_test.cpp
   unit/campaign_file_test.cpp
   unit/process_test.cpp)
 target_link_libraries(swarm_unit_tests PRIVATE swarm::mission swarm::coordination swarm_gs_lib

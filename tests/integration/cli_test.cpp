@@ -202,8 +202,18 @@ TEST(CliTest, BadOptionValues) {
             2);
 }
 
-TEST(CliTest, SecondAgentWithTheSameIdFailsClearly) {
-  // Given agent 1 running on a private domain
+// Waits until the file at path contains text; false after timeout_s.
+bool WaitForText(const std::string& path, const std::string& text, double timeout_s) {
+  const double until = NowS() + timeout_s;
+  while (NowS() < until) {
+    if (ReadFile(path).find(text) != std::string::npos) return true;
+    SleepS(0.05);
+  }
+  return false;
+}
+
+TEST(CliTest, SecondAgentWithTheSameIdFailsClearlyWhenTheFirstIsFlying) {
+  // Given agent 1 flying its mission on a private domain
   const std::string dir = TempDir("sameid");
   const std::vector<std::string> cmd = {Bin("swarm_agent"),
                                         "--id",
@@ -213,13 +223,38 @@ TEST(CliTest, SecondAgentWithTheSameIdFailsClearly) {
                                         "--domain",
                                         std::to_string(PrivateDomain())};
   const pid_t first = Spawn(cmd, dir + "/first.log");
-  SleepS(2.5);  // past its start-up grace: it is the established one
-  // When a second agent 1 starts, it hears the first and refuses to join
+  ASSERT_TRUE(WaitForText(dir + "/first.log", "mode search", 30.0)) << ReadFile(dir + "/first.log");
+  // When a second agent 1 joins mid-mission, it hears the first and refuses to fly
   const auto r = RunProgram(cmd, 20.0);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("agent id 1 is already in use by another process"), std::string::npos)
       << r.output;
   // And the first keeps running
+  EXPECT_TRUE(Alive(first));
+  kill(first, SIGTERM);
+  EXPECT_EQ(WaitExit(first, 10.0), 0);
+}
+
+TEST(CliTest, OfTwoAgentsWaitingWithTheSameIdTheLaterOneLeaves) {
+  // Given agent 1 waiting on the ground for the operator's start
+  const std::string dir = TempDir("sameid_waiting");
+  const std::vector<std::string> cmd = {Bin("swarm_agent"),
+                                        "--id",
+                                        "1",
+                                        "--scenario",
+                                        Source("tools/scenarios/small_3.yaml"),
+                                        "--wait-start",
+                                        "--domain",
+                                        std::to_string(PrivateDomain())};
+  const pid_t first = Spawn(cmd, dir + "/first.log");
+  ASSERT_TRUE(WaitForText(dir + "/first.log", " up: start", 30.0)) << ReadFile(dir + "/first.log");
+  SleepS(1.0);  // it has said more than the newcomer will have when they meet
+  // When a second agent 1 starts, waiting too, it is the one that leaves, however long the two
+  // take to discover each other
+  const auto r = RunProgram(cmd, 30.0);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("agent id 1 is already in use by another process"), std::string::npos)
+      << r.output;
   EXPECT_TRUE(Alive(first));
   kill(first, SIGTERM);
   EXPECT_EQ(WaitExit(first, 10.0), 0);

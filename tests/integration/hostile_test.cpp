@@ -159,7 +159,7 @@ TEST(Hostile, AnAgentRejectsForgedAndStaleSamplesAndReportsThemOncePerPeriod) {
   std::ifstream in(log);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("pos_enu_m is not finite"), std::string::npos);
-  EXPECT_NE(text.find("term 4294967280 above the bound"), std::string::npos);
+  EXPECT_NE(text.find("term 4294967280 at or above the bound"), std::string::npos);
   fs::remove(log);
 }
 

@@ -108,27 +108,32 @@ TEST(ConvertTest, AgentStateRejections) {
   EXPECT_EQ(Rejection<topics::State>(m), "mission_time_s is not finite");
   m = ToIdl(SampleState());
   m.term(0xFFFFFFFFu);
-  EXPECT_EQ(Rejection<topics::State>(m), "term 4294967295 above the bound 1073741824");
+  EXPECT_EQ(Rejection<topics::State>(m), "term 4294967295 at or above the bound 1073741824");
 }
 
-TEST(ConvertTest, TermsUpToTheBoundPassAndAboveAreRejectedOnEveryTopicThatCarriesOne) {
+TEST(ConvertTest, TermsBelowTheBoundPassAndTheBoundItselfIsRejectedOnEveryTopicThatCarriesOne) {
   types::AgentState s = SampleState();
-  s.term = types::kMaxTerm;
-  EXPECT_EQ(RoundTrip<topics::State>(s).term, types::kMaxTerm);
+  s.term = types::kMaxTerm - 1;
+  EXPECT_EQ(RoundTrip<topics::State>(s).term, types::kMaxTerm - 1);
+  // The bound is never reachable: a term at it would leave no later term to elect.
+  msg::AgentState at = ToIdl(SampleState());
+  at.term(types::kMaxTerm);
+  EXPECT_EQ(Rejection<topics::State>(at), "term 1073741824 at or above the bound 1073741824");
   msg::ElectionMessage e = ToIdl(types::ElectionMessage{3, types::ElectionKind::kLeader,
                                                         types::kMaxTerm + 1, 3, false, 0.5, 1.0});
-  EXPECT_EQ(Rejection<topics::Election>(e), "term 1073741825 above the bound 1073741824");
+  EXPECT_EQ(Rejection<topics::Election>(e), "term 1073741825 at or above the bound 1073741824");
   types::Allocation a;
   a.issuer_id = 5;
   msg::Allocation am = ToIdl(a);
   am.term(types::kMaxTerm + 7);
-  EXPECT_EQ(Rejection<topics::AllocationTopic>(am), "term 1073741831 above the bound 1073741824");
+  EXPECT_EQ(Rejection<topics::AllocationTopic>(am),
+            "term 1073741831 at or above the bound 1073741824");
   types::RescueTask r;
   r.issuer_id = 5;
   r.rescuer_id = 6;
   msg::RescueTask rm = ToIdl(r);
   rm.term(0x80000000u);
-  EXPECT_EQ(Rejection<topics::Rescue>(rm), "term 2147483648 above the bound 1073741824");
+  EXPECT_EQ(Rejection<topics::Rescue>(rm), "term 2147483648 at or above the bound 1073741824");
 }
 
 TEST(ConvertTest, ElectionRoundTripAndRejections) {

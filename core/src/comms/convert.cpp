@@ -31,7 +31,8 @@ bool Finite(const double* v, std::size_t n) {
 }
 
 std::string TermTooHigh(std::uint32_t term) {
-  return "term " + std::to_string(term) + " above the bound " + std::to_string(types::kMaxTerm);
+  return "term " + std::to_string(term) + " at or above the bound " +
+         std::to_string(types::kMaxTerm);
 }
 
 bool InUnit(double v) { return v >= 0.0 && v <= 1.0; }
@@ -110,7 +111,7 @@ bool FromIdl(const msg::AgentState& in, types::AgentState* out, std::string* why
     return Fail(why, "battery_voltage_v is negative or infinite");
   }
   if (!InUnit(in.health())) return Fail(why, "health outside [0, 1]");
-  if (in.term() > types::kMaxTerm) return Fail(why, TermTooHigh(in.term()));
+  if (in.term() >= types::kMaxTerm) return Fail(why, TermTooHigh(in.term()));
   out->agent_id = in.agent_id();
   out->incarnation = in.incarnation();
   out->seq = in.seq();
@@ -148,7 +149,7 @@ bool FromIdl(const msg::ElectionMessage& in, types::ElectionMessage* out, std::s
   if (in.candidate_id() == types::kNoAgent) return Fail(why, "candidate_id is 0");
   if (!InUnit(in.score())) return Fail(why, "score outside [0, 1]");
   if (!std::isfinite(in.mission_time_s())) return Fail(why, "mission_time_s is not finite");
-  if (in.term() > types::kMaxTerm) return Fail(why, TermTooHigh(in.term()));
+  if (in.term() >= types::kMaxTerm) return Fail(why, TermTooHigh(in.term()));
   out->sender_id = in.sender_id();
   out->kind = static_cast<types::ElectionKind>(in.kind());
   out->term = in.term();
@@ -179,7 +180,7 @@ bool FromIdl(const msg::Allocation& in, types::Allocation* out, std::string* why
   if (in.issuer_id() == types::kNoAgent) return Fail(why, "issuer_id is 0");
   if (!std::isfinite(in.mission_time_s())) return Fail(why, "mission_time_s is not finite");
   if (in.assignments().size() > kMaxAssignments) return Fail(why, "more than 128 assignments");
-  if (in.term() > types::kMaxTerm) return Fail(why, TermTooHigh(in.term()));
+  if (in.term() >= types::kMaxTerm) return Fail(why, TermTooHigh(in.term()));
   out->issuer_id = in.issuer_id();
   out->term = in.term();
   out->version = in.version();
@@ -325,7 +326,7 @@ bool FromIdl(const msg::RescueTask& in, types::RescueTask* out, std::string* why
   if (in.detection_ids().size() > kMaxRescueDetections) {
     return Fail(why, "more than 64 detection ids");
   }
-  if (in.term() > types::kMaxTerm) return Fail(why, TermTooHigh(in.term()));
+  if (in.term() >= types::kMaxTerm) return Fail(why, TermTooHigh(in.term()));
   out->task_id = in.task_id();
   out->issuer_id = in.issuer_id();
   out->rescuer_id = in.rescuer_id();

@@ -59,6 +59,8 @@ class AgentRunner {
   const mission::SimulatedVehicle& vehicle() const { return vehicle_; }
   VehicleView View() const;
   double time_s() const { return vehicle_.time_s(); }
+  /// The sequence number of the last state made (0 before the first).
+  std::uint32_t state_seq() const { return state_seq_; }
   /// Physics faults applied from now on (motor, battery, sensor); identity by default.
   void SetFaults(const physics::ActiveFaults& faults) { faults_ = faults; }
 
