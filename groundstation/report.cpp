@@ -304,6 +304,8 @@ json MissionJson(const mission::Scenario& sc, const brain::MissionTracker& tr, d
           {"survivors_rescued", tr.TrueSurvivorsRescued()},
           {"duplicate_reports_dropped", tr.duplicate_detections()},
           {"unrelayed_reports_ignored", tr.unrelayed_detections()},
+          {"implausible_coverage_claims", tr.implausible_coverage_claims()},
+          {"implausible_coverage_held", tr.implausible_coverage_held()},
           {"agents_alive", tr.AgentsAlive()},
           {"leader", tr.leader()},
           {"term", tr.term()},
@@ -378,6 +380,11 @@ bool WriteReport(const mission::Scenario& sc,
   o << "<tr><td class='l'>false reports</td><td>" << tr.FalseReports() << "</td><td>0</td></tr>";
   o << "<tr><td class='l'>duplicate reports dropped by the ground station</td><td>"
     << tr.duplicate_detections() << "</td><td></td></tr>";
+  if (tr.implausible_coverage_held() > 0) {
+    o << "<tr><td class='l bad'>cells claimed swept where no camera could have seen them, "
+         "held back</td><td class='bad'>"
+      << tr.implausible_coverage_held() << "</td><td>0</td></tr>";
+  }
   o << "<tr><td class='l'>survivors rescued</td><td>" << tr.TrueSurvivorsRescued() << " / "
     << sc.survivors.size() << "</td><td></td></tr>";
   o << "<tr><td class='l'>agents alive at the end</td><td>" << tr.AgentsAlive() << " / "

@@ -16,6 +16,14 @@
 
 namespace {
 
+// Claims of coverage the agents' brains dropped as out of every camera's reach: 0 in an honest
+// swarm (a late joiner's are confirmed, not dropped, once a second agent claims them).
+std::uint64_t AgentsImplausibleClaims(const swarm::brain::MissionSim& sim) {
+  std::uint64_t n = 0;
+  for (const auto id : sim.ids()) n += sim.agent(id).brain().implausible_coverage_claims();
+  return n;
+}
+
 namespace app = swarm::app;
 namespace brain = swarm::brain;
 using nlohmann::json;
@@ -164,6 +172,9 @@ int main(int argc, char** argv) {
       {"reports_rescued", tr.SurvivorsRescued()},
       {"detections", tr.detections().size()},
       {"duplicate_detections", tr.duplicate_detections()},
+      {"implausible_coverage_claims", tr.implausible_coverage_claims()},
+      {"implausible_coverage_held", tr.implausible_coverage_held()},
+      {"agents_implausible_coverage_claims", AgentsImplausibleClaims(sim)},
       {"allocations", out_allocations},
       {"terms_with_two_leaders", leaders_violations},
       {"min_separation_m", sim.min_separation_m()},

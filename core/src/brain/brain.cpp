@@ -185,6 +185,7 @@ Brain::Brain(const mission::Scenario& scenario,
       terrain_(scenario.terrain),
       area_(scenario.area_W),
       grid_(scenario.area_W, scenario.coverage_cell_m),
+      sweep_bound_(grid_, terrain_, SweepBoundParams{params.camera}),
       membership_(params.membership),
       election_(self, AllIds(scenario), params.election, seed),
       follower_(params.guidance) {
@@ -238,6 +239,7 @@ void Brain::OnState(const types::AgentState& s, double t, Outbox* out) {
   if (membership_.OnHeard(s.agent_id, s.incarnation, s.seq, s.mode == Mode::kFailed,
                           ProtocolTime(t), &events)) {
     peers_[s.agent_id] = s;
+    sweep_bound_.Witness(s.agent_id, s.p_W, s.mission_time_s);
     election_.OnFollowerState(s.agent_id, s.term, s.leader_id, ProtocolTime(t));
   }
   HandleMemberEvents(events, t, out);
@@ -296,8 +298,12 @@ void Brain::OnCoverage(const types::CoverageState& c, double) {
     return;
   }
   // What others swept is merged, not repeated: each agent publishes windows of its own sweeps,
-  // and everything it knows in a snapshot every republish period.
-  grid_.MergeWindow(c.first_byte, c.swept_bits);
+  // and everything it knows in a snapshot every republish period. Only cells some peer's camera
+  // could have seen count: one forged sample must not end the search.
+  types::CoverageState bounded = c;
+  implausible_cells_ +=
+      sweep_bound_.Bound(&bounded, grid_.bits(), c.agent_id == election_.leader()).dropped;
+  grid_.MergeWindow(bounded.first_byte, bounded.swept_bits);
 }
 
 void Brain::OnDetection(const types::Detection& d, double) {
@@ -1678,6 +1684,13 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
     next_coverage_p_ = p + params_.coverage_period_s;
   }
   if (republish) {
+    if (sweep_bound_.held() > held_reported_) {
+      Emit(out, t, types::Severity::kWarning, "coverage_implausible",
+           std::to_string(sweep_bound_.held()) +
+               " cells claimed swept where no peer's camera could have seen them are held back "
+               "until a second agent or the leader confirms them");
+    }
+    held_reported_ = sweep_bound_.held();
     next_republish_p_ = p + params_.republish_period_s;
     const bool leader = election_.leader() == self_;
     if (leader && allocation_.issuer_id == self_) out->allocation.push_back(allocation_);

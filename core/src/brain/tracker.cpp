@@ -15,7 +15,8 @@ bool OnGround(types::Mode m) {
 MissionTracker::MissionTracker(const mission::Scenario& scenario, double association_m)
     : scenario_(scenario),
       association_m_(association_m),
-      grid_(scenario.area_W, scenario.coverage_cell_m) {}
+      grid_(scenario.area_W, scenario.coverage_cell_m),
+      bound_(grid_, physics::Terrain(scenario.terrain)) {}
 
 void MissionTracker::OnState(const types::AgentState& s) {
   auto it = agents_.find(s.agent_id);
@@ -23,6 +24,7 @@ void MissionTracker::OnState(const types::AgentState& s) {
     return;  // stale
   }
   agents_[s.agent_id] = s;
+  bound_.Witness(s.agent_id, s.p_W, s.mission_time_s);
   if (s.term > term_ || (s.term == term_ && s.leader_id != types::kNoAgent)) {
     term_ = std::max(term_, s.term);
     if (s.leader_id != types::kNoAgent) leader_ = s.leader_id;
@@ -35,7 +37,11 @@ void MissionTracker::OnCoverage(const types::CoverageState& c) {
       c.rows != static_cast<std::uint32_t>(grid_.rows())) {
     return;
   }
-  grid_.MergeWindow(c.first_byte, c.swept_bits);
+  // Only cells some agent's camera could have seen count (see SweepBound): one forged sample
+  // must not complete the search.
+  types::CoverageState bounded = c;
+  implausible_claims_ += bound_.Bound(&bounded, grid_.bits(), c.agent_id == leader_).dropped;
+  grid_.MergeWindow(bounded.first_byte, bounded.swept_bits);
   if (!search_complete_s_ && grid_.CoveredFraction() >= 1.0 - 1e-12) {
     search_complete_s_ = c.mission_time_s;
     search_ended_s_.reset();  // a late sweep (a lost one's, heard again) finished it

@@ -30,6 +30,15 @@ types::AgentState Idle(types::AgentId id,
                        std::uint32_t term = 0,
                        types::AgentId leader = types::kNoAgent);
 
+// Agent id's state searching at 50 m above p: where its camera was.
+types::AgentState Above(types::AgentId id, std::uint32_t seq, const Eigen::Vector2d& p, double t) {
+  types::AgentState s = Idle(id, seq);
+  s.mode = types::Mode::kSearch;
+  s.p_W = Eigen::Vector3d(p.x(), p.y(), 50.0);
+  s.mission_time_s = t;
+  return s;
+}
+
 TEST(CoveragePublication, WindowsOfOwnSweepsSnapshotsOfEverythingEachRepublishPeriod) {
   auto sc = Load("small_3.yaml");
   sc.time_scale = 1.0;  // protocol time is mission time
@@ -42,6 +51,9 @@ TEST(CoveragePublication, WindowsOfOwnSweepsSnapshotsOfEverythingEachRepublishPe
   EXPECT_TRUE(Tick(&b, 1.1).empty());
 
   const Eigen::Vector2d o = a.coverage().origin_W();
+  // b hears where a flies: the cells a's camera can have seen are the ones b believes.
+  Outbox heard;
+  b.OnState(Above(sc.agents[0].id, 1, o + Eigen::Vector2d(20, 20), 1.15), 1.15, &heard);
   Look(&a, o, o + Eigen::Vector2d(40, 40), 1.15);
   auto sent = Tick(&a, 1.35);
   ASSERT_EQ(sent.size(), 1u);
@@ -53,6 +65,7 @@ TEST(CoveragePublication, WindowsOfOwnSweepsSnapshotsOfEverythingEachRepublishPe
   EXPECT_TRUE(Tick(&a, 1.6).empty()) << "nothing new: nothing sent before the republish";
 
   // A window that b misses: b holds it after a's next snapshot, within a republish period.
+  b.OnState(Above(sc.agents[0].id, 2, o + Eigen::Vector2d(120, 20), 1.7), 1.7, &heard);
   Look(&a, o + Eigen::Vector2d(100, 0), o + Eigen::Vector2d(140, 40), 1.7);
   sent = Tick(&a, 1.8);
   ASSERT_EQ(sent.size(), 1u);
@@ -141,6 +154,46 @@ TEST(CoveragePublication, ANewMemberGetsTheLeadersSnapshotAtOnce) {
   for (; t < republished + 0.6 && sent.empty(); t += 0.01) sent = tick(t);
   ASSERT_EQ(sent.size(), 1u);
   EXPECT_TRUE(sent[0].IsSnapshot());
+}
+
+TEST(CoveragePublication, AForgedFullGridIsHeldBackUntilTheLeaderOrASecondAgentConfirmsIt) {
+  auto sc = Load("small_3.yaml");
+  sc.time_scale = 1.0;
+  const types::AgentId self = sc.agents[0].id, forger = sc.agents[1].id, third = sc.agents[2].id;
+  Brain b(sc, self, 1, BrainParams{}, 1);
+  // Given a peer, flying at one corner of the area, that sends a snapshot claiming every cell
+  const Eigen::Vector2d o = b.coverage().origin_W();
+  Outbox out;
+  b.OnState(Above(forger, 1, o + Eigen::Vector2d(20, 20), 10.0), 10.0, &out);
+  types::CoverageState all;
+  all.agent_id = forger;
+  all.cols = static_cast<std::uint32_t>(b.coverage().cols());
+  all.rows = static_cast<std::uint32_t>(b.coverage().rows());
+  all.cell_size_m = b.coverage().cell_m();
+  all.origin_W = o;
+  all.swept_bits.assign(b.coverage().bits().size(), 0xff);
+  b.OnCoverage(all, 10.1);
+  // Then only the cells its camera could have seen from there count: the search goes on
+  EXPECT_GT(b.coverage().CoveredFraction(), 0.0);
+  EXPECT_LT(b.coverage().CoveredFraction(), 0.2);
+  EXPECT_GT(b.implausible_coverage_held(), 0u);
+  EXPECT_GT(b.implausible_coverage_claims(), 0u);
+  // and the operator hears of it once, on swarm/event
+  Outbox ticked;
+  b.Tick(VehicleView{}, 11.5, &ticked);
+  int said = 0;
+  for (const auto& e : ticked.event) said += e.code == "coverage_implausible";
+  EXPECT_EQ(said, 1);
+  // And the same claim again from the same agent changes nothing
+  const double before = b.coverage().CoveredFraction();
+  b.OnCoverage(all, 11.6);
+  EXPECT_EQ(b.coverage().CoveredFraction(), before);
+  // But a second agent that claims them too confirms them (a late joiner learns what was swept
+  // before it heard anyone)
+  all.agent_id = third;
+  b.OnCoverage(all, 11.7);
+  EXPECT_DOUBLE_EQ(b.coverage().CoveredFraction(), 1.0);
+  EXPECT_EQ(b.implausible_coverage_held(), 0u);
 }
 
 }  // namespace

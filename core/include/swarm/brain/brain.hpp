@@ -19,6 +19,7 @@
 
 #include "swarm/brain/deconfliction.hpp"
 #include "swarm/brain/guidance.hpp"
+#include "swarm/brain/sweep_bound.hpp"
 #include "swarm/coordination/allocation.hpp"
 #include "swarm/coordination/election.hpp"
 #include "swarm/coordination/membership.hpp"
@@ -217,6 +218,10 @@ class Brain {
   const coordination::Membership& membership() const { return membership_; }
   const types::Allocation& allocation() const { return allocation_; }
   const planning::CoverageGrid& coverage() const { return grid_; }
+  /// Claims of cells no peer's reported camera could have seen (dropped; repeats counted).
+  std::uint64_t implausible_coverage_claims() const { return implausible_cells_; }
+  /// Distinct such cells held back now (not confirmed by a second agent or the leader).
+  std::size_t implausible_coverage_held() const { return sweep_bound_.held(); }
   const std::map<std::uint64_t, types::Detection>& detections() const { return detections_; }
   const std::map<std::uint32_t, types::RescueTask>& rescue_tasks() const { return tasks_; }
   bool search_complete() const { return search_complete_; }
@@ -300,6 +305,9 @@ class Brain {
   physics::Terrain terrain_;
   planning::Polygon area_;
   planning::CoverageGrid grid_;
+  SweepBound sweep_bound_;               // what peers could have swept, from their states
+  std::uint64_t implausible_cells_ = 0;  // claims of cells no witnessed camera reached, dropped
+  std::size_t held_reported_ = 0;        // held cells last said on swarm/event
   coordination::Membership membership_;
   coordination::Election election_;
   std::map<types::AgentId, types::AgentState> peers_;

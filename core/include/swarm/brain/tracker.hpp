@@ -9,6 +9,7 @@
 #include <set>
 #include <vector>
 
+#include "swarm/brain/sweep_bound.hpp"
 #include "swarm/mission/scenario.hpp"
 #include "swarm/planning/coverage.hpp"
 #include "swarm/types/messages.hpp"
@@ -31,6 +32,10 @@ class MissionTracker {
   void SetGone(types::AgentId id, bool gone);
 
   double coverage() const { return grid_.CoveredFraction(); }
+  /// Claims of cells no agent's reported camera could have seen: dropped (repeats counted).
+  std::uint64_t implausible_coverage_claims() const { return implausible_claims_; }
+  /// Distinct such cells held back now (no second agent or the leader confirmed them).
+  std::size_t implausible_coverage_held() const { return bound_.held(); }
   const planning::CoverageGrid& grid() const { return grid_; }
   /// Mission time at which coverage reached 100 % (from the coverage message that completed it).
   std::optional<double> search_complete_s() const { return search_complete_s_; }
@@ -75,6 +80,8 @@ class MissionTracker {
   const mission::Scenario& scenario_;
   double association_m_;
   planning::CoverageGrid grid_;
+  SweepBound bound_;  // what the agents could have swept, from their states
+  std::uint64_t implausible_claims_ = 0;
   std::optional<double> search_complete_s_;
   std::optional<double> search_ended_s_;
   bool exhausted_said_ = false;
