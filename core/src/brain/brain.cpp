@@ -301,8 +301,8 @@ void Brain::OnCoverage(const types::CoverageState& c, double) {
   // and everything it knows in a snapshot every republish period. Only cells some peer's camera
   // could have seen count: one forged sample must not end the search.
   types::CoverageState bounded = c;
-  implausible_cells_ +=
-      sweep_bound_.Bound(&bounded, grid_.bits(), c.agent_id == election_.leader()).dropped;
+  const bool vouched = c.agent_id == election_.leader() || SoleOtherSearcher(c.agent_id);
+  implausible_cells_ += sweep_bound_.Bound(&bounded, grid_.bits(), vouched).dropped;
   grid_.MergeWindow(bounded.first_byte, bounded.swept_bits);
 }
 
@@ -1318,6 +1318,18 @@ bool Brain::RescuerGone(AgentId id, double t) const {
   if (it == membership_.members().end() || it->second.status == coordination::MemberStatus::kFailed)
     return true;
   return ProtocolTime(t) - it->second.last_heard_s >= params_.membership.lost_after_s;
+}
+
+// Whether `id` is the only other searcher alive: no second agent is left to confirm its claims.
+bool Brain::SoleOtherSearcher(AgentId id) const {
+  int alive = 0;
+  bool it_is = false;
+  for (const auto& spec : scenario_.agents) {
+    if (spec.role != types::Role::kSearch || spec.id == self_ || !AliveMember(spec.id)) continue;
+    ++alive;
+    it_is = it_is || spec.id == id;
+  }
+  return alive == 1 && it_is;
 }
 
 // A searcher that can take area: alive, searching (or about to), battery not low.

@@ -92,7 +92,7 @@ void SweepBound::Witness(types::AgentId agent, const Eigen::Vector3d& p_W, doubl
 
 SweepBound::Verdict SweepBound::Bound(types::CoverageState* claim,
                                       const std::vector<std::uint8_t>& known,
-                                      bool from_leader) {
+                                      bool vouched) {
   Verdict v;
   if (claim->cols != static_cast<std::uint32_t>(cols_) ||
       claim->rows != static_cast<std::uint32_t>(rows_) || claim->first_byte >= mask_.size()) {
@@ -107,8 +107,12 @@ SweepBound::Verdict SweepBound::Bound(types::CoverageState* claim,
     for (int bit = 0; bit < 8; ++bit) {
       if (((outside >> bit) & 1u) == 0) continue;
       const int cell = static_cast<int>(8 * at) + bit;
+      if (cell >= cols_ * rows_) {  // padding past the last cell: no cell to claim
+        claim->swept_bits[k] = static_cast<std::uint8_t>(claim->swept_bits[k] & ~(1u << bit));
+        continue;
+      }
       const auto [it, first] = held_.emplace(cell, claim->agent_id);
-      if (from_leader || (!first && it->second != claim->agent_id)) {
+      if (vouched || (!first && it->second != claim->agent_id)) {
         ++v.confirmed;  // taken: the mask learns it, and nothing is held for it any more
         mask_[at] = static_cast<std::uint8_t>(mask_[at] | (1u << bit));
         held_.erase(it);

@@ -40,7 +40,8 @@ void MissionTracker::OnCoverage(const types::CoverageState& c) {
   // Only cells some agent's camera could have seen count (see SweepBound): one forged sample
   // must not complete the search.
   types::CoverageState bounded = c;
-  implausible_claims_ += bound_.Bound(&bounded, grid_.bits(), c.agent_id == leader_).dropped;
+  const bool vouched = c.agent_id == leader_ || SoleLiveSearcher(c.agent_id);
+  implausible_claims_ += bound_.Bound(&bounded, grid_.bits(), vouched).dropped;
   grid_.MergeWindow(bounded.first_byte, bounded.swept_bits);
   if (!search_complete_s_ && grid_.CoveredFraction() >= 1.0 - 1e-12) {
     search_complete_s_ = c.mission_time_s;
@@ -76,6 +77,19 @@ void MissionTracker::OnRescue(const types::RescueTask& r) {
   }
   tasks_[r.task_id] = r;
   Update(r.mission_time_s);
+}
+
+bool MissionTracker::SoleLiveSearcher(types::AgentId id) const {
+  int alive = 0;
+  bool it_is = false;
+  for (const auto& [aid, s] : agents_) {
+    if (s.role != types::Role::kSearch || gone_.count(aid) || s.mode == types::Mode::kFailed) {
+      continue;
+    }
+    ++alive;
+    it_is = it_is || aid == id;
+  }
+  return alive == 1 && it_is;
 }
 
 void MissionTracker::SetGone(types::AgentId id, bool gone) {

@@ -161,10 +161,12 @@ TEST(CoveragePublication, AForgedFullGridIsHeldBackUntilTheLeaderOrASecondAgentC
   sc.time_scale = 1.0;
   const types::AgentId self = sc.agents[0].id, forger = sc.agents[1].id, third = sc.agents[2].id;
   Brain b(sc, self, 1, BrainParams{}, 1);
-  // Given a peer, flying at one corner of the area, that sends a snapshot claiming every cell
+  // Given two peers flying at one corner of the area, one of which sends a snapshot claiming
+  // every cell
   const Eigen::Vector2d o = b.coverage().origin_W();
   Outbox out;
   b.OnState(Above(forger, 1, o + Eigen::Vector2d(20, 20), 10.0), 10.0, &out);
+  b.OnState(Above(third, 1, o + Eigen::Vector2d(20, 25), 10.0), 10.0, &out);
   types::CoverageState all;
   all.agent_id = forger;
   all.cols = static_cast<std::uint32_t>(b.coverage().cols());
@@ -194,6 +196,27 @@ TEST(CoveragePublication, AForgedFullGridIsHeldBackUntilTheLeaderOrASecondAgentC
   b.OnCoverage(all, 11.7);
   EXPECT_DOUBLE_EQ(b.coverage().CoveredFraction(), 1.0);
   EXPECT_EQ(b.implausible_coverage_held(), 0u);
+}
+
+TEST(CoveragePublication, TheOnlyOtherSearcherAliveIsBelievedThereIsNoOneElseToConfirm) {
+  // A restarted agent whose one surviving peer swept the area before it heard anyone.
+  auto sc = Load("small_3.yaml");
+  sc.time_scale = 1.0;
+  const types::AgentId self = sc.agents[0].id, survivor = sc.agents[1].id;
+  Brain b(sc, self, 2, BrainParams{}, 1);
+  const Eigen::Vector2d o = b.coverage().origin_W();
+  Outbox out;
+  b.OnState(Above(survivor, 900, o + Eigen::Vector2d(20, 20), 500.0), 500.0, &out);
+  types::CoverageState all;
+  all.agent_id = survivor;
+  all.cols = static_cast<std::uint32_t>(b.coverage().cols());
+  all.rows = static_cast<std::uint32_t>(b.coverage().rows());
+  all.cell_size_m = b.coverage().cell_m();
+  all.origin_W = o;
+  all.swept_bits.assign(b.coverage().bits().size(), 0xff);
+  b.OnCoverage(all, 500.1);
+  EXPECT_DOUBLE_EQ(b.coverage().CoveredFraction(), 1.0);
+  EXPECT_EQ(b.implausible_coverage_claims(), 0u);
 }
 
 }  // namespace

@@ -294,6 +294,7 @@ class Brain {
   double RescueLevel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   void ConfirmCandidates(double t, Outbox* out);
   types::Detection Relayed(types::Detection d) const;
+  bool SoleOtherSearcher(types::AgentId id) const;
 
   mission::Scenario scenario_;
   types::AgentId self_;

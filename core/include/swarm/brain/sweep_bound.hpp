@@ -18,8 +18,10 @@
 // A process that started late (a restart, a ground station resumed) never heard the states of
 // agents that swept before it, and their cells come to it in others' snapshots. So a cell
 // outside the bound is not dropped for good: it is held, and taken once a second agent claims
-// it too, or at once from the leader (confirmation by the leader, which under DDS-Security only
-// the leader's own identity can give). One insider alone cannot add a cell no camera reached.
+// it too, or at once from a claimer the caller vouches for: the leader (which under
+// DDS-Security only the leader's own identity can speak for), or the only searcher still alive
+// (no one else is left to confirm anything). One insider among honest searchers cannot add a
+// cell no camera reached.
 // Pure: no clock, no I/O.
 #pragma once
 
@@ -56,15 +58,13 @@ class SweepBound {
   void Witness(types::AgentId agent, const Eigen::Vector3d& p_W, double t_s);
   struct Verdict {
     std::size_t dropped = 0;    ///< claimed cells no witnessed camera reached, held back
-    std::size_t confirmed = 0;  ///< such cells taken: a second agent's or the leader's claim
+    std::size_t confirmed = 0;  ///< such cells taken: a second agent's or a vouched claim
   };
-  /// Drops from the claim every cell no witnessed camera reached and no second agent (or the
-  /// leader) confirmed. Cells set in `known` (the caller's grid: its own sweeps and what it
-  /// took already) are not judged again. A claim of another grid's shape is left to the
-  /// caller's shape check.
-  Verdict Bound(types::CoverageState* claim,
-                const std::vector<std::uint8_t>& known,
-                bool from_leader);
+  /// Drops from the claim every cell no witnessed camera reached and no second agent confirmed,
+  /// unless the claimer is `vouched` for (the leader, or the only searcher alive). Cells set in
+  /// `known` (the caller's grid: its own sweeps and what it took already) are not judged again. A
+  /// claim of another grid's shape is left to the caller's shape check.
+  Verdict Bound(types::CoverageState* claim, const std::vector<std::uint8_t>& known, bool vouched);
   /// Cells claimed outside the bound and not confirmed yet.
   std::size_t held() const { return held_.size(); }
   /// Whether a cell is within what some agent's camera could have seen.

@@ -73,6 +73,8 @@ class MissionTracker {
   double last_time_s() const { return last_time_s_; }
 
  private:
+  /// Whether `id` is the only searcher heard and not gone or failed.
+  bool SoleLiveSearcher(types::AgentId id) const;
   void Update(double t);
   bool Rescued(std::uint64_t detection_id) const;
   bool NoSearcherLeft() const;
