@@ -14,12 +14,14 @@
 #include <CLI/CLI.hpp>
 
 #include "swarm/app/inbox.hpp"
+#include "swarm/app/json.hpp"
 #include "swarm/app/process.hpp"
 #include "swarm/brain/runner.hpp"
 #include "swarm/comms/pubsub.hpp"
 #include "swarm/comms/rejections.hpp"
 #include "swarm/coordination/claim_screen.hpp"
 #include "swarm/coordination/duplicate_id.hpp"
+#include "swarm/coordination/scenario_agreement.hpp"
 
 namespace {
 
@@ -57,6 +59,10 @@ using Heard = std::variant<StateIn,
                            types::FaultCommand,
                            types::MissionCommand>;
 
+// How long after start-up an agent that finds itself the duplicate of an id, or the odd one
+// out of a scenario disagreement, still leaves though it flies (wall s): discovery on a busy
+// host takes a few seconds.
+constexpr double kJoinWindowS = 10.0;
 // The loop's period, wall seconds: every iteration hears, flies up to now, and speaks.
 constexpr double kLoopPeriodS = 0.01;
 // How late the kernel may wake this process' threads: the loop steps physics to the clock, so
@@ -230,12 +236,21 @@ int Run(const Options& o) {
   std::map<comms::WriterKey, AgentId> writer_agent;
   const double started_s = app::MonotonicNowS();
   double next_s = started_s, lag_reported_s = -1e9, duplicate_reported_s = -1e9;
+  // Only an agent that is joining may leave for a duplicate id or a scenario disagreement: on
+  // the ground, climbing off it, or within its first kJoinWindowS (a newcomer started with the
+  // swarm's epoch takes off before discovery can tell it of the others). One flying on never
+  // does: a forged state must not take a drone out of the swarm; it alarms instead.
+  auto may_leave = [&]() {
+    const types::Mode m = runner->brain().mode();
+    return m == types::Mode::kIdle || m == types::Mode::kTakeoff ||
+           app::MonotonicNowS() - started_s < kJoinWindowS;
+  };
   // Another process claims our id (Fast DDS then moves one of us to another id's ports, so
   // nothing else would notice): true when this process is the one that must leave.
   auto is_duplicate = [&](const types::AgentState& other, double now_s) {
     const auto verdict = swarm::coordination::JudgeDuplicate({runner->state_seq(), incarnation},
                                                              {other.seq, other.incarnation});
-    if (verdict == swarm::coordination::DuplicateVerdict::kLeave) {
+    if (verdict == swarm::coordination::DuplicateVerdict::kLeave && may_leave()) {
       spdlog::error(
           "agent id {} is already in use by another process (incarnation {}, {} states said "
           "against our {}); this process leaves",
@@ -243,8 +258,11 @@ int Run(const Options& o) {
       return true;
     }
     if (now_s - duplicate_reported_s > 5.0) {
-      spdlog::error("another process also claims agent id {} (incarnation {}); it must leave",
-                    spec->id, other.incarnation);
+      spdlog::error("another process also claims agent id {} (incarnation {}); {}", spec->id,
+                    other.incarnation,
+                    verdict == swarm::coordination::DuplicateVerdict::kLeave
+                        ? "it was here first, but this agent flies on (stop one of the two)"
+                        : "it must leave");
       duplicate_reported_s = now_s;
     }
     return false;
@@ -255,6 +273,28 @@ int Run(const Options& o) {
   // What no single sample shows: terms going back or jumping out of reach.
   swarm::coordination::ClaimScreen screen;
   comms::RejectionDigest rejections(kRejectionReportS);
+  // Peers that fly another scenario file: the odd one out leaves, the others reject it.
+  swarm::coordination::ScenarioAgreement agreement(scenario.digest);
+  std::optional<int> leave_code;  // set when this process must leave
+  auto same_scenario = [&](const types::AgentState& peer) {
+    using V = swarm::coordination::ScenarioAgreement::Verdict;
+    const V v = agreement.Heard(peer.agent_id, peer.scenario_digest, peer.seq, runner->state_seq());
+    if (v == V::kSame) return true;
+    if (v == V::kLeave && may_leave()) {
+      spdlog::error(
+          "{}: this agent flies scenario {:016x}, but agent {} (and as many peers or more) fly "
+          "{:016x}: another file, or another version of it; this process leaves",
+          o.scenario, scenario.digest, peer.agent_id, peer.scenario_digest);
+      leave_code = app::kExitUsage;
+      return false;
+    }
+    const std::string why =
+        "agent " + std::to_string(peer.agent_id) + " flies another scenario (digest " +
+        app::DigestHex(peer.scenario_digest) + ", ours " + app::DigestHex(scenario.digest) + ")";
+    spdlog::warn("rejected a {} sample: {}", topics::State::kName, why);
+    rejections.Note(topics::State::kName, why);
+    return false;
+  };
   // A sample the screen does not believe is rejected like one the validator refused.
   auto screened = [&](const auto& sample, const char* topic, const auto&... writer) {
     screen.SetOwnTerm(b.election().term());
@@ -286,6 +326,7 @@ int Run(const Options& o) {
     out.Clear();
   };
   std::map<std::uint64_t, types::CommandAck> answered;  // by command id: a repeat is re-acked
+  std::map<std::uint64_t, types::CommandAck> faults_answered;  // by fault id, likewise
   auto answer = [&](const types::MissionCommand& c, bool accepted, const std::string& reason,
                     double t) {
     types::CommandAck ack{spec->id, c.command_id, accepted, reason.substr(0, 128), t};
@@ -367,7 +408,8 @@ int Run(const Options& o) {
         if (auto* rj = std::get_if<Rejected>(&h)) rejections.Note(rj->topic, rj->why);
         // The screen learns every agent's term before the start, and judges what it hears.
         if (auto* s = std::get_if<StateIn>(&h); s && s->state.agent_id != spec->id) {
-          screened(s->state, topics::State::kName, s->writer);
+          if (same_scenario(s->state)) screened(s->state, topics::State::kName, s->writer);
+          if (leave_code) return *leave_code;
         } else if (s && s->state.incarnation != incarnation && is_duplicate(s->state, now_s)) {
           return app::kExitUsage;
         }
@@ -402,6 +444,10 @@ int Run(const Options& o) {
           if (is_duplicate(s->state, now_s)) return app::kExitUsage;
           continue;
         }
+        if (!same_scenario(s->state)) {
+          if (leave_code) return *leave_code;
+          continue;
+        }
         if (!screened(s->state, topics::State::kName, s->writer)) continue;
         writer_agent[s->writer] = s->state.agent_id;
         b.OnState(s->state, t, &out);
@@ -427,6 +473,11 @@ int Run(const Options& o) {
         on_command(*mc);
       } else if (auto* f = std::get_if<types::FaultCommand>(&h)) {
         if (f->target_id != spec->id && f->target_id != types::kNoAgent) continue;
+        // Injectors send a fault again until it is answered: taken once, answered again.
+        if (const auto it = faults_answered.find(f->fault_id); it != faults_answered.end()) {
+          if (!muted) ack_w->Write(it->second);
+          continue;
+        }
         types::Event ev;
         ev.source_id = spec->id;
         ev.seq = ++edge_events;
@@ -446,10 +497,10 @@ int Run(const Options& o) {
                                   : what + " refused: " + refusal;
         out.event.push_back(ev);
         // Acknowledged like a command, under its fault id, for the console that sent it.
-        if (!muted) {
-          ack_w->Write(
-              types::CommandAck{spec->id, f->fault_id, refusal.empty(), refusal.substr(0, 128), t});
-        }
+        const types::CommandAck fault_ack{spec->id, f->fault_id, refusal.empty(),
+                                          refusal.substr(0, 128), t};
+        faults_answered[f->fault_id] = fault_ack;
+        if (!muted) ack_w->Write(fault_ack);
       }
     }
     runner->AdvanceTo(t, &out, max_steps);

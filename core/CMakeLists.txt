@@ -41,6 +41,7 @@ add_library(swarm_coordination STATIC src/coordination/allocation.cpp
                                        src/coordination/election.cpp
                                        src/coordination/claim_screen.cpp
                                        src/coordination/duplicate_id.cpp
+                                       src/coordination/scenario_agreement.cpp
                                        src/coordination/election_swarm.cpp
                                        src/coordination/membership.cpp)
 add_library(swarm::coordination ALIAS swarm_coordination)

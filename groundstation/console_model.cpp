@@ -223,6 +223,12 @@ void ConsoleModel::OnRejected(const std::string& topic, const std::string& why, 
   }
 }
 
+void ConsoleModel::OnScenarioMismatch(types::AgentId id, const std::string& why, double now_s) {
+  if (!mismatched_.insert(id).second) return;
+  Raise(now_s, std::numeric_limits<double>::quiet_NaN(), Severity::kAlarm, "scenario_mismatch", id,
+        why + ": its samples are rejected; restart it with this mission's file");
+}
+
 std::uint64_t ConsoleModel::RejectedTotal() const {
   std::uint64_t n = 0;
   for (const auto& [topic, k] : rejected_) n += k;

@@ -8,6 +8,7 @@
 #include <deque>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -79,6 +80,8 @@ class ConsoleModel {
   void OnTransportLost(types::AgentId id, double now_s);
   /// A sample the edge refused (malformed, out of range, ...): counted, never trusted.
   void OnRejected(const std::string& topic, const std::string& why, double now_s);
+  /// An agent states another scenario's digest: an alarm, once per agent.
+  void OnScenarioMismatch(types::AgentId id, const std::string& why, double now_s);
   /// Membership and command timeouts. @returns the membership events of this tick (and of
   /// the samples since the last tick), for the run log.
   std::vector<coordination::MemberEvent> Tick(double now_s);
@@ -131,6 +134,7 @@ class ConsoleModel {
   std::map<types::AgentId, std::vector<Eigen::Vector2d>> tracks_;
   std::vector<Eigen::Vector2d> sightings_;
   std::map<std::string, std::uint64_t> rejected_;
+  std::set<types::AgentId> mismatched_;                 // agents alarmed for another scenario
   std::map<types::AgentId, double> coverage_by_agent_;  // each searcher's view, 0..1
   std::map<types::AgentId, bool> low_battery_;
   std::map<std::uint32_t, types::RescueStatus> task_status_;

@@ -647,7 +647,16 @@ int Run(Options o) {
       // States and election messages whose terms go back or jump out of reach are rejected
       // like invalid samples.
       std::optional<std::string> disbelieved;
-      if (in.state) disbelieved = screen.Check(*in.state, in.writer);
+      if (in.state && in.state->scenario_digest != scenario->digest) {
+        // An agent started with another scenario file: not this mission's. Said once an agent.
+        disbelieved = "agent " + std::to_string(in.state->agent_id) +
+                      " flies another scenario (digest " +
+                      app::DigestHex(in.state->scenario_digest) + ", the ground station's " +
+                      app::DigestHex(scenario->digest) + ")";
+        model->OnScenarioMismatch(in.state->agent_id, *disbelieved, in.t_s);
+      } else if (in.state) {
+        disbelieved = screen.Check(*in.state, in.writer);
+      }
       if (in.election) disbelieved = screen.Check(*in.election, in.writer);
       if (disbelieved) {
         in.rejected = true;

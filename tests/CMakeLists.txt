@@ -15,6 +15,7 @@ add_executable(swarm_unit_tests
   unit/coordination/election_test.cpp
   unit/coordination/claim_screen_test.cpp
   unit/coordination/duplicate_id_test.cpp
+  unit/coordination/scenario_agreement_test.cpp
   unit/campaign_file_test.cpp
   unit/process_test.cpp)
 target_link_libraries(swarm_unit_tests PRIVATE swarm::mission swarm::coordination swarm_gs_lib
@@ -106,7 +107,8 @@ gtest_discover_tests(swarm_multihost_tests DISCOVERY_TIMEOUT 30
 
 # DDS-Security: the PKI swarm_pki makes, outsiders shut out, grants, a secured mission.
 add_executable(swarm_security_tests integration/security_test.cpp integration/hostile_test.cpp)
-target_link_libraries(swarm_security_tests PRIVATE swarm::comms swarm::app GTest::gtest_main)
+target_link_libraries(swarm_security_tests PRIVATE swarm::comms swarm::app swarm::mission
+                                                   GTest::gtest_main)
 target_compile_definitions(swarm_security_tests PRIVATE ${SWARM_TEST_DEFS})
 swarm_warnings(swarm_security_tests)
 add_dependencies(swarm_security_tests swarm_pki swarm_agent swarm_gs swarm_launch)

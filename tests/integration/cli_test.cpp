@@ -260,5 +260,35 @@ TEST(CliTest, OfTwoAgentsWaitingWithTheSameIdTheLaterOneLeaves) {
   EXPECT_EQ(WaitExit(first, 10.0), 0);
 }
 
+TEST(CliTest, AnAgentStartedWithAnotherVersionOfTheScenarioLeaves) {
+  // Given agent 1 waiting on the swarm's scenario
+  const std::string dir = TempDir("other_scenario");
+  const std::string domain = std::to_string(PrivateDomain());
+  const std::string ours = Source("tools/scenarios/small_3.yaml");
+  const pid_t first = Spawn(
+      {Bin("swarm_agent"), "--id", "1", "--scenario", ours, "--wait-start", "--domain", domain},
+      dir + "/first.log");
+  ASSERT_TRUE(WaitForText(dir + "/first.log", " up: start", 30.0)) << ReadFile(dir + "/first.log");
+  SleepS(1.0);  // it has said more than the newcomer will have when they meet
+  // When agent 2 starts with an edited copy of the file (one more comment line)
+  const std::string theirs = dir + "/small_3_edited.yaml";
+  {
+    std::ofstream out(theirs);
+    out << ReadFile(ours) << "\n# edited on another host\n";
+  }
+  const auto r = RunProgram(
+      {Bin("swarm_agent"), "--id", "2", "--scenario", theirs, "--wait-start", "--domain", domain},
+      30.0);
+  // Then it tells the operator which file disagrees and leaves with exit code 2
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("small_3_edited.yaml: this agent flies scenario"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("another file, or another version of it"), std::string::npos) << r.output;
+  // And the first stays
+  EXPECT_TRUE(Alive(first));
+  kill(first, SIGTERM);
+  EXPECT_EQ(WaitExit(first, 10.0), 0);
+}
+
 }  // namespace
 }  // namespace swarm::testing

@@ -16,6 +16,7 @@
 
 #include "../test_domain.hpp"
 #include "swarm/comms/pubsub.hpp"
+#include "swarm/mission/scenario.hpp"
 
 namespace swarm::comms {
 namespace {
@@ -35,8 +36,17 @@ struct Events {
   }
 };
 
+// A forger copies what it hears: the agents' scenario digest is in every state.
+std::uint64_t ScenarioDigest() {
+  static const std::uint64_t digest =
+      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/five_agents.yaml")
+          .digest;
+  return digest;
+}
+
 types::AgentState State(types::AgentId id, std::uint32_t term, std::uint32_t seq) {
   types::AgentState s;
+  s.scenario_digest = ScenarioDigest();
   s.agent_id = id;
   s.incarnation = 9;
   s.seq = seq;

@@ -47,8 +47,10 @@ TEST(FromJsonTest, WhatTheRunLogHoldsComesBack) {
   s.battery_soc = 0.5;
   s.term = 4;
   s.leader_id = 2;
+  s.scenario_digest = 0xfedcba9876543210ULL;  // above 2^53: whole only as a string
   types::AgentState back;
   ASSERT_TRUE(FromJson(ToJson(s), &back));
+  EXPECT_EQ(back.scenario_digest, s.scenario_digest);
   EXPECT_EQ(back.agent_id, 3);
   EXPECT_EQ(back.mode, types::Mode::kReturnToBase);
   EXPECT_EQ(back.role, types::Role::kRescue);

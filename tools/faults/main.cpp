@@ -2,12 +2,15 @@
 // - `sim` runs a campaign file over many seeds in deterministic simulation, checks the swarm's
 //   invariants and measures its recovery; every failing seed comes with the command that
 //   replays it exactly.
-// - `inject` publishes one fault on swarm/fault; only agents started with --accept-faults (or
-//   flying a scenario with fault_injection: true) honour it, the others refuse it.
+// - `inject` publishes one fault on swarm/fault until its target answers (every agent, target
+//   0); only agents started with --accept-faults (or flying a scenario with
+//   fault_injection: true) honour it, the others refuse it.
 //   swarm_faults inject --scenario FILE --target ID --kind motor --index 2 --magnitude 0 --at 60
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <random>
+#include <set>
 
 #include <CLI/CLI.hpp>
 
@@ -29,6 +32,95 @@ const std::map<std::string, types::FaultKind> kKinds = {
     {"comms_mute", types::FaultKind::kCommsMute},
     {"crash", types::FaultKind::kCrash}};
 
+struct InjectOptions {
+  std::string scenario;
+  int target = 0;
+  std::string kind;
+  int index = 0;
+  double magnitude = 0.0, at_s = 0.0, duration_s = 0.0, timeout_s = 30.0;
+  app::DdsOptions dds;
+};
+
+// Answers to one fault on swarm/command_ack (agents answer a fault under its id), by agent.
+struct FaultAnswers {
+  std::mutex mutex;
+  std::map<types::AgentId, types::CommandAck> by_agent;
+};
+
+// Publishes one fault and waits for the answer of its target (of every agent, target 0),
+// sending it again each second: swarm/fault is volatile, so a fault written before an agent's
+// reader matched would never reach it. Agents take a fault id once and answer repeats again.
+// Exit 0: every target answered (a refusal is printed); 1: some never answered.
+int Inject(const InjectOptions& io) {
+  swarm::mission::Scenario scenario;
+  if (!app::LoadScenarioOrReport(io.scenario, &scenario)) return app::kExitUsage;
+  if (io.target != 0 && scenario.FindAgent(static_cast<types::AgentId>(io.target)) == nullptr) {
+    std::cerr << io.scenario << ": agents: no agent with id " << io.target << " (--target)\n";
+    return app::kExitUsage;
+  }
+  comms::NodeConfig config;
+  std::string error;
+  if (!app::MakeNodeConfig(io.dds, scenario, "faults", comms::kFirstToolParticipant + 1, &config,
+                           &error)) {
+    std::cerr << error << "\n";
+    return app::kExitUsage;
+  }
+  types::FaultCommand f;
+  f.target_id = static_cast<types::AgentId>(io.target);
+  f.fault_id = std::random_device{}() | (static_cast<std::uint64_t>(std::random_device{}()) << 32);
+  f.kind = kKinds.at(io.kind);
+  f.index = static_cast<std::uint16_t>(io.index);
+  f.magnitude = io.magnitude;
+  f.start_mission_s = io.at_s;
+  f.duration_s = io.duration_s;
+  FaultAnswers answers;
+  auto node = comms::Node::Create(config, &error);
+  comms::Reader<comms::topics::CommandAckTopic>::Callbacks cb;
+  cb.on_sample = [&](const types::CommandAck& a, const comms::SampleMeta&) {
+    if (a.command_id != f.fault_id) return;
+    std::lock_guard<std::mutex> lock(answers.mutex);
+    answers.by_agent[a.agent_id] = a;
+  };
+  auto acks = node ? comms::Reader<comms::topics::CommandAckTopic>::Create(node.get(), cb, &error)
+                   : nullptr;
+  auto writer = acks ? comms::Writer<comms::topics::Fault>::Create(node.get(), &error) : nullptr;
+  if (!writer) {
+    std::cerr << error << "\n";
+    return app::kExitFailure;
+  }
+  std::set<types::AgentId> expected;
+  for (const auto& a : scenario.agents) {
+    if (io.target == 0 || a.id == io.target) expected.insert(a.id);
+  }
+  std::cout << "fault " << f.fault_id << ": " << io.kind << " to agent " << io.target << " from "
+            << io.at_s << " s" << std::endl;
+  const double deadline = app::MonotonicNowS() + io.timeout_s;
+  double next_send = 0.0;
+  while (!app::StopRequested() && app::MonotonicNowS() < deadline) {
+    {
+      std::lock_guard<std::mutex> lock(answers.mutex);
+      if (answers.by_agent.size() >= expected.size()) break;
+    }
+    if (app::MonotonicNowS() >= next_send) {
+      if (!writer->Write(f)) std::cerr << "swarm/fault: write failed\n";
+      next_send = app::MonotonicNowS() + 1.0;
+    }
+    app::SleepUntil(app::MonotonicNowS() + 0.02);
+  }
+  std::lock_guard<std::mutex> lock(answers.mutex);
+  for (const auto& [id, a] : answers.by_agent) {
+    std::cout << "agent " << id << ": " << (a.accepted ? "accepted" : "refused: " + a.reason)
+              << std::endl;
+  }
+  int silent = 0;
+  for (const auto id : expected) {
+    if (answers.by_agent.count(id)) continue;
+    std::cerr << "agent " << id << ": no answer within " << io.timeout_s << " s\n";
+    ++silent;
+  }
+  return silent == 0 ? app::kExitOk : app::kExitFailure;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -38,7 +130,7 @@ int main(int argc, char** argv) {
   CLI::App* inject = cli.add_subcommand("inject", "publish one fault on swarm/fault");
   std::string scenario_path, kind = "crash";
   int target = 0, index = 0;
-  double magnitude = 0.0, at_s = 0.0, duration_s = 0.0, linger_s = 2.0;
+  double magnitude = 0.0, at_s = 0.0, duration_s = 0.0, timeout_s = 30.0;
   app::DdsOptions dds;
   inject->add_option("--scenario", scenario_path, "scenario file (YAML)")->required();
   inject->add_option("--target", target, "agent id (0: every agent)")
@@ -55,8 +147,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1e6));
   inject->add_option("--duration", duration_s, "seconds of mission time (0: until the end)")
       ->check(CLI::Range(0.0, 1e6));
-  inject->add_option("--linger", linger_s, "wall seconds to stay up so the fault is delivered")
-      ->check(CLI::Range(0.1, 60.0));
+  inject
+      ->add_option("--timeout", timeout_s,
+                   "wall seconds to wait for the answer (every agent's, for --target 0), sending "
+                   "again each second until then")
+      ->check(CLI::Range(0.1, 600.0));
   app::AddDdsOptions(inject, &dds);
 
   CLI::App* sim =
@@ -103,42 +198,15 @@ int main(int argc, char** argv) {
     if (seed_opt->count() > 0) so.seed = one_seed;
     return swarm::faults::RunSim(so);
   }
-  swarm::mission::Scenario scenario;
-  if (!app::LoadScenarioOrReport(scenario_path, &scenario)) return app::kExitUsage;
-  if (target != 0 && scenario.FindAgent(static_cast<types::AgentId>(target)) == nullptr) {
-    std::cerr << scenario_path << ": agents: no agent with id " << target << " (--target)\n";
-    return app::kExitUsage;
-  }
-  comms::NodeConfig config;
-  std::string error;
-  if (!app::MakeNodeConfig(dds, scenario, "faults", comms::kFirstToolParticipant + 1, &config,
-                           &error)) {
-    std::cerr << error << "\n";
-    return app::kExitUsage;
-  }
-  auto node = comms::Node::Create(config, &error);
-  auto writer = node ? comms::Writer<comms::topics::Fault>::Create(node.get(), &error) : nullptr;
-  if (!writer) {
-    std::cerr << error << "\n";
-    return app::kExitFailure;
-  }
-  types::FaultCommand f;
-  f.target_id = static_cast<types::AgentId>(target);
-  f.fault_id = std::random_device{}() | (static_cast<std::uint64_t>(std::random_device{}()) << 32);
-  f.kind = kKinds.at(kind);
-  f.index = static_cast<std::uint16_t>(index);
-  f.magnitude = magnitude;
-  f.start_mission_s = at_s;
-  f.duration_s = duration_s;
-  // Wait for the agents' readers, then write; stay a moment so reliable delivery completes.
-  const double deadline = app::MonotonicNowS() + linger_s;
-  app::SleepUntil(app::MonotonicNowS() + 0.5 * linger_s);
-  if (!writer->Write(f)) {
-    std::cerr << "swarm/fault: write failed\n";
-    return app::kExitFailure;
-  }
-  std::cout << "fault " << f.fault_id << ": " << kind << " to agent " << target << " from " << at_s
-            << " s" << std::endl;
-  app::SleepUntil(deadline);
-  return app::kExitOk;
+  InjectOptions io;
+  io.scenario = scenario_path;
+  io.target = target;
+  io.kind = kind;
+  io.index = index;
+  io.magnitude = magnitude;
+  io.at_s = at_s;
+  io.duration_s = duration_s;
+  io.timeout_s = timeout_s;
+  io.dds = dds;
+  return Inject(io);
 }

@@ -1186,6 +1186,7 @@ void Brain::FillState(types::AgentState* s) const {
   s->leader_id = election_.leader();
   s->allocation_version = allocation_.version;
   s->unacked_reports = 0;
+  s->scenario_digest = scenario_.digest;
   const bool leader = election_.leader() == self_;
   for (const auto& [id, d] : detections_) {
     if (!acked_.count(id) && (leader || d.reporter_id == self_)) ++s->unacked_reports;

@@ -88,6 +88,7 @@ msg::AgentState ToIdl(const types::AgentState& in) {
   out.leader_id(in.leader_id);
   out.allocation_version(in.allocation_version);
   out.unacked_reports(in.unacked_reports);
+  out.scenario_digest(in.scenario_digest);
   return out;
 }
 
@@ -128,6 +129,7 @@ bool FromIdl(const msg::AgentState& in, types::AgentState* out, std::string* why
   out->leader_id = in.leader_id();
   out->allocation_version = in.allocation_version();
   out->unacked_reports = in.unacked_reports();
+  out->scenario_digest = in.scenario_digest();
   return true;
 }
 

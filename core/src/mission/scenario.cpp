@@ -617,6 +617,15 @@ ScenarioError::ScenarioError(std::vector<std::string> problems)
       }()),
       problems_(std::move(problems)) {}
 
+std::uint64_t TextDigest(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ULL;  // FNV-1a, 64 bits
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
 Scenario ParseScenario(const std::string& yaml_text, const std::string& source) {
   Checker c(source);
   YAML::Node root;
@@ -633,6 +642,7 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
   Scenario s = Parse(root, c);
   if (!c.problems().empty()) throw ScenarioError(c.problems());
   s.source = source;
+  s.digest = TextDigest(yaml_text);
   return s;
 }
 

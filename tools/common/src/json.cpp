@@ -2,11 +2,19 @@
 #include "swarm/app/json.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace swarm::app {
 using nlohmann::json;
 
 json Number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+std::string DigestHex(std::uint64_t d) {
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(d));
+  return buf;
+}
 
 namespace {
 json Vec(const Eigen::Vector3d& v) { return {Number(v.x()), Number(v.y()), Number(v.z())}; }
@@ -34,7 +42,8 @@ json ToJson(const types::AgentState& v) {
           {"term", v.term},
           {"leader_id", v.leader_id},
           {"allocation_version", v.allocation_version},
-          {"unacked_reports", v.unacked_reports}};
+          {"unacked_reports", v.unacked_reports},
+          {"scenario_digest", DigestHex(v.scenario_digest)}};
 }
 
 json ToJson(const types::ElectionMessage& v) {
@@ -240,6 +249,9 @@ bool FromJson(const json& j, types::AgentState* out) {
   Num(j, "leader_id", &s.leader_id);
   Num(j, "allocation_version", &s.allocation_version);
   Num(j, "unacked_reports", &s.unacked_reports);  // absent in older logs: 0
+  if (j.contains("scenario_digest") && j["scenario_digest"].is_string()) {  // absent: 0
+    s.scenario_digest = std::strtoull(j["scenario_digest"].get<std::string>().c_str(), nullptr, 16);
+  }
   *out = s;
   return true;
 }

@@ -77,6 +77,10 @@ struct CommsSpec {
 
 struct Scenario {
   std::string source;  ///< file it came from
+  /// FNV-1a 64 of the file's text: every agent of one mission states it, so an agent started
+  /// with another file (or another version of it) is told apart. Byte for byte: a copy whose
+  /// line endings changed is another scenario.
+  std::uint64_t digest = 0;
   std::string name;
   std::string description;
   std::uint64_t seed = 1;
@@ -127,6 +131,9 @@ class ScenarioError : public std::runtime_error {
  private:
   std::vector<std::string> problems_;
 };
+
+/// FNV-1a 64 of a text (the scenario digest).
+std::uint64_t TextDigest(const std::string& text);
 
 /// Parses and validates scenario YAML. `source` names it in messages.
 /// @throws ScenarioError listing every problem found.

@@ -78,6 +78,8 @@ struct AgentState {
   /// Survivor reports this agent must still get acknowledged (its own, or relayed as leader):
   /// the mission is not over while anyone holds one.
   std::uint32_t unacked_reports = 0;
+  /// The digest of the scenario file this agent flies (mission::Scenario::digest).
+  std::uint64_t scenario_digest = 0;
 
   bool operator==(const AgentState& o) const {
     return agent_id == o.agent_id && incarnation == o.incarnation && seq == o.seq &&
@@ -86,7 +88,8 @@ struct AgentState {
            SameOrUnknown(battery_soc, o.battery_soc) &&
            SameOrUnknown(battery_voltage_v, o.battery_voltage_v) && health == o.health &&
            term == o.term && leader_id == o.leader_id &&
-           allocation_version == o.allocation_version && unacked_reports == o.unacked_reports;
+           allocation_version == o.allocation_version && unacked_reports == o.unacked_reports &&
+           scenario_digest == o.scenario_digest;
   }
 };
 

@@ -37,6 +37,8 @@ bool FromJson(const nlohmann::json& j, types::CommandAck* out);
 
 /// Standard base64 (RFC 4648, with padding), for bitsets in run logs.
 std::string Base64(const std::vector<std::uint8_t>& bytes);
+/// A 64-bit digest as 16 hex digits (JSON readers that hold numbers as doubles keep it whole).
+std::string DigestHex(std::uint64_t digest);
 /// The inverse; false (and *out untouched) on a character or length base64 does not allow.
 bool FromBase64(const std::string& text, std::vector<std::uint8_t>* out);
 
