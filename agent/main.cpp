@@ -17,6 +17,7 @@
 #include "swarm/app/json.hpp"
 #include "swarm/app/process.hpp"
 #include "swarm/brain/runner.hpp"
+#include "swarm/comms/id_quota.hpp"
 #include "swarm/comms/pubsub.hpp"
 #include "swarm/comms/rejections.hpp"
 #include "swarm/coordination/claim_screen.hpp"
@@ -43,6 +44,10 @@ struct ElectionIn {
   types::ElectionMessage message;
   comms::WriterKey writer{};
 };
+struct DetectionIn {
+  types::Detection detection;
+  comms::WriterKey writer{};
+};
 struct Rejected {
   std::string topic;
   std::string why;
@@ -53,7 +58,7 @@ using Heard = std::variant<StateIn,
                            ElectionIn,
                            types::Allocation,
                            types::CoverageState,
-                           types::Detection,
+                           DetectionIn,
                            types::DetectionAck,
                            types::RescueTask,
                            types::FaultCommand,
@@ -167,8 +172,14 @@ int Run(const Options& o) {
   auto allocation_r =
       election_r ? Listen<topics::AllocationTopic>(node.get(), &inbox, &error) : nullptr;
   auto coverage_r = allocation_r ? Listen<topics::Coverage>(node.get(), &inbox, &error) : nullptr;
+  comms::Reader<topics::DetectionTopic>::Callbacks detection_cb;
+  detection_cb.on_sample = [&](const types::Detection& d, const comms::SampleMeta& m) {
+    inbox.Push(DetectionIn{d, m.writer});
+  };
+  detection_cb.on_rejected = QueueRejections<topics::DetectionTopic>(&inbox);
   auto detection_r =
-      coverage_r ? Listen<topics::DetectionTopic>(node.get(), &inbox, &error) : nullptr;
+      coverage_r ? comms::Reader<topics::DetectionTopic>::Create(node.get(), detection_cb, &error)
+                 : nullptr;
   auto ack_r =
       detection_r ? Listen<topics::DetectionAckTopic>(node.get(), &inbox, &error) : nullptr;
   auto rescue_r = ack_r ? Listen<topics::Rescue>(node.get(), &inbox, &error) : nullptr;
@@ -273,6 +284,7 @@ int Run(const Options& o) {
   // What no single sample shows: terms going back or jumping out of reach.
   swarm::coordination::ClaimScreen screen;
   comms::RejectionDigest rejections(kRejectionReportS);
+  comms::NewIdQuota detection_quota;  // how fast one writer may report new survivors
   // Peers that fly another scenario file: the odd one out leaves, the others reject it.
   swarm::coordination::ScenarioAgreement agreement(scenario.digest);
   std::optional<int> leave_code;  // set when this process must leave
@@ -463,8 +475,14 @@ int Run(const Options& o) {
         if (screened(*a, topics::AllocationTopic::kName)) b.OnAllocation(*a, t, &out);
       } else if (auto* c = std::get_if<types::CoverageState>(&h)) {
         if (c->agent_id != spec->id) b.OnCoverage(*c, t);
-      } else if (auto* d = std::get_if<types::Detection>(&h)) {
-        b.OnDetection(*d, t);
+      } else if (auto* d = std::get_if<DetectionIn>(&h)) {
+        if (detection_quota.Admit(d->writer, d->detection.detection_id, now_s)) {
+          b.OnDetection(d->detection, t);
+        } else {
+          rejections.Note(topics::DetectionTopic::kName,
+                          "its writer brings new detection ids faster than the quota (64 at "
+                          "once, then 1 a second)");
+        }
       } else if (auto* k = std::get_if<types::DetectionAck>(&h)) {
         b.OnDetectionAck(*k, t);
       } else if (auto* r = std::get_if<types::RescueTask>(&h)) {

@@ -63,7 +63,7 @@ target_link_libraries(swarm_brain PUBLIC swarm::mission swarm::control swarm::co
                                          swarm::planning swarm::physics swarm::types)
 swarm_warnings(swarm_brain)
 
-add_library(swarm_comms STATIC src/comms/addressed_filter.cpp src/comms/convert.cpp src/comms/node.cpp src/comms/pubsub.cpp
+add_library(swarm_comms STATIC src/comms/addressed_filter.cpp src/comms/convert.cpp src/comms/id_quota.cpp src/comms/node.cpp src/comms/pubsub.cpp
                                src/comms/rejections.cpp src/comms/silence_watch.cpp src/comms/static_discovery.cpp
                                src/comms/qos.cpp src/comms/security.cpp)
 add_library(swarm::comms ALIAS swarm_comms)

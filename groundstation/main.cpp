@@ -27,6 +27,7 @@
 #include "swarm/app/inbox.hpp"
 #include "swarm/app/json.hpp"
 #include "swarm/app/process.hpp"
+#include "swarm/comms/id_quota.hpp"
 #include "swarm/comms/pubsub.hpp"
 #include "swarm/coordination/claim_screen.hpp"
 
@@ -75,6 +76,10 @@ struct Incoming {
   bool rejected = false;
   comms::WriterKey writer{};
 };
+
+// Why a detection beyond its writer's quota of new ids is rejected.
+constexpr const char* kDetectionQuotaWhy =
+    "its writer brings new detection ids faster than the quota (64 at once, then 1 a second)";
 
 // Before a mission is declared complete: the detection writers matched have not changed for
 // this long, nor has the ground station been up for less (wall s).
@@ -520,6 +525,7 @@ int Run(Options o) {
   bool start_sent = false;
   std::map<comms::WriterKey, types::AgentId> writer_agent;
   swarm::coordination::ClaimScreen screen;  // what no honest agent says, across samples
+  comms::NewIdQuota detection_quota;        // how fast one writer may report new survivors
   json member_events = json::array();
 
   log << json{{"t_s", 0.0},
@@ -656,6 +662,9 @@ int Run(Options o) {
         model->OnScenarioMismatch(in.state->agent_id, *disbelieved, in.t_s);
       } else if (in.state) {
         disbelieved = screen.Check(*in.state, in.writer);
+      }
+      if (in.detection && !detection_quota.Admit(in.writer, in.detection->detection_id, in.t_s)) {
+        disbelieved = kDetectionQuotaWhy;
       }
       if (in.election) disbelieved = screen.Check(*in.election, in.writer);
       if (disbelieved) {

@@ -72,6 +72,7 @@ gtest_discover_tests(swarm_planning_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOU
 add_executable(swarm_comms_tests
   unit/convert_test.cpp
   unit/rejections_test.cpp
+  unit/id_quota_test.cpp
   unit/silence_watch_test.cpp
   unit/comms_test.cpp)
 target_link_libraries(swarm_comms_tests PRIVATE swarm::comms swarm::app GTest::gtest_main)
@@ -108,7 +109,7 @@ gtest_discover_tests(swarm_multihost_tests DISCOVERY_TIMEOUT 30
 # DDS-Security: the PKI swarm_pki makes, outsiders shut out, grants, a secured mission.
 add_executable(swarm_security_tests integration/security_test.cpp integration/hostile_test.cpp)
 target_link_libraries(swarm_security_tests PRIVATE swarm::comms swarm::app swarm::mission
-                                                   GTest::gtest_main)
+                                                   nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(swarm_security_tests PRIVATE ${SWARM_TEST_DEFS})
 swarm_warnings(swarm_security_tests)
 add_dependencies(swarm_security_tests swarm_pki swarm_agent swarm_gs swarm_launch)

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -13,6 +14,7 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "../test_domain.hpp"
 #include "swarm/comms/pubsub.hpp"
@@ -171,6 +173,189 @@ TEST(Hostile, AnAgentRejectsForgedAndStaleSamplesAndReportsThemOncePerPeriod) {
   EXPECT_NE(text.find("pos_enu_m is not finite"), std::string::npos);
   EXPECT_NE(text.find("term 4294967280 at or above the bound"), std::string::npos);
   fs::remove(log);
+}
+
+// A type support that writes given bytes as an election message: what a foreign participant
+// that speaks no CDR (or means harm) puts on the wire.
+class RawElection : public eprosima::fastdds::dds::TopicDataType {
+ public:
+  RawElection() {
+    setName(msg::ElectionMessagePubSubType().getName());
+    m_typeSize = 256;
+    m_isGetKeyDefined = true;
+  }
+  bool serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) override {
+    const auto* bytes = static_cast<std::vector<std::uint8_t>*>(data);
+    std::memcpy(payload->data, bytes->data(), bytes->size());
+    payload->length = static_cast<std::uint32_t>(bytes->size());
+    return true;
+  }
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t*, void*) override { return false; }
+  std::function<std::uint32_t()> getSerializedSizeProvider(void* data) override {
+    return [data] {
+      return static_cast<std::uint32_t>(static_cast<std::vector<std::uint8_t>*>(data)->size());
+    };
+  }
+  void* createData() override { return new std::vector<std::uint8_t>(); }
+  void deleteData(void* data) override { delete static_cast<std::vector<std::uint8_t>*>(data); }
+  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t* handle, bool) override {
+    *handle = eprosima::fastrtps::rtps::InstanceHandle_t();
+    handle->value[0] = 2;
+    return true;
+  }
+};
+
+// What the hostile node hears of the swarm it attacks.
+struct Heard {
+  std::mutex mutex;
+  std::map<types::AgentId, types::AgentState> states;
+  std::map<types::AgentId, types::AgentState> Snapshot() {
+    std::lock_guard<std::mutex> lock(mutex);
+    return states;
+  }
+};
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(Hostile, AMissionUnderAttackFromAnOutsiderCompletesAndEveryAttackIsRejected) {
+  // Given a three-searcher mission with its ground station, on a network without security
+  const int domain = swarm::testing::PrivateDomain();
+  const std::string dir =
+      fs::temp_directory_path() / ("swarm_hostile_mission_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string scenario = std::string(SWARM_SOURCE_DIR) + "/tests/data/mission_3.yaml";
+  const pid_t launcher = fork();
+  ASSERT_GE(launcher, 0);
+  if (launcher == 0) {
+    const std::string out = dir + "/launcher.out";
+    if (freopen(out.c_str(), "w", stdout) == nullptr || dup2(fileno(stdout), 2) < 0) _exit(127);
+    execl(Bin("swarm_launch").c_str(), "swarm_launch", "--scenario", scenario.c_str(), "--run-dir",
+          (dir + "/run").c_str(), "--domain", std::to_string(domain).c_str(), "--transport", "udp",
+          nullptr);
+    _exit(127);
+  }
+  // And an outsider on the same domain
+  NodeConfig config;
+  config.name = "outsider";
+  config.domain_id = domain;
+  config.participant_id = kFirstToolParticipant + 3;
+  config.max_agent_id = 3;
+  std::string error;
+  auto node = Node::Create(config, &error);
+  ASSERT_TRUE(node) << error;
+  config.name = "outsider_raw";
+  config.participant_id = kFirstToolParticipant + 4;
+  auto raw_node = Node::Create(config, &error);
+  ASSERT_TRUE(raw_node) << error;
+  Heard heard;
+  Reader<topics::State>::Callbacks scb;
+  scb.on_sample = [&](const types::AgentState& s, const SampleMeta&) {
+    std::lock_guard<std::mutex> lock(heard.mutex);
+    heard.states[s.agent_id] = s;
+  };
+  auto state_r = Reader<topics::State>::Create(node.get(), scb, &error);
+  auto state_w = Writer<topics::State>::Create(node.get(), &error);
+  auto election_w = Writer<topics::Election>::Create(node.get(), &error);
+  auto coverage_w = Writer<topics::Coverage>::Create(node.get(), &error);
+  auto detection_w = Writer<topics::DetectionTopic>::Create(node.get(), &error);
+  ASSERT_TRUE(state_r && state_w && election_w && coverage_w && detection_w) << error;
+  auto* raw_topic = raw_node->GetTopic(
+      topics::Election::kName, eprosima::fastdds::dds::TypeSupport(new RawElection()), &error);
+  ASSERT_NE(raw_topic, nullptr) << error;
+  auto raw_qos = WriterQos(QosClass::kElection, config.timing);
+  // No writer-side filtering: the agents' own filters must face the bytes.
+  raw_qos.writer_resource_limits().reader_filters_allocation =
+      eprosima::fastrtps::ResourceLimitedContainerConfig(0, 0, 0);
+  auto* raw_w = raw_node->publisher()->create_datawriter(raw_topic, raw_qos, nullptr);
+  ASSERT_NE(raw_w, nullptr);
+  // When the swarm is searching (every agent heard past mission time 20 s)
+  std::map<types::AgentId, types::AgentState> agents;
+  for (int i = 0; i < 1500; ++i) {
+    agents = heard.Snapshot();
+    bool searching = agents.size() == 3;
+    for (const auto& [id, st] : agents) searching = searching && st.mission_time_s > 20.0;
+    if (searching) break;
+    std::this_thread::sleep_for(20ms);
+  }
+  ASSERT_EQ(agents.size(), 3u) << ReadAll(dir + "/launcher.out");
+  // Then the outsider attacks, for 3 s, with everything at once
+  const types::AgentState victim = agents.at(3);
+  std::uint32_t counter = 0;
+  const auto until = std::chrono::steady_clock::now() + 3s;
+  while (std::chrono::steady_clock::now() < until) {
+    // a malformed payload on the election topic (it once aborted every agent)
+    std::vector<std::uint8_t> junk = {0x7f, 0x7f, 0x00, 0x00, 0xde, 0xad, 0xbe, 0xef,
+                                      0xff, 0xff, 0xff, 0xff, 0x01, 0x02, 0x03, 0x04,
+                                      0xff, 0xff, 0xff, 0x7f, 0x00, 0x00, 0x00, 0x00};
+    raw_w->write(&junk);
+    // a leader claim just under the term bound, and one at it
+    election_w->Write(Leader(2, types::kMaxTerm - 1));
+    msg::ElectionMessage at_bound = ToIdl(Leader(2, 1));
+    at_bound.term(types::kMaxTerm);
+    election_w->WriteRaw(&at_bound);
+    // agent 3's state copied, with a huge term (it once evicted agent 3 for good)
+    types::AgentState forged = victim;
+    forged.seq = victim.seq + 1000 + counter;
+    forged.term = types::kMaxTerm - 1;
+    state_w->Write(forged);
+    // coverage of every cell, in agent 1's name (it once ended the search at once)
+    types::CoverageState all;
+    all.agent_id = 1;
+    all.seq = 100000 + counter;
+    all.mission_time_s = victim.mission_time_s;
+    all.origin_W = {0, 0};
+    all.cell_size_m = 5.0;
+    all.cols = 60;
+    all.rows = 60;
+    all.swept_bits.assign(60 * 60 / 8, 0xff);
+    coverage_w->Write(all);
+    // and survivor reports under fresh ids, as fast as the writer takes them
+    for (int k = 0; k < 20; ++k) {
+      types::Detection d;
+      d.detection_id = types::MakeDetectionId(1, 0xbeef, ++counter);
+      d.reporter_id = 1;
+      d.mission_time_s = victim.mission_time_s;
+      d.p_W = {290, 290, 0};
+      d.confidence = 0.99;
+      d.looks = 3;
+      detection_w->Write(d);
+    }
+    std::this_thread::sleep_for(2ms);
+  }
+  // Then the mission completes all the same, with every survivor found and nobody crashed
+  int status = 0;
+  for (int i = 0; i < 1800 && waitpid(launcher, &status, WNOHANG) == 0; ++i) {
+    std::this_thread::sleep_for(100ms);
+  }
+  ASSERT_TRUE(WIFEXITED(status)) << ReadAll(dir + "/launcher.out");
+  EXPECT_EQ(WEXITSTATUS(status), 0) << ReadAll(dir + "/launcher.out");
+  const auto summary = nlohmann::json::parse(ReadAll(dir + "/run/summary.json"));
+  const auto& mission = summary["mission"];
+  EXPECT_TRUE(mission["complete"].get<bool>());
+  EXPECT_DOUBLE_EQ(mission["coverage"].get<double>(), 1.0);
+  EXPECT_EQ(mission["survivors_found"], 3);
+  EXPECT_GT(mission["implausible_coverage_claims"].get<int>(), 0) << "the forged grid was seen";
+  // the outsider's reports got no further than its quota of new ids
+  EXPECT_GE(counter, 1000u);
+  EXPECT_LE(mission["detections"].size(), 3u + 64u + 20u) << "of " << counter << " sent";
+  for (const auto& c : nlohmann::json::parse(ReadAll(dir + "/run/launch.json"))) {
+    EXPECT_TRUE(c["clean"].get<bool>()) << c.dump();
+  }
+  // And the ground station recorded the rejections, topic by topic
+  std::map<std::string, int> rejected;
+  std::ifstream log(dir + "/run/gs_log.jsonl");
+  for (std::string line; std::getline(log, line);) {
+    const auto rec = nlohmann::json::parse(line, nullptr, false);
+    if (!rec.is_discarded() && rec.value("kind", "") == "rejected") ++rejected[rec["topic"]];
+  }
+  EXPECT_GT(rejected["swarm/election"], 0);
+  EXPECT_GT(rejected["swarm/state"], 0);
+  EXPECT_GT(rejected["swarm/detection"], 500);
+  fs::remove_all(dir);
 }
 
 }  // namespace

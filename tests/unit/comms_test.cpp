@@ -566,7 +566,7 @@ TEST(QosTest, StatesCarryNoMiddlewareTimersTheirReadersWatchSilence) {
   const auto d = ReaderQos(QosClass::kDetection, t);
   EXPECT_EQ(d.reliability().kind, eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(d.durability().kind, eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS);
-  EXPECT_EQ(d.resource_limits().max_instances, 4096);
+  EXPECT_EQ(d.history().depth, 256) << "reports are a stream: no instance per id";
   // More than Fast DDS' default of 10 instances: an 11-agent swarm must all be delivered.
   EXPECT_GE(ReaderQos(QosClass::kState, t).resource_limits().max_instances, 100);
 }

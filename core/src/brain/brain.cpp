@@ -1714,12 +1714,14 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
     }
   }
   // Unacknowledged reports go again at the coverage rate: the ground station must have them
-  // before the mission can end.
-  if (p >= next_report_p_) {
-    next_report_p_ = p + params_.coverage_period_s;
+  // before the mission can end. Acknowledged ones go again each republish period: the topic
+  // keeps no instance per report, so a ground station (re)started late learns them this way.
+  if (p >= next_report_p_ || republish) {
+    const bool all = republish;
+    if (p >= next_report_p_) next_report_p_ = p + params_.coverage_period_s;
     const bool leader = election_.leader() == self_;
     for (const auto& [id, d] : detections_) {
-      if (acked_.count(id)) continue;
+      if (acked_.count(id) && !all) continue;
       if (leader) {
         out->detection.push_back(Relayed(d));
       } else if (d.reporter_id == self_) {

@@ -7,7 +7,13 @@ namespace swarm::comms {
 namespace dds = eprosima::fastdds::dds;
 namespace {
 
-constexpr int kMaxInstances = 256;
+// Every keyed topic is keyed by an agent id (16 bits): a reader has room for every key there
+// can be, so no writer, however hostile, can fill its instances (Fast DDS 2.9 reclaims an
+// instance only once its writers are gone). Topics whose ids anyone could make up (detections,
+// their acknowledgements, rescue tasks) are not keyed at all.
+constexpr int kMaxInstances = 65536;
+// Depth of the unkeyed topics' histories: what a late joiner receives of each writer.
+constexpr int kStreamDepth = 256;
 
 // What a class asks for, independent of reader or writer.
 struct Policy {
@@ -37,10 +43,10 @@ Policy PolicyOf(QosClass cls, const QosTiming& t) {
       // every sample. Keep last 8: windows of one agent are not superseded by the next.
       return {false, false, 8, false, 0.0};
     case QosClass::kDetection:
-      return {true, true, 1, false, 0.0};
     case QosClass::kAck:
-      return {true, true, 1, false, 0.0};
     case QosClass::kRescue:
+      return {true, true, kStreamDepth, false, 0.0};
+    case QosClass::kCommandAck:
       return {true, true, 1, false, 0.0};
     case QosClass::kCommand:
       return {true, true, 4, false, t.command_lifespan_s};
@@ -70,19 +76,10 @@ void ApplyCommon(const Policy& p, Qos* q) {
       eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   if (p.lifespan_s > 0.0) q->lifespan().duration = ToDuration(p.lifespan_s);
   // Fast DDS defaults to 10 instances per reader: an 11th agent would silently never be
-  // delivered. Every keyed topic has at most one instance per agent (or per id, detections).
+  // delivered. Every keyed topic has at most one instance per agent id.
   q->resource_limits().max_instances = kMaxInstances;
   q->resource_limits().max_samples_per_instance = p.depth;
   q->resource_limits().max_samples = kMaxInstances * p.depth;
-}
-
-// Detections are kept for the whole mission, one sample per id; the bound keeps a flood of
-// hostile ids from exhausting memory.
-template <typename Qos>
-void LimitDetections(Qos* q) {
-  q->resource_limits().max_instances = 4096;
-  q->resource_limits().max_samples_per_instance = 1;
-  q->resource_limits().max_samples = 4096;
 }
 
 }  // namespace
@@ -108,7 +105,6 @@ bool QosTiming::IsValid(std::string* error) const {
 dds::DataWriterQos WriterQos(QosClass cls, const QosTiming& t) {
   dds::DataWriterQos q = dds::DATAWRITER_QOS_DEFAULT;
   ApplyCommon(PolicyOf(cls, t), &q);
-  if (cls == QosClass::kDetection) LimitDetections(&q);
   // The state topic has no DDS deadline or liveliness lease: its readers watch each writer's
   // silence themselves (Reader::PollSilence, SilenceWatch), with the same deadline (2 periods)
   // and lease (3 periods). Fast DDS restarted two timers on its event thread for every state
@@ -130,7 +126,6 @@ dds::DataWriterQos WriterQos(QosClass cls, const QosTiming& t) {
 dds::DataReaderQos ReaderQos(QosClass cls, const QosTiming& t) {
   dds::DataReaderQos q = dds::DATAREADER_QOS_DEFAULT;
   ApplyCommon(PolicyOf(cls, t), &q);
-  if (cls == QosClass::kDetection) LimitDetections(&q);
   return q;
 }
 

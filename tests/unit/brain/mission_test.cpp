@@ -168,12 +168,14 @@ TEST(MissionSim, AtFivePercentLossLevelsStayApartAndLiveRescuersKeepTheirTasks) 
 TEST(MissionSim, WhenNoSearcherIsLeftTheRescueGoesAheadWithWhatWasFound) {
   // A searcher killed early over a lossy network: the other four run low on battery and go
   // home with a few cells unswept. The rescue waited for max_duration_s (1800 s), and the
-  // mission never completed.
+  // mission never completed. (A campaign found it with the kill at 159.6 s; since reports are
+  // said again each republish period, the lossy network's draws differ, and a kill at 120 s
+  // leaves the swarm short of the area on this seed.)
   MissionSimParams p;
   p.network.loss = 0.09;
   p.network.duplicate = 0.05;
   MissionSim sim(Load("case_study.yaml"), p, 1);
-  while (sim.mission_time() < 159.6) sim.Step();
+  while (sim.mission_time() < 120.0) sim.Step();
   sim.Crash(1);
   ASSERT_TRUE(sim.Run(2100.0));
   const auto& tr = sim.tracker();

@@ -14,9 +14,10 @@ enum class QosClass {
   kElection,    ///< reliable, volatile, keep last 32, fast heartbeats
   kAllocation,  ///< reliable, transient local, keep last 1 per issuer
   kCoverage,    ///< reliable, transient local, keep last 1 per agent (state-based, mergeable)
-  kDetection,   ///< reliable, transient local, keep last 1 per detection id, <= 4096 ids
-  kAck,         ///< reliable, transient local, keep last 1 per key
-  kRescue,      ///< reliable, transient local, keep last 1 per task
+  kDetection,   ///< reliable, transient local, keep last 256 (not keyed)
+  kAck,         ///< reliable, transient local, keep last 256 (detection acks, not keyed)
+  kRescue,      ///< reliable, transient local, keep last 256 (not keyed)
+  kCommandAck,  ///< reliable, transient local, keep last 1 per agent
   kCommand,     ///< reliable, transient local, keep last 4 per target, lifespan
   kFault,       ///< reliable, volatile, keep last 16
   kEvent,       ///< reliable, transient local, keep last 64 per source

@@ -29,7 +29,7 @@ SWARM_TOPIC(DetectionTopic, "swarm/detection", Detection, Detection, kDetection)
 SWARM_TOPIC(DetectionAckTopic, "swarm/detection_ack", DetectionAck, DetectionAck, kAck);
 SWARM_TOPIC(Rescue, "swarm/rescue", RescueTask, RescueTask, kRescue);
 SWARM_TOPIC(Command, "swarm/command", MissionCommand, MissionCommand, kCommand);
-SWARM_TOPIC(CommandAckTopic, "swarm/command_ack", CommandAck, CommandAck, kAck);
+SWARM_TOPIC(CommandAckTopic, "swarm/command_ack", CommandAck, CommandAck, kCommandAck);
 SWARM_TOPIC(Fault, "swarm/fault", FaultCommand, FaultCommand, kFault);
 SWARM_TOPIC(EventTopic, "swarm/event", Event, Event, kEvent);
 
