@@ -285,6 +285,15 @@ int Run(const Options& o) {
   swarm::coordination::ClaimScreen screen;
   comms::RejectionDigest rejections(kRejectionReportS);
   comms::NewIdQuota detection_quota;  // how fast one writer may report new survivors
+  // A sample that speaks for an agent the scenario does not list is rejected and counted (the
+  // brain would drop it without a word).
+  auto listed = [&](AgentId id, const char* topic) {
+    if (scenario.FindAgent(id) != nullptr) return true;
+    const std::string why = "agent " + std::to_string(id) + " is not in the scenario";
+    spdlog::warn("rejected a {} sample: {}", topic, why);
+    rejections.Note(topic, why);
+    return false;
+  };
   // Peers that fly another scenario file: the odd one out leaves, the others reject it.
   swarm::coordination::ScenarioAgreement agreement(scenario.digest);
   std::optional<int> leave_code;  // set when this process must leave
@@ -412,6 +421,13 @@ int Run(const Options& o) {
   while (!app::StopRequested()) {
     const double now_s = app::MonotonicNowS();
     check_matched(now_s);
+    for (const std::string& who : node->TakeAuthenticationFailures()) {
+      const std::string why = "participant " + who +
+                              " failed to authenticate (another CA, or "
+                              "an identity revoked or expired)";
+      spdlog::warn("{}", why);
+      rejections.Note("authentication", why);
+    }
     state_r->PollSilence();  // peers silent for the lease: WriterLost in the inbox
     if (!clock) {
       // Waiting for the start command: heartbeats, commands, and nothing else moves.
@@ -420,7 +436,9 @@ int Run(const Options& o) {
         if (auto* rj = std::get_if<Rejected>(&h)) rejections.Note(rj->topic, rj->why);
         // The screen learns every agent's term before the start, and judges what it hears.
         if (auto* s = std::get_if<StateIn>(&h); s && s->state.agent_id != spec->id) {
-          if (same_scenario(s->state)) screened(s->state, topics::State::kName, s->writer);
+          if (listed(s->state.agent_id, topics::State::kName) && same_scenario(s->state)) {
+            screened(s->state, topics::State::kName, s->writer);
+          }
           if (leave_code) return *leave_code;
         } else if (s && s->state.incarnation != incarnation && is_duplicate(s->state, now_s)) {
           return app::kExitUsage;
@@ -456,6 +474,7 @@ int Run(const Options& o) {
           if (is_duplicate(s->state, now_s)) return app::kExitUsage;
           continue;
         }
+        if (!listed(s->state.agent_id, topics::State::kName)) continue;
         if (!same_scenario(s->state)) {
           if (leave_code) return *leave_code;
           continue;
@@ -468,14 +487,21 @@ int Run(const Options& o) {
         if (it != writer_agent.end()) b.OnPeerLost(it->second, t, &out);
       } else if (auto* e = std::get_if<ElectionIn>(&h)) {
         if (e->message.sender_id != spec->id &&
+            listed(e->message.sender_id, topics::Election::kName) &&
             screened(e->message, topics::Election::kName, e->writer)) {
           b.OnElection(e->message, t, &out);
         }
       } else if (auto* a = std::get_if<types::Allocation>(&h)) {
-        if (screened(*a, topics::AllocationTopic::kName)) b.OnAllocation(*a, t, &out);
+        if (listed(a->issuer_id, topics::AllocationTopic::kName) &&
+            screened(*a, topics::AllocationTopic::kName)) {
+          b.OnAllocation(*a, t, &out);
+        }
       } else if (auto* c = std::get_if<types::CoverageState>(&h)) {
-        if (c->agent_id != spec->id) b.OnCoverage(*c, t);
+        if (c->agent_id != spec->id && listed(c->agent_id, topics::Coverage::kName)) {
+          b.OnCoverage(*c, t);
+        }
       } else if (auto* d = std::get_if<DetectionIn>(&h)) {
+        if (!listed(d->detection.reporter_id, topics::DetectionTopic::kName)) continue;
         if (detection_quota.Admit(d->writer, d->detection.detection_id, now_s)) {
           b.OnDetection(d->detection, t);
         } else {

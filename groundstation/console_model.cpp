@@ -188,7 +188,17 @@ void ConsoleModel::OnEvent(const types::Event& e, double now_s) {
 
 void ConsoleModel::OnCommandAck(const types::CommandAck& a, double now_s) {
   const auto it = commands_.find(a.command_id);
-  if (it == commands_.end()) return;  // not ours (another console, a campaign tool)
+  if (it == commands_.end()) {
+    // Not ours: another console or tool commands the swarm (or injects faults). The operator
+    // should know; once per command id.
+    if (foreign_acks_.insert(a.command_id).second) {
+      Raise(now_s, a.mission_time_s, Severity::kWarning, "foreign_command", a.agent_id,
+            Id(a.agent_id) + " answered command or fault " + std::to_string(a.command_id) +
+                " that this ground station never sent (" + (a.accepted ? "accepted" : "refused") +
+                "): another console or tool is commanding the swarm");
+    }
+    return;
+  }
   const auto t = it->second.targets.find(a.agent_id);
   if (t == it->second.targets.end()) return;
   const Outcome before = it->second.Overall();

@@ -134,7 +134,8 @@ class ConsoleModel {
   std::map<types::AgentId, std::vector<Eigen::Vector2d>> tracks_;
   std::vector<Eigen::Vector2d> sightings_;
   std::map<std::string, std::uint64_t> rejected_;
-  std::set<types::AgentId> mismatched_;                 // agents alarmed for another scenario
+  std::set<types::AgentId> mismatched_;   // agents alarmed for another scenario
+  std::set<std::uint64_t> foreign_acks_;  // answers to commands this station never sent
   std::map<types::AgentId, double> coverage_by_agent_;  // each searcher's view, 0..1
   std::map<types::AgentId, bool> low_battery_;
   std::map<std::uint32_t, types::RescueStatus> task_status_;

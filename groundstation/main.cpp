@@ -647,6 +647,13 @@ int Run(Options o) {
   while (true) {
     const double now = app::MonotonicNowS();
     listeners.PollSilence();
+    for (const std::string& who : node->TakeAuthenticationFailures()) {
+      const std::string why = "participant " + who +
+                              " failed to authenticate (another CA, or an identity revoked or "
+                              "expired)";
+      spdlog::warn("{}", why);
+      model->OnRejected("authentication", why, now);
+    }
     for (Incoming& in : inbox.Drain()) {
       json rec = {
           {"t_s", in.t_s - t0}, {"topic", in.topic}, {"writer", comms::ToString(in.writer)}};

@@ -129,6 +129,9 @@ TEST(Hostile, AnAgentRejectsForgedAndStaleSamplesAndReportsThemOncePerPeriod) {
     msg::ElectionMessage huge = ToIdl(Leader(5, 1));
     huge.term(0xFFFFFFF0u);
     election_w->WriteRaw(&huge);
+    // ids no scenario agent has (valid on the wire, not in this mission)
+    state_w->Write(State(101, 0, ++seq));
+    state_w->Write(State(65535, 0, ++seq));
     state_w->Write(State(4, 2, ++seq));
     election_w->Write(Leader(4, 3));
     std::this_thread::sleep_for(20ms);
@@ -172,6 +175,8 @@ TEST(Hostile, AnAgentRejectsForgedAndStaleSamplesAndReportsThemOncePerPeriod) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("pos_enu_m is not finite"), std::string::npos);
   EXPECT_NE(text.find("term 4294967280 at or above the bound"), std::string::npos);
+  EXPECT_NE(text.find("agent 101 is not in the scenario"), std::string::npos);
+  EXPECT_NE(text.find("agent 65535 is not in the scenario"), std::string::npos);
   fs::remove(log);
 }
 

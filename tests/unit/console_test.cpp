@@ -170,12 +170,18 @@ TEST(ConsoleModel, TracksEachCommandToDoneFailedOrTimedOut) {
   EXPECT_EQ(m.commands().at(12).Overall(), Outcome::kTimedOut);
   EXPECT_EQ(m.alerts().back().kind, "command_failed");
   EXPECT_NE(m.alerts().back().text.find("agent 3"), std::string::npos);
-  // Acks for commands this console never sent, or from agents it did not address: ignored.
+  // An ack from an agent a command did not address changes nothing.
   const auto alerts = m.alerts().size();
-  m.OnCommandAck({1, 99, true, "", 1.0}, 7.2);
   m.OnCommandAck({3, 10, false, "?", 1.0}, 7.2);
   EXPECT_EQ(m.alerts().size(), alerts);
   EXPECT_EQ(m.commands().at(10).Overall(), Outcome::kDone);
+  // Acks of a command this console never sent: someone else commands the swarm. One warning
+  // per command id, however many agents answer it.
+  m.OnCommandAck({1, 99, true, "", 1.0}, 7.2);
+  m.OnCommandAck({2, 99, true, "", 1.0}, 7.3);
+  ASSERT_EQ(m.alerts().size(), alerts + 1);
+  EXPECT_EQ(m.alerts().back().kind, "foreign_command");
+  EXPECT_NE(m.alerts().back().text.find("never sent"), std::string::npos);
 }
 
 TEST(ConsoleModel, CountsAFloodOfRejectedSamplesWithoutBuryingTheFeed) {

@@ -2,6 +2,8 @@
 // file, line, field and value.
 #include "swarm/mission/scenario.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "swarm/physics/airframe.hpp"
@@ -260,6 +262,89 @@ TEST(PolygonTest, ContainsInteriorAndBorderNotOutside) {
   EXPECT_TRUE(PolygonContains(sq, {10, 10}));
   EXPECT_FALSE(PolygonContains(sq, {10.001, 5}));
   EXPECT_FALSE(PolygonContains(sq, {-1, -1}));
+}
+
+// Joins `n` agent lines with ids from 1.
+std::string Agents(int n) {
+  std::string out = "agents:\n";
+  for (int k = 1; k <= n; ++k) {
+    out += "  - {id: " + std::to_string(k) + ", role: search, start_enu_m: [10, 10, 0]}\n";
+  }
+  return out;
+}
+
+TEST(ScenarioTest, AKeyGivenTwiceIsAProblemNotASilentFirstValue) {
+  const auto p = Problems(ValidWith("seed: 3\n", "seed: 3\nseed: 4\n"));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0], "bad.yaml:3: seed: is given twice (first at line 2) (got 'seed')");
+  // In a nested mapping too
+  const auto q = Problems(ValidWith("{id: 1, role: search,", "{id: 1, id: 3, role: search,"));
+  ASSERT_EQ(q.size(), 1u);
+  EXPECT_NE(q[0].find("agents[0].id: is given twice"), std::string::npos) << q[0];
+}
+
+TEST(ScenarioTest, ASelfIntersectingAreaIsRefused) {
+  // A bow tie: edges 0 and 2 cross
+  const auto p =
+      Problems(ValidWith("area: {x_min_m: 0, y_min_m: 0, x_max_m: 100, y_max_m: 200}",
+                         "area: {polygon_enu_m: [[0, 0], [100, 200], [100, 0], [0, 200]]}"));
+  ASSERT_FALSE(p.empty());
+  EXPECT_NE(p[0].find("area.polygon_enu_m: edges 0 and 2 cross"), std::string::npos) << p[0];
+  // A concave L is simple, and loads
+  EXPECT_TRUE(Problems(ValidWith("area: {x_min_m: 0, y_min_m: 0, x_max_m: 100, y_max_m: 200}",
+                                 "area: {polygon_enu_m: [[0, 0], [100, 0], [100, 100], [60, "
+                                 "100], [60, 200], [0, 200]]}"))
+                  .empty());
+}
+
+TEST(ScenarioTest, SizesBeyondTheDocumentedLimitsAreOneProblemEach) {
+  // 65 536 agents: one line, not one per agent
+  std::string many = kValid.substr(0, kValid.find("agents:"));
+  auto p = Problems(many + Agents(65536));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0], "bad.yaml:7: agents: lists more than 100 agents (got 65536)");
+  // A 300-vertex area
+  std::string poly = "area: {polygon_enu_m: [";
+  for (int k = 0; k < 300; ++k) {
+    const double a = 2 * M_PI * k / 300;
+    poly += (k ? ", [" : "[") + std::to_string(50 + 40 * std::cos(a)) + ", " +
+            std::to_string(100 + 90 * std::sin(a)) + "]";
+  }
+  poly += "]}";
+  p = Problems(ValidWith("area: {x_min_m: 0, y_min_m: 0, x_max_m: 100, y_max_m: 200}", poly));
+  ASSERT_FALSE(p.empty());
+  EXPECT_NE(p[0].find("area.polygon_enu_m: has more than 256 vertices"), std::string::npos);
+  // 1001 survivors
+  std::string survivors = "survivors:\n";
+  for (int k = 1; k <= 1001; ++k) {
+    survivors += "  - {id: " + std::to_string(k) + ", position_enu_m: [50, 50]}\n";
+  }
+  p = Problems(ValidWith("agents:", survivors + "agents:"));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("survivors: lists more than 1000 survivors (got 1001)"), std::string::npos);
+}
+
+TEST(ScenarioTest, AFileWithManyProblemsListsTheFirstFiftyAndACount) {
+  // 80 agents, each with an unknown role
+  std::string bad = kValid.substr(0, kValid.find("agents:")) + "agents:\n";
+  for (int k = 1; k <= 80; ++k) {
+    bad += "  - {id: " + std::to_string(k) + ", role: pilot, start_enu_m: [10, 10, 0]}\n";
+  }
+  const auto p = Problems(bad);
+  ASSERT_EQ(p.size(), 51u);
+  EXPECT_EQ(p.back(), "bad.yaml: ... and 30 more problem(s)");
+}
+
+TEST(ScenarioTest, ADirectoryIsNamedAsOne) {
+  try {
+    LoadScenarioFile(SWARM_SOURCE_DIR);
+    FAIL() << "a directory loaded";
+  } catch (const ScenarioError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_NE(e.problems()[0].find(": (file): is a directory, not a scenario file"),
+              std::string::npos)
+        << e.problems()[0];
+  }
 }
 
 }  // namespace

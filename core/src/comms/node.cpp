@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <mutex>
 #include <sstream>
 
@@ -329,9 +330,31 @@ class Node::DiscoveryListener : public dds::DomainParticipantListener {
 #endif
   }
 
+#if HAVE_SECURITY
+  void onParticipantAuthentication(dds::DomainParticipant*,
+                                   rtps::ParticipantAuthenticationInfo&& info) override {
+    if (info.status != rtps::ParticipantAuthenticationInfo::UNAUTHORIZED_PARTICIPANT) return;
+    std::ostringstream hex;
+    for (const auto b : info.guid.guidPrefix.value) {
+      hex << std::hex << std::setw(2) << std::setfill('0') << static_cast<int>(b);
+    }
+    std::lock_guard<std::mutex> lock(node_->mutex_);
+    if (node_->authentication_failures_.size() < 1024) {  // a storm of them is one backlog
+      node_->authentication_failures_.push_back(hex.str());
+    }
+  }
+#endif
+
  private:
   Node* node_;
 };
+
+std::vector<std::string> Node::TakeAuthenticationFailures() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::string> out;
+  out.swap(authentication_failures_);
+  return out;
+}
 
 Node::Node(const NodeConfig& config)
     : config_(config), listener_(std::make_unique<DiscoveryListener>(this)) {}

@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -35,6 +37,11 @@ class Checker {
                const std::string& field,
                const std::string& reason,
                const std::string& got = "") {
+    // A file with thousands of faults gets the first ones and a count, not a wall of lines.
+    if (problems_.size() >= kMaxProblems) {
+      ++unlisted_;
+      return;
+    }
     std::ostringstream os;
     os << source_ << ":" << line << ": " << field << ": " << reason;
     if (!got.empty()) os << " (got " << got << ")";
@@ -61,8 +68,15 @@ class Checker {
       Problem(map, path, "must be a mapping", Shown(map));
       return false;
     }
+    std::map<std::string, int> seen;  // yaml-cpp keeps a repeated key's first value, silently
     for (const auto& kv : map) {
       const std::string key = kv.first.Scalar();
+      const auto [first, fresh] = seen.emplace(key, LineOf(kv.first));
+      if (!fresh) {
+        Problem(kv.first, Join(path, key),
+                "is given twice (first at line " + std::to_string(first->second) + ")",
+                "'" + key + "'");
+      }
       if (allowed.count(key) == 0) {
         std::string known;
         for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
@@ -209,9 +223,19 @@ class Checker {
     return true;
   }
 
-  const std::vector<std::string>& problems() const { return problems_; }
+  /// The problems found, the first kMaxProblems of them and a line saying how many more.
+  std::vector<std::string> problems() const {
+    std::vector<std::string> out = problems_;
+    if (unlisted_ > 0) {
+      out.push_back(source_ + ": ... and " + std::to_string(unlisted_) + " more problem(s)");
+    }
+    return out;
+  }
+  bool clean() const { return problems_.empty(); }
 
  private:
+  static constexpr std::size_t kMaxProblems = 50;
+  std::size_t unlisted_ = 0;
   static bool ToDouble(const YAML::Node& n, double* out) {
     if (!n.IsScalar()) return false;
     const std::string& s = n.Scalar();
@@ -237,6 +261,12 @@ class Checker {
 };
 
 constexpr double kBig = 1e6;  // metres: nothing in a scenario is farther than 1000 km
+// Documented limits (docs/scenario-format.md): an area is one region on the wire (at most 256
+// vertices); agent ids are DDS participant ids (at most 100); a survivor list beyond a thousand
+// is a generator's mistake, and made start-up take seconds.
+constexpr std::size_t kMaxAreaVertices = 256;
+constexpr std::size_t kMaxAgents = 100;
+constexpr std::size_t kMaxSurvivors = 1000;
 
 const std::map<std::string, Strategy> kStrategies = {
     {"squadron_centralised", Strategy::kSquadronCentralised},
@@ -248,6 +278,41 @@ const std::map<std::string, types::Role> kRoles = {
     {"search", types::Role::kSearch},
     {"rescue", types::Role::kRescue},
 };
+
+// Whether segments ab and cd share a point (touching counts).
+bool SegmentsMeet(const Eigen::Vector2d& a,
+                  const Eigen::Vector2d& b,
+                  const Eigen::Vector2d& c,
+                  const Eigen::Vector2d& d) {
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+    return (p.x() - o.x()) * (q.y() - o.y()) - (p.y() - o.y()) * (q.x() - o.x());
+  };
+  auto within = [](const Eigen::Vector2d& o, const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+    return q.x() >= std::min(o.x(), p.x()) && q.x() <= std::max(o.x(), p.x()) &&
+           q.y() >= std::min(o.y(), p.y()) && q.y() <= std::max(o.y(), p.y());
+  };
+  const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) {
+    return true;
+  }
+  return (d1 == 0 && within(c, d, a)) || (d2 == 0 && within(c, d, b)) ||
+         (d3 == 0 && within(a, b, c)) || (d4 == 0 && within(a, b, d));
+}
+
+// The first pair of edges (i, j) of a closed polygon that meet other than at their shared
+// vertex, if any. Edge i runs from vertex i to vertex i + 1.
+std::optional<std::pair<std::size_t, std::size_t>> FirstCrossing(
+    const std::vector<Eigen::Vector2d>& v) {
+  const std::size_t n = v.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
+      if (adjacent) continue;
+      if (SegmentsMeet(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n])) return std::pair{i, j};
+    }
+  }
+  return std::nullopt;
+}
 
 void ReadArea(Checker& c, const YAML::Node& root, Scenario* s) {
   const YAML::Node area = root["area"];
@@ -266,6 +331,13 @@ void ReadArea(Checker& c, const YAML::Node& root, Scenario* s) {
                 Checker::Shown(poly));
       return;
     }
+    if (poly.size() > kMaxAreaVertices) {
+      c.Problem(poly, "area.polygon_enu_m",
+                "has more than " + std::to_string(kMaxAreaVertices) +
+                    " vertices (an area travels as one region of at most that many)",
+                std::to_string(poly.size()));
+      return;
+    }
     for (size_t i = 0; i < poly.size(); ++i) {
       Eigen::Vector2d p;
       if (c.Point2(poly[i], "area.polygon_enu_m[" + std::to_string(i) + "]", &p)) {
@@ -279,7 +351,13 @@ void ReadArea(Checker& c, const YAML::Node& root, Scenario* s) {
       const auto& b = s->area_W[(i + 1) % s->area_W.size()];
       twice_area += a.x() * b.y() - b.x() * a.y();
     }
-    if (std::abs(twice_area) < 1e-9) {
+    if (const auto crossing = FirstCrossing(s->area_W)) {
+      c.Problem(poly, "area.polygon_enu_m",
+                "edges " + std::to_string(crossing->first) + " and " +
+                    std::to_string(crossing->second) +
+                    " cross: the area must be a simple polygon (list its vertices in order "
+                    "around it)");
+    } else if (std::abs(twice_area) < 1e-9) {
       c.Problem(poly, "area.polygon_enu_m", "encloses no area");
     } else if (twice_area < 0) {
       std::reverse(s->area_W.begin(), s->area_W.end());
@@ -399,6 +477,11 @@ void ReadSurvivors(Checker& c, const YAML::Node& root, Scenario* s) {
     c.Problem(n, "survivors", "must be a list", Checker::Shown(n));
     return;
   }
+  if (n.size() > kMaxSurvivors) {
+    c.Problem(n, "survivors", "lists more than " + std::to_string(kMaxSurvivors) + " survivors",
+              std::to_string(n.size()));
+    return;
+  }
   std::set<int> ids;
   for (size_t i = 0; i < n.size(); ++i) {
     const std::string path = "survivors[" + std::to_string(i) + "]";
@@ -431,6 +514,11 @@ void ReadAgents(Checker& c, const YAML::Node& root, Scenario* s) {
   }
   if (!n.IsSequence() || n.size() == 0) {
     c.Problem(n, "agents", "must be a non-empty list", Checker::Shown(n));
+    return;
+  }
+  if (n.size() > kMaxAgents) {
+    c.Problem(n, "agents", "lists more than " + std::to_string(kMaxAgents) + " agents",
+              std::to_string(n.size()));
     return;
   }
   std::map<std::string, std::string> airframes;
@@ -640,13 +728,17 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& source) 
     throw ScenarioError(c.problems());
   }
   Scenario s = Parse(root, c);
-  if (!c.problems().empty()) throw ScenarioError(c.problems());
+  if (!c.clean()) throw ScenarioError(c.problems());
   s.source = source;
   s.digest = TextDigest(yaml_text);
   return s;
 }
 
 Scenario LoadScenarioFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ScenarioError({path + ":0: (file): is a directory, not a scenario file"});
+  }
   std::ifstream in(path);
   if (!in) throw ScenarioError({path + ":0: (file): cannot be read"});
   std::ostringstream text;

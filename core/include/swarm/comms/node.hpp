@@ -111,6 +111,9 @@ class Node {
   /// participant authenticated with, by the writer's GUID; "" when unknown or security is off.
   std::string AuthenticatedIdentity(const std::array<std::uint8_t, 16>& writer_guid) const;
   bool secured() const { return !config_.security_dir.empty(); }
+  /// Under DDS-Security, remote participants that failed to authenticate (a foreign CA, a
+  /// revoked or expired identity), each as its GUID prefix in hex, since the last call.
+  std::vector<std::string> TakeAuthenticationFailures();
 
  private:
   class DiscoveryListener;
@@ -125,6 +128,7 @@ class Node {
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   std::map<std::string, std::vector<std::string>> discovered_;
   std::map<std::array<std::uint8_t, 12>, std::string> identities_;  ///< by GUID prefix
+  std::vector<std::string> authentication_failures_;                ///< not yet taken
   std::string own_identity_;
 };
 
