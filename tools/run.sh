@@ -65,21 +65,21 @@ fuzz() {
   if ! CC=clang CXX=clang++ cmake -S "$ROOT" -B "$fb" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DSWARM_FUZZ=ON -DSWARM_BUILD_BENCHMARKS=OFF >"$fb/configure.log" 2>&1 ||
      ! cmake --build "$fb" -j"$(nproc)" --target swarm_fuzz_scenario swarm_fuzz_samples \
-      swarm_fuzz_campaign swarm_fuzz_seeds >"$fb/build.log" 2>&1; then
+      swarm_fuzz_campaign swarm_fuzz_receive swarm_fuzz_seeds >"$fb/build.log" 2>&1; then
     tail -n 60 "$fb/configure.log" "$fb/build.log" 2>/dev/null
     log "fuzz build failed"
     exit 1
   fi
-  mkdir -p "$fb/corpus/scenario" "$fb/corpus/samples" "$fb/corpus/campaign"
+  mkdir -p "$fb/corpus/scenario" "$fb/corpus/samples" "$fb/corpus/campaign" "$fb/corpus/receive"
   cp "$ROOT"/tools/scenarios/*.yaml "$ROOT"/tools/scenarios/ch6/*.yaml "$ROOT"/tests/data/*.yaml \
     "$fb/corpus/scenario/"
   cp "$ROOT"/tools/campaigns/*.yaml "$ROOT"/tests/data/*campaign*.yaml "$fb/corpus/campaign/"
-  "$fb/bin/swarm_fuzz_seeds" "$fb/corpus/samples" >/dev/null
+  "$fb/bin/swarm_fuzz_seeds" "$fb/corpus/samples" "$fb/corpus/receive" >/dev/null
   # Inputs that once crashed a harness stay in its corpus (tests/fuzz/regressions/).
   cp "$ROOT"/tests/fuzz/regressions/samples/* "$fb/corpus/samples/"
   cp "$ROOT"/tests/fuzz/regressions/campaign/* "$fb/corpus/campaign/"
   local rc=0
-  for h in scenario samples campaign; do
+  for h in scenario samples campaign receive; do
     log "fuzzing $h for ${secs} s (corpus $fb/corpus/$h)"
     "$fb/bin/swarm_fuzz_$h" -max_total_time="$secs" -max_len=16384 -timeout=10 \
       -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$fb/crash-$h-" \

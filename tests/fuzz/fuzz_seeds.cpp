@@ -1,5 +1,7 @@
 // Writes the seed corpus of swarm_fuzz_samples: one valid serialized sample of each topic,
-// prefixed by its topic byte, so the fuzzer starts from what the swarm really sends.
+// prefixed by its topic byte, so the fuzzer starts from what the swarm really sends; and, given
+// a second directory, that of swarm_fuzz_receive: each sample an agent receives as one frame
+// ([topic][writer][length, 2 bytes LE][payload]), and all of them in one run.
 #include <cstdint>
 #include <fstream>
 #include <iostream>
@@ -14,6 +16,19 @@ using namespace swarm;
 using namespace swarm::comms;
 
 int written = 0;
+std::string receive_dir;  // empty: no receive corpus
+std::string receive_all;  // every frame, in order
+
+// One receive frame: topics 0-6 are numbered alike in both harnesses.
+std::string Frame(std::uint8_t topic, const eprosima::fastrtps::rtps::SerializedPayload_t& p) {
+  std::string f;
+  f.push_back(static_cast<char>(topic));
+  f.push_back(static_cast<char>(topic + 1));  // a writer of its own
+  f.push_back(static_cast<char>(p.length & 0xff));
+  f.push_back(static_cast<char>((p.length >> 8) & 0xff));
+  f.append(reinterpret_cast<const char*>(p.data), p.length);
+  return f;
+}
 
 template <typename Topic>
 void Write(const std::string& dir,
@@ -31,16 +46,23 @@ void Write(const std::string& dir,
   out.put(static_cast<char>(topic));
   out.write(reinterpret_cast<const char*>(payload.data), payload.length);
   ++written;
+  if (!receive_dir.empty() && topic <= 6) {
+    const std::string frame = Frame(topic, payload);
+    std::ofstream(receive_dir + "/seed_" + std::to_string(topic) + variant, std::ios::binary)
+        << frame;
+    receive_all += frame;
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: swarm_fuzz_seeds DIR\n";
+  if (argc != 2 && argc != 3) {
+    std::cerr << "usage: swarm_fuzz_seeds DIR [RECEIVE_DIR]\n";
     return 2;
   }
   const std::string dir = argv[1];
+  if (argc == 3) receive_dir = argv[2];
   types::AgentState s;
   s.agent_id = 3;
   s.seq = 7;
@@ -108,6 +130,9 @@ int main(int argc, char** argv) {
   ev.code = "leader";
   ev.text = "agent 2 leads term 4";
   Write<topics::EventTopic>(dir, 10, ev);
+  if (!receive_dir.empty()) {
+    std::ofstream(receive_dir + "/seed_all", std::ios::binary) << receive_all;
+  }
   std::cout << written << " seeds in " << dir << "\n";
   return 0;
 }

@@ -115,6 +115,76 @@ TEST_P(CommsTest, SamplesFlowAndHostileOnesAreCounted) {
   writer.reset();
 }
 
+// Fast DDS 2.9 frees a reader's instance only once every writer of it is gone, so a writer that
+// stays connected and makes up keys would fill the reader for good. Samples under 5000 fresh
+// detection ids (more than the 4096 instances detections once had), then under 300 agent ids
+// no scenario has (more than the 256 instances every reader once had): the genuine sample after
+// them still arrives.
+TEST_P(CommsTest, AWriterMakingUpKeysCannotFillAReader) {
+  std::string error;
+  auto a = Node::Create(Config(kFirstToolParticipant + 8, GetParam()), &error);
+  auto b = Node::Create(Config(kFirstToolParticipant + 9, GetParam()), &error);
+  ASSERT_TRUE(a && b) << error;
+  SinkOf<topics::DetectionTopic> reports;
+  auto dw = Writer<topics::DetectionTopic>::Create(a.get(), &error);
+  auto dr = Reader<topics::DetectionTopic>::Create(b.get(), reports.Callbacks(), &error);
+  Sink states;
+  auto sw = Writer<topics::State>::Create(a.get(), &error);
+  auto sr = Reader<topics::State>::Create(b.get(), states.Callbacks(), &error);
+  ASSERT_TRUE(dw && dr && sw && sr) << error;
+  types::Detection d;
+  d.reporter_id = 1;
+  d.p_W = {5, 5, 0};
+  d.confidence = 0.9;
+  d.looks = 2;
+  // Given matched endpoints
+  bool matched = false;
+  for (int i = 0; i < 100 && !matched; ++i) {
+    d.detection_id = types::MakeDetectionId(1, 1, 1);
+    dw->Write(d);
+    sw->Write(State(1));
+    matched = reports.WaitFor([&] { return !reports.samples.empty(); }, 50ms) &&
+              states.WaitFor([&] { return !states.samples.empty(); }, 50ms);
+  }
+  ASSERT_TRUE(matched) << (reports.rejections.empty() ? std::string("no rejection")
+                                                      : reports.rejections.front())
+                       << " / " << (states.rejections.empty() ? "" : states.rejections.front());
+  // When a writer floods them with keys (invalid ones: reporter 0 owns no id)
+  for (std::uint32_t k = 0; k < 5000; ++k) {
+    msg::Detection bad = ToIdl(d);
+    bad.detection_id(types::MakeDetectionId(2, 9, k));
+    ASSERT_TRUE(dw->WriteRaw(&bad));
+  }
+  for (std::uint16_t id = 1000; id < 1300; ++id) {
+    types::AgentState s = State(2);
+    s.agent_id = id;
+    ASSERT_TRUE(sw->Write(s));
+  }
+  // Then a genuine report and a genuine state still arrive
+  d.detection_id = types::MakeDetectionId(1, 1, 2);
+  const auto genuine_report = d.detection_id;
+  bool report_arrived = false, state_arrived = false;
+  for (int i = 0; i < 200 && !(report_arrived && state_arrived); ++i) {
+    dw->Write(d);
+    sw->Write(State(3));
+    report_arrived = reports.WaitFor(
+        [&] {
+          return std::any_of(reports.samples.begin(), reports.samples.end(),
+                             [&](const auto& r) { return r.detection_id == genuine_report; });
+        },
+        50ms);
+    state_arrived = states.WaitFor(
+        [&] {
+          return std::any_of(states.samples.begin(), states.samples.end(),
+                             [](const auto& st) { return st.agent_id == 1 && st.seq == 3; });
+        },
+        50ms);
+  }
+  EXPECT_TRUE(report_arrived) << "the genuine report was shut out";
+  EXPECT_TRUE(state_arrived) << "the genuine state was shut out";
+  EXPECT_GE(reports.rejections.size(), 1u) << "the invalid reports were refused";
+}
+
 TEST_P(CommsTest, AStateWriterFallenSilentIsReportedLostOnceAfterTheLease) {
   std::string error;
   auto a = Node::Create(Config(kFirstToolParticipant + 4, GetParam()), &error);
