@@ -212,45 +212,24 @@ bool WaitForText(const std::string& path, const std::string& text, double timeou
   return false;
 }
 
-TEST(CliTest, SecondAgentWithTheSameIdFailsClearlyWhenTheFirstIsFlying) {
-  // Given agent 1 flying its mission on a private domain
-  const std::string dir = TempDir("sameid");
-  const std::vector<std::string> cmd = {Bin("swarm_agent"),
-                                        "--id",
-                                        "1",
-                                        "--scenario",
-                                        Source("tools/scenarios/small_3.yaml"),
-                                        "--domain",
-                                        std::to_string(PrivateDomain())};
+// Runs agent 1 (small_3, with `extra` options), waits until its log shows `ready`, then starts
+// a second agent 1 with the same options and expects it to leave with code 2, the first
+// running on.
+void ExpectTheSecondAgentOneLeaves(const std::string& name,
+                                   const std::vector<std::string>& extra,
+                                   const std::string& ready) {
+  const std::string dir = TempDir(name);
+  std::vector<std::string> cmd = {Bin("swarm_agent"),
+                                  "--id",
+                                  "1",
+                                  "--scenario",
+                                  Source("tools/scenarios/small_3.yaml"),
+                                  "--domain",
+                                  std::to_string(PrivateDomain())};
+  cmd.insert(cmd.end(), extra.begin(), extra.end());
   const pid_t first = Spawn(cmd, dir + "/first.log");
-  ASSERT_TRUE(WaitForText(dir + "/first.log", "mode search", 30.0)) << ReadFile(dir + "/first.log");
-  // When a second agent 1 joins mid-mission, it hears the first and refuses to fly
-  const auto r = RunProgram(cmd, 20.0);
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("agent id 1 is already in use by another process"), std::string::npos)
-      << r.output;
-  // And the first keeps running
-  EXPECT_TRUE(Alive(first));
-  kill(first, SIGTERM);
-  EXPECT_EQ(WaitExit(first, 10.0), 0);
-}
-
-TEST(CliTest, OfTwoAgentsWaitingWithTheSameIdTheLaterOneLeaves) {
-  // Given agent 1 waiting on the ground for the operator's start
-  const std::string dir = TempDir("sameid_waiting");
-  const std::vector<std::string> cmd = {Bin("swarm_agent"),
-                                        "--id",
-                                        "1",
-                                        "--scenario",
-                                        Source("tools/scenarios/small_3.yaml"),
-                                        "--wait-start",
-                                        "--domain",
-                                        std::to_string(PrivateDomain())};
-  const pid_t first = Spawn(cmd, dir + "/first.log");
-  ASSERT_TRUE(WaitForText(dir + "/first.log", " up: start", 30.0)) << ReadFile(dir + "/first.log");
+  ASSERT_TRUE(WaitForText(dir + "/first.log", ready, 30.0)) << ReadFile(dir + "/first.log");
   SleepS(1.0);  // it has said more than the newcomer will have when they meet
-  // When a second agent 1 starts, waiting too, it is the one that leaves, however long the two
-  // take to discover each other
   const auto r = RunProgram(cmd, 30.0);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("agent id 1 is already in use by another process"), std::string::npos)
@@ -258,6 +237,18 @@ TEST(CliTest, OfTwoAgentsWaitingWithTheSameIdTheLaterOneLeaves) {
   EXPECT_TRUE(Alive(first));
   kill(first, SIGTERM);
   EXPECT_EQ(WaitExit(first, 10.0), 0);
+}
+
+TEST(CliTest, SecondAgentWithTheSameIdFailsClearlyWhenTheFirstIsFlying) {
+  // Given agent 1 flying its mission; when a second agent 1 joins mid-mission, it hears the
+  // first and leaves, and the first flies on
+  ExpectTheSecondAgentOneLeaves("sameid", {}, "mode search");
+}
+
+TEST(CliTest, OfTwoAgentsWaitingWithTheSameIdTheLaterOneLeaves) {
+  // Given agent 1 waiting on the ground for the operator's start; when a second agent 1
+  // starts, waiting too, it is the one that leaves, however long the two take to meet
+  ExpectTheSecondAgentOneLeaves("sameid_waiting", {"--wait-start"}, " up: start");
 }
 
 TEST(CliTest, AnAgentStartedWithAnotherVersionOfTheScenarioLeaves) {

@@ -156,6 +156,18 @@ TEST(CoveragePublication, ANewMemberGetsTheLeadersSnapshotAtOnce) {
   EXPECT_TRUE(sent[0].IsSnapshot());
 }
 
+// A snapshot from `agent` claiming every cell of b's grid.
+types::CoverageState EveryCell(const Brain& b, types::AgentId agent) {
+  types::CoverageState all;
+  all.agent_id = agent;
+  all.cols = static_cast<std::uint32_t>(b.coverage().cols());
+  all.rows = static_cast<std::uint32_t>(b.coverage().rows());
+  all.cell_size_m = b.coverage().cell_m();
+  all.origin_W = b.coverage().origin_W();
+  all.swept_bits.assign(b.coverage().bits().size(), 0xff);
+  return all;
+}
+
 TEST(CoveragePublication, AForgedFullGridIsHeldBackUntilTheLeaderOrASecondAgentConfirmsIt) {
   auto sc = Load("small_3.yaml");
   sc.time_scale = 1.0;
@@ -167,13 +179,7 @@ TEST(CoveragePublication, AForgedFullGridIsHeldBackUntilTheLeaderOrASecondAgentC
   Outbox out;
   b.OnState(Above(forger, 1, o + Eigen::Vector2d(20, 20), 10.0), 10.0, &out);
   b.OnState(Above(third, 1, o + Eigen::Vector2d(20, 25), 10.0), 10.0, &out);
-  types::CoverageState all;
-  all.agent_id = forger;
-  all.cols = static_cast<std::uint32_t>(b.coverage().cols());
-  all.rows = static_cast<std::uint32_t>(b.coverage().rows());
-  all.cell_size_m = b.coverage().cell_m();
-  all.origin_W = o;
-  all.swept_bits.assign(b.coverage().bits().size(), 0xff);
+  types::CoverageState all = EveryCell(b, forger);
   b.OnCoverage(all, 10.1);
   // Then only the cells its camera could have seen from there count: the search goes on
   EXPECT_GT(b.coverage().CoveredFraction(), 0.0);
@@ -207,13 +213,7 @@ TEST(CoveragePublication, TheOnlyOtherSearcherAliveIsBelievedThereIsNoOneElseToC
   const Eigen::Vector2d o = b.coverage().origin_W();
   Outbox out;
   b.OnState(Above(survivor, 900, o + Eigen::Vector2d(20, 20), 500.0), 500.0, &out);
-  types::CoverageState all;
-  all.agent_id = survivor;
-  all.cols = static_cast<std::uint32_t>(b.coverage().cols());
-  all.rows = static_cast<std::uint32_t>(b.coverage().rows());
-  all.cell_size_m = b.coverage().cell_m();
-  all.origin_W = o;
-  all.swept_bits.assign(b.coverage().bits().size(), 0xff);
+  types::CoverageState all = EveryCell(b, survivor);
   b.OnCoverage(all, 500.1);
   EXPECT_DOUBLE_EQ(b.coverage().CoveredFraction(), 1.0);
   EXPECT_EQ(b.implausible_coverage_claims(), 0u);
