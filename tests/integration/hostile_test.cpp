@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../test_domain.hpp"
+#include "pki_util.hpp"
 #include "swarm/comms/pubsub.hpp"
 #include "swarm/mission/scenario.hpp"
 
@@ -225,34 +226,56 @@ std::string ReadAll(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-TEST(Hostile, AMissionUnderAttackFromAnOutsiderCompletesAndEveryAttackIsRejected) {
-  // Given a three-searcher mission with its ground station, on a network without security
+// Who attacks a mission: an outsider on an unsecured network (it may speak for any agent), or
+// an insider holding agent 3's identity on a secured one (it may speak for agent 3 only).
+struct Attacker {
+  std::string name;
+  std::string security_dir;  // empty: no security
+  std::string identity;
+  types::AgentId leader_claim_as, state_copy_of;
+  types::AgentId coverage_as;  // 0: no forged coverage
+  types::AgentId reporter;
+};
+
+// Runs mission_3 with its ground station under `who`'s attacks (3 s of everything at once, once
+// the swarm searches), and checks that it completes with every survivor found, nobody crashed,
+// and every attack rejected and counted.
+void RunAttackedMission(const Attacker& who) {
   const int domain = swarm::testing::PrivateDomain();
   const std::string dir =
-      fs::temp_directory_path() / ("swarm_hostile_mission_" + std::to_string(getpid()));
+      fs::temp_directory_path() / ("swarm_hostile_" + who.name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string scenario = std::string(SWARM_SOURCE_DIR) + "/tests/data/mission_3.yaml";
+  std::vector<std::string> args = {
+      Bin("swarm_launch"), "--scenario",           scenario,      "--run-dir", dir + "/run",
+      "--domain",          std::to_string(domain), "--transport", "udp"};
+  if (!who.security_dir.empty()) {
+    args.push_back("--security");
+    args.push_back(who.security_dir);
+  }
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string out = dir + "/launcher.out";
   const pid_t launcher = fork();
   ASSERT_GE(launcher, 0);
   if (launcher == 0) {
-    const std::string out = dir + "/launcher.out";
     if (freopen(out.c_str(), "w", stdout) == nullptr || dup2(fileno(stdout), 2) < 0) _exit(127);
-    execl(Bin("swarm_launch").c_str(), "swarm_launch", "--scenario", scenario.c_str(), "--run-dir",
-          (dir + "/run").c_str(), "--domain", std::to_string(domain).c_str(), "--transport", "udp",
-          nullptr);
+    execv(argv[0], argv.data());
     _exit(127);
   }
-  // And an outsider on the same domain
   NodeConfig config;
-  config.name = "outsider";
+  config.name = who.name;
   config.domain_id = domain;
   config.participant_id = kFirstToolParticipant + 3;
   config.max_agent_id = 3;
+  config.security_dir = who.security_dir;
+  config.security_identity = who.identity;
   std::string error;
   auto node = Node::Create(config, &error);
   ASSERT_TRUE(node) << error;
-  config.name = "outsider_raw";
+  config.name = who.name + "_raw";
   config.participant_id = kFirstToolParticipant + 4;
   auto raw_node = Node::Create(config, &error);
   ASSERT_TRUE(raw_node) << error;
@@ -286,9 +309,9 @@ TEST(Hostile, AMissionUnderAttackFromAnOutsiderCompletesAndEveryAttackIsRejected
     if (searching) break;
     std::this_thread::sleep_for(20ms);
   }
-  ASSERT_EQ(agents.size(), 3u) << ReadAll(dir + "/launcher.out");
+  ASSERT_EQ(agents.size(), 3u) << ReadAll(out);
   // Then the outsider attacks, for 3 s, with everything at once
-  const types::AgentState victim = agents.at(3);
+  const types::AgentState victim = agents.at(who.state_copy_of);
   std::uint32_t counter = 0;
   const auto until = std::chrono::steady_clock::now() + 3s;
   while (std::chrono::steady_clock::now() < until) {
@@ -298,31 +321,33 @@ TEST(Hostile, AMissionUnderAttackFromAnOutsiderCompletesAndEveryAttackIsRejected
                                       0xff, 0xff, 0xff, 0x7f, 0x00, 0x00, 0x00, 0x00};
     raw_w->write(&junk);
     // a leader claim just under the term bound, and one at it
-    election_w->Write(Leader(2, types::kMaxTerm - 1));
-    msg::ElectionMessage at_bound = ToIdl(Leader(2, 1));
+    election_w->Write(Leader(who.leader_claim_as, types::kMaxTerm - 1));
+    msg::ElectionMessage at_bound = ToIdl(Leader(who.leader_claim_as, 1));
     at_bound.term(types::kMaxTerm);
     election_w->WriteRaw(&at_bound);
-    // agent 3's state copied, with a huge term (it once evicted agent 3 for good)
+    // an agent's state copied, with a huge term (it once evicted that agent for good)
     types::AgentState forged = victim;
     forged.seq = victim.seq + 1000 + counter;
     forged.term = types::kMaxTerm - 1;
     state_w->Write(forged);
-    // coverage of every cell, in agent 1's name (it once ended the search at once)
-    types::CoverageState all;
-    all.agent_id = 1;
-    all.seq = 100000 + counter;
-    all.mission_time_s = victim.mission_time_s;
-    all.origin_W = {0, 0};
-    all.cell_size_m = 5.0;
-    all.cols = 60;
-    all.rows = 60;
-    all.swept_bits.assign(60 * 60 / 8, 0xff);
-    coverage_w->Write(all);
+    // coverage of every cell (it once ended the search at once)
+    if (who.coverage_as != types::kNoAgent) {
+      types::CoverageState all;
+      all.agent_id = who.coverage_as;
+      all.seq = 100000 + counter;
+      all.mission_time_s = victim.mission_time_s;
+      all.origin_W = {0, 0};
+      all.cell_size_m = 5.0;
+      all.cols = 60;
+      all.rows = 60;
+      all.swept_bits.assign(60 * 60 / 8, 0xff);
+      coverage_w->Write(all);
+    }
     // and survivor reports under fresh ids, as fast as the writer takes them
     for (int k = 0; k < 20; ++k) {
       types::Detection d;
-      d.detection_id = types::MakeDetectionId(1, 0xbeef, ++counter);
-      d.reporter_id = 1;
+      d.detection_id = types::MakeDetectionId(who.reporter, 0xbeef, ++counter);
+      d.reporter_id = who.reporter;
       d.mission_time_s = victim.mission_time_s;
       d.p_W = {290, 290, 0};
       d.confidence = 0.99;
@@ -336,15 +361,17 @@ TEST(Hostile, AMissionUnderAttackFromAnOutsiderCompletesAndEveryAttackIsRejected
   for (int i = 0; i < 1800 && waitpid(launcher, &status, WNOHANG) == 0; ++i) {
     std::this_thread::sleep_for(100ms);
   }
-  ASSERT_TRUE(WIFEXITED(status)) << ReadAll(dir + "/launcher.out");
-  EXPECT_EQ(WEXITSTATUS(status), 0) << ReadAll(dir + "/launcher.out");
+  ASSERT_TRUE(WIFEXITED(status)) << ReadAll(out);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << ReadAll(out);
   const auto summary = nlohmann::json::parse(ReadAll(dir + "/run/summary.json"));
   const auto& mission = summary["mission"];
   EXPECT_TRUE(mission["complete"].get<bool>());
   EXPECT_DOUBLE_EQ(mission["coverage"].get<double>(), 1.0);
   EXPECT_EQ(mission["survivors_found"], 3);
-  EXPECT_GT(mission["implausible_coverage_claims"].get<int>(), 0) << "the forged grid was seen";
-  // the outsider's reports got no further than its quota of new ids
+  if (who.coverage_as != types::kNoAgent) {
+    EXPECT_GT(mission["implausible_coverage_claims"].get<int>(), 0) << "the forged grid was seen";
+  }
+  // the attacker's reports got no further than its quota of new ids
   EXPECT_GE(counter, 1000u);
   EXPECT_LE(mission["detections"].size(), 3u + 64u + 20u) << "of " << counter << " sent";
   for (const auto& c : nlohmann::json::parse(ReadAll(dir + "/run/launch.json"))) {
@@ -361,6 +388,20 @@ TEST(Hostile, AMissionUnderAttackFromAnOutsiderCompletesAndEveryAttackIsRejected
   EXPECT_GT(rejected["swarm/state"], 0);
   EXPECT_GT(rejected["swarm/detection"], 500);
   fs::remove_all(dir);
+}
+
+TEST(Hostile, AMissionUnderAttackFromAnOutsiderCompletesAndEveryAttackIsRejected) {
+  // No security: the outsider speaks for whom it likes.
+  RunAttackedMission({"outsider", "", "", 2, 3, 1, 1});
+}
+
+TEST(Hostile, AMissionUnderAttackFromAnInsiderCompletesAndEveryAttackIsRejected) {
+  // Security on: a process holding agent 3's identity speaks for agent 3 (anything it says for
+  // others is rejected by the identity check, tested in Security.*). It forges no coverage: if
+  // agent 3 is elected, its claims are the leader's, which the swarm believes (docs/security.md).
+  const std::string pki = swarm::testing::MakePki("insider");
+  RunAttackedMission({"insider", pki, "agent3", 3, 3, types::kNoAgent, 3});
+  fs::remove_all(pki);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "../test_domain.hpp"
+#include "pki_util.hpp"
 #include "swarm/app/process.hpp"
 #include "swarm/comms/pubsub.hpp"
 #include "swarm/comms/security.hpp"
@@ -27,18 +28,7 @@ namespace fs = std::filesystem;
 
 std::string Bin(const std::string& name) { return std::string(SWARM_BIN_DIR) + "/" + name; }
 
-// A fresh PKI for agents 1-3 (and gs, tools), in a directory of its own.
-std::string MakePki(const std::string& tag, bool faults = false) {
-  const std::string dir =
-      fs::temp_directory_path() / ("swarm_pki_" + tag + "_" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  std::vector<std::string> argv = {Bin("swarm_pki"), "init", "--dir", dir,
-                                   "--agents",       "1",    "2",     "3"};
-  if (faults) argv.push_back("--allow-faults");
-  std::string out;
-  EXPECT_EQ(app::RunCommand(argv, &out), 0) << out;
-  return dir;
-}
+using swarm::testing::MakePki;
 
 NodeConfig Config(int participant_id, const std::string& security_dir) {
   NodeConfig c;
