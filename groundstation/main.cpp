@@ -24,6 +24,7 @@
 #include "replay.hpp"
 #include "report.hpp"
 #include "roster.hpp"
+#include "scripted.hpp"
 #include "swarm/app/inbox.hpp"
 #include "swarm/app/json.hpp"
 #include "swarm/app/process.hpp"
@@ -56,7 +57,8 @@ struct Options {
   bool console = false;
   bool allow_faults = false;
   double command_timeout_s = 5.0;
-  std::string replay;  // a run log to replay instead of listening
+  std::string replay;                   // a run log to replay instead of listening
+  std::vector<std::string> command_at;  // scripted commands, T:KIND[:ID]
   double replay_speed = 1.0;
   app::DdsOptions dds;
 };
@@ -464,6 +466,20 @@ int Run(Options o) {
       return app::kExitUsage;
     }
   }
+  std::vector<gs::ScriptedCommand> scripted;
+  for (const std::string& text : o.command_at) {
+    const auto c = gs::ParseScriptedCommand(text, &error);
+    if (!c) {
+      std::cerr << error << "\n";
+      return app::kExitUsage;
+    }
+    if (c->target != types::kNoAgent && scenario->FindAgent(c->target) == nullptr) {
+      std::cerr << o.scenario << ": agents: no agent with id " << c->target << " (--command-at "
+                << text << ")\n";
+      return app::kExitUsage;
+    }
+    scripted.push_back(*c);
+  }
   comms::NodeConfig config;
   if (!app::MakeNodeConfig(o.dds, *scenario, "ground_station", comms::kGroundStationParticipant,
                            &config, &error)) {
@@ -758,6 +774,17 @@ int Run(Options o) {
       spdlog::info("all {} agents discovered: starting the mission", model->roster().expected());
       act(start, now);
     }
+    for (gs::ScriptedCommand& c : scripted) {
+      if (c.sent || model->mission_time_s() < c.at_mission_s) continue;
+      c.sent = true;
+      gs::OperatorAction a;
+      a.command = c.kind;
+      if (c.target != types::kNoAgent) a.targets = {c.target};
+      a.label = std::string(types::ToString(c.kind)) + " " +
+                (c.target == types::kNoAgent ? "all" : std::to_string(c.target)) + " (scripted)";
+      spdlog::info("t={:.1f} s scripted command: {}", model->mission_time_s(), a.label);
+      act(a, now);
+    }
     bus.Tick(*model, now);
     log.flush();
     status.started = o.epoch_unix_ns != 0 || start_sent || model->mission_time_s() > 0.0;
@@ -885,6 +912,9 @@ int main(int argc, char** argv) {
   cli.add_option("--command-timeout", o.command_timeout_s,
                  "seconds a command waits for its targets' answers before it is timed out")
       ->check(CLI::Range(0.5, 600.0));
+  cli.add_option("--command-at", o.command_at,
+                 "T:KIND[:ID]: at mission time T send KIND (land, return, hold, resume, abort) to "
+                 "agent ID, or to every agent (repeatable; scripted operators)");
   cli.add_option("--replay", o.replay,
                  "replay a recorded gs_log.jsonl: in the console at --replay-speed, headless at "
                  "once; summary.json and report.html are rebuilt in --run-dir (default: a "

@@ -248,5 +248,59 @@ TEST(MissionTest, TheSwarmOutlivesTheGroundStationAndARestartedOneCatchesUp) {
   }
 }
 
+TEST(MissionTest, ASearcherLandedByTheOperatorHandsItsAreaOnAndTheMissionCompletes) {
+  // Given a three-searcher mission whose ground station lands agent 2 where it is at 40 s
+  const std::string dir = TempDir("land_one");
+  const std::string scenario = Source(kScenario);
+  const std::string epoch =
+      std::to_string(static_cast<long long>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                std::chrono::system_clock::now().time_since_epoch())
+                                                .count()) +
+                     1'500'000'000LL);
+  const auto dds = Dds();
+  std::vector<pid_t> agents;
+  for (int id = 1; id <= 3; ++id) {
+    agents.push_back(Spawn(Join({Bin("swarm_agent"), "--id", std::to_string(id), "--scenario",
+                                 scenario, "--epoch-unix-ns", epoch},
+                                dds),
+                           dir + "/agent_" + std::to_string(id) + ".log"));
+  }
+  const auto r = RunProgram(Join({Bin("swarm_gs"), "--scenario", scenario, "--run-dir", dir + "/gs",
+                                  "--quiet", "--until", "mission-complete", "--timeout", "120",
+                                  "--epoch-unix-ns", epoch, "--command-at", "40:land:2"},
+                                 dds),
+                            150.0);
+  // Then the others search its area, and the mission completes with everything found
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const json summary = json::parse(ReadFile(dir + "/gs/summary.json"));
+  ExpectFoundAll(summary["mission"]);
+  for (const auto& a : summary["agents"]) {
+    if (a["id"] == 2) {
+      EXPECT_EQ(a["last_state"]["mode"], "landed") << a.dump();
+    }
+  }
+  EXPECT_NE(ReadFile(dir + "/agent_2.log").find("lands where it is (operator command)"),
+            std::string::npos);
+  for (pid_t p : agents) {
+    kill(p, SIGTERM);
+    EXPECT_EQ(WaitExit(p, 10.0), 0);
+  }
+}
+
+TEST(MissionTest, AScriptedCommandThatCannotBeReadIsRefusedAtOnce) {
+  const auto r = RunProgram(
+      {Bin("swarm_gs"), "--scenario", Source(kScenario), "--command-at", "soon:land:2"}, 10.0);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--command-at: T must be a mission time in seconds, 0 or more (got "
+                          "'soon:land:2')"),
+            std::string::npos)
+      << r.output;
+  const auto s = RunProgram(
+      {Bin("swarm_gs"), "--scenario", Source(kScenario), "--command-at", "40:land:9"}, 10.0);
+  EXPECT_EQ(s.exit_code, 2) << s.output;
+  EXPECT_NE(s.output.find("agents: no agent with id 9 (--command-at 40:land:9)"), std::string::npos)
+      << s.output;
+}
+
 }  // namespace
 }  // namespace swarm::testing
