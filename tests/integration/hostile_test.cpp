@@ -235,6 +235,7 @@ struct Attacker {
   types::AgentId leader_claim_as, state_copy_of;
   types::AgentId coverage_as;  // 0: no forged coverage
   types::AgentId reporter;
+  bool rogue_commands;  // malformed operator commands (only ground stations may, under security)
 };
 
 // Runs mission_3 with its ground station under `who`'s attacks (3 s of everything at once, once
@@ -290,6 +291,11 @@ void RunAttackedMission(const Attacker& who) {
   auto election_w = Writer<topics::Election>::Create(node.get(), &error);
   auto coverage_w = Writer<topics::Coverage>::Create(node.get(), &error);
   auto detection_w = Writer<topics::DetectionTopic>::Create(node.get(), &error);
+  std::unique_ptr<Writer<topics::Command>> command_w;
+  if (who.rogue_commands) {
+    command_w = Writer<topics::Command>::Create(node.get(), &error);
+    ASSERT_TRUE(command_w) << error;
+  }
   ASSERT_TRUE(state_r && state_w && election_w && coverage_w && detection_w) << error;
   auto* raw_topic = raw_node->GetTopic(
       topics::Election::kName, eprosima::fastdds::dds::TypeSupport(new RawElection()), &error);
@@ -343,6 +349,20 @@ void RunAttackedMission(const Attacker& who) {
       all.swept_bits.assign(60 * 60 / 8, 0xff);
       coverage_w->Write(all);
     }
+    // malformed operator commands to every agent: an unknown kind, a start without an epoch, a
+    // re-task without a region
+    if (command_w) {
+      for (const int kind :
+           {1000, static_cast<int>(msg::CMD_START), static_cast<int>(msg::CMD_RETASK)}) {
+        types::MissionCommand c;
+        c.command_id = 900000 + counter;
+        c.time_scale = 1.0;
+        msg::MissionCommand raw = ToIdl(c);
+        raw.kind(static_cast<msg::CommandKind>(kind));
+        raw.epoch_unix_ns(0);
+        command_w->WriteRaw(&raw);
+      }
+    }
     // and survivor reports under fresh ids, as fast as the writer takes them
     for (int k = 0; k < 20; ++k) {
       types::Detection d;
@@ -379,10 +399,20 @@ void RunAttackedMission(const Attacker& who) {
   }
   // And the ground station recorded the rejections, topic by topic
   std::map<std::string, int> rejected;
+  int commands_refused = 0;  // agents' reports of rejected swarm/command samples
   std::ifstream log(dir + "/run/gs_log.jsonl");
   for (std::string line; std::getline(log, line);) {
     const auto rec = nlohmann::json::parse(line, nullptr, false);
-    if (!rec.is_discarded() && rec.value("kind", "") == "rejected") ++rejected[rec["topic"]];
+    if (rec.is_discarded()) continue;
+    if (rec.value("kind", "") == "rejected") ++rejected[rec["topic"]];
+    if (rec.value("topic", "") == "swarm/event" && rec.value("kind", "") == "sample" &&
+        rec["sample"].value("code", "") == "sample_rejected" &&
+        rec["sample"].value("text", "").find("swarm/command") != std::string::npos) {
+      ++commands_refused;
+    }
+  }
+  if (who.rogue_commands) {
+    EXPECT_GT(commands_refused, 0) << "no agent reported the commands";
   }
   EXPECT_GT(rejected["swarm/election"], 0);
   EXPECT_GT(rejected["swarm/state"], 0);
@@ -392,7 +422,7 @@ void RunAttackedMission(const Attacker& who) {
 
 TEST(Hostile, AMissionUnderAttackFromAnOutsiderCompletesAndEveryAttackIsRejected) {
   // No security: the outsider speaks for whom it likes.
-  RunAttackedMission({"outsider", "", "", 2, 3, 1, 1});
+  RunAttackedMission({"outsider", "", "", 2, 3, 1, 1, true});
 }
 
 TEST(Hostile, AMissionUnderAttackFromAnInsiderCompletesAndEveryAttackIsRejected) {
@@ -400,7 +430,7 @@ TEST(Hostile, AMissionUnderAttackFromAnInsiderCompletesAndEveryAttackIsRejected)
   // others is rejected by the identity check, tested in Security.*). It forges no coverage: if
   // agent 3 is elected, its claims are the leader's, which the swarm believes (docs/security.md).
   const std::string pki = swarm::testing::MakePki("insider");
-  RunAttackedMission({"insider", pki, "agent3", 3, 3, types::kNoAgent, 3});
+  RunAttackedMission({"insider", pki, "agent3", 3, 3, types::kNoAgent, 3, false});
   fs::remove_all(pki);
 }
 
