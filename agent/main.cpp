@@ -101,6 +101,21 @@ typename comms::Reader<Topic>::OnRejected QueueRejections(app::Inbox<Heard>* inb
   };
 }
 
+// A reader that queues every valid sample with its writer (as In{sample, writer}), and every
+// rejected one: for what is judged per writer (claims, new-id quotas).
+template <typename Topic, typename In>
+std::unique_ptr<comms::Reader<Topic>> ListenWithWriter(comms::Node* node,
+                                                       app::Inbox<Heard>* inbox,
+                                                       std::string* error,
+                                                       AgentId addressed_to = types::kNoAgent) {
+  typename comms::Reader<Topic>::Callbacks cb;
+  cb.on_sample = [inbox](const typename Topic::Core& s, const comms::SampleMeta& m) {
+    inbox->Push(In{s, m.writer});
+  };
+  cb.on_rejected = QueueRejections<Topic>(inbox);
+  return comms::Reader<Topic>::Create(node, cb, error, addressed_to);
+}
+
 // A reader that queues every valid sample for the loop, and every rejected one.
 template <typename Topic>
 std::unique_ptr<comms::Reader<Topic>> Listen(comms::Node* node,
@@ -161,24 +176,14 @@ int Run(const Options& o) {
   state_cb.on_rejected = QueueRejections<topics::State>(&inbox);
   auto state_r = comms::Reader<topics::State>::Create(node.get(), state_cb, &error);
   // Votes and pre-vote replies reach the candidate they answer, not every agent.
-  comms::Reader<topics::Election>::Callbacks election_cb;
-  election_cb.on_sample = [&](const types::ElectionMessage& e, const comms::SampleMeta& m) {
-    inbox.Push(ElectionIn{e, m.writer});
-  };
-  election_cb.on_rejected = QueueRejections<topics::Election>(&inbox);
   auto election_r =
-      state_r ? comms::Reader<topics::Election>::Create(node.get(), election_cb, &error, spec->id)
+      state_r ? ListenWithWriter<topics::Election, ElectionIn>(node.get(), &inbox, &error, spec->id)
               : nullptr;
   auto allocation_r =
       election_r ? Listen<topics::AllocationTopic>(node.get(), &inbox, &error) : nullptr;
   auto coverage_r = allocation_r ? Listen<topics::Coverage>(node.get(), &inbox, &error) : nullptr;
-  comms::Reader<topics::DetectionTopic>::Callbacks detection_cb;
-  detection_cb.on_sample = [&](const types::Detection& d, const comms::SampleMeta& m) {
-    inbox.Push(DetectionIn{d, m.writer});
-  };
-  detection_cb.on_rejected = QueueRejections<topics::DetectionTopic>(&inbox);
   auto detection_r =
-      coverage_r ? comms::Reader<topics::DetectionTopic>::Create(node.get(), detection_cb, &error)
+      coverage_r ? ListenWithWriter<topics::DetectionTopic, DetectionIn>(node.get(), &inbox, &error)
                  : nullptr;
   auto ack_r =
       detection_r ? Listen<topics::DetectionAckTopic>(node.get(), &inbox, &error) : nullptr;
@@ -505,9 +510,7 @@ int Run(const Options& o) {
         if (detection_quota.Admit(d->writer, d->detection.detection_id, now_s)) {
           b.OnDetection(d->detection, t);
         } else {
-          rejections.Note(topics::DetectionTopic::kName,
-                          "its writer brings new detection ids faster than the quota (64 at "
-                          "once, then 1 a second)");
+          rejections.Note(topics::DetectionTopic::kName, detection_quota.Refusal());
         }
       } else if (auto* k = std::get_if<types::DetectionAck>(&h)) {
         b.OnDetectionAck(*k, t);

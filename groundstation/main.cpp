@@ -79,10 +79,6 @@ struct Incoming {
   comms::WriterKey writer{};
 };
 
-// Why a detection beyond its writer's quota of new ids is rejected.
-constexpr const char* kDetectionQuotaWhy =
-    "its writer brings new detection ids faster than the quota (64 at once, then 1 a second)";
-
 // Before a mission is declared complete: the detection writers matched have not changed for
 // this long, nor has the ground station been up for less (wall s).
 constexpr double kHistorySettleS = 1.0;
@@ -687,7 +683,7 @@ int Run(Options o) {
         disbelieved = screen.Check(*in.state, in.writer);
       }
       if (in.detection && !detection_quota.Admit(in.writer, in.detection->detection_id, in.t_s)) {
-        disbelieved = kDetectionQuotaWhy;
+        disbelieved = detection_quota.Refusal();
       }
       if (in.election) disbelieved = screen.Check(*in.election, in.writer);
       if (disbelieved) {

@@ -30,6 +30,30 @@ std::vector<std::string> Join(std::vector<std::string> a, const std::vector<std:
 
 const std::string kScenario = "tests/data/mission_3.yaml";
 
+// A mission epoch 1.5 s from now (wall clock, ns), as swarm_launch would give it.
+std::string EpochSoon() {
+  return std::to_string(
+      static_cast<long long>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                 std::chrono::system_clock::now().time_since_epoch())
+                                 .count()) +
+      1'500'000'000LL);
+}
+
+// Agents 1-3 of `scenario` on `epoch`, each logging to dir/agent_ID.log.
+std::vector<pid_t> SpawnAgents(const std::string& scenario,
+                               const std::string& epoch,
+                               const std::vector<std::string>& dds,
+                               const std::string& dir) {
+  std::vector<pid_t> agents;
+  for (int id = 1; id <= 3; ++id) {
+    agents.push_back(Spawn(Join({Bin("swarm_agent"), "--id", std::to_string(id), "--scenario",
+                                 scenario, "--epoch-unix-ns", epoch},
+                                dds),
+                           dir + "/agent_" + std::to_string(id) + ".log"));
+  }
+  return agents;
+}
+
 // The newest state sample of the run log satisfying pred, or null.
 template <typename Pred>
 json WaitForState(const std::string& log, double timeout_s, Pred pred) {
@@ -204,18 +228,8 @@ TEST(MissionTest, AnInjectedMotorCutBringsAnAgentDownAndTheMissionCompletes) {
 TEST(MissionTest, TheSwarmOutlivesTheGroundStationAndARestartedOneCatchesUp) {
   const std::string dir = TempDir("gs_restart");
   const std::string scenario = Source(kScenario);
-  const std::string epoch =
-      std::to_string(static_cast<long long>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                                std::chrono::system_clock::now().time_since_epoch())
-                                                .count()) +
-                     1'500'000'000LL);
-  std::vector<pid_t> agents;
-  for (int id = 1; id <= 3; ++id) {
-    agents.push_back(Spawn(Join({Bin("swarm_agent"), "--id", std::to_string(id), "--scenario",
-                                 scenario, "--epoch-unix-ns", epoch},
-                                Dds()),
-                           dir + "/agent_" + std::to_string(id) + ".log"));
-  }
+  const std::string epoch = EpochSoon();
+  const std::vector<pid_t> agents = SpawnAgents(scenario, epoch, Dds(), dir);
   const pid_t gs1 = Spawn(Join({Bin("swarm_gs"), "--scenario", scenario, "--run-dir", dir + "/gs1",
                                 "--quiet", "--epoch-unix-ns", epoch},
                                Dds()),
@@ -252,19 +266,9 @@ TEST(MissionTest, ASearcherLandedByTheOperatorHandsItsAreaOnAndTheMissionComplet
   // Given a three-searcher mission whose ground station lands agent 2 where it is at 40 s
   const std::string dir = TempDir("land_one");
   const std::string scenario = Source(kScenario);
-  const std::string epoch =
-      std::to_string(static_cast<long long>(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                                std::chrono::system_clock::now().time_since_epoch())
-                                                .count()) +
-                     1'500'000'000LL);
+  const std::string epoch = EpochSoon();
   const auto dds = Dds();
-  std::vector<pid_t> agents;
-  for (int id = 1; id <= 3; ++id) {
-    agents.push_back(Spawn(Join({Bin("swarm_agent"), "--id", std::to_string(id), "--scenario",
-                                 scenario, "--epoch-unix-ns", epoch},
-                                dds),
-                           dir + "/agent_" + std::to_string(id) + ".log"));
-  }
+  const std::vector<pid_t> agents = SpawnAgents(scenario, epoch, dds, dir);
   const auto r = RunProgram(Join({Bin("swarm_gs"), "--scenario", scenario, "--run-dir", dir + "/gs",
                                   "--quiet", "--until", "mission-complete", "--timeout", "120",
                                   "--epoch-unix-ns", epoch, "--command-at", "40:land:2"},

@@ -24,6 +24,17 @@ NewIdQuota::NewIdQuota(IdQuotaParams params) : params_(params) {
   if (!params_.IsValid(&error)) throw std::invalid_argument("id quota: " + error);
 }
 
+std::string NewIdQuota::Refusal() const {
+  auto n = [](double v) {
+    std::string s = std::to_string(v);
+    s.erase(s.find_last_not_of('0') + 1);
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return s;
+  };
+  return "its writer brings new ids faster than the quota (" + n(params_.burst) +
+         " at once, then " + n(params_.per_s) + " a second)";
+}
+
 bool NewIdQuota::Admit(const WriterKey& writer, std::uint64_t id, double now_s) {
   if (admitted_.count(id)) return true;
   const auto [it, fresh] = buckets_.emplace(writer, Bucket{params_.burst, now_s});

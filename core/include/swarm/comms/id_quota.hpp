@@ -36,6 +36,8 @@ class NewIdQuota {
   bool Admit(const WriterKey& writer, std::uint64_t id, double now_s);
   /// Ids refused so far.
   std::uint64_t refused() const { return refused_; }
+  /// Why an id was refused, for logs and rejection counts.
+  std::string Refusal() const;
 
  private:
   struct Bucket {
