@@ -299,13 +299,40 @@ TEST(ConvertTest, CommandRoundTripAndRejections) {
   EXPECT_EQ(RoundTrip<topics::CommandAckTopic>(ack), ack);
 }
 
-TEST(ConvertTest, LongTextIsCutToItsBound) {
+TEST(ConvertTest, OwnLongTextIsCutBelowItsBoundAndStillAccepted) {
   types::CommandAck ack{3, 2, false, std::string(300, 'x'), 12.0};
-  EXPECT_EQ(RoundTrip<topics::CommandAckTopic>(ack).reason.size(), 128u);
+  EXPECT_EQ(RoundTrip<topics::CommandAckTopic>(ack).reason.size(), 127u);
   types::Event e{0, 1, 5.0, types::Severity::kAlarm, std::string(40, 'c'), std::string(400, 't')};
   const types::Event r = RoundTrip<topics::EventTopic>(e);
-  EXPECT_EQ(r.code.size(), 32u);
-  EXPECT_EQ(r.text.size(), 256u);
+  EXPECT_EQ(r.code.size(), 31u);
+  EXPECT_EQ(r.text.size(), 255u);
+}
+
+TEST(ConvertTest, ForeignTextCutOnReceiptOrHoldingEscapesIsRefused) {
+  // A foreign writer's over-long string arrives cut to its bound: the cut cannot go unnoticed.
+  msg::Event me = ToIdl(types::Event{4, 9, 1.0, types::Severity::kInfo, "landed", "ok"});
+  me.code(std::string(40, 'c'));
+  EXPECT_EQ(Rejection<topics::EventTopic>(me),
+            "code reaches its 32-character bound (a longer one is cut on receipt)");
+  me.code("Landed!");
+  EXPECT_EQ(Rejection<topics::EventTopic>(me), "code holds a character other than a-z, 0-9 and _");
+  me.code("landed");
+  me.text(std::string(300, 't'));
+  EXPECT_EQ(Rejection<topics::EventTopic>(me),
+            "text reaches its 256-character bound (a longer one is cut on receipt)");
+  me.text("agent 4 \x1b[2Jlanded");
+  EXPECT_EQ(Rejection<topics::EventTopic>(me), "text holds a control character");
+  me.text("agent 4 landed at 3 \xc2\xb0" "C");  // UTF-8 passes
+  types::Event accepted;
+  std::string why;
+  EXPECT_TRUE(FromIdl(ThroughWire<topics::EventTopic>(me), &accepted, &why)) << why;
+
+  msg::CommandAck ma = ToIdl(types::CommandAck{3, 2, false, "no", 1.0});
+  ma.reason(std::string(200, 'r'));
+  EXPECT_EQ(Rejection<topics::CommandAckTopic>(ma),
+            "reason reaches its 128-character bound (a longer one is cut on receipt)");
+  ma.reason("no\r\nagent 9: accepted");
+  EXPECT_EQ(Rejection<topics::CommandAckTopic>(ma), "reason holds a control character");
 }
 
 TEST(ConvertTest, FaultAndEventRoundTripAndRejections) {

@@ -12,6 +12,11 @@ constexpr std::size_t kMaxRegions = 16;
 constexpr std::size_t kMaxAssignments = 128;
 constexpr std::size_t kMaxCoverageBytes = 131072;
 constexpr std::size_t kMaxRescueDetections = 64;
+// Bounded strings: the generated code cuts a longer string to its bound on receipt, so a string
+// that reaches its bound may have been cut and is refused; senders stay one below.
+constexpr std::size_t kEventCodeBound = 32;
+constexpr std::size_t kEventTextBound = 256;
+constexpr std::size_t kAckReasonBound = 128;
 
 bool Fail(std::string* why, const std::string& reason) {
   if (why) *why = reason;
@@ -36,6 +41,29 @@ std::string TermTooHigh(std::uint32_t term) {
 }
 
 bool InUnit(double v) { return v >= 0.0 && v <= 1.0; }
+
+// A string bound for another process's terminal or log: refused when it reached its bound (it may
+// have been cut) or holds a control character (an escape sequence rewrites an operator's screen).
+bool TextProblem(const std::string& text, std::size_t bound, const char* field, std::string* why) {
+  if (text.size() >= bound) {
+    return !Fail(why, std::string(field) + " reaches its " + std::to_string(bound) +
+                          "-character bound (a longer one is cut on receipt)");
+  }
+  for (const char c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
+      return !Fail(why, std::string(field) + " holds a control character");
+    }
+  }
+  return false;
+}
+
+// Event codes are machine-readable: lowercase letters, digits and '_'.
+bool IsCode(const std::string& code) {
+  for (const char c : code) {
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  }
+  return !code.empty();
+}
 
 std::array<double, 3> ToArray(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 std::array<double, 2> ToArray(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
@@ -382,7 +410,7 @@ msg::CommandAck ToIdl(const types::CommandAck& in) {
   out.agent_id(in.agent_id);
   out.command_id(in.command_id);
   out.accepted(in.accepted);
-  out.reason(in.reason.substr(0, 128));
+  out.reason(in.reason.substr(0, kAckReasonBound - 1));
   out.mission_time_s(in.mission_time_s);
   return out;
 }
@@ -390,10 +418,12 @@ msg::CommandAck ToIdl(const types::CommandAck& in) {
 bool FromIdl(const msg::CommandAck& in, types::CommandAck* out, std::string* why) {
   if (in.agent_id() == types::kNoAgent) return Fail(why, "agent_id is 0");
   if (!std::isfinite(in.mission_time_s())) return Fail(why, "mission_time_s is not finite");
+  const std::string reason = in.reason().to_string();
+  if (TextProblem(reason, kAckReasonBound, "reason", why)) return false;
   out->agent_id = in.agent_id();
   out->command_id = in.command_id();
   out->accepted = in.accepted();
-  out->reason = in.reason().to_string();
+  out->reason = reason;
   out->mission_time_s = in.mission_time_s();
   return true;
 }
@@ -436,8 +466,8 @@ msg::Event ToIdl(const types::Event& in) {
   out.seq(in.seq);
   out.mission_time_s(in.mission_time_s);
   out.event_severity(static_cast<msg::Severity>(in.severity));
-  out.code(in.code.substr(0, 32));
-  out.text(in.text.substr(0, 256));
+  out.code(in.code.substr(0, kEventCodeBound - 1));
+  out.text(in.text.substr(0, kEventTextBound - 1));
   out.pos_enu_m({in.p_W.x(), in.p_W.y(), in.p_W.z()});
   return out;
 }
@@ -448,6 +478,11 @@ bool FromIdl(const msg::Event& in, types::Event* out, std::string* why) {
   }
   if (!std::isfinite(in.mission_time_s())) return Fail(why, "mission_time_s is not finite");
   if (in.code().size() == 0) return Fail(why, "code is empty");
+  const std::string code = in.code().to_string();
+  const std::string text = in.text().to_string();
+  if (TextProblem(code, kEventCodeBound, "code", why)) return false;
+  if (!IsCode(code)) return Fail(why, "code holds a character other than a-z, 0-9 and _");
+  if (TextProblem(text, kEventTextBound, "text", why)) return false;
   const auto& p = in.pos_enu_m();
   const bool nowhere = std::isnan(p[0]) && std::isnan(p[1]) && std::isnan(p[2]);
   if (!nowhere && !(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]))) {
@@ -457,8 +492,8 @@ bool FromIdl(const msg::Event& in, types::Event* out, std::string* why) {
   out->seq = in.seq();
   out->mission_time_s = in.mission_time_s();
   out->severity = static_cast<types::Severity>(in.event_severity());
-  out->code = in.code().to_string();
-  out->text = in.text().to_string();
+  out->code = code;
+  out->text = text;
   out->p_W = Eigen::Vector3d(p[0], p[1], p[2]);
   return true;
 }
