@@ -61,13 +61,17 @@ std::vector<Strip> TransitAwareStrips(const Polygon& area,
   const Eigen::Vector2d lo = bounds.first, hi = bounds.second;
   const bool cut_x = (hi.x() - lo.x()) >= (hi.y() - lo.y());
   const double a0 = cut_x ? lo.x() : lo.y(), a1 = cut_x ? hi.x() : hi.y();
-  const int legs = std::max(n, static_cast<int>(std::ceil((a1 - a0) / S - 1e-9)));
+  // Legs of the spacing S, the last one partial; with more agents than that, one leg each, as
+  // wide as the area over the agents (narrower than S: more overlap, no agent left idle).
+  const int legs_of_S = static_cast<int>(std::ceil((a1 - a0) / S - 1e-9));
+  const int legs = std::max(n, legs_of_S);
+  const double leg_w = legs > legs_of_S ? (a1 - a0) / legs : S;
   const auto order = OrderAlong(starts, cut_x);
   // Time of the k-th agent sweeping `count` legs from leg `first` on.
   auto time_of = [&](int k, int first, int count) {
     Strip s;
-    const double a = a0 + first * S;
-    const double b = first + count >= legs ? a1 : a + count * S;
+    const double a = a0 + first * leg_w;
+    const double b = first + count >= legs ? a1 : a + count * leg_w;
     s.area_W = StripRect(lo, hi, cut_x, a, b);
     Fill(&s, starts[order[k]], S, v);
     return s;

@@ -299,6 +299,23 @@ TEST(PartitionTest, EqualAndTransitAwareStrips) {
             << aw_max << " s\n";
 }
 
+TEST(PartitionTest, MoreAgentsThanLegsEachGetALegInsideTheArea) {
+  // 17 agents, but only 15 legs of 100 m across 1500 m: narrower legs, every agent flies one.
+  const Polygon area = Rectangle({0, 0}, {1500, 1000});
+  std::vector<Eigen::Vector2d> starts;
+  for (int k = 0; k < 17; ++k) starts.emplace_back(400 + 30 * k, 50);
+  const auto strips = TransitAwareStrips(area, starts, 100, 10);
+  ExpectExactPartition(area, strips);
+  double makespan = 0;
+  for (const auto& s : strips) {
+    EXPECT_GT(Area(s.area_W), 0.5 * 1500 * 1000 / 17) << "an agent left idle";
+    for (const auto& v : s.area_W) EXPECT_LE(v.x(), 1500 + 1e-9) << "a strip past the area";
+    makespan = std::max(makespan, s.time_s);
+  }
+  // One leg of 1000 m each, plus the farthest transit (about 1100 m at 10 m/s).
+  EXPECT_LT(makespan, 230.0);
+}
+
 TEST(PartitionTest, LowerBoundExamples) {
   for (auto [n, t] :
        std::vector<std::pair<int, double>>{{1, 1000}, {2, 500}, {5, 200}, {10, 100}}) {
