@@ -322,7 +322,9 @@ TEST(ConvertTest, ForeignTextCutOnReceiptOrHoldingEscapesIsRefused) {
             "text reaches its 256-character bound (a longer one is cut on receipt)");
   me.text("agent 4 \x1b[2Jlanded");
   EXPECT_EQ(Rejection<topics::EventTopic>(me), "text holds a control character");
-  me.text("agent 4 landed at 3 \xc2\xb0" "C");  // UTF-8 passes
+  me.text(
+      "agent 4 landed at 3 \xc2\xb0"
+      "C");  // UTF-8 passes
   types::Event accepted;
   std::string why;
   EXPECT_TRUE(FromIdl(ThroughWire<topics::EventTopic>(me), &accepted, &why)) << why;

@@ -63,6 +63,24 @@ void DrydenFilter::Discretise(double dt, double T) {
   Eigen::Matrix2d P;
   P << vecP(0), vecP(2), vecP(1), vecP(3);
   C_ = C / std::sqrt((C * P * C.transpose())(0, 0));
+  // The state keeps its place in the distribution when T moves: carried from the old
+  // stationary covariance to the new one (x -> Lp_new Lp_old^-1 x). Kept as it was, a state
+  // drawn for a short T would be read through the output row of a long one, amplified by up
+  // to sqrt(T_new / T_old): several times the standard's intensity after a slow-down.
+  Eigen::Matrix2d Lp = Eigen::Matrix2d::Zero();
+  if (second_order_) {
+    Lp = Eigen::LLT<Eigen::Matrix2d>(0.5 * (P + P.transpose())).matrixL();
+  } else {
+    Lp(0, 0) = std::sqrt(P(0, 0));
+  }
+  if (Lp_(0, 0) > 0.0) {
+    if (second_order_) {
+      x_ = Lp * Lp_.triangularView<Eigen::Lower>().solve(x_);
+    } else {
+      x_(0) *= Lp(0, 0) / Lp_(0, 0);
+    }
+  }
+  Lp_ = Lp;
   Eigen::LLT<Eigen::Matrix2d> llt(Qd);
   Ld_ = second_order_
             ? Eigen::Matrix2d(llt.matrixL())

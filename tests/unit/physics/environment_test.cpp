@@ -128,6 +128,35 @@ TEST(WindTest, DrydenVarianceAndCorrelationMatchTheStandard) {
   EXPECT_NEAR(V * static_cast<double>(lag) * dt, 2.0 * s.length_w_m, 0.1 * 2.0 * s.length_w_m);
 }
 
+TEST(WindTest, TurbulenceKeepsItsIntensityWhenTheCorrelationTimeGrows) {
+  // Given vehicles that hover at 1.5 m, then sink to 0.1 m (below the roughness length: no
+  // mean wind, the airspeed floor): the correlation time L / V grows from 7 s to 46 s.
+  WindParams p;
+  p.speed_20ft_m_s = 6.0;
+  p.from_direction_deg = 240.0;
+  p.turbulence = true;
+  const double dt = 0.01;
+  const DrydenScales ground = DrydenAt(0.1, p.speed_20ft_m_s);
+  double sum_sq = 0.0;
+  int samples = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    WindModel wind(p, seed);
+    int k = 0;
+    for (; k < 3000; ++k) wind.Step(k * dt, dt, 1.5, Eigen::Vector3d::Zero());
+    for (int j = 0; j < 3000; ++j, ++k) {
+      wind.Step(k * dt, dt, 0.1, Eigen::Vector3d::Zero());
+      sum_sq += wind.turbulence_uvw().head<2>().squaredNorm();
+      ++samples;
+    }
+  }
+  // Then the horizontal turbulence there has the standard's intensity, not more (it once came
+  // out several times stronger: the filters' state kept the variance of the shorter time)
+  const double rms = std::sqrt(sum_sq / samples);
+  const double expected = std::hypot(ground.sigma_u_m_s, ground.sigma_v_m_s);
+  EXPECT_LT(rms, 1.3 * expected) << "rms " << rms << " m/s";
+  EXPECT_GT(rms, 0.5 * expected) << "rms " << rms << " m/s";
+}
+
 TEST(WindTest, CalmAirHasNoTurbulence) {
   WindParams p;
   p.turbulence = true;  // but W20 = 0: sigma = 0.1 W20 = 0

@@ -66,6 +66,7 @@ class DrydenFilter {
   Eigen::Matrix2d Ad_ = Eigen::Matrix2d::Zero();
   Eigen::Matrix2d Ld_ = Eigen::Matrix2d::Zero();       // Cholesky factor of the noise covariance
   Eigen::RowVector2d C_ = Eigen::RowVector2d::Zero();  // output row, unit stationary variance
+  Eigen::Matrix2d Lp_ = Eigen::Matrix2d::Zero();       // Cholesky factor of the stationary P
   Eigen::Vector2d x_ = Eigen::Vector2d::Zero();
   std::normal_distribution<double> normal_{0.0, 1.0};
 };
