@@ -6,6 +6,7 @@
 // at a chosen speed or headless at once, and writes the report anew.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -36,6 +37,7 @@ namespace {
 
 namespace app = swarm::app;
 namespace comms = swarm::comms;
+namespace brain = swarm::brain;
 namespace gs = swarm::gs;
 namespace topics = swarm::comms::topics;
 namespace types = swarm::types;
@@ -866,7 +868,18 @@ int Run(Options o) {
   brief["agents"] = statuses;
   brief["summary_file"] = o.run_dir + "/summary.json";
   std::cout << brief.dump(1) << std::endl;
-  const int code = reason == "timeout" ? app::kExitCondition : app::kExitOk;
+  // Waiting for the mission's end, the exit status is its verdict (0 only when complete).
+  const bool judged =
+      until && std::any_of(until->begin(), until->end(), [](const gs::UntilClause& c) {
+        return c.kind == gs::UntilClause::Kind::kMissionComplete;
+      });
+  int code = reason == "timeout" ? app::kExitCondition : app::kExitOk;
+  if (judged && reason == "until") {
+    code = swarm::brain::ExitCode(
+        swarm::brain::Judge(*scenario, model->tracker(),
+                            {model->tracker().MissionComplete(), clock.Now(), true})
+            .outcome);
+  }
   app::ExitIfTeardownHangs(5.0, code);  // everything is written; only the middleware is left
   return code;
 }

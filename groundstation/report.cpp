@@ -8,8 +8,10 @@
 #include <map>
 #include <sstream>
 
+#include "swarm/app/json.hpp"
 #include "swarm/app/svg.hpp"
 #include "swarm/brain/brain.hpp"
+#include "swarm/brain/verdict.hpp"
 #include "swarm/physics/terrain.hpp"
 #include "swarm/planning/geometry.hpp"
 #include "swarm/planning/sensor.hpp"
@@ -288,8 +290,12 @@ json MissionJson(const mission::Scenario& sc, const brain::MissionTracker& tr, d
                      {"survivor_reports", t.detection_ids.size()}});
   }
   const auto times = tr.FindTimes();
+  const json verdict = app::ToJson(brain::Judge(sc, tr, {tr.MissionComplete(), now_s, true}));
   return {{"mission_time_s", now_s},
-          {"complete", tr.MissionComplete()},
+          {"outcome", verdict["outcome"]},
+          {"complete", verdict["outcome"] == "complete"},
+          {"ended", tr.MissionComplete()},
+          {"reasons", verdict["reasons"]},
           {"completed_s", tr.completed_s() ? json(*tr.completed_s()) : json()},
           {"coverage", tr.coverage()},
           {"search_complete_s", tr.search_complete_s() ? json(*tr.search_complete_s()) : json()},
@@ -333,17 +339,26 @@ bool WriteReport(const mission::Scenario& sc,
     << "padding:3px 8px;text-align:right}th{background:#f0f0f0}td.l,th.l{text-align:left}"
     << ".ok{color:#2ca02c;font-weight:bold}.bad{color:#d62728;font-weight:bold}"
     << ".legend span{display:inline-block;width:14px}</style></head><body>";
-  const bool complete = tr.MissionComplete();
   o << "<h1>Mission report: " << app::XmlEscape(sc.name) << "</h1><p>"
     << app::XmlEscape(sc.description) << "<br>Scenario file <code>" << app::XmlEscape(sc.source)
     << "</code>, strategy " << mission::ToString(sc.strategy) << ", time scale "
     << Fmt(sc.time_scale, 0)
     << "×, ground station stop reason: " << app::XmlEscape(summary.value("reason", "?"))
     << ", wall time " << Fmt(summary.value("elapsed_s", 0.0)) << " s.</p>";
-  o << "<p>Outcome: <span class='" << (complete ? "ok'>mission complete" : "bad'>not complete")
-    << "</span>";
-  if (tr.completed_s()) o << " at mission time " << Fmt(*tr.completed_s()) << " s";
+  const brain::Verdict verdict = brain::Judge(sc, tr, {tr.MissionComplete(), end_s, true});
+  const bool complete = verdict.outcome == brain::Outcome::kComplete;
+  o << "<p>Outcome: <span class='" << (complete ? "ok'>" : "bad'>") << "mission "
+    << brain::ToString(verdict.outcome) << "</span>";
+  if (tr.completed_s()) o << ", ended at mission time " << Fmt(*tr.completed_s()) << " s";
   o << ".</p>";
+  if (!verdict.reasons.empty()) {
+    o << "<ul>";
+    for (const auto& r : verdict.reasons) {
+      o << "<li><code>" << app::XmlEscape(r.code) << "</code>: " << app::XmlEscape(r.text)
+        << "</li>";
+    }
+    o << "</ul>";
+  }
 
   // Headline table.
   const int n = Searchers(sc);

@@ -3,7 +3,7 @@ add_library(swarm_app STATIC common/src/process.cpp common/src/json.cpp common/s
                              common/src/netlab.cpp)
 add_library(swarm::app ALIAS swarm_app)
 target_include_directories(swarm_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
-target_link_libraries(swarm_app PUBLIC swarm::comms swarm::mission CLI11::CLI11
+target_link_libraries(swarm_app PUBLIC swarm::comms swarm::mission swarm::brain CLI11::CLI11
                                         nlohmann_json::nlohmann_json)
 swarm_warnings(swarm_app)
 

@@ -69,9 +69,20 @@ json WaitForState(const std::string& log, double timeout_s, Pred pred) {
   return nullptr;
 }
 
-// Every survivor found once, the whole area covered, nothing false.
-void ExpectFoundAll(const json& mission) {
-  EXPECT_TRUE(mission["complete"].get<bool>()) << mission.dump(1);
+// Every survivor found once, the whole area covered, nothing false. An agent the test killed
+// (the ground station cannot know why it fell silent) is the verdict's one loss.
+void ExpectFoundAll(const json& mission, int killed = 0) {
+  if (killed == 0) {
+    EXPECT_TRUE(mission["complete"].get<bool>()) << mission.dump(1);
+    EXPECT_EQ(mission["outcome"], "complete");
+  } else {
+    EXPECT_EQ(mission["outcome"], "complete_with_losses") << mission.dump(1);
+    ASSERT_EQ(mission["reasons"].size(), 1u) << mission.dump(1);
+    EXPECT_EQ(mission["reasons"][0]["code"], "agent_lost");
+    EXPECT_NE(mission["reasons"][0]["text"].get<std::string>().find("agent " +
+                                                                    std::to_string(killed) + " "),
+              std::string::npos);
+  }
   EXPECT_DOUBLE_EQ(mission["coverage"].get<double>(), 1.0);
   EXPECT_EQ(mission["survivors_found"], 3);
   EXPECT_EQ(mission["survivors_reported"], 3);
@@ -139,8 +150,8 @@ json MissionWithAKill(const std::string& name,
   }
   *killed = victim;
   kill(pids[static_cast<size_t>(victim - 1)], SIGKILL);
-  // The mission goes on and completes without it; the launcher reports the killed child.
-  EXPECT_EQ(WaitExit(launcher, 120.0), 1) << ReadFile(dir + "/launcher.out");
+  // The mission goes on and completes without it, with its loss: the launcher says so.
+  EXPECT_EQ(WaitExit(launcher, 120.0), 4) << ReadFile(dir + "/launcher.out");
   return json::parse(ReadFile(dir + "/run/summary.json"));
 }
 
@@ -157,7 +168,7 @@ TEST(MissionTest, AKilledSearcherStillEndsWithFullCoverageAndEverySurvivorOnce) 
       },
       &killed);
   ASSERT_FALSE(summary.is_null());
-  ExpectFoundAll(summary["mission"]);
+  ExpectFoundAll(summary["mission"], killed);
   EXPECT_EQ(summary["lost_agents"], 1);
 }
 
@@ -172,7 +183,7 @@ TEST(MissionTest, AKilledLeaderIsReplacedAndTheMissionCompletes) {
   int killed = 0;
   const json summary = MissionWithAKill("kill_leader", TheLeaderMidSearch, &killed);
   ASSERT_FALSE(summary.is_null());
-  ExpectFoundAll(summary["mission"]);
+  ExpectFoundAll(summary["mission"], killed);
   EXPECT_NE(summary["mission"]["leader"].get<int>(), killed);
   EXPECT_GT(summary["mission"]["term"].get<int>(), 1);
 }
@@ -190,7 +201,7 @@ TEST(MissionTest, UnderStaticDiscoveryAKilledLeaderIsReplacedAndTheMissionComple
               std::string::npos)
         << "agent " << id << " was not started with static discovery";
   }
-  ExpectFoundAll(summary["mission"]);
+  ExpectFoundAll(summary["mission"], killed);
   EXPECT_NE(summary["mission"]["leader"].get<int>(), killed);
   EXPECT_GT(summary["mission"]["term"].get<int>(), 1);
 }

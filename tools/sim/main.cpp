@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "swarm/app/json.hpp"
 #include "swarm/app/process.hpp"
 #include "swarm/brain/mission_sim.hpp"
 #include "swarm/coordination/allocation.hpp"
@@ -141,6 +142,7 @@ int main(int argc, char** argv) {
     }
   }
   const auto& tr = sim.tracker();
+  const brain::Verdict verdict = brain::Judge(scenario, tr, {complete, sim.mission_time(), true});
   const bool partition_ok = sim.partition_violations() == 0;
   json out_allocations = json::array();
   for (const auto& a : sim.allocations()) {
@@ -160,7 +162,10 @@ int main(int argc, char** argv) {
   json out = {
       {"scenario", scenario.name},
       {"seed", seed},
-      {"complete", complete},
+      {"outcome", brain::ToString(verdict.outcome)},
+      {"complete", verdict.outcome == brain::Outcome::kComplete},
+      {"ended", complete},
+      {"reasons", app::ToJson(verdict)["reasons"]},
       {"mission_time_s", sim.mission_time()},
       {"search_complete_s", tr.search_complete_s() ? json(*tr.search_complete_s()) : json()},
       {"search_ended_short_s", tr.search_ended_s() ? json(*tr.search_ended_s()) : json()},
@@ -188,6 +193,11 @@ int main(int argc, char** argv) {
                              {"battery_soc", st.battery_soc},
                              {"p_enu_m", {st.p_W.x(), st.p_W.y(), st.p_W.z()}}});
   }
+  if (!quiet) {
+    std::printf("mission %s\n", brain::ToString(verdict.outcome));
+    for (const auto& r : verdict.reasons) std::printf("  %s: %s\n", r.code.c_str(), r.text.c_str());
+    std::fflush(stdout);
+  }
   std::cout << out.dump(2) << "\n";
-  return complete ? app::kExitOk : app::kExitCondition;
+  return brain::ExitCode(verdict.outcome);
 }

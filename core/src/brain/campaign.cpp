@@ -369,7 +369,7 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
         a.what = who + " crashed (announced)";
         break;
       case FaultAction::kMotor:
-        sim.agent(target).AddFault(fc);
+        sim.AddFault(target, fc);
         if (f.magnitude < 0.5) {
           hurt.insert(target);
           watch_loss(target, false);
@@ -377,17 +377,17 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
         a.what = who + " motor " + std::to_string(f.index) + " x" + std::to_string(f.magnitude);
         break;
       case FaultAction::kBatteryDrain:
-        sim.agent(target).AddFault(fc);
+        sim.AddFault(target, fc);
         hurt.insert(target);
         drained.insert(target);
         a.what = who + " battery drain x" + std::to_string(std::lround(f.magnitude));
         break;
       case FaultAction::kSensorNoise:
-        sim.agent(target).AddFault(fc);
+        sim.AddFault(target, fc);
         a.what = who + " sensor noise x" + std::to_string(f.magnitude);
         break;
       case FaultAction::kCommsMute:
-        sim.agent(target).AddFault(fc);
+        sim.AddFault(target, fc);
         watch_loss(target, true);
         a.what = who + " radio silent for " + std::to_string(std::lround(f.duration_s)) + " s";
         break;

@@ -47,10 +47,25 @@ std::vector<types::AgentId> MissionSim::ids() const {
   return out;
 }
 
-void MissionSim::Crash(types::AgentId id) { network_.Crash(id); }
+void MissionSim::MarkFaulted(types::AgentId id) {
+  faulted_.insert(id);
+  tracker_->SetFaulted(id);
+}
+
+void MissionSim::Crash(types::AgentId id) {
+  network_.Crash(id);
+  MarkFaulted(id);
+}
+
+bool MissionSim::AddFault(types::AgentId id, const types::FaultCommand& fault) {
+  if (!agents_.at(id)->AddFault(fault)) return false;
+  MarkFaulted(id);
+  return true;
+}
 
 void MissionSim::Fail(types::AgentId id, const std::string& why) {
   if (network_.Crashed(id)) return;
+  MarkFaulted(id);
   Outbox out;
   agents_.at(id)->brain().Fail(why, mission_time(), &out);
   SendOutbox(id, &out);
@@ -72,6 +87,7 @@ void MissionSim::RestartGroundStation() {
   if (GroundStationUp()) return;
   network_.Revive(types::kNoAgent);
   tracker_ = std::make_unique<MissionTracker>(scenario_);
+  for (const types::AgentId id : faulted_) tracker_->SetFaulted(id);
   // What the live writers hold, as a late joiner gets it: each agent's detections (as its
   // leader relayed them, where only relayed copies count) and its rescue tasks.
   for (const auto& [id, a] : agents_) {

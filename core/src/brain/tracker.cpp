@@ -112,19 +112,48 @@ int MissionTracker::SurvivorsReported() const {
   return static_cast<int>(distinct.size());
 }
 
+int MissionTracker::NamedSurvivor(const types::Detection& d) const {
+  int best = -1;
+  double best_m = association_m_;
+  for (size_t i = 0; i < scenario_.survivors.size(); ++i) {
+    const double m = (d.p_W.head<2>() - scenario_.survivors[i].p_W).norm();
+    if (m <= best_m) {
+      best = static_cast<int>(i);
+      best_m = m;
+    }
+  }
+  return best;
+}
+
+std::vector<SurvivorAccount> MissionTracker::Survivors() const {
+  std::vector<SurvivorAccount> out;
+  for (const auto& s : scenario_.survivors) out.push_back({s.id, s.p_W, {}, false, 0});
+  std::vector<std::pair<const types::Detection*, int>> named;
+  for (const auto& [id, d] : detections_) {
+    const int i = NamedSurvivor(d);
+    if (i < 0) continue;
+    named.push_back({&d, i});
+    auto& a = out[static_cast<size_t>(i)];
+    if (!a.reported_s || d.mission_time_s < *a.reported_s) a.reported_s = d.mission_time_s;
+    a.rescued = a.rescued || Rescued(id);
+  }
+  for (auto& a : out) {
+    if (a.reported_s) continue;
+    for (const auto& [d, i] : named) {
+      if ((d->p_W.head<2>() - a.p_W).norm() <= association_m_) {
+        a.covered_by = scenario_.survivors[static_cast<size_t>(i)].id;
+      }
+    }
+  }
+  return out;
+}
+
 int MissionTracker::TrueSurvivorsFound() const { return static_cast<int>(FindTimes().size()); }
 
 std::vector<double> MissionTracker::FindTimes() const {
   std::vector<double> out;
-  for (const auto& s : scenario_.survivors) {
-    double first = -1.0;
-    for (const auto& [id, d] : detections_) {
-      if ((d.p_W.head<2>() - s.p_W).norm() <= association_m_ &&
-          (first < 0.0 || d.mission_time_s < first)) {
-        first = d.mission_time_s;
-      }
-    }
-    if (first >= 0.0) out.push_back(first);
+  for (const auto& a : Survivors()) {
+    if (a.reported_s) out.push_back(*a.reported_s);
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -171,15 +200,9 @@ int MissionTracker::SurvivorsRescued() const {
 }
 
 int MissionTracker::TrueSurvivorsRescued() const {
-  int n = 0;
-  for (const auto& s : scenario_.survivors) {
-    bool served = false;
-    for (const auto& [id, d] : detections_) {
-      served = served || ((d.p_W.head<2>() - s.p_W).norm() <= association_m_ && Rescued(id));
-    }
-    if (served) ++n;
-  }
-  return n;
+  const auto all = Survivors();
+  return static_cast<int>(
+      std::count_if(all.begin(), all.end(), [](const SurvivorAccount& a) { return a.rescued; }));
 }
 
 int MissionTracker::AgentsAlive() const {
@@ -214,6 +237,7 @@ bool MissionTracker::MissionComplete() const {
 }
 
 void MissionTracker::OnEvent(const types::Event& e) {
+  if (e.code == "fault_accepted") faulted_.insert(e.source_id);
   if (e.code != "search_exhausted" || exhausted_said_) return;
   exhausted_said_ = true;
   Update(e.mission_time_s);

@@ -74,8 +74,9 @@ TEST(Campaign, ALeaderBackFromSilenceHandsOutNothingStale) {
   }
   ASSERT_NE(leader, types::kNoAgent);
   const std::size_t before = sim.allocations().size();
-  ASSERT_TRUE(sim.agent(leader).AddFault(HookFault(
-      At(FaultAction::kCommsMute, TargetRule::kId, 27.6, 14.0), leader, 1, sim.mission_time())));
+  ASSERT_TRUE(
+      sim.AddFault(leader, HookFault(At(FaultAction::kCommsMute, TargetRule::kId, 27.6, 14.0),
+                                     leader, 1, sim.mission_time())));
   std::uint32_t newest_term = 0;
   while (sim.mission_time() < 90.0) {
     sim.Step();

@@ -6,6 +6,7 @@
 
 #include "swarm/brain/mission_sim.hpp"
 #include "swarm/brain/tracker.hpp"
+#include "swarm/brain/verdict.hpp"
 #include "swarm/coordination/allocation.hpp"
 #include "swarm/mission/scenario.hpp"
 
@@ -166,17 +167,17 @@ TEST(MissionSim, AtFivePercentLossLevelsStayApartAndLiveRescuersKeepTheirTasks) 
 }
 
 TEST(MissionSim, WhenNoSearcherIsLeftTheRescueGoesAheadWithWhatWasFound) {
-  // A searcher killed early over a lossy network: the other four run low on battery and go
-  // home with a few cells unswept. The rescue waited for max_duration_s (1800 s), and the
-  // mission never completed. (A campaign found it with the kill at 159.6 s; since reports are
-  // said again each republish period, the lossy network's draws differ, and a kill at 120 s
-  // leaves the swarm short of the area on this seed.)
+  // Two searchers killed early over a lossy network: the other three run low on battery and
+  // go home with cells unswept. The rescue once waited for max_duration_s (1800 s), and the
+  // mission never ended. (A campaign found it with one kill at 159.6 s; two kills at 120 s
+  // leave the swarm short of the area whatever the lossy network's draws.)
   MissionSimParams p;
   p.network.loss = 0.09;
   p.network.duplicate = 0.05;
   MissionSim sim(Load("case_study.yaml"), p, 1);
   while (sim.mission_time() < 120.0) sim.Step();
   sim.Crash(1);
+  sim.Crash(2);
   ASSERT_TRUE(sim.Run(2100.0));
   const auto& tr = sim.tracker();
   EXPECT_LT(tr.coverage(), 1.0);
@@ -199,6 +200,12 @@ TEST(MissionSim, WhenNoSearcherIsLeftTheRescueGoesAheadWithWhatWasFound) {
   EXPECT_GT(exhausted, 0);
   EXPECT_LT(first_exhausted, *tr.search_ended_s()) << "the swarm knew before the last landed";
   for (const auto& [term, leaders] : sim.leaders_by_term()) EXPECT_LE(leaders.size(), 1u);
+  // And the verdict does not call it complete: the area was not swept. The killed are no loss
+  // of the mission's own making (the test killed them).
+  const Verdict v = Judge(sim.scenario(), tr, {true, sim.mission_time(), true});
+  EXPECT_EQ(v.outcome, Outcome::kIncomplete);
+  ASSERT_EQ(v.reasons.size(), 1u);
+  EXPECT_EQ(v.reasons[0].code, "coverage");
   EXPECT_GT(sim.min_separation_m(), 5.0);
 }
 
@@ -310,16 +317,16 @@ TEST(MissionSim, FaultWindowsCutAMotorAndCrashAnAgent) {
   motor.index = 2;
   motor.magnitude = 0.0;  // cut
   motor.start_mission_s = 60.0;
-  ASSERT_TRUE(sim.agent(2).AddFault(motor));
+  ASSERT_TRUE(sim.AddFault(2, motor));
   types::FaultCommand crash;
   crash.fault_id = 2;
   crash.kind = types::FaultKind::kCrash;
   crash.start_mission_s = 70.0;
-  ASSERT_TRUE(sim.agent(3).AddFault(crash));
+  ASSERT_TRUE(sim.AddFault(3, crash));
   types::FaultCommand bad = motor;
   bad.fault_id = 3;
   bad.index = 4;  // the quadrotor has rotors 0-3
-  EXPECT_FALSE(sim.agent(1).AddFault(bad));
+  EXPECT_FALSE(sim.AddFault(1, bad));
   ASSERT_TRUE(sim.Run(3000.0));
   // A quadrotor cannot fly on three rotors: agent 2 comes down and is failed; agent 3 lands
   // where it is; agent 1 sweeps everything that was left.
@@ -334,7 +341,7 @@ TEST(MissionSim, FaultWindowsCutAMotorAndCrashAnAgent) {
   mute.kind = types::FaultKind::kCommsMute;
   mute.start_mission_s = 10.0;
   mute.duration_s = 5.0;
-  ASSERT_TRUE(sim.agent(1).AddFault(mute));
+  ASSERT_TRUE(sim.AddFault(1, mute));
   EXPECT_TRUE(sim.agent(1).CommsMuted(12.0));
   EXPECT_FALSE(sim.agent(1).CommsMuted(15.0));
 }

@@ -26,6 +26,12 @@ json RegionJson(const types::Region& r) {
 }
 }  // namespace
 
+json ToJson(const brain::Verdict& v) {
+  json reasons = json::array();
+  for (const auto& r : v.reasons) reasons.push_back({{"code", r.code}, {"text", r.text}});
+  return {{"outcome", brain::ToString(v.outcome)}, {"reasons", reasons}};
+}
+
 json ToJson(const types::AgentState& v) {
   return {{"agent_id", v.agent_id},
           {"incarnation", v.incarnation},

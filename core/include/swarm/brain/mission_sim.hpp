@@ -50,12 +50,21 @@ class MissionSim {
   void Crash(types::AgentId id);
   /// An agent fails and says so: it lands where it is, announcing the failure.
   void Fail(types::AgentId id, const std::string& why);
+  /// A fault window for an agent's vehicle or radio (AgentRunner::AddFault).
+  /// @returns false (and nothing happens) if the runner refuses it.
+  bool AddFault(types::AgentId id, const types::FaultCommand& fault);
+  /// Agents hit by an injected fault (killed, failed, frozen, faulted): their losses are
+  /// expected, and the tracker's verdict says so.
+  const std::set<types::AgentId>& faulted() const { return faulted_; }
   /// An operator command from the ground station, applied now to its live target (every live
   /// agent for target 0). @returns each target's acknowledgement.
   std::vector<types::CommandAck> Command(const types::MissionCommand& c);
   /// Freezes an agent (SIGSTOP): it neither runs nor hears (what is sent to it is lost) until
   /// Thaw (SIGCONT), when it catches up with mission time at once.
-  void Freeze(types::AgentId id) { frozen_.insert(id); }
+  void Freeze(types::AgentId id) {
+    frozen_.insert(id);
+    MarkFaulted(id);
+  }
   void Thaw(types::AgentId id) { frozen_.erase(id); }
   bool Frozen(types::AgentId id) const { return frozen_.count(id) > 0; }
   /// The ground station dies (it hears nothing) and, later, a new one starts with an empty
@@ -65,7 +74,15 @@ class MissionSim {
   void RestartGroundStation();
   bool GroundStationUp() const { return !network_.Crashed(types::kNoAgent); }
   coordination::SimNetwork<SimMessage>& network() { return network_; }
-  void Partition(const std::map<types::AgentId, int>& group) { network_.Partition(group); }
+  /// Agents in another group than the ground station's (node 0, group 0 unless given) count
+  /// as hit by the fault.
+  void Partition(const std::map<types::AgentId, int>& group) {
+    network_.Partition(group);
+    const auto gs = group.find(types::kNoAgent);
+    for (const auto& [id, g] : group) {
+      if (id != types::kNoAgent && g != (gs == group.end() ? 0 : gs->second)) MarkFaulted(id);
+    }
+  }
   void Heal() { network_.Heal(); }
 
   double mission_time() const { return now_p_ * time_scale_; }
@@ -104,6 +121,7 @@ class MissionSim {
   void Send(types::AgentId from, const SimMessage& m);
   void Deliver(types::AgentId to, const SimMessage& m);
   void SendOutbox(types::AgentId from, Outbox* out);
+  void MarkFaulted(types::AgentId id);
 
   mission::Scenario scenario_;
   MissionSimParams params_;
@@ -116,6 +134,7 @@ class MissionSim {
   std::vector<types::Allocation> allocations_;
   std::vector<types::Event> events_;
   std::set<types::AgentId> frozen_;
+  std::set<types::AgentId> faulted_;
   // (receiver, sender) -> protocol time the receiver last got the sender's state; and the
   // pairs whose loss the transport has reported.
   std::map<std::pair<types::AgentId, types::AgentId>, double> last_state_p_;

@@ -16,6 +16,17 @@
 
 namespace swarm::brain {
 
+/// One survivor of the scenario's truth, as the reports account for it.
+struct SurvivorAccount {
+  int id = 0;
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
+  std::optional<double> reported_s;  ///< first report that names it
+  bool rescued = false;              ///< a report naming it is in a delivered task
+  /// Unreported but within the association distance of a report that names another survivor
+  /// (one report covers both): that survivor's id.
+  int covered_by = 0;
+};
+
 class MissionTracker {
  public:
   explicit MissionTracker(const mission::Scenario& scenario, double association_m = 15.0);
@@ -26,8 +37,13 @@ class MissionTracker {
   /// counts, as the base hears only the leader); duplicates are counted and ignored.
   bool OnDetection(const types::Detection& d);
   void OnRescue(const types::RescueTask& r);
-  /// Agents' events: `search_exhausted` says no searcher can search any more.
+  /// Agents' events: `search_exhausted` says no searcher can search any more;
+  /// `fault_accepted` that its source was hit by an injected fault.
   void OnEvent(const types::Event& e);
+  /// An agent hit by an injected fault (or killed by the harness): its failure is expected.
+  void SetFaulted(types::AgentId id) { faulted_.insert(id); }
+  const std::set<types::AgentId>& faulted() const { return faulted_; }
+  const std::set<types::AgentId>& gone() const { return gone_; }
   /// Agents known to be gone (lost or failed) no longer hold up the end of the mission.
   void SetGone(types::AgentId id, bool gone);
 
@@ -49,8 +65,12 @@ class MissionTracker {
   std::uint64_t unrelayed_detections() const { return unrelayed_; }
   /// Distinct survivors reported: detections closer than the association distance are one.
   int SurvivorsReported() const;
-  /// Survivors of the scenario's truth within the association distance of a detection.
+  /// Survivors of the scenario's truth that a report names. A report names the one survivor
+  /// nearest to it within the association distance: two survivors 10 m apart under one report
+  /// are one found, not two.
   int TrueSurvivorsFound() const;
+  /// Every survivor of the scenario's truth, in the scenario's order.
+  std::vector<SurvivorAccount> Survivors() const;
   /// Detections that match no true survivor.
   int FalseReports() const;
   /// Mission time of the report that found the k-th true survivor, in order.
@@ -78,6 +98,8 @@ class MissionTracker {
   void Update(double t);
   bool Rescued(std::uint64_t detection_id) const;
   bool NoSearcherLeft() const;
+  /// Index in the scenario's survivors of the one `d` names, or -1.
+  int NamedSurvivor(const types::Detection& d) const;
 
   const mission::Scenario& scenario_;
   double association_m_;
@@ -93,6 +115,7 @@ class MissionTracker {
   std::map<std::uint32_t, types::RescueTask> tasks_;
   std::map<types::AgentId, types::AgentState> agents_;
   std::set<types::AgentId> gone_;
+  std::set<types::AgentId> faulted_;
   types::AgentId leader_ = types::kNoAgent;
   std::uint32_t term_ = 0;
   std::optional<double> completed_s_;
