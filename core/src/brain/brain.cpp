@@ -1099,7 +1099,9 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
         cmd.setpoint = follower_.Hold(0.0);  // at the slot, waiting for the start
       } else {
         cmd = FlyFormation(v, t, out);
-        follower_.Set(cmd.setpoint.p_W, {});  // keeps the reference for a later plan
+        // Keeps the reference for a later plan; not once the formation is over, when
+        // FlyFormation has just set the next plan (a re-sweep, or the way home).
+        if (stage_ == Stage::kFormation) follower_.Set(cmd.setpoint.p_W, {});
       }
       break;
     case Stage::kLoiter:

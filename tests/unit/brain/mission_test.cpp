@@ -289,6 +289,32 @@ TEST(MissionSim, SquadronSearchSweepsInFormationBothWays) {
   }
 }
 
+TEST(MissionSim, SquadronSearchersLandAtTheirBasesWhenTheFormationEndsTheSearch) {
+  // One and two searchers over a 400 m square: the formation's last pass completes the search,
+  // and each goes home. (The formation step once wiped the homeward path it had just set, and
+  // the searcher landed where the formation ended, 350 m from its base.)
+  for (const char* strategy : {"squadron_decentralised", "squadron_centralised"}) {
+    for (int n : {1, 2}) {
+      std::string yaml = std::string("name: sq\nseed: 3\ntime_scale: 50\nstrategy: ") + strategy +
+                         "\narea: {x_min_m: 0, y_min_m: 0, x_max_m: 400, y_max_m: 400}\n"
+                         "base_enu_m: [200, 0]\nsearch_height_m: 100\ncoverage_cell_m: 10\n"
+                         "max_duration_s: 1200\nagents:\n";
+      for (int i = 0; i < n; ++i) {
+        yaml += "  - {id: " + std::to_string(i + 1) + ", role: search, start_enu_m: [" +
+                std::to_string(190 + 20 * i) + ", 10, 0]}\n";
+      }
+      MissionSim sim(mission::ParseScenario(yaml, "inline"), {}, 1);
+      ASSERT_TRUE(sim.Run(1500.0)) << strategy << " " << n;
+      for (const auto& a : sim.scenario().agents) {
+        const auto& p = sim.agent(a.id).vehicle().quadrotor().state().body.p_W;
+        EXPECT_LT((p.head<2>() - a.start_W.head<2>()).norm(), 5.0)
+            << strategy << ", " << n << " searchers: agent " << a.id << " landed at "
+            << p.transpose();
+      }
+    }
+  }
+}
+
 TEST(MissionSim, AnAnnouncedFailureAndALowBatteryHandTheirAreaBack) {
   // Agent 2 fails and says so; agent 3's battery drains 30 times too fast.
   MissionSim sim(Load("small_3.yaml"), {}, 5);
