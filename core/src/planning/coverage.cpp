@@ -20,6 +20,47 @@ CoverageGrid::CoverageGrid(const Polygon& area, double cell_m) : cell_m_(cell_m)
       area_cells_.push_back(i);
     }
   }
+  centre_seen_.assign(CellCount(), false);
+  corner_owed_.assign(static_cast<std::size_t>((cols_ + 1) * (rows_ + 1)), false);
+  corner_seen_.assign(corner_owed_.size(), false);
+  for (int r = 0; r <= rows_; ++r) {
+    for (int c = 0; c <= cols_; ++c) {
+      corner_owed_[static_cast<std::size_t>(r * (cols_ + 1) + c)] = Contains(area, Corner(r, c));
+    }
+  }
+  for (const auto& v : area) {
+    int best = -1;
+    double best_d = 1e300;
+    const int at = CellAt(v);
+    // The vertex's own cell if it counts, else the nearest that does (a sliver's corner).
+    if (at >= 0 && in_area_[static_cast<std::size_t>(at)]) {
+      best = at;
+    } else {
+      for (int i : area_cells_) {
+        const double d = (CellCenter(i) - v).squaredNorm();
+        if (d < best_d) {
+          best_d = d;
+          best = i;
+        }
+      }
+    }
+    if (best >= 0) extras_.push_back({best, v, false});
+  }
+}
+
+bool CoverageGrid::AllSeen(int i) const {
+  if (!centre_seen_[static_cast<std::size_t>(i)]) return false;
+  const int r = i / cols_, c = i % cols_;
+  for (int dr = 0; dr <= 1; ++dr) {
+    for (int dc = 0; dc <= 1; ++dc) {
+      const auto k = static_cast<std::size_t>((r + dr) * (cols_ + 1) + c + dc);
+      if (corner_owed_[k] && !corner_seen_[k]) return false;
+    }
+  }
+  for (const auto& e : extras_) {
+    if (e.cell == i && !e.seen) return false;
+  }
+  return true;
 }
 
 Eigen::Vector2d CoverageGrid::CellCenter(int i) const {
@@ -44,27 +85,49 @@ CoverageGrid::CellSpan CoverageGrid::Spanned(const Polygon& poly) const {
   return span;
 }
 
+void CoverageGrid::MarkSwept(int i, int* fresh) {
+  if (Swept(i)) return;
+  if (in_area_[static_cast<std::size_t>(i)]) {
+    ++swept_area_cells_;
+    ++*fresh;
+    const auto byte = static_cast<std::size_t>(i / 8);
+    if (look_first_ == look_end_) {
+      look_first_ = byte;
+      look_end_ = byte + 1;
+    } else {
+      look_first_ = std::min(look_first_, byte);
+      look_end_ = std::max(look_end_, byte + 1);
+    }
+  }
+  bits_[i / 8] |= static_cast<std::uint8_t>(1u << (i % 8));
+}
+
 int CoverageGrid::RecordLook(const Polygon& fp, double pod) {
   int fresh = 0;
   const CellSpan span = Spanned(fp);
+  if (span.c0 > span.c1 || span.r0 > span.r1) return 0;
+  // The sample points the footprint holds: corners of the spanned cells, centres, vertices.
+  for (int r = span.r0; r <= span.r1 + 1; ++r) {
+    for (int c = span.c0; c <= span.c1 + 1; ++c) {
+      const auto k = static_cast<std::size_t>(r * (cols_ + 1) + c);
+      if (!corner_seen_[k] && Contains(fp, Corner(r, c))) corner_seen_[k] = true;
+    }
+  }
+  for (auto& e : extras_) e.seen = e.seen || Contains(fp, e.p_W);
   for (int r = span.r0; r <= span.r1; ++r) {
     for (int c = span.c0; c <= span.c1; ++c) {
       const int i = r * cols_ + c;
       if (!Contains(fp, CellCenter(i))) continue;
-      if (!Swept(i) && in_area_[static_cast<std::size_t>(i)]) {
-        ++swept_area_cells_;
-        ++fresh;
-        const auto byte = static_cast<std::size_t>(i / 8);
-        if (look_first_ == look_end_) {
-          look_first_ = byte;
-          look_end_ = byte + 1;
-        } else {
-          look_first_ = std::min(look_first_, byte);
-          look_end_ = std::max(look_end_, byte + 1);
-        }
-      }
-      bits_[i / 8] |= static_cast<std::uint8_t>(1u << (i % 8));
+      centre_seen_[static_cast<std::size_t>(i)] = true;
       pod_[i] = 1.0 - (1.0 - pod_[i]) * (1.0 - pod);
+    }
+  }
+  // A cell whose last sample point this look saw is swept (a corner may complete a neighbour
+  // of the span, whose centre an earlier look held).
+  for (int r = std::max(0, span.r0 - 1); r <= std::min(rows_ - 1, span.r1 + 1); ++r) {
+    for (int c = std::max(0, span.c0 - 1); c <= std::min(cols_ - 1, span.c1 + 1); ++c) {
+      const int i = r * cols_ + c;
+      if (!Swept(i) && AllSeen(i)) MarkSwept(i, &fresh);
     }
   }
   return fresh;

@@ -77,7 +77,9 @@ TEST(OperatorCommand, AbortBringsEveryoneHomeAndStopsTheMission) {
   }
   EXPECT_TRUE(sim.allocations().empty()) << "an aborted mission re-allocates nothing";
   EXPECT_LT(sim.tracker().coverage(), 1.0);
-  EXPECT_LT(sim.tracker().coverage() - coverage, 0.2);
+  // The cameras stay on on the way home (and a cell counts once its corners are seen, which
+  // the next leg would have done): some coverage still comes in, but the search is over.
+  EXPECT_LT(sim.tracker().coverage() - coverage, 0.25);
   EXPECT_FALSE(sim.tracker().MissionComplete());
   // Nothing is re-tasked into an aborted mission.
   types::MissionCommand retask = Cmd(CommandKind::kRetask, 1, 2);

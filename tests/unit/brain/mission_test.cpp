@@ -315,6 +315,31 @@ TEST(MissionSim, SquadronSearchersLandAtTheirBasesWhenTheFormationEndsTheSearch)
   }
 }
 
+TEST(MissionSim, SurvivorsAtTheCornersOfAnLShapedAreaAreAllReported) {
+  // A survivor on each vertex of an L: a cell counted as swept when a footprint held its
+  // centre, and the convex corners (1000, 500) and (0, 1000) were never under any footprint.
+  std::string yaml =
+      "name: corners\nseed: 1\ntime_scale: 50\nstrategy: distributed\n"
+      "area: {polygon_enu_m: [[0,0],[1000,0],[1000,500],[500,500],[500,1000],[0,1000]]}\n"
+      "base_enu_m: [250, 0]\nsearch_height_m: 100\ncoverage_cell_m: 10\n"
+      "max_duration_s: 3000\nsurvivors:\n";
+  const int corners[6][2] = {{0, 0}, {1000, 0}, {1000, 500}, {500, 500}, {500, 1000}, {0, 1000}};
+  for (int k = 0; k < 6; ++k) {
+    yaml += "  - {id: " + std::to_string(k + 1) + ", position_enu_m: [" +
+            std::to_string(corners[k][0]) + ", " + std::to_string(corners[k][1]) + "]}\n";
+  }
+  yaml += "agents:\n";
+  for (int i = 0; i < 5; ++i) {
+    yaml += "  - {id: " + std::to_string(i + 1) + ", role: search, start_enu_m: [" +
+            std::to_string(100 + 25 * i) + ", 20, 0]}\n";
+  }
+  MissionSim sim(mission::ParseScenario(yaml, "inline"), {}, 1);
+  ASSERT_TRUE(sim.Run(3000.0));
+  ExpectSound(sim);
+  const Verdict v = Judge(sim.scenario(), sim.tracker(), {true, sim.mission_time(), true});
+  EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
+}
+
 TEST(MissionSim, AnAnnouncedFailureAndALowBatteryHandTheirAreaBack) {
   // Agent 2 fails and says so; agent 3's battery drains 30 times too fast.
   MissionSim sim(Load("small_3.yaml"), {}, 5);

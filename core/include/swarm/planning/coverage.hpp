@@ -36,8 +36,12 @@ class CoverageGrid {
   const std::vector<int>& AreaCells() const { return area_cells_; }
 
   /// One look over a footprint with probability of detection `pod`: every cell whose centre is
-  /// inside is swept, and its cumulative POD becomes 1 - (1 - POD)(1 - pod). Returns the
-  /// number of area cells swept for the first time; their bytes join the look window.
+  /// inside gets its cumulative POD 1 - (1 - POD)(1 - pod). A cell is swept once looks (any,
+  /// not one) have seen all its sample points: its centre, its corners that are in the area
+  /// (edge included), and the area's vertices it is nearest to. A survivor at the corner of a
+  /// cell, or at a corner of the area, is then under some footprint before the cell counts.
+  /// Returns the number of area cells swept for the first time; their bytes join the look
+  /// window.
   int RecordLook(const Polygon& footprint_W, double pod);
   /// The bytes of the bitset that looks swept for the first time since the last call, as
   /// [first, end) (empty: first == end), and a fresh window: what an agent publishes of its
@@ -73,6 +77,18 @@ class CoverageGrid {
   std::vector<double> pod_;
   std::vector<int> area_cells_;
   std::vector<bool> in_area_;
+  // Sample points: corner (r, c) at index r * (cols + 1) + c, owed if in the area; a centre is
+  // seen once a look held it; the area's vertices, each owed by its nearest area cell.
+  struct Extra {
+    int cell;
+    Eigen::Vector2d p_W;
+    bool seen = false;
+  };
+  std::vector<bool> corner_owed_, corner_seen_, centre_seen_;
+  std::vector<Extra> extras_;
+  Eigen::Vector2d Corner(int r, int c) const { return origin_ + cell_m_ * Eigen::Vector2d(c, r); }
+  bool AllSeen(int cell) const;
+  void MarkSwept(int cell, int* fresh);
   std::size_t swept_area_cells_ = 0;  ///< kept as bits are set: the fraction is asked every tick
   std::size_t look_first_ = 0, look_end_ = 0;  ///< the look window, bytes [first, end)
 };
