@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <tuple>
 
 #include "swarm/planning/partition.hpp"
 #include "swarm/planning/patterns.hpp"
@@ -1202,45 +1204,58 @@ types::Detection Brain::Relayed(types::Detection d) const {
   return d;
 }
 
+void Brain::Sighted(Candidate* c,
+                    const Eigen::Vector2d& p_W,
+                    const planning::DetectionRates& rates,
+                    double t,
+                    Outbox* out) {
+  c->p_W = (c->p_W * c->sightings + p_W) / (c->sightings + 1);
+  ++c->sightings;
+  ++c->looks;
+  c->posterior = planning::PosteriorAfterDetection(c->posterior, rates.alpha, rates.beta);
+  if (c->sightings == 2 && !c->reported) {
+    // A second sighting: worth the operator's eye, not yet a report.
+    Emit(out, t, types::Severity::kInfo, "candidate",
+         "agent " + std::to_string(self_) + " sighted a possible survivor near (" +
+             std::to_string(std::lround(c->p_W.x())) + ", " +
+             std::to_string(std::lround(c->p_W.y())) +
+             "), P = " + std::to_string(c->posterior).substr(0, 4));
+    out->event.back().p_W = Eigen::Vector3d(c->p_W.x(), c->p_W.y(), terrain_.Height(c->p_W));
+  }
+}
+
 void Brain::OnLook(const planning::Polygon& fp,
                    const std::vector<planning::Observation>& seen,
                    const planning::DetectionRates& rates,
                    double t,
                    Outbox* out) {
   if (grid_.RecordLook(fp, 1.0 - rates.beta) > 0) coverage_dirty_ = true;
-  // Each sighting strengthens the nearest candidate (or starts one); candidates in view that
-  // were not sighted weaken: Bayes with the look's false-alarm and missed-detection rates.
-  std::vector<bool> sighted(candidates_.size(), false);
-  for (const auto& o : seen) {
-    size_t best = candidates_.size();
-    double best_d = params_.association_m;
+  // Sightings pair with candidates nearest first, one each (two sightings in one look are two
+  // survivors, however close); the rest start candidates. Candidates in view that were not
+  // sighted weaken: Bayes with the look's false-alarm and missed-detection rates.
+  std::vector<std::tuple<double, size_t, size_t>> pairs;  // (distance, sighting, candidate)
+  for (size_t i = 0; i < seen.size(); ++i) {
     for (size_t k = 0; k < candidates_.size(); ++k) {
-      const double d = (candidates_[k].p_W - o.p_W).norm();
-      if (d <= best_d) {
-        best_d = d;
-        best = k;
-      }
+      const double d = (candidates_[k].p_W - seen[i].p_W).norm();
+      if (d <= params_.association_m) pairs.emplace_back(d, i, k);
     }
-    if (best == candidates_.size()) {
-      candidates_.push_back({o.p_W, params_.detection_prior, 0, 0, false, std::nullopt});
-      sighted.push_back(false);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  constexpr size_t kNone = std::numeric_limits<size_t>::max();
+  std::vector<size_t> match(seen.size(), kNone);
+  std::vector<bool> sighted(candidates_.size(), false);
+  for (const auto& [d, i, k] : pairs) {
+    if (match[i] != kNone || sighted[k]) continue;
+    match[i] = k;
+    sighted[k] = true;
+  }
+  for (size_t i = 0; i < seen.size(); ++i) {
+    if (match[i] == kNone) {
+      match[i] = candidates_.size();
+      candidates_.push_back({seen[i].p_W, params_.detection_prior, 0, 0, false, std::nullopt});
+      sighted.push_back(true);
     }
-    if (sighted[best]) continue;
-    Candidate& c = candidates_[best];
-    c.p_W = (c.p_W * c.sightings + o.p_W) / (c.sightings + 1);
-    ++c.sightings;
-    ++c.looks;
-    c.posterior = planning::PosteriorAfterDetection(c.posterior, rates.alpha, rates.beta);
-    sighted[best] = true;
-    if (c.sightings == 2 && !c.reported) {
-      // A second sighting: worth the operator's eye, not yet a report.
-      Emit(out, t, types::Severity::kInfo, "candidate",
-           "agent " + std::to_string(self_) + " sighted a possible survivor near (" +
-               std::to_string(std::lround(c.p_W.x())) + ", " +
-               std::to_string(std::lround(c.p_W.y())) +
-               "), P = " + std::to_string(c.posterior).substr(0, 4));
-      out->event.back().p_W = Eigen::Vector3d(c.p_W.x(), c.p_W.y(), terrain_.Height(c.p_W));
-    }
+    Sighted(&candidates_[match[i]], seen[i].p_W, rates, t, out);
   }
   for (size_t k = 0; k < candidates_.size(); ++k) {
     if (sighted[k] || !planning::Contains(fp, candidates_[k].p_W)) continue;
@@ -1255,6 +1270,22 @@ void Brain::OnLook(const planning::Polygon& fp,
   ConfirmCandidates(t, out);
 }
 
+bool Brain::Explained(const Candidate& c) const {
+  // A report near c explains it unless another candidate of ours is nearer to that report:
+  // one report accounts for one survivor, and two seen apart are two.
+  for (const auto& [id, d] : detections_) {
+    const Eigen::Vector2d p = d.p_W.head<2>();
+    const double mine = (p - c.p_W).norm();
+    if (mine > params_.association_m) continue;
+    bool nearer_other = false;
+    for (const auto& o : candidates_) {
+      nearer_other = nearer_other || (&o != &c && (p - o.p_W).norm() < mine);
+    }
+    if (!nearer_other) return true;
+  }
+  return false;
+}
+
 void Brain::ConfirmCandidates(double t, Outbox* out) {
   for (auto& c : candidates_) {
     if (c.reported || c.posterior < params_.confirm_posterior ||
@@ -1265,11 +1296,7 @@ void Brain::ConfirmCandidates(double t, Outbox* out) {
     const AgentId owner = cell >= 0 ? owner_[static_cast<size_t>(cell)] : types::kNoAgent;
     if (owner != types::kNoAgent && owner != self_ && Available(owner)) {
       if (!c.deferred_p) c.deferred_p = ProtocolTime(t);
-      bool known = false;
-      for (const auto& [id, d] : detections_) {
-        known = known || (d.p_W.head<2>() - c.p_W).norm() <= params_.association_m;
-      }
-      if (known) {
+      if (Explained(c)) {
         c.reported = true;
         continue;
       }
@@ -1277,11 +1304,7 @@ void Brain::ConfirmCandidates(double t, Outbox* out) {
     }
     c.reported = true;
     // Someone reported this survivor already: one report per survivor.
-    bool known = false;
-    for (const auto& [id, d] : detections_) {
-      if ((d.p_W.head<2>() - c.p_W).norm() <= params_.association_m) known = true;
-    }
-    if (known) continue;
+    if (Explained(c)) continue;
     types::Detection d;
     d.detection_id = types::MakeDetectionId(self_, incarnation_, ++detection_counter_);
     d.reporter_id = self_;

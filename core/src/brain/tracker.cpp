@@ -101,16 +101,36 @@ void MissionTracker::SetGone(types::AgentId id, bool gone) {
   Update(last_time_s_);
 }
 
-int MissionTracker::SurvivorsReported() const {
-  std::vector<Eigen::Vector2d> distinct;
+int MissionTracker::DistinctReports(bool rescued_only) const {
+  // Reports by different agents this close are one survivor seen twice; one agent's reports
+  // are distinct survivors (it tells them apart itself, having seen them apart).
+  struct Kept {
+    Eigen::Vector2d p;
+    std::set<types::AgentId> reporters;
+  };
+  std::vector<Kept> kept;
   for (const auto& [id, d] : detections_) {
+    if (rescued_only && !Rescued(id)) continue;
     const Eigen::Vector2d p = d.p_W.head<2>();
-    bool dup = false;
-    for (const auto& q : distinct) dup = dup || (p - q).norm() <= association_m_;
-    if (!dup) distinct.push_back(p);
+    Kept* same = nullptr;
+    double best = association_m_;
+    for (auto& k : kept) {
+      const double m = (k.p - p).norm();
+      if (m <= best && !k.reporters.count(d.reporter_id)) {
+        best = m;
+        same = &k;
+      }
+    }
+    if (same) {
+      same->reporters.insert(d.reporter_id);
+    } else {
+      kept.push_back({p, {d.reporter_id}});
+    }
   }
-  return static_cast<int>(distinct.size());
+  return static_cast<int>(kept.size());
 }
+
+int MissionTracker::SurvivorsReported() const { return DistinctReports(false); }
 
 int MissionTracker::NamedSurvivor(const types::Detection& d) const {
   int best = -1;
@@ -187,17 +207,7 @@ bool MissionTracker::Rescued(std::uint64_t detection_id) const {
   return false;
 }
 
-int MissionTracker::SurvivorsRescued() const {
-  std::vector<Eigen::Vector2d> distinct;
-  for (const auto& [id, d] : detections_) {
-    if (!Rescued(id)) continue;
-    const Eigen::Vector2d p = d.p_W.head<2>();
-    bool dup = false;
-    for (const auto& q : distinct) dup = dup || (p - q).norm() <= association_m_;
-    if (!dup) distinct.push_back(p);
-  }
-  return static_cast<int>(distinct.size());
-}
+int MissionTracker::SurvivorsRescued() const { return DistinctReports(true); }
 
 int MissionTracker::TrueSurvivorsRescued() const {
   const auto all = Survivors();

@@ -340,6 +340,32 @@ TEST(MissionSim, SurvivorsAtTheCornersOfAnLShapedAreaAreAllReported) {
   EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
 }
 
+TEST(MissionSim, SurvivorsAMetreToTwelveMetresApartAreEachReported) {
+  // Pairs 10, 1, 10 and 12 m apart: sightings within the association distance merged into one
+  // candidate, and a report there stood for both (4 reports, "8 of 8 found").
+  std::string yaml =
+      "name: close\nseed: 1\ntime_scale: 50\nstrategy: distributed\n"
+      "area: {x_min_m: 0, y_min_m: 0, x_max_m: 600, y_max_m: 600}\nbase_enu_m: [300, 0]\n"
+      "search_height_m: 100\ncoverage_cell_m: 10\nmax_duration_s: 3000\nsurvivors:\n";
+  const int pts[8][2] = {{100, 100}, {110, 100}, {300, 300}, {301, 300},
+                         {500, 450}, {508, 456}, {200, 500}, {212, 500}};
+  for (int k = 0; k < 8; ++k) {
+    yaml += "  - {id: " + std::to_string(k + 1) + ", position_enu_m: [" +
+            std::to_string(pts[k][0]) + ", " + std::to_string(pts[k][1]) + "]}\n";
+  }
+  yaml +=
+      "agents:\n  - {id: 1, role: search, start_enu_m: [280, 10, 0]}\n"
+      "  - {id: 2, role: search, start_enu_m: [300, 10, 0]}\n"
+      "  - {id: 3, role: search, start_enu_m: [320, 10, 0]}\n"
+      "  - {id: 4, role: rescue, start_enu_m: [360, 10, 0]}\n";
+  MissionSim sim(mission::ParseScenario(yaml, "inline"), {}, 1);
+  ASSERT_TRUE(sim.Run(3000.0));
+  ExpectSound(sim);
+  EXPECT_EQ(sim.tracker().TrueSurvivorsRescued(), 8);
+  const Verdict v = Judge(sim.scenario(), sim.tracker(), {true, sim.mission_time(), true});
+  EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
+}
+
 TEST(MissionSim, AnAnnouncedFailureAndALowBatteryHandTheirAreaBack) {
   // Agent 2 fails and says so; agent 3's battery drains 30 times too fast.
   MissionSim sim(Load("small_3.yaml"), {}, 5);

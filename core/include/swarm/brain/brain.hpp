@@ -292,6 +292,14 @@ class Brain {
   void TakeOverOrphans(const VehicleView& v, double t, Outbox* out);
   void MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out);
   double RescueLevel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  /// Whether a report already made (ours or another agent's) accounts for candidate c.
+  bool Explained(const Candidate& c) const;
+  /// One sighting of candidate c at p_W.
+  void Sighted(Candidate* c,
+               const Eigen::Vector2d& p_W,
+               const planning::DetectionRates& rates,
+               double t,
+               Outbox* out);
   void ConfirmCandidates(double t, Outbox* out);
   types::Detection Relayed(types::Detection d) const;
   bool SoleOtherSearcher(types::AgentId id) const;

@@ -63,7 +63,8 @@ class MissionTracker {
   const std::map<std::uint64_t, types::Detection>& detections() const { return detections_; }
   std::uint64_t duplicate_detections() const { return duplicates_; }
   std::uint64_t unrelayed_detections() const { return unrelayed_; }
-  /// Distinct survivors reported: detections closer than the association distance are one.
+  /// Distinct survivors reported: reports by different agents closer than the association
+  /// distance are one; one agent's reports are as many survivors.
   int SurvivorsReported() const;
   /// Survivors of the scenario's truth that a report names. A report names the one survivor
   /// nearest to it within the association distance: two survivors 10 m apart under one report
@@ -98,6 +99,8 @@ class MissionTracker {
   void Update(double t);
   bool Rescued(std::uint64_t detection_id) const;
   bool NoSearcherLeft() const;
+  /// Survivors the reports stand for (those in delivered tasks only, if rescued_only).
+  int DistinctReports(bool rescued_only) const;
   /// Index in the scenario's survivors of the one `d` names, or -1.
   int NamedSurvivor(const types::Detection& d) const;
 
