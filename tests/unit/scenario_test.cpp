@@ -126,10 +126,14 @@ TEST(ScenarioTest, DuplicateAgentId) {
   EXPECT_EQ(p[0], "bad.yaml:8: agents[1].id: duplicate agent id (got 1)");
 }
 
-TEST(ScenarioTest, AgentOutsideArea) {
-  const auto p = Problems(ValidWith("[20, 10, 0]", "[20, 300, 0]"));
+TEST(ScenarioTest, AgentsMayStartOutsideTheAreaButNotFarFromIt) {
+  // A base beside the area, as at most incidents; one 10 km off is a typo.
+  EXPECT_TRUE(Problems(ValidWith("[20, 10, 0]", "[20, 300, 0]")).empty());
+  const auto p = Problems(ValidWith("[20, 10, 0]", "[20, 10200, 0]"));
   ASSERT_EQ(p.size(), 1u);
-  EXPECT_EQ(p[0], "bad.yaml:8: agents[1].start_enu_m: is outside the area (got [20, 300, 0])");
+  EXPECT_EQ(p[0],
+            "bad.yaml:8: agents[1].start_enu_m: is 10000 m from the area (at most 5000 m) (got "
+            "[20, 10200, 0])");
 }
 
 TEST(ScenarioTest, AgentOnTheBorderIsInside) {

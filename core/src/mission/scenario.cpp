@@ -543,10 +543,15 @@ void ReadAgents(Checker& c, const YAML::Node& root, Scenario* s) {
       Eigen::VectorXd v;
       if (c.Vector(a["start_enu_m"], path + ".start_enu_m", 3, &v)) {
         spec.start_W = v;
-        if (!s->area_W.empty() && !PolygonContains(s->area_W, spec.start_W.head<2>())) {
-          std::ostringstream got;
+        // A base may be outside the area (it usually is), but not in another county.
+        const double off_m =
+            s->area_W.empty() ? 0.0 : DistanceToPolygon(s->area_W, spec.start_W.head<2>());
+        if (off_m > kMaxStartDistanceM) {
+          std::ostringstream got, why;
           got << "[" << v(0) << ", " << v(1) << ", " << v(2) << "]";
-          c.Problem(a["start_enu_m"], path + ".start_enu_m", "is outside the area", got.str());
+          why << "is " << std::lround(off_m) << " m from the area (at most "
+              << std::lround(kMaxStartDistanceM) << " m)";
+          c.Problem(a["start_enu_m"], path + ".start_enu_m", why.str(), got.str());
         }
         if (v(2) < 0.0) {
           c.Problem(a["start_enu_m"][2], path + ".start_enu_m[2]", "must not be below ground",
@@ -670,6 +675,18 @@ const std::vector<std::string>& KnownAirframes() {
 
 bool PolygonContains(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
   return planning::Contains(poly, p);
+}
+
+double DistanceToPolygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
+  if (poly.size() < 3 || planning::Contains(poly, p)) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Eigen::Vector2d ab = poly[i] - poly[j];
+    const double len2 = ab.squaredNorm();
+    const double u = len2 > 0.0 ? std::clamp((p - poly[j]).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (poly[j] + u * ab - p).norm());
+  }
+  return best;
 }
 
 double Scenario::TrafficScale() const {

@@ -120,6 +120,10 @@ const std::vector<std::string>& KnownAirframes();
 
 /// True if p lies inside or on the boundary of the polygon.
 bool PolygonContains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
+/// Distance from p to the polygon (0 inside or on its edge), m.
+double DistanceToPolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
+/// Agents may start (their bases may be) outside the area, up to this far from it.
+constexpr double kMaxStartDistanceM = 5000.0;
 
 /// Thrown by the loader; what() holds every problem, one per line, as
 /// `FILE:LINE: FIELD: reason (got VALUE)`.
