@@ -53,7 +53,8 @@ target_include_directories(swarm_campaign_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(swarm_campaign_file PUBLIC swarm::brain swarm::mission PRIVATE swarm::app yaml-cpp)
 swarm_warnings(swarm_campaign_file)
 
-add_executable(swarm_faults faults/main.cpp faults/sim.cpp faults/live.cpp)
+add_executable(swarm_faults faults/main.cpp faults/sim.cpp faults/live.cpp faults/stats.cpp
+                            faults/fuzz.cpp)
 target_link_libraries(swarm_faults PRIVATE swarm::app swarm::brain swarm_campaign_file
                                            swarm_launch_lib yaml-cpp Threads::Threads)
 swarm_warnings(swarm_faults)

@@ -2,6 +2,9 @@
 // - `sim` runs a campaign file over many seeds in deterministic simulation, checks the swarm's
 //   invariants and measures its recovery; every failing seed comes with the command that
 //   replays it exactly.
+// - `fuzz` flies random valid scenarios (areas, bases, survivors, terrain, wind, strategies) in
+//   deterministic simulation and judges each mission; every failing one is written out with
+//   the command that replays it.
 // - `inject` publishes one fault on swarm/fault until its target answers (every agent, target
 //   0); only agents started with --accept-faults (or flying a scenario with
 //   fault_injection: true) honour it, the others refuse it.
@@ -14,6 +17,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "fuzz.hpp"
 #include "live.hpp"
 #include "sim.hpp"
 #include "swarm/app/process.hpp"
@@ -169,6 +173,25 @@ int main(int argc, char** argv) {
   sim->add_flag("--verbose", so.verbose, "print every run: its faults and violations");
   sim->add_flag("--quiet", so.quiet, "no progress lines");
 
+  CLI::App* fuzz = cli.add_subcommand(
+      "fuzz", "fly random valid scenarios in deterministic simulation and judge each mission");
+  swarm::faults::FuzzOptions fo;
+  std::uint64_t fuzz_seed = 0;
+  fuzz->add_option("--count", fo.count, "how many scenarios (default 100)")
+      ->check(CLI::Range(1, 100000000));
+  fuzz->add_option("--first-seed", fo.first_seed, "the first scenario's seed (default 1)");
+  auto* fuzz_seed_opt = fuzz->add_option("--seed", fuzz_seed, "fly this one scenario (a replay)");
+  fuzz->add_option("--jobs", fo.jobs, "parallel runs (default 2)")->check(CLI::Range(1, 256));
+  fuzz->add_option("--out", fo.out,
+                   "where fuzz.json and failing scenarios go (default runs/faults/fuzz-<time>)");
+  fuzz->add_option("--max-agents", fo.generator.max_agents, "agents per scenario, at most")
+      ->check(CLI::Range(1, 100));
+  fuzz->add_option("--max-area-km2", fo.generator.max_area_km2, "area, at most (km2)")
+      ->check(CLI::Range(0.1, 100.0));
+  fuzz->add_option("--max-wind", fo.generator.max_wind_m_s, "wind at 20 ft, at most (m/s)")
+      ->check(CLI::Range(0.0, 30.0));
+  fuzz->add_flag("--quiet", fo.quiet, "no progress lines");
+
   CLI::App* run = cli.add_subcommand(
       "run",
       "run a campaign over real agent processes and a ground station (loopback DDS, or a "
@@ -194,6 +217,10 @@ int main(int argc, char** argv) {
     return cli.exit(e) == 0 ? 0 : app::kExitUsage;
   }
   if (run->parsed()) return swarm::faults::RunLive(lo);
+  if (fuzz->parsed()) {
+    if (fuzz_seed_opt->count() > 0) fo.seed = fuzz_seed;
+    return swarm::faults::RunFuzz(fo);
+  }
   if (sim->parsed()) {
     if (seed_opt->count() > 0) so.seed = one_seed;
     return swarm::faults::RunSim(so);

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "campaign_file.hpp"
+#include "stats.hpp"
 #include "swarm/app/process.hpp"
 
 namespace swarm::faults {
@@ -26,31 +27,6 @@ using nlohmann::json;
 const std::vector<std::string> kInvariants = {"one_leader_per_term", "leader_within_bound",
                                               "cells_held",          "detection_delivered",
                                               "no_collision",        "mission_completes"};
-
-json Stats(std::vector<double> v, double scale = 1.0) {
-  if (v.empty()) return {{"n", 0}};
-  std::sort(v.begin(), v.end());
-  auto q = [&](double p) {
-    const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
-    return scale * v[std::min(v.size() - 1, k)];
-  };
-  double sum = 0.0;
-  for (double x : v) sum += x;
-  return {{"n", v.size()},
-          {"mean", scale * sum / static_cast<double>(v.size())},
-          {"p50", q(0.50)},
-          {"p99", q(0.99)},
-          {"max", scale * v.back()}};
-}
-
-std::string StatsLine(const json& s, const char* unit) {
-  if (s["n"].get<std::size_t>() == 0) return "none measured";
-  char buf[160];
-  std::snprintf(buf, sizeof(buf), "p50 %.3f  p99 %.3f  max %.3f %s  (n = %zu)",
-                s["p50"].get<double>(), s["p99"].get<double>(), s["max"].get<double>(), unit,
-                s["n"].get<std::size_t>());
-  return buf;
-}
 
 json RunJson(const brain::RunResult& r) {
   json faults = json::array();
@@ -81,13 +57,6 @@ json RunJson(const brain::RunResult& r) {
           {"reallocate_with_quorum_s", r.metrics.reallocate_with_quorum_s},
           {"coverage_lost", r.metrics.coverage_lost},
           {"duplicate_survivor_reports", r.metrics.duplicate_survivor_reports}};
-}
-
-std::string DefaultOut(const std::string& name) {
-  char stamp[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::localtime(&now));
-  return "runs/faults/" + name + "-" + stamp;
 }
 
 }  // namespace

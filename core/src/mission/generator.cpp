@@ -1,0 +1,204 @@
+// Random valid scenarios for fuzzing the mission.
+#include "swarm/mission/generator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "swarm/planning/geometry.hpp"
+
+namespace swarm::mission {
+namespace {
+
+using Rng = std::mt19937_64;
+using Polygon = std::vector<Eigen::Vector2d>;
+
+double Uniform(Rng* rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(*rng);
+}
+
+int Int(Rng* rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(*rng); }
+
+bool Chance(Rng* rng, double p) { return Uniform(rng, 0.0, 1.0) < p; }
+
+// A star-shaped polygon around the origin (vertices at increasing angles, so it is simple):
+// convex when every radius is the same, concave otherwise; scaled to `area_m2`.
+Polygon Area(Rng* rng, int n, bool convex, double area_m2) {
+  // Evenly spread angles, each jittered within its own sector: increasing, within one turn.
+  const double turn0 = Uniform(rng, 0.0, 2.0 * M_PI);
+  std::vector<double> angles;
+  for (int k = 0; k < n; ++k) {
+    angles.push_back(turn0 + 2.0 * M_PI * (k + Uniform(rng, -0.35, 0.35)) / n);
+  }
+  Polygon p;
+  for (int k = 0; k < n; ++k) {
+    const double r = convex ? 1.0 : Uniform(rng, 0.35, 1.0);
+    p.emplace_back(r * std::cos(angles[k]), r * std::sin(angles[k]));
+  }
+  const double scale = std::sqrt(area_m2 / std::max(1e-9, std::abs(planning::Area(p))));
+  for (auto& v : p) v = (v * scale).array().round().matrix();  // whole metres
+  return p;
+}
+
+Eigen::Vector2d InsidePoint(Rng* rng, const Polygon& area) {
+  const auto [lo, hi] = planning::Bounds(area);
+  for (int tries = 0; tries < 10000; ++tries) {
+    const Eigen::Vector2d p(Uniform(rng, lo.x(), hi.x()), Uniform(rng, lo.y(), hi.y()));
+    if (planning::Contains(area, p)) return p;
+  }
+  return area.front();
+}
+
+Eigen::Vector2d Centroid(const Polygon& p) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& v : p) c += v;
+  return c / static_cast<double>(p.size());
+}
+
+// Where a survivor lies: anywhere, on an edge (a centimetre inside), on a corner, near a peak.
+Eigen::Vector2d SurvivorPoint(Rng* rng,
+                              const Polygon& area,
+                              const std::vector<Eigen::Vector2d>& peaks) {
+  const int kind = Int(rng, 0, 9);
+  if (kind <= 4) return InsidePoint(rng, area);
+  const size_t i = static_cast<size_t>(Int(rng, 0, static_cast<int>(area.size()) - 1));
+  const Eigen::Vector2d a = area[i], b = area[(i + 1) % area.size()];
+  Eigen::Vector2d p = a;
+  if (kind <= 6) {
+    p = a + Uniform(rng, 0.0, 1.0) * (b - a);
+  } else if (kind == 9 && !peaks.empty()) {
+    p = peaks[static_cast<size_t>(Int(rng, 0, static_cast<int>(peaks.size()) - 1))];
+  }
+  // Nudged a centimetre towards the inside (further where a centimetre is not enough), so an
+  // edge or corner point is in the area however its digits are rounded in the file.
+  const Eigen::Vector2d in = (Centroid(area) - p).normalized();
+  p += 0.01 * in;
+  for (double step = 0.01; step < 1000.0 && !planning::Contains(area, p); step *= 2.0)
+    p += step * in;
+  return planning::Contains(area, p) ? p : InsidePoint(rng, area);
+}
+
+std::string Num(double v) {
+  std::ostringstream o;
+  o.precision(12);
+  o << v;
+  return o.str();
+}
+
+std::string Point(const Eigen::Vector2d& p) { return "[" + Num(p.x()) + ", " + Num(p.y()) + "]"; }
+
+}  // namespace
+
+bool GeneratorParams::IsValid(std::string* error) const {
+  auto fail = [&](const char* why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (min_vertices < 3 || max_vertices < min_vertices || max_vertices > 64) {
+    return fail("vertices must satisfy 3 <= min <= max <= 64");
+  }
+  if (!(min_area_km2 > 0.0) || !(max_area_km2 >= min_area_km2) || max_area_km2 > 100.0) {
+    return fail("area must satisfy 0 < min <= max <= 100 km2");
+  }
+  if (min_agents < 1 || max_agents < min_agents || max_agents > 100) {
+    return fail("agents must satisfy 1 <= min <= max <= 100");
+  }
+  if (max_survivors < 0 || max_survivors > 1000) return fail("max_survivors must be in [0, 1000]");
+  if (!(max_wind_m_s >= 0.0) || max_wind_m_s > 30.0) return fail("max_wind_m_s must be in [0, 30]");
+  if (!(max_peak_m >= 0.0) || max_peak_m > 1000.0) return fail("max_peak_m must be in [0, 1000]");
+  return true;
+}
+
+std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
+  std::string error;
+  if (!g.IsValid(&error)) throw std::invalid_argument("scenario generator: " + error);
+  Rng rng(seed * 0x9E3779B97F4A7C15ULL + 17);
+  const int n = Int(&rng, g.min_vertices, g.max_vertices);
+  const double area_m2 =
+      1e6 * std::exp(Uniform(&rng, std::log(g.min_area_km2), std::log(g.max_area_km2)));
+  const Polygon area = Area(&rng, n, n == 3 || Chance(&rng, 0.5), area_m2);
+  const auto [lo, hi] = planning::Bounds(area);
+  // Terrain: up to three peaks inside the area.
+  std::vector<Eigen::Vector2d> peaks;
+  std::ostringstream peak_yaml;
+  if (g.max_peak_m > 0.0 && Chance(&rng, 0.5)) {
+    const int np = Int(&rng, 1, 3);
+    for (int k = 0; k < np; ++k) {
+      const Eigen::Vector2d c = InsidePoint(&rng, area);
+      peaks.push_back(c);
+      const double w = Uniform(&rng, 0.05, 0.25) * (hi - lo).maxCoeff();
+      peak_yaml << "    - {center_enu_m: " << Point(c)
+                << ", height_m: " << Num(std::round(Uniform(&rng, 20.0, g.max_peak_m)))
+                << ", width_x_m: " << Num(std::round(w))
+                << ", width_y_m: " << Num(std::round(w * Uniform(&rng, 0.6, 1.6))) << "}\n";
+    }
+  }
+  // The base inside the area, or beside it (up to 800 m beyond an edge of its box).
+  Eigen::Vector2d base = InsidePoint(&rng, area);
+  if (Chance(&rng, 0.5)) {
+    const double off = Uniform(&rng, 50.0, 800.0);
+    switch (Int(&rng, 0, 3)) {
+      case 0:
+        base = {Uniform(&rng, lo.x(), hi.x()), lo.y() - off};
+        break;
+      case 1:
+        base = {Uniform(&rng, lo.x(), hi.x()), hi.y() + off};
+        break;
+      case 2:
+        base = {lo.x() - off, Uniform(&rng, lo.y(), hi.y())};
+        break;
+      default:
+        base = {hi.x() + off, Uniform(&rng, lo.y(), hi.y())};
+        break;
+    }
+  }
+  base = base.array().round().matrix();
+  const int agents = Int(&rng, g.min_agents, g.max_agents);
+  const int rescuers = agents >= 2 && Chance(&rng, 0.5) ? Int(&rng, 1, std::max(1, agents / 4)) : 0;
+  const int searchers = agents - rescuers;
+  static const char* kStrategies[] = {"distributed", "squadron_centralised",
+                                      "squadron_decentralised", "hybrid"};
+  const std::string strategy = kStrategies[Int(&rng, 0, 3)];
+  std::ostringstream y;
+  y << "# generated by swarm::mission::RandomScenarioYaml, seed " << seed << "\n";
+  y << "name: random_" << seed << "\nseed: " << seed << "\ntime_scale: 50\nstrategy: " << strategy
+    << "\n";
+  y << "area: {polygon_enu_m: [";
+  for (size_t k = 0; k < area.size(); ++k) y << (k ? ", " : "") << Point(area[k]);
+  y << "]}\nbase_enu_m: " << Point(base)
+    << "\nsearch_height_m: " << Num(std::round(Uniform(&rng, 60.0, 120.0)))
+    << "\ncoverage_cell_m: 10\nmax_duration_s: 3600\n";
+  if (Chance(&rng, 0.5)) y << "rescue_dispatch: as_found\n";
+  const double wind = std::round(10.0 * Uniform(&rng, 0.0, g.max_wind_m_s)) / 10.0;
+  if (wind > 0.0) {
+    y << "wind: {speed_20ft_m_s: " << Num(wind) << ", from_direction_deg: " << Int(&rng, 0, 359)
+      << ", turbulence: " << (Chance(&rng, 0.5) ? "true" : "false") << "}\n";
+  }
+  if (!peaks.empty()) y << "terrain:\n  peaks:\n" << peak_yaml.str();
+  if (strategy == "hybrid") {
+    y << "meeting_points_enu_m: [";
+    for (int k = 0; k < searchers; ++k) y << (k ? ", " : "") << Point(InsidePoint(&rng, area));
+    y << "]\n";
+  }
+  const int nsurv = Int(&rng, 0, g.max_survivors);
+  if (nsurv > 0) y << "survivors:\n";
+  for (int k = 0; k < nsurv; ++k) {
+    y << "  - {id: " << k + 1 << ", position_enu_m: " << Point(SurvivorPoint(&rng, area, peaks))
+      << "}\n";
+  }
+  // Agents in a row at the base, 15 m apart, searchers first.
+  y << "agents:\n";
+  for (int k = 0; k < agents; ++k) {
+    const Eigen::Vector2d at = base + Eigen::Vector2d(15.0 * (k - agents / 2), 0.0);
+    y << "  - {id: " << k + 1 << ", role: " << (k < searchers ? "search" : "rescue")
+      << ", start_enu_m: [" << Num(at.x()) << ", " << Num(at.y()) << ", 0]}\n";
+  }
+  return y.str();
+}
+
+}  // namespace swarm::mission

@@ -1,0 +1,237 @@
+// swarm_faults fuzz: random valid scenarios flown in deterministic simulation.
+#include "fuzz.hpp"
+
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "sim.hpp"
+#include "stats.hpp"
+#include "swarm/app/json.hpp"
+#include "swarm/app/process.hpp"
+#include "swarm/brain/brain.hpp"
+#include "swarm/brain/mission_sim.hpp"
+#include "swarm/brain/verdict.hpp"
+#include "swarm/mission/scenario.hpp"
+
+namespace swarm::faults {
+namespace {
+
+using nlohmann::json;
+
+struct Violation {
+  std::string invariant, detail;
+};
+
+struct FuzzResult {
+  std::uint64_t seed = 0;
+  std::string yaml;
+  std::string summary;  // area, agents, strategy, wind: what kind of scenario it was
+  std::vector<Violation> violations;
+  std::string outcome;
+  double search_s = -1.0, bound_s = -1.0, mission_s = 0.0, min_separation_m = 0.0, wall_s = 0.0;
+  int survivors = 0, found = 0, rescued = 0;
+};
+
+// What each verdict reason breaks, of the fuzzer's invariants.
+std::string InvariantOf(const std::string& code) {
+  if (code == "agent_failed") return "no_healthy_crash";
+  if (code == "agent_lost" || code == "agent_missing") return "no_healthy_loss";
+  if (code == "unreported_survivor") return "every_survivor_reported";
+  return "mission_completes";  // timeout, coverage, unserved_report
+}
+
+const std::vector<std::string> kInvariants = {
+    "scenario_valid",  "mission_completes", "every_survivor_reported", "no_healthy_crash",
+    "no_healthy_loss", "min_separation",    "one_leader_per_term"};
+
+std::string Describe(const mission::Scenario& sc) {
+  int searchers = 0;
+  for (const auto& a : sc.agents) searchers += a.role == types::Role::kSearch;
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "%zu vertices, %.2f km2, %d searcher(s) + %d rescuer(s), %s, wind %.1f m/s%s, %zu "
+                "peak(s), %zu survivor(s)",
+                sc.area_W.size(), planning::Area(sc.area_W) / 1e6, searchers,
+                static_cast<int>(sc.agents.size()) - searchers, mission::ToString(sc.strategy),
+                sc.wind.speed_20ft_m_s, sc.wind.turbulence ? " turbulent" : "", sc.terrain.size(),
+                sc.survivors.size());
+  return buf;
+}
+
+FuzzResult RunOne(std::uint64_t seed, const FuzzOptions& o) {
+  const double wall0 = app::MonotonicNowS();
+  FuzzResult r;
+  r.seed = seed;
+  r.yaml = mission::RandomScenarioYaml(seed, o.generator);
+  mission::Scenario sc;
+  try {
+    sc = mission::ParseScenario(r.yaml, "random_" + std::to_string(seed) + ".yaml");
+  } catch (const std::exception& e) {
+    r.violations.push_back({"scenario_valid", e.what()});
+    return r;
+  }
+  r.summary = Describe(sc);
+  brain::MissionSim sim(sc, {}, seed);
+  const bool ended = sim.Run(sc.max_duration_s + 600.0);
+  const auto& tr = sim.tracker();
+  const brain::Verdict v = brain::Judge(sc, tr, {ended, sim.mission_time(), true});
+  r.outcome = brain::ToString(v.outcome);
+  for (const auto& reason : v.reasons) {
+    r.violations.push_back({InvariantOf(reason.code), reason.code + ": " + reason.text});
+  }
+  r.min_separation_m = sim.min_separation_m();
+  if (r.min_separation_m < o.min_separation_m) {
+    const auto& c = sim.closest();
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "agents %u (%s) and %u (%s) came within %.2f m at %.0f s", c.a,
+                  types::ToString(c.mode_a), c.b, types::ToString(c.mode_b), r.min_separation_m,
+                  c.mission_time_s);
+    r.violations.push_back({"min_separation", buf});
+  }
+  for (const auto& [term, leaders] : sim.leaders_by_term()) {
+    if (leaders.size() > 1) {
+      r.violations.push_back(
+          {"one_leader_per_term",
+           "term " + std::to_string(term) + " had " + std::to_string(leaders.size()) + " leaders"});
+    }
+  }
+  r.search_s = tr.search_complete_s().value_or(-1.0);
+  r.bound_s = brain::SearchLowerBoundS(sc);
+  r.mission_s = sim.mission_time();
+  r.survivors = static_cast<int>(sc.survivors.size());
+  r.found = tr.TrueSurvivorsFound();
+  r.rescued = tr.TrueSurvivorsRescued();
+  r.wall_s = app::MonotonicNowS() - wall0;
+  return r;
+}
+
+json ResultJson(const FuzzResult& r, const std::string& file) {
+  json v = json::array();
+  for (const auto& x : r.violations)
+    v.push_back({{"invariant", x.invariant}, {"detail", x.detail}});
+  return {{"seed", r.seed},
+          {"scenario", r.summary},
+          {"outcome", r.outcome},
+          {"violations", v},
+          {"search_s", r.search_s},
+          {"search_bound_s", r.bound_s},
+          {"mission_s", r.mission_s},
+          {"min_separation_m", r.min_separation_m},
+          {"survivors", r.survivors},
+          {"found", r.found},
+          {"rescued", r.rescued},
+          {"wall_s", r.wall_s},
+          {"scenario_file", file},
+          {"replay", "swarm_sim --scenario " + file + " --seed " + std::to_string(r.seed)}};
+}
+
+}  // namespace
+
+int RunFuzz(const FuzzOptions& o) {
+  std::string error;
+  if (!o.generator.IsValid(&error)) {
+    std::cerr << "swarm_faults fuzz: " << error << "\n";
+    return app::kExitUsage;
+  }
+  std::vector<std::uint64_t> seeds;
+  if (o.seed) {
+    seeds.push_back(*o.seed);
+  } else {
+    for (int k = 0; k < o.count; ++k) seeds.push_back(o.first_seed + static_cast<std::uint64_t>(k));
+  }
+  const std::string out_dir = o.out.empty() ? DefaultOut("fuzz") : o.out;
+  if (!app::MakeDirs(out_dir, &error)) {
+    std::cerr << error << "\n";
+    return app::kExitFailure;
+  }
+  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(seeds.size())));
+  std::cout << "fuzz: " << seeds.size() << " random scenario(s) from seed " << seeds.front() << ", "
+            << jobs << " job(s); verdict in " << out_dir << std::endl;
+  std::vector<FuzzResult> results(seeds.size());
+  std::vector<char> ran(seeds.size(), 0);
+  std::atomic<std::size_t> next{0}, done{0}, failing{0};
+  std::mutex print;
+  const double t0 = app::MonotonicNowS();
+  auto file_of = [&](std::uint64_t seed) {
+    return out_dir + "/random_" + std::to_string(seed) + ".yaml";
+  };
+  auto worker = [&] {
+    for (std::size_t k = next++; k < seeds.size() && !app::StopRequested(); k = next++) {
+      results[k] = RunOne(seeds[k], o);
+      ran[k] = 1;
+      ++done;
+      std::lock_guard<std::mutex> lock(print);
+      const FuzzResult& r = results[k];
+      if (!r.violations.empty()) {
+        ++failing;
+        std::ofstream(file_of(r.seed)) << r.yaml;
+        std::printf("  seed %llu FAILS (%s): %s\n", static_cast<unsigned long long>(r.seed),
+                    r.summary.c_str(), r.outcome.c_str());
+        for (const auto& v : r.violations)
+          std::printf("    %s: %s\n", v.invariant.c_str(), v.detail.c_str());
+        std::printf("    replay: swarm_sim --scenario %s --seed %llu\n", file_of(r.seed).c_str(),
+                    static_cast<unsigned long long>(r.seed));
+      }
+      if (!o.quiet && (done % 10 == 0 || done == seeds.size())) {
+        std::printf("  %zu/%zu scenarios, %zu failing, %.0f s\n", done.load(), seeds.size(),
+                    failing.load(), app::MonotonicNowS() - t0);
+      }
+      std::fflush(stdout);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+
+  std::map<std::string, int> by_invariant;
+  for (const auto& name : kInvariants) by_invariant[name] = 0;
+  std::vector<double> ratio, separation, wall;
+  int runs = 0, found = 0, survivors = 0, rescued = 0;
+  json failing_runs = json::array();
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    if (!ran[k]) continue;
+    const FuzzResult& r = results[k];
+    ++runs;
+    if (r.search_s > 0.0 && r.bound_s > 0.0) ratio.push_back(r.search_s / r.bound_s);
+    if (r.min_separation_m < 1e8) separation.push_back(r.min_separation_m);
+    wall.push_back(r.wall_s);
+    found += r.found;
+    survivors += r.survivors;
+    rescued += r.rescued;
+    std::set<std::string> hit;
+    for (const auto& v : r.violations) hit.insert(v.invariant);
+    for (const auto& h : hit) ++by_invariant[h];
+    if (!r.violations.empty()) failing_runs.push_back(ResultJson(r, file_of(r.seed)));
+  }
+  const json verdict = {{"scenarios", runs},
+                        {"first_seed", seeds.front()},
+                        {"failing", failing_runs.size()},
+                        {"violations_by_invariant", by_invariant},
+                        {"survivors", survivors},
+                        {"survivors_found", found},
+                        {"survivors_rescued", rescued},
+                        {"search_time_over_bound", Stats(ratio)},
+                        {"min_separation_m", Stats(separation)},
+                        {"wall_s_per_scenario", Stats(wall)},
+                        {"failing_runs", failing_runs}};
+  std::ofstream(out_dir + "/fuzz.json") << verdict.dump(2) << "\n";
+  std::cout << "fuzz: " << runs << " scenario(s), " << failing_runs.size() << " failing; survivors "
+            << found << "/" << survivors << " found, " << rescued << " rescued\n";
+  for (const auto& [name, n] : by_invariant) {
+    std::cout << "  " << (n == 0 ? "ok  " : "FAIL") << " " << name << ": " << n << "\n";
+  }
+  std::cout << "  search time / bound: " << StatsLine(Stats(ratio), "") << "\n";
+  std::cout << "  min separation: " << StatsLine(Stats(separation), "m") << "\n";
+  std::cout << "verdict: " << out_dir << "/fuzz.json" << std::endl;
+  if (app::StopRequested()) return app::kExitFailure;
+  return failing_runs.empty() ? app::kExitOk : kExitViolation;
+}
+
+}  // namespace swarm::faults
