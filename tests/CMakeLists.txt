@@ -6,6 +6,7 @@ set(SWARM_TEST_DEFS SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SWARM_BIN_DIR="${CM
 # Pure unit tests: no DDS, no processes.
 add_executable(swarm_unit_tests
   unit/scenario_test.cpp
+  unit/generator_test.cpp
   unit/membership_test.cpp
   unit/until_test.cpp
   unit/console_test.cpp

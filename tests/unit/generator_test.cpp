@@ -1,0 +1,83 @@
+// The mission fuzzer's scenario generator: every scenario it makes is valid, the same seed
+// makes the same scenario, and the seeds span what the fuzzer promises (concave areas, bases
+// outside, every strategy, survivors on edges and corners, wind with turbulence, terrain).
+#include "swarm/mission/generator.hpp"
+
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "swarm/mission/scenario.hpp"
+#include "swarm/planning/geometry.hpp"
+
+namespace swarm::mission {
+namespace {
+
+bool Convex(const std::vector<Eigen::Vector2d>& p) {
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Eigen::Vector2d a = p[(i + 1) % p.size()] - p[i],
+                          b = p[(i + 2) % p.size()] - p[(i + 1) % p.size()];
+    if (a.x() * b.y() - a.y() * b.x() < -1e-9) return false;  // counter-clockwise after loading
+  }
+  return true;
+}
+
+double EdgeDistance(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q) {
+  double best = 1e300;
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Eigen::Vector2d ab = poly[i] - poly[j];
+    const double u = std::clamp((q - poly[j]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (poly[j] + u * ab - q).norm());
+  }
+  return best;
+}
+
+TEST(ScenarioGenerator, EveryScenarioIsValidAndTheSeedsSpanTheSpace) {
+  std::set<std::string> strategies;
+  int concave = 0, base_outside = 0, on_edge = 0, turbulent = 0, peaks = 0, rescuers = 0;
+  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+    const std::string yaml = RandomScenarioYaml(seed);
+    Scenario s;
+    ASSERT_NO_THROW(s = ParseScenario(yaml, "random.yaml")) << yaml;
+    EXPECT_EQ(s.name, "random_" + std::to_string(seed));
+    EXPECT_GE(s.area_W.size(), 3u);
+    EXPECT_LE(s.area_W.size(), 12u);
+    const double km2 = planning::Area(s.area_W) / 1e6;
+    EXPECT_GE(km2, 0.09) << seed;
+    EXPECT_LE(km2, 3.1) << seed;
+    EXPECT_GE(s.agents.size(), 1u);
+    EXPECT_LE(s.agents.size(), 25u);
+    EXPECT_LE(s.wind.speed_20ft_m_s, 10.0);
+    strategies.insert(ToString(s.strategy));
+    concave += !Convex(s.area_W);
+    base_outside += !PolygonContains(s.area_W, s.base_W);
+    turbulent += s.wind.turbulence;
+    peaks += !s.terrain.empty();
+    for (const auto& a : s.agents) rescuers += a.role == types::Role::kRescue;
+    for (const auto& v : s.survivors) on_edge += EdgeDistance(s.area_W, v.p_W) < 0.5;
+  }
+  EXPECT_EQ(strategies.size(), 4u);
+  EXPECT_GT(concave, 50);
+  EXPECT_GT(base_outside, 50);
+  EXPECT_GT(on_edge, 100) << "survivors on edges and corners";
+  EXPECT_GT(turbulent, 50);
+  EXPECT_GT(peaks, 50);
+  EXPECT_GT(rescuers, 50);
+}
+
+TEST(ScenarioGenerator, TheSameSeedMakesTheSameScenario) {
+  EXPECT_EQ(RandomScenarioYaml(42), RandomScenarioYaml(42));
+  EXPECT_NE(RandomScenarioYaml(42), RandomScenarioYaml(43));
+}
+
+TEST(ScenarioGenerator, ParamsAreValidated) {
+  GeneratorParams p;
+  p.max_vertices = 2;
+  EXPECT_THROW(RandomScenarioYaml(1, p), std::invalid_argument);
+  std::string why;
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_EQ(why, "vertices must satisfy 3 <= min <= max <= 64");
+}
+
+}  // namespace
+}  // namespace swarm::mission
