@@ -190,7 +190,12 @@ Brain::Brain(const mission::Scenario& scenario,
       sweep_bound_(grid_, terrain_, SweepBoundParams{params.camera}),
       membership_(params.membership),
       election_(self, AllIds(scenario), params.election, seed),
-      follower_(params.guidance) {
+      follower_(params.guidance),
+      energy_(params.energy,
+              scenario.wind,
+              params.cruise_speed_m_s,
+              params.climb_rate_m_s,
+              params.descent_rate_m_s) {
   for (const auto& a : scenario_.agents) ranks_[a.id] = LayerRank(scenario_, a.id);
   layer_m_ = ranks_.at(self_) * params_.layer_spacing_m;
   const double spacing =
@@ -732,10 +737,8 @@ void Brain::PublishTask(types::RescueTask task, types::RescueStatus status, doub
   out->rescue.push_back(task);
 }
 
-void Brain::PlanRescue(const types::RescueTask& task,
-                       const Eigen::Vector3d& from,
-                       double t,
-                       Outbox* out) {
+std::vector<Leg> Brain::RescueLegs(const types::RescueTask& task,
+                                   const Eigen::Vector3d& from) const {
   const double level = RescueLevel(from.head<2>(), task.center_W);
   const double drop = terrain_.Height(task.center_W) + params_.delivery_height_m;
   std::vector<Leg> legs;
@@ -745,7 +748,24 @@ void Brain::PlanRescue(const types::RescueTask& task,
                   params_.cruise_speed_m_s, Mode::kRescue});
   legs.push_back({Eigen::Vector3d(task.center_W.x(), task.center_W.y(), drop),
                   params_.descent_rate_m_s, Mode::kRescue});
-  follower_.Set(from, legs);
+  return legs;
+}
+
+double Brain::SocForTask(const types::RescueTask& task, const Eigen::Vector3d& from) const {
+  std::vector<Leg> legs = RescueLegs(task, from);
+  const auto home = HomeLegs(legs.back().to_W);
+  legs.insert(legs.end(), home.begin(), home.end());
+  std::vector<Eigen::Vector3d> points = {from};
+  for (const Leg& l : legs) points.push_back(l.to_W);
+  const double ground = terrain_.Height(spec_.start_W.head<2>());
+  return energy_.SocFor(energy_.FlightTimeS(points, ground) + params_.delivery_time_s);
+}
+
+void Brain::PlanRescue(const types::RescueTask& task,
+                       const Eigen::Vector3d& from,
+                       double t,
+                       Outbox* out) {
+  follower_.Set(from, RescueLegs(task, from));
   stage_ = Stage::kPath;
   purpose_ = Purpose::kRescue;
   current_task_ = task.task_id;
@@ -774,8 +794,7 @@ Eigen::Vector2d Brain::ApproachPoint() const {
   return home + (furthest - home.dot(n) + params_.approach_m) * n;
 }
 
-void Brain::GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why) {
-  going_home_ = true;
+std::vector<Leg> Brain::HomeLegs(const Eigen::Vector3d& from) const {
   const Eigen::Vector2d home = spec_.start_W.head<2>();
   const Eigen::Vector2d approach = ApproachPoint();
   const double ground = terrain_.Height(home);
@@ -798,7 +817,18 @@ void Brain::GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std
       {Eigen::Vector3d(home.x(), home.y(), level), params_.cruise_speed_m_s, Mode::kReturnToBase});
   legs.push_back({Eigen::Vector3d(home.x(), home.y(), ground + 3.0), params_.descent_rate_m_s,
                   Mode::kReturnToBase});
-  follower_.Set(from, legs);
+  return legs;
+}
+
+double Brain::SocToFly(const Eigen::Vector3d& from, const std::vector<Leg>& legs) const {
+  std::vector<Eigen::Vector3d> points = {from};
+  for (const Leg& l : legs) points.push_back(l.to_W);
+  return energy_.SocFor(energy_.FlightTimeS(points, terrain_.Height(spec_.start_W.head<2>())));
+}
+
+void Brain::GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why) {
+  going_home_ = true;
+  follower_.Set(from, HomeLegs(from));
   stage_ = Stage::kPath;
   purpose_ = Purpose::kHome;
   next_coverage_p_ = 0.0;  // what it swept goes out now
@@ -1017,6 +1047,31 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
   return cmd;
 }
 
+void Brain::CheckEnergy(const VehicleView& v, double t, Outbox* out) {
+  const bool airborne = !v.landed;
+  energy_.Observe(t, v.battery_soc, airborne);
+  if (low_battery_ || !airborne || stage_ == Stage::kEmergency || t < next_energy_check_s_) return;
+  next_energy_check_s_ = t + 1.0;  // the way home is costed once a mission second
+  const bool floor = v.battery_soc < params_.low_battery_soc;
+  const double need =
+      going_home_ || stage_ == Stage::kLand ? 0.0 : SocToFly(v.p_W, HomeLegs(v.p_W));
+  if (!floor && v.battery_soc >= need) return;
+  low_battery_ = true;
+  const std::string left = std::to_string(std::lround(100.0 * v.battery_soc)) + " %";
+  Emit(out, t, types::Severity::kWarning, "low_battery",
+       "agent " + std::to_string(self_) + ": battery low (" + left +
+           (floor ? ")"
+                  : ", " + std::to_string(std::lround(100.0 * need)) +
+                        " % to get home against the wind)") +
+           ", handing its task back");
+  // A rescuer hands its task back to the leader's pool: it is spent.
+  if (current_task_ && tasks_.count(*current_task_)) {
+    PublishTask(tasks_.at(*current_task_), types::RescueStatus::kAborted, t, out);
+    current_task_.reset();
+  }
+  if (!going_home_ && stage_ != Stage::kLand) GoHome(follower_.reference(), t, out, "low battery");
+}
+
 Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox* out) {
   Command cmd;
   if (v.crashed) {
@@ -1041,14 +1096,7 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
     Emit(out, t, types::Severity::kAlarm, "emergency_landing",
          "agent " + std::to_string(self_) + ": battery critical, landing where it is");
   }
-  if (!low_battery_ && airborne && v.battery_soc < params_.low_battery_soc &&
-      stage_ != Stage::kEmergency) {
-    low_battery_ = true;
-    Emit(out, t, types::Severity::kWarning, "low_battery",
-         "agent " + std::to_string(self_) + ": battery low, handing its task back");
-    if (!going_home_ && stage_ != Stage::kLand)
-      GoHome(follower_.reference(), t, out, "low battery");
-  }
+  CheckEnergy(v, t, out);
   if (held_ && stage_ != Stage::kEmergency && stage_ != Stage::kLand) {
     cmd.motors_off = !airborne;
     cmd.setpoint = follower_.Hold(0.0);
@@ -1140,9 +1188,22 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
     case Stage::kLanded:
       cmd.motors_off = true;
       cmd.setpoint = follower_.Hold(0.0);
-      // A rescuer back at base takes the next task it is given (unless stood down).
+      // A rescuer back at base takes the next task it is given (unless stood down or spent).
       if (spec_.role == types::Role::kRescue && !operator_stop_) {
-        if (const auto task = NextTask()) {
+        const auto task = NextTask();
+        if (task && (low_battery_ || v.battery_soc < SocForTask(*task, v.p_W))) {
+          // It cannot fly this task and come back: the task goes back to the leader's pool,
+          // and this rescuer, spent, takes no more.
+          if (!low_battery_) {
+            Emit(out, t, types::Severity::kWarning, "low_battery",
+                 "agent " + std::to_string(self_) + ": " +
+                     std::to_string(std::lround(100.0 * v.battery_soc)) +
+                     " % is not enough for task " + std::to_string(task->task_id) +
+                     ", handing it back");
+          }
+          low_battery_ = true;
+          PublishTask(*task, types::RescueStatus::kAborted, t, out);
+        } else if (task) {
           going_home_ = false;
           PlanRescue(*task, v.p_W, t, out);
           cmd.motors_off = false;

@@ -366,6 +366,21 @@ TEST(MissionSim, SurvivorsAMetreToTwelveMetresApartAreEachReported) {
   EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
 }
 
+TEST(MissionSim, InWindNoHealthyAgentRunsItsBatteryFlat) {
+  // tests/data/windy_rescue.yaml (a fuzzed scenario): going home at a fixed 25 %, a rescuer ran
+  // flat against the wind 750 m from its base. Going home on the energy it takes, nobody fails.
+  const auto sc =
+      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/windy_rescue.yaml");
+  MissionSim sim(sc, {}, 14);
+  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
+  const Verdict v = Judge(sc, sim.tracker(), {true, sim.mission_time(), true});
+  EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
+  for (const auto& id : sim.ids()) {
+    EXPECT_FALSE(sim.agent(id).View().crashed) << "agent " << id;
+    EXPECT_NE(sim.agent(id).brain().mode(), types::Mode::kFailed) << "agent " << id;
+  }
+}
+
 TEST(MissionSim, AnAnnouncedFailureAndALowBatteryHandTheirAreaBack) {
   // Agent 2 fails and says so; agent 3's battery drains 30 times too fast.
   MissionSim sim(Load("small_3.yaml"), {}, 5);

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "swarm/brain/deconfliction.hpp"
+#include "swarm/brain/energy.hpp"
 #include "swarm/brain/guidance.hpp"
 #include "swarm/brain/sweep_bound.hpp"
 #include "swarm/coordination/allocation.hpp"
@@ -48,6 +49,9 @@ struct BrainParams {
   double sweep_overlap = 0.05;  ///< track spacing S = (1 - overlap) W
   planning::CameraParams camera;
   GuidanceParams guidance;
+  /// Going home on the energy it takes (against the forecast wind) rather than at a fixed
+  /// charge; low_battery_soc stays a floor.
+  EnergyParams energy;
   // Detection.
   double detection_prior = 0.1;     ///< P(survivor) of a first sighting
   double confirm_posterior = 0.95;  ///< a candidate is reported above this
@@ -273,11 +277,20 @@ class Brain {
                    const Eigen::Vector3d& from,
                    bool append);
   bool PlanSearch(const Eigen::Vector3d& from, double t, Outbox* out);
+  std::vector<Leg> RescueLegs(const types::RescueTask& task, const Eigen::Vector3d& from) const;
+  /// Charge a task takes from `from`: there, the delivery, and home.
+  double SocForTask(const types::RescueTask& task, const Eigen::Vector3d& from) const;
   void PlanRescue(const types::RescueTask& task,
                   const Eigen::Vector3d& from,
                   double t,
                   Outbox* out);
   Eigen::Vector2d ApproachPoint() const;
+  /// The way home from `from`: up to the level, over the approach point, to the base, down.
+  std::vector<Leg> HomeLegs(const Eigen::Vector3d& from) const;
+  /// Charge it takes to fly `legs` from `from` and land (energy_), this agent's drain.
+  double SocToFly(const Eigen::Vector3d& from, const std::vector<Leg>& legs) const;
+  /// Goes home when the charge left is what the way home needs (or below the floor).
+  void CheckEnergy(const VehicleView& v, double t, Outbox* out);
   void GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why);
   void OnPathDone(const VehicleView& v, double t, Outbox* out);
   std::optional<types::RescueTask> NextTask() const;
@@ -329,6 +342,8 @@ class Brain {
   Purpose purpose_ = Purpose::kNone;
   bool flown_ = false;
   bool low_battery_ = false;
+  EnergyReserve energy_;
+  double next_energy_check_s_ = 0.0;
   bool going_home_ = false;
   int rescans_ = 0;
   bool search_complete_ = false;

@@ -1,0 +1,54 @@
+// The energy to get home. Return-to-base is decided from the charge it takes to fly home from
+// where the agent is, against the forecast wind, with a margin, not from a fixed fraction; and a
+// rescuer is sent only on a task it can fly, deliver and come back from. The drain (state of
+// charge per second of flight) is learnt in flight from the battery's own readings. Pure.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "swarm/physics/wind.hpp"
+
+namespace swarm::brain {
+
+struct EnergyParams {
+  double margin = 0.2;                       ///< the energy home is taken this much larger
+  double floor_soc = 0.07;                   ///< left on landing (above the critical 0.05)
+  double landing_allowance_s = 30.0;         ///< approach and landing at the base
+  double initial_drain_per_s = 1.0 / 900.0;  ///< before a measurement: 15 min of flight
+  double learn_tau_s = 60.0;                 ///< the measured drain's smoothing time
+  bool IsValid(std::string* error) const;
+};
+
+class EnergyReserve {
+ public:
+  /// @throws std::invalid_argument if params are not valid or the speeds not positive.
+  EnergyReserve(const EnergyParams& params,
+                const physics::WindParams& forecast,
+                double cruise_m_s,
+                double climb_m_s,
+                double descent_m_s);
+
+  /// A battery reading at mission time t; only airborne readings teach the drain.
+  void Observe(double t_s, double soc, bool airborne);
+  double drain_per_s() const { return drain_per_s_; }
+
+  /// Seconds of average flight (at the learnt drain) that the polyline through `points` costs:
+  /// straight legs at cruise ground speed, each weighted by its airspeed against the forecast
+  /// wind at its height above `ground_m` (into the wind dearer, downwind cheaper); vertical
+  /// ones at the climb or descent rate.
+  double FlightTimeS(const std::vector<Eigen::Vector3d>& points, double ground_m) const;
+  /// Charge needed for `flight_s` of flight, the landing, the margin and the floor.
+  double SocFor(double flight_s) const;
+
+ private:
+  EnergyParams params_;
+  physics::WindModel wind_;  // its mean profile only: the forecast
+  double cruise_m_s_, climb_m_s_, descent_m_s_;
+  double drain_per_s_;
+  double last_t_s_ = 0.0, last_soc_ = -1.0;
+};
+
+}  // namespace swarm::brain

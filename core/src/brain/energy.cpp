@@ -1,0 +1,91 @@
+// The energy to get home.
+#include "swarm/brain/energy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace swarm::brain {
+
+bool EnergyParams::IsValid(std::string* error) const {
+  auto fail = [&](const char* why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (!(margin >= 0.0 && margin <= 5.0)) return fail("margin must be in [0, 5]");
+  if (!(floor_soc >= 0.0 && floor_soc < 1.0)) return fail("floor_soc must be in [0, 1)");
+  if (!(landing_allowance_s >= 0.0)) return fail("landing_allowance_s must not be negative");
+  if (!(initial_drain_per_s > 0.0 && initial_drain_per_s < 1.0)) {
+    return fail("initial_drain_per_s must be in (0, 1)");
+  }
+  if (!(learn_tau_s > 0.0)) return fail("learn_tau_s must be positive");
+  return true;
+}
+
+EnergyReserve::EnergyReserve(const EnergyParams& params,
+                             const physics::WindParams& forecast,
+                             double cruise_m_s,
+                             double climb_m_s,
+                             double descent_m_s)
+    : params_(params),
+      wind_(forecast, 0),
+      cruise_m_s_(cruise_m_s),
+      climb_m_s_(climb_m_s),
+      descent_m_s_(descent_m_s),
+      drain_per_s_(params.initial_drain_per_s) {
+  std::string error;
+  if (!params.IsValid(&error)) throw std::invalid_argument("energy: " + error);
+  if (!(cruise_m_s > 0.0 && climb_m_s > 0.0 && descent_m_s > 0.0)) {
+    throw std::invalid_argument("energy: speeds must be positive");
+  }
+}
+
+void EnergyReserve::Observe(double t, double soc, bool airborne) {
+  if (!airborne || !std::isfinite(soc)) {
+    last_soc_ = -1.0;
+    return;
+  }
+  if (last_soc_ >= 0.0 && t > last_t_s_) {
+    const double dt = t - last_t_s_;
+    const double rate = (last_soc_ - soc) / dt;
+    // Readings a second or more apart (the battery's steps are small), smoothed over tau.
+    if (dt < 1.0) return;
+    if (rate > 0.0) {
+      const double a = std::min(1.0, dt / params_.learn_tau_s);
+      drain_per_s_ = (1.0 - a) * drain_per_s_ + a * rate;
+    }
+  }
+  last_t_s_ = t;
+  last_soc_ = soc;
+}
+
+double EnergyReserve::FlightTimeS(const std::vector<Eigen::Vector3d>& points,
+                                  double ground_m) const {
+  double total = 0.0;
+  for (size_t i = 1; i < points.size(); ++i) {
+    const Eigen::Vector3d d = points[i] - points[i - 1];
+    const double h = d.head<2>().norm();
+    if (std::abs(d.z()) > 1e-9) total += d.z() > 0.0 ? d.z() / climb_m_s_ : -d.z() / descent_m_s_;
+    if (h < 1e-9) continue;
+    const Eigen::Vector2d u = d.head<2>() / h;
+    const double height = std::max(1.0, 0.5 * (points[i].z() + points[i - 1].z()) - ground_m);
+    const Eigen::Vector2d w = wind_.MeanAt(height).head<2>();
+    // Guidance holds the ground speed at cruise; the wind shows in the power. The learnt drain
+    // is that of flying every way through the wind (mean square airspeed v^2 + w^2); a leg
+    // costs half hover, half in proportion to its own square airspeed |v u - w|^2.
+    const double v = cruise_m_s_;
+    const double airspeed2 = (v * u - w).squaredNorm();
+    const double factor = 0.5 + 0.5 * airspeed2 / (v * v + w.squaredNorm());
+    total += factor * h / v;
+  }
+  return total;
+}
+
+double EnergyReserve::SocFor(double flight_s) const {
+  if (!std::isfinite(flight_s)) return std::numeric_limits<double>::infinity();
+  return drain_per_s_ * (flight_s + params_.landing_allowance_s) * (1.0 + params_.margin) +
+         params_.floor_soc;
+}
+
+}  // namespace swarm::brain
