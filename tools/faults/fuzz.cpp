@@ -4,9 +4,11 @@
 #include <atomic>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -132,6 +134,55 @@ json ResultJson(const FuzzResult& r, const std::string& file) {
           {"replay", "swarm_sim --scenario " + file + " --seed " + std::to_string(r.seed)}};
 }
 
+// The campaign's figures and failing runs, over the scenarios that ran.
+json Verdict(const std::vector<std::uint64_t>& seeds,
+             const std::vector<FuzzResult>& results,
+             const std::vector<char>& ran,
+             const std::function<std::string(std::uint64_t)>& file_of) {
+  std::map<std::string, int> by_invariant;
+  for (const auto& name : kInvariants) by_invariant[name] = 0;
+  std::vector<double> ratio, separation, wall;
+  int runs = 0, found = 0, survivors = 0, rescued = 0;
+  json failing_runs = json::array();
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    if (!ran[k]) continue;
+    const FuzzResult& r = results[k];
+    ++runs;
+    if (r.search_s > 0.0 && r.bound_s > 0.0) ratio.push_back(r.search_s / r.bound_s);
+    if (r.min_separation_m < 1e8) separation.push_back(r.min_separation_m);
+    wall.push_back(r.wall_s);
+    found += r.found;
+    survivors += r.survivors;
+    rescued += r.rescued;
+    std::set<std::string> hit;
+    for (const auto& v : r.violations) hit.insert(v.invariant);
+    for (const auto& h : hit) ++by_invariant[h];
+    if (!r.violations.empty()) failing_runs.push_back(ResultJson(r, file_of(r.seed)));
+  }
+  return {{"scenarios", runs},
+          {"first_seed", seeds.front()},
+          {"failing", failing_runs.size()},
+          {"violations_by_invariant", by_invariant},
+          {"survivors", survivors},
+          {"survivors_found", found},
+          {"survivors_rescued", rescued},
+          {"search_time_over_bound", Stats(ratio)},
+          {"min_separation_m", Stats(separation)},
+          {"wall_s_per_scenario", Stats(wall)},
+          {"failing_runs", failing_runs}};
+}
+
+void PrintVerdict(const json& v) {
+  std::cout << "fuzz: " << v["scenarios"] << " scenario(s), " << v["failing"]
+            << " failing; survivors " << v["survivors_found"] << "/" << v["survivors"] << " found, "
+            << v["survivors_rescued"] << " rescued\n";
+  for (const auto& [name, n] : v["violations_by_invariant"].items()) {
+    std::cout << "  " << (n.get<int>() == 0 ? "ok  " : "FAIL") << " " << name << ": " << n << "\n";
+  }
+  std::cout << "  search time / bound: " << StatsLine(v["search_time_over_bound"], "") << "\n";
+  std::cout << "  min separation: " << StatsLine(v["min_separation_m"], "m") << "\n";
+}
+
 }  // namespace
 
 int RunFuzz(const FuzzOptions& o) {
@@ -190,48 +241,12 @@ int RunFuzz(const FuzzOptions& o) {
   for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
 
-  std::map<std::string, int> by_invariant;
-  for (const auto& name : kInvariants) by_invariant[name] = 0;
-  std::vector<double> ratio, separation, wall;
-  int runs = 0, found = 0, survivors = 0, rescued = 0;
-  json failing_runs = json::array();
-  for (std::size_t k = 0; k < seeds.size(); ++k) {
-    if (!ran[k]) continue;
-    const FuzzResult& r = results[k];
-    ++runs;
-    if (r.search_s > 0.0 && r.bound_s > 0.0) ratio.push_back(r.search_s / r.bound_s);
-    if (r.min_separation_m < 1e8) separation.push_back(r.min_separation_m);
-    wall.push_back(r.wall_s);
-    found += r.found;
-    survivors += r.survivors;
-    rescued += r.rescued;
-    std::set<std::string> hit;
-    for (const auto& v : r.violations) hit.insert(v.invariant);
-    for (const auto& h : hit) ++by_invariant[h];
-    if (!r.violations.empty()) failing_runs.push_back(ResultJson(r, file_of(r.seed)));
-  }
-  const json verdict = {{"scenarios", runs},
-                        {"first_seed", seeds.front()},
-                        {"failing", failing_runs.size()},
-                        {"violations_by_invariant", by_invariant},
-                        {"survivors", survivors},
-                        {"survivors_found", found},
-                        {"survivors_rescued", rescued},
-                        {"search_time_over_bound", Stats(ratio)},
-                        {"min_separation_m", Stats(separation)},
-                        {"wall_s_per_scenario", Stats(wall)},
-                        {"failing_runs", failing_runs}};
+  const json verdict = Verdict(seeds, results, ran, file_of);
   std::ofstream(out_dir + "/fuzz.json") << verdict.dump(2) << "\n";
-  std::cout << "fuzz: " << runs << " scenario(s), " << failing_runs.size() << " failing; survivors "
-            << found << "/" << survivors << " found, " << rescued << " rescued\n";
-  for (const auto& [name, n] : by_invariant) {
-    std::cout << "  " << (n == 0 ? "ok  " : "FAIL") << " " << name << ": " << n << "\n";
-  }
-  std::cout << "  search time / bound: " << StatsLine(Stats(ratio), "") << "\n";
-  std::cout << "  min separation: " << StatsLine(Stats(separation), "m") << "\n";
+  PrintVerdict(verdict);
   std::cout << "verdict: " << out_dir << "/fuzz.json" << std::endl;
   if (app::StopRequested()) return app::kExitFailure;
-  return failing_runs.empty() ? app::kExitOk : kExitViolation;
+  return verdict["failing"].get<std::size_t>() == 0 ? app::kExitOk : kExitViolation;
 }
 
 }  // namespace swarm::faults

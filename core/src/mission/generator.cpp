@@ -92,6 +92,51 @@ std::string Num(double v) {
 
 std::string Point(const Eigen::Vector2d& p) { return "[" + Num(p.x()) + ", " + Num(p.y()) + "]"; }
 
+// Terrain: up to three peaks inside the area (half the time none), as YAML list items.
+std::string PeaksYaml(Rng* rng,
+                      const Polygon& area,
+                      double max_peak_m,
+                      std::vector<Eigen::Vector2d>* peaks) {
+  std::ostringstream y;
+  if (!Chance(rng, 0.5)) return "";
+  const auto [lo, hi] = planning::Bounds(area);
+  const int np = Int(rng, 1, 3);
+  for (int k = 0; k < np; ++k) {
+    const Eigen::Vector2d c = InsidePoint(rng, area);
+    peaks->push_back(c);
+    const double w = Uniform(rng, 0.05, 0.25) * (hi - lo).maxCoeff();
+    y << "    - {center_enu_m: " << Point(c)
+      << ", height_m: " << Num(std::round(Uniform(rng, 20.0, max_peak_m)))
+      << ", width_x_m: " << Num(std::round(w))
+      << ", width_y_m: " << Num(std::round(w * Uniform(rng, 0.6, 1.6))) << "}\n";
+  }
+  return y.str();
+}
+
+// The base inside the area, or beside it (up to 800 m beyond an edge of its box).
+Eigen::Vector2d BaseFor(Rng* rng, const Polygon& area) {
+  const auto [lo, hi] = planning::Bounds(area);
+  Eigen::Vector2d base = InsidePoint(rng, area);
+  if (Chance(rng, 0.5)) {
+    const double off = Uniform(rng, 50.0, 800.0);
+    switch (Int(rng, 0, 3)) {
+      case 0:
+        base = {Uniform(rng, lo.x(), hi.x()), lo.y() - off};
+        break;
+      case 1:
+        base = {Uniform(rng, lo.x(), hi.x()), hi.y() + off};
+        break;
+      case 2:
+        base = {lo.x() - off, Uniform(rng, lo.y(), hi.y())};
+        break;
+      default:
+        base = {hi.x() + off, Uniform(rng, lo.y(), hi.y())};
+        break;
+    }
+  }
+  return base.array().round().matrix();
+}
+
 }  // namespace
 
 bool GeneratorParams::IsValid(std::string* error) const {
@@ -122,42 +167,10 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
   const double area_m2 =
       1e6 * std::exp(Uniform(&rng, std::log(g.min_area_km2), std::log(g.max_area_km2)));
   const Polygon area = Area(&rng, n, n == 3 || Chance(&rng, 0.5), area_m2);
-  const auto [lo, hi] = planning::Bounds(area);
-  // Terrain: up to three peaks inside the area.
   std::vector<Eigen::Vector2d> peaks;
-  std::ostringstream peak_yaml;
-  if (g.max_peak_m > 0.0 && Chance(&rng, 0.5)) {
-    const int np = Int(&rng, 1, 3);
-    for (int k = 0; k < np; ++k) {
-      const Eigen::Vector2d c = InsidePoint(&rng, area);
-      peaks.push_back(c);
-      const double w = Uniform(&rng, 0.05, 0.25) * (hi - lo).maxCoeff();
-      peak_yaml << "    - {center_enu_m: " << Point(c)
-                << ", height_m: " << Num(std::round(Uniform(&rng, 20.0, g.max_peak_m)))
-                << ", width_x_m: " << Num(std::round(w))
-                << ", width_y_m: " << Num(std::round(w * Uniform(&rng, 0.6, 1.6))) << "}\n";
-    }
-  }
-  // The base inside the area, or beside it (up to 800 m beyond an edge of its box).
-  Eigen::Vector2d base = InsidePoint(&rng, area);
-  if (Chance(&rng, 0.5)) {
-    const double off = Uniform(&rng, 50.0, 800.0);
-    switch (Int(&rng, 0, 3)) {
-      case 0:
-        base = {Uniform(&rng, lo.x(), hi.x()), lo.y() - off};
-        break;
-      case 1:
-        base = {Uniform(&rng, lo.x(), hi.x()), hi.y() + off};
-        break;
-      case 2:
-        base = {lo.x() - off, Uniform(&rng, lo.y(), hi.y())};
-        break;
-      default:
-        base = {hi.x() + off, Uniform(&rng, lo.y(), hi.y())};
-        break;
-    }
-  }
-  base = base.array().round().matrix();
+  const std::string peak_yaml =
+      g.max_peak_m > 0.0 ? PeaksYaml(&rng, area, g.max_peak_m, &peaks) : "";
+  const Eigen::Vector2d base = BaseFor(&rng, area);
   const int agents = Int(&rng, g.min_agents, g.max_agents);
   const int rescuers = agents >= 2 && Chance(&rng, 0.5) ? Int(&rng, 1, std::max(1, agents / 4)) : 0;
   const int searchers = agents - rescuers;
@@ -179,7 +192,7 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
     y << "wind: {speed_20ft_m_s: " << Num(wind) << ", from_direction_deg: " << Int(&rng, 0, 359)
       << ", turbulence: " << (Chance(&rng, 0.5) ? "true" : "false") << "}\n";
   }
-  if (!peaks.empty()) y << "terrain:\n  peaks:\n" << peak_yaml.str();
+  if (!peaks.empty()) y << "terrain:\n  peaks:\n" << peak_yaml;
   if (strategy == "hybrid") {
     y << "meeting_points_enu_m: [";
     for (int k = 0; k < searchers; ++k) y << (k ? ", " : "") << Point(InsidePoint(&rng, area));
