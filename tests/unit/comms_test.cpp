@@ -202,8 +202,10 @@ TEST_P(CommsTest, AStateWriterFallenSilentIsReportedLostOnceAfterTheLease) {
   // While the writer speaks every half period, it is never lost.
   uint32_t seq = 0;
   const auto period = std::chrono::duration<double>(b->config().timing.state_period_s / 2);
+  auto silent_at = std::chrono::steady_clock::now();
   for (int i = 0; i < 40; ++i) {
     writer->Write(State(++seq));
+    silent_at = std::chrono::steady_clock::now();  // the silence counts from the last write
     std::this_thread::sleep_for(period);
     reader->PollSilence();
   }
@@ -211,7 +213,8 @@ TEST_P(CommsTest, AStateWriterFallenSilentIsReportedLostOnceAfterTheLease) {
   EXPECT_TRUE(lost.empty()) << "lost while writing";
 
   // When it falls silent (alive, matched, writing nothing), it is lost after the lease, once.
-  const auto silent_at = std::chrono::steady_clock::now();
+  // (Measured from the last write, not from here: on a busy machine the last sleep can
+  // outlast half the lease.)
   std::chrono::duration<double> lost_after{0};
   for (int i = 0; i < 300 && lost.empty(); ++i) {
     std::this_thread::sleep_for(10ms);
