@@ -23,6 +23,7 @@ CoverageGrid::CoverageGrid(const Polygon& area, double cell_m) : cell_m_(cell_m)
   centre_seen_.assign(CellCount(), false);
   corner_owed_.assign(static_cast<std::size_t>((cols_ + 1) * (rows_ + 1)), false);
   corner_seen_.assign(corner_owed_.size(), false);
+  has_extra_.assign(CellCount(), false);
   for (int r = 0; r <= rows_; ++r) {
     for (int c = 0; c <= cols_; ++c) {
       corner_owed_[static_cast<std::size_t>(r * (cols_ + 1) + c)] = Contains(area, Corner(r, c));
@@ -44,7 +45,10 @@ CoverageGrid::CoverageGrid(const Polygon& area, double cell_m) : cell_m_(cell_m)
         }
       }
     }
-    if (best >= 0) extras_.push_back({best, v, false});
+    if (best >= 0) {
+      extras_.push_back({best, v, false});
+      has_extra_[static_cast<std::size_t>(best)] = true;
+    }
   }
 }
 
@@ -57,6 +61,7 @@ bool CoverageGrid::AllSeen(int i) const {
       if (corner_owed_[k] && !corner_seen_[k]) return false;
     }
   }
+  if (!has_extra_[static_cast<std::size_t>(i)]) return true;
   for (const auto& e : extras_) {
     if (e.cell == i && !e.seen) return false;
   }

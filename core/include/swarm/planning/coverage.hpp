@@ -86,6 +86,7 @@ class CoverageGrid {
   };
   std::vector<bool> corner_owed_, corner_seen_, centre_seen_;
   std::vector<Extra> extras_;
+  std::vector<bool> has_extra_;  // per cell: whether any extra belongs to it (AllSeen skips)
   Eigen::Vector2d Corner(int r, int c) const { return origin_ + cell_m_ * Eigen::Vector2d(c, r); }
   bool AllSeen(int cell) const;
   void MarkSwept(int cell, int* fresh);
