@@ -46,12 +46,13 @@ std::string InvariantOf(const std::string& code) {
   if (code == "agent_failed") return "no_healthy_crash";
   if (code == "agent_lost" || code == "agent_missing") return "no_healthy_loss";
   if (code == "unreported_survivor") return "every_survivor_reported";
-  return "mission_completes";  // timeout, coverage, unserved_report
+  if (code == "timeout") return "no_stall";  // the mission never ended
+  return "mission_completes";                // coverage, unserved_report, rescue_exhausted
 }
 
 const std::vector<std::string> kInvariants = {
-    "scenario_valid",  "mission_completes", "every_survivor_reported", "no_healthy_crash",
-    "no_healthy_loss", "min_separation",    "one_leader_per_term"};
+    "scenario_valid",   "no_stall",        "mission_completes", "every_survivor_reported",
+    "no_healthy_crash", "no_healthy_loss", "min_separation",    "one_leader_per_term"};
 
 std::string Describe(const mission::Scenario& sc) {
   int searchers = 0;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "swarm/physics/airframe.hpp"
 #include "swarm/planning/partition.hpp"
 #include "swarm/planning/patterns.hpp"
 #include "swarm/planning/rescue.hpp"
@@ -51,6 +52,13 @@ const mission::AgentSpec& SpecOf(const mission::Scenario& s, AgentId id) {
   if (spec == nullptr)
     throw std::invalid_argument("agent " + std::to_string(id) + " not in the scenario");
   return *spec;
+}
+
+// The agent's top level airspeed (its airframe's, the thesis one if the name is unknown).
+double TopAirspeed(const mission::AgentSpec& spec) {
+  physics::Airframe airframe;
+  if (!physics::AirframeByName(spec.airframe, &airframe)) airframe = physics::ThesisAirframe();
+  return physics::MaxLevelAirspeed(airframe);
 }
 
 bool OnGround(Mode m) { return m == Mode::kIdle || m == Mode::kLanded; }
@@ -195,7 +203,8 @@ Brain::Brain(const mission::Scenario& scenario,
               scenario.wind,
               params.cruise_speed_m_s,
               params.climb_rate_m_s,
-              params.descent_rate_m_s) {
+              params.descent_rate_m_s,
+              TopAirspeed(SpecOf(scenario, self))) {
   for (const auto& a : scenario_.agents) ranks_[a.id] = LayerRank(scenario_, a.id);
   layer_m_ = ranks_.at(self_) * params_.layer_spacing_m;
   const double spacing =
@@ -1548,7 +1557,7 @@ void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
   // Survivors not in any task yet (one per survivor: reports close together are one).
   std::vector<Eigen::Vector2d> in_tasks;
   std::set<std::uint64_t> tasked;
-  std::set<AgentId> stood_down;  // a rescuer aborts a task only when the operator recalls it
+  std::set<AgentId> stood_down;  // a rescuer aborts a task when recalled or spent
   for (const auto& [id, task] : tasks_) {
     if (task.status == types::RescueStatus::kAborted) {
       stood_down.insert(task.rescuer_id);
@@ -1607,6 +1616,7 @@ void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
     free.erase(free.begin() + static_cast<long>(best));
     where.erase(where.begin() + static_cast<long>(best));
   }
+  CheckRescueExhausted(points.size(), stood_down, t, out);
   if (points.empty() || free.empty()) return;
   const auto collections = planning::ClusterSurvivors(points, params_.collection_radius_m);
   const auto assigned = planning::AssignRescuers(collections, where);
@@ -1626,6 +1636,36 @@ void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
          "task " + std::to_string(task.task_id) + ": agent " + std::to_string(task.rescuer_id) +
              " to " + std::to_string(collections[k].members.size()) + " survivor(s)");
   }
+}
+
+// Survivors wait unserved and no rescuer is left that could ever serve them: each one failed,
+// gone, or stood down (spent, or recalled by the operator). Said once, after a settling time,
+// so that the mission ends honestly short of the rescue instead of waiting for nothing.
+void Brain::CheckRescueExhausted(size_t untasked,
+                                 const std::set<AgentId>& stood_down,
+                                 double t,
+                                 Outbox* out) {
+  size_t unserved = untasked;
+  for (const auto& [id, task] : tasks_) {
+    if (!Finished(task.status) && RescuerGone(task.rescuer_id, t)) unserved += 1;
+  }
+  bool able = false;
+  for (const auto& spec : scenario_.agents) {
+    able = able || (spec.role == types::Role::kRescue && AliveMember(spec.id) &&
+                    !stood_down.count(spec.id));
+  }
+  const double p = ProtocolTime(t);
+  if (unserved == 0 || able) {
+    rescue_exhausted_since_p_.reset();
+    return;
+  }
+  if (!rescue_exhausted_since_p_) rescue_exhausted_since_p_ = p;
+  if (rescue_exhausted_said_ || p - *rescue_exhausted_since_p_ < params_.search_exhausted_after_s)
+    return;
+  rescue_exhausted_said_ = true;
+  Emit(out, t, types::Severity::kWarning, "rescue_exhausted",
+       "no rescuer can fly any more: " + std::to_string(unserved) +
+           " collection(s) of reported survivors left unserved");
 }
 
 void Brain::LeaderDuties(const VehicleView& v, double t, Outbox* out) {

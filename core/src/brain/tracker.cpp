@@ -239,7 +239,7 @@ bool MissionTracker::MissionComplete() const {
   // A search-only mission (no rescuers) ends with the report.
   const bool rescuers = std::any_of(scenario_.agents.begin(), scenario_.agents.end(),
                                     [](const auto& a) { return a.role == types::Role::kRescue; });
-  if (!rescuers) return true;
+  if (!rescuers || NoRescuerLeft()) return true;
   for (const auto& [id, d] : detections_) {
     if (!Rescued(id)) return false;
   }
@@ -248,9 +248,32 @@ bool MissionTracker::MissionComplete() const {
 
 void MissionTracker::OnEvent(const types::Event& e) {
   if (e.code == "fault_accepted") faulted_.insert(e.source_id);
-  if (e.code != "search_exhausted" || exhausted_said_) return;
-  exhausted_said_ = true;
-  Update(e.mission_time_s);
+  if (e.code == "search_exhausted" && !exhausted_said_) {
+    exhausted_said_ = true;
+    Update(e.mission_time_s);
+  }
+  if (e.code == "rescue_exhausted" && !rescue_exhausted_said_) {
+    rescue_exhausted_said_ = true;
+    Update(e.mission_time_s);
+  }
+}
+
+bool MissionTracker::NoRescuerLeft() const {
+  if (!rescue_exhausted_said_) return false;
+  // What the event says is checked against what this tracker heard: every rescuer failed,
+  // gone, or on the ground having handed a task back (spent or recalled).
+  std::set<types::AgentId> stood_down;
+  for (const auto& [id, task] : tasks_) {
+    if (task.status == types::RescueStatus::kAborted) stood_down.insert(task.rescuer_id);
+  }
+  for (const auto& a : scenario_.agents) {
+    if (a.role != types::Role::kRescue || gone_.count(a.id)) continue;
+    const auto it = agents_.find(a.id);
+    if (it == agents_.end()) return false;
+    if (it->second.mode == types::Mode::kFailed) continue;
+    if (!stood_down.count(a.id) || !OnGround(it->second.mode)) return false;
+  }
+  return true;
 }
 
 bool MissionTracker::NoSearcherLeft() const {
@@ -269,6 +292,7 @@ bool MissionTracker::NoSearcherLeft() const {
 void MissionTracker::Update(double t) {
   last_time_s_ = std::max(last_time_s_, t);
   if (!search_complete_s_ && !search_ended_s_ && NoSearcherLeft()) search_ended_s_ = last_time_s_;
+  if (!rescue_ended_s_ && NoRescuerLeft()) rescue_ended_s_ = last_time_s_;
   if (!completed_s_ && MissionComplete()) completed_s_ = last_time_s_;
 }
 

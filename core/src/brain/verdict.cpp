@@ -47,6 +47,12 @@ void JudgeSurvivors(const mission::Scenario& sc,
                     const VerdictInputs& in,
                     Verdict* v) {
   const bool rescue = HasRescuers(sc);
+  if (rescue && tr.rescue_ended_s()) {
+    v->reasons.push_back({"rescue_exhausted",
+                          "the rescue ended short at " + Fixed(*tr.rescue_ended_s(), 0) +
+                              " s: no rescuer left could fly",
+                          false});
+  }
   if (in.truth) {
     for (const auto& a : tr.Survivors()) {
       const std::string who = "survivor " + std::to_string(a.id) + " at " + At(a.p_W);

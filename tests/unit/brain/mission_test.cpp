@@ -381,6 +381,31 @@ TEST(MissionSim, InWindNoHealthyAgentRunsItsBatteryFlat) {
   }
 }
 
+TEST(MissionSim, WhenNoRescuerCanFlyAnyMoreTheMissionEndsAndSaysWhatWasLeft) {
+  // tests/data/spent_rescuer.yaml: its one rescuer serves four survivors and lands spent. The
+  // mission ran to max_duration_s; now the leader says rescue_exhausted and it ends.
+  const auto sc =
+      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/spent_rescuer.yaml");
+  MissionSim sim(sc, {}, 5);
+  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
+  const auto& tr = sim.tracker();
+  ASSERT_TRUE(tr.rescue_ended_s().has_value());
+  EXPECT_LT(*tr.completed_s(), 0.5 * sc.max_duration_s);
+  EXPECT_EQ(tr.TrueSurvivorsFound(), 11);
+  EXPECT_EQ(tr.TrueSurvivorsRescued(), 4);
+  const Verdict v = Judge(sc, tr, {true, sim.mission_time(), true});
+  EXPECT_EQ(v.outcome, Outcome::kIncomplete);
+  int unserved = 0, exhausted = 0;
+  for (const auto& r : v.reasons) {
+    unserved += r.code == "unserved_report";
+    exhausted += r.code == "rescue_exhausted";
+    EXPECT_NE(r.code, "timeout") << r.text;
+    EXPECT_NE(r.code, "agent_failed") << r.text;
+  }
+  EXPECT_EQ(unserved, 7);
+  EXPECT_EQ(exhausted, 1);
+}
+
 TEST(MissionSim, AnAnnouncedFailureAndALowBatteryHandTheirAreaBack) {
   // Agent 2 fails and says so; agent 3's battery drains 30 times too fast.
   MissionSim sim(Load("small_3.yaml"), {}, 5);

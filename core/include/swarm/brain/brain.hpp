@@ -98,6 +98,9 @@ struct BrainParams {
   /// landed or low on battery) for this long: the search is over short of the whole area, and
   /// the rescue goes ahead with what was found, not at max_duration_s. Landed searchers never
   /// take off again, so only a lost one heard again could have searched on (protocol s).
+  /// Also how long reported survivors wait unserved with no rescuer able to fly (each failed,
+  /// gone or stood down) before the leader says `rescue_exhausted`: the mission then ends
+  /// short of the rescue instead of waiting for max_duration_s.
   double search_exhausted_after_s = 2.0;
   coordination::MembershipParams membership;
   coordination::ElectionParams election;
@@ -304,6 +307,10 @@ class Brain {
   std::vector<coordination::SearcherStatus> AvailableSearchers(const VehicleView& v) const;
   void TakeOverOrphans(const VehicleView& v, double t, Outbox* out);
   void MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out);
+  void CheckRescueExhausted(size_t untasked,
+                            const std::set<types::AgentId>& stood_down,
+                            double t,
+                            Outbox* out);
   double RescueLevel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   /// Whether a report already made (ours or another agent's) accounts for candidate c.
   bool Explained(const Candidate& c) const;
@@ -390,9 +397,11 @@ class Brain {
   types::AgentId last_leader_ = types::kNoAgent;
   double leader_since_p_ = 0.0;
   std::optional<double> orphans_since_p_;
-  std::optional<double> exhausted_since_p_;  // no searcher able since (protocol s)
-  double climb_m_ = 0.0;                     // giving way: above the planned level
-  std::map<types::AgentId, int> ranks_;      // every agent's LayerRank
+  std::optional<double> exhausted_since_p_;         // no searcher able since (protocol s)
+  std::optional<double> rescue_exhausted_since_p_;  // unserved reports, no rescuer able, since
+  bool rescue_exhausted_said_ = false;
+  double climb_m_ = 0.0;                 // giving way: above the planned level
+  std::map<types::AgentId, int> ranks_;  // every agent's LayerRank
   /// Searchers not available (as this agent sees them), since when (protocol s).
   std::map<types::AgentId, double> unavailable_since_p_;
   std::optional<double> leaderless_since_p_;

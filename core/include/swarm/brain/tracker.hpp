@@ -38,6 +38,8 @@ class MissionTracker {
   bool OnDetection(const types::Detection& d);
   void OnRescue(const types::RescueTask& r);
   /// Agents' events: `search_exhausted` says no searcher can search any more;
+  /// `rescue_exhausted` that no rescuer can fly any more (checked against the rescuers' states
+  /// and tasks: then the mission ends with what is left unserved);
   /// `fault_accepted` that its source was hit by an injected fault.
   void OnEvent(const types::Event& e);
   /// An agent hit by an injected fault (or killed by the harness): its failure is expected.
@@ -60,6 +62,9 @@ class MissionTracker {
   /// gone, failed or landed (a landed searcher never takes off again), so no one will sweep
   /// again. Unset once the area is searched out.
   std::optional<double> search_ended_s() const { return search_ended_s_; }
+  /// Mission time at which the rescue ended short: `rescue_exhausted` said, and every rescuer
+  /// failed, gone, or on the ground having handed a task back.
+  std::optional<double> rescue_ended_s() const { return rescue_ended_s_; }
   const std::map<std::uint64_t, types::Detection>& detections() const { return detections_; }
   std::uint64_t duplicate_detections() const { return duplicates_; }
   std::uint64_t unrelayed_detections() const { return unrelayed_; }
@@ -86,8 +91,9 @@ class MissionTracker {
   std::uint32_t term() const { return term_; }
   /// Agents heard, not gone, not failed.
   int AgentsAlive() const;
-  /// Searched out (or the search ended short), every reported survivor served, every agent on
-  /// the ground (or gone).
+  /// Searched out (or the search ended short), every reported survivor served (or no rescuer
+  /// left to serve them: `rescue_exhausted`), every agent on the ground (or gone). "Ended"
+  /// rather: the verdict says whether it was complete.
   bool MissionComplete() const;
   /// When MissionComplete first held (mission time of the last sample that made it so).
   std::optional<double> completed_s() const { return completed_s_; }
@@ -99,6 +105,7 @@ class MissionTracker {
   void Update(double t);
   bool Rescued(std::uint64_t detection_id) const;
   bool NoSearcherLeft() const;
+  bool NoRescuerLeft() const;
   /// Survivors the reports stand for (those in delivered tasks only, if rescued_only).
   int DistinctReports(bool rescued_only) const;
   /// Index in the scenario's survivors of the one `d` names, or -1.
@@ -112,6 +119,8 @@ class MissionTracker {
   std::optional<double> search_complete_s_;
   std::optional<double> search_ended_s_;
   bool exhausted_said_ = false;
+  bool rescue_exhausted_said_ = false;
+  std::optional<double> rescue_ended_s_;
   std::map<std::uint64_t, types::Detection> detections_;
   std::uint64_t duplicates_ = 0;
   std::uint64_t unrelayed_ = 0;

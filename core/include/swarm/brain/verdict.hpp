@@ -21,8 +21,8 @@ constexpr int kExitIncomplete = 3;
 constexpr int kExitLosses = 4;
 
 struct VerdictReason {
-  std::string code;   ///< timeout, coverage, unreported_survivor, unserved_report, agent_failed,
-                      ///< agent_lost, agent_missing
+  std::string code;   ///< timeout, coverage, unreported_survivor, unserved_report,
+                      ///< rescue_exhausted, agent_failed, agent_lost, agent_missing
   std::string text;   ///< for the operator
   bool loss = false;  ///< an agent lost (not a part of the mission left undone)
 };
