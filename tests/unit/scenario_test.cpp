@@ -136,6 +136,38 @@ TEST(ScenarioTest, AgentsMayStartOutsideTheAreaButNotFarFromIt) {
             "[20, 10200, 0])");
 }
 
+TEST(ScenarioTest, AWindTheAirframeCannotMakeHeadwayInIsRefused) {
+  // The thesis airframe tops out at 16.9 m/s level; it is flown in 12.7 m/s. At the search
+  // height of 80 m a W20 of 9.3 m/s is 15.8 m/s: it would be blown away from home.
+  const physics::Airframe thesis = physics::ThesisAirframe();
+  EXPECT_NEAR(physics::MaxLevelAirspeed(thesis), 16.9, 0.05);
+  EXPECT_NEAR(physics::FlyableWind(thesis), 0.75 * physics::MaxLevelAirspeed(thesis), 1e-12);
+  const std::string windy =
+      "seed: 3\nsearch_height_m: 80\nrescue_height_m: 80\n"
+      "wind: {speed_20ft_m_s: 9.3, from_direction_deg: 325}";
+  const auto p = Problems(ValidWith("seed: 3", windy));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].rfind("bad.yaml:5: wind.speed_20ft_m_s: is 15.8 m/s at 80 m above ground", 0), 0u)
+      << p[0];
+  EXPECT_NE(p[0].find("the thesis airframe"), std::string::npos) << p[0];
+  EXPECT_NE(p[0].find("(got 9.3)"), std::string::npos) << p[0];
+  // The same wind lower down, or a gentler one, flies.
+  EXPECT_TRUE(Problems(ValidWith("seed: 3",
+                                 "seed: 3\nsearch_height_m: 80\nrescue_height_m: 80\n"
+                                 "wind: {speed_20ft_m_s: 6.5, from_direction_deg: 325}"))
+                  .empty());
+  // A rescuer's height counts where there is one; without rescuers only the search height.
+  const std::string high_rescue =
+      "seed: 3\nsearch_height_m: 20\nrescue_height_m: 300\n"
+      "wind: {speed_20ft_m_s: 7.5, from_direction_deg: 325}";
+  EXPECT_EQ(Problems(ValidWith("seed: 3", high_rescue)).size(), 1u);
+  std::string no_rescuer = ValidWith("seed: 3", high_rescue);
+  no_rescuer.replace(no_rescuer.find("role: rescue"), 12, "role: search");
+  EXPECT_TRUE(Problems(no_rescuer).empty());
+  // The heavier SAR airframe is flown in more.
+  EXPECT_GT(physics::FlyableWind(physics::Sar15Airframe()), physics::FlyableWind(thesis));
+}
+
 TEST(ScenarioTest, AgentOnTheBorderIsInside) {
   EXPECT_TRUE(Problems(ValidWith("[20, 10, 0]", "[0, 200, 0]")).empty());
 }

@@ -10,7 +10,11 @@
 
 #include <Eigen/Core>
 
+#include "swarm/mission/scenario.hpp"
+#include "swarm/physics/airframe.hpp"
+#include "swarm/physics/wind.hpp"
 #include "swarm/planning/geometry.hpp"
+#include "swarm/planning/sensor.hpp"
 
 namespace swarm::mission {
 namespace {
@@ -25,6 +29,21 @@ double Uniform(Rng* rng, double lo, double hi) {
 int Int(Rng* rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(*rng); }
 
 bool Chance(Rng* rng, double p) { return Uniform(rng, 0.0, 1.0) < p; }
+
+// What a searcher is taken to sweep on one battery: about half of a thesis airframe's
+// 1020 s, the rest for the transits, the climb and the reserve home.
+constexpr double kSweepBudgetS = 450.0;
+constexpr double kCruiseMS = 10.0;      // brain::BrainParams::cruise_speed_m_s
+constexpr double kSweepOverlap = 0.05;  // brain::BrainParams::sweep_overlap
+
+// The strongest W20 (rounded down to 0.1 m/s) whose mean wind at `height_m` the airframe is
+// flown in.
+double FlyableW20(const physics::Airframe& airframe, double height_m) {
+  physics::WindParams unit;
+  unit.speed_20ft_m_s = 1.0;
+  const double per_w20 = physics::WindModel(unit, 0).MeanAt(height_m).norm();
+  return std::floor(10.0 * physics::FlyableWind(airframe) / per_w20) / 10.0;
+}
 
 // A star-shaped polygon around the origin (vertices at increasing angles, so it is simple):
 // convex when every radius is the same, concave otherwise; scaled to `area_m2`.
@@ -164,16 +183,22 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
   if (!g.IsValid(&error)) throw std::invalid_argument("scenario generator: " + error);
   Rng rng(seed * 0x9E3779B97F4A7C15ULL + 17);
   const int n = Int(&rng, g.min_vertices, g.max_vertices);
-  const double area_m2 =
-      1e6 * std::exp(Uniform(&rng, std::log(g.min_area_km2), std::log(g.max_area_km2)));
+  const int agents = Int(&rng, g.min_agents, g.max_agents);
+  const int rescuers = agents >= 2 && Chance(&rng, 0.5) ? Int(&rng, 1, std::max(1, agents / 4)) : 0;
+  const int searchers = agents - rescuers;
+  const double height_m = std::round(Uniform(&rng, 60.0, 120.0));
+  const bool sar = Chance(&rng, 0.5);
+  // An area the searchers can sweep on one battery each (see kSweepBudgetS).
+  const double capacity_m2 = searchers * kSweepBudgetS * kCruiseMS * (1.0 - kSweepOverlap) *
+                             planning::CameraParams{}.SweepWidth(height_m);
+  const double max_m2 = std::min(1e6 * g.max_area_km2, capacity_m2);
+  const double min_m2 = std::min(1e6 * g.min_area_km2, max_m2);
+  const double area_m2 = std::exp(Uniform(&rng, std::log(min_m2), std::log(max_m2)));
   const Polygon area = Area(&rng, n, n == 3 || Chance(&rng, 0.5), area_m2);
   std::vector<Eigen::Vector2d> peaks;
   const std::string peak_yaml =
       g.max_peak_m > 0.0 ? PeaksYaml(&rng, area, g.max_peak_m, &peaks) : "";
   const Eigen::Vector2d base = BaseFor(&rng, area);
-  const int agents = Int(&rng, g.min_agents, g.max_agents);
-  const int rescuers = agents >= 2 && Chance(&rng, 0.5) ? Int(&rng, 1, std::max(1, agents / 4)) : 0;
-  const int searchers = agents - rescuers;
   static const char* kStrategies[] = {"distributed", "squadron_centralised",
                                       "squadron_decentralised", "hybrid"};
   const std::string strategy = kStrategies[Int(&rng, 0, 3)];
@@ -183,11 +208,14 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
     << "\n";
   y << "area: {polygon_enu_m: [";
   for (size_t k = 0; k < area.size(); ++k) y << (k ? ", " : "") << Point(area[k]);
-  y << "]}\nbase_enu_m: " << Point(base)
-    << "\nsearch_height_m: " << Num(std::round(Uniform(&rng, 60.0, 120.0)))
+  y << "]}\nbase_enu_m: " << Point(base) << "\nsearch_height_m: " << Num(height_m)
     << "\ncoverage_cell_m: 10\nmax_duration_s: 3600\n";
   if (Chance(&rng, 0.5)) y << "rescue_dispatch: as_found\n";
-  const double wind = std::round(10.0 * Uniform(&rng, 0.0, g.max_wind_m_s)) / 10.0;
+  // A wind the airframe is flown in where the agents fly (the loader refuses stronger ones).
+  const double top_m = rescuers > 0 ? std::max(height_m, Scenario{}.rescue_height_m) : height_m;
+  const double wind =
+      std::min(std::round(10.0 * Uniform(&rng, 0.0, g.max_wind_m_s)) / 10.0,
+               FlyableW20(sar ? physics::Sar15Airframe() : physics::ThesisAirframe(), top_m));
   if (wind > 0.0) {
     y << "wind: {speed_20ft_m_s: " << Num(wind) << ", from_direction_deg: " << Int(&rng, 0, 359)
       << ", turbulence: " << (Chance(&rng, 0.5) ? "true" : "false") << "}\n";
@@ -198,7 +226,9 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
     for (int k = 0; k < searchers; ++k) y << (k ? ", " : "") << Point(InsidePoint(&rng, area));
     y << "]\n";
   }
-  const int nsurv = Int(&rng, 0, g.max_survivors);
+  // As many survivors as the rescuers can serve: two collections a battery each.
+  const int nsurv =
+      Int(&rng, 0, rescuers > 0 ? std::min(g.max_survivors, 2 * rescuers) : g.max_survivors);
   if (nsurv > 0) y << "survivors:\n";
   for (int k = 0; k < nsurv; ++k) {
     y << "  - {id: " << k + 1 << ", position_enu_m: " << Point(SurvivorPoint(&rng, area, peaks))
@@ -209,7 +239,8 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
   for (int k = 0; k < agents; ++k) {
     const Eigen::Vector2d at = base + Eigen::Vector2d(15.0 * (k - agents / 2), 0.0);
     y << "  - {id: " << k + 1 << ", role: " << (k < searchers ? "search" : "rescue")
-      << ", start_enu_m: [" << Num(at.x()) << ", " << Num(at.y()) << ", 0]}\n";
+      << ", start_enu_m: [" << Num(at.x()) << ", " << Num(at.y()) << ", 0]"
+      << (sar ? ", airframe: sar_1_5kg" : "") << "}\n";
   }
   return y.str();
 }

@@ -565,6 +565,35 @@ void ReadAgents(Checker& c, const YAML::Node& root, Scenario* s) {
   }
 }
 
+// The mean wind where the agents fly must be one their airframes can make headway home in.
+void CheckWindEnvelope(Checker& c, const YAML::Node& root, const Scenario& s) {
+  if (s.wind.speed_20ft_m_s <= 0.0 || !root["wind"].IsDefined()) return;
+  const bool rescuers = std::any_of(s.agents.begin(), s.agents.end(), [](const AgentSpec& a) {
+    return a.role == types::Role::kRescue;
+  });
+  const double height_m =
+      rescuers ? std::max(s.search_height_m, s.rescue_height_m) : s.search_height_m;
+  const double wind_m_s = physics::WindModel(s.wind, 0).MeanAt(height_m).norm();
+  std::set<std::string> said;
+  for (const auto& a : s.agents) {
+    physics::Airframe airframe;
+    if (!said.insert(a.airframe).second || !physics::AirframeByName(a.airframe, &airframe))
+      continue;
+    const double limit_m_s = physics::FlyableWind(airframe);
+    if (wind_m_s <= limit_m_s) continue;
+    std::ostringstream why, got;
+    why.precision(3);
+    why << "is " << wind_m_s << " m/s at " << height_m << " m above ground, where the agents fly: "
+        << "more than the " << limit_m_s << " m/s the " << a.airframe << " airframe is flown in ("
+        << 100.0 * physics::kFlyableWindFraction << " % of its "
+        << physics::MaxLevelAirspeed(airframe)
+        << " m/s top airspeed), so it could not make its way home; fly lower or with a faster "
+           "airframe";
+    got << s.wind.speed_20ft_m_s;
+    c.Problem(root["wind"]["speed_20ft_m_s"], "wind.speed_20ft_m_s", why.str(), got.str());
+  }
+}
+
 Scenario Parse(const YAML::Node& root, Checker& c) {
   Scenario s;
   if (!c.Keys(root, "",
@@ -652,6 +681,7 @@ Scenario Parse(const YAML::Node& root, Checker& c) {
     }
   }
   ReadAgents(c, root, &s);
+  CheckWindEnvelope(c, root, s);
   return s;
 }
 

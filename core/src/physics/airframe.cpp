@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/LU>
 
@@ -35,6 +36,14 @@ double Airframe::ThrustToWeight() const {
   const MotorState s = SteadyState(motor, k_drag_nm_s2, full_voltage);
   return kRotors * k_thrust_n_s2 * s.speed_rad_s * s.speed_rad_s / (mass_kg * kGravity);
 }
+
+double MaxLevelAirspeed(const Airframe& a, double tilt_rad) {
+  const double drag = 0.5 * a.air_density_kg_m3 * a.body_drag_coefficient * a.body_drag_area_m2;
+  if (!(drag > 0.0)) return std::numeric_limits<double>::infinity();
+  return std::sqrt(a.mass_kg * kGravity * std::tan(tilt_rad) / drag);
+}
+
+double FlyableWind(const Airframe& a) { return kFlyableWindFraction * MaxLevelAirspeed(a); }
 
 Airframe ThesisAirframe() {
   Airframe a;

@@ -24,21 +24,25 @@ struct EnergyParams {
 
 class EnergyReserve {
  public:
+  /// @param max_airspeed_m_s the airframe's top level airspeed: into a wind the ground speed
+  ///        is what is left of it (not the cruise speed), and a leg it cannot fly costs forever
   /// @throws std::invalid_argument if params are not valid or the speeds not positive.
   EnergyReserve(const EnergyParams& params,
                 const physics::WindParams& forecast,
                 double cruise_m_s,
                 double climb_m_s,
-                double descent_m_s);
+                double descent_m_s,
+                double max_airspeed_m_s);
 
   /// A battery reading at mission time t; only airborne readings teach the drain.
   void Observe(double t_s, double soc, bool airborne);
   double drain_per_s() const { return drain_per_s_; }
 
   /// Seconds of average flight (at the learnt drain) that the polyline through `points` costs:
-  /// straight legs at cruise ground speed, each weighted by its airspeed against the forecast
-  /// wind at its height above `ground_m` (into the wind dearer, downwind cheaper); vertical
-  /// ones at the climb or descent rate.
+  /// straight legs at cruise ground speed (or what the top airspeed leaves of it into the
+  /// wind), each weighted by its airspeed against the forecast wind at its height above
+  /// `ground_m` (into the wind dearer, downwind cheaper); vertical ones at the climb or descent
+  /// rate. Infinite when a leg cannot be flown at all.
   double FlightTimeS(const std::vector<Eigen::Vector3d>& points, double ground_m) const;
   /// Charge needed for `flight_s` of flight, the landing, the margin and the floor.
   double SocFor(double flight_s) const;
@@ -46,7 +50,7 @@ class EnergyReserve {
  private:
   EnergyParams params_;
   physics::WindModel wind_;  // its mean profile only: the forecast
-  double cruise_m_s_, climb_m_s_, descent_m_s_;
+  double cruise_m_s_, climb_m_s_, descent_m_s_, max_airspeed_m_s_;
   double drain_per_s_;
   double last_t_s_ = 0.0, last_soc_ = -1.0;
 };

@@ -49,9 +49,9 @@ struct ControllerParams {
   ControlLaw law = ControlLaw::kObs;
   LqrGains lqr;
   ObsGains obs;
-  double max_tilt_rad = 0.6;    ///< commanded thrust direction within this of vertical
-  double max_rate_rad_s = 8.0;  ///< commanded body rates
-  double max_accel_m_s2 = 8.0;  ///< commanded horizontal acceleration
+  double max_tilt_rad = physics::kEnvelopeTiltRad;  ///< thrust direction within this of up
+  double max_rate_rad_s = 8.0;                      ///< commanded body rates
+  double max_accel_m_s2 = 8.0;                      ///< commanded horizontal acceleration
 
   bool IsValid(std::string* error) const;
 };

@@ -57,6 +57,20 @@ struct Airframe {
   double ThrustToWeight() const;
 };
 
+/// The tilt within which the flight controller holds the thrust direction (the default of
+/// control::ControllerParams::max_tilt_rad): the flight envelope's tilt.
+constexpr double kEnvelopeTiltRad = 0.6;
+/// The strongest mean wind an airframe is flown in, as a fraction of its top level airspeed:
+/// into such a wind it still makes a quarter of that speed toward home, and its position loop
+/// keeps some tilt to correct with.
+constexpr double kFlyableWindFraction = 0.75;
+
+/// Highest steady level airspeed, m/s: the body drag (eq. 2.8) balancing the horizontal thrust
+/// of a vehicle tilted `tilt_rad` that carries its weight.
+double MaxLevelAirspeed(const Airframe& a, double tilt_rad = kEnvelopeTiltRad);
+/// The strongest mean wind it is flown in: kFlyableWindFraction of MaxLevelAirspeed.
+double FlyableWind(const Airframe& a);
+
 /// The thesis airframe (Table A.1). Its k_T = 0.001 and k_D = 0.00002 would hover at 25 rad/s
 /// if read per (rad/s)^2; they are read as per (normalised rotor speed)^2 with the normalised
 /// speed w / 60, i.e. k_T = 0.001 / 3600 N/(rad/s)^2, which hovers at 1515 rad/s (14 500 rpm),
