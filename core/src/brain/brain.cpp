@@ -54,11 +54,23 @@ const mission::AgentSpec& SpecOf(const mission::Scenario& s, AgentId id) {
   return *spec;
 }
 
-// The agent's top level airspeed (its airframe's, the thesis one if the name is unknown).
-double TopAirspeed(const mission::AgentSpec& spec) {
+physics::Airframe AirframeOf(const mission::AgentSpec& spec) {
   physics::Airframe airframe;
   if (!physics::AirframeByName(spec.airframe, &airframe)) airframe = physics::ThesisAirframe();
-  return physics::MaxLevelAirspeed(airframe);
+  return airframe;
+}
+
+// The charge an airframe must land with and the one at which it lands where it is, from its
+// own pack: with the thesis cell curve the thesis airframe cannot hover under 6.8 % (it fell
+// onto its base at 7 % left). Landing with thrust for 1.5 g, giving up at 1.2 g.
+constexpr double kLandingThrustToWeight = 1.5;
+constexpr double kCriticalThrustToWeight = 1.2;
+BrainParams ForAirframe(BrainParams p, const physics::Airframe& airframe) {
+  p.energy.floor_soc =
+      std::max(p.energy.floor_soc, physics::SocFloorForThrust(airframe, kLandingThrustToWeight));
+  p.critical_battery_soc = std::max(p.critical_battery_soc,
+                                    physics::SocFloorForThrust(airframe, kCriticalThrustToWeight));
+  return p;
 }
 
 bool OnGround(Mode m) { return m == Mode::kIdle || m == Mode::kLanded; }
@@ -190,7 +202,8 @@ Brain::Brain(const mission::Scenario& scenario,
       self_(self),
       spec_(SpecOf(scenario, self)),
       incarnation_(incarnation),
-      params_(ScaledForSwarm(params, scenario.TrafficScale())),
+      params_(ForAirframe(ScaledForSwarm(params, scenario.TrafficScale()),
+                          AirframeOf(SpecOf(scenario, self)))),
       time_scale_(scenario.time_scale > 0.0 ? scenario.time_scale : 1.0),
       terrain_(scenario.terrain),
       area_(scenario.area_W),
@@ -199,12 +212,12 @@ Brain::Brain(const mission::Scenario& scenario,
       membership_(params.membership),
       election_(self, AllIds(scenario), params.election, seed),
       follower_(params.guidance),
-      energy_(params.energy,
+      energy_(params_.energy,
               scenario.wind,
-              params.cruise_speed_m_s,
-              params.climb_rate_m_s,
-              params.descent_rate_m_s,
-              TopAirspeed(SpecOf(scenario, self))) {
+              AirframeOf(SpecOf(scenario, self)),
+              params_.cruise_speed_m_s,
+              params_.climb_rate_m_s,
+              params_.descent_rate_m_s) {
   for (const auto& a : scenario_.agents) ranks_[a.id] = LayerRank(scenario_, a.id);
   layer_m_ = ranks_.at(self_) * params_.layer_spacing_m;
   const double spacing =
@@ -1037,11 +1050,15 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
     want = ClimbToClear(cmd.setpoint.p_W, cmd.setpoint.v_W, ranks_.at(self_), traffic,
                         params_.deconfliction);
   }
-  // Down again at the descent rate; within 10 m of the ground (an operator's landing, an
-  // emergency) at a rate the landing's own touchdown speed can bear on top of it.
+  // Down again at what the descent rate leaves of the plan's own descent (the two together
+  // came down at twice the rate over the base, too fast to brake on a spent battery: a
+  // touchdown crash); within 10 m of the ground (an operator's landing, an emergency) at a
+  // rate the landing's own touchdown speed can bear on top of it.
   const double agl = v.p_W.z() - terrain_.Height(v.p_W.head<2>());
-  const double down =
-      steer || agl > 10.0 ? params_.descent_rate_m_s : 0.5 * params_.touchdown_speed_m_s;
+  const double planned_down = std::max(0.0, -cmd.setpoint.v_W.z());
+  const double down = steer || agl > 10.0 ? std::max(0.5 * params_.touchdown_speed_m_s,
+                                                     params_.descent_rate_m_s - planned_down)
+                                          : 0.5 * params_.touchdown_speed_m_s;
   const double before = climb_m_;
   climb_m_ = want > climb_m_ ? std::min(want, climb_m_ + params_.climb_rate_m_s * dt)
                              : std::max(want, climb_m_ - down * dt);

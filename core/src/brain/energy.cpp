@@ -25,22 +25,30 @@ bool EnergyParams::IsValid(std::string* error) const {
 
 EnergyReserve::EnergyReserve(const EnergyParams& params,
                              const physics::WindParams& forecast,
+                             const physics::Airframe& airframe,
                              double cruise_m_s,
                              double climb_m_s,
-                             double descent_m_s,
-                             double max_airspeed_m_s)
+                             double descent_m_s)
     : params_(params),
       wind_(forecast, 0),
       cruise_m_s_(cruise_m_s),
       climb_m_s_(climb_m_s),
       descent_m_s_(descent_m_s),
-      max_airspeed_m_s_(max_airspeed_m_s),
+      max_airspeed_m_s_(physics::MaxLevelAirspeed(airframe)),
+      drag_per_weight_(0.5 * airframe.air_density_kg_m3 * airframe.body_drag_coefficient *
+                       airframe.body_drag_area_m2 / (airframe.mass_kg * physics::kGravity)),
       drain_per_s_(params.initial_drain_per_s) {
   std::string error;
   if (!params.IsValid(&error)) throw std::invalid_argument("energy: " + error);
-  if (!(cruise_m_s > 0.0 && climb_m_s > 0.0 && descent_m_s > 0.0 && max_airspeed_m_s > 0.0)) {
+  if (!(cruise_m_s > 0.0 && climb_m_s > 0.0 && descent_m_s > 0.0)) {
     throw std::invalid_argument("energy: speeds must be positive");
   }
+  if (!airframe.IsValid(&error)) throw std::invalid_argument("energy: airframe: " + error);
+}
+
+double EnergyReserve::PowerAt(double airspeed_m_s) const {
+  const double drag = drag_per_weight_ * airspeed_m_s * airspeed_m_s;
+  return std::pow(1.0 + drag * drag, 0.75);  // (thrust / weight)^1.5
 }
 
 void EnergyReserve::Observe(double t, double soc, bool airborne) {
@@ -74,16 +82,15 @@ double EnergyReserve::FlightTimeS(const std::vector<Eigen::Vector3d>& points,
     const double height = std::max(1.0, 0.5 * (points[i].z() + points[i - 1].z()) - ground_m);
     const Eigen::Vector2d w = wind_.MeanAt(height).head<2>();
     // Guidance holds the ground speed at cruise where the top airspeed A allows: along u the
-    // fastest ground speed g solves |g u - w| = A. The wind shows in the power too: the
-    // learnt drain is that of flying every way through the wind (mean square airspeed
-    // v^2 + w^2); a leg costs half hover, half in proportion to its own square airspeed.
+    // fastest ground speed g solves |g u - w| = A.
     const double along = u.dot(w);
     const double room = max_airspeed_m_s_ * max_airspeed_m_s_ - w.squaredNorm() + along * along;
     const double fastest = room > 0.0 ? along + std::sqrt(room) : 0.0;
     if (fastest <= 1e-3) return std::numeric_limits<double>::infinity();
     const double v = std::min(cruise_m_s_, fastest);
-    const double airspeed2 = (v * u - w).squaredNorm();
-    const double factor = 0.5 + 0.5 * airspeed2 / (cruise_m_s_ * cruise_m_s_ + w.squaredNorm());
+    const double airspeed = (v * u - w).norm();
+    const double mean = std::sqrt(cruise_m_s_ * cruise_m_s_ + w.squaredNorm());
+    const double factor = PowerAt(airspeed) / PowerAt(mean);
     total += factor * h / v;
   }
   return total;

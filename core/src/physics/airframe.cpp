@@ -45,6 +45,23 @@ double MaxLevelAirspeed(const Airframe& a, double tilt_rad) {
 
 double FlyableWind(const Airframe& a) { return kFlyableWindFraction * MaxLevelAirspeed(a); }
 
+double SocFloorForThrust(const Airframe& a, double thrust_to_weight) {
+  if (a.battery.ideal) return 0.0;
+  const double speed = std::sqrt(std::max(thrust_to_weight, 0.0)) * a.HoverRotorSpeed();
+  const double volts = VoltageForSpeed(a.motor, a.k_drag_nm_s2, speed);
+  const double amps =
+      kRotors * SteadyState(a.motor, a.k_drag_nm_s2, volts).current_a + a.avionics_current_a;
+  const double open_circuit = volts + a.battery.internal_resistance_ohm * amps;
+  // The cell voltage falls as the charge does: bisect for where it meets what is needed.
+  double lo = 0.0, hi = 1.0;  // state of charge
+  if (a.battery.cells * CellVoltage(0.0) < open_circuit) return 1.0;
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (a.battery.cells * CellVoltage(1.0 - mid) >= open_circuit ? hi : lo) = mid;
+  }
+  return hi;
+}
+
 Airframe ThesisAirframe() {
   Airframe a;
   a.name = "thesis";

@@ -17,45 +17,60 @@ physics::WindParams FromNorth(double w20) {
   return w;
 }
 
+// Power relative to hover at an airspeed, for the thesis airframe (its body drag over weight).
+double Power(double airspeed) {
+  const physics::Airframe a = physics::ThesisAirframe();
+  const double k = 0.5 * a.air_density_kg_m3 * a.body_drag_coefficient * a.body_drag_area_m2 /
+                   (a.mass_kg * physics::kGravity);
+  const double d = k * airspeed * airspeed;
+  return std::pow(1.0 + d * d, 0.75);
+}
+
 TEST(EnergyReserve, AFlightIntoTheWindCostsMoreThanDownwind) {
-  const EnergyReserve calm({}, FromNorth(0.0), 10.0, 5.0, 3.0, 30.0);
+  const physics::Airframe thesis = physics::ThesisAirframe();
+  const EnergyReserve calm({}, FromNorth(0.0), thesis, 10.0, 5.0, 3.0);
   // 1 km north at 100 m, then 50 m down: 100 s + 50 / 3 s.
   const std::vector<Eigen::Vector3d> north = {{0, 0, 100}, {0, 1000, 100}, {0, 1000, 50}};
   EXPECT_NEAR(calm.FlightTimeS(north, 0.0), 100.0 + 50.0 / 3.0, 1e-9);
-  const EnergyReserve windy({}, FromNorth(4.0), 10.0, 5.0, 3.0, 30.0);
-  const double w = physics::WindModel(FromNorth(4.0), 0).MeanAt(100.0).norm();
+  const EnergyReserve windy({}, FromNorth(3.0), thesis, 10.0, 5.0, 3.0);
+  const double w = physics::WindModel(FromNorth(3.0), 0).MeanAt(100.0).norm();
+  ASSERT_LT(10.0 + w, physics::MaxLevelAirspeed(thesis));  // the cruise holds both ways
   const std::vector<Eigen::Vector3d> up = {{0, 0, 100}, {0, 1000, 100}};
   const std::vector<Eigen::Vector3d> down = {{0, 1000, 100}, {0, 0, 100}};
-  // Into the wind the airspeed is v + w, downwind v - w; the mean square is v^2 + w^2.
-  const double mean2 = 100.0 + w * w;
-  EXPECT_NEAR(windy.FlightTimeS(up, 0.0), 100.0 * (0.5 + 0.5 * (10 + w) * (10 + w) / mean2), 1e-6);
-  EXPECT_NEAR(windy.FlightTimeS(down, 0.0), 100.0 * (0.5 + 0.5 * (10 - w) * (10 - w) / mean2),
-              1e-6);
+  // Into the wind the airspeed is v + w, downwind v - w; priced against the mean v^2 + w^2.
+  const double mean = Power(std::sqrt(100.0 + w * w));
+  EXPECT_NEAR(windy.FlightTimeS(up, 0.0), 100.0 * Power(10 + w) / mean, 1e-6);
+  EXPECT_NEAR(windy.FlightTimeS(down, 0.0), 100.0 * Power(10 - w) / mean, 1e-6);
   EXPECT_GT(windy.FlightTimeS(up, 0.0), calm.FlightTimeS(up, 0.0));
   EXPECT_LT(windy.FlightTimeS(down, 0.0), calm.FlightTimeS(down, 0.0));
+  // Hover dominates this airframe's power: downwind is cheaper, but not by much.
+  EXPECT_GT(windy.FlightTimeS(down, 0.0), 0.9 * calm.FlightTimeS(down, 0.0));
   EXPECT_TRUE(std::isinf(windy.SocFor(std::numeric_limits<double>::infinity())));
 }
 
 TEST(EnergyReserve, IntoAWindNearTheTopAirspeedTheGroundSpeedIsWhatIsLeft) {
   // The mean wind at 100 m from W20 = 6: about 10.6 m/s from the north.
+  const physics::Airframe thesis = physics::ThesisAirframe();
+  const double top = physics::MaxLevelAirspeed(thesis);
   const double w = physics::WindModel(FromNorth(6.0), 0).MeanAt(100.0).norm();
-  ASSERT_GT(w, 10.0);
-  const double top = 16.0;
-  const EnergyReserve e({}, FromNorth(6.0), 10.0, 5.0, 3.0, top);
+  ASSERT_GT(10.0 + w, top);
+  const EnergyReserve e({}, FromNorth(6.0), thesis, 10.0, 5.0, 3.0);
   const std::vector<Eigen::Vector3d> north = {{0, 0, 100}, {0, 1000, 100}};
   const std::vector<Eigen::Vector3d> south = {{0, 1000, 100}, {0, 0, 100}};
   // Northward the ground speed is top - w (not the cruise 10 m/s), at airspeed top.
-  const double g = top - w;
-  const double mean2 = 100.0 + w * w;
-  EXPECT_NEAR(e.FlightTimeS(north, 0.0), 1000.0 / g * (0.5 + 0.5 * top * top / mean2), 1e-6);
+  const double mean = Power(std::sqrt(100.0 + w * w));
+  EXPECT_NEAR(e.FlightTimeS(north, 0.0), 1000.0 / (top - w) * Power(top) / mean, 1e-6);
   // Downwind the cruise holds.
-  EXPECT_NEAR(e.FlightTimeS(south, 0.0), 100.0 * (0.5 + 0.5 * (10 - w) * (10 - w) / mean2), 1e-6);
-  // Across the wind at top airspeed the vehicle holds its track only while w < top.
+  EXPECT_NEAR(e.FlightTimeS(south, 0.0), 100.0 * Power(10 - w) / mean, 1e-6);
+  // Across the wind there is room for the cruise speed.
   const std::vector<Eigen::Vector3d> east = {{0, 0, 100}, {1000, 0, 100}};
-  ASSERT_GT(std::sqrt(top * top - w * w), 10.0);  // room for the cruise speed across it
-  EXPECT_NEAR(e.FlightTimeS(east, 0.0), 100.0 * (0.5 + 0.5 * (100.0 + w * w) / mean2), 1e-6);
-  // A wind stronger than the top airspeed: home cannot be reached into it.
-  const EnergyReserve slow({}, FromNorth(6.0), 10.0, 5.0, 3.0, 0.9 * w);
+  ASSERT_GT(std::sqrt(top * top - w * w), 10.0);
+  EXPECT_NEAR(e.FlightTimeS(east, 0.0), 100.0 * Power(std::sqrt(100.0 + w * w)) / mean, 1e-6);
+  // A draggier airframe whose top airspeed is below the wind cannot get home into it.
+  physics::Airframe draggy = thesis;
+  draggy.body_drag_area_m2 *= 4.0;
+  ASSERT_LT(physics::MaxLevelAirspeed(draggy), w);
+  const EnergyReserve slow({}, FromNorth(6.0), draggy, 10.0, 5.0, 3.0);
   EXPECT_TRUE(std::isinf(slow.FlightTimeS(north, 0.0)));
   EXPECT_TRUE(std::isinf(slow.FlightTimeS(east, 0.0)));
   EXPECT_TRUE(std::isfinite(slow.FlightTimeS(south, 0.0)));
@@ -63,7 +78,7 @@ TEST(EnergyReserve, IntoAWindNearTheTopAirspeedTheGroundSpeedIsWhatIsLeft) {
 
 TEST(EnergyReserve, TheDrainIsLearntInFlightAndTheChargeCoversMarginAndFloor) {
   EnergyParams p;
-  EnergyReserve e(p, FromNorth(0.0), 10.0, 5.0, 3.0, 30.0);
+  EnergyReserve e(p, FromNorth(0.0), physics::ThesisAirframe(), 10.0, 5.0, 3.0);
   EXPECT_DOUBLE_EQ(e.drain_per_s(), p.initial_drain_per_s);
   // Ten minutes at 0.05 % a second.
   for (int k = 0; k <= 600; ++k) e.Observe(k, 1.0 - 0.0005 * k, true);
@@ -75,7 +90,8 @@ TEST(EnergyReserve, TheDrainIsLearntInFlightAndTheChargeCoversMarginAndFloor) {
               e.drain_per_s() * (100.0 + p.landing_allowance_s) * (1.0 + p.margin) + p.floor_soc,
               1e-12);
   p.margin = -1.0;
-  EXPECT_THROW(EnergyReserve(p, FromNorth(0.0), 10.0, 5.0, 3.0, 30.0), std::invalid_argument);
+  EXPECT_THROW(EnergyReserve(p, FromNorth(0.0), physics::ThesisAirframe(), 10.0, 5.0, 3.0),
+               std::invalid_argument);
 }
 
 }  // namespace

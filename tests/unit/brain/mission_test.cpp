@@ -9,6 +9,7 @@
 #include "swarm/brain/verdict.hpp"
 #include "swarm/coordination/allocation.hpp"
 #include "swarm/mission/scenario.hpp"
+#include "swarm/physics/airframe.hpp"
 
 namespace swarm::brain {
 namespace {
@@ -183,8 +184,10 @@ TEST(MissionSim, WhenNoSearcherIsLeftTheRescueGoesAheadWithWhatWasFound) {
   EXPECT_LT(tr.coverage(), 1.0);
   EXPECT_FALSE(tr.search_complete_s());
   ASSERT_TRUE(tr.search_ended_s());
-  EXPECT_EQ(tr.TrueSurvivorsFound(), 10);
-  EXPECT_EQ(tr.TrueSurvivorsRescued(), 10);
+  // Going home with what the airframe needs to land (12.3 % left, not 7 %), they leave one of
+  // the ten unfound; every one found is served.
+  EXPECT_GE(tr.TrueSurvivorsFound(), 8);
+  EXPECT_EQ(tr.TrueSurvivorsRescued(), tr.TrueSurvivorsFound());
   for (const auto& [id, task] : tr.tasks()) {
     EXPECT_LT(task.mission_time_s, 1800.0) << "task " << id << " still open at max_duration_s";
   }
@@ -204,8 +207,12 @@ TEST(MissionSim, WhenNoSearcherIsLeftTheRescueGoesAheadWithWhatWasFound) {
   // of the mission's own making (the test killed them).
   const Verdict v = Judge(sim.scenario(), tr, {true, sim.mission_time(), true});
   EXPECT_EQ(v.outcome, Outcome::kIncomplete);
-  ASSERT_EQ(v.reasons.size(), 1u);
+  ASSERT_FALSE(v.reasons.empty());
   EXPECT_EQ(v.reasons[0].code, "coverage");
+  for (const auto& r : v.reasons) {
+    EXPECT_TRUE(r.code == "coverage" || r.code == "unreported_survivor") << r.text;
+  }
+  EXPECT_EQ(static_cast<int>(v.reasons.size()), 1 + 10 - tr.TrueSurvivorsFound());
   EXPECT_GT(sim.min_separation_m(), 5.0);
 }
 
@@ -378,6 +385,22 @@ TEST(MissionSim, InWindNoHealthyAgentRunsItsBatteryFlat) {
   for (const auto& id : sim.ids()) {
     EXPECT_FALSE(sim.agent(id).View().crashed) << "agent " << id;
     EXPECT_NE(sim.agent(id).brain().mode(), types::Mode::kFailed) << "agent " << id;
+  }
+}
+
+TEST(MissionSim, SearchersComingHomeOnWhatIsLeftLandSafely) {
+  // tests/data/spent_landing.yaml: four of fourteen crashed on touchdown at their base.
+  const auto sc =
+      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/spent_landing.yaml");
+  MissionSim sim(sc, {}, 19);
+  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
+  const double floor = physics::SocFloorForThrust(physics::ThesisAirframe(), 1.5);
+  for (const auto& id : sim.ids()) {
+    const auto v = sim.agent(id).View();
+    EXPECT_FALSE(v.crashed) << "agent " << id;
+    EXPECT_EQ(sim.agent(id).brain().mode(), types::Mode::kLanded) << "agent " << id;
+    EXPECT_GE(v.battery_soc, floor - 0.02) << "agent " << id;
+    EXPECT_LT((v.p_W - sc.FindAgent(id)->start_W).head<2>().norm(), 2.0) << "agent " << id;
   }
 }
 

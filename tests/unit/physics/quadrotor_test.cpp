@@ -144,6 +144,21 @@ TEST(BatteryTest, SarAirframeHovers20To30Minutes) {
   std::cout << "[ figure ] sar_1_5kg airframe hovered " << held_s / 60.0 << " min\n";
 }
 
+TEST(BatteryTest, AHoverEndsWhereThePackNoLongerGivesTheThrust) {
+  // The pack's voltage falls steeply under 20 % charge (thesis algorithm 2.1): a hover gives
+  // out well before the pack is empty, where SocFloorForThrust(1.0) says.
+  for (const Airframe& a : {ThesisAirframe(), Sar15Airframe()}) {
+    Quadrotor q = Hovering(a, 5.0);
+    testing::HoverUntilEmpty(&q, 5.0, 4000.0);
+    const double left = q.state().battery.Soc(a.battery);
+    EXPECT_NEAR(left, SocFloorForThrust(a, 1.0), 0.01) << a.name;
+    EXPECT_GT(left, 0.02) << a.name;
+    EXPECT_GT(SocFloorForThrust(a, 1.5), SocFloorForThrust(a, 1.2)) << a.name;
+    EXPECT_GT(SocFloorForThrust(a, 1.2), SocFloorForThrust(a, 1.0)) << a.name;
+    std::cout << "[ figure ] " << a.name << " hover gave out at " << 100.0 * left << " %\n";
+  }
+}
+
 TEST(QuadrotorTest, FailedMotorTorqueSigns) {
   // Cutting M1 (front-right, CCW) at hover loses thrust at the front and on the right and
   // the clockwise reaction of a CCW rotor: the body rolls right (+x), pitches nose down (+y)

@@ -62,8 +62,9 @@ struct BrainParams {
   double defer_to_owner_s = 2.0;
   double min_look_agl_fraction = 0.6;  ///< no looks below this fraction of the search height
   // Energy.
-  double low_battery_soc = 0.25;       ///< hand the task back and go home
-  double critical_battery_soc = 0.05;  ///< emergency landing where it is
+  double low_battery_soc = 0.25;  ///< hand the task back and go home
+  /// Emergency landing where it is; raised to where the airframe's pack still gives 1.2 g.
+  double critical_battery_soc = 0.05;
   // Rescue.
   double collection_radius_m = 100.0;
   double delivery_height_m = 20.0;  ///< above the terrain at the collection

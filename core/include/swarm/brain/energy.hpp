@@ -9,13 +9,16 @@
 
 #include <Eigen/Core>
 
+#include "swarm/physics/airframe.hpp"
 #include "swarm/physics/wind.hpp"
 
 namespace swarm::brain {
 
 struct EnergyParams {
-  double margin = 0.2;                       ///< the energy home is taken this much larger
-  double floor_soc = 0.07;                   ///< left on landing (above the critical 0.05)
+  double margin = 0.2;  ///< the energy home is taken this much larger
+  /// Left on landing (above the critical 0.05); the brain raises it to where the airframe's
+  /// pack still gives 1.5 g (thesis airframe 12.3 %).
+  double floor_soc = 0.07;
   double landing_allowance_s = 30.0;         ///< approach and landing at the base
   double initial_drain_per_s = 1.0 / 900.0;  ///< before a measurement: 15 min of flight
   double learn_tau_s = 60.0;                 ///< the measured drain's smoothing time
@@ -24,15 +27,15 @@ struct EnergyParams {
 
 class EnergyReserve {
  public:
-  /// @param max_airspeed_m_s the airframe's top level airspeed: into a wind the ground speed
-  ///        is what is left of it (not the cruise speed), and a leg it cannot fly costs forever
+  /// @param airframe its top level airspeed caps the ground speed into a wind (a leg it
+  ///        cannot fly at all costs forever), its drag and weight price the airspeed
   /// @throws std::invalid_argument if params are not valid or the speeds not positive.
   EnergyReserve(const EnergyParams& params,
                 const physics::WindParams& forecast,
+                const physics::Airframe& airframe,
                 double cruise_m_s,
                 double climb_m_s,
-                double descent_m_s,
-                double max_airspeed_m_s);
+                double descent_m_s);
 
   /// A battery reading at mission time t; only airborne readings teach the drain.
   void Observe(double t_s, double soc, bool airborne);
@@ -40,17 +43,23 @@ class EnergyReserve {
 
   /// Seconds of average flight (at the learnt drain) that the polyline through `points` costs:
   /// straight legs at cruise ground speed (or what the top airspeed leaves of it into the
-  /// wind), each weighted by its airspeed against the forecast wind at its height above
-  /// `ground_m` (into the wind dearer, downwind cheaper); vertical ones at the climb or descent
-  /// rate. Infinite when a leg cannot be flown at all.
+  /// wind), each priced by the power its airspeed against the forecast wind at its height
+  /// above `ground_m` takes (momentum theory: power as thrust^1.5, the thrust carrying the
+  /// weight and the body drag), relative to that of the mean square airspeed v^2 + w^2 of
+  /// flying every way through the wind; vertical legs at the climb or descent rate. Infinite
+  /// when a leg cannot be flown at all.
   double FlightTimeS(const std::vector<Eigen::Vector3d>& points, double ground_m) const;
   /// Charge needed for `flight_s` of flight, the landing, the margin and the floor.
   double SocFor(double flight_s) const;
 
  private:
+  /// Power at an airspeed, relative to hover.
+  double PowerAt(double airspeed_m_s) const;
   EnergyParams params_;
   physics::WindModel wind_;  // its mean profile only: the forecast
-  double cruise_m_s_, climb_m_s_, descent_m_s_, max_airspeed_m_s_;
+  double cruise_m_s_, climb_m_s_, descent_m_s_;
+  double max_airspeed_m_s_;
+  double drag_per_weight_;  // body drag over weight per (m/s)^2 of airspeed
   double drain_per_s_;
   double last_t_s_ = 0.0, last_soc_ = -1.0;
 };

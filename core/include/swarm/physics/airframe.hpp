@@ -71,6 +71,12 @@ double MaxLevelAirspeed(const Airframe& a, double tilt_rad = kEnvelopeTiltRad);
 /// The strongest mean wind it is flown in: kFlyableWindFraction of MaxLevelAirspeed.
 double FlyableWind(const Airframe& a);
 
+/// The state of charge below which the pack, sagging under the hover current, no longer lets
+/// the motors give `thrust_to_weight` (1 is a bare hover): under it the vehicle cannot brake a
+/// descent, and then cannot hold itself up. The cell voltage curve of thesis algorithm 2.1
+/// falls steeply under 20 % charge, so this is well above the 5 % a flat curve would suggest.
+double SocFloorForThrust(const Airframe& a, double thrust_to_weight);
+
 /// The thesis airframe (Table A.1). Its k_T = 0.001 and k_D = 0.00002 would hover at 25 rad/s
 /// if read per (rad/s)^2; they are read as per (normalised rotor speed)^2 with the normalised
 /// speed w / 60, i.e. k_T = 0.001 / 3600 N/(rad/s)^2, which hovers at 1515 rad/s (14 500 rpm),
