@@ -151,13 +151,16 @@ std::vector<Leg> TransitLegs(const physics::Terrain& terrain,
   std::vector<Leg> out;
   const double d = (to_W - from_W).head<2>().norm();
   const double climb = level - from_W.z();
-  // Over open ground (nothing on the way higher than 5 m above the start's ground) the climb
-  // is flown on the way: straight up 10 m, or as far as the slope a leg can fly needs, then
-  // a diagonal.
+  // In the air over open ground (nothing on the way higher than 5 m above the start's
+  // ground) the climb is flown on the way: straight up 10 m, or as far as the slope a leg can
+  // fly needs, then a diagonal. From the ground it is flown straight up to the level first:
+  // agents leaving a row of bases on crossing diagonals climbed through each other's heights
+  // (1.1 m apart); at its own level each crosses the others a layer apart.
   const double start_ground = terrain.Height(from_W.head<2>());
   const bool open_ground =
       MaxTerrainAlong(terrain, from_W.head<2>(), to_W.head<2>(), 5.0) <= start_ground + 5.0;
-  if (open_ground && to_W.z() >= from_W.z() && d > 1.0) {
+  const bool departing = from_W.z() - start_ground < kDepartureHeightM;
+  if (open_ground && !departing && to_W.z() >= from_W.z() && d > 1.0) {
     const double slope = vertical_speed_m_s / speed_m_s;
     const double rise = to_W.z() - from_W.z();
     const double first = std::min(rise, std::max(10.0, rise - d * slope));

@@ -42,9 +42,15 @@ TEST(PathFollower, WaitsForAVehicleThatLags) {
 
 TEST(TransitLegs, ClimbOnTheWayOverOpenGroundAndOverAHill) {
   const physics::Terrain flat(std::vector<physics::TerrainPeak>{});
-  auto legs = TransitLegs(flat, {0, 0, 0}, {500, 0, 100}, 20.0, 10.0, 3.0, Mode::kTransit);
-  ASSERT_EQ(legs.size(), 2u);  // up 10 m, then a diagonal
-  EXPECT_NEAR(legs[0].to_W.z(), 10.0, 1e-9);
+  // In the air: up 10 m, then a diagonal.
+  auto legs = TransitLegs(flat, {0, 0, 20}, {500, 0, 100}, 20.0, 10.0, 3.0, Mode::kTransit);
+  ASSERT_EQ(legs.size(), 2u);
+  EXPECT_NEAR(legs[0].to_W.z(), 30.0, 1e-9);
+  // From the ground (a departure): straight up to the level first, then across.
+  legs = TransitLegs(flat, {0, 0, 0}, {500, 0, 100}, 20.0, 10.0, 3.0, Mode::kTransit);
+  ASSERT_EQ(legs.size(), 3u);
+  EXPECT_NEAR((legs[0].to_W - Eigen::Vector3d(0, 0, 100)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(legs[1].to_W.z(), 100.0, 1e-9);
   const physics::Terrain hill(std::vector<physics::TerrainPeak>{{{250, 0}, 150.0, 50.0, 50.0}});
   legs = TransitLegs(hill, {0, 0, 0}, {500, 0, 100}, 20.0, 10.0, 3.0, Mode::kTransit);
   ASSERT_EQ(legs.size(), 3u);  // up over the hill, across, down

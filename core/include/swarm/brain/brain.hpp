@@ -45,7 +45,7 @@ struct BrainParams {
   double transit_clearance_m = 20.0;  ///< above the terrain on transits
   /// Agents of one role fly their levels this far apart (by their rank in the scenario), so
   /// crossing transits are separated vertically.
-  double layer_spacing_m = 5.0;
+  double layer_spacing_m = 6.0;  ///< between layers: 5 m kept with 1 m of tracking error
   double sweep_overlap = 0.05;  ///< track spacing S = (1 - overlap) W
   planning::CameraParams camera;
   GuidanceParams guidance;

@@ -63,8 +63,13 @@ class PathFollower {
   Eigen::Vector3d dir_ = Eigen::Vector3d::UnitX();
 };
 
+/// Below this height above its ground a transit is a departure: climbed straight up.
+constexpr double kDepartureHeightM = 15.0;
+
 /// Legs from `from_W` to `to_W` avoiding the terrain: straight up (or down) to a level that
-/// clears the terrain under the straight line by `clearance_m`, across, then to `to_W`.
+/// clears the terrain under the straight line by `clearance_m`, across, then to `to_W`. In the
+/// air over open ground the climb is a diagonal on the way; a departure (from under
+/// kDepartureHeightM) climbs to the level before it moves across.
 std::vector<Leg> TransitLegs(const physics::Terrain& terrain,
                              const Eigen::Vector3d& from_W,
                              const Eigen::Vector3d& to_W,
