@@ -46,7 +46,7 @@ struct BrainParams {
   /// Agents of one role fly their levels this far apart (by their rank in the scenario), so
   /// crossing transits are separated vertically.
   double layer_spacing_m = 6.0;  ///< between layers: 5 m kept with 1 m of tracking error
-  double sweep_overlap = 0.05;  ///< track spacing S = (1 - overlap) W
+  double sweep_overlap = 0.05;   ///< track spacing S = (1 - overlap) W
   planning::CameraParams camera;
   GuidanceParams guidance;
   /// Going home on the energy it takes (against the forecast wind) rather than at a fixed
