@@ -34,7 +34,8 @@ double EdgeDistance(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vecto
 
 TEST(ScenarioGenerator, EveryScenarioIsValidAndTheSeedsSpanTheSpace) {
   std::set<std::string> strategies;
-  int concave = 0, base_outside = 0, on_edge = 0, turbulent = 0, peaks = 0, rescuers = 0;
+  int concave = 0, base_outside = 0, on_edge = 0, turbulent = 0, peaks = 0, rescuers = 0, sar = 0,
+      large = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     const std::string yaml = RandomScenarioYaml(seed);
     Scenario s;
@@ -43,7 +44,10 @@ TEST(ScenarioGenerator, EveryScenarioIsValidAndTheSeedsSpanTheSpace) {
     EXPECT_GE(s.area_W.size(), 3u);
     EXPECT_LE(s.area_W.size(), 12u);
     const double km2 = planning::Area(s.area_W) / 1e6;
-    EXPECT_GE(km2, 0.09) << seed;
+    // Under 0.1 km2 only where the swarm could sweep no more on one battery (one hybrid
+    // searcher: 0.08 km2).
+    EXPECT_GE(km2, 0.05) << seed;
+    large += km2 >= 1.0;
     EXPECT_LE(km2, 3.1) << seed;
     EXPECT_GE(s.agents.size(), 1u);
     EXPECT_LE(s.agents.size(), 25u);
@@ -55,7 +59,17 @@ TEST(ScenarioGenerator, EveryScenarioIsValidAndTheSeedsSpanTheSpace) {
     peaks += !s.terrain.empty();
     for (const auto& a : s.agents) rescuers += a.role == types::Role::kRescue;
     for (const auto& v : s.survivors) on_edge += EdgeDistance(s.area_W, v.p_W) < 0.5;
+    for (size_t i = 0; i < s.survivors.size(); ++i) {
+      for (size_t j = 0; j < i; ++j) {
+        EXPECT_GE((s.survivors[i].p_W - s.survivors[j].p_W).head<2>().norm(), 1.0)
+            << "seed " << seed << ": survivors " << i + 1 << " and " << j + 1 << " on one spot";
+      }
+    }
+    // Both airframes, each in a wind it is flown in (the loader above refuses others).
+    sar += s.agents.front().airframe == "sar_1_5kg";
   }
+  EXPECT_GT(sar, 50);
+  EXPECT_GT(large, 30) << "areas of a square kilometre and more";
   EXPECT_EQ(strategies.size(), 4u);
   EXPECT_GT(concave, 50);
   EXPECT_GT(base_outside, 50);

@@ -62,6 +62,16 @@ double SocFloorForThrust(const Airframe& a, double thrust_to_weight) {
   return hi;
 }
 
+double HoverEnduranceS(const Airframe& a) {
+  if (a.battery.ideal) return std::numeric_limits<double>::infinity();
+  const double volts = VoltageForSpeed(a.motor, a.k_drag_nm_s2, a.HoverRotorSpeed());
+  const double motor_amps = kRotors * SteadyState(a.motor, a.k_drag_nm_s2, volts).current_a;
+  // The ESCs convert at the pack's nominal voltage: the pack gives motor power / pack volts.
+  const double pack_v = a.battery.cells * 3.7;
+  const double amps = motor_amps * volts / pack_v + a.avionics_current_a;
+  return (1.0 - SocFloorForThrust(a, 1.0)) * a.battery.capacity_ah * 3600.0 / amps;
+}
+
 Airframe ThesisAirframe() {
   Airframe a;
   a.name = "thesis";

@@ -149,7 +149,8 @@ TEST(BatteryTest, AHoverEndsWhereThePackNoLongerGivesTheThrust) {
   // out well before the pack is empty, where SocFloorForThrust(1.0) says.
   for (const Airframe& a : {ThesisAirframe(), Sar15Airframe()}) {
     Quadrotor q = Hovering(a, 5.0);
-    testing::HoverUntilEmpty(&q, 5.0, 4000.0);
+    const double held_s = testing::HoverUntilEmpty(&q, 5.0, 4000.0);
+    EXPECT_NEAR(HoverEnduranceS(a) / held_s, 1.0, 0.08) << a.name;
     const double left = q.state().battery.Soc(a.battery);
     EXPECT_NEAR(left, SocFloorForThrust(a, 1.0), 0.01) << a.name;
     EXPECT_GT(left, 0.02) << a.name;

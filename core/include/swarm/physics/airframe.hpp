@@ -77,6 +77,11 @@ double FlyableWind(const Airframe& a);
 /// falls steeply under 20 % charge, so this is well above the 5 % a flat curve would suggest.
 double SocFloorForThrust(const Airframe& a, double thrust_to_weight);
 
+/// How long a hover lasts on a full pack, s, estimated from the hover current at the pack's
+/// nominal voltage (3.7 V a cell) down to SocFloorForThrust(1.0): 5-6 % above the simulated
+/// hover, whose sagging pack draws more (BatteryTest); for planning, not for flight.
+double HoverEnduranceS(const Airframe& a);
+
 /// The thesis airframe (Table A.1). Its k_T = 0.001 and k_D = 0.00002 would hover at 25 rad/s
 /// if read per (rad/s)^2; they are read as per (normalised rotor speed)^2 with the normalised
 /// speed w / 60, i.e. k_T = 0.001 / 3600 N/(rad/s)^2, which hovers at 1515 rad/s (14 500 rpm),
