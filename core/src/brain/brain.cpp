@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include <Eigen/Eigenvalues>
+
 #include "swarm/physics/airframe.hpp"
 #include "swarm/planning/partition.hpp"
 #include "swarm/planning/patterns.hpp"
@@ -446,7 +448,7 @@ std::vector<Leg> Brain::TrackLegs(const planning::Path& track, const Eigen::Vect
   auto level = [&](const Eigen::Vector2d& p) { return TerrainLevel(p); };
   legs = TransitLegs(terrain_, from, Eigen::Vector3d(track[0].x(), track[0].y(), level(track[0])),
                      params_.transit_clearance_m, params_.cruise_speed_m_s, params_.climb_rate_m_s,
-                     Mode::kTransit);
+                     Mode::kTransit, DepartureLattice());
   if (!flown_ && !legs.empty()) legs.front().mode = Mode::kTakeoff;
   for (size_t i = 1; i < track.size(); ++i) {
     const Eigen::Vector2d a = track[i - 1], b = track[i];
@@ -796,21 +798,48 @@ void Brain::PlanRescue(const types::RescueTask& task,
        "agent " + std::to_string(self_) + " flies task " + std::to_string(task.task_id));
 }
 
+LevelLattice Brain::DepartureLattice() const {
+  // Ranks are unique among all agents: over a stack of every layer, levels a layer apart.
+  const auto stack = static_cast<double>(std::max<std::size_t>(1, scenario_.agents.size()));
+  return {HomeLevel() + layer_m_, stack * params_.layer_spacing_m};
+}
+
+double Brain::HomeLevel() const {
+  double ground = -1e18;
+  for (const auto& a : scenario_.agents) {
+    ground = std::max(ground, terrain_.Height(a.start_W.head<2>()));
+  }
+  return ground + scenario_.search_height_m;
+}
+
 Eigen::Vector2d Brain::ApproachPoint() const {
-  // The bases' line, seen from the area: every agent comes home over a point `approach_m`
-  // beyond the furthest base, towards the area, then straight to its own base at its own
-  // level, and only then descends. A segment between two points beyond that line stays beyond
-  // it, so no one's homeward transit overflies another's base while it descends through the
-  // layers there.
+  // Every agent comes home over a point `approach_m` beyond the bases' line on the side of the
+  // area, then straight to its own base at its own level, and only then descends. The line's
+  // side is across its principal axis (a row of bases: across the row), so the approaches are
+  // parallel and no one's homeward transit overflies another's base while it descends through
+  // the layers there. (Taken along the way from the bases to the area, a row lying that way
+  // had every approach on one point and each agent flew home along the row, over the others'
+  // bases: two passed 0.45 m apart.)
   const Eigen::Vector2d home = spec_.start_W.head<2>();
+  if (scenario_.agents.size() < 2) return home;
   Eigen::Vector2d bases = Eigen::Vector2d::Zero(), area = Eigen::Vector2d::Zero();
   for (const auto& a : scenario_.agents) bases += a.start_W.head<2>();
-  bases /= static_cast<double>(std::max<std::size_t>(1, scenario_.agents.size()));
+  bases /= static_cast<double>(scenario_.agents.size());
   for (const auto& v : area_) area += v;
   area /= static_cast<double>(std::max<std::size_t>(1, area_.size()));
+  Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
+  for (const auto& a : scenario_.agents) {
+    const Eigen::Vector2d d = a.start_W.head<2>() - bases;
+    spread += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> axes(spread);
   const Eigen::Vector2d towards = area - bases;
-  if (towards.norm() < 1.0 || scenario_.agents.size() < 2) return home;
-  const Eigen::Vector2d n = towards.normalized();
+  Eigen::Vector2d n = towards.norm() > 1.0 ? towards.normalized() : Eigen::Vector2d::UnitY();
+  // Bases spread along a line (a row, or a field longer than wide): across it.
+  if (axes.eigenvalues()(1) > 4.0 * axes.eigenvalues()(0) + 1.0) {
+    const Eigen::Vector2d across = axes.eigenvectors().col(0);
+    n = across.dot(towards) >= 0.0 ? across : Eigen::Vector2d(-across);
+  }
   double furthest = -1e18;
   for (const auto& a : scenario_.agents) furthest = std::max(furthest, a.start_W.head<2>().dot(n));
   return home + (furthest - home.dot(n) + params_.approach_m) * n;
@@ -820,14 +849,19 @@ std::vector<Leg> Brain::HomeLegs(const Eigen::Vector3d& from) const {
   const Eigen::Vector2d home = spec_.start_W.head<2>();
   const Eigen::Vector2d approach = ApproachPoint();
   const double ground = terrain_.Height(home);
+  // Searchers come home on their own layer over one level for all, the search height above
+  // the highest base, or a whole stack of layers up at a time where the terrain on the way
+  // needs it: from the level they were at, or the terrain's own, two searchers over uneven
+  // ground came home at one height.
   const double level =
       spec_.role == types::Role::kRescue
           ? std::max(RescueLevel(from.head<2>(), approach), RescueLevel(approach, home))
-          : std::max({from.z(),
-                      MaxTerrainAlong(terrain_, from.head<2>(), approach, 5.0) +
-                          params_.transit_clearance_m + layer_m_,
-                      MaxTerrainAlong(terrain_, approach, home, 5.0) + params_.transit_clearance_m +
-                          layer_m_});
+          : OnLattice(DepartureLattice(),
+                      std::max({HomeLevel() + layer_m_,
+                                MaxTerrainAlong(terrain_, from.head<2>(), approach, 5.0) +
+                                    params_.transit_clearance_m + layer_m_,
+                                MaxTerrainAlong(terrain_, approach, home, 5.0) +
+                                    params_.transit_clearance_m + layer_m_}));
   std::vector<Leg> legs;
   if (from.z() < level) {
     legs.push_back(
@@ -1141,10 +1175,11 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
         // To this agent's slot of the formation's first leg, at the search level.
         const Eigen::Vector2d slot =
             FormationReference(formation_t0_, nullptr) + slot_offset_m() * formation_u_;
-        follower_.Set(v.p_W, TransitLegs(terrain_, v.p_W,
-                                         Eigen::Vector3d(slot.x(), slot.y(), TerrainLevel(slot)),
-                                         params_.transit_clearance_m, params_.cruise_speed_m_s,
-                                         params_.climb_rate_m_s, Mode::kTakeoff));
+        follower_.Set(
+            v.p_W,
+            TransitLegs(terrain_, v.p_W, Eigen::Vector3d(slot.x(), slot.y(), TerrainLevel(slot)),
+                        params_.transit_clearance_m, params_.cruise_speed_m_s,
+                        params_.climb_rate_m_s, Mode::kTakeoff, DepartureLattice()));
         stage_ = Stage::kPath;
         purpose_ = Purpose::kFormationStart;
         cmd.motors_off = false;

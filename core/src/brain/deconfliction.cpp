@@ -32,9 +32,14 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
     }
     // protect_v_m above that peer through the whole time: the gap changes linearly, so its
     // ends are the worst.
+    double need = 0.0;
+    bool close = false;
     for (const double t : {t1, t2}) {
-      climb = std::max(climb, o.p_W.z() - p_W.z() + t * (o.v_W.z() - v_W.z()) + params.protect_v_m);
+      const double below = p_W.z() - o.p_W.z() + t * (v_W.z() - o.v_W.z());  // its gap under us
+      close = close || below < params.enough_v_m;
+      need = std::max(need, params.protect_v_m - below);
     }
+    if (close) climb = std::max(climb, need);
   }
   return std::clamp(climb, 0.0, params.max_climb_m);
 }

@@ -138,16 +138,23 @@ double MaxTerrain(const physics::Terrain& terrain, const planning::Polygon& area
   return top;
 }
 
+double OnLattice(const LevelLattice& lattice, double level_m) {
+  if (!(lattice.period_m > 0.0)) return level_m;
+  const double k = std::ceil((level_m - lattice.offset_m) / lattice.period_m - 1e-9);
+  return lattice.offset_m + std::max(0.0, k) * lattice.period_m;
+}
+
 std::vector<Leg> TransitLegs(const physics::Terrain& terrain,
                              const Eigen::Vector3d& from_W,
                              const Eigen::Vector3d& to_W,
                              double clearance_m,
                              double speed_m_s,
                              double vertical_speed_m_s,
-                             types::Mode mode) {
+                             types::Mode mode,
+                             const LevelLattice& lattice) {
   const double clear =
       MaxTerrainAlong(terrain, from_W.head<2>(), to_W.head<2>(), 5.0) + clearance_m;
-  const double level = std::max({from_W.z(), to_W.z(), clear});
+  double level = std::max({from_W.z(), to_W.z(), clear});
   std::vector<Leg> out;
   const double d = (to_W - from_W).head<2>().norm();
   const double climb = level - from_W.z();
@@ -160,6 +167,7 @@ std::vector<Leg> TransitLegs(const physics::Terrain& terrain,
   const bool open_ground =
       MaxTerrainAlong(terrain, from_W.head<2>(), to_W.head<2>(), 5.0) <= start_ground + 5.0;
   const bool departing = from_W.z() - start_ground < kDepartureHeightM;
+  if (departing) level = OnLattice(lattice, level);
   if (open_ground && !departing && to_W.z() >= from_W.z() && d > 1.0) {
     const double slope = vertical_speed_m_s / speed_m_s;
     const double rise = to_W.z() - from_W.z();

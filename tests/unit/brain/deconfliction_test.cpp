@@ -29,6 +29,21 @@ TEST(ClimbToClear, NothingForTrafficThatPassesWideIsFarBelowOrBeyondTheHorizon) 
   EXPECT_EQ(ClimbToClear(p, v, 5, {{1, 0, Eigen::Vector3d(-10, 0, 150), -v}}, kParams), 0.0);
 }
 
+TEST(ClimbToClear, APeerALayerBelowOnTheSameLineIsLeftAloneOneCloserIsNot) {
+  // Both flying west along one line, the lower-ranked one 6 m below and 5 m behind: already
+  // apart, and a climb would only put this one into the next layer up.
+  const Eigen::Vector3d p(0, 0, 156), v(-10, 0, 0);
+  EXPECT_EQ(ClimbToClear(p, v, 5, {{1, 4, Eigen::Vector3d(5, 0, 150), v}}, kParams), 0.0);
+  // The same peer 3 m below: climbed above it to the protected distance.
+  EXPECT_NEAR(ClimbToClear(p, v, 5, {{1, 4, Eigen::Vector3d(5, 0, 153), v}}, kParams),
+              kParams.protect_v_m - 3.0, 1e-9);
+  // A layer below but climbing towards this one: it comes closer than enough_v_m in time.
+  EXPECT_GT(
+      ClimbToClear(p, v, 5, {{1, 4, Eigen::Vector3d(5, 0, 150), Eigen::Vector3d(-10, 0, 1.0)}},
+                   kParams),
+      0.0);
+}
+
 TEST(ClimbToClear, ClearsTheHighestOfSeveralAndAPeerStillClimbingAndIsBounded) {
   const Eigen::Vector3d p(0, 0, 100), v = Eigen::Vector3d::Zero();  // hovering
   const std::vector<Traffic> traffic = {

@@ -288,6 +288,11 @@ class Brain {
                   const Eigen::Vector3d& from,
                   double t,
                   Outbox* out);
+  /// The level searchers come home on (their layers above it): search height above the
+  /// highest base.
+  double HomeLevel() const;
+  /// The levels a searcher departs at: its layer above HomeLevel, every stack of layers up.
+  LevelLattice DepartureLattice() const;
   Eigen::Vector2d ApproachPoint() const;
   /// The way home from `from`: up to the level, over the approach point, to the base, down.
   std::vector<Leg> HomeLegs(const Eigen::Vector3d& from) const;

@@ -18,6 +18,10 @@ struct DeconflictionParams {
   double horizon_s = 8.0;     ///< mission s looked ahead
   double protect_h_m = 8.0;   ///< a predicted horizontal miss below this is a conflict
   double protect_v_m = 10.0;  ///< the vertical separation kept in a conflict
+  /// A peer that stays this far below through the conflict is left alone: agents a layer
+  /// apart flying one line climbed for each other, and each climb put one into the next
+  /// one's layer (two came within 1.3 m so).
+  double enough_v_m = 5.0;
   double max_age_s = 6.0;     ///< a peer's state older than this (mission s) is not used
   double max_climb_m = 40.0;  ///< never more than this above the planned level
 };

@@ -66,17 +66,29 @@ class PathFollower {
 /// Below this height above its ground a transit is a departure: climbed straight up.
 constexpr double kDepartureHeightM = 15.0;
 
+/// Levels a departure may cross at: offset_m + k period_m, the lowest that is high enough.
+/// With offset the agent's layer above a common level and period the whole stack of layers,
+/// two agents' levels always differ by a layer at least, whatever the terrain asks of each.
+struct LevelLattice {
+  double offset_m = 0.0;
+  double period_m = 0.0;  ///< 0: any level
+};
+
+/// The lowest level on the lattice at or above `level_m` (and not under its offset).
+double OnLattice(const LevelLattice& lattice, double level_m);
+
 /// Legs from `from_W` to `to_W` avoiding the terrain: straight up (or down) to a level that
 /// clears the terrain under the straight line by `clearance_m`, across, then to `to_W`. In the
 /// air over open ground the climb is a diagonal on the way; a departure (from under
-/// kDepartureHeightM) climbs to the level before it moves across.
+/// kDepartureHeightM) climbs to the level before it moves across, a level on `lattice`.
 std::vector<Leg> TransitLegs(const physics::Terrain& terrain,
                              const Eigen::Vector3d& from_W,
                              const Eigen::Vector3d& to_W,
                              double clearance_m,
                              double speed_m_s,
                              double vertical_speed_m_s,
-                             types::Mode mode);
+                             types::Mode mode,
+                             const LevelLattice& lattice = {});
 
 /// Highest terrain over a polygon (sampled on a grid of `step_m`, corners included).
 double MaxTerrain(const physics::Terrain& terrain, const planning::Polygon& area, double step_m);
