@@ -1,6 +1,7 @@
 // swarm_faults fuzz: random valid scenarios flown in deterministic simulation.
 #include "fuzz.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <fstream>
@@ -192,6 +193,14 @@ int RunFuzz(const FuzzOptions& o) {
     std::cerr << "swarm_faults fuzz: " << error << "\n";
     return app::kExitUsage;
   }
+  for (const auto& name : o.require) {
+    if (std::find(kInvariants.begin(), kInvariants.end(), name) == kInvariants.end()) {
+      std::cerr << "swarm_faults fuzz: --require: no invariant '" << name << "' (one of:";
+      for (const auto& known : kInvariants) std::cerr << " " << known;
+      std::cerr << ")\n";
+      return app::kExitUsage;
+    }
+  }
   std::vector<std::uint64_t> seeds;
   if (o.seed) {
     seeds.push_back(*o.seed);
@@ -247,7 +256,19 @@ int RunFuzz(const FuzzOptions& o) {
   PrintVerdict(verdict);
   std::cout << "verdict: " << out_dir << "/fuzz.json" << std::endl;
   if (app::StopRequested()) return app::kExitFailure;
-  return verdict["failing"].get<std::size_t>() == 0 ? app::kExitOk : kExitViolation;
+  bool broken = false;
+  for (const auto& r : results) {
+    for (const auto& v : r.violations) {
+      broken = broken || o.require.empty() ||
+               std::find(o.require.begin(), o.require.end(), v.invariant) != o.require.end();
+    }
+  }
+  if (!o.require.empty()) {
+    std::cout << "required: " << (broken ? "VIOLATED" : "held") << " (";
+    for (size_t k = 0; k < o.require.size(); ++k) std::cout << (k ? ", " : "") << o.require[k];
+    std::cout << ")" << std::endl;
+  }
+  return broken ? kExitViolation : app::kExitOk;
 }
 
 }  // namespace swarm::faults

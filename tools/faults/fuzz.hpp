@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "swarm/mission/generator.hpp"
 
@@ -19,10 +20,14 @@ struct FuzzOptions {
   std::string out;
   bool quiet = false;
   double min_separation_m = 5.0;
+  /// The invariants whose violation fails the run (all of them if empty); the others are
+  /// counted and printed all the same.
+  std::vector<std::string> require;
   mission::GeneratorParams generator;
 };
 
-/// Exit 0: every scenario held; 4 (kExitViolation): some did not; 2: bad options.
+/// Exit 0: every scenario held (the required invariants); 4 (kExitViolation): some did not;
+/// 2: bad options (an unknown invariant among `require`).
 int RunFuzz(const FuzzOptions& o);
 
 }  // namespace swarm::faults

@@ -191,6 +191,9 @@ int main(int argc, char** argv) {
   fuzz->add_option("--max-wind", fo.generator.max_wind_m_s, "wind at 20 ft, at most (m/s)")
       ->check(CLI::Range(0.0, 30.0));
   fuzz->add_flag("--quiet", fo.quiet, "no progress lines");
+  fuzz->add_option("--require", fo.require,
+                   "invariants whose violation fails the run, comma-separated (default: all)")
+      ->delimiter(',');
 
   CLI::App* run = cli.add_subcommand(
       "run",
