@@ -54,7 +54,7 @@ target_link_libraries(swarm_campaign_file PUBLIC swarm::brain swarm::mission PRI
 swarm_warnings(swarm_campaign_file)
 
 add_executable(swarm_faults faults/main.cpp faults/sim.cpp faults/live.cpp faults/stats.cpp
-                            faults/fuzz.cpp)
+                            faults/fuzz.cpp faults/kill.cpp)
 target_link_libraries(swarm_faults PRIVATE swarm::app swarm::brain swarm_campaign_file
                                            swarm_launch_lib yaml-cpp Threads::Threads)
 swarm_warnings(swarm_faults)

@@ -1,5 +1,7 @@
 // swarm_faults sim from the command line: bad campaign files, a verdict written, and a failing
 // seed reported with a command that replays it exactly.
+#include <signal.h>
+
 #include <regex>
 
 #include <gtest/gtest.h>
@@ -19,6 +21,48 @@ TEST(FaultsTest, ABadCampaignFileNamesFileLineFieldAndValue) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("(got 'meteor')"), std::string::npos) << r.output;
+}
+
+// True once pid has exec'd `program` (its /proc command line names it).
+bool Runs(pid_t pid, const std::string& program) {
+  return ReadFile("/proc/" + std::to_string(pid) + "/cmdline").find(program) != std::string::npos;
+}
+
+TEST(FaultsTest, InjectKillSignalsTheProcessOfThatAgentAndNoOther) {
+  const std::string scenario = Source("tools/scenarios/small_3.yaml");
+  const std::string dir = TempDir("inject_kill");
+  const pid_t one =
+      Spawn({Bin("swarm_agent"), "--id", "1", "--scenario", scenario, "--domain", "93"},
+            dir + "/agent1.log");
+  const pid_t two =
+      Spawn({Bin("swarm_agent"), "--id", "2", "--scenario", scenario, "--domain", "93"},
+            dir + "/agent2.log");
+  const double deadline = NowS() + 30.0;
+  while (NowS() < deadline && !(Runs(one, "swarm_agent") && Runs(two, "swarm_agent"))) SleepS(0.02);
+  ASSERT_TRUE(Runs(two, "swarm_agent"));
+  // Another domain's agent 2 is not this one.
+  auto r = RunProgram({Bin("swarm_faults"), "inject", "--scenario", scenario, "--target", "2",
+                       "--kind", "kill", "--domain", "94"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_TRUE(Alive(two));
+  r = RunProgram({Bin("swarm_faults"), "inject", "--scenario", scenario, "--target", "2", "--kind",
+                  "kill", "--domain", "93"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("agent 2 (pid " + std::to_string(two) + ") sent signal 9"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(WaitExit(two, 30.0), 128 + 9);
+  EXPECT_TRUE(Alive(one));
+  // Agent 3 is not running; agent 0 is every agent, which a kill does not take.
+  r = RunProgram({Bin("swarm_faults"), "inject", "--scenario", scenario, "--target", "3", "--kind",
+                  "kill", "--domain", "93"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("kill: no swarm_agent --id 3"), std::string::npos) << r.output;
+  r = RunProgram({Bin("swarm_faults"), "inject", "--scenario", scenario, "--target", "0", "--kind",
+                  "kill", "--domain", "93"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  ::kill(one, SIGTERM);
+  EXPECT_GE(WaitExit(one, 30.0), 0);
 }
 
 TEST(FaultsTest, AMissingCampaignFileIsAUsageError) {

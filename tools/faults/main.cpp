@@ -9,6 +9,9 @@
 //   0); only agents started with --accept-faults (or flying a scenario with
 //   fault_injection: true) honour it, the others refuse it.
 //   swarm_faults inject --scenario FILE --target ID --kind motor --index 2 --magnitude 0 --at 60
+//   `--kind kill` instead signals the agent's process on this host (SIGKILL, or --signal):
+//   the silent failure, which no agent announces and none can refuse.
+#include <csignal>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -18,6 +21,7 @@
 #include <CLI/CLI.hpp>
 
 #include "fuzz.hpp"
+#include "kill.hpp"
 #include "live.hpp"
 #include "sim.hpp"
 #include "swarm/app/process.hpp"
@@ -140,8 +144,18 @@ int main(int argc, char** argv) {
   inject->add_option("--target", target, "agent id (0: every agent)")
       ->required()
       ->check(CLI::Range(0, 99));
-  inject->add_option("--kind", kind, "motor, battery_drain, sensor_noise, comms_mute, crash")
-      ->check(CLI::IsMember({"motor", "battery_drain", "sensor_noise", "comms_mute", "crash"}));
+  inject
+      ->add_option("--kind", kind,
+                   "motor, battery_drain, sensor_noise, comms_mute, crash (faults on swarm/fault), "
+                   "or kill (a signal to the agent's process on this host)")
+      ->check(
+          CLI::IsMember({"motor", "battery_drain", "sensor_noise", "comms_mute", "crash", "kill"}));
+  int signal = SIGKILL;
+  inject
+      ->add_option("--signal", signal,
+                   "signal for --kind kill (default 9, SIGKILL; 19 SIGSTOP freezes, 18 SIGCONT "
+                   "thaws)")
+      ->check(CLI::Range(1, 64));
   inject->add_option("--index", index, "motor index, 0-3 (motor faults)")->check(CLI::Range(0, 7));
   inject
       ->add_option("--magnitude", magnitude,
@@ -227,6 +241,16 @@ int main(int argc, char** argv) {
   if (sim->parsed()) {
     if (seed_opt->count() > 0) so.seed = one_seed;
     return swarm::faults::RunSim(so);
+  }
+  if (kind == "kill") {
+    swarm::mission::Scenario scenario;
+    if (!app::LoadScenarioOrReport(scenario_path, &scenario)) return app::kExitUsage;
+    if (target == 0 || scenario.FindAgent(static_cast<types::AgentId>(target)) == nullptr) {
+      std::cerr << scenario_path << ": agents: no agent with id " << target
+                << " (--target: kill takes one agent)\n";
+      return app::kExitUsage;
+    }
+    return swarm::faults::KillAgent(target, scenario_path, dds.domain_id, signal);
   }
   InjectOptions io;
   io.scenario = scenario_path;

@@ -1,7 +1,8 @@
 // swarm_sim: the deterministic mission simulation from the command line. Every agent of a
 // scenario and a ground station in one process, in lockstep, over a simulated network; one
-// seed, one run, exactly reproducible. Faults: --crash ID@T (mission seconds), network loss
-// and duplication. Prints progress and a JSON result.
+// seed, one run, exactly reproducible. Faults: --crash ID@T (a silent kill, mission seconds),
+// --fail ID@T (a failure the agent announces), network loss and duplication. Prints progress
+// and a JSON result.
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -32,6 +33,7 @@ using nlohmann::json;
 struct Crash {
   swarm::types::AgentId id = 0;
   double at_s = 0.0;
+  bool announced = false;  ///< --fail: the agent says so (an emergency landing) before it stops
 };
 
 bool ParseCrash(const std::string& text, Crash* c) {
@@ -68,14 +70,17 @@ int main(int argc, char** argv) {
   std::string scenario_path;
   std::uint64_t seed = 1;
   double loss = 0.0, duplicate = 0.0, max_s = 0.0, progress_s = 60.0;
-  std::vector<std::string> crashes;
+  std::vector<std::string> crashes, failures;
   bool quiet = false, trace = false;
   cli.add_option("--scenario", scenario_path, "scenario file (YAML)")->required();
   cli.add_option("--seed", seed, "seed of the run (network, sensors, elections)");
   cli.add_option("--loss", loss, "probability a message copy is lost")->check(CLI::Range(0.0, 0.9));
   cli.add_option("--duplicate", duplicate, "probability a message copy is duplicated")
       ->check(CLI::Range(0.0, 0.9));
-  cli.add_option("--crash", crashes, "kill agent ID at mission time T seconds: ID@T (repeatable)");
+  cli.add_option("--crash", crashes,
+                 "kill agent ID silently at mission time T seconds: ID@T (repeatable)");
+  cli.add_option("--fail", failures,
+                 "agent ID fails at mission time T seconds and says so: ID@T (repeatable)");
   cli.add_option("--max-time", max_s, "mission seconds before giving up (default: the scenario's)");
   cli.add_option("--progress", progress_s, "mission seconds between progress lines");
   cli.add_flag("--quiet", quiet, "only the JSON result");
@@ -88,13 +93,17 @@ int main(int argc, char** argv) {
   swarm::mission::Scenario scenario;
   if (!app::LoadScenarioOrReport(scenario_path, &scenario)) return app::kExitUsage;
   std::vector<Crash> plan;
-  for (const auto& c : crashes) {
-    Crash k;
-    if (!ParseCrash(c, &k) || scenario.FindAgent(k.id) == nullptr) {
-      std::cerr << "--crash: expected ID@SECONDS with an agent of the scenario (got " << c << ")\n";
-      return app::kExitUsage;
+  for (const auto& [option, list] : {std::pair{"--crash", &crashes}, {"--fail", &failures}}) {
+    for (const auto& c : *list) {
+      Crash k;
+      k.announced = list == &failures;
+      if (!ParseCrash(c, &k) || scenario.FindAgent(k.id) == nullptr) {
+        std::cerr << option << ": expected ID@SECONDS with an agent of the scenario (got " << c
+                  << ")\n";
+        return app::kExitUsage;
+      }
+      plan.push_back(k);
     }
-    plan.push_back(k);
   }
   brain::MissionSimParams params;
   params.network.loss = loss;
@@ -120,8 +129,15 @@ int main(int argc, char** argv) {
     }
     for (auto& c : plan) {
       if (c.id != 0 && sim.mission_time() >= c.at_s) {
-        sim.Crash(c.id);
-        if (!quiet) std::printf("t=%7.1f s  agent %u killed\n", sim.mission_time(), c.id);
+        if (c.announced) {
+          sim.Fail(c.id, "swarm_sim --fail");
+        } else {
+          sim.Crash(c.id);
+        }
+        if (!quiet) {
+          std::printf("t=%7.1f s  agent %u %s\n", sim.mission_time(), c.id,
+                      c.announced ? "fails (announced)" : "killed");
+        }
         c.id = 0;
       }
     }
