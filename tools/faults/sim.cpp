@@ -49,6 +49,10 @@ json RunJson(const brain::RunResult& r) {
           {"duplicate", r.duplicate},
           {"coverage", r.coverage},
           {"survivors_found", r.survivors_found},
+          {"survivors_rescued", r.survivors_rescued},
+          {"search_s", r.search_s >= 0.0 ? json(r.search_s) : json()},
+          {"min_separation_m", r.min_separation_m},
+          {"outcome", r.outcome},
           {"faults", faults},
           {"violations", violations},
           {"detect_s", r.metrics.detect_s},
@@ -132,7 +136,8 @@ int RunSim(const SimOptions& o) {
   std::map<std::string, int> by_invariant;
   for (const auto& name : kInvariants) by_invariant[name] = 0;
   std::map<std::string, int> applied;
-  std::vector<double> detect, elect, realloc, realloc_q, lost;
+  std::vector<double> detect, elect, realloc, realloc_q, lost, search, separation, rescued;
+  std::map<std::string, int> outcomes;
   int duplicates = 0, completed = 0, short_of_area = 0;
   json failing_runs = json::array();
   const std::string replay_base = "swarm_faults sim --campaign " + o.campaign +
@@ -148,6 +153,10 @@ int RunSim(const SimOptions& o) {
                      r.metrics.reallocate_with_quorum_s.end());
     lost.insert(lost.end(), r.metrics.coverage_lost.begin(), r.metrics.coverage_lost.end());
     duplicates += r.metrics.duplicate_survivor_reports > 0;
+    if (r.search_s >= 0.0) search.push_back(r.search_s);
+    separation.push_back(r.min_separation_m);
+    rescued.push_back(r.survivors_rescued);
+    ++outcomes[r.outcome];
     completed += r.completed;
     short_of_area += r.completed && r.coverage < 1.0;
     if (r.violations.empty()) continue;
@@ -176,6 +185,10 @@ int RunSim(const SimOptions& o) {
                         {"completed_runs", completed},
                         {"completed_short_of_the_area", short_of_area},
                         {"runs_with_duplicate_survivor_reports", duplicates},
+                        {"outcomes", outcomes},
+                        {"search_s", Stats(search)},
+                        {"min_separation_m", Stats(separation)},
+                        {"survivors_rescued", Stats(rescued)},
                         {"faults_applied", applied},
                         {"violations_by_invariant", by_invariant},
                         {"metrics_protocol_s", metrics},
@@ -194,6 +207,12 @@ int RunSim(const SimOptions& o) {
       "  completed: %d of %zu runs (%d with the search ended short: no searcher left able); "
       "runs with two reports of one survivor: %d\n",
       completed, seeds.size(), short_of_area, duplicates);
+  std::string verdicts;
+  for (const auto& [name, n] : outcomes) verdicts += " " + name + " " + std::to_string(n);
+  std::printf("  outcomes:%s\n", verdicts.c_str());
+  std::printf("  search complete (mission s): %s\n", StatsLine(Stats(search), "s").c_str());
+  std::printf("  min separation: %s\n", StatsLine(Stats(separation), "m").c_str());
+  std::printf("  survivors rescued per run: %s\n", StatsLine(Stats(rescued), "").c_str());
   std::printf("  invariants violated:");
   for (const auto& [name, n] : by_invariant) std::printf(" %s %d", name.c_str(), n);
   std::printf("\n  recovery, protocol (wall) seconds; at time scale 1 the same:\n");

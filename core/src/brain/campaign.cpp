@@ -1,5 +1,6 @@
 #include "swarm/brain/campaign.hpp"
 
+#include "swarm/brain/verdict.hpp"
 #include "swarm/coordination/allocation.hpp"
 
 #include <algorithm>
@@ -591,6 +592,11 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
   result.mission_time_s = sim.mission_time();
   result.coverage = sim.tracker().coverage();
   result.survivors_found = sim.tracker().TrueSurvivorsFound();
+  result.survivors_rescued = sim.tracker().TrueSurvivorsRescued();
+  result.search_s = sim.tracker().search_complete_s().value_or(-1.0);
+  result.min_separation_m = sim.min_separation_m();
+  result.outcome = ToString(
+      Judge(sim.scenario(), sim.tracker(), {result.completed, sim.mission_time(), true}).outcome);
   result.metrics.duplicate_survivor_reports =
       static_cast<int>(sim.tracker().detections().size()) - sim.tracker().SurvivorsReported();
   return result;

@@ -117,6 +117,10 @@ struct RunResult {
   RunMetrics metrics;
   double coverage = 0.0;
   int survivors_found = 0;
+  int survivors_rescued = 0;
+  double search_s = -1.0;         ///< mission time coverage reached 100 % (-1: never)
+  double min_separation_m = 0.0;  ///< the closest two airborne agents came
+  std::string outcome;            ///< the mission's verdict (brain::Judge), its faults expected
 };
 
 /// True when `candidate` (of `role`) fits the rule, given the leader and, for kId, the id.
