@@ -312,6 +312,12 @@ json MissionJson(const mission::Scenario& sc, const brain::MissionTracker& tr, d
           {"unrelayed_reports_ignored", tr.unrelayed_detections()},
           {"implausible_coverage_claims", tr.implausible_coverage_claims()},
           {"implausible_coverage_held", tr.implausible_coverage_held()},
+          {"min_separation_m",
+           std::isfinite(tr.min_separation_m()) ? json(tr.min_separation_m()) : json()},
+          {"closest_pair", std::isfinite(tr.min_separation_m())
+                               ? json{{"agents", {tr.closest_a(), tr.closest_b()}},
+                                      {"mission_time_s", tr.closest_s()}}
+                               : json()},
           {"agents_alive", tr.AgentsAlive()},
           {"leader", tr.leader()},
           {"term", tr.term()},
@@ -399,6 +405,13 @@ bool WriteReport(const mission::Scenario& sc,
     o << "<tr><td class='l bad'>cells claimed swept where no camera could have seen them, "
          "held back</td><td class='bad'>"
       << tr.implausible_coverage_held() << "</td><td>0</td></tr>";
+  }
+  if (std::isfinite(tr.min_separation_m())) {
+    const bool close = tr.min_separation_m() < 5.0;
+    o << "<tr><td class='l" << (close ? " bad" : "") << "'>closest two agents came (agents "
+      << tr.closest_a() << " and " << tr.closest_b() << " at " << Fmt(tr.closest_s())
+      << " s, from their states), m</td><td" << (close ? " class='bad'" : "") << ">"
+      << Fmt(tr.min_separation_m()) << "</td><td>5</td></tr>";
   }
   o << "<tr><td class='l'>survivors rescued</td><td>" << tr.TrueSurvivorsRescued() << " / "
     << sc.survivors.size() << "</td><td></td></tr>";

@@ -2,6 +2,7 @@
 #include "swarm/brain/tracker.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace swarm::brain {
 namespace {
@@ -24,12 +25,31 @@ void MissionTracker::OnState(const types::AgentState& s) {
     return;  // stale
   }
   agents_[s.agent_id] = s;
+  Separation(s);
   bound_.Witness(s.agent_id, s.p_W, s.mission_time_s);
   if (s.term > term_ || (s.term == term_ && s.leader_id != types::kNoAgent)) {
     term_ = std::max(term_, s.term);
     if (s.leader_id != types::kNoAgent) leader_ = s.leader_id;
   }
   Update(s.mission_time_s);
+}
+
+void MissionTracker::Separation(const types::AgentState& s) {
+  if (OnGround(s.mode) || s.mode == types::Mode::kFailed) return;
+  for (const auto& [id, o] : agents_) {
+    const double age = s.mission_time_s - o.mission_time_s;
+    if (id == s.agent_id || gone_.count(id) || OnGround(o.mode) || o.mode == types::Mode::kFailed ||
+        std::abs(age) > 1.0) {
+      continue;
+    }
+    const double d = (s.p_W - (o.p_W + age * o.v_W)).norm();
+    if (d < min_separation_m_) {
+      min_separation_m_ = d;
+      closest_a_ = std::min(id, s.agent_id);
+      closest_b_ = std::max(id, s.agent_id);
+      closest_s_ = s.mission_time_s;
+    }
+  }
 }
 
 void MissionTracker::OnCoverage(const types::CoverageState& c) {

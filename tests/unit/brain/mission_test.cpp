@@ -1,5 +1,6 @@
 // The deterministic mission simulation: whole scenarios flown by the agents' brains over the
 // simulated network, with crashes and a lossy network; and the ground station's tracker.
+#include <cmath>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -568,6 +569,35 @@ void AllLanded(const mission::Scenario& sc, MissionTracker* tr) {
     s.mode = types::Mode::kLanded;
     tr->OnState(s);
   }
+}
+
+TEST(MissionTracker, TheClosestPairIsTakenFromTheStatesMovedOnToOneTime) {
+  const auto sc = Load("case_study.yaml");
+  MissionTracker tr(sc);
+  EXPECT_TRUE(std::isinf(tr.min_separation_m()));
+  std::uint32_t seq = 0;
+  const auto state = [&](types::AgentId id, types::Mode mode, double t, Eigen::Vector3d p,
+                         Eigen::Vector3d v) {
+    types::AgentState s;
+    s.agent_id = id;
+    s.seq = ++seq;
+    s.mode = mode;
+    s.mission_time_s = t;
+    s.p_W = p;
+    s.v_W = v;
+    tr.OnState(s);
+  };
+  // Agent 1 at 100 m flying east at 10 m/s; agent 2, 0.5 s later, 3 m above where 1 is then.
+  state(1, types::Mode::kTransit, 10.0, {0, 0, 100}, {10, 0, 0});
+  state(2, types::Mode::kTransit, 10.5, {5, 0, 103}, {0, 0, 0});
+  EXPECT_NEAR(tr.min_separation_m(), 3.0, 1e-9);
+  EXPECT_EQ(tr.closest_a(), 1u);
+  EXPECT_EQ(tr.closest_b(), 2u);
+  EXPECT_DOUBLE_EQ(tr.closest_s(), 10.5);
+  // On the ground, or a state older than a second, says nothing of a separation in the air.
+  state(3, types::Mode::kLanded, 12.0, {5, 0, 103}, {0, 0, 0});
+  state(4, types::Mode::kTransit, 12.0, {15, 0, 101}, {0, 0, 0});
+  EXPECT_NEAR(tr.min_separation_m(), 3.0, 1e-9);
 }
 
 TEST(MissionTracker, TheSearchEndsShortOnceSaidSoAndEverySearcherIsDownOrGone) {

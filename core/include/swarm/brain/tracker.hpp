@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -49,6 +50,14 @@ class MissionTracker {
   /// Agents known to be gone (lost or failed) no longer hold up the end of the mission.
   void SetGone(types::AgentId id, bool gone);
 
+  /// The closest two airborne agents came, as their states tell it: each state against every
+  /// other airborne agent's last one (at most a second older), moved on along its velocity.
+  /// A real-process mission's separation, to the states' rate; infinite until two fly.
+  double min_separation_m() const { return min_separation_m_; }
+  /// Who came closest, and when (mission s).
+  types::AgentId closest_a() const { return closest_a_; }
+  types::AgentId closest_b() const { return closest_b_; }
+  double closest_s() const { return closest_s_; }
   double coverage() const { return grid_.CoveredFraction(); }
   /// Claims of cells no agent's reported camera could have seen: dropped (repeats counted).
   std::uint64_t implausible_coverage_claims() const { return implausible_claims_; }
@@ -106,6 +115,7 @@ class MissionTracker {
   bool Rescued(std::uint64_t detection_id) const;
   bool NoSearcherLeft() const;
   bool NoRescuerLeft() const;
+  void Separation(const types::AgentState& s);
   /// Survivors the reports stand for (those in delivered tasks only, if rescued_only).
   int DistinctReports(bool rescued_only) const;
   /// Index in the scenario's survivors of the one `d` names, or -1.
@@ -132,6 +142,9 @@ class MissionTracker {
   std::uint32_t term_ = 0;
   std::optional<double> completed_s_;
   double last_time_s_ = 0.0;
+  double min_separation_m_ = std::numeric_limits<double>::infinity();
+  types::AgentId closest_a_ = types::kNoAgent, closest_b_ = types::kNoAgent;
+  double closest_s_ = 0.0;
 };
 
 }  // namespace swarm::brain
