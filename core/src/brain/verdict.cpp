@@ -29,7 +29,9 @@ void JudgeSearch(const MissionTracker& tr, const VerdictInputs& in, Verdict* v) 
         {"timeout", "the mission had not ended at " + Fixed(in.time_s, 0) + " s", false});
   }
   if (tr.coverage() < 1.0 - 1e-12) {
-    std::string text = Fixed(100.0 * tr.coverage(), 1) + " % of the area swept";
+    // Short of the whole area shows as short of 100 %: 99.96 % is not "100.0 %".
+    const double percent = 100.0 * tr.coverage();
+    std::string text = Fixed(percent, percent > 99.9 ? 3 : 1) + " % of the area swept";
     if (tr.search_ended_s()) {
       text +=
           "; the search ended short at " + Fixed(*tr.search_ended_s(), 0) + " s (no searcher left)";
