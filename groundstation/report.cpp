@@ -107,6 +107,8 @@ int Searchers(const mission::Scenario& s) {
 
 // --- The map -----------------------------------------------------------------------------------
 
+// Over 80 lines: one SVG drawn layer by layer (terrain, area, tracks, reports, legend); the
+// ground station's parts move to their own files in #23 (M13), this with them.
 std::string MapSvg(const mission::Scenario& sc, const brain::MissionTracker& tr, const LogData& d) {
   const auto [alo, ahi] = sc.AreaBounds();
   Eigen::Vector2d lo = alo, hi = ahi;

@@ -185,6 +185,24 @@ void PrintVerdict(const json& v) {
   std::cout << "  min separation: " << StatsLine(v["min_separation_m"], "m") << "\n";
 }
 
+// Whether a run broke an invariant of `require` (any, if it is empty); says which held.
+bool RequiredBroken(const std::vector<FuzzResult>& results,
+                    const std::vector<std::string>& require) {
+  bool broken = false;
+  for (const auto& r : results) {
+    for (const auto& v : r.violations) {
+      broken = broken || require.empty() ||
+               std::find(require.begin(), require.end(), v.invariant) != require.end();
+    }
+  }
+  if (!require.empty()) {
+    std::cout << "required: " << (broken ? "VIOLATED" : "held") << " (";
+    for (size_t k = 0; k < require.size(); ++k) std::cout << (k ? ", " : "") << require[k];
+    std::cout << ")" << std::endl;
+  }
+  return broken;
+}
+
 }  // namespace
 
 int RunFuzz(const FuzzOptions& o) {
@@ -256,19 +274,7 @@ int RunFuzz(const FuzzOptions& o) {
   PrintVerdict(verdict);
   std::cout << "verdict: " << out_dir << "/fuzz.json" << std::endl;
   if (app::StopRequested()) return app::kExitFailure;
-  bool broken = false;
-  for (const auto& r : results) {
-    for (const auto& v : r.violations) {
-      broken = broken || o.require.empty() ||
-               std::find(o.require.begin(), o.require.end(), v.invariant) != o.require.end();
-    }
-  }
-  if (!o.require.empty()) {
-    std::cout << "required: " << (broken ? "VIOLATED" : "held") << " (";
-    for (size_t k = 0; k < o.require.size(); ++k) std::cout << (k ? ", " : "") << o.require[k];
-    std::cout << ")" << std::endl;
-  }
-  return broken ? kExitViolation : app::kExitOk;
+  return RequiredBroken(results, o.require) ? kExitViolation : app::kExitOk;
 }
 
 }  // namespace swarm::faults

@@ -204,8 +204,7 @@ Brain::Brain(const mission::Scenario& scenario,
       self_(self),
       spec_(SpecOf(scenario, self)),
       incarnation_(incarnation),
-      params_(ForAirframe(ScaledForSwarm(params, scenario.TrafficScale()),
-                          AirframeOf(SpecOf(scenario, self)))),
+      params_(ForAirframe(ScaledForSwarm(params, scenario.TrafficScale()), AirframeOf(spec_))),
       time_scale_(scenario.time_scale > 0.0 ? scenario.time_scale : 1.0),
       terrain_(scenario.terrain),
       area_(scenario.area_W),
@@ -216,12 +215,14 @@ Brain::Brain(const mission::Scenario& scenario,
       follower_(params.guidance),
       energy_(params_.energy,
               scenario.wind,
-              AirframeOf(SpecOf(scenario, self)),
+              AirframeOf(spec_),
               params_.cruise_speed_m_s,
               params_.climb_rate_m_s,
               params_.descent_rate_m_s) {
   for (const auto& a : scenario_.agents) ranks_[a.id] = LayerRank(scenario_, a.id);
   layer_m_ = ranks_.at(self_) * params_.layer_spacing_m;
+  lattice_ = ComputeLattice();
+  approach_W_ = ComputeApproachPoint();
   const double spacing =
       (1.0 - params_.sweep_overlap) * params_.camera.SweepWidth(scenario_.search_height_m);
   squadron_ = scenario_.strategy == mission::Strategy::kSquadronCentralised ||
@@ -448,7 +449,7 @@ std::vector<Leg> Brain::TrackLegs(const planning::Path& track, const Eigen::Vect
   auto level = [&](const Eigen::Vector2d& p) { return TerrainLevel(p); };
   legs = TransitLegs(terrain_, from, Eigen::Vector3d(track[0].x(), track[0].y(), level(track[0])),
                      params_.transit_clearance_m, params_.cruise_speed_m_s, params_.climb_rate_m_s,
-                     Mode::kTransit, DepartureLattice());
+                     Mode::kTransit, lattice_);
   if (!flown_ && !legs.empty()) legs.front().mode = Mode::kTakeoff;
   for (size_t i = 1; i < track.size(); ++i) {
     const Eigen::Vector2d a = track[i - 1], b = track[i];
@@ -528,6 +529,8 @@ double Brain::TerrainLevel(const Eigen::Vector2d& p) const {
 
 // --- Squadron search -------------------------------------------------------------------------
 
+// Over 80 lines: the brain's split into one class per strategy and stage is issue #23 (M13);
+// it is kept whole until then so that the split moves it once.
 void Brain::BuildSquadron(double S) {
   std::vector<const mission::AgentSpec*> searchers;
   for (const auto& a : scenario_.agents) {
@@ -798,21 +801,17 @@ void Brain::PlanRescue(const types::RescueTask& task,
        "agent " + std::to_string(self_) + " flies task " + std::to_string(task.task_id));
 }
 
-LevelLattice Brain::DepartureLattice() const {
-  // Ranks are unique among all agents: over a stack of every layer, levels a layer apart.
-  const auto stack = static_cast<double>(std::max<std::size_t>(1, scenario_.agents.size()));
-  return {HomeLevel() + layer_m_, stack * params_.layer_spacing_m};
-}
-
-double Brain::HomeLevel() const {
+LevelLattice Brain::ComputeLattice() const {
   double ground = -1e18;
   for (const auto& a : scenario_.agents) {
     ground = std::max(ground, terrain_.Height(a.start_W.head<2>()));
   }
-  return ground + scenario_.search_height_m;
+  // Ranks are unique among all agents: over a stack of every layer, levels a layer apart.
+  const auto stack = static_cast<double>(std::max<std::size_t>(1, scenario_.agents.size()));
+  return {ground + scenario_.search_height_m + layer_m_, stack * params_.layer_spacing_m};
 }
 
-Eigen::Vector2d Brain::ApproachPoint() const {
+Eigen::Vector2d Brain::ComputeApproachPoint() const {
   // Every agent comes home over a point `approach_m` beyond the bases' line on the side of the
   // area, then straight to its own base at its own level, and only then descends. The line's
   // side is across its principal axis (a row of bases: across the row), so the approaches are
@@ -847,7 +846,7 @@ Eigen::Vector2d Brain::ApproachPoint() const {
 
 std::vector<Leg> Brain::HomeLegs(const Eigen::Vector3d& from) const {
   const Eigen::Vector2d home = spec_.start_W.head<2>();
-  const Eigen::Vector2d approach = ApproachPoint();
+  const Eigen::Vector2d approach = approach_W_;
   const double ground = terrain_.Height(home);
   // Searchers come home on their own layer over one level for all, the search height above
   // the highest base, or a whole stack of layers up at a time where the terrain on the way
@@ -856,12 +855,11 @@ std::vector<Leg> Brain::HomeLegs(const Eigen::Vector3d& from) const {
   const double level =
       spec_.role == types::Role::kRescue
           ? std::max(RescueLevel(from.head<2>(), approach), RescueLevel(approach, home))
-          : OnLattice(DepartureLattice(),
-                      std::max({HomeLevel() + layer_m_,
-                                MaxTerrainAlong(terrain_, from.head<2>(), approach, 5.0) +
-                                    params_.transit_clearance_m + layer_m_,
-                                MaxTerrainAlong(terrain_, approach, home, 5.0) +
-                                    params_.transit_clearance_m + layer_m_}));
+          : OnLattice(lattice_, std::max({lattice_.offset_m,
+                                          MaxTerrainAlong(terrain_, from.head<2>(), approach, 5.0) +
+                                              params_.transit_clearance_m + layer_m_,
+                                          MaxTerrainAlong(terrain_, approach, home, 5.0) +
+                                              params_.transit_clearance_m + layer_m_}));
   std::vector<Leg> legs;
   if (from.z() < level) {
     legs.push_back(
@@ -894,6 +892,8 @@ void Brain::GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std
 
 // --- Operator commands -----------------------------------------------------------------------
 
+// Over 80 lines: the brain's split into one class per strategy and stage is issue #23 (M13);
+// it is kept whole until then so that the split moves it once.
 CommandReply Brain::OnCommand(const types::MissionCommand& c,
                               const VehicleView& v,
                               double t,
@@ -1132,6 +1132,8 @@ void Brain::CheckEnergy(const VehicleView& v, double t, Outbox* out) {
   if (!going_home_ && stage_ != Stage::kLand) GoHome(follower_.reference(), t, out, "low battery");
 }
 
+// Over 80 lines: the brain's split into one class per strategy and stage is issue #23 (M13);
+// it is kept whole until then so that the split moves it once.
 Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox* out) {
   Command cmd;
   if (v.crashed) {
@@ -1175,11 +1177,10 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
         // To this agent's slot of the formation's first leg, at the search level.
         const Eigen::Vector2d slot =
             FormationReference(formation_t0_, nullptr) + slot_offset_m() * formation_u_;
-        follower_.Set(
-            v.p_W,
-            TransitLegs(terrain_, v.p_W, Eigen::Vector3d(slot.x(), slot.y(), TerrainLevel(slot)),
-                        params_.transit_clearance_m, params_.cruise_speed_m_s,
-                        params_.climb_rate_m_s, Mode::kTakeoff, DepartureLattice()));
+        follower_.Set(v.p_W, TransitLegs(terrain_, v.p_W,
+                                         Eigen::Vector3d(slot.x(), slot.y(), TerrainLevel(slot)),
+                                         params_.transit_clearance_m, params_.cruise_speed_m_s,
+                                         params_.climb_rate_m_s, Mode::kTakeoff, lattice_));
         stage_ = Stage::kPath;
         purpose_ = Purpose::kFormationStart;
         cmd.motors_off = false;
@@ -1605,6 +1606,29 @@ void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
   Adopt(next, t, out);
 }
 
+// Rescuers free to go: alive, on the ground or on the way home, not stood down, holding no
+// open task; with where each one is.
+void Brain::FreeRescuers(const VehicleView& v,
+                         const std::set<AgentId>& stood_down,
+                         std::vector<AgentId>* free,
+                         std::vector<Eigen::Vector2d>* where) const {
+  for (const auto& spec : scenario_.agents) {
+    if (spec.role != types::Role::kRescue || !AliveMember(spec.id) || stood_down.count(spec.id))
+      continue;
+    const Mode m = spec.id == self_        ? mode()
+                   : peers_.count(spec.id) ? peers_.at(spec.id).mode
+                                           : Mode::kFailed;
+    if (!OnGround(m) && m != Mode::kReturnToBase) continue;
+    bool busy = false;
+    for (const auto& [id, task] : tasks_)
+      busy = busy || (task.rescuer_id == spec.id && !Finished(task.status));
+    if (busy) continue;
+    free->push_back(spec.id);
+    where->push_back(spec.id == self_ ? Eigen::Vector2d(v.p_W.head<2>())
+                                      : Eigen::Vector2d(peers_.at(spec.id).p_W.head<2>()));
+  }
+}
+
 void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
   // Survivors not in any task yet (one per survivor: reports close together are one).
   std::vector<Eigen::Vector2d> in_tasks;
@@ -1633,24 +1657,9 @@ void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
     points.push_back(p);
     ids.push_back(id);
   }
-  // Rescuers free to go: alive, on the ground, holding no open task.
   std::vector<AgentId> free;
   std::vector<Eigen::Vector2d> where;
-  for (const auto& spec : scenario_.agents) {
-    if (spec.role != types::Role::kRescue || !AliveMember(spec.id) || stood_down.count(spec.id))
-      continue;
-    const Mode m = spec.id == self_        ? mode()
-                   : peers_.count(spec.id) ? peers_.at(spec.id).mode
-                                           : Mode::kFailed;
-    if (!OnGround(m) && m != Mode::kReturnToBase) continue;
-    bool busy = false;
-    for (const auto& [id, task] : tasks_)
-      busy = busy || (task.rescuer_id == spec.id && !Finished(task.status));
-    if (busy) continue;
-    free.push_back(spec.id);
-    where.push_back(spec.id == self_ ? Eigen::Vector2d(v.p_W.head<2>())
-                                     : Eigen::Vector2d(peers_.at(spec.id).p_W.head<2>()));
-  }
+  FreeRescuers(v, stood_down, &free, &where);
   // Open tasks whose rescuer is gone go to a free rescuer.
   for (auto& [id, task] : tasks_) {
     if (Finished(task.status) || free.empty() || !RescuerGone(task.rescuer_id, t)) continue;

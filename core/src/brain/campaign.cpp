@@ -214,6 +214,8 @@ DrawnRun DrawRun(const Campaign& campaign, std::uint64_t seed) {
   return d;
 }
 
+// Over 80 lines (its capturing lambdas): #23 (M13) splits it into a run object; kept whole
+// until then so that the split moves it once.
 RunResult RunCampaignSeed(const mission::Scenario& scenario,
                           const Campaign& campaign,
                           std::uint64_t seed,

@@ -565,6 +565,24 @@ void ReadAgents(Checker& c, const YAML::Node& root, Scenario* s) {
   }
 }
 
+void ReadMeetingPoints(Checker& c, const YAML::Node& root, Scenario* s) {
+  const YAML::Node mp = root["meeting_points_enu_m"];
+  if (!mp.IsDefined()) return;
+  if (!mp.IsSequence()) {
+    c.Problem(mp, "meeting_points_enu_m", "must be a list of [x, y]", Checker::Shown(mp));
+    return;
+  }
+  for (size_t i = 0; i < mp.size(); ++i) {
+    Eigen::Vector2d p;
+    const std::string field = "meeting_points_enu_m[" + std::to_string(i) + "]";
+    if (!c.Point2(mp[i], field, &p)) continue;
+    if (!s->area_W.empty() && !PolygonContains(s->area_W, p)) {
+      c.Problem(mp[i], field, "is outside the area");
+    }
+    s->meeting_points_W.push_back(p);
+  }
+}
+
 // The mean wind where the agents fly must be one their airframes can make headway home in.
 void CheckWindEnvelope(Checker& c, const YAML::Node& root, const Scenario& s) {
   if (s.wind.speed_20ft_m_s <= 0.0 || !root["wind"].IsDefined()) return;
@@ -664,22 +682,7 @@ Scenario Parse(const YAML::Node& root, Checker& c) {
   ReadTerrain(c, root, &s);
   ReadObstacles(c, root, &s);
   ReadSurvivors(c, root, &s);
-  const YAML::Node mp = root["meeting_points_enu_m"];
-  if (mp.IsDefined()) {
-    if (!mp.IsSequence()) {
-      c.Problem(mp, "meeting_points_enu_m", "must be a list of [x, y]", Checker::Shown(mp));
-    } else {
-      for (size_t i = 0; i < mp.size(); ++i) {
-        Eigen::Vector2d p;
-        const std::string field = "meeting_points_enu_m[" + std::to_string(i) + "]";
-        if (!c.Point2(mp[i], field, &p)) continue;
-        if (!s.area_W.empty() && !PolygonContains(s.area_W, p)) {
-          c.Problem(mp[i], field, "is outside the area");
-        }
-        s.meeting_points_W.push_back(p);
-      }
-    }
-  }
+  ReadMeetingPoints(c, root, &s);
   ReadAgents(c, root, &s);
   CheckWindEnvelope(c, root, s);
   return s;

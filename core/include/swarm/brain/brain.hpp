@@ -288,12 +288,12 @@ class Brain {
                   const Eigen::Vector3d& from,
                   double t,
                   Outbox* out);
-  /// The level searchers come home on (their layers above it): search height above the
-  /// highest base.
-  double HomeLevel() const;
-  /// The levels a searcher departs at: its layer above HomeLevel, every stack of layers up.
-  LevelLattice DepartureLattice() const;
-  Eigen::Vector2d ApproachPoint() const;
+  /// The levels a searcher departs and comes home at: its layer above the search height over
+  /// the highest base, then a whole stack of layers (every agent's) up at a time. Fixed by
+  /// the scenario: computed once.
+  LevelLattice ComputeLattice() const;
+  /// Where this agent turns in for its base. Fixed by the scenario: computed once.
+  Eigen::Vector2d ComputeApproachPoint() const;
   /// The way home from `from`: up to the level, over the approach point, to the base, down.
   std::vector<Leg> HomeLegs(const Eigen::Vector3d& from) const;
   /// Charge it takes to fly `legs` from `from` and land (energy_), this agent's drain.
@@ -313,6 +313,10 @@ class Brain {
   std::vector<coordination::SearcherStatus> AvailableSearchers(const VehicleView& v) const;
   void TakeOverOrphans(const VehicleView& v, double t, Outbox* out);
   void MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out);
+  void FreeRescuers(const VehicleView& v,
+                    const std::set<types::AgentId>& stood_down,
+                    std::vector<types::AgentId>* free,
+                    std::vector<Eigen::Vector2d>* where) const;
   void CheckRescueExhausted(size_t untasked,
                             const std::set<types::AgentId>& stood_down,
                             double t,
@@ -337,6 +341,8 @@ class Brain {
   BrainParams params_;
   double time_scale_;
   double layer_m_ = 0.0;  // this agent's altitude layer above its role's levels
+  LevelLattice lattice_;  // ComputeLattice
+  Eigen::Vector2d approach_W_ = Eigen::Vector2d::Zero();  // ComputeApproachPoint
   physics::Terrain terrain_;
   planning::Polygon area_;
   planning::CoverageGrid grid_;
