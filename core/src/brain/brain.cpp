@@ -778,14 +778,16 @@ std::vector<Leg> Brain::RescueLegs(const types::RescueTask& task,
   return legs;
 }
 
-double Brain::SocForTask(const types::RescueTask& task, const Eigen::Vector3d& from) const {
+double Brain::SocForTask(const types::RescueTask& task,
+                         const Eigen::Vector3d& from,
+                         double soc_now) const {
   std::vector<Leg> legs = RescueLegs(task, from);
   const auto home = HomeLegs(legs.back().to_W);
   legs.insert(legs.end(), home.begin(), home.end());
   std::vector<Eigen::Vector3d> points = {from};
   for (const Leg& l : legs) points.push_back(l.to_W);
   const double ground = terrain_.Height(spec_.start_W.head<2>());
-  return energy_.SocFor(energy_.FlightTimeS(points, ground) + params_.delivery_time_s);
+  return energy_.SocFor(energy_.FlightTimeS(points, ground) + params_.delivery_time_s, soc_now);
 }
 
 void Brain::PlanRescue(const types::RescueTask& task,
@@ -874,10 +876,13 @@ std::vector<Leg> Brain::HomeLegs(const Eigen::Vector3d& from) const {
   return legs;
 }
 
-double Brain::SocToFly(const Eigen::Vector3d& from, const std::vector<Leg>& legs) const {
+double Brain::SocToFly(const Eigen::Vector3d& from,
+                       const std::vector<Leg>& legs,
+                       double soc_now) const {
   std::vector<Eigen::Vector3d> points = {from};
   for (const Leg& l : legs) points.push_back(l.to_W);
-  return energy_.SocFor(energy_.FlightTimeS(points, terrain_.Height(spec_.start_W.head<2>())));
+  return energy_.SocFor(energy_.FlightTimeS(points, terrain_.Height(spec_.start_W.head<2>())),
+                        soc_now);
 }
 
 void Brain::GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why) {
@@ -1114,7 +1119,7 @@ void Brain::CheckEnergy(const VehicleView& v, double t, Outbox* out) {
   next_energy_check_s_ = t + 1.0;  // the way home is costed once a mission second
   const bool floor = v.battery_soc < params_.low_battery_soc;
   const double need =
-      going_home_ || stage_ == Stage::kLand ? 0.0 : SocToFly(v.p_W, HomeLegs(v.p_W));
+      going_home_ || stage_ == Stage::kLand ? 0.0 : SocToFly(v.p_W, HomeLegs(v.p_W), v.battery_soc);
   if (!floor && v.battery_soc >= need) return;
   low_battery_ = true;
   const std::string left = std::to_string(std::lround(100.0 * v.battery_soc)) + " %";
@@ -1253,7 +1258,7 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
       // A rescuer back at base takes the next task it is given (unless stood down or spent).
       if (spec_.role == types::Role::kRescue && !operator_stop_) {
         const auto task = NextTask();
-        if (task && (low_battery_ || v.battery_soc < SocForTask(*task, v.p_W))) {
+        if (task && (low_battery_ || v.battery_soc < SocForTask(*task, v.p_W, v.battery_soc))) {
           // It cannot fly this task and come back: the task goes back to the leader's pool,
           // and this rescuer, spent, takes no more.
           if (!low_battery_) {

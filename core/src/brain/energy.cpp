@@ -6,7 +6,21 @@
 #include <limits>
 #include <stdexcept>
 
+#include "swarm/physics/battery.hpp"
+
 namespace swarm::brain {
+namespace {
+
+constexpr double kNominalCellV = 3.7;
+constexpr int kDischargeSteps = 40;  // the way home followed down the cell curve
+
+// The drain at a charge relative to that at the nominal voltage: the same power draws more
+// current from an emptier pack.
+double SagFactor(double soc) {
+  return kNominalCellV / std::max(1.0, physics::CellVoltage(1.0 - soc));
+}
+
+}  // namespace
 
 bool EnergyParams::IsValid(std::string* error) const {
   auto fail = [&](const char* why) {
@@ -37,7 +51,7 @@ EnergyReserve::EnergyReserve(const EnergyParams& params,
       max_airspeed_m_s_(physics::MaxLevelAirspeed(airframe)),
       drag_per_weight_(0.5 * airframe.air_density_kg_m3 * airframe.body_drag_coefficient *
                        airframe.body_drag_area_m2 / (airframe.mass_kg * physics::kGravity)),
-      drain_per_s_(params.initial_drain_per_s) {
+      power_drain_per_s_(params.initial_drain_per_s) {
   std::string error;
   if (!params.IsValid(&error)) throw std::invalid_argument("energy: " + error);
   if (!(cruise_m_s > 0.0 && climb_m_s > 0.0 && descent_m_s > 0.0)) {
@@ -63,11 +77,20 @@ void EnergyReserve::Observe(double t, double soc, bool airborne) {
     if (dt < 1.0) return;
     if (rate > 0.0) {
       const double a = std::min(1.0, dt / params_.learn_tau_s);
-      drain_per_s_ = (1.0 - a) * drain_per_s_ + a * rate;
+      const double power = rate / SagFactor(0.5 * (soc + last_soc_));
+      power_drain_per_s_ = (1.0 - a) * power_drain_per_s_ + a * power;
     }
   }
   last_t_s_ = t;
   last_soc_ = soc;
+}
+
+double EnergyReserve::drain_per_s(double soc) const { return power_drain_per_s_ * SagFactor(soc); }
+
+double EnergyReserve::TopAirspeedAt(double height_agl_m) const {
+  if (!wind_.params().turbulence) return max_airspeed_m_s_;
+  return max_airspeed_m_s_ -
+         physics::DrydenAt(height_agl_m, wind_.params().speed_20ft_m_s).sigma_u_m_s;
 }
 
 double EnergyReserve::FlightTimeS(const std::vector<Eigen::Vector3d>& points,
@@ -84,7 +107,8 @@ double EnergyReserve::FlightTimeS(const std::vector<Eigen::Vector3d>& points,
     // Guidance holds the ground speed at cruise where the top airspeed A allows: along u the
     // fastest ground speed g solves |g u - w| = A.
     const double along = u.dot(w);
-    const double room = max_airspeed_m_s_ * max_airspeed_m_s_ - w.squaredNorm() + along * along;
+    const double top = TopAirspeedAt(height);
+    const double room = top * top - w.squaredNorm() + along * along;
     const double fastest = room > 0.0 ? along + std::sqrt(room) : 0.0;
     if (fastest <= 1e-3) return std::numeric_limits<double>::infinity();
     const double v = std::min(cruise_m_s_, fastest);
@@ -96,10 +120,17 @@ double EnergyReserve::FlightTimeS(const std::vector<Eigen::Vector3d>& points,
   return total;
 }
 
-double EnergyReserve::SocFor(double flight_s) const {
+double EnergyReserve::SocFor(double flight_s, double soc_now) const {
   if (!std::isfinite(flight_s)) return std::numeric_limits<double>::infinity();
-  return drain_per_s_ * (flight_s + params_.landing_allowance_s) * (1.0 + params_.margin) +
-         params_.floor_soc;
+  const double dt =
+      (flight_s + params_.landing_allowance_s) * (1.0 + params_.margin) / kDischargeSteps;
+  double soc = soc_now;
+  for (int k = 0; k < kDischargeSteps; ++k) {
+    // Midpoint steps: the drain where the step's charge is half spent.
+    const double mid = soc - 0.5 * dt * drain_per_s(soc);
+    soc -= dt * drain_per_s(mid);
+  }
+  return params_.floor_soc + (soc_now - soc);
 }
 
 }  // namespace swarm::brain

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "swarm/physics/battery.hpp"
+
 namespace swarm::brain {
 namespace {
 
@@ -45,7 +47,7 @@ TEST(EnergyReserve, AFlightIntoTheWindCostsMoreThanDownwind) {
   EXPECT_LT(windy.FlightTimeS(down, 0.0), calm.FlightTimeS(down, 0.0));
   // Hover dominates this airframe's power: downwind is cheaper, but not by much.
   EXPECT_GT(windy.FlightTimeS(down, 0.0), 0.9 * calm.FlightTimeS(down, 0.0));
-  EXPECT_TRUE(std::isinf(windy.SocFor(std::numeric_limits<double>::infinity())));
+  EXPECT_TRUE(std::isinf(windy.SocFor(std::numeric_limits<double>::infinity(), 0.5)));
 }
 
 TEST(EnergyReserve, IntoAWindNearTheTopAirspeedTheGroundSpeedIsWhatIsLeft) {
@@ -79,19 +81,49 @@ TEST(EnergyReserve, IntoAWindNearTheTopAirspeedTheGroundSpeedIsWhatIsLeft) {
 TEST(EnergyReserve, TheDrainIsLearntInFlightAndTheChargeCoversMarginAndFloor) {
   EnergyParams p;
   EnergyReserve e(p, FromNorth(0.0), physics::ThesisAirframe(), 10.0, 5.0, 3.0);
-  EXPECT_DOUBLE_EQ(e.drain_per_s(), p.initial_drain_per_s);
-  // Ten minutes at 0.05 % a second.
-  for (int k = 0; k <= 600; ++k) e.Observe(k, 1.0 - 0.0005 * k, true);
-  EXPECT_NEAR(e.drain_per_s(), 0.0005, 2e-5);
+  // Before a reading: the initial drain, at the nominal 3.7 V a cell (a charge of 80 %).
+  EXPECT_NEAR(e.drain_per_s(0.8), p.initial_drain_per_s, 1e-6);
+  // Ten minutes at 0.05 % a second, from 90 % down to 60 %: the flat middle of the curve.
+  for (int k = 0; k <= 600; ++k) e.Observe(k, 0.9 - 0.0005 * k, true);
+  EXPECT_NEAR(e.drain_per_s(0.6), 0.0005, 2e-5);
   // On the ground nothing is learnt.
-  for (int k = 601; k <= 700; ++k) e.Observe(k, 0.7, false);
-  EXPECT_NEAR(e.drain_per_s(), 0.0005, 2e-5);
-  EXPECT_NEAR(e.SocFor(100.0),
-              e.drain_per_s() * (100.0 + p.landing_allowance_s) * (1.0 + p.margin) + p.floor_soc,
-              1e-12);
+  for (int k = 601; k <= 700; ++k) e.Observe(k, 0.5, false);
+  EXPECT_NEAR(e.drain_per_s(0.6), 0.0005, 2e-5);
+  // Near the flat middle a short flight costs the drain times the flight, landing and margin.
+  EXPECT_NEAR(e.SocFor(100.0, 0.6) - p.floor_soc,
+              e.drain_per_s(0.6) * (100.0 + p.landing_allowance_s) * (1.0 + p.margin), 2e-4);
   p.margin = -1.0;
   EXPECT_THROW(EnergyReserve(p, FromNorth(0.0), physics::ThesisAirframe(), 10.0, 5.0, 3.0),
                std::invalid_argument);
+}
+
+TEST(EnergyReserve, AnEmptierPackDrawsMoreChargeForTheSamePower) {
+  EnergyReserve e({}, FromNorth(0.0), physics::ThesisAirframe(), 10.0, 5.0, 3.0);
+  for (int k = 0; k <= 600; ++k) e.Observe(k, 0.9 - 0.0005 * k, true);
+  // The cell's voltage falls from 3.64 V at half charge to 3.42 V at 20 %: the drain rises.
+  const double ratio = physics::CellVoltage(0.5) / physics::CellVoltage(0.8);
+  EXPECT_NEAR(e.drain_per_s(0.2) / e.drain_per_s(0.5), ratio, 1e-9);
+  EXPECT_GT(ratio, 1.05);
+  // The same flight costs more charge from a lower start, and more than the drain at the start
+  // says: the voltage falls on the way.
+  const double from_half = e.SocFor(400.0, 0.5) - EnergyParams{}.floor_soc;
+  const double from_low = e.SocFor(400.0, 0.45) - EnergyParams{}.floor_soc;
+  EXPECT_GT(from_low, from_half);
+  EXPECT_GT(from_half, e.drain_per_s(0.5) * (400.0 + 30.0) * 1.2);
+}
+
+TEST(EnergyReserve, InTurbulenceTheTopAirspeedIsTakenOneGustLower) {
+  const physics::Airframe thesis = physics::ThesisAirframe();
+  physics::WindParams gusty = FromNorth(6.0);
+  gusty.turbulence = true;
+  const EnergyReserve steady({}, FromNorth(6.0), thesis, 10.0, 5.0, 3.0);
+  const EnergyReserve turbulent({}, gusty, thesis, 10.0, 5.0, 3.0);
+  const double w = physics::WindModel(gusty, 0).MeanAt(100.0).norm();
+  const double top = physics::MaxLevelAirspeed(thesis) - physics::DrydenAt(100.0, 6.0).sigma_u_m_s;
+  const std::vector<Eigen::Vector3d> north = {{0, 0, 100}, {0, 1000, 100}};
+  const double mean = Power(std::sqrt(100.0 + w * w));
+  EXPECT_NEAR(turbulent.FlightTimeS(north, 0.0), 1000.0 / (top - w) * Power(top) / mean, 1e-6);
+  EXPECT_GT(turbulent.FlightTimeS(north, 0.0), steady.FlightTimeS(north, 0.0));
 }
 
 }  // namespace

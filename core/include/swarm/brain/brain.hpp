@@ -282,8 +282,10 @@ class Brain {
                    bool append);
   bool PlanSearch(const Eigen::Vector3d& from, double t, Outbox* out);
   std::vector<Leg> RescueLegs(const types::RescueTask& task, const Eigen::Vector3d& from) const;
-  /// Charge a task takes from `from`: there, the delivery, and home.
-  double SocForTask(const types::RescueTask& task, const Eigen::Vector3d& from) const;
+  /// Charge a task takes from `from` with `soc_now` left: there, the delivery, and home.
+  double SocForTask(const types::RescueTask& task,
+                    const Eigen::Vector3d& from,
+                    double soc_now) const;
   void PlanRescue(const types::RescueTask& task,
                   const Eigen::Vector3d& from,
                   double t,
@@ -296,8 +298,8 @@ class Brain {
   Eigen::Vector2d ComputeApproachPoint() const;
   /// The way home from `from`: up to the level, over the approach point, to the base, down.
   std::vector<Leg> HomeLegs(const Eigen::Vector3d& from) const;
-  /// Charge it takes to fly `legs` from `from` and land (energy_), this agent's drain.
-  double SocToFly(const Eigen::Vector3d& from, const std::vector<Leg>& legs) const;
+  /// Charge it takes to fly `legs` from `from` with `soc_now` left and land (energy_).
+  double SocToFly(const Eigen::Vector3d& from, const std::vector<Leg>& legs, double soc_now) const;
   /// Goes home when the charge left is what the way home needs (or below the floor).
   void CheckEnergy(const VehicleView& v, double t, Outbox* out);
   void GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why);
