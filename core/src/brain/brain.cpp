@@ -647,7 +647,13 @@ Command Brain::FlyFormation(const VehicleView& v, double t, Outbox* out) {
   Command cmd;
   Eigen::Vector2d vel = Eigen::Vector2d::Zero();
   const Eigen::Vector2d p = FormationReference(t, &vel) + slot_offset_m() * formation_u_;
-  cmd.setpoint.p_W = Eigen::Vector3d(p.x(), p.y(), TerrainLevel(p));
+  // A member that reached its start after the formation set off flies straight at its slot:
+  // the level clears the terrain on the way there, not only under the slot (one flew into a
+  // peak the slot had already passed).
+  const double level =
+      std::max(TerrainLevel(p), MaxTerrainAlong(terrain_, v.p_W.head<2>(), p, 5.0) +
+                                    scenario_.search_height_m + layer_m_);
+  cmd.setpoint.p_W = Eigen::Vector3d(p.x(), p.y(), level);
   cmd.setpoint.v_W = Eigen::Vector3d(vel.x(), vel.y(), 0.0);
   if (t - formation_t0_ > formation_.back().t) {
     // The formation's sweep is over: what is left of this agent's area (missed cells, shares

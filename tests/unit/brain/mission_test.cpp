@@ -414,6 +414,38 @@ TEST(MissionSim, SearchersComingHomeOnWhatIsLeftLandSafely) {
   }
 }
 
+TEST(MissionSim, SearchersFlyingHomeIntoAStrongGustyWindGetThere) {
+  // tests/data/headwind_home.yaml: two of fourteen ran flat over their base, 2 km upwind.
+  const auto sc =
+      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/headwind_home.yaml");
+  MissionSim sim(sc, {}, 17);
+  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
+  physics::Airframe airframe;
+  ASSERT_TRUE(physics::AirframeByName("sar_1_5kg", &airframe));
+  const double floor = physics::SocFloorForThrust(airframe, 1.5);
+  for (const auto& id : sim.ids()) {
+    const auto v = sim.agent(id).View();
+    EXPECT_FALSE(v.crashed) << "agent " << id;
+    EXPECT_EQ(sim.agent(id).brain().mode(), types::Mode::kLanded) << "agent " << id;
+    EXPECT_GE(v.battery_soc, floor - 0.02) << "agent " << id;
+    EXPECT_LT((v.p_W - sc.FindAgent(id)->start_W).head<2>().norm(), 2.0) << "agent " << id;
+  }
+}
+
+TEST(MissionSim, ASquadronMemberCatchingUpWithItsSlotClearsThePeakOnTheWay) {
+  // tests/data/formation_peak.yaml: a late member flew into the side of a 147 m peak.
+  const auto sc =
+      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/formation_peak.yaml");
+  MissionSim sim(sc, {}, 38);
+  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
+  const Verdict v = Judge(sc, sim.tracker(), {true, sim.mission_time(), true});
+  EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
+  for (const auto& id : sim.ids()) {
+    EXPECT_FALSE(sim.agent(id).View().crashed) << "agent " << id;
+    EXPECT_NE(sim.agent(id).brain().mode(), types::Mode::kFailed) << "agent " << id;
+  }
+}
+
 TEST(MissionSim, WhenNoRescuerCanFlyAnyMoreTheMissionEndsAndSaysWhatWasLeft) {
   // tests/data/spent_rescuer.yaml: its one rescuer serves four or five and lands spent. The
   // mission ran to max_duration_s; now the leader says rescue_exhausted and it ends.
