@@ -643,18 +643,26 @@ Eigen::Vector2d Brain::FormationReference(double t, Eigen::Vector2d* v_W) const 
   return formation_[i].p + f * (formation_[j].p - formation_[i].p);
 }
 
-Command Brain::FlyFormation(const VehicleView& v, double t, Outbox* out) {
+Command Brain::FlyFormation(const VehicleView& v, double t, double dt, Outbox* out) {
   Command cmd;
   Eigen::Vector2d vel = Eigen::Vector2d::Zero();
   const Eigen::Vector2d p = FormationReference(t, &vel) + slot_offset_m() * formation_u_;
-  // A member that reached its start after the formation set off flies straight at its slot:
-  // the level clears the terrain on the way there, not only under the slot (one flew into a
-  // peak the slot had already passed).
+  // The setpoint is brought to the slot at bounded rates: a member that reached its start
+  // after the formation set off chased a slot hundreds of metres ahead with the raw setpoint,
+  // at 27 m/s, and dove 100 m when the level over a peak on the way fell away. The level
+  // clears the terrain on the way to the slot, not only under it.
   const double level =
       std::max(TerrainLevel(p), MaxTerrainAlong(terrain_, v.p_W.head<2>(), p, 5.0) +
                                     scenario_.search_height_m + layer_m_);
-  cmd.setpoint.p_W = Eigen::Vector3d(p.x(), p.y(), level);
-  cmd.setpoint.v_W = Eigen::Vector3d(vel.x(), vel.y(), 0.0);
+  if (!join_W_) join_W_ = v.p_W;
+  const Eigen::Vector3d before = *join_W_;
+  JoinLimits limits;
+  limits.speed_m_s = 1.5 * std::max(params_.cruise_speed_m_s, vel.norm());
+  limits.descent_m_s = params_.descent_rate_m_s;
+  join_W_ = StepTowards(before, p, level, v.p_W, dt, limits);
+  cmd.setpoint.p_W = *join_W_;
+  cmd.setpoint.v_W =
+      dt > 0.0 ? Eigen::Vector3d((*join_W_ - before) / dt) : Eigen::Vector3d(vel.x(), vel.y(), 0.0);
   if (t - formation_t0_ > formation_.back().t) {
     // The formation's sweep is over: what is left of this agent's area (missed cells, shares
     // of a lost member's swaths) is swept alone.
@@ -1046,6 +1054,7 @@ void Brain::OnPathDone(const VehicleView& v, double t, Outbox* out) {
     }
     case Purpose::kFormationStart:
       stage_ = Stage::kFormation;
+      join_W_.reset();
       return;
     case Purpose::kRescue: {
       if (!current_task_ || !tasks_.count(*current_task_)) {
@@ -1221,7 +1230,7 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
       if (t < formation_t0_) {
         cmd.setpoint = follower_.Hold(0.0);  // at the slot, waiting for the start
       } else {
-        cmd = FlyFormation(v, t, out);
+        cmd = FlyFormation(v, t, dt, out);
         // Keeps the reference for a later plan; not once the formation is over, when
         // FlyFormation has just set the next plan (a re-sweep, or the way home).
         if (stage_ == Stage::kFormation) follower_.Set(cmd.setpoint.p_W, {});

@@ -123,6 +123,33 @@ double MaxTerrainAlong(const physics::Terrain& terrain,
   return top;
 }
 
+Eigen::Vector3d StepTowards(const Eigen::Vector3d& ref_W,
+                            const Eigen::Vector2d& target_W,
+                            double level_m,
+                            const Eigen::Vector3d& vehicle_W,
+                            double dt_s,
+                            const JoinLimits& limits) {
+  Eigen::Vector3d out = ref_W;
+  // Vertically: at once up to the level (within the climb lead), down at the descent rate.
+  if (level_m > out.z()) {
+    out.z() = std::min(level_m, std::max(out.z(), vehicle_W.z() + limits.climb_lead_m));
+  } else {
+    out.z() = std::max(level_m, out.z() - limits.descent_m_s * dt_s);
+  }
+  // Across: not while the vehicle is still well below the level.
+  if (vehicle_W.z() >= level_m - limits.climb_first_m) {
+    const Eigen::Vector2d d = target_W - out.head<2>();
+    const double step = limits.speed_m_s * dt_s;
+    out.head<2>() =
+        d.norm() <= step ? target_W : Eigen::Vector2d(out.head<2>() + step * d.normalized());
+  }
+  const Eigen::Vector2d lead = out.head<2>() - vehicle_W.head<2>();
+  if (lead.norm() > limits.max_lead_m) {
+    out.head<2>() = vehicle_W.head<2>() + limits.max_lead_m * lead.normalized();
+  }
+  return out;
+}
+
 double MaxTerrain(const physics::Terrain& terrain, const planning::Polygon& area, double step_m) {
   const auto [lo, hi] = planning::Bounds(area);
   const int nx = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / step_m)));

@@ -103,5 +103,44 @@ TEST(GuidedFlight, TakesOffAndCruisesAtTheCommandedSpeed) {
   EXPECT_LT(across.max_error_m, GuidanceParams{}.max_lead_m + 2.0);
 }
 
+TEST(StepTowards, OnASlotMovingSlowerThanTheClosingSpeedItIsTheSlot) {
+  const JoinLimits limits;
+  Eigen::Vector3d ref(0, 0, 80);
+  for (int k = 1; k <= 100; ++k) {
+    const Eigen::Vector2d slot(0.1 * k, 0.0);  // 10 m/s at 0.01 s steps
+    ref = StepTowards(ref, slot, 80.0, ref, 0.01, limits);
+    EXPECT_NEAR((ref.head<2>() - slot).norm(), 0.0, 1e-9);
+    EXPECT_DOUBLE_EQ(ref.z(), 80.0);
+  }
+}
+
+TEST(StepTowards, AFarSlotIsJoinedAtTheClosingSpeedNeverFarAheadOfTheVehicle) {
+  JoinLimits limits;
+  limits.speed_m_s = 15.0;
+  const Eigen::Vector3d vehicle(0, 0, 80);
+  const Eigen::Vector3d ref = StepTowards(vehicle, {500, 0}, 80.0, vehicle, 0.1, limits);
+  EXPECT_NEAR(ref.x(), 1.5, 1e-9);  // 15 m/s for 0.1 s
+  // The vehicle not following: the setpoint waits max_lead_m ahead of it.
+  Eigen::Vector3d r = ref;
+  for (int k = 0; k < 100; ++k) r = StepTowards(r, {500, 0}, 80.0, vehicle, 0.1, limits);
+  EXPECT_NEAR(r.x(), limits.max_lead_m, 1e-9);
+}
+
+TEST(StepTowards, BelowTheLevelItClimbsFirstAndItComesDownAtTheDescentRate) {
+  const JoinLimits limits;
+  const Eigen::Vector3d low(0, 0, 80);
+  // A peak on the way asks for 200 m: up the climb lead, and no move across.
+  const Eigen::Vector3d up = StepTowards(low, {300, 0}, 200.0, low, 0.1, limits);
+  EXPECT_DOUBLE_EQ(up.z(), 80.0 + limits.climb_lead_m);
+  EXPECT_DOUBLE_EQ(up.x(), 0.0);
+  // Near the level it moves across.
+  const Eigen::Vector3d high(0, 0, 197);
+  EXPECT_GT(StepTowards(high, {300, 0}, 200.0, high, 0.1, limits).x(), 0.0);
+  // The peak passed, the level falls 100 m: the setpoint comes down at the descent rate.
+  const Eigen::Vector3d over(0, 0, 200);
+  const Eigen::Vector3d down = StepTowards(over, {300, 0}, 100.0, over, 0.1, limits);
+  EXPECT_NEAR(down.z(), 200.0 - 0.1 * limits.descent_m_s, 1e-9);
+}
+
 }  // namespace
 }  // namespace swarm::brain

@@ -446,6 +446,20 @@ TEST(MissionSim, ASquadronMemberCatchingUpWithItsSlotClearsThePeakOnTheWay) {
   }
 }
 
+TEST(MissionSim, ASquadronMemberLateAtItsStartJoinsItsSlotAtBoundedRates) {
+  // tests/data/late_member.yaml: the late member dove into the ground chasing its slot.
+  const auto sc =
+      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/late_member.yaml");
+  MissionSim sim(sc, {}, 44);
+  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
+  const Verdict v = Judge(sc, sim.tracker(), {true, sim.mission_time(), true});
+  EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
+  for (const auto& id : sim.ids()) {
+    EXPECT_FALSE(sim.agent(id).View().crashed) << "agent " << id;
+    EXPECT_EQ(sim.agent(id).brain().mode(), types::Mode::kLanded) << "agent " << id;
+  }
+}
+
 TEST(MissionSim, WhenNoRescuerCanFlyAnyMoreTheMissionEndsAndSaysWhatWasLeft) {
   // tests/data/spent_rescuer.yaml: its one rescuer serves four or five and lands spent. The
   // mission ran to max_duration_s; now the leader says rescue_exhausted and it ends.

@@ -266,7 +266,7 @@ class Brain {
   std::vector<Leg> TrackLegs(const planning::Path& track, const Eigen::Vector3d& from);
   std::vector<Leg> HybridLegs(const Eigen::Vector3d& from);
   Eigen::Vector2d FormationReference(double t, Eigen::Vector2d* v_W) const;
-  Command FlyFormation(const VehicleView& v, double t, Outbox* out);
+  Command FlyFormation(const VehicleView& v, double t, double dt, Outbox* out);
   double TerrainLevel(const Eigen::Vector2d& p) const;
   void Emit(
       Outbox* out, double t, types::Severity sev, const std::string& code, const std::string& text);
@@ -397,6 +397,7 @@ class Brain {
   Eigen::Vector2d formation_u_ = Eigen::Vector2d::UnitX();  // across the legs
   std::map<types::AgentId, double> slot_offset_m_;          // along formation_u_
   double formation_t0_ = 0.0;
+  std::optional<Eigen::Vector3d> join_W_;  // the formation setpoint, brought to the slot
 
   // Hybrid search (thesis 6.5.2): each searcher takes the Voronoi cell of its meeting point and
   // flies an expanding square from the cell's datum (the peak of a mountain in it, flown at

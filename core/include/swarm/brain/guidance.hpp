@@ -90,6 +90,26 @@ std::vector<Leg> TransitLegs(const physics::Terrain& terrain,
                              types::Mode mode,
                              const LevelLattice& lattice = {});
 
+/// How a setpoint is brought to a moving target (a squadron member to its slot).
+struct JoinLimits {
+  double speed_m_s = 15.0;     ///< horizontal closing speed of the setpoint, at most
+  double descent_m_s = 3.0;    ///< the setpoint comes down no faster
+  double max_lead_m = 6.0;     ///< horizontally it leads the vehicle by no more
+  double climb_lead_m = 10.0;  ///< vertically it leads the vehicle upwards by no more
+  double climb_first_m = 5.0;  ///< a vehicle this far below the level climbs before it moves on
+};
+
+/// One step of a setpoint `ref_W` towards `target_W` at `level_m` (the level that clears the
+/// way there): up at the pace of the vehicle, down at the descent rate, across at the closing
+/// speed while the vehicle is not far below the level, never far ahead of `vehicle_W`. On a
+/// target that moves slower than the closing speed, with the vehicle close, it is the target.
+Eigen::Vector3d StepTowards(const Eigen::Vector3d& ref_W,
+                            const Eigen::Vector2d& target_W,
+                            double level_m,
+                            const Eigen::Vector3d& vehicle_W,
+                            double dt_s,
+                            const JoinLimits& limits = {});
+
 /// Highest terrain over a polygon (sampled on a grid of `step_m`, corners included).
 double MaxTerrain(const physics::Terrain& terrain, const planning::Polygon& area, double step_m);
 
