@@ -34,7 +34,7 @@ void BM_CoverageOfATrack(benchmark::State& state) {
       const double len = (p[i] - p[i - 1]).norm();
       for (double s = 0.0; s <= len; s += 25.0) {
         const Eigen::Vector2d c = p[i - 1] + (p[i] - p[i - 1]) * (s / len);
-        g.RecordLook(Rectangle(c - Eigen::Vector2d(50, 50), c + Eigen::Vector2d(50, 50)), 0.95);
+        g.RecordLook(Rectangle(c - Eigen::Vector2d(50, 50), c + Eigen::Vector2d(50, 50)), 1.0);
       }
     }
     benchmark::DoNotOptimize(g.CoveredFraction());

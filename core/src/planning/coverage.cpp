@@ -6,7 +6,8 @@
 
 namespace swarm::planning {
 
-CoverageGrid::CoverageGrid(const Polygon& area, double cell_m) : cell_m_(cell_m) {
+CoverageGrid::CoverageGrid(const Polygon& area, double cell_m, double swept_pod)
+    : cell_m_(cell_m), seen_miss_(static_cast<float>(1.0 - std::clamp(swept_pod, 0.0, 1.0))) {
   const auto [lo, hi] = Bounds(area);
   origin_ = lo;
   cols_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_m - 1e-9)));
@@ -20,9 +21,9 @@ CoverageGrid::CoverageGrid(const Polygon& area, double cell_m) : cell_m_(cell_m)
       area_cells_.push_back(i);
     }
   }
-  centre_seen_.assign(CellCount(), false);
+  centre_miss_.assign(CellCount(), 1.0f);
   corner_owed_.assign(static_cast<std::size_t>((cols_ + 1) * (rows_ + 1)), false);
-  corner_seen_.assign(corner_owed_.size(), false);
+  corner_miss_.assign(corner_owed_.size(), 1.0f);
   has_extra_.assign(CellCount(), false);
   for (int r = 0; r <= rows_; ++r) {
     for (int c = 0; c <= cols_; ++c) {
@@ -46,24 +47,24 @@ CoverageGrid::CoverageGrid(const Polygon& area, double cell_m) : cell_m_(cell_m)
       }
     }
     if (best >= 0) {
-      extras_.push_back({best, v, false});
+      extras_.push_back({best, v, 1.0f});
       has_extra_[static_cast<std::size_t>(best)] = true;
     }
   }
 }
 
 bool CoverageGrid::AllSeen(int i) const {
-  if (!centre_seen_[static_cast<std::size_t>(i)]) return false;
+  if (!Seen(centre_miss_[static_cast<std::size_t>(i)])) return false;
   const int r = i / cols_, c = i % cols_;
   for (int dr = 0; dr <= 1; ++dr) {
     for (int dc = 0; dc <= 1; ++dc) {
       const auto k = static_cast<std::size_t>((r + dr) * (cols_ + 1) + c + dc);
-      if (corner_owed_[k] && !corner_seen_[k]) return false;
+      if (corner_owed_[k] && !Seen(corner_miss_[k])) return false;
     }
   }
   if (!has_extra_[static_cast<std::size_t>(i)]) return true;
   for (const auto& e : extras_) {
-    if (e.cell == i && !e.seen) return false;
+    if (e.cell == i && !Seen(e.miss)) return false;
   }
   return true;
 }
@@ -111,19 +112,25 @@ int CoverageGrid::RecordLook(const Polygon& fp, double pod) {
   int fresh = 0;
   const CellSpan span = Spanned(fp);
   if (span.c0 > span.c1 || span.r0 > span.r1) return 0;
-  // The sample points the footprint holds: corners of the spanned cells, centres, vertices.
+  // The sample points the footprint holds: corners of the spanned cells, centres, vertices;
+  // each one's chance of a miss so far falls by this look's.
+  const auto miss = static_cast<float>(1.0 - std::clamp(pod, 0.0, 1.0));
   for (int r = span.r0; r <= span.r1 + 1; ++r) {
     for (int c = span.c0; c <= span.c1 + 1; ++c) {
       const auto k = static_cast<std::size_t>(r * (cols_ + 1) + c);
-      if (!corner_seen_[k] && Contains(fp, Corner(r, c))) corner_seen_[k] = true;
+      if (corner_owed_[k] && !Seen(corner_miss_[k]) && Contains(fp, Corner(r, c))) {
+        corner_miss_[k] *= miss;
+      }
     }
   }
-  for (auto& e : extras_) e.seen = e.seen || Contains(fp, e.p_W);
+  for (auto& e : extras_) {
+    if (!Seen(e.miss) && Contains(fp, e.p_W)) e.miss *= miss;
+  }
   for (int r = span.r0; r <= span.r1; ++r) {
     for (int c = span.c0; c <= span.c1; ++c) {
       const int i = r * cols_ + c;
       if (!Contains(fp, CellCenter(i))) continue;
-      centre_seen_[static_cast<std::size_t>(i)] = true;
+      centre_miss_[static_cast<std::size_t>(i)] *= miss;
       pod_[i] = 1.0 - (1.0 - pod_[i]) * (1.0 - pod);
     }
   }

@@ -20,9 +20,10 @@ std::vector<types::CoverageState> Tick(Brain* b, double t) {
   return out.coverage;
 }
 
+// A look that cannot miss: one sweeps what it holds.
 void Look(Brain* b, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double t) {
   Outbox out;
-  b->OnLook(planning::Rectangle(lo, hi), {}, planning::DetectionRates{0.0, 0.1, false}, t, &out);
+  b->OnLook(planning::Rectangle(lo, hi), {}, planning::DetectionRates{0.0, 0.0, false}, t, &out);
 }
 
 types::AgentState Idle(types::AgentId id,

@@ -169,18 +169,16 @@ TEST(MissionSim, AtFivePercentLossLevelsStayApartAndLiveRescuersKeepTheirTasks) 
 }
 
 TEST(MissionSim, WhenNoSearcherIsLeftTheRescueGoesAheadWithWhatWasFound) {
-  // Three searchers killed early over a lossy network: the other two run low on battery and
-  // go home with cells unswept. The rescue once waited for max_duration_s (1800 s), and the
-  // mission never ended. (A campaign found it with one kill at 159.6 s; three kills at 120 s
+  // Four searchers killed early over a lossy network: the last one runs low on battery and
+  // goes home with cells unswept. The rescue once waited for max_duration_s (1800 s), and the
+  // mission never ended. (A campaign found it with one kill at 159.6 s; four kills at 120 s
   // leave the swarm short of the area whatever the lossy network's draws.)
   MissionSimParams p;
   p.network.loss = 0.09;
   p.network.duplicate = 0.05;
   MissionSim sim(Load("case_study.yaml"), p, 1);
   while (sim.mission_time() < 120.0) sim.Step();
-  sim.Crash(1);
-  sim.Crash(2);
-  sim.Crash(3);
+  for (const int id : {1, 2, 3, 4}) sim.Crash(static_cast<types::AgentId>(id));
   ASSERT_TRUE(sim.Run(2100.0));
   const auto& tr = sim.tracker();
   EXPECT_LT(tr.coverage(), 1.0);
@@ -218,11 +216,12 @@ TEST(MissionSim, WhenNoSearcherIsLeftTheRescueGoesAheadWithWhatWasFound) {
 }
 
 TEST(MissionSim, CrossingAgentsGiveWayUpwards) {
-  // On this seed two rescuers crossed on adjacent layers 5.03 m apart, the layer spacing less
-  // their tracking error. The higher-ranked one now climbs clear of the other.
+  // Two rescuers crossed on adjacent layers 5.03 m apart, the layer spacing less their
+  // tracking error (seed 9 once; seed 11 crosses twice today). The higher-ranked one now
+  // climbs clear of the other.
   MissionSimParams p;
   p.network.loss = 0.05;
-  MissionSim sim(Load("case_study.yaml"), p, 9);
+  MissionSim sim(Load("case_study.yaml"), p, 11);
   ASSERT_TRUE(sim.Run(2400.0));
   ExpectSound(sim, true);
   EXPECT_GT(sim.min_separation_m(), 8.0);
@@ -665,7 +664,7 @@ TEST(MissionTracker, TheSearchEndsShortOnceSaidSoAndEverySearcherIsDownOrGone) {
   tr.OnEvent(exhausted);
   EXPECT_FALSE(tr.search_ended_s()) << "nothing swept: the search has not begun";
   planning::CoverageGrid g(sc.area_W, sc.coverage_cell_m);
-  g.RecordLook(planning::Rectangle({-10, -10}, {500, 1010}), 0.9);  // half the area
+  g.RecordLook(planning::Rectangle({-10, -10}, {500, 1010}), 1.0);  // half the area
   types::CoverageState c;
   c.cols = static_cast<std::uint32_t>(g.cols());
   c.rows = static_cast<std::uint32_t>(g.rows());
@@ -678,7 +677,7 @@ TEST(MissionTracker, TheSearchEndsShortOnceSaidSoAndEverySearcherIsDownOrGone) {
   tr.SetGone(3, true);
   ASSERT_TRUE(tr.search_ended_s()) << "the last one in the air is gone";
   EXPECT_TRUE(tr.MissionComplete());
-  g.RecordLook(planning::Rectangle({-10, -10}, {1010, 1010}), 0.9);  // its sweeps, heard late
+  g.RecordLook(planning::Rectangle({-10, -10}, {1010, 1010}), 1.0);  // its sweeps, heard late
   c.swept_bits = g.bits();
   tr.OnCoverage(c);
   EXPECT_TRUE(tr.search_complete_s());
@@ -688,7 +687,7 @@ TEST(MissionTracker, TheSearchEndsShortOnceSaidSoAndEverySearcherIsDownOrGone) {
   MissionTracker aborted(sc);
   AllLanded(sc, &aborted);
   g = planning::CoverageGrid(sc.area_W, sc.coverage_cell_m);
-  g.RecordLook(planning::Rectangle({-10, -10}, {500, 1010}), 0.9);
+  g.RecordLook(planning::Rectangle({-10, -10}, {500, 1010}), 1.0);
   c.swept_bits = g.bits();
   aborted.OnCoverage(c);
   EXPECT_FALSE(aborted.search_ended_s());
@@ -700,7 +699,7 @@ TEST(MissionTracker, CompleteOnlyWhenSearchedOutServedAndLanded) {
   MissionTracker tr(sc);
   types::CoverageState c;
   planning::CoverageGrid g(sc.area_W, sc.coverage_cell_m);
-  g.RecordLook(planning::Rectangle({-10, -10}, {1010, 1010}), 0.9);
+  g.RecordLook(planning::Rectangle({-10, -10}, {1010, 1010}), 1.0);
   c.cols = static_cast<std::uint32_t>(g.cols());
   c.rows = static_cast<std::uint32_t>(g.rows());
   c.swept_bits = g.bits();

@@ -13,7 +13,7 @@ mission::Scenario Small() {
 
 void Swept(const mission::Scenario& sc, MissionTracker* tr, double fraction = 1.0) {
   planning::CoverageGrid g(sc.area_W, sc.coverage_cell_m);
-  g.RecordLook(planning::Rectangle({-10, -10}, {-10 + 320 * fraction, 310}), 0.9);
+  g.RecordLook(planning::Rectangle({-10, -10}, {-10 + 320 * fraction, 310}), 1.0);
   types::CoverageState c;
   c.agent_id = 1;
   c.cols = static_cast<std::uint32_t>(g.cols());

@@ -24,7 +24,7 @@ TEST(AllocationTest, PartitionsTheUncoveredAreaOverRandomCases) {
     const int looks = static_cast<int>(30 * u(rng));
     for (int k = 0; k < looks; ++k) {
       const Eigen::Vector2d c(w * u(rng), h * u(rng));
-      grid.RecordLook(Rectangle(c, c + Eigen::Vector2d(100 * u(rng), 100 * u(rng))), 0.9);
+      grid.RecordLook(Rectangle(c, c + Eigen::Vector2d(100 * u(rng), 100 * u(rng))), 1.0);
     }
     std::vector<SearcherStatus> roster;
     const int n = 1 + static_cast<int>(9 * u(rng));
@@ -132,7 +132,7 @@ TEST(ReallocateTest, OrphansGoToTheAvailableAndTheRestIsKept) {
         ComputeAllocation(grid, all, 1, 1, 1, types::SearchPattern::kParallelTrack, 0.0);
     for (int k = 0; k < 20; ++k) {
       const Eigen::Vector2d c(w * u(rng), h * u(rng));
-      grid.RecordLook(planning::Rectangle(c, c + Eigen::Vector2d(80, 80)), 0.9);
+      grid.RecordLook(planning::Rectangle(c, c + Eigen::Vector2d(80, 80)), 1.0);
     }
     // Some searchers fail; the rest share their uncovered cells.
     std::vector<SearcherStatus> now = all;

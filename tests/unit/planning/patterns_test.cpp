@@ -78,10 +78,10 @@ TEST(PatternsTest, ExpandingSquareCoversTheArea) {
     for (double s = 0.0; s <= len; s += W / 4) {
       const Eigen::Vector2d c = p[i - 1] + (p[i] - p[i - 1]) * (s / len);
       grid.RecordLook(
-          Rectangle(c - Eigen::Vector2d(W / 2, W / 2), c + Eigen::Vector2d(W / 2, W / 2)), 0.9);
+          Rectangle(c - Eigen::Vector2d(W / 2, W / 2), c + Eigen::Vector2d(W / 2, W / 2)), 1.0);
     }
   }
-  EXPECT_GE(grid.CoveredFraction(), 0.999);
+  EXPECT_GE(grid.CoveredFraction(), 0.999);  // the geometry: every place under a footprint
 }
 
 TEST(PatternsTest, SectorSearchTriangles) {

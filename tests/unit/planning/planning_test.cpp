@@ -102,7 +102,7 @@ TEST(CoverageTest, ClosedFormPods) {
 }
 
 TEST(CoverageTest, LooksAccumulatePod) {
-  CoverageGrid g(Rectangle({0, 0}, {100, 100}), 10);
+  CoverageGrid g(Rectangle({0, 0}, {100, 100}), 10, 0.5);  // seen at a POD of one half
   EXPECT_EQ(g.CellCount(), 100);
   g.RecordLook(Rectangle({0, 0}, {50, 100}), 0.6);
   EXPECT_NEAR(g.CoveredFraction(), 0.5, 1e-12);
@@ -110,6 +110,20 @@ TEST(CoverageTest, LooksAccumulatePod) {
   EXPECT_NEAR(g.CumulativePod(g.CellAt({5, 5})), 1 - 0.4 * 0.5, 1e-12);
   EXPECT_EQ(g.CumulativePod(g.CellAt({95, 5})), 0.0);
   EXPECT_EQ(g.UncoveredCells().size(), 50u);
+}
+
+TEST(CoverageTest, APlaceCountsAsSweptOnceItsLooksTogetherReachTheSweptPod) {
+  CoverageGrid g(Rectangle({0, 0}, {100, 100}), 10);
+  ASSERT_DOUBLE_EQ(kSweptPod, 0.99);
+  // One look at 0.95 leaves a survivor there a 5 % chance of a miss: not swept.
+  g.RecordLook(Rectangle({0, 0}, {50, 100}), 0.95);
+  EXPECT_EQ(g.CoveredFraction(), 0.0);
+  // A second brings the miss to 0.25 %.
+  g.RecordLook(Rectangle({0, 0}, {50, 100}), 0.95);
+  EXPECT_NEAR(g.CoveredFraction(), 0.5, 1e-12);
+  // The corner a footprint ending at x = 50 shares with the next column was seen twice too,
+  // but the next column's centres never: it is not swept.
+  EXPECT_FALSE(g.Swept(g.CellAt({55, 5})));
 }
 
 // The covered fraction is kept as cells are swept and merged: it always equals a count of the
@@ -126,7 +140,7 @@ TEST(CoverageTest, TheKeptFractionEqualsACountAfterLooksAndMerges) {
   };
   for (int k = 0; k < 60; ++k) {
     const Eigen::Vector2d c(u(rng), u(rng));
-    (k % 2 ? a : b).RecordLook(Rectangle(c, c + Eigen::Vector2d(30, 25)), 0.9);
+    (k % 2 ? a : b).RecordLook(Rectangle(c, c + Eigen::Vector2d(30, 25)), 0.995);
     if (k % 7 == 0) {
       ASSERT_TRUE(a.Merge(b.bits()));
     }
@@ -147,7 +161,7 @@ TEST(CoverageTest, MergeIsOrderIndependentAndIdempotent) {
   for (auto& g : agents) {
     for (int k = 0; k < 20; ++k) {
       const Eigen::Vector2d c(u(rng), u(rng));
-      g.RecordLook(Rectangle(c, c + Eigen::Vector2d(20, 20)), 0.9);
+      g.RecordLook(Rectangle(c, c + Eigen::Vector2d(20, 20)), 1.0);
     }
   }
   std::vector<int> order = {0, 1, 2};
@@ -173,7 +187,7 @@ TEST(CoverageTest, LookWindowsMergedElsewhereRebuildTheGrid) {
   std::size_t total_window_bytes = 0;
   for (int k = 0; k < 40; ++k) {
     const Eigen::Vector2d c(u(rng), u(rng));
-    const int fresh = own.RecordLook(Rectangle(c, c + Eigen::Vector2d(25, 25)), 0.9);
+    const int fresh = own.RecordLook(Rectangle(c, c + Eigen::Vector2d(25, 25)), 1.0);
     const auto [first, end] = own.TakeLookWindow();
     ASSERT_EQ(fresh > 0, end > first) << k;
     if (end == first) continue;

@@ -13,10 +13,14 @@
 
 namespace swarm::planning {
 
+/// The probability of detection, over the looks that held it, at which a place counts as seen.
+constexpr double kSweptPod = 0.99;
+
 class CoverageGrid {
  public:
-  /// Cells of `cell_m` covering the area's bounding box from its south-west corner.
-  CoverageGrid(const Polygon& area, double cell_m);
+  /// Cells of `cell_m` covering the area's bounding box from its south-west corner; a sample
+  /// point counts as seen once the looks that held it reach `swept_pod` together.
+  CoverageGrid(const Polygon& area, double cell_m, double swept_pod = kSweptPod);
 
   int cols() const { return cols_; }
   int rows() const { return rows_; }
@@ -37,9 +41,10 @@ class CoverageGrid {
 
   /// One look over a footprint with probability of detection `pod`: every cell whose centre is
   /// inside gets its cumulative POD 1 - (1 - POD)(1 - pod). A cell is swept once looks (any,
-  /// not one) have seen all its sample points: its centre, its corners that are in the area
-  /// (edge included), and the area's vertices it is nearest to. A survivor at the corner of a
-  /// cell, or at a corner of the area, is then under some footprint before the cell counts.
+  /// not one) have seen all its sample points, each to `swept_pod` together: its centre, its
+  /// corners that are in the area (edge included), and the area's vertices it is nearest to. A
+  /// survivor at the corner of a cell, or at a corner of the area, is then under enough
+  /// footprints before the cell counts (one look from a climb swept a corner with a 4 % miss).
   /// Returns the number of area cells swept for the first time; their bytes join the look
   /// window.
   int RecordLook(const Polygon& footprint_W, double pod);
@@ -82,9 +87,12 @@ class CoverageGrid {
   struct Extra {
     int cell;
     Eigen::Vector2d p_W;
-    bool seen = false;
+    float miss = 1.0f;  // the chance every look that held it missed a survivor there
   };
-  std::vector<bool> corner_owed_, corner_seen_, centre_seen_;
+  float seen_miss_;  // a point is seen once its miss is down to this
+  bool Seen(float miss) const { return miss <= seen_miss_; }
+  std::vector<bool> corner_owed_;
+  std::vector<float> corner_miss_, centre_miss_;
   std::vector<Extra> extras_;
   std::vector<bool> has_extra_;  // per cell: whether any extra belongs to it (AllSeen skips)
   Eigen::Vector2d Corner(int r, int c) const { return origin_ + cell_m_ * Eigen::Vector2d(c, r); }
