@@ -375,7 +375,8 @@ bool WriteReport(const mission::Scenario& sc,
     << "</tr>";
   o << "<tr><td class='l'>search time (100 % coverage), s</td><td>"
     << (tr.search_complete_s() ? Fmt(*tr.search_complete_s()) : std::string("not reached"))
-    << "</td><td>lower bound A/(N·W·v) + transit (to the area and up to the search height) = "
+    << "</td><td>lower bound max(A/(N·W·v) + transit to the area, D_far/v) + the climb to "
+       "the search height = "
     << Fmt(lb) << " (N = " << n
     << ", W = " << Fmt(planning::CameraParams{}.SweepWidth(sc.search_height_m))
     << " m, v = " << Fmt(kCruiseSpeed, 0) << " m/s)";

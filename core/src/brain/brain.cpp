@@ -121,17 +121,43 @@ int LayerRank(const mission::Scenario& scenario, AgentId id) {
 double SearchLowerBoundS(const mission::Scenario& s, const BrainParams& params) {
   int n = 0;
   double transit = 0.0;
+  std::vector<Eigen::Vector2d> starts;
   const auto [lo, hi] = s.AreaBounds();
   for (const auto& a : s.agents) {
     if (a.role != types::Role::kSearch) continue;
     ++n;
     const Eigen::Vector2d p = a.start_W.head<2>();
+    starts.push_back(p);
     transit = std::max(transit, (p.cwiseMax(lo).cwiseMin(hi) - p).norm());
   }
   const double v = params.cruise_speed_m_s;
   const double w = params.camera.SweepWidth(s.search_height_m);
-  return s.AreaSize() / (std::max(1, n) * w * v) + transit / v +
-         s.search_height_m / params.climb_rate_m_s;
+  const double climb = s.search_height_m / params.climb_rate_m_s;
+  const double sweep = s.AreaSize() / (std::max(1, n) * w * v) + transit / v + climb;
+  // The farthest place from every start must be reached, to within a footprint's half-diagonal.
+  const double reach = FarthestFromStarts(s, starts) - 0.5 * std::sqrt(2.0) * w;
+  return std::max(sweep, std::max(0.0, reach) / v + climb);
+}
+
+double FarthestFromStarts(const mission::Scenario& s, const std::vector<Eigen::Vector2d>& starts) {
+  if (starts.empty()) return 0.0;
+  // Places of the area sampled every 10 m, vertices included: the sampled farthest is a lower
+  // bound on the true one.
+  std::vector<Eigen::Vector2d> places(s.area_W.begin(), s.area_W.end());
+  const auto [lo, hi] = s.AreaBounds();
+  const double step = std::max(10.0, std::max(hi.x() - lo.x(), hi.y() - lo.y()) / 400.0);
+  for (double x = lo.x(); x <= hi.x(); x += step) {
+    for (double y = lo.y(); y <= hi.y(); y += step) {
+      if (planning::Contains(s.area_W, {x, y})) places.emplace_back(x, y);
+    }
+  }
+  double far = 0.0;
+  for (const auto& p : places) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& q : starts) nearest = std::min(nearest, (p - q).norm());
+    far = std::max(far, nearest);
+  }
+  return far;
 }
 
 void Outbox::Clear() {

@@ -413,6 +413,27 @@ TEST(MissionSim, SearchersComingHomeOnWhatIsLeftLandSafely) {
   }
 }
 
+TEST(MissionSim, TheSearchBoundOfALongStripIsTheWayToItsFarEnd) {
+  // tests/data/long_strip.yaml: A / (N W v) is 243 s, but the far end is 3 km from the base.
+  const auto sc =
+      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/long_strip.yaml");
+  const BrainParams params;
+  const double w = params.camera.SweepWidth(sc.search_height_m);
+  const double climb = sc.search_height_m / params.climb_rate_m_s;
+  const double far = std::hypot(2990.0, 120.0);  // from (10, 180) to (3000, 300)
+  EXPECT_NEAR(FarthestFromStarts(sc, {{10, 120}, {10, 140}, {10, 160}, {10, 180}}), far, 1e-6);
+  const double bound = SearchLowerBoundS(sc);
+  EXPECT_NEAR(bound, (far - 0.5 * std::sqrt(2.0) * w) / params.cruise_speed_m_s + climb, 1e-6);
+  EXPECT_GT(bound, sc.AreaSize() / (4 * w * params.cruise_speed_m_s) + climb + 40.0);
+  MissionSim sim(sc, {}, 1);
+  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
+  ASSERT_TRUE(sim.tracker().search_complete_s().has_value());
+  const double ratio = *sim.tracker().search_complete_s() / bound;
+  EXPECT_GT(ratio, 1.0);  // a bound
+  // 485 s, 1.57 x: strips cut one after another along the strip (issue M14 has the target).
+  EXPECT_LT(ratio, 1.60);
+}
+
 TEST(MissionSim, SearchersFlyingHomeIntoAStrongGustyWindGetThere) {
   // tests/data/headwind_home.yaml: two of fourteen ran flat over their base, 2 km upwind.
   const auto sc =

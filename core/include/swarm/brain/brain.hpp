@@ -108,10 +108,15 @@ struct BrainParams {
   DeconflictionParams deconfliction;
 };
 
-/// Lower bound on a scenario's search time: A / (N W v) plus the transit from the farthest
-/// searcher start to the area and the climb to the search height, with the searchers' own
-/// sweep width W at the search height, cruise speed v and climb rate.
+/// Lower bound on a scenario's search time: the larger of A / (N W v) plus the transit from
+/// the farthest searcher start to the area, and D_far / v, D_far the distance from the place
+/// of the area farthest from every searcher start less a footprint's half-diagonal; both plus
+/// the climb to the search height. W is the searchers' sweep width at the search height, v
+/// their cruise speed.
 double SearchLowerBoundS(const mission::Scenario& scenario, const BrainParams& params = {});
+/// The distance from the place of the area (sampled) farthest from its nearest start.
+double FarthestFromStarts(const mission::Scenario& scenario,
+                          const std::vector<Eigen::Vector2d>& starts_W);
 
 /// An agent's altitude layer, in layer spacings above its role's levels. Layers are unique in
 /// the swarm and each role holds one band of them: the role flying lower (searchers, unless the
