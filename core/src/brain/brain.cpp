@@ -245,6 +245,10 @@ Brain::Brain(const mission::Scenario& scenario,
               params_.cruise_speed_m_s,
               params_.climb_rate_m_s,
               params_.descent_rate_m_s) {
+  // The give-way climb is flown at the brain's own climb rate.
+  params_.deconfliction.climb_rate_m_s = params_.climb_rate_m_s;
+  std::string error;
+  if (!params_.deconfliction.IsValid(&error)) throw std::invalid_argument("brain: " + error);
   for (const auto& a : scenario_.agents) ranks_[a.id] = LayerRank(scenario_, a.id);
   layer_m_ = ranks_.at(self_) * params_.layer_spacing_m;
   lattice_ = ComputeLattice();

@@ -6,6 +6,25 @@
 
 namespace swarm::brain {
 
+bool DeconflictionParams::IsValid(std::string* error) const {
+  auto fail = [&](const char* why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (!(horizon_s > 0.0)) return fail("deconfliction horizon_s must be positive");
+  if (!(protect_h_m > 0.0 && protect_v_m > 0.0)) {
+    return fail("deconfliction protect_h_m and protect_v_m must be positive");
+  }
+  if (!(enough_v_m >= 0.0 && enough_v_m <= protect_v_m)) {
+    return fail("deconfliction enough_v_m must be in [0, protect_v_m]");
+  }
+  if (!(max_age_s > 0.0 && max_climb_m >= 0.0)) {
+    return fail("deconfliction max_age_s must be positive and max_climb_m not negative");
+  }
+  if (!(climb_rate_m_s > 0.0)) return fail("deconfliction climb_rate_m_s must be positive");
+  return true;
+}
+
 double ClimbToClear(const Eigen::Vector3d& p_W,
                     const Eigen::Vector3d& v_W,
                     int rank,
@@ -39,6 +58,10 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
       close = close || below < params.enough_v_m;
       need = std::max(need, params.protect_v_m - below);
     }
+    // Under it now, the conflict still ahead, and no way to be above it by the time it begins:
+    // climbing would cross its level as it passes. Keeping to the plan is no worse.
+    const bool under = o.p_W.z() > p_W.z();
+    if (under && t1 > 0.0 && need > params.climb_rate_m_s * t1) continue;
     if (close) climb = std::max(climb, need);
   }
   return std::clamp(climb, 0.0, params.max_climb_m);

@@ -57,5 +57,38 @@ TEST(ClimbToClear, ClearsTheHighestOfSeveralAndAPeerStillClimbingAndIsBounded) {
   EXPECT_EQ(ClimbToClear(p, v, 4, traffic, low), 5.0);
 }
 
+TEST(ClimbToClear, APeerAboveThatCannotBeToppedBeforeTheConflictIsNotClimbedThrough) {
+  // Descending to land at 185 m while a lower-ranked peer crosses over at 202.5 m, 20 m away at
+  // 8.8 m/s: 2.3 s to the conflict, 27.5 m to climb. A climb met it at its level (1.9 m).
+  const Eigen::Vector3d p(0, 0, 185), v(0, 0, -3);
+  const Traffic over{1, 0, Eigen::Vector3d(20, 0, 202.5), Eigen::Vector3d(-8.8, 0, 0)};
+  EXPECT_EQ(ClimbToClear(p, v, 5, {over}, kParams), 0.0);
+  // The same peer 100 m away: 10.5 s to the conflict, beyond the horizon.
+  Traffic far = over;
+  far.p_W.x() = 100.0;
+  EXPECT_EQ(ClimbToClear(p, v, 5, {far}, kParams), 0.0);
+  // Hovering instead, the peer 60 m away: 5.9 s to the conflict, 27.5 m to climb, which 5 m/s
+  // makes in time: it is flown.
+  Traffic mid = over;
+  mid.p_W.x() = 60.0;
+  EXPECT_NEAR(ClimbToClear(p, Eigen::Vector3d::Zero(), 5, {mid}, kParams), 27.5, 1e-9);
+  // A peer 3 m below is climbed above as before.
+  Traffic under = over;
+  under.p_W.z() = 182.0;
+  EXPECT_NEAR(ClimbToClear(p, Eigen::Vector3d::Zero(), 5, {under}, kParams), 7.0, 1e-9);
+}
+
+TEST(DeconflictionParams, AreValidated) {
+  std::string error;
+  EXPECT_TRUE(DeconflictionParams{}.IsValid(&error)) << error;
+  DeconflictionParams p;
+  p.climb_rate_m_s = 0.0;
+  EXPECT_FALSE(p.IsValid(&error));
+  EXPECT_NE(error.find("climb_rate_m_s"), std::string::npos);
+  p = {};
+  p.enough_v_m = 20.0;
+  EXPECT_FALSE(p.IsValid(&error));
+}
+
 }  // namespace
 }  // namespace swarm::brain

@@ -388,6 +388,17 @@ TEST(MissionSim, InWindNoHealthyAgentRunsItsBatteryFlat) {
   }
 }
 
+TEST(MissionSim, AnAgentLandingDoesNotClimbBackIntoTheLevelOfOneCrossingOverIt) {
+  // tests/data/crossing_home.yaml: 1.94 m between two searchers over their bases.
+  const auto sc =
+      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/crossing_home.yaml");
+  MissionSim sim(sc, {}, 74);
+  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
+  EXPECT_GE(sim.min_separation_m(), 5.0);
+  const Verdict v = Judge(sc, sim.tracker(), {true, sim.mission_time(), true});
+  EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
+}
+
 TEST(MissionSim, ARowOfBasesDepartsALayerApart) {
   const auto sc =
       mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/row_departure.yaml");

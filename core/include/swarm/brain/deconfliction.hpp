@@ -6,6 +6,7 @@
 // states it heard.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -24,6 +25,11 @@ struct DeconflictionParams {
   double enough_v_m = 5.0;
   double max_age_s = 6.0;     ///< a peer's state older than this (mission s) is not used
   double max_climb_m = 40.0;  ///< never more than this above the planned level
+  /// The rate a give-way climb is flown at. A peer above that could not be topped at it before
+  /// the conflict begins is not climbed for: the climb would cross its level as it passes (an
+  /// agent descending to land climbed back into the level of one crossing over it, 1.9 m).
+  double climb_rate_m_s = 5.0;
+  bool IsValid(std::string* error) const;
 };
 
 /// A peer as last heard, moved on along its velocity to the present.
@@ -36,7 +42,8 @@ struct Traffic {
 
 /// How far (m, >= 0) above its planned position `p_W` (moving at `v_W`) an agent of `rank` must
 /// fly to keep protect_v_m above every lower-ranked peer it would pass within protect_h_m of
-/// in the next horizon_s, at most max_climb_m.
+/// in the next horizon_s, at most max_climb_m; a peer above it now that it could not top at
+/// climb_rate_m_s before the conflict begins is left alone (climbing would cross its level).
 double ClimbToClear(const Eigen::Vector3d& p_W,
                     const Eigen::Vector3d& v_W,
                     int rank,
