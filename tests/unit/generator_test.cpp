@@ -35,7 +35,7 @@ double EdgeDistance(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vecto
 TEST(ScenarioGenerator, EveryScenarioIsValidAndTheSeedsSpanTheSpace) {
   std::set<std::string> strategies;
   int concave = 0, base_outside = 0, on_edge = 0, turbulent = 0, peaks = 0, rescuers = 0, sar = 0,
-      large = 0;
+      large = 0, rescued = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     const std::string yaml = RandomScenarioYaml(seed);
     Scenario s;
@@ -57,7 +57,14 @@ TEST(ScenarioGenerator, EveryScenarioIsValidAndTheSeedsSpanTheSpace) {
     base_outside += !PolygonContains(s.area_W, s.base_W);
     turbulent += s.wind.turbulence;
     peaks += !s.terrain.empty();
-    for (const auto& a : s.agents) rescuers += a.role == types::Role::kRescue;
+    int here = 0;
+    for (const auto& a : s.agents) here += a.role == types::Role::kRescue;
+    rescuers += here;
+    // Two collections a battery at most, fewer where the area is far from the base.
+    if (here > 0) {
+      EXPECT_LE(s.survivors.size(), 2u * static_cast<unsigned>(here)) << seed;
+    }
+    rescued += here > 0 && !s.survivors.empty();
     for (const auto& v : s.survivors) on_edge += EdgeDistance(s.area_W, v.p_W) < 0.5;
     for (size_t i = 0; i < s.survivors.size(); ++i) {
       for (size_t j = 0; j < i; ++j) {
@@ -77,6 +84,7 @@ TEST(ScenarioGenerator, EveryScenarioIsValidAndTheSeedsSpanTheSpace) {
   EXPECT_GT(turbulent, 50);
   EXPECT_GT(peaks, 50);
   EXPECT_GT(rescuers, 50);
+  EXPECT_GT(rescued, 40) << "scenarios with rescuers and survivors to serve";
 }
 
 TEST(ScenarioGenerator, TheSameSeedMakesTheSameScenario) {

@@ -58,6 +58,24 @@ double SweepableArea(const physics::Airframe& airframe,
   return area_m2;
 }
 
+// How many rescue flights (a collection each) one battery makes to the area's farthest
+// vertex from the base and back, at the rescue level with the climbs and descents, in the
+// same usable share of the pack, at most two. A rescuer sent 1.2-1.5 km twice at 180 m came
+// home with too little for a third survivor, and the mission could not complete.
+int TripsPerBattery(const physics::Airframe& airframe,
+                    const Polygon& area,
+                    const Eigen::Vector2d& base,
+                    double level_m) {
+  double far_m = 0.0;
+  for (const auto& v : area) far_m = std::max(far_m, (v - base).norm());
+  constexpr double kDescentMS = 3.0;   // brain::BrainParams::descent_rate_m_s
+  constexpr double kDeliveryS = 10.0;  // brain::BrainParams::delivery_time_s
+  const double trip_s =
+      2.0 * far_m / kCruiseMS + 2.0 * level_m * (1.0 / kClimbMS + 1.0 / kDescentMS) + kDeliveryS;
+  const double flight_s = kUsableFraction * physics::HoverEnduranceS(airframe);
+  return std::clamp(static_cast<int>(flight_s / trip_s), 0, 2);
+}
+
 // The strongest W20 (rounded down to 0.1 m/s) whose mean wind at `height_m` the airframe is
 // flown in.
 double FlyableW20(const physics::Airframe& airframe, double height_m) {
@@ -252,9 +270,13 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
     for (int k = 0; k < searchers; ++k) y << (k ? ", " : "") << Point(InsidePoint(&rng, area));
     y << "]\n";
   }
-  // As many survivors as the rescuers can serve: two collections a battery each.
+  // As many survivors as the rescuers can serve: the collections a battery flies each, over
+  // the rescue level with every agent's layer above it.
+  const double rescue_level_m = top_m + 6.0 * agents;  // brain::BrainParams::layer_spacing_m
+  const int trips = TripsPerBattery(sar ? physics::Sar15Airframe() : physics::ThesisAirframe(),
+                                    area, base, rescue_level_m);
   const int nsurv =
-      Int(&rng, 0, rescuers > 0 ? std::min(g.max_survivors, 2 * rescuers) : g.max_survivors);
+      Int(&rng, 0, rescuers > 0 ? std::min(g.max_survivors, trips * rescuers) : g.max_survivors);
   if (nsurv > 0) y << "survivors:\n";
   std::vector<Eigen::Vector2d> placed;
   for (int k = 0; k < nsurv; ++k) {
