@@ -136,11 +136,11 @@ add_test(NAME faults.short_sim_campaign
                  --seeds 200 --quiet --out ${CMAKE_BINARY_DIR}/faults/short_sim)
 set_tests_properties(faults.short_sim_campaign PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED faults_out)
 # And the mission fuzzed: 16 random scenarios in deterministic simulation. The invariants the
-# fuzzer holds on every seed so far gate it; separation, completion and healthy crashes are
-# still found and counted (docs/faults.md), not yet required.
+# fuzzer holds on every seed so far gate it; separation and completion are still found and
+# counted (docs/faults.md), not yet required.
 add_test(NAME faults.short_fuzz
          COMMAND swarm_faults fuzz --count 16 --quiet --out ${CMAKE_BINARY_DIR}/faults/short_fuzz
-                 --require scenario_valid,no_stall,every_survivor_reported,no_healthy_loss,one_leader_per_term)
+                 --require scenario_valid,no_stall,every_survivor_reported,no_healthy_crash,no_healthy_loss,one_leader_per_term)
 set_tests_properties(faults.short_fuzz PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED faults_out)
 # And a few real-process runs: agents and a ground station on loopback DDS (a domain of its own).
 add_test(NAME faults.short_live_campaign
