@@ -1,6 +1,7 @@
 // The deterministic mission simulation: whole scenarios flown by the agents' brains over the
 // simulated network, with crashes and a lossy network; and the ground station's tracker.
 #include <cmath>
+#include <memory>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -17,6 +18,24 @@ namespace {
 
 mission::Scenario Load(const std::string& name) {
   return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/" + name);
+}
+
+// A scenario of tests/data flown to its end (or to its max_duration_s and 600 s more).
+std::unique_ptr<MissionSim> FlyData(const std::string& name, std::uint64_t seed) {
+  const auto sc = mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/" + name);
+  auto sim = std::make_unique<MissionSim>(sc, MissionSimParams{}, seed);
+  EXPECT_TRUE(sim->Run(sc.max_duration_s + 600.0)) << name << " did not end";
+  return sim;
+}
+
+// The verdict says complete, and no agent crashed or failed.
+void ExpectCompleteWithoutLoss(const MissionSim& sim) {
+  const Verdict v = Judge(sim.scenario(), sim.tracker(), {true, sim.mission_time(), true});
+  EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
+  for (const auto& id : sim.ids()) {
+    EXPECT_FALSE(sim.agent(id).View().crashed) << "agent " << id;
+    EXPECT_NE(sim.agent(id).brain().mode(), types::Mode::kFailed) << "agent " << id;
+  }
 }
 
 // What every completed mission must show. With a lossy network two searchers may both report a
@@ -376,27 +395,14 @@ TEST(MissionSim, SurvivorsAMetreToTwelveMetresApartAreEachReported) {
 TEST(MissionSim, InWindNoHealthyAgentRunsItsBatteryFlat) {
   // tests/data/windy_rescue.yaml (a fuzzed scenario): going home at a fixed 25 %, a rescuer ran
   // flat against the wind 750 m from its base. Going home on the energy it takes, nobody fails.
-  const auto sc =
-      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/windy_rescue.yaml");
-  MissionSim sim(sc, {}, 14);
-  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
-  const Verdict v = Judge(sc, sim.tracker(), {true, sim.mission_time(), true});
-  EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
-  for (const auto& id : sim.ids()) {
-    EXPECT_FALSE(sim.agent(id).View().crashed) << "agent " << id;
-    EXPECT_NE(sim.agent(id).brain().mode(), types::Mode::kFailed) << "agent " << id;
-  }
+  ExpectCompleteWithoutLoss(*FlyData("windy_rescue.yaml", 14));
 }
 
 TEST(MissionSim, AnAgentLandingDoesNotClimbBackIntoTheLevelOfOneCrossingOverIt) {
   // tests/data/crossing_home.yaml: 1.94 m between two searchers over their bases.
-  const auto sc =
-      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/crossing_home.yaml");
-  MissionSim sim(sc, {}, 74);
-  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
-  EXPECT_GE(sim.min_separation_m(), 5.0);
-  const Verdict v = Judge(sc, sim.tracker(), {true, sim.mission_time(), true});
-  EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
+  const auto sim = FlyData("crossing_home.yaml", 74);
+  ExpectCompleteWithoutLoss(*sim);
+  EXPECT_GE(sim->min_separation_m(), 5.0);
 }
 
 TEST(MissionSim, ARowOfBasesDepartsALayerApart) {
@@ -408,20 +414,24 @@ TEST(MissionSim, ARowOfBasesDepartsALayerApart) {
   EXPECT_DOUBLE_EQ(sim.tracker().coverage(), 1.0);
 }
 
-TEST(MissionSim, SearchersComingHomeOnWhatIsLeftLandSafely) {
-  // tests/data/spent_landing.yaml: four of fourteen crashed on touchdown at their base.
-  const auto sc =
-      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/spent_landing.yaml");
-  MissionSim sim(sc, {}, 19);
-  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
-  const double floor = physics::SocFloorForThrust(physics::ThesisAirframe(), 1.5);
+// Every agent down on its own base, unhurt, with the landing charge of its airframe left.
+void ExpectHomeWithTheLandingCharge(const MissionSim& sim, const std::string& airframe_name) {
+  physics::Airframe airframe;
+  ASSERT_TRUE(physics::AirframeByName(airframe_name, &airframe));
+  const double floor = physics::SocFloorForThrust(airframe, 1.5);
   for (const auto& id : sim.ids()) {
     const auto v = sim.agent(id).View();
     EXPECT_FALSE(v.crashed) << "agent " << id;
     EXPECT_EQ(sim.agent(id).brain().mode(), types::Mode::kLanded) << "agent " << id;
     EXPECT_GE(v.battery_soc, floor - 0.02) << "agent " << id;
-    EXPECT_LT((v.p_W - sc.FindAgent(id)->start_W).head<2>().norm(), 2.0) << "agent " << id;
+    EXPECT_LT((v.p_W - sim.scenario().FindAgent(id)->start_W).head<2>().norm(), 2.0)
+        << "agent " << id;
   }
+}
+
+TEST(MissionSim, SearchersComingHomeOnWhatIsLeftLandSafely) {
+  // tests/data/spent_landing.yaml: four of fourteen crashed on touchdown at their base.
+  ExpectHomeWithTheLandingCharge(*FlyData("spent_landing.yaml", 19), "thesis");
 }
 
 TEST(MissionSim, TheSearchBoundOfALongStripIsTheWayToItsFarEnd) {
@@ -447,47 +457,20 @@ TEST(MissionSim, TheSearchBoundOfALongStripIsTheWayToItsFarEnd) {
 
 TEST(MissionSim, SearchersFlyingHomeIntoAStrongGustyWindGetThere) {
   // tests/data/headwind_home.yaml: two of fourteen ran flat over their base, 2 km upwind.
-  const auto sc =
-      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/headwind_home.yaml");
-  MissionSim sim(sc, {}, 17);
-  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
-  physics::Airframe airframe;
-  ASSERT_TRUE(physics::AirframeByName("sar_1_5kg", &airframe));
-  const double floor = physics::SocFloorForThrust(airframe, 1.5);
-  for (const auto& id : sim.ids()) {
-    const auto v = sim.agent(id).View();
-    EXPECT_FALSE(v.crashed) << "agent " << id;
-    EXPECT_EQ(sim.agent(id).brain().mode(), types::Mode::kLanded) << "agent " << id;
-    EXPECT_GE(v.battery_soc, floor - 0.02) << "agent " << id;
-    EXPECT_LT((v.p_W - sc.FindAgent(id)->start_W).head<2>().norm(), 2.0) << "agent " << id;
-  }
+  ExpectHomeWithTheLandingCharge(*FlyData("headwind_home.yaml", 17), "sar_1_5kg");
 }
 
 TEST(MissionSim, ASquadronMemberCatchingUpWithItsSlotClearsThePeakOnTheWay) {
   // tests/data/formation_peak.yaml: a late member flew into the side of a 147 m peak.
-  const auto sc =
-      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/formation_peak.yaml");
-  MissionSim sim(sc, {}, 38);
-  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
-  const Verdict v = Judge(sc, sim.tracker(), {true, sim.mission_time(), true});
-  EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
-  for (const auto& id : sim.ids()) {
-    EXPECT_FALSE(sim.agent(id).View().crashed) << "agent " << id;
-    EXPECT_NE(sim.agent(id).brain().mode(), types::Mode::kFailed) << "agent " << id;
-  }
+  ExpectCompleteWithoutLoss(*FlyData("formation_peak.yaml", 38));
 }
 
 TEST(MissionSim, ASquadronMemberLateAtItsStartJoinsItsSlotAtBoundedRates) {
   // tests/data/late_member.yaml: the late member dove into the ground chasing its slot.
-  const auto sc =
-      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/late_member.yaml");
-  MissionSim sim(sc, {}, 44);
-  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
-  const Verdict v = Judge(sc, sim.tracker(), {true, sim.mission_time(), true});
-  EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
-  for (const auto& id : sim.ids()) {
-    EXPECT_FALSE(sim.agent(id).View().crashed) << "agent " << id;
-    EXPECT_EQ(sim.agent(id).brain().mode(), types::Mode::kLanded) << "agent " << id;
+  const auto sim = FlyData("late_member.yaml", 44);
+  ExpectCompleteWithoutLoss(*sim);
+  for (const auto& id : sim->ids()) {
+    EXPECT_EQ(sim->agent(id).brain().mode(), types::Mode::kLanded) << "agent " << id;
   }
 }
 
