@@ -1587,6 +1587,24 @@ void Brain::TakeOverOrphans(const VehicleView& v, double t, Outbox* out) {
   }
 }
 
+std::vector<AgentId> Brain::KeepingTheirCells(std::vector<AgentId> available, double p) const {
+  for (const auto& spec : scenario_.agents) {
+    if (spec.role != types::Role::kSearch || spec.id == self_) continue;
+    const auto member = membership_.members().find(spec.id);
+    if (member == membership_.members().end() ||
+        member->second.status != coordination::MemberStatus::kLost ||
+        p - member->second.last_heard_s >= params_.lost_searcher_keeps_cells_s) {
+      continue;
+    }
+    const auto peer = peers_.find(spec.id);
+    if (peer != peers_.end() && Searching(peer->second.mode) &&
+        peer->second.battery_soc >= params_.low_battery_soc) {
+      available.push_back(spec.id);
+    }
+  }
+  return available;
+}
+
 void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
   if (ProtocolTime(t) < params_.startup_grace_s) {
     for (const auto& spec : scenario_.agents) {
@@ -1621,7 +1639,8 @@ void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
       if (AliveMember(id) && s.allocation_version != allocation_.version) inherited = true;
     }
   }
-  const std::vector<int> orphans = coordination::OrphanCells(owner_, grid_, available);
+  const std::vector<int> orphans =
+      coordination::OrphanCells(owner_, grid_, KeepingTheirCells(available, ProtocolTime(t)));
   if (orphans.empty() && !inherited) {
     orphans_since_p_.reset();
     return;

@@ -234,13 +234,31 @@ TEST(MissionSim, WhenNoSearcherIsLeftTheRescueGoesAheadWithWhatWasFound) {
   EXPECT_GT(sim.min_separation_m(), 5.0);
 }
 
-TEST(MissionSim, CrossingAgentsGiveWayUpwards) {
-  // Two rescuers crossed on adjacent layers 5.03 m apart, the layer spacing less their
-  // tracking error (seed 9 once; seed 11 crosses twice today). The higher-ranked one now
-  // climbs clear of the other.
+TEST(MissionSim, AtFivePercentLossNoLiveSearcherLosesItsCells) {
+  // The transport's lease (0.3 s, three states) runs out on live searchers over a lossy link:
+  // the leader re-allocated seven times on seed 9, the searchers it took cells from loitered,
+  // and the swarm came home on its batteries 3.5 % short of the area.
   MissionSimParams p;
   p.network.loss = 0.05;
-  MissionSim sim(Load("case_study.yaml"), p, 11);
+  MissionSim sim(Load("case_study.yaml"), p, 9);
+  ASSERT_TRUE(sim.Run(2400.0));
+  int lost = 0, reallocations = 0;
+  for (const auto& e : sim.events()) {
+    lost += e.code == "member_lost";
+    reallocations += e.code == "reallocation";
+  }
+  EXPECT_GT(lost, 10) << "the lossy link no longer makes the lease run out: a weaker test";
+  EXPECT_EQ(reallocations, 0);
+  ExpectSound(sim, true);
+}
+
+TEST(MissionSim, CrossingAgentsGiveWayUpwards) {
+  // Two rescuers crossed on adjacent layers 5.03 m apart, the layer spacing less their
+  // tracking error (seed 9 once; with no re-allocation on live searchers, seed 1 has one
+  // crossing). The higher-ranked one now climbs clear of the other.
+  MissionSimParams p;
+  p.network.loss = 0.05;
+  MissionSim sim(Load("case_study.yaml"), p, 1);
   ASSERT_TRUE(sim.Run(2400.0));
   ExpectSound(sim, true);
   EXPECT_GT(sim.min_separation_m(), 8.0);

@@ -88,6 +88,11 @@ struct BrainParams {
   /// them orphaned, or from their owner's last word) before re-allocation: its last coverage
   /// may still be in flight. Above the coverage period.
   double orphan_persistence_s = 0.3;
+  /// A searcher the transport found lost (its liveliness lease ran out after a few missed
+  /// states, which a lossy link does to a live one) keeps its cells until it has been silent
+  /// this long (protocol s): at 5 % loss the case study re-allocated seven times on live
+  /// searchers, left them idle, and ran out of battery short of the area.
+  double lost_searcher_keeps_cells_s = 0.6;
   /// Until then an agent never heard is not taken for dead (it may still be starting).
   double startup_grace_s = 1.0;
   /// No leader for this long (no quorum can be formed: e.g. the last searchers of a swarm
@@ -318,6 +323,11 @@ class Brain {
   void LeaderDuties(const VehicleView& v, double t, Outbox* out);
   void MaybeReallocate(const VehicleView& v, double t, Outbox* out);
   std::vector<coordination::SearcherStatus> AvailableSearchers(const VehicleView& v) const;
+  /// `available` and the searchers only the transport found lost, silent for less than
+  /// lost_searcher_keeps_cells_s at protocol time p and searching when last heard: whose cells
+  /// are not orphans yet.
+  std::vector<types::AgentId> KeepingTheirCells(std::vector<types::AgentId> available,
+                                                double p) const;
   void TakeOverOrphans(const VehicleView& v, double t, Outbox* out);
   void MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out);
   void FreeRescuers(const VehicleView& v,
