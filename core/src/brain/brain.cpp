@@ -1512,11 +1512,7 @@ bool Brain::AliveMember(AgentId id) const {
 // a rescuer's task on as it hovered over the survivors: it turned home undelivered, and a
 // second rescuer flew the 800 m out again.
 bool Brain::RescuerGone(AgentId id, double t) const {
-  if (AliveMember(id)) return false;
-  const auto it = membership_.members().find(id);
-  if (it == membership_.members().end() || it->second.status == coordination::MemberStatus::kFailed)
-    return true;
-  return ProtocolTime(t) - it->second.last_heard_s >= params_.membership.lost_after_s;
+  return !AliveMember(id) && !RecentlyLost(id, ProtocolTime(t), params_.membership.lost_after_s);
 }
 
 // Whether `id` is the only other searcher alive: no second agent is left to confirm its claims.
@@ -1537,9 +1533,20 @@ bool Brain::Available(AgentId id) const {
   if (id == self_) {
     return spec_.role == types::Role::kSearch && !going_home_ && !low_battery_ && Searching(mode());
   }
+  return PeerSearching(id);
+}
+
+bool Brain::PeerSearching(AgentId id) const {
   const auto it = peers_.find(id);
   return it != peers_.end() && it->second.role == types::Role::kSearch &&
          Searching(it->second.mode) && it->second.battery_soc >= params_.low_battery_soc;
+}
+
+bool Brain::RecentlyLost(AgentId id, double p, double within_s) const {
+  const auto it = membership_.members().find(id);
+  return it != membership_.members().end() &&
+         it->second.status == coordination::MemberStatus::kLost &&
+         p - it->second.last_heard_s < within_s;
 }
 
 std::vector<coordination::SearcherStatus> Brain::AvailableSearchers(const VehicleView& v) const {
@@ -1589,16 +1596,8 @@ void Brain::TakeOverOrphans(const VehicleView& v, double t, Outbox* out) {
 
 std::vector<AgentId> Brain::KeepingTheirCells(std::vector<AgentId> available, double p) const {
   for (const auto& spec : scenario_.agents) {
-    if (spec.role != types::Role::kSearch || spec.id == self_) continue;
-    const auto member = membership_.members().find(spec.id);
-    if (member == membership_.members().end() ||
-        member->second.status != coordination::MemberStatus::kLost ||
-        p - member->second.last_heard_s >= params_.lost_searcher_keeps_cells_s) {
-      continue;
-    }
-    const auto peer = peers_.find(spec.id);
-    if (peer != peers_.end() && Searching(peer->second.mode) &&
-        peer->second.battery_soc >= params_.low_battery_soc) {
+    if (spec.id != self_ && RecentlyLost(spec.id, p, params_.lost_searcher_keeps_cells_s) &&
+        PeerSearching(spec.id)) {
       available.push_back(spec.id);
     }
   }

@@ -317,6 +317,11 @@ class Brain {
   std::optional<types::RescueTask> NextTask() const;
   void PublishTask(types::RescueTask task, types::RescueStatus status, double t, Outbox* out);
   bool Available(types::AgentId id) const;
+  /// A peer searcher whose last state says it is searching with charge to go on.
+  bool PeerSearching(types::AgentId id) const;
+  /// Lost (by the transport's lease, not by its own word) and silent for less than within_s
+  /// at protocol time p: a lossy link may have done it to a live one.
+  bool RecentlyLost(types::AgentId id, double p, double within_s) const;
   bool AliveMember(types::AgentId id) const;
   bool RescuerGone(types::AgentId id, double t) const;
   Command ControlPlanned(const VehicleView& v, double t, double dt, Outbox* out);

@@ -25,9 +25,10 @@ struct DeconflictionParams {
   double enough_v_m = 5.0;
   double max_age_s = 6.0;     ///< a peer's state older than this (mission s) is not used
   double max_climb_m = 40.0;  ///< never more than this above the planned level
-  /// The rate a give-way climb is flown at. A peer above that could not be topped at it before
-  /// the conflict begins is not climbed for: the climb would cross its level as it passes (an
-  /// agent descending to land climbed back into the level of one crossing over it, 1.9 m).
+  /// The rate a give-way climb is flown at (the brain sets it to its own climb rate,
+  /// BrainParams::climb_rate_m_s, whatever is given here). A peer above that could not be topped at
+  /// it before the conflict begins is not climbed for: the climb would cross its level as it passes
+  /// (an agent descending to land climbed back into the level of one crossing over it, 1.9 m).
   double climb_rate_m_s = 5.0;
   bool IsValid(std::string* error) const;
 };
