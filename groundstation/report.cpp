@@ -327,6 +327,8 @@ json MissionJson(const mission::Scenario& sc, const brain::MissionTracker& tr, d
           {"rescue_tasks", tasks}};
 }
 
+// Over 80 lines: one HTML page written section by section; the ground station's parts move to
+// their own files in #23 (M13), this with them.
 bool WriteReport(const mission::Scenario& sc,
                  const brain::MissionTracker& tr,
                  const std::string& run_log_path,

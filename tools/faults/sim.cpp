@@ -65,6 +65,8 @@ json RunJson(const brain::RunResult& r) {
 
 }  // namespace
 
+// Over 80 lines (the campaign's run loop with its progress and verdict): #23 (M13) moves the
+// tools' plumbing into its own library and splits this there.
 int RunSim(const SimOptions& o) {
   CampaignFile file;
   mission::Scenario scenario;

@@ -1817,6 +1817,8 @@ void Brain::LeaderDuties(const VehicleView& v, double t, Outbox* out) {
   if (search_complete_ || scenario_.rescue_as_found) MaybeDispatchRescue(v, t, out);
 }
 
+// Over 80 lines: the brain's split into one class per strategy and stage is issue #23 (M13);
+// it is kept whole until then so that the split moves it once.
 void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
   const double p = ProtocolTime(t);
   std::vector<coordination::MemberEvent> events;
