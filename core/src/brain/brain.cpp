@@ -21,27 +21,6 @@ namespace {
 using types::AgentId;
 using types::Mode;
 
-// A large swarm speaks less often (comms.full_rate_agents): the brain's own periods, and the
-// waits built on them, grow with the traffic scale. The edge scales the state period.
-BrainParams ScaledForSwarm(BrainParams p, double scale) {
-  p.coverage_period_s *= scale;
-  p.republish_period_s *= scale;
-  p.leader_settle_s *= scale;
-  p.orphan_persistence_s *= scale;
-  p.startup_grace_s *= scale;
-  p.search_exhausted_after_s *= scale;
-  // The leader's heartbeats and the timeouts that wait for them: a large swarm on busy
-  // computers must not take a late heartbeat for a dead leader (a campaign costs N^2 votes).
-  p.election.heartbeat_period_s *= scale;
-  p.election.timeout_min_s *= scale;
-  p.election.timeout_max_s *= scale;
-  // A window set by the caller is built on the state period, which the edge scaled already.
-  if (p.election.quorum_window_s > 0.0) {
-    p.election.quorum_window_s = std::max(p.election.quorum_window_s, p.election.timeout_max_s);
-  }
-  return p;
-}
-
 std::vector<AgentId> AllIds(const mission::Scenario& s) {
   std::vector<AgentId> ids;
   for (const auto& a : s.agents) ids.push_back(a.id);
@@ -60,19 +39,6 @@ physics::Airframe AirframeOf(const mission::AgentSpec& spec) {
   physics::Airframe airframe;
   if (!physics::AirframeByName(spec.airframe, &airframe)) airframe = physics::ThesisAirframe();
   return airframe;
-}
-
-// The charge an airframe must land with and the one at which it lands where it is, from its
-// own pack: with the thesis cell curve the thesis airframe cannot hover under 6.8 % (it fell
-// onto its base at 7 % left). Landing with thrust for 1.5 g, giving up at 1.2 g.
-constexpr double kLandingThrustToWeight = 1.5;
-constexpr double kCriticalThrustToWeight = 1.2;
-BrainParams ForAirframe(BrainParams p, const physics::Airframe& airframe) {
-  p.energy.floor_soc =
-      std::max(p.energy.floor_soc, physics::SocFloorForThrust(airframe, kLandingThrustToWeight));
-  p.critical_battery_soc = std::max(p.critical_battery_soc,
-                                    physics::SocFloorForThrust(airframe, kCriticalThrustToWeight));
-  return p;
 }
 
 bool OnGround(Mode m) { return m == Mode::kIdle || m == Mode::kLanded; }
@@ -230,25 +196,21 @@ Brain::Brain(const mission::Scenario& scenario,
       self_(self),
       spec_(SpecOf(scenario, self)),
       incarnation_(incarnation),
-      params_(ForAirframe(ScaledForSwarm(params, scenario.TrafficScale()), AirframeOf(spec_))),
+      params_(FittedBrainParams(params, scenario.TrafficScale(), AirframeOf(spec_))),
       time_scale_(scenario.time_scale > 0.0 ? scenario.time_scale : 1.0),
       terrain_(scenario.terrain),
       area_(scenario.area_W),
       grid_(scenario.area_W, scenario.coverage_cell_m),
-      sweep_bound_(grid_, terrain_, SweepBoundParams{params.camera}),
-      membership_(params.membership),
-      election_(self, AllIds(scenario), params.election, seed),
-      follower_(params.guidance),
+      sweep_bound_(grid_, terrain_, SweepBoundParams{params_.camera}),
+      membership_(params_.membership),
+      election_(self, AllIds(scenario), params_.election, seed),
+      follower_(params_.guidance),
       energy_(params_.energy,
               scenario.wind,
               AirframeOf(spec_),
               params_.cruise_speed_m_s,
               params_.climb_rate_m_s,
               params_.descent_rate_m_s) {
-  // The give-way climb is flown at the brain's own climb rate.
-  params_.deconfliction.climb_rate_m_s = params_.climb_rate_m_s;
-  std::string error;
-  if (!params_.deconfliction.IsValid(&error)) throw std::invalid_argument("brain: " + error);
   for (const auto& a : scenario_.agents) ranks_[a.id] = LayerRank(scenario_, a.id);
   layer_m_ = ranks_.at(self_) * params_.layer_spacing_m;
   lattice_ = ComputeLattice();

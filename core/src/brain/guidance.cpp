@@ -3,8 +3,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace swarm::brain {
+
+bool GuidanceParams::IsValid(std::string* error) const {
+  auto fail = [&](const char* why) {
+    if (error != nullptr) *error = why;
+    return false;
+  };
+  if (!(accel_m_s2 > 0.0 && std::isfinite(accel_m_s2))) return fail("accel_m_s2 must be positive");
+  if (!(corner_speed_m_s >= 0.0)) return fail("corner_speed_m_s must not be negative");
+  if (!(max_lead_m > 0.0)) return fail("max_lead_m must be positive");
+  return true;
+}
+
+PathFollower::PathFollower(const GuidanceParams& params) : params_(params) {
+  std::string error;
+  if (!params_.IsValid(&error)) throw std::invalid_argument("guidance: " + error);
+}
 
 void PathFollower::Set(const Eigen::Vector3d& from_W, std::vector<Leg> legs) {
   legs_ = std::move(legs);

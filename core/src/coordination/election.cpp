@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace swarm::coordination {
 
@@ -47,7 +48,10 @@ Election::Election(types::AgentId self,
     : self_(self),
       electorate_(electorate.begin(), electorate.end()),
       params_(params),
-      rng_(seed ^ (0x9E3779B97F4A7C15ULL * self)) {}
+      rng_(seed ^ (0x9E3779B97F4A7C15ULL * self)) {
+  std::string error;
+  if (!params_.IsValid(&error)) throw std::invalid_argument(error);
+}
 
 void Election::Start(double now) { ResetTimeout(now); }
 

@@ -2,6 +2,7 @@
 #include "swarm/coordination/membership.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace swarm::coordination {
 
@@ -55,7 +56,10 @@ const char* ToString(MemberEvent::Kind kind) {
   return "?";
 }
 
-Membership::Membership(const MembershipParams& params) : params_(params) {}
+Membership::Membership(const MembershipParams& params) : params_(params) {
+  std::string error;
+  if (!params_.IsValid(&error)) throw std::invalid_argument("membership: " + error);
+}
 
 bool Membership::OnHeard(types::AgentId id,
                          std::uint32_t incarnation,

@@ -41,6 +41,13 @@ Eigen::Vector3d RayToGround(const Eigen::Vector3d& p,
 
 }  // namespace
 
+bool CameraParams::IsValid(std::string* error) const {
+  if (fov_deg > 0.0 && fov_deg < 180.0) return true;
+  if (error != nullptr)
+    *error = "fov_deg must be in (0, 180) (got " + std::to_string(fov_deg) + ")";
+  return false;
+}
+
 double CameraParams::SweepWidth(double h) const {
   return 2.0 * h * std::tan(0.5 * fov_deg * M_PI / 180.0);
 }

@@ -20,6 +20,7 @@
 #include "swarm/brain/deconfliction.hpp"
 #include "swarm/brain/energy.hpp"
 #include "swarm/brain/guidance.hpp"
+#include "swarm/brain/params.hpp"
 #include "swarm/brain/sweep_bound.hpp"
 #include "swarm/coordination/allocation.hpp"
 #include "swarm/coordination/election.hpp"
@@ -31,87 +32,6 @@
 #include "swarm/planning/sensor.hpp"
 
 namespace swarm::brain {
-
-struct BrainParams {
-  // Flight, mission time.
-  double cruise_speed_m_s = 10.0;
-  double climb_rate_m_s = 5.0;
-  double descent_rate_m_s = 3.0;
-  /// Sweeps follow the terrain: the reference keeps the search height above the highest
-  /// ground within this distance, re-sampled every terrain_step_m along each leg.
-  double terrain_window_m = 25.0;
-  double terrain_step_m = 20.0;
-  double touchdown_speed_m_s = 0.5;
-  double transit_clearance_m = 20.0;  ///< above the terrain on transits
-  /// Agents of one role fly their levels this far apart (by their rank in the scenario), so
-  /// crossing transits are separated vertically.
-  double layer_spacing_m = 6.0;  ///< between layers: 5 m kept with 1 m of tracking error
-  double sweep_overlap = 0.05;   ///< track spacing S = (1 - overlap) W
-  planning::CameraParams camera;
-  GuidanceParams guidance;
-  /// Going home on the energy it takes (against the forecast wind) rather than at a fixed
-  /// charge; low_battery_soc stays a floor.
-  EnergyParams energy;
-  // Detection.
-  double detection_prior = 0.1;     ///< P(survivor) of a first sighting
-  double confirm_posterior = 0.95;  ///< a candidate is reported above this
-  double association_m = 15.0;      ///< sightings this close are one candidate
-  int min_sightings = 3;            ///< and it must have been seen this often
-  /// A survivor in another live searcher's cells is that searcher's to report: one report per
-  /// survivor. Others report it only if the owner has not within this time (protocol s).
-  double defer_to_owner_s = 2.0;
-  double min_look_agl_fraction = 0.6;  ///< no looks below this fraction of the search height
-  // Energy.
-  double low_battery_soc = 0.25;  ///< hand the task back and go home
-  /// Emergency landing where it is; raised to where the airframe's pack still gives 1.2 g.
-  double critical_battery_soc = 0.05;
-  // Rescue.
-  double collection_radius_m = 100.0;
-  double delivery_height_m = 20.0;  ///< above the terrain at the collection
-  double delivery_time_s = 10.0;    ///< hovering there
-  double rescue_clearance_m = 10.0;
-  int max_rescans = 5;  ///< re-sweeps of own cells missed by the first pass
-  /// Agents come home over a point this far beyond the line of bases (towards the area), then
-  /// straight to their own base at their own level, and descend there.
-  double approach_m = 15.0;
-  // Protocols, protocol (wall) seconds. Above comms.full_rate_agents agents the brain
-  // multiplies the periods and waits below that are built on its own publications (coverage,
-  // republish, leader settle, orphan persistence, startup grace) and the election's heartbeat
-  // period and timeouts by the scenario's traffic scale.
-  double coverage_period_s = 0.2;   ///< at most one coverage sample (window or snapshot)
-  double republish_period_s = 1.0;  ///< coverage snapshots, allocations and tasks said again
-  /// A new leader listens this long before re-allocating: one coverage period, in which every
-  /// searcher sends it a snapshot (they do when the leader changes), so that a leader just back
-  /// from a partition has everyone's sweeps.
-  double leader_settle_s = 0.2;
-  /// Uncovered cells of an agent no longer available wait this long (from when the leader saw
-  /// them orphaned, or from their owner's last word) before re-allocation: its last coverage
-  /// may still be in flight. Above the coverage period.
-  double orphan_persistence_s = 0.3;
-  /// A searcher the transport found lost (its liveliness lease ran out after a few missed
-  /// states, which a lossy link does to a live one) keeps its cells until it has been silent
-  /// this long (protocol s): at 5 % loss the case study re-allocated seven times on live
-  /// searchers, left them idle, and ran out of battery short of the area.
-  double lost_searcher_keeps_cells_s = 0.6;
-  /// Until then an agent never heard is not taken for dead (it may still be starting).
-  double startup_grace_s = 1.0;
-  /// No leader for this long (no quorum can be formed: e.g. the last searchers of a swarm
-  /// whose others died silently): an able searcher with its own cells done sweeps its share of
-  /// the orphaned cells without one. Redundant at worst (a minority partition may do the
-  /// same), never unsafe: coverage merges, reports are counted once by id, layers separate.
-  double leaderless_takeover_s = 5.0;
-  /// Once something is swept, no searcher able to search any more (each gone, going home,
-  /// landed or low on battery) for this long: the search is over short of the whole area, and
-  /// the rescue goes ahead with what was found, not at max_duration_s. Landed searchers never
-  /// take off again, so only a lost one heard again could have searched on (protocol s).
-  /// Also how long reported survivors wait unserved with no rescuer able to fly (each failed,
-  /// gone or stood down) before the leader says `rescue_exhausted`: the mission then ends
-  /// short of the rescue instead of waiting for max_duration_s.
-  double search_exhausted_after_s = 2.0;
-  coordination::MembershipParams membership;
-  coordination::ElectionParams election;
-  DeconflictionParams deconfliction;
-};
 
 /// Lower bound on a scenario's search time: the larger of A / (N W v) plus the transit from
 /// the farthest searcher start to the area, and D_far / v, D_far the distance from the place

@@ -26,11 +26,13 @@ struct GuidanceParams {
   double accel_m_s2 = 3.0;        ///< along-path acceleration and braking of the reference
   double corner_speed_m_s = 0.5;  ///< through a turn sharper than 30 degrees
   double max_lead_m = 6.0;        ///< the reference waits when this far ahead of the vehicle
+  bool IsValid(std::string* error) const;
 };
 
 class PathFollower {
  public:
-  explicit PathFollower(const GuidanceParams& params = {}) : params_(params) {}
+  /// @throws std::invalid_argument if `params` is not valid.
+  explicit PathFollower(const GuidanceParams& params = {});
 
   /// Starts a new plan from `from_W` (normally where the vehicle is) at rest.
   void Set(const Eigen::Vector3d& from_W, std::vector<Leg> legs);

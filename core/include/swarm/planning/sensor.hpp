@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -20,6 +21,7 @@ struct CameraParams {
   double fov_deg = 60.0;
   /// Ground width seen from height h at nadir over flat ground: the sweep width W.
   double SweepWidth(double height_m) const;
+  bool IsValid(std::string* error) const;  ///< fov_deg in (0, 180)
 };
 
 /// The four corners where the image's corner rays meet the terrain (counter-clockwise), for a
