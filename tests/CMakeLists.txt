@@ -58,7 +58,9 @@ add_executable(swarm_brain_tests
   unit/brain/sweep_bound_test.cpp
   unit/brain/verdict_test.cpp
   unit/brain/energy_test.cpp
-  unit/brain/params_test.cpp)
+  unit/brain/params_test.cpp
+  unit/brain/detections_test.cpp
+  unit/brain/coverage_publisher_test.cpp)
 target_link_libraries(swarm_brain_tests PRIVATE swarm::brain GTest::gtest_main)
 target_compile_definitions(swarm_brain_tests PRIVATE ${SWARM_TEST_DEFS})
 swarm_warnings(swarm_brain_tests)

@@ -126,20 +126,6 @@ double FarthestFromStarts(const mission::Scenario& s, const std::vector<Eigen::V
   return far;
 }
 
-void Outbox::Clear() {
-  election.clear();
-  allocation.clear();
-  coverage.clear();
-  detection.clear();
-  rescue.clear();
-  event.clear();
-}
-
-bool Outbox::Empty() const {
-  return election.empty() && allocation.empty() && coverage.empty() && detection.empty() &&
-         rescue.empty() && event.empty();
-}
-
 // The first allocation (version 0) needs no leader: every agent computes it from the scenario.
 // Strips are transit-aware from the searchers' starts, so the agents finish together.
 types::Allocation InitialAllocation(const mission::Scenario& s,
@@ -205,6 +191,13 @@ Brain::Brain(const mission::Scenario& scenario,
       membership_(params_.membership),
       election_(self, AllIds(scenario), params_.election, seed),
       follower_(params_.guidance),
+      events_(self),
+      publisher_(self, params_.coverage_period_s),
+      desk_(self,
+            incarnation,
+            DetectionParams{params_.detection_prior, params_.confirm_posterior,
+                            params_.association_m, params_.min_sightings, params_.defer_to_owner_s},
+            terrain_),
       energy_(params_.energy,
               scenario.wind,
               AirframeOf(spec_),
@@ -245,14 +238,7 @@ Brain::Brain(const mission::Scenario& scenario,
 
 void Brain::Emit(
     Outbox* out, double t, types::Severity sev, const std::string& code, const std::string& text) {
-  types::Event e;
-  e.source_id = self_;
-  e.seq = ++event_seq_;
-  e.mission_time_s = t;
-  e.severity = sev;
-  e.code = code;
-  e.text = text;
-  out->event.push_back(std::move(e));
+  events_.Emit(out, t, sev, code, text);
 }
 
 // --- Hearing ---------------------------------------------------------------------------------
@@ -290,7 +276,7 @@ void Brain::HandleMemberEvents(const std::vector<coordination::MemberEvent>& eve
          e.kind == coordination::MemberEvent::Kind::kRejoined ||
          e.kind == coordination::MemberEvent::Kind::kRestarted) &&
         election_.leader() == self_) {
-      snapshot_due_ = true;
+      publisher_.SnapshotDue();
     }
     if (e.kind == coordination::MemberEvent::Kind::kLost ||
         e.kind == coordination::MemberEvent::Kind::kFailed) {
@@ -330,15 +316,9 @@ void Brain::OnCoverage(const types::CoverageState& c, double) {
   grid_.MergeWindow(bounded.first_byte, bounded.swept_bits);
 }
 
-void Brain::OnDetection(const types::Detection& d, double) {
-  auto& slot = detections_[d.detection_id];
-  if (slot.detection_id == 0) {
-    slot = d;
-    slot.relay_id = types::kNoAgent;
-  }
-}
+void Brain::OnDetection(const types::Detection& d, double) { desk_.OnDetection(d); }
 
-void Brain::OnDetectionAck(const types::DetectionAck& a, double) { acked_.insert(a.detection_id); }
+void Brain::OnDetectionAck(const types::DetectionAck& a, double) { desk_.OnAck(a); }
 
 void Brain::OnRescue(const types::RescueTask& r, double t, Outbox* out) {
   const auto it = tasks_.find(r.task_id);
@@ -896,7 +876,7 @@ void Brain::GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std
   follower_.Set(from, HomeLegs(from));
   stage_ = Stage::kPath;
   purpose_ = Purpose::kHome;
-  next_coverage_p_ = 0.0;  // what it swept goes out now
+  publisher_.Hurry();  // what it swept goes out now
   Emit(out, t, types::Severity::kInfo, "return_to_base",
        "agent " + std::to_string(self_) + " returns to base: " + why);
 }
@@ -966,7 +946,7 @@ CommandReply Brain::OnCommand(const types::MissionCommand& c,
                           params_.descent_rate_m_s, Mode::kLanding}});
       stage_ = Stage::kPath;
       purpose_ = Purpose::kHome;
-      next_coverage_p_ = 0.0;
+      publisher_.Hurry();
       Emit(out, t, types::Severity::kWarning, "land", me + " lands where it is (operator command)");
       return {true, ""};
     }
@@ -1324,39 +1304,23 @@ void Brain::FillState(types::AgentState* s) const {
   s->term = election_.term();
   s->leader_id = election_.leader();
   s->allocation_version = allocation_.version;
-  s->unacked_reports = 0;
+  s->unacked_reports = desk_.Unacked(election_.leader() == self_);
   s->scenario_digest = scenario_.digest;
-  const bool leader = election_.leader() == self_;
-  for (const auto& [id, d] : detections_) {
-    if (!acked_.count(id) && (leader || d.reporter_id == self_)) ++s->unacked_reports;
-  }
 }
 
 // --- Sensing ---------------------------------------------------------------------------------
 
-types::Detection Brain::Relayed(types::Detection d) const {
-  d.relay_id = self_;
-  return d;
-}
-
-void Brain::Sighted(Candidate* c,
-                    const Eigen::Vector2d& p_W,
-                    const planning::DetectionRates& rates,
-                    double t,
-                    Outbox* out) {
-  c->p_W = (c->p_W * c->sightings + p_W) / (c->sightings + 1);
-  ++c->sightings;
-  ++c->looks;
-  c->posterior = planning::PosteriorAfterDetection(c->posterior, rates.alpha, rates.beta);
-  if (c->sightings == 2 && !c->reported) {
-    // A second sighting: worth the operator's eye, not yet a report.
-    Emit(out, t, types::Severity::kInfo, "candidate",
-         "agent " + std::to_string(self_) + " sighted a possible survivor near (" +
-             std::to_string(std::lround(c->p_W.x())) + ", " +
-             std::to_string(std::lround(c->p_W.y())) +
-             "), P = " + std::to_string(c->posterior).substr(0, 4));
-    out->event.back().p_W = Eigen::Vector3d(c->p_W.x(), c->p_W.y(), terrain_.Height(c->p_W));
-  }
+DeskContext Brain::DeskAt(double t) const {
+  DeskContext at;
+  at.t = t;
+  at.p = ProtocolTime(t);
+  at.leader = election_.leader() == self_;
+  at.live_owner = [this](const Eigen::Vector2d& p_W) {
+    const int cell = grid_.CellAt(p_W);
+    const AgentId owner = cell >= 0 ? owner_[static_cast<size_t>(cell)] : types::kNoAgent;
+    return owner != self_ && owner != types::kNoAgent && Available(owner) ? owner : types::kNoAgent;
+  };
+  return at;
 }
 
 void Brain::OnLook(const planning::Polygon& fp,
@@ -1364,98 +1328,8 @@ void Brain::OnLook(const planning::Polygon& fp,
                    const planning::DetectionRates& rates,
                    double t,
                    Outbox* out) {
-  if (grid_.RecordLook(fp, 1.0 - rates.beta) > 0) coverage_dirty_ = true;
-  // Sightings pair with candidates nearest first, one each (two sightings in one look are two
-  // survivors, however close); the rest start candidates. Candidates in view that were not
-  // sighted weaken: Bayes with the look's false-alarm and missed-detection rates.
-  std::vector<std::tuple<double, size_t, size_t>> pairs;  // (distance, sighting, candidate)
-  for (size_t i = 0; i < seen.size(); ++i) {
-    for (size_t k = 0; k < candidates_.size(); ++k) {
-      const double d = (candidates_[k].p_W - seen[i].p_W).norm();
-      if (d <= params_.association_m) pairs.emplace_back(d, i, k);
-    }
-  }
-  std::sort(pairs.begin(), pairs.end());
-  constexpr size_t kNone = std::numeric_limits<size_t>::max();
-  std::vector<size_t> match(seen.size(), kNone);
-  std::vector<bool> sighted(candidates_.size(), false);
-  for (const auto& [d, i, k] : pairs) {
-    if (match[i] != kNone || sighted[k]) continue;
-    match[i] = k;
-    sighted[k] = true;
-  }
-  for (size_t i = 0; i < seen.size(); ++i) {
-    if (match[i] == kNone) {
-      match[i] = candidates_.size();
-      candidates_.push_back({seen[i].p_W, params_.detection_prior, 0, 0, false, std::nullopt});
-      sighted.push_back(true);
-    }
-    Sighted(&candidates_[match[i]], seen[i].p_W, rates, t, out);
-  }
-  for (size_t k = 0; k < candidates_.size(); ++k) {
-    if (sighted[k] || !planning::Contains(fp, candidates_[k].p_W)) continue;
-    ++candidates_[k].looks;
-    candidates_[k].posterior =
-        planning::PosteriorAfterNoDetection(candidates_[k].posterior, rates.alpha, rates.beta);
-  }
-  candidates_.erase(
-      std::remove_if(candidates_.begin(), candidates_.end(),
-                     [](const Candidate& c) { return !c.reported && c.posterior < 1e-3; }),
-      candidates_.end());
-  ConfirmCandidates(t, out);
-}
-
-bool Brain::Explained(const Candidate& c) const {
-  // A report near c explains it unless another candidate of ours is nearer to that report:
-  // one report accounts for one survivor, and two seen apart are two.
-  for (const auto& [id, d] : detections_) {
-    const Eigen::Vector2d p = d.p_W.head<2>();
-    const double mine = (p - c.p_W).norm();
-    if (mine > params_.association_m) continue;
-    bool nearer_other = false;
-    for (const auto& o : candidates_) {
-      nearer_other = nearer_other || (&o != &c && (p - o.p_W).norm() < mine);
-    }
-    if (!nearer_other) return true;
-  }
-  return false;
-}
-
-void Brain::ConfirmCandidates(double t, Outbox* out) {
-  for (auto& c : candidates_) {
-    if (c.reported || c.posterior < params_.confirm_posterior ||
-        c.sightings < params_.min_sightings) {
-      continue;
-    }
-    const int cell = grid_.CellAt(c.p_W);
-    const AgentId owner = cell >= 0 ? owner_[static_cast<size_t>(cell)] : types::kNoAgent;
-    if (owner != types::kNoAgent && owner != self_ && Available(owner)) {
-      if (!c.deferred_p) c.deferred_p = ProtocolTime(t);
-      if (Explained(c)) {
-        c.reported = true;
-        continue;
-      }
-      if (ProtocolTime(t) - *c.deferred_p < params_.defer_to_owner_s) continue;
-    }
-    c.reported = true;
-    // Someone reported this survivor already: one report per survivor.
-    if (Explained(c)) continue;
-    types::Detection d;
-    d.detection_id = types::MakeDetectionId(self_, incarnation_, ++detection_counter_);
-    d.reporter_id = self_;
-    d.mission_time_s = t;
-    d.p_W = Eigen::Vector3d(c.p_W.x(), c.p_W.y(), terrain_.Height(c.p_W));
-    d.confidence = c.posterior;
-    d.looks = c.looks;
-    detections_[d.detection_id] = d;
-    const bool relay = election_.leader() == self_;
-    out->detection.push_back(relay ? Relayed(d) : d);
-    Emit(out, t, types::Severity::kInfo, "detection",
-         "agent " + std::to_string(self_) + " found a survivor at (" +
-             std::to_string(static_cast<int>(c.p_W.x())) + ", " +
-             std::to_string(static_cast<int>(c.p_W.y())) + ")");
-    out->event.back().p_W = d.p_W;
-  }
+  if (grid_.RecordLook(fp, 1.0 - rates.beta) > 0) publisher_.Swept();
+  desk_.OnLook(fp, seen, rates, DeskAt(t), &events_, out);
 }
 
 // --- Protocols -------------------------------------------------------------------------------
@@ -1671,13 +1545,13 @@ void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
     }
     for (auto d : task.detection_ids) {
       tasked.insert(d);
-      const auto it = detections_.find(d);
-      if (it != detections_.end()) in_tasks.push_back(it->second.p_W.head<2>());
+      const auto it = desk_.detections().find(d);
+      if (it != desk_.detections().end()) in_tasks.push_back(it->second.p_W.head<2>());
     }
   }
   std::vector<Eigen::Vector2d> points;
   std::vector<std::uint64_t> ids;
-  for (const auto& [id, d] : detections_) {
+  for (const auto& [id, d] : desk_.detections()) {
     if (tasked.count(id)) continue;
     const Eigen::Vector2d p = d.p_W.head<2>();
     bool dup = false;
@@ -1815,7 +1689,7 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
   election_.Tick(p, &out->election);
   if (election_.leader() != last_leader_) {
     last_leader_ = election_.leader();
-    snapshot_due_ = true;  // a new leader (perhaps back from a partition) hears every sweep
+    publisher_.SnapshotDue();  // a new leader (perhaps back from a partition) hears every sweep
     if (last_leader_ == self_) leader_since_p_ = p;
     if (last_leader_ != types::kNoAgent) {
       Emit(out, t, types::Severity::kInfo, "leader",
@@ -1824,7 +1698,7 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
     }
   }
 
-  ConfirmCandidates(t, out);  // deferred ones
+  desk_.Confirm(DeskAt(t), &events_, out);  // deferred ones
   if (!search_complete_ && grid_.CoveredFraction() >= 1.0 - 1e-12) {
     search_complete_ = true;
     Emit(out, t, types::Severity::kInfo, "search_complete",
@@ -1883,37 +1757,13 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
   // What others must end up holding is said again every republish period, since a message can
   // be lost (a reliable topic retransmits, but not across a partition or a restart): the
   // merged coverage, the leader's allocation and open dispatches, each rescuer's task status.
-  // Coverage: at most one sample per coverage period. A window of the bytes this agent's own
-  // looks swept since its last sample; or a snapshot of everything it knows swept, each
-  // republish period and when a leader or a member is new. Windows keep the traffic of a large
-  // swarm small (a snapshot of a 2 km square is 5 kB); snapshots carry what a lost window or
-  // a partition kept from others.
+  // Coverage: at most one sample per coverage period (CoveragePublisher).
   const bool republish = p >= next_republish_p_;
-  if (republish) snapshot_due_ = true;
+  if (republish) publisher_.SnapshotDue();
   if (spec_.role != types::Role::kSearch) {
-    snapshot_due_ = coverage_dirty_ = false;
-  } else if (p >= next_coverage_p_ && (snapshot_due_ || coverage_dirty_)) {
-    types::CoverageState c;
-    c.agent_id = self_;
-    c.mission_time_s = t;
-    c.origin_W = grid_.origin_W();
-    c.cell_size_m = grid_.cell_m();
-    c.cols = static_cast<std::uint32_t>(grid_.cols());
-    c.rows = static_cast<std::uint32_t>(grid_.rows());
-    const auto [first, end] = grid_.TakeLookWindow();
-    if (snapshot_due_) {
-      if (grid_.CoveredFraction() > 0.0) c.swept_bits = grid_.bits();
-    } else if (end > first) {
-      c.first_byte = static_cast<std::uint32_t>(first);
-      c.swept_bits.assign(grid_.bits().begin() + static_cast<std::ptrdiff_t>(first),
-                          grid_.bits().begin() + static_cast<std::ptrdiff_t>(end));
-    }
-    if (!c.swept_bits.empty()) {
-      c.seq = ++coverage_seq_;
-      out->coverage.push_back(std::move(c));
-    }
-    snapshot_due_ = coverage_dirty_ = false;
-    next_coverage_p_ = p + params_.coverage_period_s;
+    publisher_.Quiet();
+  } else {
+    publisher_.Sample(&grid_, t, p, out);
   }
   if (republish) {
     if (sweep_bound_.held() > held_reported_) {
@@ -1938,15 +1788,7 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
   if (p >= next_report_p_ || republish) {
     const bool all = republish;
     if (p >= next_report_p_) next_report_p_ = p + params_.coverage_period_s;
-    const bool leader = election_.leader() == self_;
-    for (const auto& [id, d] : detections_) {
-      if (acked_.count(id) && !all) continue;
-      if (leader) {
-        out->detection.push_back(Relayed(d));
-      } else if (d.reporter_id == self_) {
-        out->detection.push_back(d);
-      }
-    }
+    desk_.Republish(all, election_.leader() == self_, out);
   }
 }
 

@@ -17,9 +17,12 @@
 #include <string>
 #include <vector>
 
+#include "swarm/brain/coverage_publisher.hpp"
 #include "swarm/brain/deconfliction.hpp"
+#include "swarm/brain/detections.hpp"
 #include "swarm/brain/energy.hpp"
 #include "swarm/brain/guidance.hpp"
+#include "swarm/brain/io.hpp"
 #include "swarm/brain/params.hpp"
 #include "swarm/brain/sweep_bound.hpp"
 #include "swarm/coordination/allocation.hpp"
@@ -49,40 +52,6 @@ double FarthestFromStarts(const mission::Scenario& scenario,
 /// band after it, each in scenario order. So over level ground no two agents share a level: a
 /// searcher's top layer and a rescuer's first cannot meet, as per-role ranks let them.
 int LayerRank(const mission::Scenario& scenario, types::AgentId id);
-
-/// What the agent knows of its own vehicle.
-struct VehicleView {
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
-  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
-  double battery_soc = 1.0;
-  double health = 1.0;
-  bool landed = true;
-  bool crashed = false;
-};
-
-/// Messages the brain wants sent.
-struct Outbox {
-  std::vector<types::ElectionMessage> election;
-  std::vector<types::Allocation> allocation;
-  std::vector<types::CoverageState> coverage;
-  std::vector<types::Detection> detection;
-  std::vector<types::RescueTask> rescue;
-  std::vector<types::Event> event;
-  void Clear();
-  bool Empty() const;
-};
-
-/// An agent's answer to an operator command.
-struct CommandReply {
-  bool accepted = false;
-  std::string reason;  ///< why not; or what was done when there was nothing to do
-};
-
-/// The control decision of one step.
-struct Command {
-  control::FlatOutput setpoint;
-  bool motors_off = false;  ///< on the ground: ESCs at idle
-};
 
 class Brain {
  public:
@@ -160,7 +129,7 @@ class Brain {
   std::uint64_t implausible_coverage_claims() const { return implausible_cells_; }
   /// Distinct such cells held back now (not confirmed by a second agent or the leader).
   std::size_t implausible_coverage_held() const { return sweep_bound_.held(); }
-  const std::map<std::uint64_t, types::Detection>& detections() const { return detections_; }
+  const std::map<std::uint64_t, types::Detection>& detections() const { return desk_.detections(); }
   const std::map<std::uint32_t, types::RescueTask>& rescue_tasks() const { return tasks_; }
   bool search_complete() const { return search_complete_; }
   double ProtocolTime(double t) const { return t / time_scale_; }
@@ -181,14 +150,6 @@ class Brain {
   struct FormationSample {
     double t = 0.0;
     Eigen::Vector2d p = Eigen::Vector2d::Zero(), v = Eigen::Vector2d::Zero();
-  };
-  struct Candidate {
-    Eigen::Vector2d p_W = Eigen::Vector2d::Zero();
-    double posterior = 0.0;
-    std::uint32_t looks = 0;
-    int sightings = 0;
-    bool reported = false;
-    std::optional<double> deferred_p;  // confirmed, waiting for the cell owner's report
   };
 
   void BuildSquadron(double spacing_m);
@@ -264,16 +225,8 @@ class Brain {
                             double t,
                             Outbox* out);
   double RescueLevel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
-  /// Whether a report already made (ours or another agent's) accounts for candidate c.
-  bool Explained(const Candidate& c) const;
-  /// One sighting of candidate c at p_W.
-  void Sighted(Candidate* c,
-               const Eigen::Vector2d& p_W,
-               const planning::DetectionRates& rates,
-               double t,
-               Outbox* out);
-  void ConfirmCandidates(double t, Outbox* out);
-  types::Detection Relayed(types::Detection d) const;
+  /// What the detection desk needs to know of the swarm at mission time t.
+  DeskContext DeskAt(double t) const;
   bool SoleOtherSearcher(types::AgentId id) const;
 
   mission::Scenario scenario_;
@@ -299,6 +252,9 @@ class Brain {
   std::vector<types::AgentId> owner_;
   std::vector<types::Region> planned_;  // regions whose sweep is in the plan
   PathFollower follower_;
+  EventLog events_;
+  CoveragePublisher publisher_;
+  DetectionDesk desk_;
   Stage stage_ = Stage::kGround;
   Purpose purpose_ = Purpose::kNone;
   bool flown_ = false;
@@ -311,11 +267,6 @@ class Brain {
   bool held_ = false;           // operator: hold
   bool aborted_ = false;        // operator: the mission is aborted
   bool operator_stop_ = false;  // operator: stood down (returned, landed, aborted)
-
-  std::vector<Candidate> candidates_;
-  std::map<std::uint64_t, types::Detection> detections_;
-  std::set<std::uint64_t> acked_;
-  std::uint32_t detection_counter_ = 0;
 
   std::map<std::uint32_t, types::RescueTask> tasks_;
   std::set<std::uint32_t> served_;
@@ -360,13 +311,8 @@ class Brain {
   /// Searchers not available (as this agent sees them), since when (protocol s).
   std::map<types::AgentId, double> unavailable_since_p_;
   std::optional<double> leaderless_since_p_;
-  double next_coverage_p_ = 0.0;
   double next_republish_p_ = 0.0;
   double next_report_p_ = 0.0;
-  std::uint32_t coverage_seq_ = 0;
-  bool coverage_dirty_ = false;  // own looks swept new cells since the last sample
-  bool snapshot_due_ = false;    // the next sample is a snapshot
-  std::uint32_t event_seq_ = 0;
 };
 
 }  // namespace swarm::brain
