@@ -60,7 +60,8 @@ add_executable(swarm_brain_tests
   unit/brain/energy_test.cpp
   unit/brain/params_test.cpp
   unit/brain/detections_test.cpp
-  unit/brain/coverage_publisher_test.cpp)
+  unit/brain/coverage_publisher_test.cpp
+  unit/brain/flight_states_test.cpp)
 target_link_libraries(swarm_brain_tests PRIVATE swarm::brain GTest::gtest_main)
 target_compile_definitions(swarm_brain_tests PRIVATE ${SWARM_TEST_DEFS})
 swarm_warnings(swarm_brain_tests)

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -325,14 +327,15 @@ void Brain::OnRescue(const types::RescueTask& r, double t, Outbox* out) {
   if (it != tasks_.end() && !TaskNewer(r, it->second)) return;
   if (it != tasks_.end() && Finished(it->second.status) && !Finished(r.status)) return;
   tasks_[r.task_id] = r;
-  if (operator_stop_ && r.rescuer_id == self_ && r.status == types::RescueStatus::kDispatched) {
+  if (StoodDown(operator_) && r.rescuer_id == self_ &&
+      r.status == types::RescueStatus::kDispatched) {
     PublishTask(r, types::RescueStatus::kAborted, t, out);  // stood down: it flies no tasks
     return;
   }
   // A task of ours given to another rescuer: drop it (go home if it was the one being flown).
   if (current_task_ && *current_task_ == r.task_id && r.rescuer_id != self_) {
     current_task_.reset();
-    if (stage_ == Stage::kPath || stage_ == Stage::kDeliver) {
+    if (OnAPath(flight_) || flight_ == FlightState::kDeliver) {
       GoHome(follower_.reference(), t, out, "task " + std::to_string(r.task_id) + " reassigned");
     }
   }
@@ -368,13 +371,13 @@ void Brain::Adopt(const types::Allocation& a, double t, Outbox* out) {
        "adopted allocation v" + std::to_string(a.version) + " term " + std::to_string(a.term) +
            " from agent " + std::to_string(a.issuer_id) + ": " + std::to_string(regions.size()) +
            " region(s) here");
-  if (spec_.role != types::Role::kSearch || going_home_ || stage_ == Stage::kEmergency ||
-      stage_ == Stage::kLand || stage_ == Stage::kLanded) {
+  if (spec_.role != types::Role::kSearch || going_home_ || flight_ == FlightState::kEmergency ||
+      flight_ == FlightState::kLand || flight_ == FlightState::kLanded) {
     return;
   }
-  if (stage_ == Stage::kGround) return;  // planned at take-off
+  if (flight_ == FlightState::kGround) return;  // planned at take-off
   // In formation (or on the way to it), new shares are swept once the formation's sweep ends.
-  if (stage_ == Stage::kFormation || purpose_ == Purpose::kFormationStart) return;
+  if (flight_ == FlightState::kFormation || flight_ == FlightState::kToFormation) return;
   // Keep flying what is still ours; append what is new; replan if something was taken away.
   bool removed = false;
   for (const auto& r : planned_) {
@@ -385,10 +388,9 @@ void Brain::Adopt(const types::Allocation& a, double t, Outbox* out) {
     planned_.clear();
     rescans_ = 0;
     if (PlanRegions(regions, from, false)) {
-      stage_ = Stage::kPath;
-      purpose_ = Purpose::kSearch;
+      Go(FlightEvent::kPlanSearch);
     } else {
-      stage_ = Stage::kLoiter;
+      Go(FlightEvent::kSearchEnded);
     }
     return;
   }
@@ -397,10 +399,9 @@ void Brain::Adopt(const types::Allocation& a, double t, Outbox* out) {
     if (std::find(planned_.begin(), planned_.end(), r) == planned_.end()) fresh.push_back(r);
   }
   if (fresh.empty()) return;
-  const bool flying = stage_ == Stage::kPath && purpose_ == Purpose::kSearch && !follower_.Done();
+  const bool flying = flight_ == FlightState::kSearchPath && !follower_.Done();
   if (PlanRegions(fresh, flying ? follower_.End() : from, flying)) {
-    stage_ = Stage::kPath;
-    purpose_ = Purpose::kSearch;
+    Go(FlightEvent::kPlanSearch);
   }
 }
 
@@ -639,15 +640,11 @@ Command Brain::FlyFormation(const VehicleView& v, double t, double dt, Outbox* o
     // The formation's sweep is over: what is left of this agent's area (missed cells, shares
     // of a lost member's swaths) is swept alone.
     follower_.Set(v.p_W, {});
-    purpose_ = Purpose::kSearch;
     planned_.clear();
     const auto* mine = MyAssignment();
-    if (mine && PlanRegions(mine->regions, v.p_W, false)) {
-      stage_ = Stage::kPath;
-    } else {
-      stage_ = Stage::kPath;
-      OnPathDone(v, t, out);
-    }
+    const bool planned = mine && PlanRegions(mine->regions, v.p_W, false);
+    Go(FlightEvent::kPlanSearch);
+    if (!planned) OnPathDone(v, t, out);
   }
   return cmd;
 }
@@ -720,8 +717,7 @@ bool Brain::PlanSearch(const Eigen::Vector3d& from, double, Outbox*) {
   if (mine == nullptr) return false;
   planned_.clear();
   if (!PlanRegions(mine->regions, from, false)) return false;
-  purpose_ = Purpose::kSearch;
-  stage_ = Stage::kPath;
+  Go(FlightEvent::kPlanSearch);
   return true;
 }
 
@@ -781,8 +777,7 @@ void Brain::PlanRescue(const types::RescueTask& task,
                        double t,
                        Outbox* out) {
   follower_.Set(from, RescueLegs(task, from));
-  stage_ = Stage::kPath;
-  purpose_ = Purpose::kRescue;
+  Go(FlightEvent::kPlanRescue);
   current_task_ = task.task_id;
   PublishTask(task, types::RescueStatus::kEnRoute, t, out);
   Emit(out, t, types::Severity::kInfo, "rescue_en_route",
@@ -874,8 +869,7 @@ double Brain::SocToFly(const Eigen::Vector3d& from,
 void Brain::GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why) {
   going_home_ = true;
   follower_.Set(from, HomeLegs(from));
-  stage_ = Stage::kPath;
-  purpose_ = Purpose::kHome;
+  Go(FlightEvent::kPlanHome);
   publisher_.Hurry();  // what it swept goes out now
   Emit(out, t, types::Severity::kInfo, "return_to_base",
        "agent " + std::to_string(self_) + " returns to base: " + why);
@@ -892,12 +886,11 @@ CommandReply Brain::OnCommand(const types::MissionCommand& c,
   using K = types::CommandKind;
   const std::string me = "agent " + std::to_string(self_);
   if (c.kind == K::kStart) return {false, "start is handled by the agent process"};
-  if (stage_ == Stage::kEmergency) return {false, "failed: making an emergency landing"};
+  if (flight_ == FlightState::kEmergency) return {false, "failed: making an emergency landing"};
   const bool airborne = !v.landed;
   // Standing down: the current rescue task goes back to the leader's pool.
   auto stand_down = [&] {
-    operator_stop_ = true;
-    held_ = false;
+    Apply(OperatorEvent::kStandDown);
     if (current_task_ && tasks_.count(*current_task_)) {
       PublishTask(tasks_.at(*current_task_), types::RescueStatus::kAborted, t, out);
     }
@@ -905,27 +898,28 @@ CommandReply Brain::OnCommand(const types::MissionCommand& c,
   };
   switch (c.kind) {
     case K::kPause:
-      if (held_) return {true, "already on hold"};
-      held_ = true;
+      if (Held(operator_)) return {true, "already on hold"};
+      Apply(OperatorEvent::kPause);
       follower_.Stop();
       Emit(out, t, types::Severity::kWarning, "hold", me + " on hold by the operator");
       return {true, ""};
     case K::kResume:
-      if (!held_) return {false, "not on hold"};
-      held_ = false;
+      if (!Held(operator_)) return {false, "not on hold"};
+      Apply(OperatorEvent::kResume);
       Emit(out, t, types::Severity::kInfo, "resume", me + " resumes");
       return {true, ""};
     case K::kAbort:
-      aborted_ = true;
+      Apply(OperatorEvent::kAbort);
       [[fallthrough]];
     case K::kReturnToBase: {
-      const bool was_stopped = operator_stop_;
+      const bool was_stopped = StoodDown(operator_);
       stand_down();
-      if (!airborne && (stage_ == Stage::kGround || stage_ == Stage::kLanded)) {
+      if (!airborne && (flight_ == FlightState::kGround || flight_ == FlightState::kLanded)) {
         going_home_ = true;
         return {true, "on the ground"};
       }
-      if (stage_ == Stage::kLand || stage_ == Stage::kLanded || (was_stopped && going_home_)) {
+      if (flight_ == FlightState::kLand || flight_ == FlightState::kLanded ||
+          (was_stopped && going_home_)) {
         return {true, "already returning or landing"};
       }
       GoHome(follower_.reference(), t, out,
@@ -936,22 +930,23 @@ CommandReply Brain::OnCommand(const types::MissionCommand& c,
       stand_down();
       going_home_ = true;
       if (!airborne) return {true, "on the ground"};
-      if (stage_ == Stage::kLand || stage_ == Stage::kLanded ||
-          (stage_ == Stage::kPath && follower_.mode() == Mode::kLanding)) {
+      if (flight_ == FlightState::kLand || flight_ == FlightState::kLanded ||
+          (OnAPath(flight_) && follower_.mode() == Mode::kLanding)) {
         return {true, "already landing"};
       }
       const Eigen::Vector3d at = follower_.reference();
       // Down to 3 m above the ground, then the touchdown (as at the base).
       follower_.Set(at, {{Eigen::Vector3d(at.x(), at.y(), terrain_.Height(at.head<2>()) + 3.0),
                           params_.descent_rate_m_s, Mode::kLanding}});
-      stage_ = Stage::kPath;
-      purpose_ = Purpose::kHome;
+      Go(FlightEvent::kPlanHome);
       publisher_.Hurry();
       Emit(out, t, types::Severity::kWarning, "land", me + " lands where it is (operator command)");
       return {true, ""};
     }
     case K::kRetask: {
-      if (aborted_) return {false, "the mission is aborted"};
+      if (!NextOperatorState(operator_, OperatorEvent::kRetask)) {
+        return {false, "the mission is aborted"};
+      }
       if (spec_.role != types::Role::kSearch) return {false, "a rescuer carries no sensor"};
       const auto& r = c.region.vertices_W;
       if (r.size() < 3) return {false, "the region needs at least 3 vertices"};
@@ -966,12 +961,10 @@ CommandReply Brain::OnCommand(const types::MissionCommand& c,
       const Eigen::Vector3d from = airborne ? follower_.reference() : v.p_W;
       if (!PlanRegions({c.region}, from, false)) return {false, "the region is already covered"};
       if (const auto* mine = MyAssignment()) planned_ = mine->regions;
-      held_ = false;
-      operator_stop_ = false;
+      Apply(OperatorEvent::kRetask);
       going_home_ = false;
       rescans_ = 0;
-      purpose_ = Purpose::kSearch;
-      stage_ = Stage::kPath;
+      Go(FlightEvent::kPlanSearch);
       Emit(out, t, types::Severity::kInfo, "retask",
            me + " re-tasked to a region around (" + std::to_string(std::lround(centroid.x())) +
                ", " + std::to_string(std::lround(centroid.y())) + ") m");
@@ -985,9 +978,25 @@ CommandReply Brain::OnCommand(const types::MissionCommand& c,
 
 // --- Flight ----------------------------------------------------------------------------------
 
+void Brain::Apply(OperatorEvent event) {
+  // Commands the table refuses are answered before they get here.
+  if (const auto next = NextOperatorState(operator_, event)) operator_ = *next;
+}
+
+void Brain::Go(FlightEvent event) {
+  const auto next = NextFlightState(flight_, event);
+  if (!next) {
+    // A transition the table does not hold is a bug in the brain, not a state of the world.
+    std::fprintf(stderr, "swarm::brain: agent %u: no flight transition from %s on %s\n",
+                 static_cast<unsigned>(self_), ToString(flight_), ToString(event));
+    std::abort();
+  }
+  flight_ = *next;
+}
+
 void Brain::Fail(const std::string& why, double t, Outbox* out) {
-  if (stage_ == Stage::kEmergency) return;
-  stage_ = Stage::kEmergency;
+  if (flight_ == FlightState::kEmergency) return;
+  Go(FlightEvent::kEmergency);
   election_.Leave();
   const Eigen::Vector3d at = follower_.reference();
   follower_.Set(at, {{Eigen::Vector3d(at.x(), at.y(), terrain_.Height(at.head<2>()) - 2.0),
@@ -997,8 +1006,8 @@ void Brain::Fail(const std::string& why, double t, Outbox* out) {
 }
 
 void Brain::OnPathDone(const VehicleView& v, double t, Outbox* out) {
-  switch (purpose_) {
-    case Purpose::kSearch: {
+  switch (flight_) {
+    case FlightState::kSearchPath: {
       const auto missed = MyUncoveredCells();
       if (!missed.empty() && rescans_ < params_.max_rescans) {
         ++rescans_;
@@ -1020,15 +1029,15 @@ void Brain::OnPathDone(const VehicleView& v, double t, Outbox* out) {
       if (search_complete_) {
         GoHome(follower_.reference(), t, out, "search complete");
       } else {
-        stage_ = Stage::kLoiter;
+        Go(FlightEvent::kSearchEnded);
       }
       return;
     }
-    case Purpose::kFormationStart:
-      stage_ = Stage::kFormation;
+    case FlightState::kToFormation:
+      Go(FlightEvent::kAtSlot);
       join_W_.reset();
       return;
-    case Purpose::kRescue: {
+    case FlightState::kRescuePath: {
       if (!current_task_ || !tasks_.count(*current_task_)) {
         GoHome(follower_.reference(), t, out, "no task");
         return;
@@ -1036,18 +1045,25 @@ void Brain::OnPathDone(const VehicleView& v, double t, Outbox* out) {
       PublishTask(tasks_.at(*current_task_), types::RescueStatus::kArrived, t, out);
       Emit(out, t, types::Severity::kInfo, "rescue_arrived",
            "agent " + std::to_string(self_) + " over collection " + std::to_string(*current_task_));
-      stage_ = Stage::kDeliver;
+      Go(FlightEvent::kOverCollection);
       deliver_until_ = t + params_.delivery_time_s;
       return;
     }
-    case Purpose::kHome:
-    case Purpose::kNone: {
+    case FlightState::kHomePath: {
       const double ground = terrain_.Height(v.p_W.head<2>());
       follower_.Set(follower_.reference(), {{Eigen::Vector3d(v.p_W.x(), v.p_W.y(), ground - 2.0),
                                              params_.touchdown_speed_m_s, Mode::kLanding}});
-      stage_ = Stage::kLand;
+      Go(FlightEvent::kHomeFlown);
       return;
     }
+    case FlightState::kGround:
+    case FlightState::kFormation:
+    case FlightState::kLoiter:
+    case FlightState::kDeliver:
+    case FlightState::kLand:
+    case FlightState::kLanded:
+    case FlightState::kEmergency:
+      return;  // no plan ends here
   }
 }
 
@@ -1063,8 +1079,8 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
   // way is flown out smoothly at the climb and descent rates.
   double want = 0.0;
   const bool steer =
-      !v.landed && !cmd.motors_off && !held_ &&
-      (stage_ == Stage::kPath || stage_ == Stage::kLoiter || stage_ == Stage::kDeliver);
+      !v.landed && !cmd.motors_off && !Held(operator_) &&
+      (OnAPath(flight_) || flight_ == FlightState::kLoiter || flight_ == FlightState::kDeliver);
   if (steer) {
     std::vector<Traffic> traffic;
     for (const auto& [id, s] : peers_) {
@@ -1102,11 +1118,13 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
 void Brain::CheckEnergy(const VehicleView& v, double t, Outbox* out) {
   const bool airborne = !v.landed;
   energy_.Observe(t, v.battery_soc, airborne);
-  if (low_battery_ || !airborne || stage_ == Stage::kEmergency || t < next_energy_check_s_) return;
+  if (low_battery_ || !airborne || flight_ == FlightState::kEmergency || t < next_energy_check_s_)
+    return;
   next_energy_check_s_ = t + 1.0;  // the way home is costed once a mission second
   const bool floor = v.battery_soc < params_.low_battery_soc;
-  const double need =
-      going_home_ || stage_ == Stage::kLand ? 0.0 : SocToFly(v.p_W, HomeLegs(v.p_W), v.battery_soc);
+  const double need = going_home_ || flight_ == FlightState::kLand
+                          ? 0.0
+                          : SocToFly(v.p_W, HomeLegs(v.p_W), v.battery_soc);
   if (!floor && v.battery_soc >= need) return;
   low_battery_ = true;
   const std::string left = std::to_string(std::lround(100.0 * v.battery_soc)) + " %";
@@ -1121,7 +1139,8 @@ void Brain::CheckEnergy(const VehicleView& v, double t, Outbox* out) {
     PublishTask(tasks_.at(*current_task_), types::RescueStatus::kAborted, t, out);
     current_task_.reset();
   }
-  if (!going_home_ && stage_ != Stage::kLand) GoHome(follower_.reference(), t, out, "low battery");
+  if (!going_home_ && flight_ != FlightState::kLand)
+    GoHome(follower_.reference(), t, out, "low battery");
 }
 
 // Over 80 lines: the brain's split into one class per strategy and stage is issue #23 (M13);
@@ -1129,8 +1148,8 @@ void Brain::CheckEnergy(const VehicleView& v, double t, Outbox* out) {
 Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox* out) {
   Command cmd;
   if (v.crashed) {
-    if (stage_ != Stage::kEmergency) {
-      stage_ = Stage::kEmergency;
+    if (flight_ != FlightState::kEmergency) {
+      Go(FlightEvent::kEmergency);
       election_.Leave();
       Emit(out, t, types::Severity::kAlarm, "crashed",
            "agent " + std::to_string(self_) + " crashed");
@@ -1141,8 +1160,9 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
   }
   const bool airborne = !v.landed;
   if (airborne) flown_ = true;
-  if (stage_ != Stage::kEmergency && airborne && v.battery_soc < params_.critical_battery_soc) {
-    stage_ = Stage::kEmergency;
+  if (flight_ != FlightState::kEmergency && airborne &&
+      v.battery_soc < params_.critical_battery_soc) {
+    Go(FlightEvent::kEmergency);
     election_.Leave();
     const double ground = terrain_.Height(v.p_W.head<2>());
     follower_.Set(v.p_W, {{Eigen::Vector3d(v.p_W.x(), v.p_W.y(), ground - 2.0),
@@ -1151,17 +1171,17 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
          "agent " + std::to_string(self_) + ": battery critical, landing where it is");
   }
   CheckEnergy(v, t, out);
-  if (held_ && stage_ != Stage::kEmergency && stage_ != Stage::kLand) {
+  if (Held(operator_) && flight_ != FlightState::kEmergency && flight_ != FlightState::kLand) {
     cmd.motors_off = !airborne;
     cmd.setpoint = follower_.Hold(0.0);
     return cmd;
   }
-  switch (stage_) {
-    case Stage::kGround: {
+  switch (flight_) {
+    case FlightState::kGround: {
       // An agent that starts in the air hovers where it is until it has something to do.
       cmd.motors_off = !airborne;
       cmd.setpoint = follower_.Hold(0.0);
-      if (t < 0.0 || going_home_ || operator_stop_) break;
+      if (t < 0.0 || going_home_ || StoodDown(operator_)) break;
       if (spec_.role == types::Role::kSearch && squadron_ && centralised_ && !plan_received_) {
         // Centralised: nobody moves before the leader's plan.
       } else if (spec_.role == types::Role::kSearch && squadron_ && (!flown_ || airborne) &&
@@ -1173,8 +1193,7 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
                                          Eigen::Vector3d(slot.x(), slot.y(), TerrainLevel(slot)),
                                          params_.transit_clearance_m, params_.cruise_speed_m_s,
                                          params_.climb_rate_m_s, Mode::kTakeoff, lattice_));
-        stage_ = Stage::kPath;
-        purpose_ = Purpose::kFormationStart;
+        Go(FlightEvent::kPlanFormationStart);
         cmd.motors_off = false;
       } else if (spec_.role == types::Role::kSearch && (!flown_ || airborne) && !search_complete_) {
         if (PlanSearch(v.p_W, t, out)) cmd.motors_off = false;
@@ -1189,29 +1208,32 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
       }
       break;
     }
-    case Stage::kPath: {
+    case FlightState::kSearchPath:
+    case FlightState::kToFormation:
+    case FlightState::kRescuePath:
+    case FlightState::kHomePath: {
       cmd.setpoint = follower_.Step(v.p_W, dt, 0.0);
       // Home, the landing waits until any climb for traffic is flown out.
       if (follower_.Done() && (v.p_W - follower_.End()).norm() < 3.0 &&
-          (purpose_ != Purpose::kHome || climb_m_ < 0.5)) {
+          (flight_ != FlightState::kHomePath || climb_m_ < 0.5)) {
         OnPathDone(v, t, out);
       }
       break;
     }
-    case Stage::kFormation:
+    case FlightState::kFormation:
       if (t < formation_t0_) {
         cmd.setpoint = follower_.Hold(0.0);  // at the slot, waiting for the start
       } else {
         cmd = FlyFormation(v, t, dt, out);
         // Keeps the reference for a later plan; not once the formation is over, when
         // FlyFormation has just set the next plan (a re-sweep, or the way home).
-        if (stage_ == Stage::kFormation) follower_.Set(cmd.setpoint.p_W, {});
+        if (flight_ == FlightState::kFormation) follower_.Set(cmd.setpoint.p_W, {});
       }
       break;
-    case Stage::kLoiter:
+    case FlightState::kLoiter:
       cmd.setpoint = follower_.Hold(0.0);
       break;
-    case Stage::kDeliver:
+    case FlightState::kDeliver:
       cmd.setpoint = follower_.Hold(0.0);
       if (t >= deliver_until_ && current_task_) {
         const std::uint32_t id = *current_task_;
@@ -1227,23 +1249,23 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
         }
       }
       break;
-    case Stage::kLand:
-    case Stage::kEmergency:
+    case FlightState::kLand:
+    case FlightState::kEmergency:
       cmd.setpoint = follower_.Step(v.p_W, dt, 0.0);
       if (v.landed && flown_) {
         cmd.motors_off = true;
-        if (stage_ == Stage::kLand) {
-          stage_ = Stage::kLanded;
+        if (flight_ == FlightState::kLand) {
+          Go(FlightEvent::kTouchdown);
           Emit(out, t, types::Severity::kInfo, "landed",
                "agent " + std::to_string(self_) + " landed");
         }
       }
       break;
-    case Stage::kLanded:
+    case FlightState::kLanded:
       cmd.motors_off = true;
       cmd.setpoint = follower_.Hold(0.0);
       // A rescuer back at base takes the next task it is given (unless stood down or spent).
-      if (spec_.role == types::Role::kRescue && !operator_stop_) {
+      if (spec_.role == types::Role::kRescue && !StoodDown(operator_)) {
         const auto task = NextTask();
         if (task && (low_battery_ || v.battery_soc < SocForTask(*task, v.p_W, v.battery_soc))) {
           // It cannot fly this task and come back: the task goes back to the leader's pool,
@@ -1269,22 +1291,26 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
 }
 
 types::Mode Brain::mode() const {
-  if (held_ && stage_ != Stage::kEmergency && stage_ != Stage::kLand) return Mode::kHold;
-  switch (stage_) {
-    case Stage::kGround:
+  if (Held(operator_) && flight_ != FlightState::kEmergency && flight_ != FlightState::kLand)
+    return Mode::kHold;
+  switch (flight_) {
+    case FlightState::kGround:
       return flown_ ? Mode::kLanded : Mode::kIdle;
-    case Stage::kPath:
+    case FlightState::kSearchPath:
+    case FlightState::kToFormation:
+    case FlightState::kRescuePath:
+    case FlightState::kHomePath:
       return follower_.mode();
-    case Stage::kFormation:
-    case Stage::kLoiter:
+    case FlightState::kFormation:
+    case FlightState::kLoiter:
       return Mode::kSearch;
-    case Stage::kDeliver:
+    case FlightState::kDeliver:
       return Mode::kRescue;
-    case Stage::kLand:
+    case FlightState::kLand:
       return Mode::kLanding;
-    case Stage::kLanded:
+    case FlightState::kLanded:
       return Mode::kLanded;
-    case Stage::kEmergency:
+    case FlightState::kEmergency:
       return Mode::kFailed;
   }
   return Mode::kIdle;
@@ -1335,7 +1361,7 @@ void Brain::OnLook(const planning::Polygon& fp,
 // --- Protocols -------------------------------------------------------------------------------
 
 bool Brain::AliveMember(AgentId id) const {
-  if (id == self_) return stage_ != Stage::kEmergency;
+  if (id == self_) return flight_ != FlightState::kEmergency;
   const auto it = membership_.members().find(id);
   if (it == membership_.members().end()) return false;
   return it->second.status == coordination::MemberStatus::kAlive ||
@@ -1419,8 +1445,7 @@ void Brain::TakeOverOrphans(const VehicleView& v, double t, Outbox* out) {
     planned_.clear();
     if (!PlanRegions(a.regions, follower_.reference(), false)) return;
     if (const auto* mine = MyAssignment()) planned_ = mine->regions;
-    purpose_ = Purpose::kSearch;
-    stage_ = Stage::kPath;
+    Go(FlightEvent::kPlanSearch);
     rescans_ = 0;
     Emit(out, t, types::Severity::kWarning, "leaderless_takeover",
          "agent " + std::to_string(self_) + ": no leader for " +
@@ -1648,7 +1673,8 @@ void Brain::LeaderDuties(const VehicleView& v, double t, Outbox* out) {
     Adopt(plan, t, out);
     return;
   }
-  if (held_ || aborted_) return;  // the operator has frozen or stopped the mission
+  if (Held(operator_) || Aborted(operator_))
+    return;  // the operator has frozen or stopped the mission
   if (!search_complete_) MaybeReallocate(v, t, out);
   if (search_complete_ || scenario_.rescue_as_found) MaybeDispatchRescue(v, t, out);
 }
@@ -1710,7 +1736,7 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
          "maximum mission duration reached with " +
              std::to_string(100.0 * grid_.CoveredFraction()) + " % covered");
   }
-  if (!search_complete_ && !aborted_ && grid_.CoveredFraction() > 0.0 &&
+  if (!search_complete_ && !Aborted(operator_) && grid_.CoveredFraction() > 0.0 &&
       AvailableSearchers(v).empty()) {
     if (!exhausted_since_p_) exhausted_since_p_ = p;
     if (p - *exhausted_since_p_ >= params_.search_exhausted_after_s) {
@@ -1745,12 +1771,12 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
     leaderless_since_p_.reset();
   }
   if (leaderless_since_p_ && p - *leaderless_since_p_ >= params_.leaderless_takeover_s &&
-      spec_.role == types::Role::kSearch && stage_ == Stage::kLoiter && !held_ && !aborted_ &&
-      !operator_stop_ && !search_complete_ && Available(self_)) {
+      spec_.role == types::Role::kSearch && flight_ == FlightState::kLoiter && !Held(operator_) &&
+      !Aborted(operator_) && !StoodDown(operator_) && !search_complete_ && Available(self_)) {
     TakeOverOrphans(v, t, out);
   }
   if (search_complete_ && spec_.role == types::Role::kSearch && !going_home_ &&
-      (stage_ == Stage::kLoiter || (stage_ == Stage::kPath && purpose_ == Purpose::kSearch))) {
+      (flight_ == FlightState::kLoiter || (flight_ == FlightState::kSearchPath))) {
     GoHome(follower_.reference(), t, out, "search complete");
   }
 

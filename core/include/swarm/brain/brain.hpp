@@ -21,6 +21,7 @@
 #include "swarm/brain/deconfliction.hpp"
 #include "swarm/brain/detections.hpp"
 #include "swarm/brain/energy.hpp"
+#include "swarm/brain/flight_states.hpp"
 #include "swarm/brain/guidance.hpp"
 #include "swarm/brain/io.hpp"
 #include "swarm/brain/params.hpp"
@@ -111,8 +112,8 @@ class Brain {
     time_scale_ = scale;
     scenario_.time_scale = scale;
   }
-  bool held() const { return held_; }
-  bool aborted() const { return aborted_; }
+  bool held() const { return Held(operator_); }
+  bool aborted() const { return Aborted(operator_); }
 
   /// Mode, role, health, term, leader and allocation version for the state message.
   void FillState(types::AgentState* s) const;
@@ -136,17 +137,6 @@ class Brain {
   double search_height_m() const { return scenario_.search_height_m; }
 
  private:
-  enum class Stage : std::uint8_t {
-    kGround,
-    kPath,
-    kFormation,  // squadron search: flying a slot of the formation
-    kLoiter,
-    kDeliver,
-    kLand,
-    kLanded,
-    kEmergency
-  };
-  enum class Purpose : std::uint8_t { kNone, kSearch, kRescue, kHome, kFormationStart };
   struct FormationSample {
     double t = 0.0;
     Eigen::Vector2d p = Eigen::Vector2d::Zero(), v = Eigen::Vector2d::Zero();
@@ -195,6 +185,10 @@ class Brain {
   void CheckEnergy(const VehicleView& v, double t, Outbox* out);
   void GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why);
   void OnPathDone(const VehicleView& v, double t, Outbox* out);
+  /// The one place the flight state changes: along the table, or an abort (a brain bug).
+  void Go(FlightEvent event);
+  /// The one place the operator's hold changes, along OperatorTable().
+  void Apply(OperatorEvent event);
   std::optional<types::RescueTask> NextTask() const;
   void PublishTask(types::RescueTask task, types::RescueStatus status, double t, Outbox* out);
   bool Available(types::AgentId id) const;
@@ -255,8 +249,7 @@ class Brain {
   EventLog events_;
   CoveragePublisher publisher_;
   DetectionDesk desk_;
-  Stage stage_ = Stage::kGround;
-  Purpose purpose_ = Purpose::kNone;
+  FlightState flight_ = FlightState::kGround;  // changed only by Go, along FlightTable()
   bool flown_ = false;
   bool low_battery_ = false;
   EnergyReserve energy_;
@@ -264,9 +257,7 @@ class Brain {
   bool going_home_ = false;
   int rescans_ = 0;
   bool search_complete_ = false;
-  bool held_ = false;           // operator: hold
-  bool aborted_ = false;        // operator: the mission is aborted
-  bool operator_stop_ = false;  // operator: stood down (returned, landed, aborted)
+  OperatorState operator_ = OperatorState::kFree;  // changed only by Apply
 
   std::map<std::uint32_t, types::RescueTask> tasks_;
   std::set<std::uint32_t> served_;
