@@ -61,7 +61,10 @@ add_executable(swarm_brain_tests
   unit/brain/params_test.cpp
   unit/brain/detections_test.cpp
   unit/brain/coverage_publisher_test.cpp
-  unit/brain/flight_states_test.cpp)
+  unit/brain/flight_states_test.cpp
+  unit/brain/search_strategy_test.cpp
+  unit/brain/squadron_search_test.cpp
+  unit/brain/hybrid_search_test.cpp)
 target_link_libraries(swarm_brain_tests PRIVATE swarm::brain GTest::gtest_main)
 target_compile_definitions(swarm_brain_tests PRIVATE ${SWARM_TEST_DEFS})
 swarm_warnings(swarm_brain_tests)

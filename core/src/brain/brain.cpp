@@ -128,53 +128,6 @@ double FarthestFromStarts(const mission::Scenario& s, const std::vector<Eigen::V
   return far;
 }
 
-// The first allocation (version 0) needs no leader: every agent computes it from the scenario.
-// Strips are transit-aware from the searchers' starts, so the agents finish together.
-types::Allocation InitialAllocation(const mission::Scenario& s,
-                                    const planning::CoverageGrid& grid,
-                                    double spacing_m,
-                                    double speed_m_s) {
-  types::Allocation a;
-  std::vector<const mission::AgentSpec*> searchers;
-  for (const auto& spec : s.agents) {
-    if (spec.role == types::Role::kSearch) searchers.push_back(&spec);
-  }
-  std::sort(searchers.begin(), searchers.end(),
-            [](const auto* x, const auto* y) { return x->id < y->id; });
-  if (searchers.empty()) return a;
-  const auto [lo, hi] = planning::Bounds(s.area_W);
-  const bool rectangle =
-      s.area_W.size() == 4 &&
-      std::abs(planning::Area(s.area_W) - (hi - lo).prod()) < 1e-6 * (hi - lo).prod();
-  if (!rectangle) {
-    std::vector<coordination::SearcherStatus> st;
-    for (const auto* sp : searchers) st.push_back({sp->id, true, 1.0, sp->start_W.head<2>()});
-    return coordination::ComputeAllocation(grid, st, types::kNoAgent, 0, 0,
-                                           types::SearchPattern::kParallelTrack, 0.0);
-  }
-  std::vector<Eigen::Vector2d> starts;
-  for (const auto* sp : searchers) starts.push_back(sp->start_W.head<2>());
-  const auto strips = planning::TransitAwareStrips(s.area_W, starts, spacing_m, speed_m_s);
-  for (size_t k = 0; k < searchers.size(); ++k) {
-    if (planning::Area(strips[k].area_W) < 1e-6) continue;
-    types::AreaAssignment as;
-    as.agent_id = searchers[k]->id;
-    as.pattern = types::SearchPattern::kParallelTrack;
-    types::Region r;
-    // A strip edge exactly through cell centres would give those cells two owners: nudge it.
-    for (Eigen::Vector2d v : strips[k].area_W) {
-      for (int axis = 0; axis < 2; ++axis) {
-        const double u = (v[axis] - grid.origin_W()[axis]) / grid.cell_m() - 0.5;
-        if (std::abs(u - std::round(u)) < 1e-9) v[axis] += 1e-6;
-      }
-      r.vertices_W.push_back(v);
-    }
-    as.regions.push_back(r);
-    a.assignments.push_back(as);
-  }
-  return a;
-}
-
 Brain::Brain(const mission::Scenario& scenario,
              AgentId self,
              std::uint32_t incarnation,
@@ -210,16 +163,15 @@ Brain::Brain(const mission::Scenario& scenario,
   layer_m_ = ranks_.at(self_) * params_.layer_spacing_m;
   lattice_ = ComputeLattice();
   approach_W_ = ComputeApproachPoint();
-  const double spacing =
+  StrategyInputs in;
+  in.scenario = &scenario_;
+  in.self = self_;
+  in.grid = &grid_;
+  in.spacing_m =
       (1.0 - params_.sweep_overlap) * params_.camera.SweepWidth(scenario_.search_height_m);
-  squadron_ = scenario_.strategy == mission::Strategy::kSquadronCentralised ||
-              scenario_.strategy == mission::Strategy::kSquadronDecentralised;
-  centralised_ = scenario_.strategy == mission::Strategy::kSquadronCentralised;
-  if (squadron_) {
-    BuildSquadron(spacing);
-  } else if (scenario_.strategy != mission::Strategy::kHybrid || !BuildHybrid()) {
-    allocation_ = InitialAllocation(scenario_, grid_, spacing, params_.cruise_speed_m_s);
-  }
+  in.params = &params_;
+  strategy_ = MakeSearchStrategy(in);
+  allocation_ = strategy_->Initial();
   owner_ = coordination::OwnerMap(allocation_, grid_);
   // The first election timeout already ranks: full battery and health, nearness to the
   // centre of the searchers' starts.
@@ -359,10 +311,7 @@ std::vector<int> Brain::MyUncoveredCells() const {
 }
 
 void Brain::Adopt(const types::Allocation& a, double t, Outbox* out) {
-  if (centralised_ && !plan_received_ && a.issuer_id != types::kNoAgent) {
-    plan_received_ = true;
-    formation_t0_ = a.mission_time_s + formation_ready_s_;
-  }
+  strategy_->Adopted(a);
   allocation_ = a;
   owner_ = coordination::OwnerMap(allocation_, grid_);
   const auto* mine = MyAssignment();
@@ -439,56 +388,6 @@ std::vector<Leg> Brain::TrackLegs(const planning::Path& track, const Eigen::Vect
 
 // --- Hybrid search ---------------------------------------------------------------------------
 
-bool Brain::BuildHybrid() {
-  std::vector<const mission::AgentSpec*> searchers;
-  for (const auto& a : scenario_.agents) {
-    if (a.role == types::Role::kSearch) searchers.push_back(&a);
-  }
-  const auto& mp = scenario_.meeting_points_W;
-  if (searchers.empty() || mp.size() < searchers.size()) return false;
-  // Searcher k (in the scenario's order) meets at meeting point k. The sites are nudged off the
-  // grid so that no cell centre lies on a cell boundary (it would have two owners).
-  std::vector<Eigen::Vector2d> sites;
-  for (size_t k = 0; k < searchers.size(); ++k) {
-    const double nudge = static_cast<double>(k + 1);
-    sites.push_back(mp[k] + Eigen::Vector2d(1.3e-3 * nudge, 0.7e-3 * nudge));
-  }
-  const auto cells = planning::VoronoiCells(area_, sites);
-  const double h = scenario_.search_height_m;
-  for (size_t k = 0; k < searchers.size(); ++k) {
-    if (cells[k].empty()) continue;
-    types::AreaAssignment as;
-    as.agent_id = searchers[k]->id;
-    as.pattern = types::SearchPattern::kExpandingSquare;
-    as.regions.push_back({cells[k]});
-    allocation_.assignments.push_back(as);
-    if (searchers[k]->id == self_) {
-      hybrid_ = true;
-      hybrid_region_ = as.regions.front();
-      meeting_point_ = mp[k];
-      hybrid_datum_ = mp[k];
-      // A mountain in the cell: the square expands from its peak and the agent keeps the
-      // search height above its slopes (a contour search of the mountain).
-      for (const auto& peak : scenario_.terrain) {
-        if (peak.height_m > 0.5 * h && planning::Contains(cells[k], peak.center_W)) {
-          hybrid_datum_ = peak.center_W;
-        }
-      }
-    }
-  }
-  return !allocation_.assignments.empty();
-}
-
-std::vector<Leg> Brain::HybridLegs(const Eigen::Vector3d& from) {
-  const double spacing =
-      (1.0 - params_.sweep_overlap) * params_.camera.SweepWidth(scenario_.search_height_m);
-  planning::Path track =
-      planning::ExpandingSquare(hybrid_region_.vertices_W, hybrid_datum_, spacing, 0.0);
-  track.push_back(meeting_point_);  // then to the meeting point
-  hybrid_flown_ = true;
-  return TrackLegs(track, from);
-}
-
 // The search level at p: the search height above the highest ground nearby.
 double Brain::TerrainLevel(const Eigen::Vector2d& p) const {
   double top = terrain_.Height(p);
@@ -502,141 +401,17 @@ double Brain::TerrainLevel(const Eigen::Vector2d& p) const {
 
 // --- Squadron search -------------------------------------------------------------------------
 
-// Over 80 lines: the brain's split into one class per strategy and stage is issue #23 (M13);
-// it is kept whole until then so that the split moves it once.
-void Brain::BuildSquadron(double S) {
-  std::vector<const mission::AgentSpec*> searchers;
-  for (const auto& a : scenario_.agents) {
-    if (a.role == types::Role::kSearch) searchers.push_back(&a);
-  }
-  const int n = static_cast<int>(searchers.size());
-  if (n == 0) return;
-  const auto [lo, hi] = planning::Bounds(area_);
-  // Legs along the long axis; the formation advances across it.
-  const bool legs_along_y = (hi.y() - lo.y()) >= (hi.x() - lo.x());
-  const int a_axis = legs_along_y ? 1 : 0, c_axis = 1 - a_axis;
-  formation_u_ = Eigen::Vector2d::Zero();
-  formation_u_[c_axis] = 1.0;
-  const double width = hi[c_axis] - lo[c_axis];
-  const double wf = n * S;  // the formation's swath
-  const int passes = std::max(1, static_cast<int>(std::ceil(width / wf - 1e-9)));
-  const double c_first = lo[c_axis] + 0.5 * (width - passes * wf) + 0.5 * wf;
-  // Slots in the order of the starts across the legs, so nobody crosses on the way.
-  std::sort(searchers.begin(), searchers.end(), [&](const auto* x, const auto* y) {
-    const double px = x->start_W[c_axis], py = y->start_W[c_axis];
-    return px != py ? px < py : x->id < y->id;
-  });
-  for (int k = 0; k < n; ++k) {
-    slot_offset_m_[searchers[static_cast<size_t>(k)]->id] = (k - 0.5 * (n - 1)) * S;
-  }
-  // The reference path: legs S/2 inside the ends, alternating, joined across.
-  std::vector<Eigen::Vector2d> pts;
-  for (int i = 0; i < passes; ++i) {
-    const double c = c_first + i * wf;
-    Eigen::Vector2d a, b;
-    a[c_axis] = b[c_axis] = c;
-    a[a_axis] = lo[a_axis] + 0.5 * S;
-    b[a_axis] = hi[a_axis] - 0.5 * S;
-    if (i % 2 == 1) std::swap(a, b);
-    pts.push_back(a);
-    pts.push_back(b);
-  }
-  // Its timing: the reference flown by a follower that is always on it.
-  PathFollower ref(params_.guidance);
-  std::vector<Leg> legs;
-  for (size_t i = 1; i < pts.size(); ++i) {
-    legs.push_back(
-        {Eigen::Vector3d(pts[i].x(), pts[i].y(), 0.0), params_.cruise_speed_m_s, Mode::kSearch});
-  }
-  ref.Set(Eigen::Vector3d(pts[0].x(), pts[0].y(), 0.0), legs);
-  const double dt = 0.05;
-  double t = 0.0;
-  Eigen::Vector3d p = ref.reference();
-  formation_.push_back({0.0, p.head<2>(), Eigen::Vector2d::Zero()});
-  while (!ref.Done() && t < 1e5) {
-    const auto sp = ref.Step(p, dt, 0.0);
-    p = sp.p_W;
-    t += dt;
-    formation_.push_back({t, sp.p_W.head<2>(), sp.v_W.head<2>()});
-  }
-  // Start once every slot can be reached: climb, then straight across, with a margin.
-  double ready = 0.0;
-  for (const auto* a : searchers) {
-    const Eigen::Vector2d slot = pts[0] + slot_offset_m_[a->id] * formation_u_;
-    ready = std::max(ready, scenario_.search_height_m / params_.climb_rate_m_s +
-                                (slot - a->start_W.head<2>()).norm() / params_.cruise_speed_m_s);
-  }
-  formation_ready_s_ = 1.1 * ready + 5.0;
-  formation_t0_ = centralised_ ? 1e18 : formation_ready_s_;
-  // Ownership: each slot's swath along every pass (the coverage bookkeeping and what a
-  // re-allocation hands out if a member is lost).
-  allocation_ = types::Allocation{};
-  for (const auto* a : searchers) {
-    types::AreaAssignment as;
-    as.agent_id = a->id;
-    as.pattern = types::SearchPattern::kParallelTrack;
-    for (int i = 0; i < passes; ++i) {
-      const double c = c_first + i * wf + slot_offset_m_[a->id];
-      Eigen::Vector2d rlo, rhi;
-      rlo[a_axis] = lo[a_axis];
-      rhi[a_axis] = hi[a_axis];
-      // The outer slots reach the area's edge, so nothing is left between slot and edge.
-      rlo[c_axis] = std::max(lo[c_axis], c - 0.5 * S);
-      rhi[c_axis] = std::min(hi[c_axis], c + 0.5 * S);
-      if (i == 0 && slot_offset_m_[a->id] <= slot_offset_m_.begin()->second)
-        rlo[c_axis] = lo[c_axis];
-      if (rhi[c_axis] - rlo[c_axis] <= 1e-6) continue;
-      // Edges through cell centres would give those cells two owners: nudge them.
-      for (Eigen::Vector2d* v : {&rlo, &rhi}) {
-        const double u = ((*v)[c_axis] - grid_.origin_W()[c_axis]) / grid_.cell_m() - 0.5;
-        if (std::abs(u - std::round(u)) < 1e-9) (*v)[c_axis] += 1e-6;
-      }
-      as.regions.push_back({planning::Rectangle(rlo, rhi)});
-    }
-    if (!as.regions.empty()) allocation_.assignments.push_back(as);
-  }
-  if (centralised_) {
-    squadron_plan_ = allocation_;
-    allocation_ = types::Allocation{};  // nothing until the leader issues it
-  }
-}
-
-double Brain::slot_offset_m() const {
-  const auto it = slot_offset_m_.find(self_);
-  return it == slot_offset_m_.end() ? 0.0 : it->second;
-}
-
-Eigen::Vector2d Brain::FormationReference(double t, Eigen::Vector2d* v_W) const {
-  const double tau = std::clamp(t - formation_t0_, 0.0, formation_.back().t);
-  const double dt = formation_.size() > 1 ? formation_[1].t - formation_[0].t : 1.0;
-  const size_t i = std::min(formation_.size() - 1, static_cast<size_t>(tau / dt));
-  const size_t j = std::min(formation_.size() - 1, i + 1);
-  const double f = j == i ? 0.0 : (tau - formation_[i].t) / (formation_[j].t - formation_[i].t);
-  if (v_W) *v_W = formation_[i].v + f * (formation_[j].v - formation_[i].v);
-  return formation_[i].p + f * (formation_[j].p - formation_[i].p);
-}
-
 Command Brain::FlyFormation(const VehicleView& v, double t, double dt, Outbox* out) {
+  // The level clears the terrain on the way to the slot, not only under it.
+  const auto level = [&](const Eigen::Vector2d& slot) {
+    return std::max(TerrainLevel(slot), MaxTerrainAlong(terrain_, v.p_W.head<2>(), slot, 5.0) +
+                                            scenario_.search_height_m + layer_m_);
+  };
+  const FormationStep step = strategy_->Fly(t, dt, v.p_W, level);
   Command cmd;
-  Eigen::Vector2d vel = Eigen::Vector2d::Zero();
-  const Eigen::Vector2d p = FormationReference(t, &vel) + slot_offset_m() * formation_u_;
-  // The setpoint is brought to the slot at bounded rates: a member that reached its start
-  // after the formation set off chased a slot hundreds of metres ahead with the raw setpoint,
-  // at 27 m/s, and dove 100 m when the level over a peak on the way fell away. The level
-  // clears the terrain on the way to the slot, not only under it.
-  const double level =
-      std::max(TerrainLevel(p), MaxTerrainAlong(terrain_, v.p_W.head<2>(), p, 5.0) +
-                                    scenario_.search_height_m + layer_m_);
-  if (!join_W_) join_W_ = v.p_W;
-  const Eigen::Vector3d before = *join_W_;
-  JoinLimits limits;
-  limits.speed_m_s = 1.5 * std::max(params_.cruise_speed_m_s, vel.norm());
-  limits.descent_m_s = params_.descent_rate_m_s;
-  join_W_ = StepTowards(before, p, level, v.p_W, dt, limits);
-  cmd.setpoint.p_W = *join_W_;
-  cmd.setpoint.v_W =
-      dt > 0.0 ? Eigen::Vector3d((*join_W_ - before) / dt) : Eigen::Vector3d(vel.x(), vel.y(), 0.0);
-  if (t - formation_t0_ > formation_.back().t) {
+  cmd.setpoint.p_W = step.p_W;
+  cmd.setpoint.v_W = step.v_W;
+  if (step.over) {
     // The formation's sweep is over: what is left of this agent's area (missed cells, shares
     // of a lost member's swaths) is swept alone.
     follower_.Set(v.p_W, {});
@@ -663,9 +438,9 @@ bool Brain::PlanRegions(const std::vector<types::Region>& regions,
   Eigen::Vector3d at = from;
   for (const auto& r : regions) {
     if (r.vertices_W.size() < 3) continue;
-    if (hybrid_ && !hybrid_flown_ && r == hybrid_region_) {
+    if (const planning::Path own = strategy_->OwnTrack(r); !own.empty()) {
       planned_.push_back(r);
-      const auto more = HybridLegs(at);
+      const auto more = TrackLegs(own, at);
       legs.insert(legs.end(), more.begin(), more.end());
       if (!more.empty()) at = more.back().to_W;
       continue;
@@ -1035,7 +810,7 @@ void Brain::OnPathDone(const VehicleView& v, double t, Outbox* out) {
     }
     case FlightState::kToFormation:
       Go(FlightEvent::kAtSlot);
-      join_W_.reset();
+      strategy_->AtFormationStart();
       return;
     case FlightState::kRescuePath: {
       if (!current_task_ || !tasks_.count(*current_task_)) {
@@ -1182,13 +957,13 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
       cmd.motors_off = !airborne;
       cmd.setpoint = follower_.Hold(0.0);
       if (t < 0.0 || going_home_ || StoodDown(operator_)) break;
-      if (spec_.role == types::Role::kSearch && squadron_ && centralised_ && !plan_received_) {
+      const Departure departure = strategy_->Depart();
+      if (spec_.role == types::Role::kSearch && departure.kind == Departure::Kind::kWait) {
         // Centralised: nobody moves before the leader's plan.
-      } else if (spec_.role == types::Role::kSearch && squadron_ && (!flown_ || airborne) &&
-                 !search_complete_ && slot_offset_m_.count(self_)) {
+      } else if (spec_.role == types::Role::kSearch && departure.kind == Departure::Kind::kToSlot &&
+                 (!flown_ || airborne) && !search_complete_) {
         // To this agent's slot of the formation's first leg, at the search level.
-        const Eigen::Vector2d slot =
-            FormationReference(formation_t0_, nullptr) + slot_offset_m() * formation_u_;
+        const Eigen::Vector2d slot = departure.slot_W;
         follower_.Set(v.p_W, TransitLegs(terrain_, v.p_W,
                                          Eigen::Vector3d(slot.x(), slot.y(), TerrainLevel(slot)),
                                          params_.transit_clearance_m, params_.cruise_speed_m_s,
@@ -1221,7 +996,7 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
       break;
     }
     case FlightState::kFormation:
-      if (t < formation_t0_) {
+      if (t < strategy_->formation_start_s()) {
         cmd.setpoint = follower_.Hold(0.0);  // at the slot, waiting for the start
       } else {
         cmd = FlyFormation(v, t, dt, out);
@@ -1661,8 +1436,8 @@ void Brain::CheckRescueExhausted(size_t untasked,
 void Brain::LeaderDuties(const VehicleView& v, double t, Outbox* out) {
   const double p = ProtocolTime(t);
   if (p - leader_since_p_ < params_.leader_settle_s) return;
-  if (centralised_ && !plan_received_) {
-    types::Allocation plan = squadron_plan_;
+  if (auto issued = strategy_->PlanToIssue()) {
+    types::Allocation plan = *issued;
     plan.issuer_id = self_;
     plan.term = election_.term();
     plan.version = 1;

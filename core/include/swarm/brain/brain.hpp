@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <random>
 #include <set>
@@ -25,6 +26,7 @@
 #include "swarm/brain/guidance.hpp"
 #include "swarm/brain/io.hpp"
 #include "swarm/brain/params.hpp"
+#include "swarm/brain/search_strategy.hpp"
 #include "swarm/brain/sweep_bound.hpp"
 #include "swarm/coordination/allocation.hpp"
 #include "swarm/coordination/election.hpp"
@@ -87,8 +89,8 @@ class Brain {
 
   /// Squadron search: when the formation starts sweeping (mission time), and the agent's
   /// offset across the legs (0 outside squadron search).
-  double formation_start_s() const { return formation_t0_; }
-  double slot_offset_m() const;
+  double formation_start_s() const { return strategy_->formation_start_s(); }
+  double slot_offset_m() const { return strategy_->slot_offset_m(); }
   /// Immediate announced failure (an emergency landing where it is), e.g. a fault that the
   /// airframe cannot fly through.
   void Fail(const std::string& why, double t, Outbox* out);
@@ -137,16 +139,7 @@ class Brain {
   double search_height_m() const { return scenario_.search_height_m; }
 
  private:
-  struct FormationSample {
-    double t = 0.0;
-    Eigen::Vector2d p = Eigen::Vector2d::Zero(), v = Eigen::Vector2d::Zero();
-  };
-
-  void BuildSquadron(double spacing_m);
-  bool BuildHybrid();
   std::vector<Leg> TrackLegs(const planning::Path& track, const Eigen::Vector3d& from);
-  std::vector<Leg> HybridLegs(const Eigen::Vector3d& from);
-  Eigen::Vector2d FormationReference(double t, Eigen::Vector2d* v_W) const;
   Command FlyFormation(const VehicleView& v, double t, double dt, Outbox* out);
   double TerrainLevel(const Eigen::Vector2d& p) const;
   void Emit(
@@ -265,31 +258,7 @@ class Brain {
   double deliver_until_ = 0.0;
   std::uint32_t task_counter_ = 0;
 
-  // Squadron search (thesis 6.3.1): a line abreast that sweeps as one wide sensor. Every
-  // searcher flies its slot, offset across the legs from a reference that moves along the
-  // formation's path on mission time. Decentralised, every agent derives the plan and its
-  // start time from the scenario and takes off at once; centralised, the leader issues the
-  // plan (allocation version 1) and the formation starts a fixed time after it was issued.
-  bool squadron_ = false;
-  bool centralised_ = false;
-  bool plan_received_ = false;  // centralised: the leader's plan is in hand
-  types::Allocation squadron_plan_;
-  double formation_ready_s_ = 0.0;          // from take-off until every slot can be reached
-  std::vector<FormationSample> formation_;  // the reference, from formation_t0_
-  Eigen::Vector2d formation_u_ = Eigen::Vector2d::UnitX();  // across the legs
-  std::map<types::AgentId, double> slot_offset_m_;          // along formation_u_
-  double formation_t0_ = 0.0;
-  std::optional<Eigen::Vector3d> join_W_;  // the formation setpoint, brought to the slot
-
-  // Hybrid search (thesis 6.5.2): each searcher takes the Voronoi cell of its meeting point and
-  // flies an expanding square from the cell's datum (the peak of a mountain in it, flown at
-  // the search height above the slopes: a contour search; else the meeting point), then meets
-  // at its meeting point.
-  bool hybrid_ = false;
-  bool hybrid_flown_ = false;
-  types::Region hybrid_region_;
-  Eigen::Vector2d hybrid_datum_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d meeting_point_ = Eigen::Vector2d::Zero();
+  std::unique_ptr<SearchStrategy> strategy_;  // chosen once, from the scenario
 
   types::AgentId last_leader_ = types::kNoAgent;
   double leader_since_p_ = 0.0;

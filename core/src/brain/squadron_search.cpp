@@ -1,0 +1,199 @@
+// Squadron search: the formation's plan, its reference on mission time, and flying a slot.
+#include "swarm/brain/squadron_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "swarm/brain/guidance.hpp"
+
+namespace swarm::brain {
+
+SquadronSearch::SquadronSearch(const StrategyInputs& in, bool centralised)
+    : self_(in.self),
+      params_(*in.params),
+      search_height_m_(in.scenario->search_height_m),
+      area_(in.scenario->area_W),
+      grid_origin_W_(in.grid->origin_W()),
+      cell_m_(in.grid->cell_m()),
+      spacing_m_(in.spacing_m),
+      centralised_(centralised) {
+  for (const auto& a : in.scenario->agents) {
+    if (a.role == types::Role::kSearch) searchers_.push_back(a);
+  }
+  if (searchers_.empty()) return;
+  const int n = static_cast<int>(searchers_.size());
+  Passes g;
+  std::tie(g.lo, g.hi) = planning::Bounds(area_);
+  // Legs along the long axis; the formation advances across it.
+  const bool legs_along_y = (g.hi.y() - g.lo.y()) >= (g.hi.x() - g.lo.x());
+  g.a_axis = legs_along_y ? 1 : 0;
+  g.c_axis = 1 - g.a_axis;
+  across_ = Eigen::Vector2d::Zero();
+  across_[g.c_axis] = 1.0;
+  const double width = g.hi[g.c_axis] - g.lo[g.c_axis];
+  g.swath_m = n * spacing_m_;  // the formation's swath
+  g.count = std::max(1, static_cast<int>(std::ceil(width / g.swath_m - 1e-9)));
+  g.c_first = g.lo[g.c_axis] + 0.5 * (width - g.count * g.swath_m) + 0.5 * g.swath_m;
+  PlaceSlots(g);
+  const auto pts = ReferencePoints(g);
+  TimeReference(pts);
+  ready_s_ = ReadyS(pts[0]);
+  t0_s_ = centralised_ ? 1e18 : ready_s_;
+  plan_ = Swaths(g);
+}
+
+// Slots in the order of the starts across the legs, so nobody crosses on the way.
+void SquadronSearch::PlaceSlots(const Passes& g) {
+  std::sort(searchers_.begin(), searchers_.end(), [&](const auto& x, const auto& y) {
+    const double px = x.start_W[g.c_axis], py = y.start_W[g.c_axis];
+    return px != py ? px < py : x.id < y.id;
+  });
+  const int n = static_cast<int>(searchers_.size());
+  for (int k = 0; k < n; ++k) {
+    slot_offset_m_[searchers_[static_cast<size_t>(k)].id] = (k - 0.5 * (n - 1)) * spacing_m_;
+  }
+}
+
+// The reference path: legs S/2 inside the ends, alternating, joined across.
+std::vector<Eigen::Vector2d> SquadronSearch::ReferencePoints(const Passes& g) const {
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < g.count; ++i) {
+    const double c = g.c_first + i * g.swath_m;
+    Eigen::Vector2d a, b;
+    a[g.c_axis] = b[g.c_axis] = c;
+    a[g.a_axis] = g.lo[g.a_axis] + 0.5 * spacing_m_;
+    b[g.a_axis] = g.hi[g.a_axis] - 0.5 * spacing_m_;
+    if (i % 2 == 1) std::swap(a, b);
+    pts.push_back(a);
+    pts.push_back(b);
+  }
+  return pts;
+}
+
+// Its timing: the reference flown by a follower that is always on it.
+void SquadronSearch::TimeReference(const std::vector<Eigen::Vector2d>& pts) {
+  PathFollower ref(params_.guidance);
+  std::vector<Leg> legs;
+  for (size_t i = 1; i < pts.size(); ++i) {
+    legs.push_back({Eigen::Vector3d(pts[i].x(), pts[i].y(), 0.0), params_.cruise_speed_m_s,
+                    types::Mode::kSearch});
+  }
+  ref.Set(Eigen::Vector3d(pts[0].x(), pts[0].y(), 0.0), legs);
+  const double dt = 0.05;
+  double t = 0.0;
+  Eigen::Vector3d p = ref.reference();
+  reference_.push_back({0.0, p.head<2>(), Eigen::Vector2d::Zero()});
+  while (!ref.Done() && t < 1e5) {
+    const auto sp = ref.Step(p, dt, 0.0);
+    p = sp.p_W;
+    t += dt;
+    reference_.push_back({t, sp.p_W.head<2>(), sp.v_W.head<2>()});
+  }
+}
+
+// Start once every slot can be reached: climb, then straight across, with a margin.
+double SquadronSearch::ReadyS(const Eigen::Vector2d& first_W) const {
+  double ready = 0.0;
+  for (const auto& a : searchers_) {
+    const Eigen::Vector2d slot = first_W + slot_offset_m_.at(a.id) * across_;
+    ready = std::max(ready, search_height_m_ / params_.climb_rate_m_s +
+                                (slot - a.start_W.head<2>()).norm() / params_.cruise_speed_m_s);
+  }
+  return 1.1 * ready + 5.0;
+}
+
+// Ownership: each slot's swath along every pass (the coverage bookkeeping and what a
+// re-allocation hands out if a member is lost).
+types::Allocation SquadronSearch::Swaths(const Passes& g) const {
+  types::Allocation plan;
+  const double S = spacing_m_;
+  for (const auto& a : searchers_) {
+    types::AreaAssignment as;
+    as.agent_id = a.id;
+    as.pattern = types::SearchPattern::kParallelTrack;
+    for (int i = 0; i < g.count; ++i) {
+      const double c = g.c_first + i * g.swath_m + slot_offset_m_.at(a.id);
+      Eigen::Vector2d rlo, rhi;
+      rlo[g.a_axis] = g.lo[g.a_axis];
+      rhi[g.a_axis] = g.hi[g.a_axis];
+      // The outer slots reach the area's edge, so nothing is left between slot and edge.
+      rlo[g.c_axis] = std::max(g.lo[g.c_axis], c - 0.5 * S);
+      rhi[g.c_axis] = std::min(g.hi[g.c_axis], c + 0.5 * S);
+      if (i == 0 && slot_offset_m_.at(a.id) <= slot_offset_m_.begin()->second) {
+        rlo[g.c_axis] = g.lo[g.c_axis];
+      }
+      if (rhi[g.c_axis] - rlo[g.c_axis] <= 1e-6) continue;
+      // Edges through cell centres would give those cells two owners: nudge them.
+      for (Eigen::Vector2d* v : {&rlo, &rhi}) {
+        const double u = ((*v)[g.c_axis] - grid_origin_W_[g.c_axis]) / cell_m_ - 0.5;
+        if (std::abs(u - std::round(u)) < 1e-9) (*v)[g.c_axis] += 1e-6;
+      }
+      as.regions.push_back({planning::Rectangle(rlo, rhi)});
+    }
+    if (!as.regions.empty()) plan.assignments.push_back(as);
+  }
+  return plan;
+}
+
+types::Allocation SquadronSearch::Initial() const {
+  return centralised_ ? types::Allocation{} : plan_;  // centralised: nothing until the leader's
+}
+
+Departure SquadronSearch::Depart() const {
+  if (centralised_ && !plan_received_) return {Departure::Kind::kWait, {}};
+  if (!slot_offset_m_.count(self_)) return {};
+  return {Departure::Kind::kToSlot, Reference(t0_s_, nullptr) + slot_offset_m() * across_};
+}
+
+std::optional<types::Allocation> SquadronSearch::PlanToIssue() const {
+  if (!centralised_ || plan_received_) return std::nullopt;
+  return plan_;
+}
+
+void SquadronSearch::Adopted(const types::Allocation& a) {
+  if (centralised_ && !plan_received_ && a.issuer_id != types::kNoAgent) {
+    plan_received_ = true;
+    t0_s_ = a.mission_time_s + ready_s_;
+  }
+}
+
+double SquadronSearch::slot_offset_m() const {
+  const auto it = slot_offset_m_.find(self_);
+  return it == slot_offset_m_.end() ? 0.0 : it->second;
+}
+
+Eigen::Vector2d SquadronSearch::Reference(double t, Eigen::Vector2d* v_W) const {
+  const auto& r = reference_;
+  const double tau = std::clamp(t - t0_s_, 0.0, r.back().t);
+  const double dt = r.size() > 1 ? r[1].t - r[0].t : 1.0;
+  const size_t i = std::min(r.size() - 1, static_cast<size_t>(tau / dt));
+  const size_t j = std::min(r.size() - 1, i + 1);
+  const double f = j == i ? 0.0 : (tau - r[i].t) / (r[j].t - r[i].t);
+  if (v_W) *v_W = r[i].v + f * (r[j].v - r[i].v);
+  return r[i].p + f * (r[j].p - r[i].p);
+}
+
+FormationStep SquadronSearch::Fly(double t,
+                                  double dt,
+                                  const Eigen::Vector3d& vehicle_p_W,
+                                  const SlotLevel& level) {
+  Eigen::Vector2d vel = Eigen::Vector2d::Zero();
+  const Eigen::Vector2d p = Reference(t, &vel) + slot_offset_m() * across_;
+  // The setpoint is brought to the slot at bounded rates: a member that reached its start
+  // after the formation set off chased a slot hundreds of metres ahead with the raw setpoint,
+  // at 27 m/s, and dove 100 m when the level over a peak on the way fell away.
+  if (!join_W_) join_W_ = vehicle_p_W;
+  const Eigen::Vector3d before = *join_W_;
+  JoinLimits limits;
+  limits.speed_m_s = 1.5 * std::max(params_.cruise_speed_m_s, vel.norm());
+  limits.descent_m_s = params_.descent_rate_m_s;
+  join_W_ = StepTowards(before, p, level(p), vehicle_p_W, dt, limits);
+  FormationStep step;
+  step.p_W = *join_W_;
+  step.v_W =
+      dt > 0.0 ? Eigen::Vector3d((*join_W_ - before) / dt) : Eigen::Vector3d(vel.x(), vel.y(), 0.0);
+  step.over = t - t0_s_ > sweep_s();
+  return step;
+}
+
+}  // namespace swarm::brain

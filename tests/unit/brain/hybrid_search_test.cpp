@@ -1,0 +1,38 @@
+// Hybrid search: Voronoi cells of the meeting points, the square from the datum (a peak's top
+// when the cell holds a mountain), flown once, ending at the meeting point.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "strategy_fixture.hpp"
+#include "swarm/brain/hybrid_search.hpp"
+
+namespace swarm::brain {
+namespace {
+
+using testing::Area;
+using testing::Built;
+using testing::ExpectEveryCellOwnedOnce;
+
+TEST(HybridSearch, EachSearcherSquaresItsCellFromItsDatumOnceThenMeets) {
+  Built b(Area("hybrid"), 4);
+  auto h = HybridSearch::Build(b.in);
+  ASSERT_TRUE(h.has_value());
+  const auto a = h->Initial();
+  EXPECT_EQ(a.assignments.size(), 4u);
+  ExpectEveryCellOwnedOnce(a, b.grid);
+  // Agent 4's meeting point (450, 300) is in a cell holding the 100 m peak: the square
+  // expands from the peak (a contour search of the mountain).
+  EXPECT_TRUE(h->datum_W().isApprox(Eigen::Vector2d(450, 300)));
+  types::Region mine, other;
+  for (const auto& as : a.assignments) (as.agent_id == 4 ? mine : other) = as.regions.front();
+  EXPECT_TRUE(h->OwnTrack(other).empty()) << "another's cell is not this agent's square";
+  const planning::Path track = h->OwnTrack(mine);
+  ASSERT_GT(track.size(), 4u);
+  EXPECT_TRUE(track.back().isApprox(h->meeting_point_W()));
+  EXPECT_TRUE(h->OwnTrack(mine).empty()) << "flown once; then the uncovered cells are swept";
+  EXPECT_FALSE(HybridSearch::Build(Built(Area("hybrid", 3), 1).in).has_value());
+}
+
+}  // namespace
+}  // namespace swarm::brain
