@@ -918,10 +918,8 @@ void Brain::CheckEnergy(const VehicleView& v, double t, Outbox* out) {
     GoHome(follower_.reference(), t, out, "low battery");
 }
 
-// Over 80 lines: the brain's split into one class per strategy and stage is issue #23 (M13);
-// it is kept whole until then so that the split moves it once.
-Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox* out) {
-  Command cmd;
+// Crashed, or the battery critical: the emergency, whatever the flight was doing.
+bool Brain::CheckEmergency(const VehicleView& v, double t, Outbox* out, Command* cmd) {
   if (v.crashed) {
     if (flight_ != FlightState::kEmergency) {
       Go(FlightEvent::kEmergency);
@@ -929,13 +927,11 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
       Emit(out, t, types::Severity::kAlarm, "crashed",
            "agent " + std::to_string(self_) + " crashed");
     }
-    cmd.motors_off = true;
-    cmd.setpoint = follower_.Hold(0.0);
-    return cmd;
+    cmd->motors_off = true;
+    cmd->setpoint = follower_.Hold(0.0);
+    return true;
   }
-  const bool airborne = !v.landed;
-  if (airborne) flown_ = true;
-  if (flight_ != FlightState::kEmergency && airborne &&
+  if (flight_ != FlightState::kEmergency && !v.landed &&
       v.battery_soc < params_.critical_battery_soc) {
     Go(FlightEvent::kEmergency);
     election_.Leave();
@@ -945,6 +941,14 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
     Emit(out, t, types::Severity::kAlarm, "emergency_landing",
          "agent " + std::to_string(self_) + ": battery critical, landing where it is");
   }
+  return false;
+}
+
+Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox* out) {
+  Command cmd;
+  if (CheckEmergency(v, t, out, &cmd)) return cmd;
+  const bool airborne = !v.landed;
+  if (airborne) flown_ = true;
   CheckEnergy(v, t, out);
   if (Held(operator_) && flight_ != FlightState::kEmergency && flight_ != FlightState::kLand) {
     cmd.motors_off = !airborne;
@@ -952,78 +956,26 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
     return cmd;
   }
   switch (flight_) {
-    case FlightState::kGround: {
-      // An agent that starts in the air hovers where it is until it has something to do.
-      cmd.motors_off = !airborne;
-      cmd.setpoint = follower_.Hold(0.0);
-      if (t < 0.0 || going_home_ || StoodDown(operator_)) break;
-      const Departure departure = strategy_->Depart();
-      if (spec_.role == types::Role::kSearch && departure.kind == Departure::Kind::kWait) {
-        // Centralised: nobody moves before the leader's plan.
-      } else if (spec_.role == types::Role::kSearch && departure.kind == Departure::Kind::kToSlot &&
-                 (!flown_ || airborne) && !search_complete_) {
-        // To this agent's slot of the formation's first leg, at the search level.
-        const Eigen::Vector2d slot = departure.slot_W;
-        follower_.Set(v.p_W, TransitLegs(terrain_, v.p_W,
-                                         Eigen::Vector3d(slot.x(), slot.y(), TerrainLevel(slot)),
-                                         params_.transit_clearance_m, params_.cruise_speed_m_s,
-                                         params_.climb_rate_m_s, Mode::kTakeoff, lattice_));
-        Go(FlightEvent::kPlanFormationStart);
-        cmd.motors_off = false;
-      } else if (spec_.role == types::Role::kSearch && (!flown_ || airborne) && !search_complete_) {
-        if (PlanSearch(v.p_W, t, out)) cmd.motors_off = false;
-      } else if (spec_.role == types::Role::kRescue) {
-        if (const auto task = NextTask()) {
-          PlanRescue(*task, v.p_W, t, out);
-          cmd.motors_off = false;
-        }
-      } else if (spec_.role == types::Role::kSearch && airborne && search_complete_) {
-        GoHome(v.p_W, t, out, "search complete");
-        cmd.motors_off = false;
-      }
-      break;
-    }
+    case FlightState::kGround:
+      return FromGround(v, t, out);
     case FlightState::kSearchPath:
     case FlightState::kToFormation:
     case FlightState::kRescuePath:
-    case FlightState::kHomePath: {
+    case FlightState::kHomePath:
       cmd.setpoint = follower_.Step(v.p_W, dt, 0.0);
       // Home, the landing waits until any climb for traffic is flown out.
       if (follower_.Done() && (v.p_W - follower_.End()).norm() < 3.0 &&
           (flight_ != FlightState::kHomePath || climb_m_ < 0.5)) {
         OnPathDone(v, t, out);
       }
-      break;
-    }
+      return cmd;
     case FlightState::kFormation:
-      if (t < strategy_->formation_start_s()) {
-        cmd.setpoint = follower_.Hold(0.0);  // at the slot, waiting for the start
-      } else {
-        cmd = FlyFormation(v, t, dt, out);
-        // Keeps the reference for a later plan; not once the formation is over, when
-        // FlyFormation has just set the next plan (a re-sweep, or the way home).
-        if (flight_ == FlightState::kFormation) follower_.Set(cmd.setpoint.p_W, {});
-      }
-      break;
+      return InFormation(v, t, dt, out);
     case FlightState::kLoiter:
       cmd.setpoint = follower_.Hold(0.0);
-      break;
+      return cmd;
     case FlightState::kDeliver:
-      cmd.setpoint = follower_.Hold(0.0);
-      if (t >= deliver_until_ && current_task_) {
-        const std::uint32_t id = *current_task_;
-        served_.insert(id);
-        current_task_.reset();
-        PublishTask(tasks_.at(id), types::RescueStatus::kDelivered, t, out);
-        Emit(out, t, types::Severity::kInfo, "rescue_delivered",
-             "agent " + std::to_string(self_) + " delivered task " + std::to_string(id));
-        if (const auto next = NextTask()) {
-          PlanRescue(*next, follower_.reference(), t, out);
-        } else {
-          GoHome(follower_.reference(), t, out, "delivered");
-        }
-      }
-      break;
+      return Delivering(t, out);
     case FlightState::kLand:
     case FlightState::kEmergency:
       cmd.setpoint = follower_.Step(v.p_W, dt, 0.0);
@@ -1035,33 +987,103 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
                "agent " + std::to_string(self_) + " landed");
         }
       }
-      break;
+      return cmd;
     case FlightState::kLanded:
-      cmd.motors_off = true;
-      cmd.setpoint = follower_.Hold(0.0);
-      // A rescuer back at base takes the next task it is given (unless stood down or spent).
-      if (spec_.role == types::Role::kRescue && !StoodDown(operator_)) {
-        const auto task = NextTask();
-        if (task && (low_battery_ || v.battery_soc < SocForTask(*task, v.p_W, v.battery_soc))) {
-          // It cannot fly this task and come back: the task goes back to the leader's pool,
-          // and this rescuer, spent, takes no more.
-          if (!low_battery_) {
-            Emit(out, t, types::Severity::kWarning, "low_battery",
-                 "agent " + std::to_string(self_) + ": " +
-                     std::to_string(std::lround(100.0 * v.battery_soc)) +
-                     " % is not enough for task " + std::to_string(task->task_id) +
-                     ", handing it back");
-          }
-          low_battery_ = true;
-          PublishTask(*task, types::RescueStatus::kAborted, t, out);
-        } else if (task) {
-          going_home_ = false;
-          PlanRescue(*task, v.p_W, t, out);
-          cmd.motors_off = false;
-        }
-      }
-      break;
+      return OnceLanded(v, t, out);
   }
+  return cmd;
+}
+
+// An agent that starts in the air hovers where it is until it has something to do.
+Command Brain::FromGround(const VehicleView& v, double t, Outbox* out) {
+  const bool airborne = !v.landed;
+  Command cmd;
+  cmd.motors_off = !airborne;
+  cmd.setpoint = follower_.Hold(0.0);
+  if (t < 0.0 || going_home_ || StoodDown(operator_)) return cmd;
+  const bool search = spec_.role == types::Role::kSearch;
+  const bool may_search = search && (!flown_ || airborne) && !search_complete_;
+  const Departure departure = strategy_->Depart();
+  if (search && departure.kind == Departure::Kind::kWait) {
+    // Centralised: nobody moves before the leader's plan.
+  } else if (may_search && departure.kind == Departure::Kind::kToSlot) {
+    // To this agent's slot of the formation's first leg, at the search level.
+    const Eigen::Vector2d slot = departure.slot_W;
+    follower_.Set(
+        v.p_W, TransitLegs(terrain_, v.p_W, Eigen::Vector3d(slot.x(), slot.y(), TerrainLevel(slot)),
+                           params_.transit_clearance_m, params_.cruise_speed_m_s,
+                           params_.climb_rate_m_s, Mode::kTakeoff, lattice_));
+    Go(FlightEvent::kPlanFormationStart);
+    cmd.motors_off = false;
+  } else if (may_search) {
+    if (PlanSearch(v.p_W, t, out)) cmd.motors_off = false;
+  } else if (spec_.role == types::Role::kRescue) {
+    if (const auto task = NextTask()) {
+      PlanRescue(*task, v.p_W, t, out);
+      cmd.motors_off = false;
+    }
+  } else if (search && airborne && search_complete_) {
+    GoHome(v.p_W, t, out, "search complete");
+    cmd.motors_off = false;
+  }
+  return cmd;
+}
+
+Command Brain::InFormation(const VehicleView& v, double t, double dt, Outbox* out) {
+  if (t < strategy_->formation_start_s()) {
+    Command cmd;
+    cmd.setpoint = follower_.Hold(0.0);  // at the slot, waiting for the start
+    return cmd;
+  }
+  const Command cmd = FlyFormation(v, t, dt, out);
+  // Keeps the reference for a later plan; not once the formation is over, when
+  // FlyFormation has just set the next plan (a re-sweep, or the way home).
+  if (flight_ == FlightState::kFormation) follower_.Set(cmd.setpoint.p_W, {});
+  return cmd;
+}
+
+Command Brain::Delivering(double t, Outbox* out) {
+  Command cmd;
+  cmd.setpoint = follower_.Hold(0.0);
+  if (t < deliver_until_ || !current_task_) return cmd;
+  const std::uint32_t id = *current_task_;
+  served_.insert(id);
+  current_task_.reset();
+  PublishTask(tasks_.at(id), types::RescueStatus::kDelivered, t, out);
+  Emit(out, t, types::Severity::kInfo, "rescue_delivered",
+       "agent " + std::to_string(self_) + " delivered task " + std::to_string(id));
+  if (const auto next = NextTask()) {
+    PlanRescue(*next, follower_.reference(), t, out);
+  } else {
+    GoHome(follower_.reference(), t, out, "delivered");
+  }
+  return cmd;
+}
+
+// A rescuer back at base takes the next task it is given (unless stood down or spent).
+Command Brain::OnceLanded(const VehicleView& v, double t, Outbox* out) {
+  Command cmd;
+  cmd.motors_off = true;
+  cmd.setpoint = follower_.Hold(0.0);
+  if (spec_.role != types::Role::kRescue || StoodDown(operator_)) return cmd;
+  const auto task = NextTask();
+  if (!task) return cmd;
+  if (low_battery_ || v.battery_soc < SocForTask(*task, v.p_W, v.battery_soc)) {
+    // It cannot fly this task and come back: the task goes back to the leader's pool, and
+    // this rescuer, spent, takes no more.
+    if (!low_battery_) {
+      Emit(out, t, types::Severity::kWarning, "low_battery",
+           "agent " + std::to_string(self_) + ": " +
+               std::to_string(std::lround(100.0 * v.battery_soc)) + " % is not enough for task " +
+               std::to_string(task->task_id) + ", handing it back");
+    }
+    low_battery_ = true;
+    PublishTask(*task, types::RescueStatus::kAborted, t, out);
+    return cmd;
+  }
+  going_home_ = false;
+  PlanRescue(*task, v.p_W, t, out);
+  cmd.motors_off = false;
   return cmd;
 }
 
@@ -1454,14 +1476,9 @@ void Brain::LeaderDuties(const VehicleView& v, double t, Outbox* out) {
   if (search_complete_ || scenario_.rescue_as_found) MaybeDispatchRescue(v, t, out);
 }
 
-// Over 80 lines: the brain's split into one class per strategy and stage is issue #23 (M13);
-// it is kept whole until then so that the split moves it once.
-void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
+// The election's inputs, its step, and what a new leader means.
+void Brain::TickElection(const VehicleView& v, double t, Outbox* out) {
   const double p = ProtocolTime(t);
-  std::vector<coordination::MemberEvent> events;
-  membership_.Tick(p, &events);
-  HandleMemberEvents(events, t, out);
-
   // Score: battery, health, nearness to the swarm's centre; rescuers rank below searchers.
   Eigen::Vector2d centre = v.p_W.head<2>();
   int n = 1;
@@ -1498,8 +1515,12 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
                std::to_string(election_.term()));
     }
   }
+}
 
-  desk_.Confirm(DeskAt(t), &events_, out);  // deferred ones
+// The search is over: the whole area covered, the mission's time up, or no searcher able to
+// search for search_exhausted_after_s.
+void Brain::CheckSearchOver(const VehicleView& v, double t, Outbox* out) {
+  const double p = ProtocolTime(t);
   if (!search_complete_ && grid_.CoveredFraction() >= 1.0 - 1e-12) {
     search_complete_ = true;
     Emit(out, t, types::Severity::kInfo, "search_complete",
@@ -1524,42 +1545,29 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
   } else {
     exhausted_since_p_.reset();
   }
-  // When each searcher stopped being available, as this agent sees it (for orphan persistence:
-  // kept by every agent, so that a new leader knows how long cells have been orphaned).
-  {
-    std::set<AgentId> now_available;
-    for (const auto& a : AvailableSearchers(v)) now_available.insert(a.id);
-    for (const auto& a : scenario_.agents) {
-      if (now_available.count(a.id)) {
-        unavailable_since_p_.erase(a.id);
-      } else {
-        unavailable_since_p_.emplace(a.id, p);
-      }
+}
+
+// When each searcher stopped being available, as this agent sees it (for orphan persistence:
+// kept by every agent, so that a new leader knows how long cells have been orphaned).
+void Brain::TrackAvailability(const VehicleView& v, double p) {
+  std::set<AgentId> now_available;
+  for (const auto& a : AvailableSearchers(v)) now_available.insert(a.id);
+  for (const auto& a : scenario_.agents) {
+    if (now_available.count(a.id)) {
+      unavailable_since_p_.erase(a.id);
+    } else {
+      unavailable_since_p_.emplace(a.id, p);
     }
   }
-  if (election_.leader() == self_ && election_.role() == coordination::ElectionRole::kLeader) {
-    LeaderDuties(v, t, out);
-  }
-  if (election_.leader() == types::kNoAgent) {
-    if (!leaderless_since_p_) leaderless_since_p_ = p;
-  } else {
-    leaderless_since_p_.reset();
-  }
-  if (leaderless_since_p_ && p - *leaderless_since_p_ >= params_.leaderless_takeover_s &&
-      spec_.role == types::Role::kSearch && flight_ == FlightState::kLoiter && !Held(operator_) &&
-      !Aborted(operator_) && !StoodDown(operator_) && !search_complete_ && Available(self_)) {
-    TakeOverOrphans(v, t, out);
-  }
-  if (search_complete_ && spec_.role == types::Role::kSearch && !going_home_ &&
-      (flight_ == FlightState::kLoiter || (flight_ == FlightState::kSearchPath))) {
-    GoHome(follower_.reference(), t, out, "search complete");
-  }
+}
 
-  // What others must end up holding is said again every republish period, since a message can
-  // be lost (a reliable topic retransmits, but not across a partition or a restart): the
-  // merged coverage, the leader's allocation and open dispatches, each rescuer's task status.
-  // Coverage: at most one sample per coverage period (CoveragePublisher).
+// What others must end up holding is said again every republish period, since a message can
+// be lost (a reliable topic retransmits, but not across a partition or a restart): the
+// merged coverage, the leader's allocation and open dispatches, each rescuer's task status.
+void Brain::Publish(double t, Outbox* out) {
+  const double p = ProtocolTime(t);
   const bool republish = p >= next_republish_p_;
+  // Coverage: at most one sample per coverage period (CoveragePublisher).
   if (republish) publisher_.SnapshotDue();
   if (spec_.role != types::Role::kSearch) {
     publisher_.Quiet();
@@ -1587,10 +1595,38 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
   // before the mission can end. Acknowledged ones go again each republish period: the topic
   // keeps no instance per report, so a ground station (re)started late learns them this way.
   if (p >= next_report_p_ || republish) {
-    const bool all = republish;
     if (p >= next_report_p_) next_report_p_ = p + params_.coverage_period_s;
-    desk_.Republish(all, election_.leader() == self_, out);
+    desk_.Republish(republish, election_.leader() == self_, out);
   }
+}
+
+void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
+  const double p = ProtocolTime(t);
+  std::vector<coordination::MemberEvent> events;
+  membership_.Tick(p, &events);
+  HandleMemberEvents(events, t, out);
+  TickElection(v, t, out);
+  desk_.Confirm(DeskAt(t), &events_, out);  // deferred ones
+  CheckSearchOver(v, t, out);
+  TrackAvailability(v, p);
+  if (election_.leader() == self_ && election_.role() == coordination::ElectionRole::kLeader) {
+    LeaderDuties(v, t, out);
+  }
+  if (election_.leader() == types::kNoAgent) {
+    if (!leaderless_since_p_) leaderless_since_p_ = p;
+  } else {
+    leaderless_since_p_.reset();
+  }
+  if (leaderless_since_p_ && p - *leaderless_since_p_ >= params_.leaderless_takeover_s &&
+      spec_.role == types::Role::kSearch && flight_ == FlightState::kLoiter &&
+      operator_ == OperatorState::kFree && !search_complete_ && Available(self_)) {
+    TakeOverOrphans(v, t, out);
+  }
+  if (search_complete_ && spec_.role == types::Role::kSearch && !going_home_ &&
+      (flight_ == FlightState::kLoiter || flight_ == FlightState::kSearchPath)) {
+    GoHome(follower_.reference(), t, out, "search complete");
+  }
+  Publish(t, out);
 }
 
 }  // namespace swarm::brain

@@ -193,7 +193,19 @@ class Brain {
   bool AliveMember(types::AgentId id) const;
   bool RescuerGone(types::AgentId id, double t) const;
   Command ControlPlanned(const VehicleView& v, double t, double dt, Outbox* out);
+  /// Crashed (true: motors off) or the battery critical (an emergency landing begins).
+  bool CheckEmergency(const VehicleView& v, double t, Outbox* out, Command* cmd);
+  // The step of each flight state.
+  Command FromGround(const VehicleView& v, double t, Outbox* out);
+  Command InFormation(const VehicleView& v, double t, double dt, Outbox* out);
+  Command Delivering(double t, Outbox* out);
+  Command OnceLanded(const VehicleView& v, double t, Outbox* out);
   void LeaderDuties(const VehicleView& v, double t, Outbox* out);
+  // The steps of Tick.
+  void TickElection(const VehicleView& v, double t, Outbox* out);
+  void CheckSearchOver(const VehicleView& v, double t, Outbox* out);
+  void TrackAvailability(const VehicleView& v, double p);
+  void Publish(double t, Outbox* out);
   void MaybeReallocate(const VehicleView& v, double t, Outbox* out);
   std::vector<coordination::SearcherStatus> AvailableSearchers(const VehicleView& v) const;
   /// `available` and the searchers only the transport found lost, silent for less than
