@@ -652,8 +652,6 @@ void Brain::GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std
 
 // --- Operator commands -----------------------------------------------------------------------
 
-// Over 80 lines: the brain's split into one class per strategy and stage is issue #23 (M13);
-// it is kept whole until then so that the split moves it once.
 CommandReply Brain::OnCommand(const types::MissionCommand& c,
                               const VehicleView& v,
                               double t,
@@ -662,15 +660,6 @@ CommandReply Brain::OnCommand(const types::MissionCommand& c,
   const std::string me = "agent " + std::to_string(self_);
   if (c.kind == K::kStart) return {false, "start is handled by the agent process"};
   if (flight_ == FlightState::kEmergency) return {false, "failed: making an emergency landing"};
-  const bool airborne = !v.landed;
-  // Standing down: the current rescue task goes back to the leader's pool.
-  auto stand_down = [&] {
-    Apply(OperatorEvent::kStandDown);
-    if (current_task_ && tasks_.count(*current_task_)) {
-      PublishTask(tasks_.at(*current_task_), types::RescueStatus::kAborted, t, out);
-    }
-    current_task_.reset();
-  };
   switch (c.kind) {
     case K::kPause:
       if (Held(operator_)) return {true, "already on hold"};
@@ -684,71 +673,93 @@ CommandReply Brain::OnCommand(const types::MissionCommand& c,
       Emit(out, t, types::Severity::kInfo, "resume", me + " resumes");
       return {true, ""};
     case K::kAbort:
-      Apply(OperatorEvent::kAbort);
-      [[fallthrough]];
-    case K::kReturnToBase: {
-      const bool was_stopped = StoodDown(operator_);
-      stand_down();
-      if (!airborne && (flight_ == FlightState::kGround || flight_ == FlightState::kLanded)) {
-        going_home_ = true;
-        return {true, "on the ground"};
-      }
-      if (flight_ == FlightState::kLand || flight_ == FlightState::kLanded ||
-          (was_stopped && going_home_)) {
-        return {true, "already returning or landing"};
-      }
-      GoHome(follower_.reference(), t, out,
-             c.kind == K::kAbort ? "mission aborted by the operator" : "operator command");
-      return {true, ""};
-    }
-    case K::kLand: {
-      stand_down();
-      going_home_ = true;
-      if (!airborne) return {true, "on the ground"};
-      if (flight_ == FlightState::kLand || flight_ == FlightState::kLanded ||
-          (OnAPath(flight_) && follower_.mode() == Mode::kLanding)) {
-        return {true, "already landing"};
-      }
-      const Eigen::Vector3d at = follower_.reference();
-      // Down to 3 m above the ground, then the touchdown (as at the base).
-      follower_.Set(at, {{Eigen::Vector3d(at.x(), at.y(), terrain_.Height(at.head<2>()) + 3.0),
-                          params_.descent_rate_m_s, Mode::kLanding}});
-      Go(FlightEvent::kPlanHome);
-      publisher_.Hurry();
-      Emit(out, t, types::Severity::kWarning, "land", me + " lands where it is (operator command)");
-      return {true, ""};
-    }
-    case K::kRetask: {
-      if (!NextOperatorState(operator_, OperatorEvent::kRetask)) {
-        return {false, "the mission is aborted"};
-      }
-      if (spec_.role != types::Role::kSearch) return {false, "a rescuer carries no sensor"};
-      const auto& r = c.region.vertices_W;
-      if (r.size() < 3) return {false, "the region needs at least 3 vertices"};
-      Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-      for (const auto& p : r) {
-        if (!p.allFinite()) return {false, "a region vertex is not finite"};
-        centroid += p;
-      }
-      centroid /= static_cast<double>(r.size());
-      if (!planning::Contains(area_, centroid)) return {false, "the region is outside the area"};
-      planned_.clear();
-      const Eigen::Vector3d from = airborne ? follower_.reference() : v.p_W;
-      if (!PlanRegions({c.region}, from, false)) return {false, "the region is already covered"};
-      if (const auto* mine = MyAssignment()) planned_ = mine->regions;
-      Apply(OperatorEvent::kRetask);
-      going_home_ = false;
-      rescans_ = 0;
-      Go(FlightEvent::kPlanSearch);
-      Emit(out, t, types::Severity::kInfo, "retask",
-           me + " re-tasked to a region around (" + std::to_string(std::lround(centroid.x())) +
-               ", " + std::to_string(std::lround(centroid.y())) + ") m");
-      return {true, ""};
-    }
+    case K::kReturnToBase:
+      return CommandHome(c.kind == K::kAbort, v, t, out);
+    case K::kLand:
+      return CommandLand(v, t, out);
+    case K::kRetask:
+      return CommandRetask(c.region, v, t, out);
     case K::kStart:
       break;
   }
   return {false, "unknown command"};
+}
+
+// Standing down: the current rescue task goes back to the leader's pool.
+void Brain::StandDown(double t, Outbox* out) {
+  Apply(OperatorEvent::kStandDown);
+  if (current_task_ && tasks_.count(*current_task_)) {
+    PublishTask(tasks_.at(*current_task_), types::RescueStatus::kAborted, t, out);
+  }
+  current_task_.reset();
+}
+
+CommandReply Brain::CommandHome(bool abort, const VehicleView& v, double t, Outbox* out) {
+  const bool was_stopped = StoodDown(operator_);  // by the operator, before this command
+  if (abort) Apply(OperatorEvent::kAbort);
+  StandDown(t, out);
+  if (v.landed && (flight_ == FlightState::kGround || flight_ == FlightState::kLanded)) {
+    going_home_ = true;
+    return {true, "on the ground"};
+  }
+  if (flight_ == FlightState::kLand || flight_ == FlightState::kLanded ||
+      (was_stopped && going_home_)) {
+    return {true, "already returning or landing"};
+  }
+  GoHome(follower_.reference(), t, out,
+         abort ? "mission aborted by the operator" : "operator command");
+  return {true, ""};
+}
+
+CommandReply Brain::CommandLand(const VehicleView& v, double t, Outbox* out) {
+  StandDown(t, out);
+  going_home_ = true;
+  if (v.landed) return {true, "on the ground"};
+  if (flight_ == FlightState::kLand || flight_ == FlightState::kLanded ||
+      (OnAPath(flight_) && follower_.mode() == Mode::kLanding)) {
+    return {true, "already landing"};
+  }
+  const Eigen::Vector3d at = follower_.reference();
+  // Down to 3 m above the ground, then the touchdown (as at the base).
+  follower_.Set(at, {{Eigen::Vector3d(at.x(), at.y(), terrain_.Height(at.head<2>()) + 3.0),
+                      params_.descent_rate_m_s, Mode::kLanding}});
+  Go(FlightEvent::kPlanHome);
+  publisher_.Hurry();
+  Emit(out, t, types::Severity::kWarning, "land",
+       "agent " + std::to_string(self_) + " lands where it is (operator command)");
+  return {true, ""};
+}
+
+CommandReply Brain::CommandRetask(const types::Region& region,
+                                  const VehicleView& v,
+                                  double t,
+                                  Outbox* out) {
+  if (!NextOperatorState(operator_, OperatorEvent::kRetask)) {
+    return {false, "the mission is aborted"};
+  }
+  if (spec_.role != types::Role::kSearch) return {false, "a rescuer carries no sensor"};
+  const auto& r = region.vertices_W;
+  if (r.size() < 3) return {false, "the region needs at least 3 vertices"};
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const auto& p : r) {
+    if (!p.allFinite()) return {false, "a region vertex is not finite"};
+    centroid += p;
+  }
+  centroid /= static_cast<double>(r.size());
+  if (!planning::Contains(area_, centroid)) return {false, "the region is outside the area"};
+  planned_.clear();
+  const Eigen::Vector3d from = !v.landed ? follower_.reference() : v.p_W;
+  if (!PlanRegions({region}, from, false)) return {false, "the region is already covered"};
+  if (const auto* mine = MyAssignment()) planned_ = mine->regions;
+  Apply(OperatorEvent::kRetask);
+  going_home_ = false;
+  rescans_ = 0;
+  Go(FlightEvent::kPlanSearch);
+  Emit(out, t, types::Severity::kInfo, "retask",
+       "agent " + std::to_string(self_) + " re-tasked to a region around (" +
+           std::to_string(std::lround(centroid.x())) + ", " +
+           std::to_string(std::lround(centroid.y())) + ") m");
+  return {true, ""};
 }
 
 // --- Flight ----------------------------------------------------------------------------------

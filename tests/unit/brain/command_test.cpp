@@ -29,6 +29,25 @@ void RunUntil(MissionSim* sim, double t) {
 
 Eigen::Vector3d Where(const MissionSim& sim, types::AgentId id) { return sim.agent(id).View().p_W; }
 
+TEST(OperatorCommand, AnAbortTakesOverTheWayHomeOfAnAgentReturningOnItsOwn) {
+  MissionSim sim(Load("small_3.yaml"), {}, 3);
+  // Given agent 1 flying home because the search is over (not sent home by the operator),
+  while (sim.mission_time() < 900.0 && sim.agent(1).brain().mode() != types::Mode::kReturnToBase) {
+    sim.Step();
+  }
+  ASSERT_EQ(sim.agent(1).brain().mode(), types::Mode::kReturnToBase);
+  // an abort is the operator's first word to it: accepted, and its way home is planned anew;
+  const auto first = sim.Command(Cmd(CommandKind::kAbort, 1, 1));
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_TRUE(first[0].accepted);
+  EXPECT_EQ(first[0].reason, "");
+  EXPECT_TRUE(sim.agent(1).brain().aborted());
+  // a second finds it already returning.
+  const auto second = sim.Command(Cmd(CommandKind::kReturnToBase, 1, 2));
+  ASSERT_EQ(second.size(), 1u);
+  EXPECT_EQ(second[0].reason, "already returning or landing");
+}
+
 TEST(OperatorCommand, HoldFreezesTheSwarmAndResumeFinishesTheMission) {
   MissionSim sim(Load("small_3.yaml"), {}, 3);
   RunUntil(&sim, 80.0);

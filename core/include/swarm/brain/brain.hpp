@@ -180,6 +180,14 @@ class Brain {
   void OnPathDone(const VehicleView& v, double t, Outbox* out);
   /// The one place the flight state changes: along the table, or an abort (a brain bug).
   void Go(FlightEvent event);
+  // Operator commands: return to base (or abort), land where it is, re-task.
+  void StandDown(double t, Outbox* out);
+  CommandReply CommandHome(bool abort, const VehicleView& v, double t, Outbox* out);
+  CommandReply CommandLand(const VehicleView& v, double t, Outbox* out);
+  CommandReply CommandRetask(const types::Region& region,
+                             const VehicleView& v,
+                             double t,
+                             Outbox* out);
   /// The one place the operator's hold changes, along OperatorTable().
   void Apply(OperatorEvent event);
   std::optional<types::RescueTask> NextTask() const;
