@@ -1273,6 +1273,23 @@ std::vector<AgentId> Brain::KeepingTheirCells(std::vector<AgentId> available, do
   return available;
 }
 
+// Every owner of these cells silent, or unavailable, for the orphan persistence at protocol
+// time p: nothing of theirs can still be in flight.
+bool Brain::OwnersLongGone(const std::vector<int>& cells, double p) const {
+  std::set<AgentId> owners;
+  for (int cell : cells) owners.insert(owner_[static_cast<size_t>(cell)]);
+  for (AgentId o : owners) {
+    const auto it = membership_.members().find(o);
+    const auto since = unavailable_since_p_.find(o);
+    const bool silent = it != membership_.members().end() &&
+                        p - it->second.last_heard_s >= params_.orphan_persistence_s;
+    const bool gone_long =
+        since != unavailable_since_p_.end() && p - since->second >= params_.orphan_persistence_s;
+    if (!silent && !gone_long) return false;
+  }
+  return true;
+}
+
 void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
   if (ProtocolTime(t) < params_.startup_grace_s) {
     for (const auto& spec : scenario_.agents) {
@@ -1315,21 +1332,8 @@ void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
   }
   const double p = ProtocolTime(t);
   if (!orphans_since_p_) orphans_since_p_ = p;
-  bool ripe = inherited || p - *orphans_since_p_ >= params_.orphan_persistence_s;
-  if (!ripe) {
-    std::set<AgentId> owners;
-    for (int cell : orphans) owners.insert(owner_[static_cast<size_t>(cell)]);
-    ripe = true;
-    for (AgentId o : owners) {
-      const auto it = membership_.members().find(o);
-      const auto since = unavailable_since_p_.find(o);
-      const bool silent = it != membership_.members().end() &&
-                          p - it->second.last_heard_s >= params_.orphan_persistence_s;
-      const bool gone_long =
-          since != unavailable_since_p_.end() && p - since->second >= params_.orphan_persistence_s;
-      ripe = ripe && (silent || gone_long);
-    }
-  }
+  const bool ripe = inherited || p - *orphans_since_p_ >= params_.orphan_persistence_s ||
+                    OwnersLongGone(orphans, p);
   if (!ripe) return;
   orphans_since_p_.reset();
   const std::uint32_t version = allocation_.version + 1;
@@ -1366,14 +1370,16 @@ void Brain::FreeRescuers(const VehicleView& v,
   }
 }
 
-void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
-  // Survivors not in any task yet (one per survivor: reports close together are one).
+// Survivors not in any task yet (one per survivor: reports close together are one), and the
+// rescuers that aborted a task (recalled or spent).
+void Brain::Untasked(std::vector<Eigen::Vector2d>* points,
+                     std::vector<std::uint64_t>* ids,
+                     std::set<AgentId>* stood_down) const {
   std::vector<Eigen::Vector2d> in_tasks;
   std::set<std::uint64_t> tasked;
-  std::set<AgentId> stood_down;  // a rescuer aborts a task when recalled or spent
   for (const auto& [id, task] : tasks_) {
     if (task.status == types::RescueStatus::kAborted) {
-      stood_down.insert(task.rescuer_id);
+      stood_down->insert(task.rescuer_id);
       continue;
     }
     for (auto d : task.detection_ids) {
@@ -1382,18 +1388,23 @@ void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
       if (it != desk_.detections().end()) in_tasks.push_back(it->second.p_W.head<2>());
     }
   }
-  std::vector<Eigen::Vector2d> points;
-  std::vector<std::uint64_t> ids;
   for (const auto& [id, d] : desk_.detections()) {
     if (tasked.count(id)) continue;
     const Eigen::Vector2d p = d.p_W.head<2>();
     bool dup = false;
     for (const auto& q : in_tasks) dup = dup || (p - q).norm() <= params_.association_m;
-    for (const auto& q : points) dup = dup || (p - q).norm() <= params_.association_m;
+    for (const auto& q : *points) dup = dup || (p - q).norm() <= params_.association_m;
     if (dup) continue;
-    points.push_back(p);
-    ids.push_back(id);
+    points->push_back(p);
+    ids->push_back(id);
   }
+}
+
+void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
+  std::vector<Eigen::Vector2d> points;
+  std::vector<std::uint64_t> ids;
+  std::set<AgentId> stood_down;
+  Untasked(&points, &ids, &stood_down);
   std::vector<AgentId> free;
   std::vector<Eigen::Vector2d> where;
   FreeRescuers(v, stood_down, &free, &where);

@@ -223,6 +223,10 @@ class Brain {
                                                 double p) const;
   void TakeOverOrphans(const VehicleView& v, double t, Outbox* out);
   void MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out);
+  void Untasked(std::vector<Eigen::Vector2d>* points,
+                std::vector<std::uint64_t>* ids,
+                std::set<types::AgentId>* stood_down) const;
+  bool OwnersLongGone(const std::vector<int>& cells, double p) const;
   void FreeRescuers(const VehicleView& v,
                     const std::set<types::AgentId>& stood_down,
                     std::vector<types::AgentId>* free,
