@@ -116,5 +116,21 @@ agents:
   EXPECT_NE(error.find("75 agents"), std::string::npos) << error;
 }
 
+TEST(DefaultRunDir, IsTheNameAndTheLocalTimeUnderTheGivenFolder) {
+  const std::string stamp = LocalTimeStamp();
+  ASSERT_EQ(stamp.size(), 15u) << stamp;  // YYYYmmdd-HHMMSS
+  EXPECT_EQ(stamp[8], '-');
+  for (size_t i = 0; i < stamp.size(); ++i) {
+    if (i != 8) {
+      EXPECT_TRUE(stamp[i] >= '0' && stamp[i] <= '9') << stamp;
+    }
+  }
+  const std::string run = DefaultRunDir("case_study");
+  EXPECT_EQ(run.rfind("runs/case_study-", 0), 0u) << run;
+  EXPECT_EQ(run.size(), std::string("runs/case_study-").size() + 15u);
+  const std::string fuzz = DefaultRunDir("fuzz", "runs/faults");
+  EXPECT_EQ(fuzz.rfind("runs/faults/fuzz-", 0), 0u) << fuzz;
+}
+
 }  // namespace
 }  // namespace swarm::app

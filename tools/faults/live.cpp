@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -37,13 +36,6 @@ using nlohmann::json;
 using types::AgentId;
 
 std::string AgentHost(AgentId id) { return "agent" + std::to_string(id); }
-
-std::string DefaultOut(const std::string& name) {
-  char stamp[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::localtime(&now));
-  return "runs/faults/" + name + "-live-" + stamp;
-}
 
 struct Injected {
   brain::PlannedFault fault;
@@ -119,7 +111,8 @@ int RunLive(const LiveOptions& o) {
   if (o.time_scale > 0.0) scenario.time_scale = o.time_scale;
   const double scale = scenario.time_scale;
   const int runs = o.runs > 0 ? o.runs : file.runs;
-  const std::string out_dir = o.out.empty() ? DefaultOut(file.campaign.name) : o.out;
+  const std::string out_dir =
+      o.out.empty() ? app::DefaultRunDir(file.campaign.name + "-live", "runs/faults") : o.out;
   const std::string bin =
       o.bin_dir.empty() ? fs::read_symlink("/proc/self/exe").parent_path().string() : o.bin_dir;
   std::string error;

@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
+
+#include "swarm/app/process.hpp"
 
 namespace swarm::faults {
 
@@ -35,11 +36,6 @@ std::string StatsLine(const json& s, const char* unit) {
   return buf;
 }
 
-std::string DefaultOut(const std::string& name) {
-  char stamp[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::localtime(&now));
-  return "runs/faults/" + name + "-" + stamp;
-}
+std::string DefaultOut(const std::string& name) { return app::DefaultRunDir(name, "runs/faults"); }
 
 }  // namespace swarm::faults

@@ -297,13 +297,17 @@ bool MakeDirs(const std::string& path, std::string* error) {
   return true;
 }
 
-std::string DefaultRunDir(const std::string& name) {
+std::string LocalTimeStamp() {
   char stamp[32];
   const std::time_t now = std::time(nullptr);
   std::tm local{};
-  localtime_r(&now, &local);
+  localtime_r(&now, &local);  // reentrant: std::localtime's buffer is shared between threads
   std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", &local);
-  return "runs/" + name + "-" + stamp;
+  return stamp;
+}
+
+std::string DefaultRunDir(const std::string& name, const std::string& under) {
+  return under + "/" + name + "-" + LocalTimeStamp();
 }
 
 std::string RecordedRunIn(const std::string& dir) {

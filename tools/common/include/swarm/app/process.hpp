@@ -101,8 +101,11 @@ void ExitIfTeardownHangs(double grace_s, int exit_code);
 /// Creates a directory and its parents; false with *error on failure.
 bool MakeDirs(const std::string& path, std::string* error);
 
-/// A fresh run directory for a mission of that name: runs/<name>-<local time>.
-std::string DefaultRunDir(const std::string& name);
+/// The local time now as YYYYmmdd-HHMMSS (what run directories are named by).
+std::string LocalTimeStamp();
+
+/// A fresh run directory for a run of that name: <under>/<name>-<local time>.
+std::string DefaultRunDir(const std::string& name, const std::string& under = "runs");
 
 /// What in directory dir shows it already holds a run (the ground station's log, a launch or
 /// campaign record, an agent's log): empty when nothing does. A run directory is never reused,
