@@ -101,6 +101,8 @@ LogView ReadLog(const std::string& path) {
 
 }  // namespace
 
+// Over 80 lines (its capturing lambdas): #23 (M13) turns it into a run object with the thin
+// mains; kept whole until then so that the split moves it once.
 int RunLive(const LiveOptions& o) {
   CampaignFile file;
   mission::Scenario scenario;

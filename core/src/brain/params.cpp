@@ -52,20 +52,6 @@ bool FlightValid(const BrainParams& p, Checker& c) {
          c.Fraction("sweep_overlap", p.sweep_overlap) && c.NonNegative("approach_m", p.approach_m);
 }
 
-bool DetectionValid(const BrainParams& p, Checker& c) {
-  return c.Check("detection_prior", p.detection_prior,
-                 p.detection_prior > 0.0 && p.detection_prior < 1.0, "must be in (0, 1)") &&
-         c.Check("confirm_posterior", p.confirm_posterior,
-                 p.confirm_posterior > p.detection_prior && p.confirm_posterior < 1.0,
-                 "must be in (detection_prior, 1)") &&
-         c.Positive("association_m", p.association_m) &&
-         c.Check("min_sightings", p.min_sightings, p.min_sightings >= 1, "must be at least 1") &&
-         c.NonNegative("defer_to_owner_s", p.defer_to_owner_s) &&
-         c.Check("min_look_agl_fraction", p.min_look_agl_fraction,
-                 p.min_look_agl_fraction >= 0.0 && p.min_look_agl_fraction <= 1.0,
-                 "must be in [0, 1]");
-}
-
 bool EnergyAndRescueValid(const BrainParams& p, Checker& c) {
   return c.Fraction("critical_battery_soc", p.critical_battery_soc) &&
          c.Check("low_battery_soc", p.low_battery_soc,
@@ -100,8 +86,12 @@ constexpr double kCriticalThrustToWeight = 1.2;
 
 bool BrainParams::IsValid(std::string* error) const {
   Checker c(error);
-  return FlightValid(*this, c) && DetectionValid(*this, c) && EnergyAndRescueValid(*this, c) &&
-         ProtocolsValid(*this, c) && c.Nested("camera", camera.IsValid(error)) &&
+  return FlightValid(*this, c) && EnergyAndRescueValid(*this, c) && ProtocolsValid(*this, c) &&
+         (Detection().IsValid(error) &&
+          c.Check("min_look_agl_fraction", min_look_agl_fraction,
+                  min_look_agl_fraction >= 0.0 && min_look_agl_fraction <= 1.0,
+                  "must be in [0, 1]")) &&
+         c.Nested("camera", camera.IsValid(error)) &&
          c.Nested("guidance", guidance.IsValid(error)) &&
          c.Nested("energy", energy.IsValid(error)) &&
          c.Nested("membership", membership.IsValid(error)) &&

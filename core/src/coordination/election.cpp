@@ -130,6 +130,9 @@ void Election::BecomeLeader(double now, std::vector<types::ElectionMessage>* out
   next_heartbeat_s_ = now + params_.heartbeat_period_s;
 }
 
+// Over 80 lines: one message of each of the five kinds, each branch the rule of its own
+// paper section (pre-vote, stale terms, stickiness, vote, heartbeat); split it and the rules
+// read apart from the order they are checked in.
 void Election::OnMessage(const types::ElectionMessage& m,
                          double now,
                          std::vector<types::ElectionMessage>* out) {

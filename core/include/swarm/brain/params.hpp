@@ -6,6 +6,7 @@
 #include <string>
 
 #include "swarm/brain/deconfliction.hpp"
+#include "swarm/brain/detections.hpp"
 #include "swarm/brain/energy.hpp"
 #include "swarm/brain/guidance.hpp"
 #include "swarm/coordination/election.hpp"
@@ -94,6 +95,10 @@ struct BrainParams {
   coordination::MembershipParams membership;
   coordination::ElectionParams election;
   DeconflictionParams deconfliction;
+  /// The detection desk's share of these.
+  DetectionParams Detection() const {
+    return {detection_prior, confirm_posterior, association_m, min_sightings, defer_to_owner_s};
+  }
   /// Every field in range and the nested params valid; names the field and its value.
   bool IsValid(std::string* error) const;
 };
