@@ -798,7 +798,10 @@ int Run(Options o) {
     const bool history_heard = writers >= model->tracker().AgentsAlive() &&
                                now - writers_changed_s >= kHistorySettleS &&
                                now - t0 >= kHistorySettleS;
-    const bool complete = model->tracker().MissionComplete() && history_heard;
+    // An agent its state reader reported silent for a lease may only be slow (a loaded host, a
+    // flood on the link): the mission does not end on it until the loss is settled.
+    const bool complete = model->tracker().MissionComplete() && history_heard &&
+                          model->roster().membership().LossesSettled(now);
     if (complete && !reported_complete) {
       reported_complete = true;
       spdlog::info("mission complete at {:.1f} s", model->mission_time_s());

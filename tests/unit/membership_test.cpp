@@ -133,6 +133,28 @@ TEST_F(MembershipTest, TransportLossIsImmediate) {
   EXPECT_TRUE(ev.empty());
 }
 
+TEST_F(MembershipTest, ATransportLossIsSettledOnlyAfterTheSilenceThreshold) {
+  Heard(1, 7, 1, 0.0);
+  Heard(2, 7, 1, 0.0);
+  EXPECT_TRUE(m_.LossesSettled(0.0));
+  std::vector<MemberEvent> ev;
+  m_.OnTransportLost(1, 0.3, &ev);
+  EXPECT_FALSE(m_.LossesSettled(0.3));
+  EXPECT_FALSE(m_.LossesSettled(0.99));
+  EXPECT_TRUE(m_.LossesSettled(1.0)) << "silent for lost_after_s since last heard";
+  // A member that was only slow is heard again before then: no loss left to settle
+  Heard(2, 7, 2, 0.4);
+  m_.OnTransportLost(2, 0.8, &ev);
+  EXPECT_FALSE(m_.LossesSettled(1.2));
+  Heard(2, 7, 3, 1.2);
+  Heard(2, 7, 4, 1.3);
+  EXPECT_EQ(Status(2), MemberStatus::kAlive);
+  EXPECT_TRUE(m_.LossesSettled(1.3));
+  // An announced failure is final at once
+  Heard(2, 7, 5, 1.4, true);
+  EXPECT_TRUE(m_.LossesSettled(1.4));
+}
+
 TEST_F(MembershipTest, ManyMembersRandomSchedule) {
   // Given 20 members with random heartbeat jitter, none silent longer than the suspicion
   // threshold, nobody is ever suspected.

@@ -1,6 +1,7 @@
 // Membership and failure detection: heartbeat silence thresholds and sequence checks.
 #include "swarm/coordination/membership.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -159,6 +160,13 @@ std::size_t Membership::CountActive() const {
     if (m.status == MemberStatus::kAlive || m.status == MemberStatus::kSuspected) ++n;
   }
   return n;
+}
+
+bool Membership::LossesSettled(double now_s) const {
+  return std::all_of(members_.begin(), members_.end(), [&](const auto& kv) {
+    const MemberInfo& m = kv.second;
+    return m.status != MemberStatus::kLost || now_s - m.last_heard_s >= params_.lost_after_s;
+  });
 }
 
 }  // namespace swarm::coordination

@@ -83,6 +83,10 @@ class Membership {
   const std::map<types::AgentId, MemberInfo>& members() const { return members_; }
   /// Members alive or suspected (not yet declared lost or failed).
   std::size_t CountActive() const;
+  /// Whether every lost member has been silent for lost_after_s at now_s. A transport report
+  /// (OnTransportLost) comes sooner, after a lease: a member that is only slow may still be
+  /// heard again, so what waits on the losses (a mission's end) waits until they are settled.
+  bool LossesSettled(double now_s) const;
 
  private:
   MembershipParams params_;
