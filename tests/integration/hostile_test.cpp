@@ -385,9 +385,12 @@ void RunAttackedMission(const Attacker& who) {
   EXPECT_EQ(WEXITSTATUS(status), 0) << ReadAll(out);
   const auto summary = nlohmann::json::parse(ReadAll(dir + "/run/summary.json"));
   const auto& mission = summary["mission"];
-  EXPECT_TRUE(mission["complete"].get<bool>());
+  EXPECT_TRUE(mission["complete"].get<bool>()) << mission["reasons"].dump();
   EXPECT_DOUBLE_EQ(mission["coverage"].get<double>(), 1.0);
   EXPECT_EQ(mission["survivors_found"], 3);
+  // and no forged claim cut the search short: no search of this area ends before its bound
+  EXPECT_GE(mission["search_complete_s"].get<double>(),
+            mission["search_lower_bound_s"].get<double>());
   if (who.coverage_as != types::kNoAgent) {
     EXPECT_GT(mission["implausible_coverage_claims"].get<int>(), 0) << "the forged grid was seen";
   }
@@ -417,7 +420,8 @@ void RunAttackedMission(const Attacker& who) {
   EXPECT_GT(rejected["swarm/election"], 0);
   EXPECT_GT(rejected["swarm/state"], 0);
   EXPECT_GT(rejected["swarm/detection"], 500);
-  fs::remove_all(dir);
+  // A failed run keeps its directory (logs, summary, report) for whoever looks into it.
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
 TEST(Hostile, AMissionUnderAttackFromAnOutsiderCompletesAndEveryAttackIsRejected) {

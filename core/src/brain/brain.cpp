@@ -199,7 +199,9 @@ void Brain::OnState(const types::AgentState& s, double t, Outbox* out) {
   if (membership_.OnHeard(s.agent_id, s.incarnation, s.seq, s.mode == Mode::kFailed,
                           ProtocolTime(t), &events)) {
     peers_[s.agent_id] = s;
-    sweep_bound_.Witness(s.agent_id, s.p_W, s.mission_time_s);
+    // What it claimed before this state put its camera within reach is taken now.
+    const auto taken = sweep_bound_.Witness(s.agent_id, s.p_W, s.mission_time_s);
+    if (!taken.empty()) grid_.Merge(taken);
     election_.OnFollowerState(s.agent_id, s.term, s.leader_id, ProtocolTime(t));
   }
   HandleMemberEvents(events, t, out);

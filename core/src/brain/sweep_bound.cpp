@@ -13,10 +13,6 @@ bool SweepBoundParams::IsValid(std::string* error) const {
     if (error) *error = "camera fov_deg must be in (0, 170)";
     return false;
   }
-  if (!(lead_m >= 0.0 && std::isfinite(lead_m))) {
-    if (error) *error = "lead_m must be finite and non-negative";
-    return false;
-  }
   if (!(max_speed_m_s > 0.0 && std::isfinite(max_speed_m_s))) {
     if (error) *error = "max_speed_m_s must be finite and positive";
     return false;
@@ -49,7 +45,10 @@ double SweepBound::Reach(double altitude_m) const {
   return height * t * std::sqrt(2.0) + cell_m_ * std::sqrt(2.0);
 }
 
-void SweepBound::MarkCapsule(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double r) {
+void SweepBound::MarkCapsule(const Eigen::Vector2d& a,
+                             const Eigen::Vector2d& b,
+                             double r,
+                             std::vector<std::uint8_t>* taken) {
   const Eigen::Vector2d lo = a.cwiseMin(b).array() - r, hi = a.cwiseMax(b).array() + r;
   const int c0 = std::max(0, static_cast<int>(std::floor((lo.x() - origin_W_.x()) / cell_m_)));
   const int r0 = std::max(0, static_cast<int>(std::floor((lo.y() - origin_W_.y()) / cell_m_)));
@@ -65,29 +64,37 @@ void SweepBound::MarkCapsule(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
       const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
       if ((p - (a + s * ab)).norm() > r) continue;
       const int cell = row * cols_ + col;
+      if (Reachable(cell)) continue;
       mask_[cell / 8] = static_cast<std::uint8_t>(mask_[cell / 8] | (1u << (cell % 8)));
+      // A cell claimed before a camera was known to be within reach of it is taken now.
+      if (held_.erase(cell) == 0) continue;
+      if (taken->empty()) taken->assign(mask_.size(), 0);
+      (*taken)[cell / 8] = static_cast<std::uint8_t>((*taken)[cell / 8] | (1u << (cell % 8)));
     }
   }
 }
 
-void SweepBound::Witness(types::AgentId agent, const Eigen::Vector3d& p_W, double t_s) {
-  if (!p_W.allFinite()) return;
+std::vector<std::uint8_t> SweepBound::Witness(types::AgentId agent,
+                                              const Eigen::Vector3d& p_W,
+                                              double t_s) {
+  std::vector<std::uint8_t> taken;
+  if (!p_W.allFinite()) return taken;
   const auto it = last_.find(agent);
-  const double reach = Reach(p_W.z()) + params_.lead_m;
+  double r = Reach(p_W.z());
   Eigen::Vector2d from = p_W.head<2>();
   if (it != last_.end()) {
     const double dt = std::abs(t_s - it->second.t_s);
     const double flown = (p_W.head<2>() - it->second.p_W.head<2>()).norm();
     // A flight from the last state sweeps a corridor (at the higher of the two reaches); a jump
     // faster than any airframe flies witnesses its two ends only.
-    if (flown <= params_.max_speed_m_s * dt + params_.lead_m) {
+    if (flown <= params_.max_speed_m_s * dt + cell_m_) {
       from = it->second.p_W.head<2>();
+      r = std::max(r, Reach(it->second.p_W.z()));
     }
   }
-  const double r =
-      std::max(reach, it != last_.end() ? Reach(it->second.p_W.z()) + params_.lead_m : 0.0);
-  MarkCapsule(from, p_W.head<2>(), r);
+  MarkCapsule(from, p_W.head<2>(), r, &taken);
   last_[agent] = {p_W, t_s};
+  return taken;
 }
 
 SweepBound::Verdict SweepBound::Bound(types::CoverageState* claim,

@@ -26,7 +26,11 @@ void MissionTracker::OnState(const types::AgentState& s) {
   }
   agents_[s.agent_id] = s;
   Separation(s);
-  bound_.Witness(s.agent_id, s.p_W, s.mission_time_s);
+  const auto taken = bound_.Witness(s.agent_id, s.p_W, s.mission_time_s);
+  if (!taken.empty()) {
+    grid_.Merge(taken);
+    CheckSearchComplete(s.mission_time_s);
+  }
   if (s.term > term_ || (s.term == term_ && s.leader_id != types::kNoAgent)) {
     term_ = std::max(term_, s.term);
     if (s.leader_id != types::kNoAgent) leader_ = s.leader_id;
@@ -63,11 +67,15 @@ void MissionTracker::OnCoverage(const types::CoverageState& c) {
   const bool vouched = c.agent_id == leader_ || SoleLiveSearcher(c.agent_id);
   implausible_claims_ += bound_.Bound(&bounded, grid_.bits(), vouched).dropped;
   grid_.MergeWindow(bounded.first_byte, bounded.swept_bits);
-  if (!search_complete_s_ && grid_.CoveredFraction() >= 1.0 - 1e-12) {
-    search_complete_s_ = c.mission_time_s;
-    search_ended_s_.reset();  // a late sweep (a lost one's, heard again) finished it
-  }
+  CheckSearchComplete(c.mission_time_s);
   Update(c.mission_time_s);
+}
+
+void MissionTracker::CheckSearchComplete(double t) {
+  if (search_complete_s_ || grid_.CoveredFraction() < 1.0 - 1e-12) return;
+  // Complete when this tracker knew it: a claim's own time may be old, or forged.
+  search_complete_s_ = std::max(t, last_time_s_);
+  search_ended_s_.reset();  // a late sweep (a lost one's, heard again) finished it
 }
 
 bool MissionTracker::OnDetection(const types::Detection& d) {

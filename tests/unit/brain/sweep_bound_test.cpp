@@ -2,6 +2,8 @@
 // camera reached are held until a second agent or the leader confirms them.
 #include "swarm/brain/sweep_bound.hpp"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 namespace swarm::brain {
@@ -76,6 +78,34 @@ TEST(SweepBound, CellsTheCallerKnowsAreNotJudgedAndOthersAreHeldUntilConfirmed) 
   v = f.bound.Bound(&c, known, false);
   EXPECT_EQ(v.confirmed, static_cast<std::size_t>(f.grid.CellCount()));
   EXPECT_EQ(f.bound.held(), 0u);
+}
+
+TEST(SweepBound, ACellClaimedAheadOfTheCameraIsTakenOnceAStatePutsTheCameraWithinReach) {
+  Fixture f;
+  auto in = [](const std::vector<std::uint8_t>& bits, int cell) {
+    return !bits.empty() && ((bits[cell / 8] >> (cell % 8)) & 1u);
+  };
+  // Given an agent at 50 m at x = 50, claiming every cell (its sweep, or a forgery)
+  EXPECT_TRUE(f.bound.Witness(2, {50, 50, 50}, 10.0).empty());
+  types::CoverageState c = f.All(2);
+  const std::vector<std::uint8_t> none(c.swept_bits.size(), 0);
+  f.bound.Bound(&c, none, false);
+  const int ahead = f.Cell(200, 50), far = f.Cell(450, 50);
+  EXPECT_FALSE(f.bound.Reachable(ahead));
+  EXPECT_EQ(f.bound.held(), static_cast<std::size_t>(f.grid.CellCount()) -
+                                static_cast<std::size_t>(std::count_if(
+                                    f.grid.AreaCells().begin(), f.grid.AreaCells().end(),
+                                    [&](int k) { return f.bound.Reachable(k); })));
+  // When its next state puts the camera over x = 200, the cells there are taken, not the far ones
+  const auto taken = f.bound.Witness(2, {200, 50, 50}, 25.0);
+  EXPECT_TRUE(in(taken, ahead));
+  EXPECT_FALSE(in(taken, far));
+  EXPECT_TRUE(in(taken, f.Cell(200, 95)));
+  // And each is taken once: a second witness over the same ground takes nothing again
+  EXPECT_TRUE(f.bound.Witness(3, {200, 50, 50}, 25.0).empty());
+  // While the far cells stay held for a camera, a second agent, or the leader
+  EXPECT_FALSE(f.bound.Reachable(far));
+  EXPECT_GT(f.bound.held(), 0u);
 }
 
 TEST(SweepBound, TheLeadersClaimIsTakenAtOnce) {

@@ -8,20 +8,21 @@
 // (the half-diagonal of a level footprint over the lowest ground in the area: a steeper look
 // or a slope never reaches further). Each state witnesses the cells within reach of the segment
 // from the agent's previous state (states come a few mission seconds apart, and it swept all the
-// way), widened by `lead_m` for what it may have flown since its last state. A claim is ANDed with
-// the union of what every agent witnessed: cells outside were not swept by anyone who said
-// where they were, and are dropped and counted. A window or a snapshot carries other agents'
-// sweeps too (bytes of the sender's merged grid), so the bound is the swarm's, not the sender's.
-// A jump faster than `max_speed_m_s` between two states witnesses no corridor, only the two
-// ends.
+// way). A claim is ANDed with the union of what every agent witnessed: cells outside were not
+// swept by anyone who said where they were (yet), and are dropped, counted and held. A sweeper's
+// claim often comes before the state that witnesses it: a held cell is taken as soon as a state
+// puts a camera within reach of it (Witness returns it). Nothing is taken ahead of a camera, so
+// a forged claim of every cell adds only cells some camera was within reach of. A window or a
+// snapshot carries other agents' sweeps too (bytes of the sender's merged grid), so the bound is
+// the swarm's, not the sender's. A jump faster than `max_speed_m_s` between two states witnesses
+// no corridor, only the two ends.
 //
 // A process that started late (a restart, a ground station resumed) never heard the states of
-// agents that swept before it, and their cells come to it in others' snapshots. So a cell
-// outside the bound is not dropped for good: it is held, and taken once a second agent claims
-// it too, or at once from a claimer the caller vouches for: the leader (which under
-// DDS-Security only the leader's own identity can speak for), or the only searcher still alive
-// (no one else is left to confirm anything). One insider among honest searchers cannot add a
-// cell no camera reached.
+// agents that swept before it, and their cells come to it in others' snapshots. So a held cell
+// is also taken once a second agent claims it too, or at once from a claimer the caller vouches
+// for: the leader (which under DDS-Security only the leader's own identity can speak for), or the
+// only searcher still alive (no one else is left to confirm anything). One insider among honest
+// searchers cannot add a cell no camera reached.
 // Pure: no clock, no I/O.
 #pragma once
 
@@ -41,7 +42,6 @@ namespace swarm::brain {
 
 struct SweepBoundParams {
   planning::CameraParams camera;
-  double lead_m = 60.0;         ///< how far an agent may have flown past its last state
   double max_speed_m_s = 40.0;  ///< faster between two states is a jump, not a flight
   bool IsValid(std::string* error) const;
 };
@@ -54,8 +54,10 @@ class SweepBound {
              const physics::Terrain& terrain,
              SweepBoundParams params = {});
 
-  /// An agent said it was at p_W at mission time t_s.
-  void Witness(types::AgentId agent, const Eigen::Vector3d& p_W, double t_s);
+  /// An agent said it was at p_W at mission time t_s. Returns the held cells this puts within a
+  /// camera's reach, taken now, as a bitset of the grid's shape (empty when none): the caller
+  /// merges them.
+  std::vector<std::uint8_t> Witness(types::AgentId agent, const Eigen::Vector3d& p_W, double t_s);
   struct Verdict {
     std::size_t dropped = 0;    ///< claimed cells no witnessed camera reached, held back
     std::size_t confirmed = 0;  ///< such cells taken: a second agent's or a vouched claim
@@ -75,7 +77,11 @@ class SweepBound {
     Eigen::Vector3d p_W;
     double t_s = 0.0;
   };
-  void MarkCapsule(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double radius_m);
+  /// Masks the cells within radius_m of segment a-b; held cells among them go to `taken`.
+  void MarkCapsule(const Eigen::Vector2d& a,
+                   const Eigen::Vector2d& b,
+                   double radius_m,
+                   std::vector<std::uint8_t>* taken);
   double Reach(double altitude_m) const;
 
   SweepBoundParams params_;

@@ -115,6 +115,8 @@ class MissionTracker {
   bool Rescued(std::uint64_t detection_id) const;
   bool NoSearcherLeft() const;
   bool NoRescuerLeft() const;
+  /// Notes the search complete (at t, or later if a later time was heard) once every cell is.
+  void CheckSearchComplete(double t);
   void Separation(const types::AgentState& s);
   /// Survivors the reports stand for (those in delivered tasks only, if rescued_only).
   int DistinctReports(bool rescued_only) const;
