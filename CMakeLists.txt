@@ -59,9 +59,31 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(idl)
 add_subdirectory(core)
+add_subdirectory(app)
 add_subdirectory(agent)
 add_subdirectory(groundstation)
 add_subdirectory(tools)
+
+# --- Dependency rule: the core never links the process edge (swarm::app) or a tool; the
+# product (agent/, groundstation/) and swarm::app never link a tools/ target.
+get_directory_property(SWARM_TOOL_TARGETS DIRECTORY tools BUILDSYSTEM_TARGETS)
+get_directory_property(agent_targets DIRECTORY agent BUILDSYSTEM_TARGETS)
+get_directory_property(gs_targets DIRECTORY groundstation BUILDSYSTEM_TARGETS)
+function(swarm_forbid_links targets forbidden why)
+  foreach(target IN LISTS targets)
+    set(closure)
+    swarm_collect_links(${target} closure)
+    foreach(bad IN LISTS forbidden)
+      if(bad IN_LIST closure)
+        message(FATAL_ERROR "Dependency rule broken: ${target} links ${bad}. ${why}")
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
+swarm_forbid_links("${SWARM_PURE_TARGETS};swarm_comms" "swarm_app;swarm::app;${SWARM_TOOL_TARGETS}"
+                   "The core never links the process edge or a tool.")
+swarm_forbid_links("${agent_targets};${gs_targets};swarm_app" "${SWARM_TOOL_TARGETS}"
+                   "The product never links a tools/ target.")
 
 if(SWARM_FUZZ)
   add_subdirectory(tests/fuzz)

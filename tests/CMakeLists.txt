@@ -18,7 +18,8 @@ add_executable(swarm_unit_tests
   unit/coordination/duplicate_id_test.cpp
   unit/coordination/scenario_agreement_test.cpp
   unit/campaign_file_test.cpp
-  unit/process_test.cpp)
+  unit/process_test.cpp
+  unit/app/command_line_test.cpp)
 target_link_libraries(swarm_unit_tests PRIVATE swarm::mission swarm::coordination swarm_gs_lib
                                                swarm_campaign_file
                                                GTest::gtest_main)
@@ -128,7 +129,7 @@ gtest_discover_tests(swarm_security_tests DISCOVERY_TIMEOUT 30
 
 # The laboratory network of namespaces (skips where this process may not make them).
 add_executable(swarm_netlab_tests integration/netlab_test.cpp)
-target_link_libraries(swarm_netlab_tests PRIVATE swarm::app GTest::gtest_main)
+target_link_libraries(swarm_netlab_tests PRIVATE swarm_netlab GTest::gtest_main)
 swarm_warnings(swarm_netlab_tests)
 gtest_discover_tests(swarm_netlab_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 60)
 

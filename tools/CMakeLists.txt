@@ -1,11 +1,8 @@
-# Process plumbing shared by every program, the launcher and the benchmarks.
-add_library(swarm_app STATIC common/src/process.cpp common/src/json.cpp common/src/svg.cpp
-                             common/src/netlab.cpp)
-add_library(swarm::app ALIAS swarm_app)
-target_include_directories(swarm_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
-target_link_libraries(swarm_app PUBLIC swarm::comms swarm::mission swarm::brain CLI11::CLI11
-                                        nlohmann_json::nlohmann_json)
-swarm_warnings(swarm_app)
+# The laboratory network of namespaces, for the launcher, the fault harness and the tests.
+add_library(swarm_netlab STATIC netlab/netlab.cpp)
+target_include_directories(swarm_netlab PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/netlab/include)
+target_link_libraries(swarm_netlab PUBLIC swarm::app)
+swarm_warnings(swarm_netlab)
 
 add_library(swarm_launch_lib STATIC launch/supervisor.cpp launch/placement.cpp)
 target_include_directories(swarm_launch_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/launch)
@@ -13,7 +10,7 @@ target_link_libraries(swarm_launch_lib PUBLIC swarm::app swarm::mission PRIVATE 
 swarm_warnings(swarm_launch_lib)
 
 add_executable(swarm_launch launch/main.cpp)
-target_link_libraries(swarm_launch PRIVATE swarm_launch_lib)
+target_link_libraries(swarm_launch PRIVATE swarm_launch_lib swarm_netlab)
 swarm_warnings(swarm_launch)
 
 add_executable(swarm_discovery discovery/main.cpp)
@@ -56,5 +53,5 @@ swarm_warnings(swarm_campaign_file)
 add_executable(swarm_faults faults/main.cpp faults/sim.cpp faults/live.cpp faults/stats.cpp
                             faults/fuzz.cpp faults/kill.cpp)
 target_link_libraries(swarm_faults PRIVATE swarm::app swarm::brain swarm_campaign_file
-                                           swarm_launch_lib yaml-cpp Threads::Threads)
+                                           swarm_launch_lib swarm_netlab yaml-cpp Threads::Threads)
 swarm_warnings(swarm_faults)

@@ -1,7 +1,7 @@
 // The laboratory network: hosts in namespaces reach each other over the bridge, and only
 // there; a partition, a link taken down and a loss rate act on real packets; nothing is left
 // behind.
-#include "swarm/app/netlab.hpp"
+#include "swarm/netlab.hpp"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -16,7 +16,7 @@
 
 #include <gtest/gtest.h>
 
-namespace swarm::app {
+namespace swarm::netlab {
 namespace {
 
 // A port per exchange: datagrams an earlier one left queued (a neighbour not yet resolved while
@@ -145,4 +145,4 @@ TEST(NetLab, RemovesItsNamespaces) {
 }
 
 }  // namespace
-}  // namespace swarm::app
+}  // namespace swarm::netlab

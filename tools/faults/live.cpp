@@ -19,13 +19,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../launch/supervisor.hpp"
 #include "campaign_file.hpp"
 #include "sim.hpp"
+#include "supervisor.hpp"
+#include "swarm/app/command_line.hpp"
 #include "swarm/app/inbox.hpp"
-#include "swarm/app/netlab.hpp"
 #include "swarm/app/process.hpp"
 #include "swarm/comms/pubsub.hpp"
+#include "swarm/netlab.hpp"
 
 namespace swarm::faults {
 
@@ -140,7 +141,7 @@ int RunLive(const LiveOptions& o) {
   }
   // The laboratory network: a host for the harness, one for the ground station and one per
   // agent. The harness moves onto its host before it starts a thread.
-  std::unique_ptr<app::NetLab> lab;
+  std::unique_ptr<netlab::NetLab> lab;
   auto dds_of = [&](const std::string& host) {
     app::DdsOptions d = o.dds;
     if (lab) {
@@ -157,13 +158,13 @@ int RunLive(const LiveOptions& o) {
   };
   if (o.netns) {
     std::string why;
-    if (!app::NetLab::Available(&why)) {
+    if (!netlab::NetLab::Available(&why)) {
       std::cerr << "--netns: " << why << "; nothing run (skipped)\n";
       return kExitSkipped;
     }
     std::vector<std::string> hosts = {"harness", "gs"};
     for (const auto& a : scenario.agents) hosts.push_back(AgentHost(a.id));
-    lab = app::NetLab::Create(hosts, &error);
+    lab = netlab::NetLab::Create(hosts, &error);
     if (!lab || !lab->Enter("harness", &error) ||
         !app::MakeNodeConfig(dds_of("harness"), scenario, "faults",
                              comms::kFirstToolParticipant + 2, &config, &error)) {
@@ -218,22 +219,20 @@ int RunLive(const LiveOptions& o) {
         return app::kExitFailure;
       }
     }
-    auto dds_args = [&](const std::string& host) {
-      std::vector<std::string> a = app::DdsArgs(dds_of(host));
-      a.insert(a.end(), {"--time-scale", std::to_string(scale)});
-      return a;
-    };
     launch::Supervisor sup;
     std::map<AgentId, std::size_t> child_of;
     for (const auto& a : scenario.agents) {
+      app::AgentCommand agent;
+      agent.bin_dir = bin;
+      agent.id = a.id;
+      agent.scenario = scenario_path;
+      agent.epoch_unix_ns = epoch;
+      agent.dds = app::DdsArgs(dds_of(AgentHost(a.id)));
+      agent.time_scale = scale;
+      agent.accept_faults = true;
       launch::ChildSpec s;
       s.name = "agent " + std::to_string(a.id);
-      s.argv = {bin + "/swarm_agent",  "--id",           std::to_string(a.id),
-                "--scenario",          scenario_path,    "--epoch-unix-ns",
-                std::to_string(epoch), "--accept-faults"};
-      const auto dds = dds_args(AgentHost(a.id));
-      s.argv.insert(s.argv.end(), dds.begin(), dds.end());
-      s.argv = exec_on(AgentHost(a.id), s.argv);
+      s.argv = exec_on(AgentHost(a.id), agent.Argv());
       s.log_path = dir + "/agent_" + std::to_string(a.id) + ".log";
       if (!sup.Spawn(s, &error)) {
         std::cerr << error << "\n";
@@ -241,24 +240,20 @@ int RunLive(const LiveOptions& o) {
       }
       child_of[a.id] = sup.children().size() - 1;
     }
+    app::GroundStationCommand station;
+    station.bin_dir = bin;
+    station.scenario = scenario_path;
+    station.run_dir = dir;
+    station.face = app::GroundStationCommand::Face::kHeadless;
+    station.until = "mission-complete";
+    station.quiet = true;
+    station.timeout_s = timeout_s;
+    station.epoch_unix_ns = epoch;
+    station.dds = app::DdsArgs(dds_of("gs"));
+    station.time_scale = scale;
     launch::ChildSpec gs;
     gs.name = "ground station";
-    gs.argv = {bin + "/swarm_gs",
-               "--scenario",
-               scenario_path,
-               "--run-dir",
-               dir,
-               "--headless",
-               "--until",
-               "mission-complete",
-               "--quiet",
-               "--timeout",
-               std::to_string(timeout_s),
-               "--epoch-unix-ns",
-               std::to_string(epoch)};
-    const auto gs_dds = dds_args("gs");
-    gs.argv.insert(gs.argv.end(), gs_dds.begin(), gs_dds.end());
-    gs.argv = exec_on("gs", gs.argv);
+    gs.argv = exec_on("gs", station.Argv());
     gs.log_path = dir + "/gs.out";
     if (!sup.Spawn(gs, &error)) {
       std::cerr << error << "\n";

@@ -21,12 +21,15 @@
 
 #include "placement.hpp"
 #include "supervisor.hpp"
-#include "swarm/app/netlab.hpp"
+#include "swarm/app/command_line.hpp"
 #include "swarm/app/process.hpp"
+#include "swarm/netlab.hpp"
 
 namespace {
 
 namespace app = swarm::app;
+namespace netlab = swarm::netlab;
+namespace types = swarm::types;
 namespace fs = std::filesystem;
 
 struct Options {
@@ -208,18 +211,18 @@ int RunPlaced(const Options& o, const swarm::mission::Scenario& scenario) {
     std::cerr << "--link-down needs --netns (a laboratory network)\n";
     return app::kExitUsage;
   }
-  std::unique_ptr<app::NetLab> lab;
+  std::unique_ptr<netlab::NetLab> lab;
   std::map<std::string, std::string> address;  // host -> its address on the (lab) network
   std::string error;
   if (o.netns) {
     std::string why;
-    if (!app::NetLab::Available(&why)) {
+    if (!netlab::NetLab::Available(&why)) {
       std::cerr << "launcher: --netns: cannot build a laboratory network here: " << why << "\n";
       return 77;  // skipped, for ctest
     }
     std::vector<std::string> names;
     for (const auto& h : placement.hosts) names.push_back(h.name);
-    lab = app::NetLab::Create(names, &error);
+    lab = netlab::NetLab::Create(names, &error);
     if (!lab) {
       std::cerr << "launcher: " << error << "\n";
       return app::kExitFailure;
@@ -264,9 +267,7 @@ int RunPlaced(const Options& o, const swarm::mission::Scenario& scenario) {
             std::to_string(launch::DiscoveryServerPort(*h->discovery_server)));
       }
     }
-    auto args = app::DdsArgs(d);
-    if (o.time_scale > 0.0) args.insert(args.end(), {"--time-scale", std::to_string(o.time_scale)});
-    return args;
+    return app::DdsArgs(d);
   };
   std::vector<Placed> procs;
   if (o.discovery == "server") {
@@ -282,31 +283,30 @@ int RunPlaced(const Options& o, const swarm::mission::Scenario& scenario) {
   }
   for (const auto& h : placement.hosts) {
     for (int id : h.agents) {
-      Placed p{h.name,
-               "agent " + std::to_string(id),
-               {bin + "/swarm_agent", "--id", std::to_string(id), "--scenario", scenario_path,
-                "--wait-start"},
-               run_dir + "/agent_" + std::to_string(id) + ".log"};
-      const auto dds = dds_for(h.name);
-      p.argv.insert(p.argv.end(), dds.begin(), dds.end());
-      if (o.accept_faults) p.argv.push_back("--accept-faults");
-      if (h.clock_offset_ms != 0.0) {
-        p.argv.insert(p.argv.end(), {"--clock-offset-ms", std::to_string(h.clock_offset_ms)});
-      }
-      procs.push_back(p);
+      app::AgentCommand agent;
+      agent.bin_dir = bin;
+      agent.id = static_cast<types::AgentId>(id);
+      agent.scenario = scenario_path;
+      agent.dds = dds_for(h.name);
+      agent.time_scale = o.time_scale;
+      agent.accept_faults = o.accept_faults;
+      agent.clock_offset_ms = h.clock_offset_ms;
+      procs.push_back({h.name, "agent " + std::to_string(id), agent.Argv(),
+                       run_dir + "/agent_" + std::to_string(id) + ".log"});
     }
   }
   const launch::HostPlacement* ground = placement.GroundStation();
-  Placed gs{ground->name,
-            "ground station",
-            {bin + "/swarm_gs", "--scenario", scenario_path, "--run-dir", run_dir, "--headless",
-             "--start-when-discovered", "--until", o.until, "--timeout", std::to_string(timeout_s)},
-            run_dir + "/gs.out"};
-  {
-    const auto dds = dds_for(ground->name);
-    gs.argv.insert(gs.argv.end(), dds.begin(), dds.end());
-  }
-  procs.push_back(gs);
+  app::GroundStationCommand gs;
+  gs.bin_dir = bin;
+  gs.scenario = scenario_path;
+  gs.run_dir = run_dir;
+  gs.face = app::GroundStationCommand::Face::kHeadless;
+  gs.start_when_discovered = true;
+  gs.until = o.until;
+  gs.timeout_s = timeout_s;
+  gs.dds = dds_for(ground->name);
+  gs.time_scale = o.time_scale;
+  procs.push_back({ground->name, "ground station", gs.Argv(), run_dir + "/gs.out"});
 
   if (o.print_commands || !o.write_scripts.empty()) {
     if (!o.write_scripts.empty() && !app::MakeDirs(o.write_scripts, &error)) {
@@ -426,49 +426,50 @@ int Run(const Options& o) {
                                                                                              : 0;
   const double starting_s = 1e-3 * stagger_ms * static_cast<double>(count);
   // Mission time 0 a moment after the last start, so every process is up and discovered then.
-  const std::string epoch = std::to_string(
-      app::WallNowNs() + static_cast<std::int64_t>((o.start_delay_s + starting_s) * 1e9));
+  const std::int64_t epoch =
+      app::WallNowNs() + static_cast<std::int64_t>((o.start_delay_s + starting_s) * 1e9);
   const double timeout_s = o.timeout_s > 0.0
                                ? o.timeout_s
                                : o.start_delay_s + starting_s + 30.0 +
                                      1.2 * scenario.max_duration_s / scenario.time_scale;
-  auto dds = app::DdsArgs(o.dds);
-  if (o.time_scale > 0.0) dds.insert(dds.end(), {"--time-scale", std::to_string(o.time_scale)});
+  const auto dds = app::DdsArgs(o.dds);
 
   std::vector<swarm::launch::ChildSpec> specs;
   for (std::size_t i = 0; i < count; ++i) {
     const auto& a = scenario.agents[i];
+    app::AgentCommand agent;
+    agent.bin_dir = bin;
+    agent.id = a.id;
+    agent.scenario = o.scenario;
+    // With a console, the operator starts the mission: the agents wait for the start.
+    if (!o.console) agent.epoch_unix_ns = epoch;
+    agent.dds = dds;
+    agent.time_scale = o.time_scale;
+    agent.accept_faults = o.accept_faults;
     swarm::launch::ChildSpec s;
     s.name = "agent " + std::to_string(a.id);
-    s.argv = {bin + "/swarm_agent", "--id", std::to_string(a.id), "--scenario", o.scenario};
-    if (o.console) {
-      s.argv.push_back("--wait-start");  // the operator starts the mission from the console
-    } else {
-      s.argv.insert(s.argv.end(), {"--epoch-unix-ns", epoch});
-    }
-    s.argv.insert(s.argv.end(), dds.begin(), dds.end());
-    if (o.accept_faults) s.argv.push_back("--accept-faults");
+    s.argv = agent.Argv();
     s.log_path = run_dir + "/agent_" + std::to_string(a.id) + ".log";
     specs.push_back(s);
   }
+  app::GroundStationCommand station;
+  station.bin_dir = bin;
+  station.scenario = o.scenario;
+  station.run_dir = run_dir;
+  station.dds = dds;
+  station.time_scale = o.time_scale;
+  if (o.console) {
+    station.face = app::GroundStationCommand::Face::kConsole;
+    station.allow_faults = o.accept_faults;
+  } else {
+    station.until =
+        count == scenario.agents.size() ? o.until : "discovered>=" + std::to_string(count);
+    station.timeout_s = timeout_s;
+    station.epoch_unix_ns = epoch;
+  }
   swarm::launch::ChildSpec gs;
   gs.name = "ground station";
-  gs.argv = {bin + "/swarm_gs",
-             "--scenario",
-             o.scenario,
-             "--run-dir",
-             run_dir,
-             "--until",
-             count == scenario.agents.size() ? o.until : "discovered>=" + std::to_string(count),
-             "--timeout",
-             std::to_string(timeout_s),
-             "--epoch-unix-ns",
-             epoch};
-  if (o.console) {
-    gs.argv = {bin + "/swarm_gs", "--scenario", o.scenario, "--run-dir", run_dir, "--console"};
-    if (o.accept_faults) gs.argv.push_back("--allow-faults");
-  }
-  gs.argv.insert(gs.argv.end(), dds.begin(), dds.end());
+  gs.argv = station.Argv();
 
   if (o.print_commands) {
     for (const auto& s : specs) {

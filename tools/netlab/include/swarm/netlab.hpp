@@ -12,7 +12,7 @@
 
 #include "swarm/app/process.hpp"
 
-namespace swarm::app {
+namespace swarm::netlab {
 
 class NetLab {
  public:
@@ -72,4 +72,4 @@ class NetLab {
   bool partitioned_ = false;
 };
 
-}  // namespace swarm::app
+}  // namespace swarm::netlab

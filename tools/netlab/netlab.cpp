@@ -1,6 +1,6 @@
 // The laboratory network: namespaces, veth pairs and a bridge, built and torn down with `ip`,
 // faults applied with `nft` and `tc` inside the hosts.
-#include "swarm/app/netlab.hpp"
+#include "swarm/netlab.hpp"
 
 #include <fcntl.h>
 #include <sched.h>
@@ -16,7 +16,9 @@
 #include <set>
 #include <sstream>
 
-namespace swarm::app {
+namespace swarm::netlab {
+
+using app::RunCommand;
 
 namespace {
 
@@ -298,4 +300,4 @@ bool NetLab::SetLink(const std::string& name, bool up, std::string* error) {
   return !up || InHost(*h, {"ip", "route", "replace", "224.0.0.0/4", "dev", "eth0"}, error);
 }
 
-}  // namespace swarm::app
+}  // namespace swarm::netlab
