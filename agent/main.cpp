@@ -16,19 +16,20 @@
 #include "swarm/app/inbox.hpp"
 #include "swarm/app/json.hpp"
 #include "swarm/app/process.hpp"
-#include "swarm/brain/runner.hpp"
 #include "swarm/comms/id_quota.hpp"
 #include "swarm/comms/pubsub.hpp"
 #include "swarm/comms/rejections.hpp"
 #include "swarm/coordination/claim_screen.hpp"
 #include "swarm/coordination/duplicate_id.hpp"
 #include "swarm/coordination/scenario_agreement.hpp"
+#include "swarm/sim/runner.hpp"
 
 namespace {
 
 using swarm::types::AgentId;
 namespace app = swarm::app;
 namespace brain = swarm::brain;
+namespace sim = swarm::sim;
 namespace comms = swarm::comms;
 namespace topics = swarm::comms::topics;
 namespace types = swarm::types;
@@ -214,15 +215,15 @@ int Run(const Options& o) {
     clock = app::MissionClock{o.epoch_unix_ns != 0 ? o.epoch_unix_ns : app::WallNowNs(),
                               scenario.time_scale};
   }
-  brain::RunnerParams params;
+  sim::RunnerParams params;
   params.state_period_s = config.timing.state_period_s;
   params.brain.membership.suspect_after_s = config.timing.state_lease_s();
   params.brain.membership.lost_after_s = app::MemberLostAfterS(config);
   const std::uint32_t incarnation = std::random_device{}();
-  std::unique_ptr<brain::AgentRunner> runner;
+  std::unique_ptr<sim::AgentRunner> runner;
   try {
-    runner = std::make_unique<brain::AgentRunner>(scenario, spec->id, incarnation, params,
-                                                  scenario.seed * 1000003ULL + spec->id);
+    runner = std::make_unique<sim::AgentRunner>(scenario, spec->id, incarnation, params,
+                                                scenario.seed * 1000003ULL + spec->id);
   } catch (const std::invalid_argument& e) {
     spdlog::error("{}: agents: agent {}: {}", o.scenario, o.id, e.what());
     return app::kExitUsage;

@@ -5,6 +5,6 @@
 add_library(swarm_app STATIC src/process.cpp src/json.cpp src/svg.cpp src/command_line.cpp)
 add_library(swarm::app ALIAS swarm_app)
 target_include_directories(swarm_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_app PUBLIC swarm::comms swarm::mission swarm::brain CLI11::CLI11
+target_link_libraries(swarm_app PUBLIC swarm::comms swarm::mission swarm::brain swarm::ledger CLI11::CLI11
                                         nlohmann_json::nlohmann_json)
 swarm_warnings(swarm_app)

@@ -56,10 +56,7 @@ target_link_libraries(swarm_mission PUBLIC swarm::types swarm::coordination swar
 swarm_warnings(swarm_mission)
 
 add_library(swarm_brain STATIC src/brain/brain.cpp src/brain/deconfliction.cpp src/brain/guidance.cpp
-                               src/brain/mission_sim.cpp src/brain/runner.cpp
-                               src/brain/tracker.cpp src/brain/campaign.cpp
-                               src/brain/sweep_bound.cpp src/brain/verdict.cpp
-                               src/brain/energy.cpp src/brain/params.cpp src/brain/io.cpp
+                               src/brain/sweep_bound.cpp src/brain/energy.cpp src/brain/params.cpp src/brain/io.cpp
                                src/brain/detections.cpp src/brain/coverage_publisher.cpp
                                src/brain/flight_states.cpp
                                src/brain/search_strategy.cpp src/brain/squadron_search.cpp
@@ -68,6 +65,26 @@ add_library(swarm::brain ALIAS swarm_brain)
 target_link_libraries(swarm_brain PUBLIC swarm::mission swarm::control swarm::coordination
                                          swarm::planning swarm::physics swarm::types)
 swarm_warnings(swarm_brain)
+
+# The ground station's ledger of a mission (what it heard, the verdict): pure.
+add_library(swarm_ledger STATIC src/ledger/tracker.cpp src/ledger/verdict.cpp)
+add_library(swarm::ledger ALIAS swarm_ledger)
+target_link_libraries(swarm_ledger PUBLIC swarm::brain swarm::mission swarm::planning swarm::types)
+swarm_warnings(swarm_ledger)
+
+# The deterministic simulation driver: agents' brains, controllers and airframes over a
+# simulated network, in lockstep.
+add_library(swarm_simulation STATIC src/sim/runner.cpp src/sim/mission_sim.cpp)
+add_library(swarm::simulation ALIAS swarm_simulation)
+target_link_libraries(swarm_simulation PUBLIC swarm::brain swarm::ledger swarm::control swarm::mission
+                                       swarm::coordination)
+swarm_warnings(swarm_simulation)
+
+# Fault campaigns: drawing a run's faults, running it in simulation, judging the invariants.
+add_library(swarm_campaign STATIC src/campaign/campaign.cpp)
+add_library(swarm::campaign ALIAS swarm_campaign)
+target_link_libraries(swarm_campaign PUBLIC swarm::simulation swarm::ledger swarm::mission)
+swarm_warnings(swarm_campaign)
 
 add_library(swarm_comms STATIC src/comms/addressed_filter.cpp src/comms/convert.cpp src/comms/id_quota.cpp src/comms/node.cpp src/comms/pubsub.cpp
                                src/comms/rejections.cpp src/comms/silence_watch.cpp src/comms/static_discovery.cpp
@@ -78,7 +95,8 @@ swarm_warnings(swarm_comms)
 
 # --- Dependency rule: pure targets never reach Fast DDS, directly or through another target.
 set(SWARM_PURE_TARGETS swarm_types swarm_physics swarm_control swarm_control_tuning swarm_planning
-                       swarm_coordination swarm_mission swarm_brain)
+                       swarm_coordination swarm_mission swarm_brain swarm_ledger swarm_simulation
+                       swarm_campaign)
 set(SWARM_PURE_TARGETS ${SWARM_PURE_TARGETS} PARENT_SCOPE)
 set(SWARM_FORBIDDEN_IN_PURE fastrtps fastcdr swarm_idl swarm::idl swarm_comms swarm::comms)
 

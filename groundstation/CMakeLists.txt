@@ -1,7 +1,7 @@
 add_library(swarm_gs_lib STATIC console_model.cpp map_view.cpp replay.cpp report.cpp roster.cpp
                          scripted.cpp)
 target_include_directories(swarm_gs_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swarm_gs_lib PUBLIC swarm::app swarm::brain swarm::coordination swarm::mission)
+target_link_libraries(swarm_gs_lib PUBLIC swarm::app swarm::ledger swarm::coordination swarm::mission)
 swarm_warnings(swarm_gs_lib)
 
 # The terminal front end (curses).

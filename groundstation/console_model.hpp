@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "roster.hpp"
-#include "swarm/brain/tracker.hpp"
 #include "swarm/coordination/membership.hpp"
+#include "swarm/ledger/tracker.hpp"
 #include "swarm/mission/scenario.hpp"
 #include "swarm/types/messages.hpp"
 
@@ -96,7 +96,7 @@ class ConsoleModel {
   std::vector<RosterRow> Rows(double now_s) const;
   const std::deque<Alert>& alerts() const { return alerts_; }
   const std::map<std::uint64_t, TrackedCommand>& commands() const { return commands_; }
-  const brain::MissionTracker& tracker() const { return tracker_; }
+  const ledger::MissionTracker& tracker() const { return tracker_; }
   const Roster& roster() const { return roster_; }
   Roster& roster() { return roster_; }
   const mission::Scenario& scenario() const { return scenario_; }
@@ -128,7 +128,7 @@ class ConsoleModel {
   const mission::Scenario& scenario_;
   double command_timeout_s_;
   Roster roster_;
-  brain::MissionTracker tracker_;
+  ledger::MissionTracker tracker_;
   std::deque<Alert> alerts_;
   std::map<std::uint64_t, TrackedCommand> commands_;
   std::map<types::AgentId, std::vector<Eigen::Vector2d>> tracks_;

@@ -38,6 +38,7 @@ namespace {
 namespace app = swarm::app;
 namespace comms = swarm::comms;
 namespace brain = swarm::brain;
+namespace ledger = swarm::ledger;
 namespace gs = swarm::gs;
 namespace topics = swarm::comms::topics;
 namespace types = swarm::types;
@@ -878,9 +879,9 @@ int Run(Options o) {
       });
   int code = reason == "timeout" ? app::kExitCondition : app::kExitOk;
   if (judged && reason == "until") {
-    code = swarm::brain::ExitCode(
-        swarm::brain::Judge(*scenario, model->tracker(),
-                            {model->tracker().MissionComplete(), clock.Now(), true})
+    code = swarm::ledger::ExitCode(
+        swarm::ledger::Judge(*scenario, model->tracker(),
+                             {model->tracker().MissionComplete(), clock.Now(), true})
             .outcome);
   }
   app::ExitIfTeardownHangs(5.0, code);  // everything is written; only the middleware is left

@@ -11,7 +11,7 @@
 #include "swarm/app/json.hpp"
 #include "swarm/app/svg.hpp"
 #include "swarm/brain/brain.hpp"
-#include "swarm/brain/verdict.hpp"
+#include "swarm/ledger/verdict.hpp"
 #include "swarm/physics/terrain.hpp"
 #include "swarm/planning/geometry.hpp"
 #include "swarm/planning/sensor.hpp"
@@ -109,7 +109,9 @@ int Searchers(const mission::Scenario& s) {
 
 // Over 80 lines: one SVG drawn layer by layer (terrain, area, tracks, reports, legend); the
 // ground station's parts move to their own files in #23 (M13), this with them.
-std::string MapSvg(const mission::Scenario& sc, const brain::MissionTracker& tr, const LogData& d) {
+std::string MapSvg(const mission::Scenario& sc,
+                   const ledger::MissionTracker& tr,
+                   const LogData& d) {
   const auto [alo, ahi] = sc.AreaBounds();
   Eigen::Vector2d lo = alo, hi = ahi;
   for (const auto& a : sc.agents) {
@@ -210,7 +212,7 @@ std::string MapSvg(const mission::Scenario& sc, const brain::MissionTracker& tr,
 // --- Timeline ----------------------------------------------------------------------------------
 
 std::string TimelineSvg(const mission::Scenario& sc,
-                        const brain::MissionTracker& tr,
+                        const ledger::MissionTracker& tr,
                         const LogData& d,
                         double end_s) {
   const double left = 70, width = 820, row = 18;
@@ -273,7 +275,7 @@ std::string Legend() {
 
 }  // namespace
 
-json MissionJson(const mission::Scenario& sc, const brain::MissionTracker& tr, double now_s) {
+json MissionJson(const mission::Scenario& sc, const ledger::MissionTracker& tr, double now_s) {
   json dets = json::array();
   for (const auto& [id, d] : tr.detections()) {
     dets.push_back({{"detection_id", id},
@@ -292,7 +294,7 @@ json MissionJson(const mission::Scenario& sc, const brain::MissionTracker& tr, d
                      {"survivor_reports", t.detection_ids.size()}});
   }
   const auto times = tr.FindTimes();
-  const json verdict = app::ToJson(brain::Judge(sc, tr, {tr.MissionComplete(), now_s, true}));
+  const json verdict = app::ToJson(ledger::Judge(sc, tr, {tr.MissionComplete(), now_s, true}));
   return {{"mission_time_s", now_s},
           {"outcome", verdict["outcome"]},
           {"complete", verdict["outcome"] == "complete"},
@@ -330,7 +332,7 @@ json MissionJson(const mission::Scenario& sc, const brain::MissionTracker& tr, d
 // Over 80 lines: one HTML page written section by section; the ground station's parts move to
 // their own files in #23 (M13), this with them.
 bool WriteReport(const mission::Scenario& sc,
-                 const brain::MissionTracker& tr,
+                 const ledger::MissionTracker& tr,
                  const std::string& run_log_path,
                  const json& summary,
                  const std::string& out_path,
@@ -355,10 +357,10 @@ bool WriteReport(const mission::Scenario& sc,
     << Fmt(sc.time_scale, 0)
     << "×, ground station stop reason: " << app::XmlEscape(summary.value("reason", "?"))
     << ", wall time " << Fmt(summary.value("elapsed_s", 0.0)) << " s.</p>";
-  const brain::Verdict verdict = brain::Judge(sc, tr, {tr.MissionComplete(), end_s, true});
-  const bool complete = verdict.outcome == brain::Outcome::kComplete;
+  const ledger::Verdict verdict = ledger::Judge(sc, tr, {tr.MissionComplete(), end_s, true});
+  const bool complete = verdict.outcome == ledger::Outcome::kComplete;
   o << "<p>Outcome: <span class='" << (complete ? "ok'>" : "bad'>") << "mission "
-    << brain::ToString(verdict.outcome) << "</span>";
+    << ledger::ToString(verdict.outcome) << "</span>";
   if (tr.completed_s()) o << ", ended at mission time " << Fmt(*tr.completed_s()) << " s";
   o << ".</p>";
   if (!verdict.reasons.empty()) {

@@ -8,19 +8,19 @@
 
 #include <nlohmann/json.hpp>
 
-#include "swarm/brain/tracker.hpp"
+#include "swarm/ledger/tracker.hpp"
 #include "swarm/mission/scenario.hpp"
 
 namespace swarm::gs {
 
 /// Headline figures of the mission as JSON (for summary.json).
 nlohmann::json MissionJson(const mission::Scenario& scenario,
-                           const brain::MissionTracker& tracker,
+                           const ledger::MissionTracker& tracker,
                            double mission_time_s);
 
 /// Writes report.html from the run log; false with *error if it cannot.
 bool WriteReport(const mission::Scenario& scenario,
-                 const brain::MissionTracker& tracker,
+                 const ledger::MissionTracker& tracker,
                  const std::string& run_log_path,
                  const nlohmann::json& summary,
                  const std::string& out_path,

@@ -52,12 +52,12 @@ gtest_discover_tests(swarm_control_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT
 add_executable(swarm_brain_tests
   unit/brain/deconfliction_test.cpp
   unit/brain/guidance_test.cpp
-  unit/brain/mission_test.cpp
+  unit/sim/mission_test.cpp
   unit/brain/command_test.cpp
-  unit/brain/campaign_test.cpp
+  unit/campaign/campaign_test.cpp
   unit/brain/coverage_publication_test.cpp
   unit/brain/sweep_bound_test.cpp
-  unit/brain/verdict_test.cpp
+  unit/ledger/verdict_test.cpp
   unit/brain/energy_test.cpp
   unit/brain/params_test.cpp
   unit/brain/detections_test.cpp
@@ -66,7 +66,8 @@ add_executable(swarm_brain_tests
   unit/brain/search_strategy_test.cpp
   unit/brain/squadron_search_test.cpp
   unit/brain/hybrid_search_test.cpp)
-target_link_libraries(swarm_brain_tests PRIVATE swarm::brain GTest::gtest_main)
+target_link_libraries(swarm_brain_tests PRIVATE swarm::brain swarm::ledger swarm::simulation
+                                                swarm::campaign GTest::gtest_main)
 target_compile_definitions(swarm_brain_tests PRIVATE ${SWARM_TEST_DEFS})
 swarm_warnings(swarm_brain_tests)
 gtest_discover_tests(swarm_brain_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)

@@ -1,6 +1,6 @@
 # Fails if a source or header of a pure core area includes a Fast DDS, Fast CDR or generated
 # IDL header. Run with -DROOT=<source dir>.
-set(pure_dirs types mission coordination physics control planning brain)
+set(pure_dirs types mission coordination physics control planning brain ledger sim campaign)
 set(bad)
 foreach(area IN LISTS pure_dirs)
   file(GLOB_RECURSE files ${ROOT}/core/include/swarm/${area}/* ${ROOT}/core/src/${area}/*)

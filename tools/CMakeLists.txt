@@ -32,7 +32,7 @@ swarm_warnings(swarm_tune)
 add_executable(swarm_repro repro/main.cpp repro/ch3.cpp repro/ch4.cpp repro/ch5.cpp
                            repro/ch6.cpp)
 target_link_libraries(swarm_repro PRIVATE swarm::app swarm::control swarm::planning
-                                          swarm::coordination swarm::brain)
+                                          swarm::coordination swarm::simulation)
 target_compile_definitions(swarm_repro PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 swarm_warnings(swarm_repro)
 
@@ -41,17 +41,17 @@ if(SWARM_BUILD_BENCHMARKS)
 endif()
 
 add_executable(swarm_sim sim/main.cpp)
-target_link_libraries(swarm_sim PRIVATE swarm::app swarm::brain)
+target_link_libraries(swarm_sim PRIVATE swarm::app swarm::simulation)
 swarm_warnings(swarm_sim)
 
 # Campaign files: a library of their own, for the harness and its fuzzer.
 add_library(swarm_campaign_file STATIC faults/campaign_file.cpp)
 target_include_directories(swarm_campaign_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/faults)
-target_link_libraries(swarm_campaign_file PUBLIC swarm::brain swarm::mission PRIVATE swarm::app yaml-cpp)
+target_link_libraries(swarm_campaign_file PUBLIC swarm::campaign swarm::mission PRIVATE swarm::app yaml-cpp)
 swarm_warnings(swarm_campaign_file)
 
 add_executable(swarm_faults faults/main.cpp faults/sim.cpp faults/live.cpp faults/stats.cpp
                             faults/fuzz.cpp faults/kill.cpp)
-target_link_libraries(swarm_faults PRIVATE swarm::app swarm::brain swarm_campaign_file
+target_link_libraries(swarm_faults PRIVATE swarm::app swarm::campaign swarm_campaign_file
                                            swarm_launch_lib swarm_netlab yaml-cpp Threads::Threads)
 swarm_warnings(swarm_faults)

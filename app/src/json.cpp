@@ -26,10 +26,10 @@ json RegionJson(const types::Region& r) {
 }
 }  // namespace
 
-json ToJson(const brain::Verdict& v) {
+json ToJson(const ledger::Verdict& v) {
   json reasons = json::array();
   for (const auto& r : v.reasons) reasons.push_back({{"code", r.code}, {"text", r.text}});
-  return {{"outcome", brain::ToString(v.outcome)}, {"reasons", reasons}};
+  return {{"outcome", ledger::ToString(v.outcome)}, {"reasons", reasons}};
 }
 
 json ToJson(const types::AgentState& v) {

@@ -17,7 +17,7 @@ namespace swarm::faults {
 
 namespace {
 
-using brain::FaultAction;
+using campaign::FaultAction;
 
 class Reader {
  public:
@@ -126,14 +126,14 @@ class Reader {
   }
   std::optional<FaultAction> Action(const YAML::Node& n, const std::string& field) {
     const auto a =
-        n.IsDefined() && n.IsScalar() ? brain::FaultActionFromString(n.Scalar()) : std::nullopt;
+        n.IsDefined() && n.IsScalar() ? campaign::FaultActionFromString(n.Scalar()) : std::nullopt;
     if (!a) Problem(n, field, "must be one of: " + Actions());
     return a;
   }
   static std::string Actions() {
     std::string s;
-    for (int k = 0; k < brain::kFaultActions; ++k) {
-      s += (s.empty() ? "" : ", ") + std::string(brain::ToString(static_cast<FaultAction>(k)));
+    for (int k = 0; k < campaign::kFaultActions; ++k) {
+      s += (s.empty() ? "" : ", ") + std::string(campaign::ToString(static_cast<FaultAction>(k)));
     }
     return s;
   }
@@ -160,7 +160,7 @@ CampaignFile CheckCampaign(const YAML::Node& root, const std::string& path) {
   r.Keys(root, "",
          {"name", "description", "scenario", "seeds", "runs", "time_scale", "max_mission_s",
           "network", "bounds", "faults", "random"});
-  brain::Campaign& c = out.campaign;
+  campaign::Campaign& c = out.campaign;
   if (root["name"].IsDefined()) c.name = root["name"].Scalar();
   if (!root["scenario"].IsDefined() || !root["scenario"].IsScalar() ||
       root["scenario"].Scalar().empty()) {
@@ -196,14 +196,14 @@ CampaignFile CheckCampaign(const YAML::Node& root, const std::string& path) {
       const std::string at = "faults[" + std::to_string(k) + "]";
       if (!r.Mapping(f, at)) continue;
       r.Keys(f, at, {"action", "target", "id", "at_s", "duration_s", "magnitude", "index"});
-      brain::PlannedFault p;
+      campaign::PlannedFault p;
       if (!f["action"].IsDefined()) {
         r.Problem(f, at + ".action", "required: one of " + Reader::Actions());
       } else if (const auto a = r.Action(f["action"], at + ".action")) {
         p.action = *a;
       }
       if (f["target"].IsDefined()) {
-        const auto t = f["target"].IsScalar() ? brain::TargetRuleFromString(f["target"].Scalar())
+        const auto t = f["target"].IsScalar() ? campaign::TargetRuleFromString(f["target"].Scalar())
                                               : std::nullopt;
         if (!t) {
           r.Problem(f["target"], at + ".target",
@@ -214,7 +214,7 @@ CampaignFile CheckCampaign(const YAML::Node& root, const std::string& path) {
       }
       int id = 0;
       if (r.Integer(f, "id", at, 1, 65535, &id)) p.id = static_cast<types::AgentId>(id);
-      if (p.target == brain::TargetRule::kId && p.id == types::kNoAgent) {
+      if (p.target == campaign::TargetRule::kId && p.id == types::kNoAgent) {
         r.Problem(f, at + ".id", "required with target: id");
       }
       if (!r.Number(f, "at_s", at, 0.0, 1e6, &p.at_s)) {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "swarm/brain/campaign.hpp"
+#include "swarm/campaign/campaign.hpp"
 #include "swarm/mission/scenario.hpp"
 
 namespace swarm::faults {
@@ -13,7 +13,7 @@ namespace swarm::faults {
 struct CampaignFile {
   std::string path;
   std::string scenario_path;  ///< resolved against the campaign file's directory
-  brain::Campaign campaign;
+  campaign::Campaign campaign;
   int seeds = 100;          ///< deterministic simulation: seeds per campaign
   int runs = 3;             ///< real processes: runs per campaign
   double time_scale = 0.0;  ///< mission s per wall s, both layers (0: the scenario's)

@@ -19,9 +19,9 @@
 #include "swarm/app/json.hpp"
 #include "swarm/app/process.hpp"
 #include "swarm/brain/brain.hpp"
-#include "swarm/brain/mission_sim.hpp"
-#include "swarm/brain/verdict.hpp"
+#include "swarm/ledger/verdict.hpp"
 #include "swarm/mission/scenario.hpp"
+#include "swarm/sim/mission_sim.hpp"
 
 namespace swarm::faults {
 namespace {
@@ -82,11 +82,11 @@ FuzzResult RunOne(std::uint64_t seed, const FuzzOptions& o) {
     return r;
   }
   r.summary = Describe(sc);
-  brain::MissionSim sim(sc, {}, seed);
+  sim::MissionSim sim(sc, {}, seed);
   const bool ended = sim.Run(sc.max_duration_s + 600.0);
   const auto& tr = sim.tracker();
-  const brain::Verdict v = brain::Judge(sc, tr, {ended, sim.mission_time(), true});
-  r.outcome = brain::ToString(v.outcome);
+  const ledger::Verdict v = ledger::Judge(sc, tr, {ended, sim.mission_time(), true});
+  r.outcome = ledger::ToString(v.outcome);
   for (const auto& reason : v.reasons) {
     r.violations.push_back({InvariantOf(reason.code), reason.code + ": " + reason.text});
   }

@@ -39,7 +39,7 @@ using types::AgentId;
 std::string AgentHost(AgentId id) { return "agent" + std::to_string(id); }
 
 struct Injected {
-  brain::PlannedFault fault;
+  campaign::PlannedFault fault;
   AgentId target = types::kNoAgent;
   bool applied = false;
   double unix_s = 0.0;     // when it was applied
@@ -201,7 +201,7 @@ int RunLive(const LiveOptions& o) {
       std::cerr << error << "\n";
       return app::kExitFailure;
     }
-    const brain::DrawnRun drawn = brain::DrawRun(file.campaign, seed);
+    const campaign::DrawnRun drawn = campaign::DrawRun(file.campaign, seed);
     std::mt19937_64 rng(seed * 0xD1B54A32D192ED03ULL + 5);
     const std::int64_t epoch = app::WallNowNs() + 3'000'000'000LL;
     const app::MissionClock clock{epoch, scale};
@@ -265,8 +265,8 @@ int RunLive(const LiveOptions& o) {
     std::vector<Injected> injected;
     std::map<double, std::vector<std::function<void()>>> ends;  // wall (monotonic) s
     std::set<AgentId> hurt, gone;
-    std::vector<brain::Absence> absent;  // out of reach: killed, frozen, muted, cut off
-    std::vector<std::size_t> cut_off;    // the absences of the partition in force
+    std::vector<campaign::Absence> absent;  // out of reach: killed, frozen, muted, cut off
+    std::vector<std::size_t> cut_off;       // the absences of the partition in force
     std::vector<std::pair<double, double>> gs_outages;  // unix s
     std::size_t next = 0;
     std::uint64_t fault_id = (static_cast<std::uint64_t>(app::WallNowNs()) / 1000) << 8;
@@ -288,11 +288,11 @@ int RunLive(const LiveOptions& o) {
       const double t = clock.Now();
       for (const auto& s : states.Drain()) last[s.agent_id] = s;
       while (next < drawn.faults.size() && drawn.faults[next].at_s <= t) {
-        const brain::PlannedFault f = drawn.faults[next++];
+        const campaign::PlannedFault f = drawn.faults[next++];
         Injected in;
         in.fault = f;
         in.unix_s = static_cast<double>(app::WallNowNs()) * 1e-9;
-        if (f.action == brain::FaultAction::kPartition) {
+        if (f.action == campaign::FaultAction::kPartition) {
           // As in the simulation: a random minority of the live agents (at least one) cut off
           // from the others and the ground station; the harness hears everyone.
           std::vector<AgentId> live;
@@ -336,7 +336,7 @@ int RunLive(const LiveOptions& o) {
           injected.push_back(in);
           continue;
         }
-        if (f.action == brain::FaultAction::kGroundStation) {
+        if (f.action == campaign::FaultAction::kGroundStation) {
           kill(sup.children()[gs_index].pid, SIGKILL);
           gs_down = true;
           in.applied = true;
@@ -358,10 +358,10 @@ int RunLive(const LiveOptions& o) {
         for (const auto& a : scenario.agents) {
           if (gone.count(a.id) || !last.count(a.id) || last[a.id].mode == types::Mode::kFailed)
             continue;
-          if (brain::FitsTarget(f.target, a.id, a.role, f.id, leader)) c.push_back(a.id);
+          if (campaign::FitsTarget(f.target, a.id, a.role, f.id, leader)) c.push_back(a.id);
         }
         if (c.empty()) {
-          in.what = std::string(brain::ToString(f.action)) + ": nobody fits";
+          in.what = std::string(campaign::ToString(f.action)) + ": nobody fits";
           injected.push_back(in);
           continue;
         }
@@ -373,14 +373,14 @@ int RunLive(const LiveOptions& o) {
         const pid_t pid = sup.children()[child_of[target]].pid;
         const std::string who = "agent " + std::to_string(target);
         switch (f.action) {
-          case brain::FaultAction::kKill:
+          case campaign::FaultAction::kKill:
             kill(pid, SIGKILL);
             gone.insert(target);
             hurt.insert(target);
             absent.push_back({target, in.unix_s, 1e300});
             in.what = who + " SIGKILLed";
             break;
-          case brain::FaultAction::kFreeze:
+          case campaign::FaultAction::kFreeze:
             kill(pid, SIGSTOP);
             absent.push_back({target, in.unix_s, in.unix_s + f.duration_s / scale});
             ends[now + f.duration_s / scale].push_back([pid] { kill(pid, SIGCONT); });
@@ -388,17 +388,17 @@ int RunLive(const LiveOptions& o) {
                 who + " SIGSTOPped for " + std::to_string(std::lround(f.duration_s)) + " mission s";
             break;
           default: {
-            const types::FaultCommand fc = brain::HookFault(f, target, ++fault_id, t);
+            const types::FaultCommand fc = campaign::HookFault(f, target, ++fault_id, t);
             fault_w->Write(fc);
-            if (f.action == brain::FaultAction::kCommsMute) {
+            if (f.action == campaign::FaultAction::kCommsMute) {
               absent.push_back({target, in.unix_s, in.unix_s + f.duration_s / scale});
             }
-            if (f.action == brain::FaultAction::kCrash ||
-                f.action == brain::FaultAction::kBatteryDrain ||
-                (f.action == brain::FaultAction::kMotor && f.magnitude < 0.5)) {
+            if (f.action == campaign::FaultAction::kCrash ||
+                f.action == campaign::FaultAction::kBatteryDrain ||
+                (f.action == campaign::FaultAction::kMotor && f.magnitude < 0.5)) {
               hurt.insert(target);
             }
-            in.what = who + " " + brain::ToString(f.action) + " fault (swarm/fault)";
+            in.what = who + " " + campaign::ToString(f.action) + " fault (swarm/fault)";
             break;
           }
         }
@@ -423,7 +423,7 @@ int RunLive(const LiveOptions& o) {
     }
 
     // --- The invariants, from the run log and the summary.
-    std::vector<brain::Violation> violations;
+    std::vector<campaign::Violation> violations;
     auto violate = [&](const std::string& inv, const std::string& detail) {
       for (const auto& v : violations) {
         if (v.invariant == inv) return;
@@ -450,14 +450,14 @@ int RunLive(const LiveOptions& o) {
     // (protocol seconds: wall seconds here). Judged from the states the ground station logged,
     // so not while it was down, nor in the second after it came back.
     {
-      std::vector<brain::ObservedState> seen;
+      std::vector<campaign::ObservedState> seen;
       for (const auto& st : log.states) {
         seen.push_back(
             {st.unix_s, st.s.agent_id, st.s.leader_id, st.s.mode == types::Mode::kFailed});
       }
       std::vector<AgentId> ids;
       for (const auto& a : scenario.agents) ids.push_back(a.id);
-      const double worst = brain::LongestLeaderlessSpell(seen, ids, absent, gs_outages);
+      const double worst = campaign::LongestLeaderlessSpell(seen, ids, absent, gs_outages);
       const double bound = file.campaign.bounds.leader_within_s;
       if (worst > bound) {
         char detail[160];
@@ -509,14 +509,14 @@ int RunLive(const LiveOptions& o) {
     // Recovery at the ground station, wall seconds: failure noticed, new leader, re-allocation.
     json faults = json::array();
     for (const auto& in : injected) {
-      faults.push_back({{"action", brain::ToString(in.fault.action)},
+      faults.push_back({{"action", campaign::ToString(in.fault.action)},
                         {"at_s", in.fault.at_s},
                         {"target", in.target},
                         {"applied", in.applied},
                         {"what", in.what}});
       if (!in.applied || in.target == types::kNoAgent) continue;
-      const bool silent = in.fault.action == brain::FaultAction::kKill ||
-                          in.fault.action == brain::FaultAction::kFreeze;
+      const bool silent = in.fault.action == campaign::FaultAction::kKill ||
+                          in.fault.action == campaign::FaultAction::kFreeze;
       if (silent) {
         for (const auto& [t, r] : log.members) {
           if (t >= in.unix_s && r.value("agent_id", 0) == in.target &&
@@ -526,7 +526,7 @@ int RunLive(const LiveOptions& o) {
           }
         }
       }
-      if (in.was_leader && (silent || in.fault.action == brain::FaultAction::kCrash)) {
+      if (in.was_leader && (silent || in.fault.action == campaign::FaultAction::kCrash)) {
         for (const auto& st : log.states) {
           if (st.unix_s >= in.unix_s && st.s.term > in.term && st.s.leader_id != types::kNoAgent &&
               st.s.leader_id != in.target) {
@@ -535,7 +535,7 @@ int RunLive(const LiveOptions& o) {
           }
         }
       }
-      if (silent || in.fault.action == brain::FaultAction::kCrash) {
+      if (silent || in.fault.action == campaign::FaultAction::kCrash) {
         for (const auto& [t, a] : log.allocations) {
           if (t < in.unix_s || !a.contains("assignments")) continue;
           bool without = true;
@@ -568,8 +568,8 @@ int RunLive(const LiveOptions& o) {
                 violations.empty() ? "" : (", VIOLATED " + violations[0].invariant).c_str());
     if (o.verbose) {
       for (const auto& in : injected) {
-        std::printf("      t=%6.1f s %-14s %s\n", in.fault.at_s, brain::ToString(in.fault.action),
-                    in.what.c_str());
+        std::printf("      t=%6.1f s %-14s %s\n", in.fault.at_s,
+                    campaign::ToString(in.fault.action), in.what.c_str());
       }
       for (const auto& v : violations) {
         std::printf("      VIOLATION %s: %s\n", v.invariant.c_str(), v.detail.c_str());

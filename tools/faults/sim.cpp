@@ -28,10 +28,10 @@ const std::vector<std::string> kInvariants = {"one_leader_per_term", "leader_wit
                                               "cells_held",          "detection_delivered",
                                               "no_collision",        "mission_completes"};
 
-json RunJson(const brain::RunResult& r) {
+json RunJson(const campaign::RunResult& r) {
   json faults = json::array();
   for (const auto& f : r.faults) {
-    faults.push_back({{"action", brain::ToString(f.fault.action)},
+    faults.push_back({{"action", campaign::ToString(f.fault.action)},
                       {"at_s", f.fault.at_s},
                       {"target", f.target},
                       {"applied", f.applied},
@@ -92,7 +92,7 @@ int RunSim(const SimOptions& o) {
             << "): " << seeds.size() << " seed(s) from " << seeds.front() << ", " << jobs
             << " job(s); verdict in " << out_dir << std::endl;
 
-  std::vector<brain::RunResult> results(seeds.size());
+  std::vector<campaign::RunResult> results(seeds.size());
   std::atomic<std::size_t> next{0}, done{0}, failing{0};
   std::mutex print;
   const double t0 = app::MonotonicNowS();
@@ -100,7 +100,7 @@ int RunSim(const SimOptions& o) {
   std::vector<char> ran(seeds.size(), 0);
   auto worker = [&] {
     for (std::size_t k = next++; k < seeds.size() && !app::StopRequested(); k = next++) {
-      results[k] = brain::RunCampaignSeed(scenario, file.campaign, seeds[k]);
+      results[k] = campaign::RunCampaignSeed(scenario, file.campaign, seeds[k]);
       ran[k] = 1;
       if (!results[k].violations.empty()) ++failing;
       ++done;
@@ -120,7 +120,7 @@ int RunSim(const SimOptions& o) {
   const double elapsed = app::MonotonicNowS() - t0;
   // Stopped by a signal: the verdict covers the seeds that ran.
   if (app::StopRequested()) {
-    std::vector<brain::RunResult> kept;
+    std::vector<campaign::RunResult> kept;
     std::vector<std::uint64_t> kept_seeds;
     for (std::size_t k = 0; k < seeds.size(); ++k) {
       if (!ran[k]) continue;
@@ -146,7 +146,7 @@ int RunSim(const SimOptions& o) {
                                   (o.scenario.empty() ? "" : " --scenario " + o.scenario);
   for (const auto& r : results) {
     for (const auto& f : r.faults) {
-      if (f.applied) ++applied[brain::ToString(f.fault.action)];
+      if (f.applied) ++applied[campaign::ToString(f.fault.action)];
     }
     detect.insert(detect.end(), r.metrics.detect_s.begin(), r.metrics.detect_s.end());
     elect.insert(elect.end(), r.metrics.elect_s.begin(), r.metrics.elect_s.end());
@@ -236,7 +236,7 @@ int RunSim(const SimOptions& o) {
           static_cast<unsigned long long>(r.seed), r.completed ? "complete" : "NOT complete",
           r.mission_time_s, r.coverage, r.survivors_found, r.loss, r.duplicate);
       for (const auto& f : r.faults) {
-        std::printf("  t=%7.1f s %-14s %s\n", f.fault.at_s, brain::ToString(f.fault.action),
+        std::printf("  t=%7.1f s %-14s %s\n", f.fault.at_s, campaign::ToString(f.fault.action),
                     f.what.c_str());
       }
       auto list = [](const std::vector<double>& v) {

@@ -14,8 +14,8 @@
 #include "repro.hpp"
 #include "swarm/app/process.hpp"
 #include "swarm/app/svg.hpp"
-#include "swarm/brain/mission_sim.hpp"
 #include "swarm/planning/sensor.hpp"
+#include "swarm/sim/mission_sim.hpp"
 
 namespace swarm::repro {
 namespace {
@@ -43,7 +43,7 @@ struct Result {
 Result Fly(const Case& c, const std::string& root) {
   mission::Scenario sc = mission::LoadScenarioFile(root + "/" + c.scenario);
   if (c.distributed) sc.strategy = mission::Strategy::kDistributed;
-  brain::MissionSim sim(sc, {}, 1);
+  sim::MissionSim sim(sc, {}, 1);
   Result r;
   r.bound_s = brain::SearchLowerBoundS(sc);
   const double wall0 = app::MonotonicNowS();

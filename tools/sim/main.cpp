@@ -13,14 +13,14 @@
 
 #include "swarm/app/json.hpp"
 #include "swarm/app/process.hpp"
-#include "swarm/brain/mission_sim.hpp"
 #include "swarm/coordination/allocation.hpp"
+#include "swarm/sim/mission_sim.hpp"
 
 namespace {
 
 // Claims of coverage the agents' brains dropped as out of every camera's reach: 0 in an honest
 // swarm (a late joiner's are confirmed, not dropped, once a second agent claims them).
-std::uint64_t AgentsImplausibleClaims(const swarm::brain::MissionSim& sim) {
+std::uint64_t AgentsImplausibleClaims(const swarm::sim::MissionSim& sim) {
   std::uint64_t n = 0;
   for (const auto id : sim.ids()) n += sim.agent(id).brain().implausible_coverage_claims();
   return n;
@@ -28,6 +28,8 @@ std::uint64_t AgentsImplausibleClaims(const swarm::brain::MissionSim& sim) {
 
 namespace app = swarm::app;
 namespace brain = swarm::brain;
+namespace ledger = swarm::ledger;
+namespace sim = swarm::sim;
 using nlohmann::json;
 
 struct Crash {
@@ -54,7 +56,7 @@ bool ParseCrash(const std::string& text, Crash* c) {
 }
 
 // The two airborne agents that came closest: who, when, in which modes and where.
-json ClosestJson(const brain::MissionSim::Closest& c) {
+json ClosestJson(const sim::MissionSim::Closest& c) {
   if (c.a == swarm::types::kNoAgent) return json();
   const auto at = [](const Eigen::Vector3d& p) { return json::array({p.x(), p.y(), p.z()}); };
   return {{"agents", {c.a, c.b}},
@@ -105,10 +107,10 @@ int main(int argc, char** argv) {
       plan.push_back(k);
     }
   }
-  brain::MissionSimParams params;
+  sim::MissionSimParams params;
   params.network.loss = loss;
   params.network.duplicate = duplicate;
-  brain::MissionSim sim(scenario, params, seed);
+  sim::MissionSim sim(scenario, params, seed);
   const double limit = max_s > 0.0 ? max_s : scenario.max_duration_s + 600.0;
   double next_progress = 0.0;
   const double wall0 = app::MonotonicNowS();
@@ -158,7 +160,7 @@ int main(int argc, char** argv) {
     }
   }
   const auto& tr = sim.tracker();
-  const brain::Verdict verdict = brain::Judge(scenario, tr, {complete, sim.mission_time(), true});
+  const ledger::Verdict verdict = ledger::Judge(scenario, tr, {complete, sim.mission_time(), true});
   const bool partition_ok = sim.partition_violations() == 0;
   json out_allocations = json::array();
   for (const auto& a : sim.allocations()) {
@@ -178,8 +180,8 @@ int main(int argc, char** argv) {
   json out = {
       {"scenario", scenario.name},
       {"seed", seed},
-      {"outcome", brain::ToString(verdict.outcome)},
-      {"complete", verdict.outcome == brain::Outcome::kComplete},
+      {"outcome", ledger::ToString(verdict.outcome)},
+      {"complete", verdict.outcome == ledger::Outcome::kComplete},
       {"ended", complete},
       {"reasons", app::ToJson(verdict)["reasons"]},
       {"mission_time_s", sim.mission_time()},
@@ -210,10 +212,10 @@ int main(int argc, char** argv) {
                              {"p_enu_m", {st.p_W.x(), st.p_W.y(), st.p_W.z()}}});
   }
   if (!quiet) {
-    std::printf("mission %s\n", brain::ToString(verdict.outcome));
+    std::printf("mission %s\n", ledger::ToString(verdict.outcome));
     for (const auto& r : verdict.reasons) std::printf("  %s: %s\n", r.code.c_str(), r.text.c_str());
     std::fflush(stdout);
   }
   std::cout << out.dump(2) << "\n";
-  return brain::ExitCode(verdict.outcome);
+  return ledger::ExitCode(verdict.outcome);
 }

@@ -2,9 +2,9 @@
 // to base and land one agent, re-task a searcher, and the refusals.
 #include <gtest/gtest.h>
 
-#include "swarm/brain/mission_sim.hpp"
 #include "swarm/mission/scenario.hpp"
 #include "swarm/planning/geometry.hpp"
+#include "swarm/sim/mission_sim.hpp"
 
 namespace swarm::brain {
 namespace {
@@ -23,14 +23,16 @@ types::MissionCommand Cmd(CommandKind kind, types::AgentId target, std::uint64_t
   return c;
 }
 
-void RunUntil(MissionSim* sim, double t) {
+void RunUntil(sim::MissionSim* sim, double t) {
   while (sim->mission_time() < t) sim->Step();
 }
 
-Eigen::Vector3d Where(const MissionSim& sim, types::AgentId id) { return sim.agent(id).View().p_W; }
+Eigen::Vector3d Where(const sim::MissionSim& sim, types::AgentId id) {
+  return sim.agent(id).View().p_W;
+}
 
 TEST(OperatorCommand, AnAbortTakesOverTheWayHomeOfAnAgentReturningOnItsOwn) {
-  MissionSim sim(Load("small_3.yaml"), {}, 3);
+  sim::MissionSim sim(Load("small_3.yaml"), {}, 3);
   // Given agent 1 flying home because the search is over (not sent home by the operator),
   while (sim.mission_time() < 900.0 && sim.agent(1).brain().mode() != types::Mode::kReturnToBase) {
     sim.Step();
@@ -49,7 +51,7 @@ TEST(OperatorCommand, AnAbortTakesOverTheWayHomeOfAnAgentReturningOnItsOwn) {
 }
 
 TEST(OperatorCommand, HoldFreezesTheSwarmAndResumeFinishesTheMission) {
-  MissionSim sim(Load("small_3.yaml"), {}, 3);
+  sim::MissionSim sim(Load("small_3.yaml"), {}, 3);
   RunUntil(&sim, 80.0);
   const auto acks = sim.Command(Cmd(CommandKind::kPause, types::kNoAgent, 1));
   ASSERT_EQ(acks.size(), 3u);
@@ -80,7 +82,7 @@ TEST(OperatorCommand, HoldFreezesTheSwarmAndResumeFinishesTheMission) {
 }
 
 TEST(OperatorCommand, AbortBringsEveryoneHomeAndStopsTheMission) {
-  MissionSim sim(Load("small_3.yaml"), {}, 4);
+  sim::MissionSim sim(Load("small_3.yaml"), {}, 4);
   RunUntil(&sim, 60.0);
   for (const auto& a : sim.Command(Cmd(CommandKind::kAbort, types::kNoAgent, 1))) {
     EXPECT_TRUE(a.accepted) << a.reason;
@@ -110,7 +112,7 @@ TEST(OperatorCommand, AbortBringsEveryoneHomeAndStopsTheMission) {
 }
 
 TEST(OperatorCommand, OneSearcherSentHomeHandsItsAreaToTheOthers) {
-  MissionSim sim(Load("small_3.yaml"), {}, 5);
+  sim::MissionSim sim(Load("small_3.yaml"), {}, 5);
   RunUntil(&sim, 60.0);
   const auto acks = sim.Command(Cmd(CommandKind::kReturnToBase, 2, 1));
   ASSERT_EQ(acks.size(), 1u);
@@ -128,7 +130,7 @@ TEST(OperatorCommand, OneSearcherSentHomeHandsItsAreaToTheOthers) {
 }
 
 TEST(OperatorCommand, LandPutsTheAgentDownWhereItIs) {
-  MissionSim sim(Load("small_3.yaml"), {}, 6);
+  sim::MissionSim sim(Load("small_3.yaml"), {}, 6);
   RunUntil(&sim, 90.0);
   const Eigen::Vector3d at = Where(sim, 3);
   ASSERT_GT(at.z(), 20.0);
@@ -142,7 +144,7 @@ TEST(OperatorCommand, LandPutsTheAgentDownWhereItIs) {
 }
 
 TEST(OperatorCommand, ARetaskedSearcherSweepsTheRegionFirst) {
-  MissionSim sim(Load("small_3.yaml"), {}, 7);
+  sim::MissionSim sim(Load("small_3.yaml"), {}, 7);
   RunUntil(&sim, 30.0);
   // Agent 1 starts west: send it to the north-east corner.
   types::MissionCommand c = Cmd(CommandKind::kRetask, 1, 1);
@@ -162,7 +164,7 @@ TEST(OperatorCommand, ARetaskedSearcherSweepsTheRegionFirst) {
 }
 
 TEST(OperatorCommand, RefusesWhatCannotBeDone) {
-  MissionSim sim(Load("case_study.yaml"), {}, 1);
+  sim::MissionSim sim(Load("case_study.yaml"), {}, 1);
   const auto& sc = sim.scenario();
   types::AgentId rescuer = 0, searcher = 0;
   for (const auto& a : sc.agents) (a.role == types::Role::kRescue ? rescuer : searcher) = a.id;

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "swarm/brain/verdict.hpp"
+#include "swarm/ledger/verdict.hpp"
 #include "swarm/types/messages.hpp"
 
 namespace swarm::app {
@@ -24,7 +24,7 @@ nlohmann::json ToJson(const types::CommandAck& v);
 nlohmann::json ToJson(const types::FaultCommand& v);
 nlohmann::json ToJson(const types::Event& v);
 /// {"outcome": ..., "reasons": [{"code", "text"}, ...]}
-nlohmann::json ToJson(const brain::Verdict& v);
+nlohmann::json ToJson(const ledger::Verdict& v);
 
 /// NaN and infinities become null (JSON has no NaN).
 nlohmann::json Number(double v);

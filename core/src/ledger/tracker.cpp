@@ -1,10 +1,10 @@
 // The ground station's account of a mission.
-#include "swarm/brain/tracker.hpp"
+#include "swarm/ledger/tracker.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace swarm::brain {
+namespace swarm::ledger {
 namespace {
 
 bool OnGround(types::Mode m) {
@@ -324,4 +324,4 @@ void MissionTracker::Update(double t) {
   if (!completed_s_ && MissionComplete()) completed_s_ = last_time_s_;
 }
 
-}  // namespace swarm::brain
+}  // namespace swarm::ledger

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "swarm/brain/tracker.hpp"
+#include "swarm/ledger/tracker.hpp"
 
-namespace swarm::brain {
+namespace swarm::ledger {
 
 enum class Outcome { kComplete, kCompleteWithLosses, kIncomplete };
 const char* ToString(Outcome outcome);
@@ -43,4 +43,4 @@ Verdict Judge(const mission::Scenario& scenario,
               const MissionTracker& tracker,
               const VerdictInputs& in);
 
-}  // namespace swarm::brain
+}  // namespace swarm::ledger

@@ -1,4 +1,4 @@
-// Fault campaigns in deterministic simulation: a mission flown by MissionSim while faults from
+// Fault campaigns in deterministic simulation: a mission flown by sim::MissionSim while faults from
 // the harness' vocabulary are applied (timed, or drawn from the seed), with the swarm's
 // invariants checked as it flies and the recovery figures measured. Pure: one scenario, one
 // campaign and one seed give one result, so a failing seed replays exactly.
@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "swarm/brain/mission_sim.hpp"
+#include "swarm/sim/mission_sim.hpp"
 
-namespace swarm::brain {
+namespace swarm::campaign {
 
 /// The fault vocabulary, the same as the real-process harness'.
 enum class FaultAction : std::uint8_t {
@@ -120,7 +120,7 @@ struct RunResult {
   int survivors_rescued = 0;
   double search_s = -1.0;         ///< mission time coverage reached 100 % (-1: never)
   double min_separation_m = 0.0;  ///< the closest two airborne agents came
-  std::string outcome;            ///< the mission's verdict (brain::Judge), its faults expected
+  std::string outcome;            ///< the mission's verdict (ledger::Judge), its faults expected
 };
 
 /// True when `candidate` (of `role`) fits the rule, given the leader and, for kId, the id.
@@ -175,6 +175,6 @@ double LongestLeaderlessSpell(const std::vector<ObservedState>& states,  // in t
 RunResult RunCampaignSeed(const mission::Scenario& scenario,
                           const Campaign& campaign,
                           std::uint64_t seed,
-                          const MissionSimParams& base = {});
+                          const sim::MissionSimParams& base = {});
 
-}  // namespace swarm::brain
+}  // namespace swarm::campaign

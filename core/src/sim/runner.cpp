@@ -1,5 +1,5 @@
 // One simulated agent, advanced on mission time.
-#include "swarm/brain/runner.hpp"
+#include "swarm/sim/runner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "swarm/physics/battery.hpp"
 #include "swarm/planning/sensor.hpp"
 
-namespace swarm::brain {
+namespace swarm::sim {
 namespace {
 
 const mission::AgentSpec& SpecOf(const mission::Scenario& s, types::AgentId id) {
@@ -22,8 +22,8 @@ const mission::AgentSpec& SpecOf(const mission::Scenario& s, types::AgentId id) 
 // leader), not with a vote per heartbeat that every agent would hear: with N agents that was
 // N^2 election messages per heartbeat period for the swarm. The leader then counts a follower
 // heard within a few state periods.
-BrainParams WithStateAcks(const RunnerParams& p) {
-  BrainParams b = p.brain;
+brain::BrainParams WithStateAcks(const RunnerParams& p) {
+  brain::BrainParams b = p.brain;
   b.election.ack_by_message = false;
   b.election.quorum_window_s = std::max(b.election.timeout_max_s, 3.5 * p.state_period_s);
   return b;
@@ -47,9 +47,9 @@ AgentRunner::AgentRunner(const mission::Scenario& scenario,
   next_look_s_ = vehicle_.time_s();
 }
 
-VehicleView AgentRunner::View() const {
+brain::VehicleView AgentRunner::View() const {
   const auto& s = vehicle_.quadrotor().state();
-  VehicleView v;
+  brain::VehicleView v;
   v.p_W = s.body.p_W;
   v.v_W = s.body.v_W;
   v.battery_soc = s.battery.Soc(vehicle_.quadrotor().airframe().battery);
@@ -59,7 +59,7 @@ VehicleView AgentRunner::View() const {
   return v;
 }
 
-void AgentRunner::Look(double t, Outbox* out) {
+void AgentRunner::Look(double t, brain::Outbox* out) {
   const auto& s = vehicle_.quadrotor().state();
   const auto& terrain = vehicle_.terrain();
   const double agl = s.body.p_W.z() - terrain.Height(s.body.p_W.head<2>());
@@ -97,7 +97,7 @@ bool AgentRunner::CommsMuted(double t) const {
   return false;
 }
 
-physics::ActiveFaults AgentRunner::FaultsAt(double t, Outbox* out) {
+physics::ActiveFaults AgentRunner::FaultsAt(double t, brain::Outbox* out) {
   physics::ActiveFaults f = faults_;
   for (const auto& w : windows_) {
     if (!Active(w, t)) continue;
@@ -121,7 +121,7 @@ physics::ActiveFaults AgentRunner::FaultsAt(double t, Outbox* out) {
   return f;
 }
 
-int AgentRunner::AdvanceTo(double t, Outbox* out, int max_steps) {
+int AgentRunner::AdvanceTo(double t, brain::Outbox* out, int max_steps) {
   const double dt = vehicle_.quadrotor().options().dt_s;
   int steps = 0;
   // Fault windows are applied at this call's granularity (a loop period of the edge).
@@ -129,7 +129,7 @@ int AgentRunner::AdvanceTo(double t, Outbox* out, int max_steps) {
   while (vehicle_.time_s() + dt <= t + 1e-9 && steps < max_steps) {
     const double now = vehicle_.time_s();
     if (now + 1e-9 >= next_control_s_) {
-      const VehicleView v = View();
+      const brain::VehicleView v = View();
       command_ = brain_.Control(v, now, params_.control_period_s, out);
       if (!command_.motors_off) {
         const auto& s = vehicle_.quadrotor().state();
@@ -178,4 +178,4 @@ types::AgentState AgentRunner::WaitingState() {
   return s;
 }
 
-}  // namespace swarm::brain
+}  // namespace swarm::sim

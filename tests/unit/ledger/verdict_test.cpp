@@ -1,10 +1,10 @@
 // The mission's verdict: "complete" only when the area was swept, every true survivor named by
 // a report and no agent lost without an injected fault; otherwise what went wrong, by reason.
-#include "swarm/brain/verdict.hpp"
+#include "swarm/ledger/verdict.hpp"
 
 #include <gtest/gtest.h>
 
-namespace swarm::brain {
+namespace swarm::ledger {
 namespace {
 
 mission::Scenario Small() {
@@ -138,4 +138,4 @@ TEST(Verdict, AnAreaSweptShortOrAMissionThatNeverEndedIsIncomplete) {
 }
 
 }  // namespace
-}  // namespace swarm::brain
+}  // namespace swarm::ledger

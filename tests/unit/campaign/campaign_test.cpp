@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "swarm/brain/campaign.hpp"
+#include "swarm/campaign/campaign.hpp"
 #include "swarm/mission/scenario.hpp"
 
-namespace swarm::brain {
+namespace swarm::campaign {
 namespace {
 
 using types::AgentId;
@@ -64,7 +64,7 @@ TEST(Campaign, ALeaderBackFromSilenceHandsOutNothingStale) {
   // leader; the muted one found them lost meanwhile. Back on the air, it must not re-allocate
   // the area to itself, and nobody may adopt an allocation of its old term.
   const mission::Scenario scenario = Load("small_3.yaml");
-  MissionSim sim(scenario, MissionSimParams{}, 110);
+  sim::MissionSim sim(scenario, sim::MissionSimParams{}, 110);
   while (sim.mission_time() < 27.6) sim.Step();
   AgentId leader = types::kNoAgent;
   for (const auto& a : scenario.agents) {
@@ -217,4 +217,4 @@ TEST(LeaderFromLog, NothingIsOwedWithoutAQuorumOrWhileBlind) {
 }
 
 }  // namespace
-}  // namespace swarm::brain
+}  // namespace swarm::campaign

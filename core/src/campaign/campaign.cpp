@@ -1,7 +1,7 @@
-#include "swarm/brain/campaign.hpp"
+#include "swarm/campaign/campaign.hpp"
 
-#include "swarm/brain/verdict.hpp"
 #include "swarm/coordination/allocation.hpp"
+#include "swarm/ledger/verdict.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <random>
 #include <set>
 
-namespace swarm::brain {
+namespace swarm::campaign {
 
 namespace {
 
@@ -219,12 +219,12 @@ DrawnRun DrawRun(const Campaign& campaign, std::uint64_t seed) {
 RunResult RunCampaignSeed(const mission::Scenario& scenario,
                           const Campaign& campaign,
                           std::uint64_t seed,
-                          const MissionSimParams& base) {
+                          const sim::MissionSimParams& base) {
   RunResult result;
   result.seed = seed;
   const DrawnRun drawn = DrawRun(campaign, seed);
   std::mt19937_64 rng(seed * 0xD1B54A32D192ED03ULL + 5);  // targets, partitions
-  MissionSimParams params = base;
+  sim::MissionSimParams params = base;
   const NetworkFaults& nf = campaign.network;
   result.loss = drawn.loss;
   result.duplicate = drawn.duplicate;
@@ -232,7 +232,7 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
   params.network.duplicate = result.duplicate;
   params.network.latency_min_s = nf.latency_min_s;
   params.network.latency_max_s = std::max(nf.latency_min_s, nf.latency_max_s);
-  MissionSim sim(scenario, params, seed);
+  sim::MissionSim sim(scenario, params, seed);
   const double max_t =
       campaign.max_mission_s > 0.0 ? campaign.max_mission_s : scenario.max_duration_s + 300.0;
   const std::vector<PlannedFault>& plan = drawn.faults;
@@ -290,7 +290,7 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
     w.detect = silent;
     // A re-allocation is owed when the victim still held uncovered cells (as it saw them); an
     // agent whose own share was done leaves nothing to hand on.
-    const Brain& b = sim.agent(victim).brain();
+    const brain::Brain& b = sim.agent(victim).brain();
     std::vector<AgentId> others;
     for (AgentId a : ids) {
       if (a != victim) others.push_back(a);
@@ -598,10 +598,11 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
   result.search_s = sim.tracker().search_complete_s().value_or(-1.0);
   result.min_separation_m = sim.min_separation_m();
   result.outcome = ToString(
-      Judge(sim.scenario(), sim.tracker(), {result.completed, sim.mission_time(), true}).outcome);
+      ledger::Judge(sim.scenario(), sim.tracker(), {result.completed, sim.mission_time(), true})
+          .outcome);
   result.metrics.duplicate_survivor_reports =
       static_cast<int>(sim.tracker().detections().size()) - sim.tracker().SurvivorsReported();
   return result;
 }
 
-}  // namespace swarm::brain
+}  // namespace swarm::campaign

@@ -6,14 +6,14 @@
 
 #include <gtest/gtest.h>
 
-#include "swarm/brain/mission_sim.hpp"
-#include "swarm/brain/tracker.hpp"
-#include "swarm/brain/verdict.hpp"
 #include "swarm/coordination/allocation.hpp"
+#include "swarm/ledger/tracker.hpp"
+#include "swarm/ledger/verdict.hpp"
 #include "swarm/mission/scenario.hpp"
 #include "swarm/physics/airframe.hpp"
+#include "swarm/sim/mission_sim.hpp"
 
-namespace swarm::brain {
+namespace swarm::sim {
 namespace {
 
 mission::Scenario Load(const std::string& name) {
@@ -30,8 +30,9 @@ std::unique_ptr<MissionSim> FlyData(const std::string& name, std::uint64_t seed)
 
 // The verdict says complete, and no agent crashed or failed.
 void ExpectCompleteWithoutLoss(const MissionSim& sim) {
-  const Verdict v = Judge(sim.scenario(), sim.tracker(), {true, sim.mission_time(), true});
-  EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
+  const ledger::Verdict v =
+      ledger::Judge(sim.scenario(), sim.tracker(), {true, sim.mission_time(), true});
+  EXPECT_EQ(v.outcome, ledger::Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
   for (const auto& id : sim.ids()) {
     EXPECT_FALSE(sim.agent(id).View().crashed) << "agent " << id;
     EXPECT_NE(sim.agent(id).brain().mode(), types::Mode::kFailed) << "agent " << id;
@@ -139,17 +140,17 @@ TEST(Layers, AreUniqueInTheSwarmAndEachRoleHoldsOneBand) {
   auto sc = Load("case_study.yaml");  // searchers 1-5, rescuers 6-11; rescuers fly higher
   std::set<int> searchers, rescuers;
   for (const auto& a : sc.agents) {
-    (a.role == types::Role::kSearch ? searchers : rescuers).insert(LayerRank(sc, a.id));
+    (a.role == types::Role::kSearch ? searchers : rescuers).insert(brain::LayerRank(sc, a.id));
   }
   EXPECT_EQ(searchers, (std::set<int>{0, 1, 2, 3, 4}));
   EXPECT_EQ(rescuers, (std::set<int>{5, 6, 7, 8, 9, 10}));
-  EXPECT_EQ(LayerRank(sc, 6), 5) << "the first rescuer is above the last searcher";
+  EXPECT_EQ(brain::LayerRank(sc, 6), 5) << "the first rescuer is above the last searcher";
 
   sc.rescue_height_m = sc.search_height_m - 30.0;  // rescuers lower: they take the first band
-  EXPECT_EQ(LayerRank(sc, 6), 0);
-  EXPECT_EQ(LayerRank(sc, 11), 5);
-  EXPECT_EQ(LayerRank(sc, 1), 6);
-  EXPECT_EQ(LayerRank(sc, 5), 10);
+  EXPECT_EQ(brain::LayerRank(sc, 6), 0);
+  EXPECT_EQ(brain::LayerRank(sc, 11), 5);
+  EXPECT_EQ(brain::LayerRank(sc, 1), 6);
+  EXPECT_EQ(brain::LayerRank(sc, 5), 10);
 }
 
 int Reassignments(const MissionSim& sim) {
@@ -223,8 +224,8 @@ TEST(MissionSim, WhenNoSearcherIsLeftTheRescueGoesAheadWithWhatWasFound) {
   for (const auto& [term, leaders] : sim.leaders_by_term()) EXPECT_LE(leaders.size(), 1u);
   // And the verdict does not call it complete: the area was not swept. The killed are no loss
   // of the mission's own making (the test killed them).
-  const Verdict v = Judge(sim.scenario(), tr, {true, sim.mission_time(), true});
-  EXPECT_EQ(v.outcome, Outcome::kIncomplete);
+  const ledger::Verdict v = ledger::Judge(sim.scenario(), tr, {true, sim.mission_time(), true});
+  EXPECT_EQ(v.outcome, ledger::Outcome::kIncomplete);
   ASSERT_FALSE(v.reasons.empty());
   EXPECT_EQ(v.reasons[0].code, "coverage");
   for (const auto& r : v.reasons) {
@@ -380,8 +381,9 @@ TEST(MissionSim, SurvivorsAtTheCornersOfAnLShapedAreaAreAllReported) {
   MissionSim sim(mission::ParseScenario(yaml, "inline"), {}, 1);
   ASSERT_TRUE(sim.Run(3000.0));
   ExpectSound(sim);
-  const Verdict v = Judge(sim.scenario(), sim.tracker(), {true, sim.mission_time(), true});
-  EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
+  const ledger::Verdict v =
+      ledger::Judge(sim.scenario(), sim.tracker(), {true, sim.mission_time(), true});
+  EXPECT_EQ(v.outcome, ledger::Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
 }
 
 TEST(MissionSim, SurvivorsAMetreToTwelveMetresApartAreEachReported) {
@@ -406,8 +408,9 @@ TEST(MissionSim, SurvivorsAMetreToTwelveMetresApartAreEachReported) {
   ASSERT_TRUE(sim.Run(3000.0));
   ExpectSound(sim);
   EXPECT_EQ(sim.tracker().TrueSurvivorsRescued(), 8);
-  const Verdict v = Judge(sim.scenario(), sim.tracker(), {true, sim.mission_time(), true});
-  EXPECT_EQ(v.outcome, Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
+  const ledger::Verdict v =
+      ledger::Judge(sim.scenario(), sim.tracker(), {true, sim.mission_time(), true});
+  EXPECT_EQ(v.outcome, ledger::Outcome::kComplete) << (v.reasons.empty() ? "" : v.reasons[0].text);
 }
 
 TEST(MissionSim, InWindNoHealthyAgentRunsItsBatteryFlat) {
@@ -456,12 +459,13 @@ TEST(MissionSim, TheSearchBoundOfALongStripIsTheWayToItsFarEnd) {
   // tests/data/long_strip.yaml: A / (N W v) is 243 s, but the far end is 3 km from the base.
   const auto sc =
       mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/long_strip.yaml");
-  const BrainParams params;
+  const brain::BrainParams params;
   const double w = params.camera.SweepWidth(sc.search_height_m);
   const double climb = sc.search_height_m / params.climb_rate_m_s;
   const double far = std::hypot(2990.0, 120.0);  // from (10, 180) to (3000, 300)
-  EXPECT_NEAR(FarthestFromStarts(sc, {{10, 120}, {10, 140}, {10, 160}, {10, 180}}), far, 1e-6);
-  const double bound = SearchLowerBoundS(sc);
+  EXPECT_NEAR(brain::FarthestFromStarts(sc, {{10, 120}, {10, 140}, {10, 160}, {10, 180}}), far,
+              1e-6);
+  const double bound = brain::SearchLowerBoundS(sc);
   EXPECT_NEAR(bound, (far - 0.5 * std::sqrt(2.0) * w) / params.cruise_speed_m_s + climb, 1e-6);
   EXPECT_GT(bound, sc.AreaSize() / (4 * w * params.cruise_speed_m_s) + climb + 40.0);
   MissionSim sim(sc, {}, 1);
@@ -505,8 +509,8 @@ TEST(MissionSim, WhenNoRescuerCanFlyAnyMoreTheMissionEndsAndSaysWhatWasLeft) {
   EXPECT_EQ(tr.TrueSurvivorsFound(), 11);
   EXPECT_GE(tr.TrueSurvivorsRescued(), 1);
   EXPECT_LE(tr.TrueSurvivorsRescued(), 6);
-  const Verdict v = Judge(sc, tr, {true, sim.mission_time(), true});
-  EXPECT_EQ(v.outcome, Outcome::kIncomplete);
+  const ledger::Verdict v = ledger::Judge(sc, tr, {true, sim.mission_time(), true});
+  EXPECT_EQ(v.outcome, ledger::Outcome::kIncomplete);
   int unserved = 0, exhausted = 0;
   for (const auto& r : v.reasons) {
     unserved += r.code == "unserved_report";
@@ -589,7 +593,7 @@ types::Detection Report(std::uint64_t id, double x, double y, types::AgentId rel
 
 TEST(MissionTracker, CountsEachReportOnceAndHonoursTheRelayRule) {
   auto sc = Load("small_3.yaml");
-  MissionTracker tr(sc);
+  ledger::MissionTracker tr(sc);
   EXPECT_TRUE(tr.OnDetection(Report(types::MakeDetectionId(1, 1, 1), 60, 240)));
   EXPECT_FALSE(tr.OnDetection(Report(types::MakeDetectionId(1, 1, 1), 60, 240)));
   EXPECT_EQ(tr.duplicate_detections(), 1u);
@@ -601,7 +605,7 @@ TEST(MissionTracker, CountsEachReportOnceAndHonoursTheRelayRule) {
   EXPECT_EQ(tr.FalseReports(), 1);
 
   sc.comms.leader_relays = true;
-  MissionTracker relayed(sc);
+  ledger::MissionTracker relayed(sc);
   EXPECT_FALSE(relayed.OnDetection(Report(types::MakeDetectionId(1, 1, 1), 60, 240)));
   EXPECT_EQ(relayed.unrelayed_detections(), 1u);
   EXPECT_TRUE(relayed.OnDetection(Report(types::MakeDetectionId(1, 1, 1), 60, 240, 3)));
@@ -611,7 +615,7 @@ TEST(MissionTracker, CountsEachReportOnceAndHonoursTheRelayRule) {
 // revision, not the clock, says which word is later.
 TEST(MissionTracker, RescueUpdatesAreOrderedByRevisionNotByTheWritersClocks) {
   auto sc = Load("small_3.yaml");
-  MissionTracker tr(sc);
+  ledger::MissionTracker tr(sc);
   types::RescueTask t;
   t.task_id = 7;
   t.issuer_id = 1;
@@ -639,7 +643,7 @@ TEST(MissionTracker, RescueUpdatesAreOrderedByRevisionNotByTheWritersClocks) {
 }
 
 // Every agent of the scenario heard once, landed.
-void AllLanded(const mission::Scenario& sc, MissionTracker* tr) {
+void AllLanded(const mission::Scenario& sc, ledger::MissionTracker* tr) {
   for (const auto& a : sc.agents) {
     types::AgentState s;
     s.agent_id = a.id;
@@ -651,7 +655,7 @@ void AllLanded(const mission::Scenario& sc, MissionTracker* tr) {
 
 TEST(MissionTracker, TheClosestPairIsTakenFromTheStatesMovedOnToOneTime) {
   const auto sc = Load("case_study.yaml");
-  MissionTracker tr(sc);
+  ledger::MissionTracker tr(sc);
   EXPECT_TRUE(std::isinf(tr.min_separation_m()));
   std::uint32_t seq = 0;
   const auto state = [&](types::AgentId id, types::Mode mode, double t, Eigen::Vector3d p,
@@ -680,7 +684,7 @@ TEST(MissionTracker, TheClosestPairIsTakenFromTheStatesMovedOnToOneTime) {
 
 TEST(MissionTracker, TheSearchEndsShortOnceSaidSoAndEverySearcherIsDownOrGone) {
   const auto sc = Load("case_study.yaml");  // searchers 1-5
-  MissionTracker tr(sc);
+  ledger::MissionTracker tr(sc);
   std::uint32_t seq = 0;
   const auto state = [&](types::AgentId id, types::Mode mode) {
     types::AgentState s;
@@ -717,7 +721,7 @@ TEST(MissionTracker, TheSearchEndsShortOnceSaidSoAndEverySearcherIsDownOrGone) {
   EXPECT_FALSE(tr.search_ended_s());
 
   // Every searcher down with half the area swept, and nobody said they were spent: an abort.
-  MissionTracker aborted(sc);
+  ledger::MissionTracker aborted(sc);
   AllLanded(sc, &aborted);
   g = planning::CoverageGrid(sc.area_W, sc.coverage_cell_m);
   g.RecordLook(planning::Rectangle({-10, -10}, {500, 1010}), 1.0);
@@ -729,7 +733,7 @@ TEST(MissionTracker, TheSearchEndsShortOnceSaidSoAndEverySearcherIsDownOrGone) {
 
 TEST(MissionTracker, CompleteOnlyWhenSearchedOutServedAndLanded) {
   const auto sc = Load("case_study.yaml");
-  MissionTracker tr(sc);
+  ledger::MissionTracker tr(sc);
   types::CoverageState c;
   planning::CoverageGrid g(sc.area_W, sc.coverage_cell_m);
   g.RecordLook(planning::Rectangle({-10, -10}, {1010, 1010}), 1.0);
@@ -766,4 +770,4 @@ TEST(MissionTracker, CompleteOnlyWhenSearchedOutServedAndLanded) {
 }
 
 }  // namespace
-}  // namespace swarm::brain
+}  // namespace swarm::sim

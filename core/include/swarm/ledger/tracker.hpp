@@ -15,7 +15,7 @@
 #include "swarm/planning/coverage.hpp"
 #include "swarm/types/messages.hpp"
 
-namespace swarm::brain {
+namespace swarm::ledger {
 
 /// One survivor of the scenario's truth, as the reports account for it.
 struct SurvivorAccount {
@@ -126,7 +126,7 @@ class MissionTracker {
   const mission::Scenario& scenario_;
   double association_m_;
   planning::CoverageGrid grid_;
-  SweepBound bound_;  // what the agents could have swept, from their states
+  brain::SweepBound bound_;  // what the agents could have swept, from their states
   std::uint64_t implausible_claims_ = 0;
   std::optional<double> search_complete_s_;
   std::optional<double> search_ended_s_;
@@ -149,4 +149,4 @@ class MissionTracker {
   double closest_s_ = 0.0;
 };
 
-}  // namespace swarm::brain
+}  // namespace swarm::ledger

@@ -1,11 +1,11 @@
 // Deterministic mission simulation.
-#include "swarm/brain/mission_sim.hpp"
+#include "swarm/sim/mission_sim.hpp"
 
 #include <algorithm>
 
 #include "swarm/coordination/allocation.hpp"
 
-namespace swarm::brain {
+namespace swarm::sim {
 namespace {
 
 template <class... F>
@@ -24,7 +24,7 @@ MissionSim::MissionSim(const mission::Scenario& scenario,
       params_(params),
       time_scale_(scenario.time_scale > 0.0 ? scenario.time_scale : 1.0),
       network_(params.network, seed),
-      tracker_(std::make_unique<MissionTracker>(scenario_)) {
+      tracker_(std::make_unique<ledger::MissionTracker>(scenario_)) {
   // A large swarm speaks less often, as the agent processes do (comms.full_rate_agents): the
   // state period, the lease and the membership timeouts built on it.
   const double scale = scenario_.TrafficScale();
@@ -66,7 +66,7 @@ bool MissionSim::AddFault(types::AgentId id, const types::FaultCommand& fault) {
 void MissionSim::Fail(types::AgentId id, const std::string& why) {
   if (network_.Crashed(id)) return;
   MarkFaulted(id);
-  Outbox out;
+  brain::Outbox out;
   agents_.at(id)->brain().Fail(why, mission_time(), &out);
   SendOutbox(id, &out);
 }
@@ -75,8 +75,8 @@ std::vector<types::CommandAck> MissionSim::Command(const types::MissionCommand& 
   std::vector<types::CommandAck> acks;
   for (auto& [id, a] : agents_) {
     if (network_.Crashed(id) || (c.target_id != types::kNoAgent && c.target_id != id)) continue;
-    Outbox out;
-    const CommandReply r = a->OnCommand(c, mission_time(), &out);
+    brain::Outbox out;
+    const brain::CommandReply r = a->OnCommand(c, mission_time(), &out);
     acks.push_back({id, c.command_id, r.accepted, r.reason, mission_time()});
     SendOutbox(id, &out);
   }
@@ -86,13 +86,13 @@ std::vector<types::CommandAck> MissionSim::Command(const types::MissionCommand& 
 void MissionSim::RestartGroundStation() {
   if (GroundStationUp()) return;
   network_.Revive(types::kNoAgent);
-  tracker_ = std::make_unique<MissionTracker>(scenario_);
+  tracker_ = std::make_unique<ledger::MissionTracker>(scenario_);
   for (const types::AgentId id : faulted_) tracker_->SetFaulted(id);
   // What the live writers hold, as a late joiner gets it: each agent's detections (as its
   // leader relayed them, where only relayed copies count) and its rescue tasks.
   for (const auto& [id, a] : agents_) {
     if (network_.Crashed(id)) continue;
-    const Brain& b = a->brain();
+    const brain::Brain& b = a->brain();
     for (auto [did, d] : b.detections()) {
       if (scenario_.comms.leader_relays && b.election().leader() == id) d.relay_id = id;
       Deliver(types::kNoAgent, d);
@@ -105,7 +105,7 @@ void MissionSim::Send(types::AgentId from, const SimMessage& m) {
   network_.Send(from, m, everyone_, now_p_);
 }
 
-void MissionSim::SendOutbox(types::AgentId from, Outbox* out) {
+void MissionSim::SendOutbox(types::AgentId from, brain::Outbox* out) {
   for (const auto& m : out->election) Send(from, m);
   for (const auto& m : out->allocation) {
     // Re-publications of an allocation are not new allocations.
@@ -152,8 +152,8 @@ void MissionSim::Deliver(types::AgentId to, const SimMessage& m) {
     return;
   }
   if (agents_.at(to)->CommsMuted(t) || frozen_.count(to)) return;  // radio off, or stopped
-  Brain& b = agents_.at(to)->brain();
-  Outbox out;
+  brain::Brain& b = agents_.at(to)->brain();
+  brain::Outbox out;
   std::visit(Overload{[&](const types::AgentState& s) {
                         last_state_p_[{to, s.agent_id}] = now_p_;
                         lost_reported_.erase({to, s.agent_id});
@@ -180,7 +180,7 @@ void MissionSim::Step() {
       if (now_p_ - last <= params_.liveliness_lease_s || lost_reported_.count(pair)) continue;
       if (network_.Crashed(to) || frozen_.count(to) || agents_.at(to)->CommsMuted(t)) continue;
       lost_reported_.insert(pair);
-      Outbox out;
+      brain::Outbox out;
       agents_.at(to)->brain().OnPeerLost(from, t, &out);
       SendOutbox(to, &out);
     }
@@ -188,7 +188,7 @@ void MissionSim::Step() {
   std::vector<const AgentRunner*> airborne;
   for (auto& [id, a] : agents_) {
     if (network_.Crashed(id) || frozen_.count(id)) continue;
-    Outbox out;
+    brain::Outbox out;
     a->AdvanceTo(t, &out);
     const bool muted = a->CommsMuted(t);
     if (muted) out.Clear();
@@ -229,4 +229,4 @@ bool MissionSim::Run(double max_mission_s) {
   return false;
 }
 
-}  // namespace swarm::brain
+}  // namespace swarm::sim

@@ -11,18 +11,18 @@
 #include <variant>
 #include <vector>
 
-#include "swarm/brain/runner.hpp"
-#include "swarm/brain/tracker.hpp"
 #include "swarm/coordination/sim_network.hpp"
+#include "swarm/ledger/tracker.hpp"
+#include "swarm/sim/runner.hpp"
 
-namespace swarm::brain {
+namespace swarm::sim {
 
 struct MissionSimParams {
   coordination::SimNetworkParams network;  ///< latencies in protocol (wall) seconds
   double step_s = 0.005;                   ///< protocol seconds per lockstep step
   /// The state writer's liveliness lease (3 state periods, as the DDS edge sets it): a peer
   /// whose states stop reaching an agent for this long is reported lost to it by the
-  /// transport (Brain::OnPeerLost), before its membership timeout. 0: no transport reports.
+  /// transport (brain::Brain::OnPeerLost), before its membership timeout. 0: no transport reports.
   double liveliness_lease_s = 0.3;
   RunnerParams runner;
 };
@@ -87,7 +87,7 @@ class MissionSim {
 
   double mission_time() const { return now_p_ * time_scale_; }
   double protocol_time() const { return now_p_; }
-  const MissionTracker& tracker() const { return *tracker_; }
+  const ledger::MissionTracker& tracker() const { return *tracker_; }
   const mission::Scenario& scenario() const { return scenario_; }
   std::vector<types::AgentId> ids() const;
   bool Alive(types::AgentId id) const { return !network_.Crashed(id); }
@@ -120,7 +120,7 @@ class MissionSim {
  private:
   void Send(types::AgentId from, const SimMessage& m);
   void Deliver(types::AgentId to, const SimMessage& m);
-  void SendOutbox(types::AgentId from, Outbox* out);
+  void SendOutbox(types::AgentId from, brain::Outbox* out);
   void MarkFaulted(types::AgentId id);
 
   mission::Scenario scenario_;
@@ -129,7 +129,7 @@ class MissionSim {
   std::map<types::AgentId, std::unique_ptr<AgentRunner>> agents_;
   std::vector<types::AgentId> everyone_;  // agents and the ground station (0)
   coordination::SimNetwork<SimMessage> network_;
-  std::unique_ptr<MissionTracker> tracker_;
+  std::unique_ptr<ledger::MissionTracker> tracker_;
   std::map<std::uint32_t, std::set<types::AgentId>> leaders_by_term_;
   std::vector<types::Allocation> allocations_;
   std::vector<types::Event> events_;
@@ -146,4 +146,4 @@ class MissionSim {
   std::uint64_t partition_violations_ = 0;
 };
 
-}  // namespace swarm::brain
+}  // namespace swarm::sim

@@ -13,13 +13,13 @@
 #include "swarm/control/controller.hpp"
 #include "swarm/mission/vehicle.hpp"
 
-namespace swarm::brain {
+namespace swarm::sim {
 
 struct RunnerParams {
   double control_period_s = 0.005;  ///< mission s (200 Hz)
   double look_period_s = 0.5;       ///< mission s between camera looks
   double state_period_s = 0.1;      ///< protocol s between state messages
-  BrainParams brain;
+  brain::BrainParams brain;
   physics::QuadrotorOptions quadrotor;
   control::ControllerParams controller;
 };
@@ -36,10 +36,10 @@ class AgentRunner {
   /// Physics, control and camera up to mission time t (at most max_steps physics steps, so a
   /// slow machine lags rather than stalls), then the brain's protocol tick.
   /// @returns the physics steps taken.
-  int AdvanceTo(double t, Outbox* out, int max_steps = INT_MAX);
+  int AdvanceTo(double t, brain::Outbox* out, int max_steps = INT_MAX);
 
   /// An operator command, answered by the brain with the vehicle as it is now.
-  CommandReply OnCommand(const types::MissionCommand& c, double t, Outbox* out) {
+  brain::CommandReply OnCommand(const types::MissionCommand& c, double t, brain::Outbox* out) {
     return brain_.OnCommand(c, View(), t, out);
   }
   /// Before the mission starts (a start command sets the clock): the time scale it gives.
@@ -54,10 +54,10 @@ class AgentRunner {
   bool StateDue(double t) const;
   types::AgentState MakeState(double t);
 
-  Brain& brain() { return brain_; }
-  const Brain& brain() const { return brain_; }
+  brain::Brain& brain() { return brain_; }
+  const brain::Brain& brain() const { return brain_; }
   const mission::SimulatedVehicle& vehicle() const { return vehicle_; }
-  VehicleView View() const;
+  brain::VehicleView View() const;
   double time_s() const { return vehicle_.time_s(); }
   /// The sequence number of the last state made (0 before the first).
   std::uint32_t state_seq() const { return state_seq_; }
@@ -75,24 +75,24 @@ class AgentRunner {
   bool CommsMuted(double t) const;
 
  private:
-  void Look(double t, Outbox* out);
-  physics::ActiveFaults FaultsAt(double t, Outbox* out);
+  void Look(double t, brain::Outbox* out);
+  physics::ActiveFaults FaultsAt(double t, brain::Outbox* out);
 
   RunnerParams params_;
   double time_scale_;
   mission::SimulatedVehicle vehicle_;
   control::FlightController controller_;
-  Brain brain_;
+  brain::Brain brain_;
   std::vector<Eigen::Vector2d> survivors_W_;  // the simulated world's truth, for the camera
   std::mt19937_64 rng_;
   physics::ActiveFaults faults_;              // set directly (SetFaults)
   std::vector<types::FaultCommand> windows_;  // added as faults (AddFault)
   double sensor_noise_ = 1.0;
-  Command command_;
+  brain::Command command_;
   double next_control_s_ = 0.0;
   double next_look_s_ = 0.0;
   double next_state_p_ = -1e9;
   std::uint32_t state_seq_ = 0;
 };
 
-}  // namespace swarm::brain
+}  // namespace swarm::sim

@@ -1,11 +1,11 @@
 // The mission's verdict.
-#include "swarm/brain/verdict.hpp"
+#include "swarm/ledger/verdict.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace swarm::brain {
+namespace swarm::ledger {
 namespace {
 
 std::string Fixed(double v, int digits) {
@@ -143,4 +143,4 @@ Verdict Judge(const mission::Scenario& scenario,
   return v;
 }
 
-}  // namespace swarm::brain
+}  // namespace swarm::ledger
