@@ -1,7 +1,8 @@
-add_library(swarm_gs_lib STATIC console_model.cpp map_view.cpp replay.cpp report.cpp roster.cpp
-                         scripted.cpp)
+add_library(swarm_gs_lib STATIC command_bus.cpp console_model.cpp listeners.cpp map_view.cpp
+                         replay.cpp report.cpp roster.cpp scripted.cpp)
 target_include_directories(swarm_gs_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swarm_gs_lib PUBLIC swarm::app swarm::ledger swarm::coordination swarm::mission)
+target_link_libraries(swarm_gs_lib PUBLIC swarm::app swarm::ledger swarm::coordination swarm::mission
+                                   PRIVATE spdlog::spdlog)
 swarm_warnings(swarm_gs_lib)
 
 # The terminal front end (curses).

@@ -20,8 +20,10 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include "command_bus.hpp"
 #include "console_model.hpp"
 #include "console_ui.hpp"
+#include "listeners.hpp"
 #include "replay.hpp"
 #include "report.hpp"
 #include "roster.hpp"
@@ -43,6 +45,9 @@ namespace gs = swarm::gs;
 namespace topics = swarm::comms::topics;
 namespace types = swarm::types;
 using nlohmann::json;
+using swarm::gs::CommandBus;
+using swarm::gs::Incoming;
+using swarm::gs::Listeners;
 
 struct Options {
   std::string scenario;
@@ -66,141 +71,9 @@ struct Options {
   app::DdsOptions dds;
 };
 
-struct Incoming {
-  std::string topic;
-  double t_s = 0.0;  // monotonic
-  json sample;       // null for a liveliness loss
-  std::optional<types::AgentState> state;
-  std::optional<types::ElectionMessage> election;
-  std::optional<types::CoverageState> coverage;
-  std::optional<types::Detection> detection;
-  std::optional<types::RescueTask> rescue;
-  std::optional<types::Event> event;
-  std::optional<types::CommandAck> command_ack;
-  bool writer_lost = false;
-  bool rejected = false;
-  comms::WriterKey writer{};
-};
-
 // Before a mission is declared complete: the detection writers matched have not changed for
 // this long, nor has the ground station been up for less (wall s).
 constexpr double kHistorySettleS = 1.0;
-
-// Readers for every topic the ground station records.
-class Listeners {
- public:
-  Listeners(comms::Node* node, app::Inbox<Incoming>* inbox) : node_(node), inbox_(inbox) {}
-
-  bool Start(std::string* error) {
-    return Add<topics::State>(&state_, error) && Add<topics::Election>(&election_, error) &&
-           Add<topics::AllocationTopic>(&allocation_, error) &&
-           Add<topics::Coverage>(&coverage_, error) &&
-           Add<topics::DetectionTopic>(&detection_, error) &&
-           Add<topics::DetectionAckTopic>(&detection_ack_, error) &&
-           Add<topics::Rescue>(&rescue_, error) &&
-           Add<topics::CommandAckTopic>(&command_ack_, error) &&
-           Add<topics::EventTopic>(&event_, error);
-  }
-
-  /// Agents silent for the state lease: a writer_lost record each.
-  void PollSilence() {
-    if (state_) state_->PollSilence();
-  }
-
-  /// Agents' detection writers matched: each one's transient-local history is on its way.
-  int DetectionWriters() const { return detection_ ? detection_->matched_writers() : 0; }
-
-  json Counters() const {
-    json out = json::object();
-    Count(out, state_);
-    Count(out, election_);
-    Count(out, allocation_);
-    Count(out, coverage_);
-    Count(out, detection_);
-    Count(out, detection_ack_);
-    Count(out, rescue_);
-    Count(out, command_ack_);
-    Count(out, event_);
-    return out;
-  }
-
- private:
-  template <typename Topic>
-  bool Add(std::unique_ptr<comms::Reader<Topic>>* reader, std::string* error) {
-    typename comms::Reader<Topic>::Callbacks cb;
-    cb.on_sample = [this](const typename Topic::Core& v, const comms::SampleMeta& m) {
-      Incoming in;
-      in.topic = Topic::kName;
-      in.t_s = app::MonotonicNowS();
-      in.writer = m.writer;
-      if constexpr (std::is_same_v<Topic, topics::State>) in.state = v;
-      if constexpr (std::is_same_v<Topic, topics::Election>) in.election = v;
-      if constexpr (std::is_same_v<Topic, topics::Coverage>) {
-        // The log keeps the bitset as base64 (a list of cells would be ten times larger).
-        in.coverage = v;
-        std::size_t swept = 0;
-        for (auto byte : v.swept_bits) swept += static_cast<std::size_t>(__builtin_popcount(byte));
-        in.sample = {{"agent_id", v.agent_id},
-                     {"seq", v.seq},
-                     {"mission_time_s", v.mission_time_s},
-                     {"cols", v.cols},
-                     {"rows", v.rows},
-                     {"swept_cell_count", swept},
-                     {"first_byte", v.first_byte},
-                     {"swept_bits_b64", app::Base64(v.swept_bits)}};
-      } else {
-        in.sample = app::ToJson(v);
-      }
-      if constexpr (std::is_same_v<Topic, topics::DetectionTopic>) in.detection = v;
-      if constexpr (std::is_same_v<Topic, topics::Rescue>) in.rescue = v;
-      if constexpr (std::is_same_v<Topic, topics::EventTopic>) in.event = v;
-      if constexpr (std::is_same_v<Topic, topics::CommandAckTopic>) in.command_ack = v;
-      inbox_->Push(std::move(in));
-    };
-    cb.on_writer_lost = [this](const comms::WriterKey& w) {
-      Incoming in;
-      in.topic = Topic::kName;
-      in.t_s = app::MonotonicNowS();
-      in.writer_lost = true;
-      in.writer = w;
-      inbox_->Push(std::move(in));
-    };
-    cb.on_rejected = [this](const std::string& why, const comms::SampleMeta& m) {
-      Incoming in;
-      in.topic = Topic::kName;
-      in.t_s = app::MonotonicNowS();
-      in.rejected = true;
-      in.sample = why;
-      in.writer = m.writer;
-      inbox_->Push(std::move(in));
-    };
-    *reader = comms::Reader<Topic>::Create(node_, std::move(cb), error);
-    return *reader != nullptr;
-  }
-
-  template <typename Topic>
-  static void Count(json& out, const std::unique_ptr<comms::Reader<Topic>>& r) {
-    const comms::ReaderCounters c = r->counters();
-    out[Topic::kName] = {{"accepted", c.accepted},
-                         {"rejected", c.rejected},
-                         {"lost_by_transport", c.lost_by_transport},
-                         {"deadline_missed", c.deadline_missed},
-                         {"writers_lost", c.writers_lost},
-                         {"undecodable", c.undecodable}};
-  }
-
-  comms::Node* node_;
-  app::Inbox<Incoming>* inbox_;
-  std::unique_ptr<comms::Reader<topics::State>> state_;
-  std::unique_ptr<comms::Reader<topics::Election>> election_;
-  std::unique_ptr<comms::Reader<topics::AllocationTopic>> allocation_;
-  std::unique_ptr<comms::Reader<topics::Coverage>> coverage_;
-  std::unique_ptr<comms::Reader<topics::DetectionTopic>> detection_;
-  std::unique_ptr<comms::Reader<topics::DetectionAckTopic>> detection_ack_;
-  std::unique_ptr<comms::Reader<topics::Rescue>> rescue_;
-  std::unique_ptr<comms::Reader<topics::CommandAckTopic>> command_ack_;
-  std::unique_ptr<comms::Reader<topics::EventTopic>> event_;
-};
 
 bool UseConsole(const Options& o) {
   if (o.headless) return false;
@@ -336,118 +209,6 @@ int Replay(const Options& o, const swarm::mission::Scenario& scenario) {
   if (!finished) write_outputs(true);
   return app::kExitOk;
 }
-
-// Commands and faults the console sends: ids unique per run and increasing; each repeated
-// every second until every target has answered (or it timed out), the start command every
-// two seconds for the whole mission, so an agent that starts late, or again, still gets it.
-class CommandBus {
- public:
-  CommandBus(comms::Node* node, std::ofstream* log, double t0, bool faults, std::string* error)
-      : log_(log), t0_(t0) {
-    command_w_ = comms::Writer<topics::Command>::Create(node, error);
-    // Under DDS-Security, publishing swarm/fault is a grant of its own (swarm_pki
-    // --allow-faults): without it the console sends no faults.
-    if (command_w_ && (faults || node->config().security_dir.empty())) {
-      std::string fault_error;
-      fault_w_ = comms::Writer<topics::Fault>::Create(node, &fault_error);
-      if (!fault_w_ && node->config().security_dir.empty()) {
-        *error = fault_error;
-        error_free_ = false;
-      } else if (!fault_w_) {
-        spdlog::info("no permission to publish swarm/fault: the console sends no faults");
-      }
-    }
-    next_id_ = static_cast<std::uint64_t>(app::WallNowNs() / 1000000) << 16;
-  }
-  bool ok() const { return command_w_ != nullptr && error_free_; }
-  /// False under DDS-Security without the fault grant: the console then offers no faults.
-  bool faults_permitted() const { return fault_w_ != nullptr; }
-
-  std::uint64_t Send(types::MissionCommand c,
-                     const std::vector<types::AgentId>& targets,
-                     const std::string& label,
-                     const std::vector<types::AgentId>& expect,
-                     gs::ConsoleModel* model,
-                     double now_s) {
-    c.command_id = ++next_id_;
-    Pending p;
-    p.label = label;
-    if (targets.empty()) {
-      c.target_id = types::kNoAgent;
-      p.commands.push_back(c);
-    } else {
-      for (auto t : targets) {
-        c.target_id = t;
-        p.commands.push_back(c);
-      }
-    }
-    p.forever = c.kind == types::CommandKind::kStart;
-    Write(p);
-    p.next_s = now_s + (p.forever ? 2.0 : 1.0);
-    model->CommandSent(c.command_id, label, expect, now_s);
-    *log_ << json{{"t_s", now_s - t0_},         {"kind", "command"},
-                  {"command_id", c.command_id}, {"label", label},
-                  {"targets", expect},          {"command", app::ToJson(p.commands.front())}}
-                 .dump()
-          << "\n";
-    spdlog::info("command {} sent: {}", c.command_id, label);
-    pending_[c.command_id] = std::move(p);
-    return c.command_id;
-  }
-
-  std::uint64_t SendFault(types::FaultCommand f,
-                          const std::string& label,
-                          gs::ConsoleModel* model,
-                          double now_s) {
-    f.fault_id = ++next_id_;
-    if (!fault_w_) return 0;  // not permitted (the console does not offer it then)
-    fault_w_->Write(f);       // reliable; a fault is not repeated (it acts once)
-    model->CommandSent(f.fault_id, label, {f.target_id}, now_s);
-    *log_ << json{{"t_s", now_s - t0_}, {"kind", "command"},        {"command_id", f.fault_id},
-                  {"label", label},     {"targets", {f.target_id}}, {"fault", app::ToJson(f)}}
-                 .dump()
-          << "\n";
-    spdlog::info("fault {} sent: {}", f.fault_id, label);
-    return f.fault_id;
-  }
-
-  // Repeats what is still unanswered (a lost command is made good).
-  void Tick(const gs::ConsoleModel& model, double now_s) {
-    for (auto it = pending_.begin(); it != pending_.end();) {
-      Pending& p = it->second;
-      const auto c = model.commands().find(it->first);
-      const bool open = c != model.commands().end() && c->second.Overall() == gs::Outcome::kPending;
-      if (!p.forever && !open) {
-        it = pending_.erase(it);
-        continue;
-      }
-      if (now_s >= p.next_s) {
-        Write(p);
-        p.next_s = now_s + (p.forever ? 2.0 : 1.0);
-      }
-      ++it;
-    }
-  }
-
- private:
-  struct Pending {
-    std::vector<types::MissionCommand> commands;
-    std::string label;
-    bool forever = false;
-    double next_s = 0.0;
-  };
-  void Write(const Pending& p) {
-    for (const auto& c : p.commands) command_w_->Write(c);
-  }
-
-  std::ofstream* log_;
-  double t0_;
-  std::unique_ptr<comms::Writer<topics::Command>> command_w_;
-  std::unique_ptr<comms::Writer<topics::Fault>> fault_w_;
-  bool error_free_ = true;
-  std::uint64_t next_id_ = 0;
-  std::map<std::uint64_t, Pending> pending_;
-};
 
 int Run(Options o) {
   auto scenario = std::make_unique<swarm::mission::Scenario>();
