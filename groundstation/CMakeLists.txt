@@ -5,12 +5,12 @@ target_link_libraries(swarm_gs_lib PUBLIC swarm::app swarm::ledger swarm::coordi
                                    PRIVATE spdlog::spdlog)
 swarm_warnings(swarm_gs_lib)
 
-# The terminal front end (curses).
+# The terminal front end (curses), and the live station that drives it.
 set(CURSES_NEED_NCURSES TRUE)
 find_package(Curses REQUIRED)
-add_library(swarm_gs_console STATIC console_ui.cpp)
+add_library(swarm_gs_console STATIC console_ui.cpp station.cpp)
 target_include_directories(swarm_gs_console PRIVATE ${CURSES_INCLUDE_DIRS})
-target_link_libraries(swarm_gs_console PUBLIC swarm_gs_lib PRIVATE ${CURSES_LIBRARIES})
+target_link_libraries(swarm_gs_console PUBLIC swarm_gs_lib PRIVATE ${CURSES_LIBRARIES} spdlog::spdlog)
 swarm_warnings(swarm_gs_console)
 
 add_executable(swarm_gs main.cpp)
