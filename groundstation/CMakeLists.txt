@@ -5,10 +5,10 @@ target_link_libraries(swarm_gs_lib PUBLIC swarm::app swarm::ledger swarm::coordi
                                    PRIVATE spdlog::spdlog)
 swarm_warnings(swarm_gs_lib)
 
-# The terminal front end (curses), and the live station that drives it.
+# The terminal front end (curses), and what drives it: the live station and the replay.
 set(CURSES_NEED_NCURSES TRUE)
 find_package(Curses REQUIRED)
-add_library(swarm_gs_console STATIC console_ui.cpp station.cpp)
+add_library(swarm_gs_console STATIC console_ui.cpp replay_session.cpp station.cpp)
 target_include_directories(swarm_gs_console PRIVATE ${CURSES_INCLUDE_DIRS})
 target_link_libraries(swarm_gs_console PUBLIC swarm_gs_lib PRIVATE ${CURSES_LIBRARIES} spdlog::spdlog)
 swarm_warnings(swarm_gs_console)

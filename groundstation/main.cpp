@@ -22,7 +22,7 @@
 
 #include "console_model.hpp"
 #include "console_ui.hpp"
-#include "replay.hpp"
+#include "replay_session.hpp"
 #include "report.hpp"
 #include "roster.hpp"
 #include "scripted.hpp"
@@ -84,9 +84,7 @@ void LogToFile(const std::string& path) {
   }
 }
 
-// Replays a recorded run log: the mission's account rebuilt from it, summary and report
-// written anew into the run directory (never over the recorded ones). In the console it plays
-// at --replay-speed (the recorded pace times the speed); headless, at once.
+// Replays a recorded run log (--replay) into another directory: see gs::ReplaySession.
 int Replay(const Options& o, const swarm::mission::Scenario& scenario) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -95,111 +93,31 @@ int Replay(const Options& o, const swarm::mission::Scenario& scenario) {
     std::cerr << o.replay << ": --replay: no such run log\n";
     return app::kExitUsage;
   }
-  const std::string dir =
-      o.run_dir.empty() ? (log_path.parent_path() / "replay").string() : o.run_dir;
-  if (fs::exists(dir, ec) && fs::equivalent(dir, log_path.parent_path(), ec)) {
-    std::cerr << dir << ": --run-dir: the recorded run's own directory; replay writes elsewhere\n";
+  gs::ReplayPlan plan;
+  plan.log_path = o.replay;
+  plan.out_dir = o.run_dir.empty() ? (log_path.parent_path() / "replay").string() : o.run_dir;
+  plan.command_timeout_s = o.command_timeout_s;
+  plan.speed = o.replay_speed;
+  if (fs::exists(plan.out_dir, ec) && fs::equivalent(plan.out_dir, log_path.parent_path(), ec)) {
+    std::cerr << plan.out_dir
+              << ": --run-dir: the recorded run's own directory; replay writes elsewhere\n";
     return app::kExitUsage;
   }
   std::string error;
-  gs::RunLogReader reader;
-  if (!app::MakeDirs(dir, &error) || !reader.Open(o.replay, &error)) {
+  comms::NodeConfig config;  // the membership as live, from the scenario's state rate
+  if (app::MakeNodeConfig(o.dds, scenario, "replay", comms::kGroundStationParticipant, &config,
+                          &error)) {
+    plan.membership.suspect_after_s = config.timing.state_lease_s();
+    plan.membership.lost_after_s = app::MemberLostAfterS(config);
+  }
+  gs::ReplaySession session(scenario, plan);
+  if (!app::MakeDirs(plan.out_dir, &error) || !session.Open(&error)) {
     std::cerr << error << "\n";
     return app::kExitFailure;
   }
-  swarm::coordination::MembershipParams mp;  // as live, from the scenario's state rate
-  {
-    comms::NodeConfig config;
-    if (app::MakeNodeConfig(o.dds, scenario, "replay", comms::kGroundStationParticipant, &config,
-                            &error)) {
-      mp.suspect_after_s = config.timing.state_lease_s();
-      mp.lost_after_s = app::MemberLostAfterS(config);
-    }
-  }
-  gs::ConsoleModel model(scenario, mp, o.command_timeout_s);
-  std::size_t used = 0, records = 0;
-  double end_s = 0.0;
-  auto write_outputs = [&](bool quiet) {
-    const json summary = {{"scenario", scenario.name},
-                          {"source", scenario.source},
-                          {"reason", "replay"},
-                          {"replay_of", o.replay},
-                          {"log_lines", reader.lines()},
-                          {"records_used", used},
-                          {"records_unreadable", reader.unreadable()},
-                          {"rejected_samples", model.rejected()},
-                          {"mission", gs::MissionJson(scenario, model.tracker(), end_s)}};
-    std::ofstream(dir + "/summary.json") << summary.dump(2) << "\n";
-    const std::string report = dir + "/report.html";
-    std::string err;
-    if (!gs::WriteReport(scenario, model.tracker(), o.replay, summary, report, &err)) {
-      if (!quiet) std::cerr << "report not written: " << err << "\n";
-      return std::string("report not written: ") + err;
-    }
-    return report;
-  };
-  auto feed = [&](const json& rec) {
-    ++records;
-    if (gs::FeedRecord(rec, &model)) {
-      ++used;
-      end_s = std::max(end_s, model.tracker().last_time_s());
-    }
-  };
-  if (!UseConsole(o)) {
-    json rec;
-    while (reader.Next(&rec)) feed(rec);
-    const std::string report = write_outputs(false);
-    std::cout << "replayed " << used << " records of " << reader.lines() << " lines ("
-              << reader.unreadable() << " unreadable); mission "
-              << (model.tracker().MissionComplete() ? "complete" : "not complete")
-              << "; report: " << report << std::endl;
-    return app::kExitOk;
-  }
-
-  LogToFile(dir + "/gs_console.log");
-  gs::ConsoleUi ui;
-  gs::UiStatus status;
-  status.replay = true;
-  status.started = true;
-  double speed = o.replay_speed;
-  bool paused = false, finished = false;
-  double replay_t = 0.0;  // recorded console time reached
-  double last_wall = app::MonotonicNowS(), next_draw = 0.0;
-  json next;
-  bool have_next = reader.Next(&next);
-  if (have_next) replay_t = next["t_s"].get<double>();
-  while (!app::StopRequested()) {
-    const double wall = app::MonotonicNowS();
-    if (!paused && !finished) replay_t += (wall - last_wall) * speed;
-    last_wall = wall;
-    while (have_next && next["t_s"].get<double>() <= replay_t) {
-      feed(next);
-      have_next = reader.Next(&next);
-    }
-    if (!have_next && !finished) {
-      finished = true;
-      status.banner = "replay finished; report: " + write_outputs(true);
-    }
-    char src[64];
-    std::snprintf(src, sizeof(src), "REPLAY x%g%s", speed, paused ? " (paused)" : "");
-    status.source = src;
-    bool quit = false;
-    for (const auto& a : ui.PollKeys(model, status)) {
-      using K = gs::OperatorAction::Kind;
-      if (a.kind == K::kQuit) quit = true;
-      if (a.kind == K::kReplayPause) paused = !paused;
-      if (a.kind == K::kReplaySpeed) speed = std::clamp(speed * a.factor, 0.125, 1024.0);
-      next_draw = 0.0;
-    }
-    if (quit) break;
-    if (wall >= next_draw) {
-      ui.Draw(model, replay_t, status);
-      next_draw = wall + 0.2;
-    }
-    app::SleepUntil(wall + 0.02);
-  }
-  if (!finished) write_outputs(true);
-  return app::kExitOk;
+  if (!UseConsole(o)) return session.RunHeadless();
+  LogToFile(plan.out_dir + "/gs_console.log");
+  return session.RunInConsole();
 }
 
 // The command line's --until and --command-at, parsed and checked against the scenario.

@@ -1,3 +1,4 @@
+// Run logs read back: see replay.hpp.
 #include "replay.hpp"
 
 #include "swarm/app/json.hpp"
