@@ -19,6 +19,7 @@
 #include "swarm/app/json.hpp"
 #include "swarm/app/process.hpp"
 #include "swarm/brain/brain.hpp"
+#include "swarm/campaign/campaign.hpp"
 #include "swarm/ledger/verdict.hpp"
 #include "swarm/mission/scenario.hpp"
 #include "swarm/sim/mission_sim.hpp"
@@ -28,9 +29,8 @@ namespace {
 
 using nlohmann::json;
 
-struct Violation {
-  std::string invariant, detail;
-};
+using campaign::Invariant;
+using campaign::Violation;
 
 struct FuzzResult {
   std::uint64_t seed = 0;
@@ -43,17 +43,19 @@ struct FuzzResult {
 };
 
 // What each verdict reason breaks, of the fuzzer's invariants.
-std::string InvariantOf(const std::string& code) {
-  if (code == "agent_failed") return "no_healthy_crash";
-  if (code == "agent_lost" || code == "agent_missing") return "no_healthy_loss";
-  if (code == "unreported_survivor") return "every_survivor_reported";
-  if (code == "timeout") return "no_stall";  // the mission never ended
-  return "mission_completes";                // coverage, unserved_report, rescue_exhausted
+Invariant InvariantOf(const std::string& code) {
+  if (code == "agent_failed") return Invariant::kNoHealthyCrash;
+  if (code == "agent_lost" || code == "agent_missing") return Invariant::kNoHealthyLoss;
+  if (code == "unreported_survivor") return Invariant::kEverySurvivorReported;
+  if (code == "timeout") return Invariant::kNoStall;  // the mission never ended
+  return Invariant::kMissionCompletes;                // coverage, unserved_report, rescue_exhausted
 }
 
-const std::vector<std::string> kInvariants = {
-    "scenario_valid",   "no_stall",        "mission_completes", "every_survivor_reported",
-    "no_healthy_crash", "no_healthy_loss", "min_separation",    "one_leader_per_term"};
+// What the fuzzer checks of each scenario.
+const std::vector<Invariant> kChecked = {
+    Invariant::kScenarioValid,         Invariant::kNoStall,         Invariant::kMissionCompletes,
+    Invariant::kEverySurvivorReported, Invariant::kNoHealthyCrash,  Invariant::kNoHealthyLoss,
+    Invariant::kMinSeparation,         Invariant::kOneLeaderPerTerm};
 
 std::string Describe(const mission::Scenario& sc) {
   int searchers = 0;
@@ -78,7 +80,7 @@ FuzzResult RunOne(std::uint64_t seed, const FuzzOptions& o) {
   try {
     sc = mission::ParseScenario(r.yaml, "random_" + std::to_string(seed) + ".yaml");
   } catch (const std::exception& e) {
-    r.violations.push_back({"scenario_valid", e.what()});
+    r.violations.push_back({Invariant::kScenarioValid, e.what()});
     return r;
   }
   r.summary = Describe(sc);
@@ -97,12 +99,12 @@ FuzzResult RunOne(std::uint64_t seed, const FuzzOptions& o) {
     std::snprintf(buf, sizeof buf, "agents %u (%s) and %u (%s) came within %.2f m at %.0f s", c.a,
                   types::ToString(c.mode_a), c.b, types::ToString(c.mode_b), r.min_separation_m,
                   c.mission_time_s);
-    r.violations.push_back({"min_separation", buf});
+    r.violations.push_back({Invariant::kMinSeparation, buf});
   }
   for (const auto& [term, leaders] : sim.leaders_by_term()) {
     if (leaders.size() > 1) {
       r.violations.push_back(
-          {"one_leader_per_term",
+          {Invariant::kOneLeaderPerTerm,
            "term " + std::to_string(term) + " had " + std::to_string(leaders.size()) + " leaders"});
     }
   }
@@ -119,7 +121,7 @@ FuzzResult RunOne(std::uint64_t seed, const FuzzOptions& o) {
 json ResultJson(const FuzzResult& r, const std::string& file) {
   json v = json::array();
   for (const auto& x : r.violations)
-    v.push_back({{"invariant", x.invariant}, {"detail", x.detail}});
+    v.push_back({{"invariant", campaign::ToString(x.invariant)}, {"detail", x.detail}});
   return {{"seed", r.seed},
           {"scenario", r.summary},
           {"outcome", r.outcome},
@@ -142,7 +144,7 @@ json Verdict(const std::vector<std::uint64_t>& seeds,
              const std::vector<char>& ran,
              const std::function<std::string(std::uint64_t)>& file_of) {
   std::map<std::string, int> by_invariant;
-  for (const auto& name : kInvariants) by_invariant[name] = 0;
+  for (const auto i : kChecked) by_invariant[campaign::ToString(i)] = 0;
   std::vector<double> ratio, separation, wall;
   int runs = 0, found = 0, survivors = 0, rescued = 0;
   json failing_runs = json::array();
@@ -157,7 +159,7 @@ json Verdict(const std::vector<std::uint64_t>& seeds,
     survivors += r.survivors;
     rescued += r.rescued;
     std::set<std::string> hit;
-    for (const auto& v : r.violations) hit.insert(v.invariant);
+    for (const auto& v : r.violations) hit.insert(campaign::ToString(v.invariant));
     for (const auto& h : hit) ++by_invariant[h];
     if (!r.violations.empty()) failing_runs.push_back(ResultJson(r, file_of(r.seed)));
   }
@@ -192,7 +194,8 @@ bool RequiredBroken(const std::vector<FuzzResult>& results,
   for (const auto& r : results) {
     for (const auto& v : r.violations) {
       broken = broken || require.empty() ||
-               std::find(require.begin(), require.end(), v.invariant) != require.end();
+               std::find(require.begin(), require.end(), campaign::ToString(v.invariant)) !=
+                   require.end();
     }
   }
   if (!require.empty()) {
@@ -212,9 +215,10 @@ int RunFuzz(const FuzzOptions& o) {
     return app::kExitUsage;
   }
   for (const auto& name : o.require) {
-    if (std::find(kInvariants.begin(), kInvariants.end(), name) == kInvariants.end()) {
+    const auto known = campaign::InvariantFromString(name);
+    if (!known || std::find(kChecked.begin(), kChecked.end(), *known) == kChecked.end()) {
       std::cerr << "swarm_faults fuzz: --require: no invariant '" << name << "' (one of:";
-      for (const auto& known : kInvariants) std::cerr << " " << known;
+      for (const auto i : kChecked) std::cerr << " " << campaign::ToString(i);
       std::cerr << ")\n";
       return app::kExitUsage;
     }
@@ -254,7 +258,7 @@ int RunFuzz(const FuzzOptions& o) {
         std::printf("  seed %llu FAILS (%s): %s\n", static_cast<unsigned long long>(r.seed),
                     r.summary.c_str(), r.outcome.c_str());
         for (const auto& v : r.violations)
-          std::printf("    %s: %s\n", v.invariant.c_str(), v.detail.c_str());
+          std::printf("    %s: %s\n", campaign::ToString(v.invariant), v.detail.c_str());
         std::printf("    replay: swarm_sim --scenario %s --seed %llu\n", file_of(r.seed).c_str(),
                     static_cast<unsigned long long>(r.seed));
       }

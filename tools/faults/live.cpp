@@ -424,7 +424,7 @@ int RunLive(const LiveOptions& o) {
 
     // --- The invariants, from the run log and the summary.
     std::vector<campaign::Violation> violations;
-    auto violate = [&](const std::string& inv, const std::string& detail) {
+    auto violate = [&](campaign::Invariant inv, const std::string& detail) {
       for (const auto& v : violations) {
         if (v.invariant == inv) return;
       }
@@ -441,7 +441,8 @@ int RunLive(const LiveOptions& o) {
       if (ls.size() > 1) {
         std::string who;
         for (AgentId l : ls) who += (who.empty() ? "" : ", ") + std::to_string(l);
-        violate("one_leader_per_term", "term " + std::to_string(term) + ": leaders " + who);
+        violate(campaign::Invariant::kOneLeaderPerTerm,
+                "term " + std::to_string(term) + ": leaders " + who);
       }
     }
     // A leader within the bound: while the agents within reach (alive, and not frozen, muted
@@ -464,7 +465,7 @@ int RunLive(const LiveOptions& o) {
         std::snprintf(detail, sizeof(detail),
                       "agents within reach, a quorum, without a leader for %.2f s (bound %.2f s)",
                       worst, bound);
-        violate("leader_within_bound", detail);
+        violate(campaign::Invariant::kLeaderWithinBound, detail);
       }
       leaderless.push_back(worst);
     }
@@ -480,11 +481,13 @@ int RunLive(const LiveOptions& o) {
         min_sep = std::min(min_sep, (a.s.p_W - b.s.p_W).norm());
       }
       if (a.s.mode == types::Mode::kFailed && !hurt.count(a.s.agent_id)) {
-        violate("no_collision", "agent " + std::to_string(a.s.agent_id) + " failed unharmed");
+        violate(campaign::Invariant::kNoCollision,
+                "agent " + std::to_string(a.s.agent_id) + " failed unharmed");
       }
     }
     if (min_sep < file.campaign.bounds.min_separation_m) {
-      violate("no_collision", "two airborne agents within " + std::to_string(min_sep) + " m");
+      violate(campaign::Invariant::kNoCollision,
+              "two airborne agents within " + std::to_string(min_sep) + " m");
     }
     const bool complete = summary.is_object() && summary.value("reason", "") == "until";
     bool able = false;
@@ -492,7 +495,7 @@ int RunLive(const LiveOptions& o) {
       if (a.role == types::Role::kSearch && !hurt.count(a.id)) able = true;
     }
     if (able && !complete) {
-      violate("mission_completes",
+      violate(campaign::Invariant::kMissionCompletes,
               "the ground station ended with '" +
                   (summary.is_object() ? summary.value("reason", std::string("?"))
                                        : std::string("no summary")) +
@@ -501,10 +504,12 @@ int RunLive(const LiveOptions& o) {
     if (complete) {
       const json& m = summary["mission"];
       if (m.value("survivors_found", -1) != static_cast<int>(scenario.survivors.size())) {
-        violate("detection_delivered", "survivors found " + m["survivors_found"].dump() + " of " +
-                                           std::to_string(scenario.survivors.size()));
+        violate(campaign::Invariant::kDetectionDelivered,
+                "survivors found " + m["survivors_found"].dump() + " of " +
+                    std::to_string(scenario.survivors.size()));
       }
-      if (m.value("coverage", 0.0) < 1.0) violate("cells_held", "coverage below 1 at the end");
+      if (m.value("coverage", 0.0) < 1.0)
+        violate(campaign::Invariant::kCellsHeld, "coverage below 1 at the end");
     }
     // Recovery at the ground station, wall seconds: failure noticed, new leader, re-allocation.
     json faults = json::array();
@@ -550,8 +555,8 @@ int RunLive(const LiveOptions& o) {
     }
     json vj = json::array();
     for (const auto& v : violations) {
-      ++by_invariant[v.invariant];
-      vj.push_back({{"invariant", v.invariant}, {"detail", v.detail}});
+      ++by_invariant[campaign::ToString(v.invariant)];
+      vj.push_back({{"invariant", campaign::ToString(v.invariant)}, {"detail", v.detail}});
     }
     failing += !violations.empty();
     const std::string replay = "swarm_faults run --campaign " + o.campaign + " --first-run " +
@@ -563,16 +568,19 @@ int RunLive(const LiveOptions& o) {
                             {"faults", faults},
                             {"violations", vj},
                             {"replay", replay}});
-    std::printf("  run %llu: %s, %zu fault(s)%s\n", static_cast<unsigned long long>(seed),
-                complete ? "mission complete" : "NOT complete", injected.size(),
-                violations.empty() ? "" : (", VIOLATED " + violations[0].invariant).c_str());
+    std::printf(
+        "  run %llu: %s, %zu fault(s)%s\n", static_cast<unsigned long long>(seed),
+        complete ? "mission complete" : "NOT complete", injected.size(),
+        violations.empty()
+            ? ""
+            : (std::string(", VIOLATED ") + campaign::ToString(violations[0].invariant)).c_str());
     if (o.verbose) {
       for (const auto& in : injected) {
         std::printf("      t=%6.1f s %-14s %s\n", in.fault.at_s,
                     campaign::ToString(in.fault.action), in.what.c_str());
       }
       for (const auto& v : violations) {
-        std::printf("      VIOLATION %s: %s\n", v.invariant.c_str(), v.detail.c_str());
+        std::printf("      VIOLATION %s: %s\n", campaign::ToString(v.invariant), v.detail.c_str());
       }
     }
     std::fflush(stdout);

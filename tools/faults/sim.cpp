@@ -24,9 +24,11 @@ namespace {
 
 using nlohmann::json;
 
-const std::vector<std::string> kInvariants = {"one_leader_per_term", "leader_within_bound",
-                                              "cells_held",          "detection_delivered",
-                                              "no_collision",        "mission_completes"};
+// What a campaign in simulation checks of each run.
+const std::vector<campaign::Invariant> kChecked = {
+    campaign::Invariant::kOneLeaderPerTerm, campaign::Invariant::kLeaderWithinBound,
+    campaign::Invariant::kCellsHeld,        campaign::Invariant::kDetectionDelivered,
+    campaign::Invariant::kNoCollision,      campaign::Invariant::kMissionCompletes};
 
 json RunJson(const campaign::RunResult& r) {
   json faults = json::array();
@@ -39,8 +41,9 @@ json RunJson(const campaign::RunResult& r) {
   }
   json violations = json::array();
   for (const auto& v : r.violations) {
-    violations.push_back(
-        {{"invariant", v.invariant}, {"detail", v.detail}, {"mission_time_s", v.mission_time_s}});
+    violations.push_back({{"invariant", campaign::ToString(v.invariant)},
+                          {"detail", v.detail},
+                          {"mission_time_s", v.mission_time_s}});
   }
   return {{"seed", r.seed},
           {"completed", r.completed},
@@ -136,7 +139,7 @@ int RunSim(const SimOptions& o) {
 
   // The verdict.
   std::map<std::string, int> by_invariant;
-  for (const auto& name : kInvariants) by_invariant[name] = 0;
+  for (const auto i : kChecked) by_invariant[campaign::ToString(i)] = 0;
   std::map<std::string, int> applied;
   std::vector<double> detect, elect, realloc, realloc_q, lost, search, separation, rescued;
   std::map<std::string, int> outcomes;
@@ -162,7 +165,7 @@ int RunSim(const SimOptions& o) {
     completed += r.completed;
     short_of_area += r.completed && r.coverage < 1.0;
     if (r.violations.empty()) continue;
-    for (const auto& v : r.violations) ++by_invariant[v.invariant];
+    for (const auto& v : r.violations) ++by_invariant[campaign::ToString(v.invariant)];
     json j = RunJson(r);
     j["replay"] = replay_base + " --seed " + std::to_string(r.seed) + " --verbose";
     failing_runs.push_back(j);
@@ -250,8 +253,8 @@ int RunSim(const SimOptions& o) {
           list(r.metrics.detect_s).c_str(), list(r.metrics.elect_s).c_str(),
           list(r.metrics.reallocate_s).c_str(), list(r.metrics.reallocate_with_quorum_s).c_str());
       for (const auto& v : r.violations) {
-        std::printf("  VIOLATION %s at %.1f s: %s\n", v.invariant.c_str(), v.mission_time_s,
-                    v.detail.c_str());
+        std::printf("  VIOLATION %s at %.1f s: %s\n", campaign::ToString(v.invariant),
+                    v.mission_time_s, v.detail.c_str());
       }
     }
   }

@@ -20,6 +20,18 @@ constexpr const char* kActionNames[kFaultActions] = {
     "kill",       "freeze", "motor",     "battery_drain", "sensor_noise",
     "comms_mute", "crash",  "partition", "ground_station"};
 constexpr const char* kRuleNames[] = {"id", "leader", "follower", "random", "searcher", "rescuer"};
+constexpr const char* kInvariantNames[kInvariants] = {"one_leader_per_term",
+                                                      "leader_within_bound",
+                                                      "cells_held",
+                                                      "detection_delivered",
+                                                      "no_collision",
+                                                      "mission_completes",
+                                                      "scenario_valid",
+                                                      "no_stall",
+                                                      "every_survivor_reported",
+                                                      "no_healthy_crash",
+                                                      "no_healthy_loss",
+                                                      "min_separation"};
 
 // What the run keeps about a fault until its recovery is measured.
 struct Watch {
@@ -43,6 +55,15 @@ const char* ToString(FaultAction a) { return kActionNames[static_cast<int>(a)]; 
 std::optional<FaultAction> FaultActionFromString(const std::string& s) {
   for (int k = 0; k < kFaultActions; ++k) {
     if (s == kActionNames[k]) return static_cast<FaultAction>(k);
+  }
+  return std::nullopt;
+}
+
+const char* ToString(Invariant i) { return kInvariantNames[static_cast<int>(i)]; }
+
+std::optional<Invariant> InvariantFromString(const std::string& s) {
+  for (int k = 0; k < kInvariants; ++k) {
+    if (s == kInvariantNames[k]) return static_cast<Invariant>(k);
   }
   return std::nullopt;
 }
@@ -401,7 +422,7 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
     result.faults.push_back(a);
   };
 
-  auto violate = [&](const std::string& inv, const std::string& detail) {
+  auto violate = [&](Invariant inv, const std::string& detail) {
     // One of each invariant per run is enough to fail it; the first says the most.
     for (const auto& v : result.violations) {
       if (v.invariant == inv) return;
@@ -466,7 +487,7 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
       } else if (leaderless_since < 0.0) {
         leaderless_since = p;
       } else if (had_leader && p - leaderless_since > bound) {
-        violate("leader_within_bound",
+        violate(Invariant::kLeaderWithinBound,
                 "a connected majority of " + std::to_string(majority.size()) +
                     " agents without a leader for more than " + std::to_string(bound) + " s");
       }
@@ -530,28 +551,29 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
     if (leaders.size() > 1) {
       std::string who;
       for (AgentId l : leaders) who += (who.empty() ? "" : ", ") + std::to_string(l);
-      violate("one_leader_per_term", "term " + std::to_string(term) + " had leaders " + who);
+      violate(Invariant::kOneLeaderPerTerm, "term " + std::to_string(term) + " had leaders " + who);
     }
   }
   if (sim.partition_violations() > 0) {
-    violate("cells_held", std::to_string(sim.partition_violations()) +
-                              " allocation(s) did not hold every uncovered cell exactly once");
+    violate(Invariant::kCellsHeld,
+            std::to_string(sim.partition_violations()) +
+                " allocation(s) did not hold every uncovered cell exactly once");
   }
   if (sim.min_separation_m() < campaign.bounds.min_separation_m) {
     const auto& c = sim.closest();
-    violate("no_collision", "agents " + std::to_string(c.a) + " (" + types::ToString(c.mode_a) +
-                                ") and " + std::to_string(c.b) + " (" + types::ToString(c.mode_b) +
-                                ") came within " + std::to_string(sim.min_separation_m()) +
-                                " m at " + std::to_string(std::lround(c.mission_time_s)) +
-                                " s, at (" + std::to_string(c.p_a.x()) + ", " +
-                                std::to_string(c.p_a.y()) + ", " + std::to_string(c.p_a.z()) +
-                                ") and (" + std::to_string(c.p_b.x()) + ", " +
-                                std::to_string(c.p_b.y()) + ", " + std::to_string(c.p_b.z()) + ")");
+    violate(Invariant::kNoCollision,
+            "agents " + std::to_string(c.a) + " (" + types::ToString(c.mode_a) + ") and " +
+                std::to_string(c.b) + " (" + types::ToString(c.mode_b) + ") came within " +
+                std::to_string(sim.min_separation_m()) + " m at " +
+                std::to_string(std::lround(c.mission_time_s)) + " s, at (" +
+                std::to_string(c.p_a.x()) + ", " + std::to_string(c.p_a.y()) + ", " +
+                std::to_string(c.p_a.z()) + ") and (" + std::to_string(c.p_b.x()) + ", " +
+                std::to_string(c.p_b.y()) + ", " + std::to_string(c.p_b.z()) + ")");
   }
   for (AgentId id : ids) {
     if (!sim.Alive(id) || hurt.count(id)) continue;
     if (sim.agent(id).View().crashed) {
-      violate("no_collision", "agent " + std::to_string(id) + " hit the terrain unharmed");
+      violate(Invariant::kNoCollision, "agent " + std::to_string(id) + " hit the terrain unharmed");
     }
   }
   // Every report an agent still holds reached the ground station (counted once, by id).
@@ -566,11 +588,11 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
           known = known || (g.p_W.head<2>() - d.p_W.head<2>()).norm() <= 15.0;
         }
         if (!known) {
-          violate("detection_delivered", "report " + std::to_string(did) + " (made at " +
-                                             std::to_string(std::lround(d.mission_time_s)) +
-                                             " s) held by agent " + std::to_string(id) + " (" +
-                                             types::ToString(sim.agent(id).brain().mode()) +
-                                             ") never reached the ground station");
+          violate(Invariant::kDetectionDelivered,
+                  "report " + std::to_string(did) + " (made at " +
+                      std::to_string(std::lround(d.mission_time_s)) + " s) held by agent " +
+                      std::to_string(id) + " (" + types::ToString(sim.agent(id).brain().mode()) +
+                      ") never reached the ground station");
         }
       }
     }
@@ -587,9 +609,9 @@ RunResult RunCampaignSeed(const mission::Scenario& scenario,
   }
   result.completed = sim.tracker().MissionComplete();
   if (able && !result.completed) {
-    violate("mission_completes", "not complete at " + std::to_string(sim.mission_time()) +
-                                     " s with an able searcher alive (coverage " +
-                                     std::to_string(sim.tracker().coverage()) + ")");
+    violate(Invariant::kMissionCompletes, "not complete at " + std::to_string(sim.mission_time()) +
+                                              " s with an able searcher alive (coverage " +
+                                              std::to_string(sim.tracker().coverage()) + ")");
   }
   result.mission_time_s = sim.mission_time();
   result.coverage = sim.tracker().coverage();

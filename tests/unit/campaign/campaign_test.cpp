@@ -34,7 +34,8 @@ TEST(Campaign, AKilledLeaderIsReplacedAndMeasured) {
   ASSERT_EQ(r.faults.size(), 1u);
   EXPECT_TRUE(r.faults[0].applied);
   EXPECT_NE(r.faults[0].target, 0);
-  EXPECT_TRUE(r.violations.empty()) << r.violations[0].invariant << ": " << r.violations[0].detail;
+  EXPECT_TRUE(r.violations.empty())
+      << ToString(r.violations[0].invariant) << ": " << r.violations[0].detail;
   EXPECT_TRUE(r.completed);
   EXPECT_DOUBLE_EQ(r.coverage, 1.0);
   ASSERT_EQ(r.metrics.detect_s.size(), 1u) << "the silent death is detected";
@@ -53,7 +54,8 @@ TEST(Campaign, TheLastSearcherFinishesTheSearchWithoutAQuorum) {
   c.timed[0].id = 1;
   c.timed[1].id = 2;
   const RunResult r = RunCampaignSeed(Load("small_3.yaml"), c, 2);
-  EXPECT_TRUE(r.violations.empty()) << r.violations[0].invariant << ": " << r.violations[0].detail;
+  EXPECT_TRUE(r.violations.empty())
+      << ToString(r.violations[0].invariant) << ": " << r.violations[0].detail;
   EXPECT_TRUE(r.completed);
   EXPECT_DOUBLE_EQ(r.coverage, 1.0);
   EXPECT_EQ(r.survivors_found, 3);
@@ -115,7 +117,8 @@ TEST(Campaign, EveryActionOfTheVocabularyApplies) {
   ASSERT_EQ(r.faults.size(), c.timed.size());
   for (const auto& f : r.faults)
     EXPECT_TRUE(f.applied) << ToString(f.fault.action) << ": " << f.what;
-  EXPECT_TRUE(r.violations.empty()) << r.violations[0].invariant << ": " << r.violations[0].detail;
+  EXPECT_TRUE(r.violations.empty())
+      << ToString(r.violations[0].invariant) << ": " << r.violations[0].detail;
   EXPECT_TRUE(r.completed) << "the restarted ground station still sees the mission end";
 }
 
@@ -147,7 +150,7 @@ TEST(Campaign, AViolatedBoundIsReported) {
   c.bounds.leader_within_s = 0.01;
   const RunResult r = RunCampaignSeed(Load("small_3.yaml"), c, 1);
   ASSERT_FALSE(r.violations.empty());
-  EXPECT_EQ(r.violations[0].invariant, "leader_within_bound");
+  EXPECT_EQ(r.violations[0].invariant, Invariant::kLeaderWithinBound);
 }
 
 TEST(Campaign, NamesRoundTrip) {
@@ -214,6 +217,18 @@ TEST(LeaderFromLog, NothingIsOwedWithoutAQuorumOrWhileBlind) {
   auto failed = states;
   for (auto& s : failed) s.failed = s.agent == 1 && s.t > 1.5;
   EXPECT_GT(LongestLeaderlessSpell(failed, {1, 2, 3}, {}, {}), 6.5);
+}
+
+TEST(Invariants, EachHasOneNameThatReadsBack) {
+  std::set<std::string> names;
+  for (int k = 0; k < kInvariants; ++k) {
+    const auto i = static_cast<Invariant>(k);
+    const std::string name = ToString(i);
+    EXPECT_TRUE(names.insert(name).second) << name << " named twice";
+    EXPECT_EQ(InvariantFromString(name), i) << name;
+  }
+  EXPECT_EQ(std::string(ToString(Invariant::kMinSeparation)), "min_separation");
+  EXPECT_FALSE(InvariantFromString("no_such_invariant"));
 }
 
 }  // namespace

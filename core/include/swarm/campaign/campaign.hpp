@@ -89,8 +89,27 @@ struct AppliedFault {
   std::string what;
 };
 
+/// What a campaign or the fuzzer checks of a run: one name table (ToString) for every report.
+enum class Invariant : std::uint8_t {
+  kOneLeaderPerTerm,       ///< at most one leader per term
+  kLeaderWithinBound,      ///< a leader again within the bound after a leader's fault
+  kCellsHeld,              ///< every uncovered cell held by exactly one live searcher
+  kDetectionDelivered,     ///< every report reaches the ground station
+  kNoCollision,            ///< no two agents meet, no healthy one hits the ground
+  kMissionCompletes,       ///< the mission's verdict is complete
+  kScenarioValid,          ///< fuzz: the drawn scenario loads
+  kNoStall,                ///< fuzz: the mission ends
+  kEverySurvivorReported,  ///< fuzz: every survivor reported
+  kNoHealthyCrash,         ///< fuzz: no agent without a fault fails
+  kNoHealthyLoss,          ///< fuzz: no agent without a fault goes silent
+  kMinSeparation,          ///< fuzz: agents in flight keep their separation
+};
+constexpr int kInvariants = 12;
+const char* ToString(Invariant i);
+std::optional<Invariant> InvariantFromString(const std::string& s);
+
 struct Violation {
-  std::string invariant;  ///< one_leader_per_term, leader_within_bound, cells_held, ...
+  Invariant invariant = Invariant::kMissionCompletes;
   std::string detail;
   double mission_time_s = 0.0;
 };
