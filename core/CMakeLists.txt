@@ -48,7 +48,8 @@ add_library(swarm::coordination ALIAS swarm_coordination)
 target_link_libraries(swarm_coordination PUBLIC swarm::types swarm::planning)
 swarm_warnings(swarm_coordination)
 
-add_library(swarm_mission STATIC src/mission/scenario.cpp src/mission/vehicle.cpp
+add_library(swarm_mission STATIC src/mission/scenario.cpp src/mission/yaml_checker.cpp
+                                 src/mission/vehicle.cpp
                                  src/mission/generator.cpp)
 add_library(swarm::mission ALIAS swarm_mission)
 target_link_libraries(swarm_mission PUBLIC swarm::types swarm::coordination swarm::physics

@@ -43,11 +43,11 @@ TEST(CampaignFile, EachMistakeIsOneLineWithFileLineFieldAndValue) {
     std::size_t problems = 1;
   };
   const std::vector<Case> cases = {
-      {"scenario: s.yaml\nseeds: 0\n", "c.yaml:2: seeds: must be in [1, 10000000] (got '0')"},
-      {"scenario: s.yaml\nseeds: many\n", "c.yaml:2: seeds: must be a number (got 'many')"},
+      {"scenario: s.yaml\nseeds: 0\n", "c.yaml:2: seeds: must be in [1, 10000000] (got 0)"},
+      {"scenario: s.yaml\nseeds: many\n", "c.yaml:2: seeds: must be a whole number (got 'many')"},
       {"scenario: s.yaml\nruns: 2.5\n", "c.yaml:2: runs: must be a whole number (got '2.5')"},
       {"scenario: s.yaml\ntime_scale: 5000\n",
-       "c.yaml:2: time_scale: must be in [0.01, 1000] (got '5000')"},
+       "c.yaml:2: time_scale: must be in [0.01, 1000] (got 5000)"},
       {"scenario: s.yaml\nsedes: 3\n",
        "c.yaml:2: sedes: unknown key; expected one of: bounds, description, faults, max_mission_s, "
        "name, network, random, runs, scenario, seeds, time_scale (got 'sedes')"},
@@ -66,11 +66,11 @@ TEST(CampaignFile, EachMistakeIsOneLineWithFileLineFieldAndValue) {
       {"scenario: s.yaml\nfaults:\n  - {action: kill, at_s: 3, target: id}\n",
        "c.yaml:3: faults[0].id: required with target: id"},
       {"scenario: s.yaml\nfaults:\n  - {action: motor, at_s: 3, index: 4}\n",
-       "c.yaml:3: faults[0].index: must be in [0, 3] (got '4')"},
+       "c.yaml:3: faults[0].index: must be in [0, 3] (got 4)"},
       {"scenario: s.yaml\nrandom: {count: 1}\n",
        "c.yaml:2: random.actions: required: a list of actions"},
       {"scenario: s.yaml\nbounds: {min_separation_m: -1}\n",
-       "c.yaml:2: bounds.min_separation_m: must be in [0, 100] (got '-1')"},
+       "c.yaml:2: bounds.min_separation_m: must be in [0, 100] (got -1)"},
       {"scenario: [s.yaml\n", "c.yaml:2: not valid YAML"},
       {"- a\n- b\n", "c.yaml:1: the campaign file must be a mapping"},
       // Found by the fuzzer: a fault without an action threw out of the loader.

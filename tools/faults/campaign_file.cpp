@@ -12,6 +12,7 @@
 
 #include "swarm/app/process.hpp"
 #include "swarm/mission/scenario.hpp"
+#include "swarm/mission/yaml_checker.hpp"
 
 namespace swarm::faults {
 
@@ -19,57 +20,15 @@ namespace {
 
 using campaign::FaultAction;
 
-class Reader {
+// The campaign file's reader: the shared checker (file:line: field: reason (got value)), and
+// what only campaign files have (ranges, actions).
+class Reader : public mission::YamlChecker {
  public:
-  explicit Reader(std::string path) : path_(std::move(path)) {}
+  explicit Reader(std::string path) : YamlChecker(std::move(path)) {}
+  using YamlChecker::Integer;
 
   void Problem(const YAML::Node& at, const std::string& field, const std::string& why) {
-    std::ostringstream os;
-    os << path_ << ":" << (at.IsDefined() ? at.Mark().line + 1 : 0) << ": " << field << ": " << why;
-    if (at.IsDefined() && at.IsScalar()) {
-      os << " (got '" << at.Scalar() << "')";
-    } else if (at.IsDefined() && at.IsSequence()) {
-      YAML::Emitter e;
-      e << YAML::Flow << at;
-      std::string v = e.good() ? e.c_str() : "a list";
-      if (v.size() > 60) v = v.substr(0, 57) + "...";
-      os << " (got " << v << ")";
-    }
-    problems_.push_back(os.str());
-  }
-  void Keys(const YAML::Node& map, const std::string& path, const std::set<std::string>& allowed) {
-    if (!map.IsMap()) return;
-    for (const auto& kv : map) {
-      const std::string key = kv.first.Scalar();
-      if (!allowed.count(key)) {
-        std::string known;
-        for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
-        Problem(kv.first, path.empty() ? key : path + "." + key,
-                "unknown key; expected one of: " + known);
-      }
-    }
-  }
-  bool Number(const YAML::Node& map,
-              const std::string& key,
-              const std::string& path,
-              double lo,
-              double hi,
-              double* out) {
-    const YAML::Node n = map[key];
-    if (!n.IsDefined()) return false;
-    const std::string field = path.empty() ? key : path + "." + key;
-    try {
-      const double v = n.as<double>();
-      if (!(v >= lo && v <= hi)) {
-        Problem(n, field, "must be in [" + Fmt(lo) + ", " + Fmt(hi) + "]");
-        return false;
-      }
-      *out = v;
-      return true;
-    } catch (const YAML::Exception&) {
-      Problem(n, field, "must be a number");
-      return false;
-    }
+    ProblemShowing(at, field, why);
   }
   bool Integer(const YAML::Node& map,
                const std::string& key,
@@ -77,12 +36,8 @@ class Reader {
                int lo,
                int hi,
                int* out) {
-    double v = 0.0;
-    if (!Number(map, key, path, lo, hi, &v)) return false;
-    if (v != static_cast<int>(v)) {
-      Problem(map[key], path.empty() ? key : path + "." + key, "must be a whole number");
-      return false;
-    }
+    long long v = 0;
+    if (!Integer(map, key, path, lo, hi, &v)) return false;
     *out = static_cast<int>(v);
     return true;
   }
@@ -142,11 +97,6 @@ class Reader {
     os << std::setprecision(15) << v;  // 10000000, not 1e+07
     return os.str();
   }
-  const std::vector<std::string>& problems() const { return problems_; }
-
- private:
-  std::string path_;
-  std::vector<std::string> problems_;
 };
 
 CampaignFile CheckCampaign(const YAML::Node& root, const std::string& path) {

@@ -11,22 +11,18 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "swarm/mission/yaml_checker.hpp"
+
 namespace swarm::launch {
 namespace {
 
-class Checker {
+// The shared checker (file:line: field: reason (got value)), every problem at its node.
+class Checker : public mission::YamlChecker {
  public:
-  explicit Checker(std::string path) : path_(std::move(path)) {}
+  explicit Checker(std::string path) : YamlChecker(std::move(path)) {}
   void Problem(const YAML::Node& at, const std::string& field, const std::string& why) {
-    std::ostringstream os;
-    os << path_ << ":" << (at.IsDefined() ? at.Mark().line + 1 : 1) << ": " << field << ": " << why;
-    if (at.IsDefined() && at.IsScalar()) os << " (got '" << at.Scalar() << "')";
-    problems_.push_back(os.str());
+    ProblemShowing(at, field, why);
   }
-  std::vector<std::string> problems_;
-
- private:
-  std::string path_;
 };
 
 bool IsIPv4(const std::string& text) {
@@ -88,15 +84,9 @@ Placement ParsePlacement(const std::string& text,
         c.Problem(h, at, "must be a mapping (name, address, agents, ...)");
         continue;
       }
-      for (const auto& kv : h) {
-        static const std::set<std::string> known = {
-            "name", "address", "agents", "ground_station", "discovery_server", "clock_offset_ms"};
-        if (!known.count(kv.first.Scalar())) {
-          c.Problem(kv.first, at + "." + kv.first.Scalar(),
-                    "unknown key; expected one of: address, agents, clock_offset_ms, "
-                    "discovery_server, ground_station, name");
-        }
-      }
+      c.Keys(
+          h, at,
+          {"name", "address", "agents", "ground_station", "discovery_server", "clock_offset_ms"});
       HostPlacement p;
       if (!h["name"].IsDefined() || !h["name"].IsScalar() || h["name"].Scalar().empty()) {
         c.Problem(h, at + ".name", "required: the host's name");
@@ -175,7 +165,7 @@ Placement ParsePlacement(const std::string& text,
       out.hosts.push_back(p);
     }
   } catch (const YAML::Exception& e) {
-    c.Problem(YAML::Node(), "hosts", "malformed: " + e.msg);
+    c.YamlChecker::Problem(e.mark.line + 1, "hosts", "malformed: " + e.msg);
   }
   std::size_t ground = 0;
   for (const auto& h : out.hosts) ground += h.ground_station ? 1 : 0;
@@ -197,7 +187,7 @@ Placement ParsePlacement(const std::string& text,
       break;
     }
   }
-  if (!c.problems_.empty()) throw mission::ScenarioError(c.problems_);
+  if (!c.clean()) throw mission::ScenarioError(c.problems());
   return out;
 }
 
