@@ -43,8 +43,6 @@ physics::Airframe AirframeOf(const mission::AgentSpec& spec) {
   return airframe;
 }
 
-bool OnGround(Mode m) { return m == Mode::kIdle || m == Mode::kLanded; }
-
 bool Searching(Mode m) {
   return m == Mode::kIdle || m == Mode::kTakeoff || m == Mode::kTransit || m == Mode::kSearch ||
          m == Mode::kHold;
@@ -58,10 +56,6 @@ bool TaskNewer(const types::RescueTask& a, const types::RescueTask& b) {
   if (a.revision != b.revision) return a.revision > b.revision;
   if (a.mission_time_s != b.mission_time_s) return a.mission_time_s > b.mission_time_s;
   return static_cast<int>(a.status) > static_cast<int>(b.status);
-}
-
-bool Finished(types::RescueStatus s) {
-  return s == types::RescueStatus::kDelivered || s == types::RescueStatus::kAborted;
 }
 
 }  // namespace
@@ -149,6 +143,8 @@ Brain::Brain(const mission::Scenario& scenario,
       events_(self),
       publisher_(self, params_.coverage_period_s),
       desk_(self, incarnation, params_.Detection(), terrain_),
+      dispatcher_(
+          {params_.association_m, params_.collection_radius_m, params_.search_exhausted_after_s}),
       energy_(params_.energy,
               scenario.wind,
               AirframeOf(spec_),
@@ -1345,134 +1341,54 @@ void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
   Adopt(next, t, out);
 }
 
-// Rescuers free to go: alive, on the ground or on the way home, not stood down, holding no
-// open task; with where each one is.
-void Brain::FreeRescuers(const VehicleView& v,
-                         const std::set<AgentId>& stood_down,
-                         std::vector<AgentId>* free,
-                         std::vector<Eigen::Vector2d>* where) const {
+std::vector<RescuerView> Brain::Rescuers(const VehicleView& v) const {
+  std::vector<RescuerView> out;
   for (const auto& spec : scenario_.agents) {
-    if (spec.role != types::Role::kRescue || !AliveMember(spec.id) || stood_down.count(spec.id))
-      continue;
-    const Mode m = spec.id == self_        ? mode()
-                   : peers_.count(spec.id) ? peers_.at(spec.id).mode
-                                           : Mode::kFailed;
-    if (!OnGround(m) && m != Mode::kReturnToBase) continue;
-    bool busy = false;
-    for (const auto& [id, task] : tasks_)
-      busy = busy || (task.rescuer_id == spec.id && !Finished(task.status));
-    if (busy) continue;
-    free->push_back(spec.id);
-    where->push_back(spec.id == self_ ? Eigen::Vector2d(v.p_W.head<2>())
-                                      : Eigen::Vector2d(peers_.at(spec.id).p_W.head<2>()));
+    if (spec.role != types::Role::kRescue) continue;
+    RescuerView r;
+    r.id = spec.id;
+    r.alive = AliveMember(spec.id);
+    if (spec.id == self_) {
+      r.mode = mode();
+      r.p_W = v.p_W.head<2>();
+    } else if (const auto it = peers_.find(spec.id); it != peers_.end()) {
+      r.mode = it->second.mode;
+      r.p_W = it->second.p_W.head<2>();
+    }
+    out.push_back(r);
   }
+  return out;
 }
 
-// Survivors not in any task yet (one per survivor: reports close together are one), and the
-// rescuers that aborted a task (recalled or spent).
-void Brain::Untasked(std::vector<Eigen::Vector2d>* points,
-                     std::vector<std::uint64_t>* ids,
-                     std::set<AgentId>* stood_down) const {
-  std::vector<Eigen::Vector2d> in_tasks;
-  std::set<std::uint64_t> tasked;
-  for (const auto& [id, task] : tasks_) {
-    if (task.status == types::RescueStatus::kAborted) {
-      stood_down->insert(task.rescuer_id);
-      continue;
-    }
-    for (auto d : task.detection_ids) {
-      tasked.insert(d);
-      const auto it = desk_.detections().find(d);
-      if (it != desk_.detections().end()) in_tasks.push_back(it->second.p_W.head<2>());
-    }
-  }
-  for (const auto& [id, d] : desk_.detections()) {
-    if (tasked.count(id)) continue;
-    const Eigen::Vector2d p = d.p_W.head<2>();
-    bool dup = false;
-    for (const auto& q : in_tasks) dup = dup || (p - q).norm() <= params_.association_m;
-    for (const auto& q : *points) dup = dup || (p - q).norm() <= params_.association_m;
-    if (dup) continue;
-    points->push_back(p);
-    ids->push_back(id);
-  }
-}
-
+// The dispatcher's tasks published, each with its event, in the order it gives them.
 void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
-  std::vector<Eigen::Vector2d> points;
-  std::vector<std::uint64_t> ids;
-  std::set<AgentId> stood_down;
-  Untasked(&points, &ids, &stood_down);
-  std::vector<AgentId> free;
-  std::vector<Eigen::Vector2d> where;
-  FreeRescuers(v, stood_down, &free, &where);
-  // Open tasks whose rescuer is gone go to a free rescuer.
-  for (auto& [id, task] : tasks_) {
-    if (Finished(task.status) || free.empty() || !RescuerGone(task.rescuer_id, t)) continue;
-    size_t best = 0;
-    for (size_t k = 1; k < free.size(); ++k) {
-      if ((where[k] - task.center_W).norm() < (where[best] - task.center_W).norm()) best = k;
-    }
-    types::RescueTask r = task;
-    r.rescuer_id = free[best];
-    r.issuer_id = self_;
-    r.term = election_.term();
-    PublishTask(r, types::RescueStatus::kDispatched, t, out);
+  DispatchInputs in;
+  in.tasks = &tasks_;
+  in.detections = &desk_.detections();
+  in.rescuers = Rescuers(v);
+  in.gone = [&](AgentId id) { return RescuerGone(id, t); };
+  in.self = self_;
+  in.term = election_.term();
+  in.protocol_s = ProtocolTime(t);
+  const Dispatch d = dispatcher_.Step(
+      in, [this](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return RescueLevel(a, b); });
+  for (const auto& task : d.reassigned) {
+    PublishTask(task, types::RescueStatus::kDispatched, t, out);
     Emit(out, t, types::Severity::kWarning, "rescue_reassigned",
-         "task " + std::to_string(id) + " reassigned to agent " + std::to_string(free[best]));
-    free.erase(free.begin() + static_cast<long>(best));
-    where.erase(where.begin() + static_cast<long>(best));
+         "task " + std::to_string(task.task_id) + " reassigned to agent " +
+             std::to_string(task.rescuer_id));
   }
-  CheckRescueExhausted(points.size(), stood_down, t, out);
-  if (points.empty() || free.empty()) return;
-  const auto collections = planning::ClusterSurvivors(points, params_.collection_radius_m);
-  const auto assigned = planning::AssignRescuers(collections, where);
-  for (size_t k = 0; k < collections.size(); ++k) {
-    types::RescueTask task;
-    // Unique across leaders: one leader per term, and each numbers its own.
-    task.task_id = (election_.term() << 16) | (++task_counter_ & 0xFFFFu);
-    task.issuer_id = self_;
-    task.rescuer_id = free[static_cast<size_t>(assigned[k])];
-    task.term = election_.term();
-    task.center_W = collections[k].center_W;
-    task.radius_m = collections[k].radius_m;
-    task.flight_level_m = RescueLevel(where[static_cast<size_t>(assigned[k])], task.center_W);
-    for (int m : collections[k].members) task.detection_ids.push_back(ids[static_cast<size_t>(m)]);
+  if (d.exhausted) {
+    Emit(out, t, types::Severity::kWarning, "rescue_exhausted",
+         "no rescuer can fly any more: " + std::to_string(*d.exhausted) +
+             " collection(s) of reported survivors left unserved");
+  }
+  for (const auto& task : d.dispatched) {
     PublishTask(task, types::RescueStatus::kDispatched, t, out);
     Emit(out, t, types::Severity::kInfo, "rescue_dispatched",
          "task " + std::to_string(task.task_id) + ": agent " + std::to_string(task.rescuer_id) +
-             " to " + std::to_string(collections[k].members.size()) + " survivor(s)");
+             " to " + std::to_string(task.detection_ids.size()) + " survivor(s)");
   }
-}
-
-// Survivors wait unserved and no rescuer is left that could ever serve them: each one failed,
-// gone, or stood down (spent, or recalled by the operator). Said once, after a settling time,
-// so that the mission ends honestly short of the rescue instead of waiting for nothing.
-void Brain::CheckRescueExhausted(size_t untasked,
-                                 const std::set<AgentId>& stood_down,
-                                 double t,
-                                 Outbox* out) {
-  size_t unserved = untasked;
-  for (const auto& [id, task] : tasks_) {
-    if (!Finished(task.status) && RescuerGone(task.rescuer_id, t)) unserved += 1;
-  }
-  bool able = false;
-  for (const auto& spec : scenario_.agents) {
-    able = able || (spec.role == types::Role::kRescue && AliveMember(spec.id) &&
-                    !stood_down.count(spec.id));
-  }
-  const double p = ProtocolTime(t);
-  if (unserved == 0 || able) {
-    rescue_exhausted_since_p_.reset();
-    return;
-  }
-  if (!rescue_exhausted_since_p_) rescue_exhausted_since_p_ = p;
-  if (rescue_exhausted_said_ || p - *rescue_exhausted_since_p_ < params_.search_exhausted_after_s)
-    return;
-  rescue_exhausted_said_ = true;
-  Emit(out, t, types::Severity::kWarning, "rescue_exhausted",
-       "no rescuer can fly any more: " + std::to_string(unserved) +
-           " collection(s) of reported survivors left unserved");
 }
 
 void Brain::LeaderDuties(const VehicleView& v, double t, Outbox* out) {

@@ -26,6 +26,7 @@
 #include "swarm/brain/guidance.hpp"
 #include "swarm/brain/io.hpp"
 #include "swarm/brain/params.hpp"
+#include "swarm/brain/rescue_dispatcher.hpp"
 #include "swarm/brain/search_strategy.hpp"
 #include "swarm/brain/sweep_bound.hpp"
 #include "swarm/coordination/allocation.hpp"
@@ -223,18 +224,9 @@ class Brain {
                                                 double p) const;
   void TakeOverOrphans(const VehicleView& v, double t, Outbox* out);
   void MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out);
-  void Untasked(std::vector<Eigen::Vector2d>* points,
-                std::vector<std::uint64_t>* ids,
-                std::set<types::AgentId>* stood_down) const;
+  /// The rescuers as the dispatcher needs them: alive, mode, where.
+  std::vector<RescuerView> Rescuers(const VehicleView& v) const;
   bool OwnersLongGone(const std::vector<int>& cells, double p) const;
-  void FreeRescuers(const VehicleView& v,
-                    const std::set<types::AgentId>& stood_down,
-                    std::vector<types::AgentId>* free,
-                    std::vector<Eigen::Vector2d>* where) const;
-  void CheckRescueExhausted(size_t untasked,
-                            const std::set<types::AgentId>& stood_down,
-                            double t,
-                            Outbox* out);
   double RescueLevel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   /// What the detection desk needs to know of the swarm at mission time t.
   DeskContext DeskAt(double t) const;
@@ -266,6 +258,7 @@ class Brain {
   EventLog events_;
   CoveragePublisher publisher_;
   DetectionDesk desk_;
+  RescueDispatcher dispatcher_;  // the leader's: survivors into tasks, tasks to rescuers
   FlightState flight_ = FlightState::kGround;  // changed only by Go, along FlightTable()
   bool flown_ = false;
   bool low_battery_ = false;
@@ -280,18 +273,15 @@ class Brain {
   std::set<std::uint32_t> served_;
   std::optional<std::uint32_t> current_task_;
   double deliver_until_ = 0.0;
-  std::uint32_t task_counter_ = 0;
 
   std::unique_ptr<SearchStrategy> strategy_;  // chosen once, from the scenario
 
   types::AgentId last_leader_ = types::kNoAgent;
   double leader_since_p_ = 0.0;
   std::optional<double> orphans_since_p_;
-  std::optional<double> exhausted_since_p_;         // no searcher able since (protocol s)
-  std::optional<double> rescue_exhausted_since_p_;  // unserved reports, no rescuer able, since
-  bool rescue_exhausted_said_ = false;
-  double climb_m_ = 0.0;                 // giving way: above the planned level
-  std::map<types::AgentId, int> ranks_;  // every agent's LayerRank
+  std::optional<double> exhausted_since_p_;  // no searcher able since (protocol s)
+  double climb_m_ = 0.0;                     // giving way: above the planned level
+  std::map<types::AgentId, int> ranks_;      // every agent's LayerRank
   /// Searchers not available (as this agent sees them), since when (protocol s).
   std::map<types::AgentId, double> unavailable_since_p_;
   std::optional<double> leaderless_since_p_;
