@@ -10,7 +10,7 @@ namespace swarm::gs {
 namespace {
 
 mission::Scenario Small() {
-  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/small_3.yaml");
+  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/small_3.yaml");
 }
 
 types::AgentState State(types::AgentId id, std::uint32_t seq, double t) {

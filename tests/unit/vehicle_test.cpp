@@ -10,7 +10,7 @@ namespace {
 TEST(SimulatedVehicleTest, IdleOnTheTerrainDrainsOnlyTheAvionics) {
   // Given agent 2 of the case study, whose start lies on a mountain's foot
   const Scenario s =
-      LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/case_study.yaml");
+      LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/case_study.yaml");
   const AgentSpec& agent = *s.FindAgent(2);
   SimulatedVehicle v(s, agent);
   const double ground = physics::Terrain(s.terrain).Height(agent.start_W.head<2>());
@@ -32,7 +32,7 @@ TEST(SimulatedVehicleTest, IdleOnTheTerrainDrainsOnlyTheAvionics) {
 
 TEST(SimulatedVehicleTest, AdvanceIsBoundedAndResumable) {
   const Scenario s =
-      LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/small_3.yaml");
+      LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/small_3.yaml");
   SimulatedVehicle v(s, s.agents[0]);
   EXPECT_EQ(v.AdvanceTo(10.0, 500), 500);  // capped
   EXPECT_NEAR(v.time_s(), 0.5, 1e-9);
@@ -41,7 +41,7 @@ TEST(SimulatedVehicleTest, AdvanceIsBoundedAndResumable) {
 }
 
 TEST(SimulatedVehicleTest, UnknownAirframeIsRefused) {
-  Scenario s = LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/small_3.yaml");
+  Scenario s = LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/small_3.yaml");
   AgentSpec a = s.agents[0];
   a.airframe = "zeppelin";
   EXPECT_THROW(SimulatedVehicle(s, a), std::invalid_argument);

@@ -12,7 +12,7 @@ namespace {
 using types::CommandKind;
 
 mission::Scenario Load(const std::string& name) {
-  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/" + name);
+  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/" + name);
 }
 
 types::MissionCommand Cmd(CommandKind kind, types::AgentId target, std::uint64_t id) {

@@ -10,7 +10,7 @@ namespace swarm::brain {
 namespace {
 
 mission::Scenario Load(const std::string& name) {
-  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/" + name);
+  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/" + name);
 }
 
 std::vector<types::CoverageState> Tick(Brain* b, double t) {

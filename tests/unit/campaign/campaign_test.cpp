@@ -15,7 +15,7 @@ namespace {
 using types::AgentId;
 
 mission::Scenario Load(const std::string& name) {
-  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/" + name);
+  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/" + name);
 }
 
 PlannedFault At(FaultAction a, TargetRule r, double t, double duration = 30.0) {

@@ -8,7 +8,7 @@ namespace swarm::ledger {
 namespace {
 
 mission::Scenario Small() {
-  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/small_3.yaml");
+  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/small_3.yaml");
 }
 
 void Swept(const mission::Scenario& sc, MissionTracker* tr, double fraction = 1.0) {

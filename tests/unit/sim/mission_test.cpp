@@ -17,7 +17,7 @@ namespace swarm::sim {
 namespace {
 
 mission::Scenario Load(const std::string& name) {
-  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/" + name);
+  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/" + name);
 }
 
 // A scenario of tests/data flown to its end (or to its max_duration_s and 600 s more).
