@@ -12,20 +12,6 @@ namespace {
 using nlohmann::json;
 namespace topics = comms::topics;
 
-// The log keeps a coverage bitset as base64 (a list of cells would be ten times larger).
-json CoverageRecord(const types::CoverageState& v) {
-  std::size_t swept = 0;
-  for (auto byte : v.swept_bits) swept += static_cast<std::size_t>(__builtin_popcount(byte));
-  return {{"agent_id", v.agent_id},
-          {"seq", v.seq},
-          {"mission_time_s", v.mission_time_s},
-          {"cols", v.cols},
-          {"rows", v.rows},
-          {"swept_cell_count", swept},
-          {"first_byte", v.first_byte},
-          {"swept_bits_b64", app::Base64(v.swept_bits)}};
-}
-
 // A sample as the run loop takes it: its record and, for the topics the model follows, the value.
 template <typename Topic>
 Incoming Heard(const typename Topic::Core& v, const comms::SampleMeta& m) {
@@ -33,12 +19,8 @@ Incoming Heard(const typename Topic::Core& v, const comms::SampleMeta& m) {
   in.topic = Topic::kName;
   in.t_s = app::MonotonicNowS();
   in.writer = m.writer;
-  if constexpr (std::is_same_v<Topic, topics::Coverage>) {
-    in.coverage = v;
-    in.sample = CoverageRecord(v);
-  } else {
-    in.sample = app::ToJson(v);
-  }
+  in.sample = app::ToJson(v);
+  if constexpr (std::is_same_v<Topic, topics::Coverage>) in.coverage = v;
   if constexpr (std::is_same_v<Topic, topics::State>) in.state = v;
   if constexpr (std::is_same_v<Topic, topics::Election>) in.election = v;
   if constexpr (std::is_same_v<Topic, topics::DetectionTopic>) in.detection = v;

@@ -89,7 +89,9 @@ json ToJson(const types::CoverageState& v) {
           {"cols", v.cols},
           {"rows", v.rows},
           {"first_byte", v.first_byte},
-          {"swept_cells", swept}};
+          {"swept_cell_count", swept},
+          // The bitset as base64 (a list of cells would be ten times larger).
+          {"swept_bits_b64", Base64(v.swept_bits)}};
 }
 
 json ToJson(const types::Detection& v) {
@@ -248,6 +250,15 @@ bool FromJson(const json& j, types::AgentState* out) {
     return false;
   }
   Vec3(j, "vel_enu_m_s", &s.v_W);
+  if (const auto q = j.find("att_q_wb"); q != j.end() && q->is_array() && q->size() == 4) {
+    double wxyz[4];
+    bool numbers = true;
+    for (std::size_t k = 0; k < 4; ++k) {
+      numbers = numbers && (*q)[k].is_number();
+      if (numbers) wxyz[k] = (*q)[k].get<double>();
+    }
+    if (numbers) s.q_WB = Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
+  }
   Num(j, "battery_soc", &s.battery_soc);  // null when unknown
   Num(j, "battery_voltage_v", &s.battery_voltage_v);
   Num(j, "health", &s.health);
@@ -272,7 +283,12 @@ bool FromJson(const json& j, types::CoverageState* out) {
       !FromBase64(j["swept_bits_b64"].get<std::string>(), &c.swept_bits)) {
     return false;
   }
-  Num(j, "first_byte", &c.first_byte);  // absent in older logs: a snapshot
+  Num(j, "first_byte", &c.first_byte);    // absent in older logs: a snapshot
+  Num(j, "cell_size_m", &c.cell_size_m);  // absent in older logs
+  if (const auto o = j.find("origin_enu_m"); o != j.end() && o->is_array() && o->size() == 2 &&
+                                             (*o)[0].is_number() && (*o)[1].is_number()) {
+    c.origin_W = {(*o)[0].get<double>(), (*o)[1].get<double>()};
+  }
   *out = c;
   return true;
 }

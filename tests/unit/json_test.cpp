@@ -1,4 +1,6 @@
-// The run log's forms: base64 bitsets round-trip and bad text is refused.
+// The run log's forms: base64 bitsets round-trip, every record a replay reads comes back
+// equal, and bad text is refused.
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -94,6 +96,100 @@ TEST(FromJsonTest, WhatTheRunLogHoldsComesBack) {
   nlohmann::json bad = c;
   bad["swept_bits_b64"] = "not base64!";
   EXPECT_FALSE(FromJson(bad, &cback));
+}
+
+// Every record type a replay reads: the log's form read back is the sample, field for field.
+TEST(FromJsonTest, EveryRecordAReplayReadsComesBackEqual) {
+  types::AgentState s;
+  s.agent_id = 3;
+  s.incarnation = 9;
+  s.seq = 41;
+  s.mission_time_s = 12.5;
+  s.role = types::Role::kRescue;
+  s.mode = types::Mode::kRescue;
+  s.p_W = {1, 2, 3};
+  s.v_W = {-1, 0.5, 2};
+  s.q_WB = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);
+  s.battery_soc = 0.25;
+  s.battery_voltage_v = 22.2;
+  s.health = 0.75;
+  s.term = 4;
+  s.leader_id = 2;
+  s.allocation_version = 7;
+  s.unacked_reports = 2;
+  s.scenario_digest = 0xfedcba9876543210ULL;
+  types::AgentState s2;
+  ASSERT_TRUE(FromJson(ToJson(s), &s2));
+  EXPECT_EQ(s2, s);
+
+  types::CoverageState c;
+  c.agent_id = 5;
+  c.seq = 88;
+  c.mission_time_s = 61.25;
+  c.origin_W = {-50, 20};
+  c.cell_size_m = 5.0;
+  c.cols = 12;
+  c.rows = 3;
+  c.first_byte = 1;
+  c.swept_bits = {0xA5, 0x0F, 0x80};
+  types::CoverageState c2;
+  ASSERT_TRUE(FromJson(ToJson(c), &c2));
+  EXPECT_EQ(c2, c);
+  EXPECT_EQ(ToJson(c)["swept_cell_count"], 9);
+
+  types::Detection d;
+  d.detection_id = types::MakeDetectionId(2, 7, 1);
+  d.reporter_id = 2;
+  d.relay_id = 5;
+  d.mission_time_s = 40.0;
+  d.p_W = {10, 20, 3};
+  d.confidence = 0.875;
+  d.looks = 4;
+  types::Detection d2;
+  ASSERT_TRUE(FromJson(ToJson(d), &d2));
+  EXPECT_EQ(d2, d);
+
+  types::RescueTask r;
+  r.task_id = 65537;
+  r.issuer_id = 1;
+  r.rescuer_id = 6;
+  r.term = 2;
+  r.revision = 3;
+  r.status = types::RescueStatus::kDelivered;
+  r.mission_time_s = 300.5;
+  r.center_W = {100, 200};
+  r.radius_m = 35.0;
+  r.flight_level_m = 120.0;
+  r.detection_ids = {d.detection_id, 99};
+  types::RescueTask r2;
+  ASSERT_TRUE(FromJson(ToJson(r), &r2));
+  EXPECT_EQ(r2, r);
+
+  types::Event e;
+  e.source_id = 4;
+  e.seq = 12;
+  e.mission_time_s = 8.5;
+  e.severity = types::Severity::kAlarm;
+  e.code = "candidate";
+  e.text = "a sighting";
+  e.p_W = {1, 2, 0};
+  types::Event e2;
+  ASSERT_TRUE(FromJson(ToJson(e), &e2));
+  EXPECT_EQ(e2, e);
+  types::Event nowhere = e;  // an event about no place: all NaN, null in the log
+  nowhere.p_W.setConstant(std::numeric_limits<double>::quiet_NaN());
+  ASSERT_TRUE(FromJson(ToJson(nowhere), &e2));
+  EXPECT_EQ(e2, nowhere);
+
+  types::CommandAck a;
+  a.agent_id = 3;
+  a.command_id = 0x1234567890ULL;
+  a.accepted = false;
+  a.reason = "the mission has not started";
+  a.mission_time_s = 0.0;
+  types::CommandAck a2;
+  ASSERT_TRUE(FromJson(ToJson(a), &a2));
+  EXPECT_EQ(a2, a);
 }
 
 }  // namespace

@@ -31,8 +31,9 @@ nlohmann::json Number(double v);
 
 /// The inverse of ToJson for what a replay needs (run logs are ours, but may be cut short or
 /// edited): false, with *out unspecified, when a field is missing, mistyped or out of range.
+/// FromJson(ToJson(x)) == x for each of these (tested).
 bool FromJson(const nlohmann::json& j, types::AgentState* out);
-bool FromJson(const nlohmann::json& j, types::CoverageState* out);  ///< the run log's form
+bool FromJson(const nlohmann::json& j, types::CoverageState* out);
 bool FromJson(const nlohmann::json& j, types::Detection* out);
 bool FromJson(const nlohmann::json& j, types::RescueTask* out);
 bool FromJson(const nlohmann::json& j, types::Event* out);
