@@ -326,7 +326,9 @@ void AgentNode::OnCommand(const types::MissionCommand& c) {
 
 // The start command sets the mission clock once; its repeats are answered alike.
 void AgentNode::StartOnCommand(const types::MissionCommand& c, double t) {
-  if (c.epoch_unix_ns <= 0 || !(c.time_scale >= 0.01 && c.time_scale <= 1000.0)) {
+  // The reader refused a start without an epoch or with a time scale out of range: this is
+  // the same rule (types::ValidTimeScale) for a command that reached us another way.
+  if (c.epoch_unix_ns <= 0 || !types::ValidTimeScale(c.time_scale)) {
     Answer(c, false, "start needs an epoch and a time scale in [0.01, 1000]", t);
   } else if (!clock_) {
     if (c.time_scale != scenario_.time_scale) {

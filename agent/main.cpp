@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   cli.add_option("--time-scale", o.agent.time_scale,
                  "mission seconds per wall second (default: the scenario's); every process of "
                  "a mission must use the same")
-      ->check(CLI::Range(0.01, 1000.0));
+      ->check(CLI::Range(swarm::types::kMinTimeScale, swarm::types::kMaxTimeScale));
   cli.add_flag("--wait-start", o.agent.wait_start,
                "wait on the ground for the operator's start command (swarm/command), which "
                "sets the mission epoch and time scale")

@@ -257,7 +257,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.125, 1024.0));
   cli.add_option("--time-scale", o.time_scale,
                  "mission seconds per wall second (default: the scenario's)")
-      ->check(CLI::Range(0.01, 1000.0));
+      ->check(CLI::Range(swarm::types::kMinTimeScale, swarm::types::kMaxTimeScale));
   cli.add_option("--roster-period", o.roster_period_s, "headless: seconds between roster prints")
       ->check(CLI::Range(0.05, 3600.0));
   cli.add_flag("--quiet", o.quiet, "headless: print only the final roster and summary");

@@ -287,7 +287,11 @@ TEST(ConvertTest, CommandRoundTripAndRejections) {
   EXPECT_EQ(Rejection<topics::Command>(m), "start command without an epoch");
   m = ToIdl(start);
   m.time_scale(0.0);
-  EXPECT_EQ(Rejection<topics::Command>(m), "time_scale outside (0, 1000]");
+  EXPECT_EQ(Rejection<topics::Command>(m), "time_scale outside [0.01, 1000]");
+  m.time_scale(0.005);  // what no process, file or command line accepts either
+  EXPECT_EQ(Rejection<topics::Command>(m), "time_scale outside [0.01, 1000]");
+  m.time_scale(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(Rejection<topics::Command>(m), "time_scale outside [0.01, 1000]");
   m = ToIdl(retask);
   m.retask_region().vertices_enu_m().clear();
   EXPECT_EQ(Rejection<topics::Command>(m), "retask command without a region");

@@ -123,7 +123,7 @@ CampaignFile CheckCampaign(const YAML::Node& root, const std::string& path) {
   r.Integer(root, "seeds", "", 1, 10000000, &out.seeds);
   r.Integer(root, "runs", "", 1, 100000, &out.runs);
   r.Number(root, "max_mission_s", "", 1.0, 1e6, &c.max_mission_s);
-  r.Number(root, "time_scale", "", 0.01, 1000.0, &out.time_scale);
+  r.Number(root, "time_scale", "", types::kMinTimeScale, types::kMaxTimeScale, &out.time_scale);
   if (const YAML::Node n = root["network"]; n.IsDefined() && r.Mapping(n, "network")) {
     r.Keys(n, "network", {"loss", "duplicate", "latency_ms"});
     r.Range(n, "loss", "network", 0.0, 0.9, &c.network.loss_min, &c.network.loss_max);

@@ -220,7 +220,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000));
   run->add_option("--first-run", lo.first_run, "the first run's number, which seeds its faults");
   run->add_option("--time-scale", lo.time_scale, "mission s per wall s (default: the scenario's)")
-      ->check(CLI::Range(0.01, 1000.0));
+      ->check(CLI::Range(swarm::types::kMinTimeScale, swarm::types::kMaxTimeScale));
   run->add_option("--out", lo.out, "where the runs and verdict.json go");
   run->add_option("--bin-dir", lo.bin_dir, "where swarm_agent and swarm_gs are (default: here)");
   run->add_flag("--verbose", lo.verbose, "print every fault and violation");

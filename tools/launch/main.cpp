@@ -586,7 +586,7 @@ int main(int argc, char** argv) {
                "start the agents honouring fault injection (swarm_faults inject)");
   cli.add_option("--time-scale", o.time_scale,
                  "mission seconds per wall second for every process (default: the scenario's)")
-      ->check(CLI::Range(0.01, 1000.0));
+      ->check(CLI::Range(types::kMinTimeScale, types::kMaxTimeScale));
   cli.add_flag("--console", o.console,
                "run the operator console in this terminal; the agents wait on the ground for "
                "its start command (s)");

@@ -388,8 +388,8 @@ bool FromIdl(const msg::MissionCommand& in, types::MissionCommand* out, std::str
     return Fail(why, "start command without an epoch");
   }
   // Only the start uses it, but no command carries a number that is not one.
-  if (!std::isfinite(in.time_scale()) || in.time_scale() <= 0.0 || in.time_scale() > 1000.0) {
-    return Fail(why, "time_scale outside (0, 1000]");
+  if (!types::ValidTimeScale(in.time_scale())) {  // false for NaN too
+    return Fail(why, "time_scale outside [0.01, 1000]");
   }
   types::Region region;
   if (!FromIdlRegion(in.retask_region(), &region, why)) return false;

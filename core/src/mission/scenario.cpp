@@ -406,7 +406,7 @@ Scenario Parse(const YAML::Node& root, Checker& c) {
   long long seed = 1;
   c.Integer(root, "seed", "", 0, std::numeric_limits<long long>::max(), &seed);
   s.seed = static_cast<std::uint64_t>(seed);
-  c.Number(root, "time_scale", "", 0.01, 1000.0, &s.time_scale);
+  c.Number(root, "time_scale", "", types::kMinTimeScale, types::kMaxTimeScale, &s.time_scale);
   ReadArea(c, root, &s);
   if (root["base_enu_m"].IsDefined()) {
     c.Point2(root["base_enu_m"], "base_enu_m", &s.base_W);

@@ -21,6 +21,10 @@ constexpr AgentId kNoAgent = 0;
 /// The highest election term a sample may carry. An honest swarm moves one term per election,
 /// so this is never reached; a forged term near 2^32 would make the next election wrap to 0.
 constexpr std::uint32_t kMaxTerm = 1u << 30;
+/// Mission seconds per wall second: the one range every process, file and command accepts.
+constexpr double kMinTimeScale = 0.01;
+constexpr double kMaxTimeScale = 1000.0;
+constexpr bool ValidTimeScale(double s) { return s >= kMinTimeScale && s <= kMaxTimeScale; }
 
 enum class Role : std::uint8_t { kSearch, kRescue };
 
