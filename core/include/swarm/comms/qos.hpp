@@ -1,4 +1,5 @@
-// QoS of every swarm topic, in one place. docs/topics.md is the readable copy of this table.
+// QoS of every swarm topic, in one place (the table is PolicyOf in qos.cpp). docs/topics.md is
+// the readable copy of it.
 #pragma once
 
 #include <string>
@@ -10,10 +11,10 @@ namespace swarm::comms {
 
 /// The QoS classes of the swarm topics.
 enum class QosClass {
-  kState,       ///< best effort, keep last 1, deadline, MANUAL_BY_TOPIC liveliness
-  kElection,    ///< reliable, volatile, keep last 32, fast heartbeats
+  kState,       ///< best effort, volatile, keep last 1 per agent (readers watch the silence)
+  kElection,    ///< best effort, volatile, keep last 32 per sender (the protocol repairs losses)
   kAllocation,  ///< reliable, transient local, keep last 1 per issuer
-  kCoverage,    ///< reliable, transient local, keep last 1 per agent (state-based, mergeable)
+  kCoverage,    ///< best effort, volatile, keep last 8 per agent (snapshots repair losses)
   kDetection,   ///< reliable, transient local, keep last 256 (not keyed)
   kAck,         ///< reliable, transient local, keep last 256 (detection acks, not keyed)
   kRescue,      ///< reliable, transient local, keep last 256 (not keyed)
@@ -29,9 +30,9 @@ struct QosTiming {
   double command_lifespan_s = 30.0;
 
   bool IsValid(std::string* error) const;
-  /// Liveliness lease of agent state: 3 periods.
+  /// Silence after which a reader reports an agent's state writer lost (SilenceWatch): 3 periods.
   double state_lease_s() const { return 3.0 * state_period_s; }
-  /// Deadline of agent state: 2 periods.
+  /// Silence a reader counts as a missed deadline: 2 periods.
   double state_deadline_s() const { return 2.0 * state_period_s; }
 };
 
