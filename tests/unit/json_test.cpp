@@ -37,7 +37,8 @@ TEST(Base64Test, RefusesWhatIsNotBase64) {
   EXPECT_EQ(out, std::vector<std::uint8_t>{7}) << "untouched on failure";
 }
 
-TEST(FromJsonTest, WhatTheRunLogHoldsComesBack) {
+// A state with every field set, the digest above 2^53 (whole only as a string).
+types::AgentState SampleState() {
   types::AgentState s;
   s.agent_id = 3;
   s.incarnation = 9;
@@ -46,10 +47,21 @@ TEST(FromJsonTest, WhatTheRunLogHoldsComesBack) {
   s.role = types::Role::kRescue;
   s.mode = types::Mode::kReturnToBase;
   s.p_W = {1, 2, 3};
-  s.battery_soc = 0.5;
+  s.v_W = {-1, 0.5, 2};
+  s.q_WB = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);
+  s.battery_soc = 0.25;
+  s.battery_voltage_v = 22.2;
+  s.health = 0.75;
   s.term = 4;
   s.leader_id = 2;
-  s.scenario_digest = 0xfedcba9876543210ULL;  // above 2^53: whole only as a string
+  s.allocation_version = 7;
+  s.unacked_reports = 2;
+  s.scenario_digest = 0xfedcba9876543210ULL;
+  return s;
+}
+
+TEST(FromJsonTest, WhatTheRunLogHoldsComesBack) {
+  const types::AgentState s = SampleState();
   types::AgentState back;
   ASSERT_TRUE(FromJson(ToJson(s), &back));
   EXPECT_EQ(back.scenario_digest, s.scenario_digest);
@@ -100,24 +112,7 @@ TEST(FromJsonTest, WhatTheRunLogHoldsComesBack) {
 
 // Every record type a replay reads: the log's form read back is the sample, field for field.
 TEST(FromJsonTest, EveryRecordAReplayReadsComesBackEqual) {
-  types::AgentState s;
-  s.agent_id = 3;
-  s.incarnation = 9;
-  s.seq = 41;
-  s.mission_time_s = 12.5;
-  s.role = types::Role::kRescue;
-  s.mode = types::Mode::kRescue;
-  s.p_W = {1, 2, 3};
-  s.v_W = {-1, 0.5, 2};
-  s.q_WB = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);
-  s.battery_soc = 0.25;
-  s.battery_voltage_v = 22.2;
-  s.health = 0.75;
-  s.term = 4;
-  s.leader_id = 2;
-  s.allocation_version = 7;
-  s.unacked_reports = 2;
-  s.scenario_digest = 0xfedcba9876543210ULL;
+  const types::AgentState s = SampleState();
   types::AgentState s2;
   ASSERT_TRUE(FromJson(ToJson(s), &s2));
   EXPECT_EQ(s2, s);

@@ -89,6 +89,16 @@ bool YamlChecker::Keys(const YAML::Node& map,
   return true;
 }
 
+// The value of `key`, or an undefined node (a problem if it is `required`).
+YAML::Node YamlChecker::Present(const YAML::Node& map,
+                                const std::string& key,
+                                const std::string& path,
+                                bool required) {
+  const YAML::Node n = map[key];
+  if (!n.IsDefined() && required) Problem(map, Join(path, key), "is required");
+  return n;
+}
+
 bool YamlChecker::Number(const YAML::Node& map,
                          const std::string& key,
                          const std::string& path,
@@ -96,12 +106,9 @@ bool YamlChecker::Number(const YAML::Node& map,
                          double hi,
                          double* out,
                          bool required) {
-  const YAML::Node n = map[key];
+  const YAML::Node n = Present(map, key, path, required);
+  if (!n.IsDefined()) return false;
   const std::string field = Join(path, key);
-  if (!n.IsDefined()) {
-    if (required) Problem(map, field, "is required");
-    return false;
-  }
   double v = 0.0;
   if (!ToDouble(n, &v)) {
     Problem(n, field, "must be a number", Shown(n));
@@ -124,12 +131,9 @@ bool YamlChecker::Integer(const YAML::Node& map,
                           long long hi,
                           long long* out,
                           bool required) {
-  const YAML::Node n = map[key];
+  const YAML::Node n = Present(map, key, path, required);
+  if (!n.IsDefined()) return false;
   const std::string field = Join(path, key);
-  if (!n.IsDefined()) {
-    if (required) Problem(map, field, "is required");
-    return false;
-  }
   long long v = 0;
   if (!n.IsScalar() || !ToInteger(n.Scalar(), &v)) {
     Problem(n, field, "must be a whole number", Shown(n));
@@ -149,12 +153,9 @@ bool YamlChecker::Text(const YAML::Node& map,
                        const std::string& path,
                        std::string* out,
                        bool required) {
-  const YAML::Node n = map[key];
+  const YAML::Node n = Present(map, key, path, required);
+  if (!n.IsDefined()) return false;
   const std::string field = Join(path, key);
-  if (!n.IsDefined()) {
-    if (required) Problem(map, field, "is required");
-    return false;
-  }
   if (!n.IsScalar()) {
     Problem(n, field, "must be text", Shown(n));
     return false;

@@ -95,6 +95,10 @@ class YamlChecker {
   static bool ToInteger(const std::string& s, long long* out);
 
  private:
+  YAML::Node Present(const YAML::Node& map,
+                     const std::string& key,
+                     const std::string& path,
+                     bool required);
   static constexpr std::size_t kMaxProblems = 50;
   std::size_t unlisted_ = 0;
   std::string source_;
