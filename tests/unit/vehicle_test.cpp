@@ -31,8 +31,7 @@ TEST(SimulatedVehicleTest, IdleOnTheTerrainDrainsOnlyTheAvionics) {
 }
 
 TEST(SimulatedVehicleTest, AdvanceIsBoundedAndResumable) {
-  const Scenario s =
-      LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/small_3.yaml");
+  const Scenario s = LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/small_3.yaml");
   SimulatedVehicle v(s, s.agents[0]);
   EXPECT_EQ(v.AdvanceTo(10.0, 500), 500);  // capped
   EXPECT_NEAR(v.time_s(), 0.5, 1e-9);
