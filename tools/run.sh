@@ -71,8 +71,9 @@ fuzz() {
     exit 1
   fi
   mkdir -p "$fb/corpus/scenario" "$fb/corpus/samples" "$fb/corpus/campaign" "$fb/corpus/receive"
-  cp "$ROOT"/tools/scenarios/*.yaml "$ROOT"/tools/scenarios/ch6/*.yaml "$ROOT"/tests/data/*.yaml \
-    "$fb/corpus/scenario/"
+  cp "$ROOT"/tools/scenarios/*.yaml "$ROOT"/tools/scenarios/ch6/*.yaml "$fb/corpus/scenario/"
+  # Test fixtures may share a shipped scenario's name: they go in under a prefix.
+  for f in "$ROOT"/tests/data/*.yaml; do cp "$f" "$fb/corpus/scenario/test_$(basename "$f")"; done
   cp "$ROOT"/tools/campaigns/*.yaml "$ROOT"/tests/data/*campaign*.yaml "$fb/corpus/campaign/"
   "$fb/bin/swarm_fuzz_seeds" "$fb/corpus/samples" "$fb/corpus/receive" >/dev/null
   # Inputs that once crashed a harness stay in its corpus (tests/fuzz/regressions/).
