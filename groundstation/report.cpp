@@ -107,8 +107,8 @@ int Searchers(const mission::Scenario& s) {
 
 // --- The map -----------------------------------------------------------------------------------
 
-// Over 80 lines: one SVG drawn layer by layer (terrain, area, tracks, reports, legend); the
-// ground station's parts move to their own files in #23 (M13), this with them.
+// Over 80 lines: one SVG drawn layer by layer (terrain, area, tracks, reports, legend), each
+// layer a few lines over the same projection; split, the layers would each need all of it.
 std::string MapSvg(const mission::Scenario& sc,
                    const ledger::MissionTracker& tr,
                    const LogData& d) {

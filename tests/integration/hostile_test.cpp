@@ -240,7 +240,8 @@ struct Attacker {
 
 // Runs mission_3 with its ground station under `who`'s attacks (3 s of everything at once, once
 // the swarm searches), and checks that it completes with every survivor found, nobody crashed,
-// and every attack rejected and counted.
+// and every attack rejected and counted. Over 80 lines: one test read top to bottom (set up,
+// attack, then the checks), kept whole so that each assertion stands beside what it checks.
 void RunAttackedMission(const Attacker& who) {
   const int domain = swarm::testing::PrivateDomain();
   const std::string dir =

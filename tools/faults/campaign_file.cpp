@@ -99,6 +99,68 @@ class Reader : public mission::YamlChecker {
   }
 };
 
+// The timed faults: a list of mappings, each checked field by field.
+void CheckFaults(const YAML::Node& list, Reader* r, campaign::Campaign* c) {
+  if (!list.IsSequence()) r->Problem(list, "faults", "must be a list of faults");
+  for (std::size_t k = 0; list.IsSequence() && k < list.size(); ++k) {
+    const YAML::Node f = list[k];
+    const std::string at = "faults[" + std::to_string(k) + "]";
+    if (!r->Mapping(f, at)) continue;
+    r->Keys(f, at, {"action", "target", "id", "at_s", "duration_s", "magnitude", "index"});
+    campaign::PlannedFault p;
+    if (!f["action"].IsDefined()) {
+      r->Problem(f, at + ".action", "required: one of " + Reader::Actions());
+    } else if (const auto a = r->Action(f["action"], at + ".action")) {
+      p.action = *a;
+    }
+    if (f["target"].IsDefined()) {
+      const auto t = f["target"].IsScalar() ? campaign::TargetRuleFromString(f["target"].Scalar())
+                                            : std::nullopt;
+      if (!t) {
+        r->Problem(f["target"], at + ".target",
+                   "must be one of: id, leader, follower, random, searcher, rescuer");
+      } else {
+        p.target = *t;
+      }
+    }
+    int id = 0;
+    if (r->Integer(f, "id", at, 1, 65535, &id)) p.id = static_cast<types::AgentId>(id);
+    if (p.target == campaign::TargetRule::kId && p.id == types::kNoAgent) {
+      r->Problem(f, at + ".id", "required with target: id");
+    }
+    if (!r->Number(f, "at_s", at, 0.0, 1e6, &p.at_s)) {
+      if (!f["at_s"].IsDefined()) r->Problem(f, at + ".at_s", "required: mission time, s");
+    }
+    r->Number(f, "duration_s", at, 0.0, 1e6, &p.duration_s);
+    r->Number(f, "magnitude", at, 0.0, 1000.0, &p.magnitude);
+    r->Integer(f, "index", at, 0, 3, &p.index);
+    c->timed.push_back(p);
+  }
+}
+
+// The random faults: how many, when, how long, of which actions.
+void CheckRandom(const YAML::Node& n, Reader* r, campaign::Campaign* c) {
+  r->Keys(n, "random", {"count", "between_s", "duration_s", "actions"});
+  double lo = 0, hi = 0;
+  r->Range(n, "count", "random", 0.0, 100.0, &lo, &hi);
+  c->random.count_min = static_cast<int>(lo);
+  c->random.count_max = static_cast<int>(hi);
+  r->Range(n, "between_s", "random", 0.0, 1e6, &c->random.from_s, &c->random.to_s);
+  r->Range(n, "duration_s", "random", 0.0, 1e6, &c->random.duration_min_s,
+           &c->random.duration_max_s);
+  const YAML::Node acts = n["actions"];
+  if (!acts.IsDefined() || !acts.IsSequence() || acts.size() == 0) {
+    r->Problem(acts.IsDefined() ? acts : n, "random.actions",
+               "required: a list of actions (" + Reader::Actions() + ")");
+  } else {
+    for (std::size_t k = 0; k < acts.size(); ++k) {
+      if (const auto a = r->Action(acts[k], "random.actions[" + std::to_string(k) + "]")) {
+        c->random.actions.push_back(*a);
+      }
+    }
+  }
+}
+
 CampaignFile CheckCampaign(const YAML::Node& root, const std::string& path) {
   namespace fs = std::filesystem;
   CampaignFile out;
@@ -139,63 +201,9 @@ CampaignFile CheckCampaign(const YAML::Node& root, const std::string& path) {
     r.Number(n, "leader_within_s", "bounds", 0.01, 3600.0, &c.bounds.leader_within_s);
     r.Number(n, "min_separation_m", "bounds", 0.0, 100.0, &c.bounds.min_separation_m);
   }
-  if (const YAML::Node list = root["faults"]; list.IsDefined()) {
-    if (!list.IsSequence()) r.Problem(list, "faults", "must be a list of faults");
-    for (std::size_t k = 0; list.IsSequence() && k < list.size(); ++k) {
-      const YAML::Node f = list[k];
-      const std::string at = "faults[" + std::to_string(k) + "]";
-      if (!r.Mapping(f, at)) continue;
-      r.Keys(f, at, {"action", "target", "id", "at_s", "duration_s", "magnitude", "index"});
-      campaign::PlannedFault p;
-      if (!f["action"].IsDefined()) {
-        r.Problem(f, at + ".action", "required: one of " + Reader::Actions());
-      } else if (const auto a = r.Action(f["action"], at + ".action")) {
-        p.action = *a;
-      }
-      if (f["target"].IsDefined()) {
-        const auto t = f["target"].IsScalar() ? campaign::TargetRuleFromString(f["target"].Scalar())
-                                              : std::nullopt;
-        if (!t) {
-          r.Problem(f["target"], at + ".target",
-                    "must be one of: id, leader, follower, random, searcher, rescuer");
-        } else {
-          p.target = *t;
-        }
-      }
-      int id = 0;
-      if (r.Integer(f, "id", at, 1, 65535, &id)) p.id = static_cast<types::AgentId>(id);
-      if (p.target == campaign::TargetRule::kId && p.id == types::kNoAgent) {
-        r.Problem(f, at + ".id", "required with target: id");
-      }
-      if (!r.Number(f, "at_s", at, 0.0, 1e6, &p.at_s)) {
-        if (!f["at_s"].IsDefined()) r.Problem(f, at + ".at_s", "required: mission time, s");
-      }
-      r.Number(f, "duration_s", at, 0.0, 1e6, &p.duration_s);
-      r.Number(f, "magnitude", at, 0.0, 1000.0, &p.magnitude);
-      r.Integer(f, "index", at, 0, 3, &p.index);
-      c.timed.push_back(p);
-    }
-  }
+  if (const YAML::Node list = root["faults"]; list.IsDefined()) CheckFaults(list, &r, &c);
   if (const YAML::Node n = root["random"]; n.IsDefined() && r.Mapping(n, "random")) {
-    r.Keys(n, "random", {"count", "between_s", "duration_s", "actions"});
-    double lo = 0, hi = 0;
-    r.Range(n, "count", "random", 0.0, 100.0, &lo, &hi);
-    c.random.count_min = static_cast<int>(lo);
-    c.random.count_max = static_cast<int>(hi);
-    r.Range(n, "between_s", "random", 0.0, 1e6, &c.random.from_s, &c.random.to_s);
-    r.Range(n, "duration_s", "random", 0.0, 1e6, &c.random.duration_min_s,
-            &c.random.duration_max_s);
-    const YAML::Node acts = n["actions"];
-    if (!acts.IsDefined() || !acts.IsSequence() || acts.size() == 0) {
-      r.Problem(acts.IsDefined() ? acts : n, "random.actions",
-                "required: a list of actions (" + Reader::Actions() + ")");
-    } else {
-      for (std::size_t k = 0; k < acts.size(); ++k) {
-        if (const auto a = r.Action(acts[k], "random.actions[" + std::to_string(k) + "]")) {
-          c.random.actions.push_back(*a);
-        }
-      }
-    }
+    CheckRandom(n, &r, &c);
   }
   if (!r.problems().empty()) throw mission::ScenarioError(r.problems());
   return out;

@@ -404,6 +404,116 @@ int RunPlaced(const Options& o, const swarm::mission::Scenario& scenario) {
   return all_clean ? app::kExitOk : app::kExitFailure;
 }
 
+// The first `count` agents of the scenario, each with its command line and log.
+std::vector<swarm::launch::ChildSpec> AgentSpecs(const Options& o,
+                                                 const swarm::mission::Scenario& scenario,
+                                                 std::size_t count,
+                                                 const std::string& bin,
+                                                 const std::string& run_dir,
+                                                 std::int64_t epoch) {
+  const auto dds = app::DdsArgs(o.dds);
+  std::vector<swarm::launch::ChildSpec> specs;
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto& a = scenario.agents[i];
+    app::AgentCommand agent;
+    agent.bin_dir = bin;
+    agent.id = a.id;
+    agent.scenario = o.scenario;
+    // With a console, the operator starts the mission: the agents wait for the start.
+    if (!o.console) agent.epoch_unix_ns = epoch;
+    agent.dds = dds;
+    agent.time_scale = o.time_scale;
+    agent.accept_faults = o.accept_faults;
+    swarm::launch::ChildSpec s;
+    s.name = "agent " + std::to_string(a.id);
+    s.argv = agent.Argv();
+    s.log_path = run_dir + "/agent_" + std::to_string(a.id) + ".log";
+    specs.push_back(s);
+  }
+  return specs;
+}
+
+// The ground station's command line: the console, or headless until the mission is complete
+// (or every agent started is discovered, for a part of the swarm).
+app::GroundStationCommand StationCommand(const Options& o,
+                                         const swarm::mission::Scenario& scenario,
+                                         std::size_t count,
+                                         const std::string& bin,
+                                         const std::string& run_dir,
+                                         std::int64_t epoch,
+                                         double timeout_s) {
+  app::GroundStationCommand station;
+  station.bin_dir = bin;
+  station.scenario = o.scenario;
+  station.run_dir = run_dir;
+  station.dds = app::DdsArgs(o.dds);
+  station.time_scale = o.time_scale;
+  if (o.console) {
+    station.face = app::GroundStationCommand::Face::kConsole;
+    station.allow_faults = o.accept_faults;
+  } else {
+    station.until =
+        count == scenario.agents.size() ? o.until : "discovered>=" + std::to_string(count);
+    station.timeout_s = timeout_s;
+    station.epoch_unix_ns = epoch;
+  }
+  return station;
+}
+
+// Each agent started (stagger_ms apart); on a failure the ones started are stopped.
+bool StartAgents(const std::vector<swarm::launch::ChildSpec>& specs,
+                 int stagger_ms,
+                 swarm::launch::Supervisor* sup) {
+  std::string error;
+  for (const auto& s : specs) {
+    if (stagger_ms > 0 && !sup->children().empty()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(stagger_ms));
+    }
+    if (!sup->Spawn(s, &error)) {
+      std::cerr << "launcher: " << error << "\n";
+      sup->StopAll(3.0);
+      return false;
+    }
+    std::cout << "launcher: started " << s.name << " (pid " << sup->children().back().pid
+              << ", log " << s.log_path << ")" << std::endl;
+  }
+  return true;
+}
+
+// The console needs the terminal: it runs in the launcher's (foreground) process group, not
+// the agents' group, and the launcher waits for it, then stops the agents. @returns its status.
+int RunConsole(swarm::launch::ChildSpec gs,
+               swarm::launch::Supervisor* sup,
+               const std::string& run_dir) {
+  std::cout << "launcher: agents wait for the start command: press s in the console" << std::endl;
+  std::vector<char*> args;  // built before the fork, as the child may not allocate
+  for (auto& a : gs.argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  const std::string cannot_start = "launcher: cannot start " + gs.argv[0];
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execv(args[0], args.data());
+    std::perror(cannot_start.c_str());
+    _exit(127);
+  }
+  int st = 0;
+  while (pid > 0 && waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+  }
+  std::cout << "launcher: console ended; stopping the agents" << std::endl;
+  sup->StopAll(5.0);
+  for (const auto& c : sup->children()) {
+    std::cout << "  " << c.name << " (pid " << c.pid << "): " << c.Describe() << "\n";
+  }
+  if (fs::exists(run_dir + "/report.html")) {
+    std::cout << "launcher: mission report: " << run_dir << "/report.html" << std::endl;
+  }
+  CleanStaleSharedMemory();
+  return pid > 0 && WIFEXITED(st) ? WEXITSTATUS(st) : app::kExitFailure;
+}
+
+// One host: the commands, the run directory, the agents, then the ground station supervised
+// to its end and every exit reported. Over 80 lines as one sequence of steps, each a call or a
+// line of progress output; the pieces are the functions above.
 int Run(const Options& o) {
   swarm::mission::Scenario scenario;
   if (!app::LoadScenarioOrReport(o.scenario, &scenario)) return app::kExitUsage;
@@ -432,41 +542,10 @@ int Run(const Options& o) {
                                ? o.timeout_s
                                : o.start_delay_s + starting_s + 30.0 +
                                      1.2 * scenario.max_duration_s / scenario.time_scale;
-  const auto dds = app::DdsArgs(o.dds);
-
-  std::vector<swarm::launch::ChildSpec> specs;
-  for (std::size_t i = 0; i < count; ++i) {
-    const auto& a = scenario.agents[i];
-    app::AgentCommand agent;
-    agent.bin_dir = bin;
-    agent.id = a.id;
-    agent.scenario = o.scenario;
-    // With a console, the operator starts the mission: the agents wait for the start.
-    if (!o.console) agent.epoch_unix_ns = epoch;
-    agent.dds = dds;
-    agent.time_scale = o.time_scale;
-    agent.accept_faults = o.accept_faults;
-    swarm::launch::ChildSpec s;
-    s.name = "agent " + std::to_string(a.id);
-    s.argv = agent.Argv();
-    s.log_path = run_dir + "/agent_" + std::to_string(a.id) + ".log";
-    specs.push_back(s);
-  }
-  app::GroundStationCommand station;
-  station.bin_dir = bin;
-  station.scenario = o.scenario;
-  station.run_dir = run_dir;
-  station.dds = dds;
-  station.time_scale = o.time_scale;
-  if (o.console) {
-    station.face = app::GroundStationCommand::Face::kConsole;
-    station.allow_faults = o.accept_faults;
-  } else {
-    station.until =
-        count == scenario.agents.size() ? o.until : "discovered>=" + std::to_string(count);
-    station.timeout_s = timeout_s;
-    station.epoch_unix_ns = epoch;
-  }
+  const std::vector<swarm::launch::ChildSpec> specs =
+      AgentSpecs(o, scenario, count, bin, run_dir, epoch);
+  const app::GroundStationCommand station =
+      StationCommand(o, scenario, count, bin, run_dir, epoch, timeout_s);
   swarm::launch::ChildSpec gs;
   gs.name = "ground station";
   gs.argv = station.Argv();
@@ -497,46 +576,8 @@ int Run(const Options& o) {
               << o.start_delay_s + starting_s << " s" << std::endl;
   }
   swarm::launch::Supervisor sup;
-  for (const auto& s : specs) {
-    if (stagger_ms > 0 && !sup.children().empty()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(stagger_ms));
-    }
-    if (!sup.Spawn(s, &error)) {
-      std::cerr << "launcher: " << error << "\n";
-      sup.StopAll(3.0);
-      return app::kExitFailure;
-    }
-    std::cout << "launcher: started " << s.name << " (pid " << sup.children().back().pid << ", log "
-              << s.log_path << ")" << std::endl;
-  }
-  if (o.console) {
-    // The console needs the terminal: it runs in the launcher's (foreground) process group,
-    // not the agents' group, and the launcher waits for it.
-    std::cout << "launcher: agents wait for the start command: press s in the console" << std::endl;
-    std::vector<char*> args;  // built before the fork, as the child may not allocate
-    for (auto& a : gs.argv) args.push_back(a.data());
-    args.push_back(nullptr);
-    const std::string cannot_start = "launcher: cannot start " + gs.argv[0];
-    const pid_t pid = fork();
-    if (pid == 0) {
-      execv(args[0], args.data());
-      std::perror(cannot_start.c_str());
-      _exit(127);
-    }
-    int st = 0;
-    while (pid > 0 && waitpid(pid, &st, 0) < 0 && errno == EINTR) {
-    }
-    std::cout << "launcher: console ended; stopping the agents" << std::endl;
-    sup.StopAll(5.0);
-    for (const auto& c : sup.children()) {
-      std::cout << "  " << c.name << " (pid " << c.pid << "): " << c.Describe() << "\n";
-    }
-    if (fs::exists(run_dir + "/report.html")) {
-      std::cout << "launcher: mission report: " << run_dir << "/report.html" << std::endl;
-    }
-    CleanStaleSharedMemory();
-    return pid > 0 && WIFEXITED(st) ? WEXITSTATUS(st) : app::kExitFailure;
-  }
+  if (!StartAgents(specs, stagger_ms, &sup)) return app::kExitFailure;
+  if (o.console) return RunConsole(gs, &sup, run_dir);
   if (!sup.Spawn(gs, &error)) {
     std::cerr << "launcher: " << error << "\n";
     sup.StopAll(3.0);
@@ -544,7 +585,7 @@ int Run(const Options& o) {
   }
   const std::size_t gs_index = sup.children().size() - 1;
   std::cout << "launcher: started the ground station (pid " << sup.children().back().pid
-            << "); waiting for: " << gs.argv[6] << std::endl;
+            << "); waiting for: " << station.until << std::endl;
 
   SuperviseUntilGroundStationEnds(&sup, gs_index, nullptr);
 

@@ -30,6 +30,115 @@ bool IsIPv4(const std::string& text) {
   return inet_pton(AF_INET, text.c_str(), &a) == 1;
 }
 
+// The hosts of one file, read one by one: each checked against what the others took (names,
+// addresses, agents, discovery server ids).
+class HostReader {
+ public:
+  HostReader(Checker* c, const mission::Scenario& scenario) : c_(c), scenario_(scenario) {}
+  HostPlacement Read(const YAML::Node& h, const std::string& at) {
+    HostPlacement p;
+    Name(h, at, &p);
+    Address(h, at, &p);
+    Agents(h, at, &p);
+    Roles(h, at, &p);
+    return p;
+  }
+  /// agent -> host
+  const std::map<int, std::string>& placed() const { return placed_; }
+  const std::set<int>& server_ids() const { return server_ids_; }
+
+ private:
+  void Name(const YAML::Node& h, const std::string& at, HostPlacement* p) {
+    if (!h["name"].IsDefined() || !h["name"].IsScalar() || h["name"].Scalar().empty()) {
+      c_->Problem(h, at + ".name", "required: the host's name");
+    } else {
+      p->name = h["name"].Scalar();
+      if (p->name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-_") !=
+          std::string::npos) {
+        c_->Problem(h["name"], at + ".name", "letters (lower case), digits, - and _ only");
+      } else if (!names_.insert(p->name).second) {
+        c_->Problem(h["name"], at + ".name", "two hosts with one name");
+      }
+    }
+  }
+  void Address(const YAML::Node& h, const std::string& at, HostPlacement* p) {
+    if (h["address"].IsDefined()) {
+      p->address = h["address"].IsScalar() ? h["address"].Scalar() : "";
+      if (!IsIPv4(p->address)) {
+        c_->Problem(h["address"], at + ".address", "must be an IPv4 address");
+      } else if (!addresses_.insert(p->address).second) {
+        c_->Problem(h["address"], at + ".address", "two hosts with one address");
+      }
+    }
+  }
+  void Agents(const YAML::Node& h, const std::string& at, HostPlacement* p) {
+    if (const YAML::Node a = h["agents"]; a.IsDefined()) {
+      if (!a.IsSequence()) {
+        c_->Problem(a, at + ".agents", "must be a list of agent ids");
+      } else {
+        for (std::size_t i = 0; i < a.size(); ++i) {
+          const std::string field = at + ".agents[" + std::to_string(i) + "]";
+          int id = 0;
+          try {
+            id = a[i].as<int>();
+          } catch (const YAML::Exception&) {
+            c_->Problem(a[i], field, "must be an agent id");
+            continue;
+          }
+          if (!scenario_.FindAgent(static_cast<types::AgentId>(id)) || id < 1) {
+            c_->Problem(a[i], field, "no such agent in the scenario " + scenario_.name);
+          } else if (placed_.count(id)) {
+            c_->Problem(a[i], field, "agent already placed on host " + placed_[id]);
+          } else {
+            placed_[id] = p->name;
+            p->agents.push_back(id);
+          }
+        }
+      }
+    }
+  }
+  // Its parts in the run: ground station, discovery server, a simulated clock offset.
+  void Roles(const YAML::Node& h, const std::string& at, HostPlacement* p) {
+    if (const YAML::Node g = h["ground_station"]; g.IsDefined()) {
+      try {
+        p->ground_station = g.as<bool>();
+      } catch (const YAML::Exception&) {
+        c_->Problem(g, at + ".ground_station", "must be true or false");
+      }
+    }
+    if (const YAML::Node d = h["discovery_server"]; d.IsDefined()) {
+      try {
+        const int id = d.as<int>();
+        if (id < 0 || id > 9) {
+          c_->Problem(d, at + ".discovery_server", "must be a server id in [0, 9]");
+        } else if (!server_ids_.insert(id).second) {
+          c_->Problem(d, at + ".discovery_server", "two servers with one id");
+        } else {
+          p->discovery_server = id;
+        }
+      } catch (const YAML::Exception&) {
+        c_->Problem(d, at + ".discovery_server", "must be a server id in [0, 9]");
+      }
+    }
+    if (const YAML::Node o = h["clock_offset_ms"]; o.IsDefined()) {
+      try {
+        p->clock_offset_ms = o.as<double>();
+        if (!(p->clock_offset_ms >= -60000.0 && p->clock_offset_ms <= 60000.0)) {
+          c_->Problem(o, at + ".clock_offset_ms", "must be in [-60000, 60000]");
+        }
+      } catch (const YAML::Exception&) {
+        c_->Problem(o, at + ".clock_offset_ms", "must be a number of milliseconds");
+      }
+    }
+  }
+
+  Checker* c_;
+  const mission::Scenario& scenario_;
+  std::map<int, std::string> placed_;
+  std::set<std::string> names_, addresses_;
+  std::set<int> server_ids_;
+};
+
 }  // namespace
 
 const HostPlacement* Placement::GroundStation() const {
@@ -73,9 +182,7 @@ Placement ParsePlacement(const std::string& text,
   if (!hosts.IsDefined() || !hosts.IsSequence() || hosts.size() == 0) {
     throw mission::ScenarioError({path + ":1: hosts: required: a list of hosts"});
   }
-  std::map<int, std::string> placed;  // agent -> host
-  std::set<std::string> names, addresses;
-  std::set<int> server_ids;
+  HostReader hosts_read(&c, scenario);
   try {
     for (std::size_t k = 0; k < hosts.size(); ++k) {
       const YAML::Node h = hosts[k];
@@ -87,82 +194,7 @@ Placement ParsePlacement(const std::string& text,
       c.Keys(
           h, at,
           {"name", "address", "agents", "ground_station", "discovery_server", "clock_offset_ms"});
-      HostPlacement p;
-      if (!h["name"].IsDefined() || !h["name"].IsScalar() || h["name"].Scalar().empty()) {
-        c.Problem(h, at + ".name", "required: the host's name");
-      } else {
-        p.name = h["name"].Scalar();
-        if (p.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-_") !=
-            std::string::npos) {
-          c.Problem(h["name"], at + ".name", "letters (lower case), digits, - and _ only");
-        } else if (!names.insert(p.name).second) {
-          c.Problem(h["name"], at + ".name", "two hosts with one name");
-        }
-      }
-      if (h["address"].IsDefined()) {
-        p.address = h["address"].IsScalar() ? h["address"].Scalar() : "";
-        if (!IsIPv4(p.address)) {
-          c.Problem(h["address"], at + ".address", "must be an IPv4 address");
-        } else if (!addresses.insert(p.address).second) {
-          c.Problem(h["address"], at + ".address", "two hosts with one address");
-        }
-      }
-      if (const YAML::Node a = h["agents"]; a.IsDefined()) {
-        if (!a.IsSequence()) {
-          c.Problem(a, at + ".agents", "must be a list of agent ids");
-        } else {
-          for (std::size_t i = 0; i < a.size(); ++i) {
-            const std::string field = at + ".agents[" + std::to_string(i) + "]";
-            int id = 0;
-            try {
-              id = a[i].as<int>();
-            } catch (const YAML::Exception&) {
-              c.Problem(a[i], field, "must be an agent id");
-              continue;
-            }
-            if (!scenario.FindAgent(static_cast<types::AgentId>(id)) || id < 1) {
-              c.Problem(a[i], field, "no such agent in the scenario " + scenario.name);
-            } else if (placed.count(id)) {
-              c.Problem(a[i], field, "agent already placed on host " + placed[id]);
-            } else {
-              placed[id] = p.name;
-              p.agents.push_back(id);
-            }
-          }
-        }
-      }
-      if (const YAML::Node g = h["ground_station"]; g.IsDefined()) {
-        try {
-          p.ground_station = g.as<bool>();
-        } catch (const YAML::Exception&) {
-          c.Problem(g, at + ".ground_station", "must be true or false");
-        }
-      }
-      if (const YAML::Node d = h["discovery_server"]; d.IsDefined()) {
-        try {
-          const int id = d.as<int>();
-          if (id < 0 || id > 9) {
-            c.Problem(d, at + ".discovery_server", "must be a server id in [0, 9]");
-          } else if (!server_ids.insert(id).second) {
-            c.Problem(d, at + ".discovery_server", "two servers with one id");
-          } else {
-            p.discovery_server = id;
-          }
-        } catch (const YAML::Exception&) {
-          c.Problem(d, at + ".discovery_server", "must be a server id in [0, 9]");
-        }
-      }
-      if (const YAML::Node o = h["clock_offset_ms"]; o.IsDefined()) {
-        try {
-          p.clock_offset_ms = o.as<double>();
-          if (!(p.clock_offset_ms >= -60000.0 && p.clock_offset_ms <= 60000.0)) {
-            c.Problem(o, at + ".clock_offset_ms", "must be in [-60000, 60000]");
-          }
-        } catch (const YAML::Exception&) {
-          c.Problem(o, at + ".clock_offset_ms", "must be a number of milliseconds");
-        }
-      }
-      out.hosts.push_back(p);
+      out.hosts.push_back(hosts_read.Read(h, at));
     }
   } catch (const YAML::Exception& e) {
     c.YamlChecker::Problem(e.mark.line + 1, "hosts", "malformed: " + e.msg);
@@ -175,12 +207,12 @@ Placement ParsePlacement(const std::string& text,
         "exactly one host must have ground_station: true (found " + std::to_string(ground) + ")");
   }
   for (const auto& a : scenario.agents) {
-    if (!placed.count(a.id)) {
+    if (!hosts_read.placed().count(a.id)) {
       c.Problem(hosts, "hosts", "agent " + std::to_string(a.id) + " of the scenario is on no host");
     }
   }
-  for (std::size_t id = 0; id < server_ids.size(); ++id) {
-    if (!server_ids.count(static_cast<int>(id))) {
+  for (std::size_t id = 0; id < hosts_read.server_ids().size(); ++id) {
+    if (!hosts_read.server_ids().count(static_cast<int>(id))) {
       c.Problem(hosts, "hosts",
                 "discovery server ids must be 0, 1, ... without gaps (no server " +
                     std::to_string(id) + ")");

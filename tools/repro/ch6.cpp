@@ -107,6 +107,8 @@ std::string F(double v, int digits = 0) {
 
 }  // namespace
 
+// Over 80 lines: the chapter's table, plots and JSON written in the order the document reads;
+// every figure comes from Fly.
 int RunCh6(const std::string& out_dir) {
   const std::string root = std::string(SWARM_SOURCE_DIR) + "/tools/scenarios";
   const std::map<int, double> thesis = {{2, 817.0}, {5, 330.0}, {10, 165.0}};
