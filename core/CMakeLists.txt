@@ -61,7 +61,8 @@ add_library(swarm_brain STATIC src/brain/brain.cpp src/brain/deconfliction.cpp s
                                src/brain/detections.cpp src/brain/coverage_publisher.cpp
                                src/brain/flight_states.cpp
                                src/brain/search_strategy.cpp src/brain/squadron_search.cpp
-                               src/brain/hybrid_search.cpp src/brain/rescue_dispatcher.cpp)
+                               src/brain/hybrid_search.cpp src/brain/rescue_dispatcher.cpp
+                               src/brain/reallocator.cpp)
 add_library(swarm::brain ALIAS swarm_brain)
 target_link_libraries(swarm_brain PUBLIC swarm::mission swarm::control swarm::coordination
                                          swarm::planning swarm::physics swarm::types)
@@ -82,7 +83,7 @@ target_link_libraries(swarm_simulation PUBLIC swarm::brain swarm::ledger swarm::
 swarm_warnings(swarm_simulation)
 
 # Fault campaigns: drawing a run's faults, running it in simulation, judging the invariants.
-add_library(swarm_campaign STATIC src/campaign/campaign.cpp)
+add_library(swarm_campaign STATIC src/campaign/campaign.cpp src/campaign/seed_run.cpp)
 add_library(swarm::campaign ALIAS swarm_campaign)
 target_link_libraries(swarm_campaign PUBLIC swarm::simulation swarm::ledger swarm::mission)
 swarm_warnings(swarm_campaign)

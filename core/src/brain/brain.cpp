@@ -145,6 +145,8 @@ Brain::Brain(const mission::Scenario& scenario,
       desk_(self, incarnation, params_.Detection(), terrain_),
       dispatcher_(
           {params_.association_m, params_.collection_radius_m, params_.search_exhausted_after_s}),
+      reallocator_(
+          {params_.orphan_persistence_s, params_.startup_grace_s, params_.leaderless_takeover_s}),
       energy_(params_.energy,
               scenario.wind,
               AirframeOf(spec_),
@@ -1235,14 +1237,9 @@ std::vector<coordination::SearcherStatus> Brain::AvailableSearchers(const Vehicl
 // leader would (algorithm 6.1, from its own view) and sweeps its own share, publishing nothing:
 // when a leader is back, its allocation replaces this plan.
 void Brain::TakeOverOrphans(const VehicleView& v, double t, Outbox* out) {
-  const auto searchers = AvailableSearchers(v);
-  std::vector<AgentId> available;
-  for (const auto& s : searchers) available.push_back(s.id);
-  if (searchers.empty() || coordination::OrphanCells(owner_, grid_, available).empty()) return;
-  const types::Allocation local =
-      coordination::Reallocate(allocation_, grid_, searchers, scenario_.comms.range_m, self_,
-                               election_.term(), allocation_.version + 1, t);
-  for (const auto& a : local.assignments) {
+  const auto local = reallocator_.Takeover(ViewAt(v, t));
+  if (!local) return;
+  for (const auto& a : local->assignments) {
     if (a.agent_id != self_) continue;
     planned_.clear();
     if (!PlanRegions(a.regions, follower_.reference(), false)) return;
@@ -1251,7 +1248,7 @@ void Brain::TakeOverOrphans(const VehicleView& v, double t, Outbox* out) {
     rescans_ = 0;
     Emit(out, t, types::Severity::kWarning, "leaderless_takeover",
          "agent " + std::to_string(self_) + ": no leader for " +
-             std::to_string(std::lround(ProtocolTime(t) - *leaderless_since_p_)) +
+             std::to_string(std::lround(reallocator_.leaderless_for_s(ProtocolTime(t)))) +
              " s; sweeping its share of the orphaned area");
     return;
   }
@@ -1267,78 +1264,45 @@ std::vector<AgentId> Brain::KeepingTheirCells(std::vector<AgentId> available, do
   return available;
 }
 
-// Every owner of these cells silent, or unavailable, for the orphan persistence at protocol
-// time p: nothing of theirs can still be in flight.
-bool Brain::OwnersLongGone(const std::vector<int>& cells, double p) const {
-  std::set<AgentId> owners;
-  for (int cell : cells) owners.insert(owner_[static_cast<size_t>(cell)]);
-  for (AgentId o : owners) {
-    const auto it = membership_.members().find(o);
-    const auto since = unavailable_since_p_.find(o);
-    const bool silent = it != membership_.members().end() &&
-                        p - it->second.last_heard_s >= params_.orphan_persistence_s;
-    const bool gone_long =
-        since != unavailable_since_p_.end() && p - since->second >= params_.orphan_persistence_s;
-    if (!silent && !gone_long) return false;
+SwarmView Brain::ViewAt(const VehicleView& v, double t) const {
+  SwarmView view;
+  view.allocation = &allocation_;
+  view.owner = &owner_;
+  view.grid = &grid_;
+  view.members = &membership_.members();
+  view.searchers = AvailableSearchers(v);
+  view.self = self_;
+  view.term = election_.term();
+  view.range_m = scenario_.comms.range_m;
+  view.t = t;
+  view.p = ProtocolTime(t);
+  std::vector<AgentId> available;
+  for (const auto& s : view.searchers) available.push_back(s.id);
+  view.keeping = KeepingTheirCells(available, view.p);
+  for (const auto& spec : scenario_.agents) {
+    view.everyone_heard =
+        view.everyone_heard && (spec.id == self_ || membership_.members().count(spec.id) > 0);
   }
-  return true;
+  for (const auto& [id, m] : membership_.members()) {
+    view.heard_alive += id != self_ && m.status == coordination::MemberStatus::kAlive;
+  }
+  view.quorum = election_.quorum();
+  for (const auto& [id, s] : peers_) {
+    view.peers_disagree =
+        view.peers_disagree || (AliveMember(id) && s.allocation_version != allocation_.version);
+  }
+  return view;
 }
 
 void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
-  if (ProtocolTime(t) < params_.startup_grace_s) {
-    for (const auto& spec : scenario_.agents) {
-      if (spec.id != self_ && !membership_.members().count(spec.id)) return;
-    }
-  }
-  // A leader that no longer hears a quorum (cut off or muted, not yet stepped down by
-  // check-quorum) may be the deposed one: it hands out nothing. The last searchers of a swarm
-  // without a quorum take over without a leader (TakeOverOrphans).
-  std::size_t heard = 1;  // itself
-  for (const auto& [id, m] : membership_.members()) {
-    heard += id != self_ && m.status == coordination::MemberStatus::kAlive;
-  }
-  if (heard < election_.quorum()) {
-    orphans_since_p_.reset();
-    return;
-  }
-  const std::vector<coordination::SearcherStatus> searchers = AvailableSearchers(v);
-  std::vector<AgentId> available;
-  for (const auto& s : searchers) available.push_back(s.id);
-  if (searchers.empty()) return;
-  // Orphans must persist a moment: coverage from their owner may still be in flight. Nothing
-  // is in flight from an owner unavailable, or silent, for that long (a lost one was silent for
-  // the liveliness lease before it was found lost), so its cells go at once.
-  // A leader whose allocation is of an older term re-issues it under its own, orphans or not:
-  // followers may hold a newer one it never received (it was cut off when it was issued), and
-  // only one of the leader's term puts everyone on the same allocation again. Not when everyone
-  // still holds the plan every agent computed alike (version 0): nothing can differ then.
-  bool inherited = allocation_.term < election_.term() && allocation_.version > 0;
-  if (allocation_.term < election_.term() && !inherited) {
-    for (const auto& [id, s] : peers_) {
-      if (AliveMember(id) && s.allocation_version != allocation_.version) inherited = true;
-    }
-  }
-  const std::vector<int> orphans =
-      coordination::OrphanCells(owner_, grid_, KeepingTheirCells(available, ProtocolTime(t)));
-  if (orphans.empty() && !inherited) {
-    orphans_since_p_.reset();
-    return;
-  }
-  const double p = ProtocolTime(t);
-  if (!orphans_since_p_) orphans_since_p_ = p;
-  const bool ripe = inherited || p - *orphans_since_p_ >= params_.orphan_persistence_s ||
-                    OwnersLongGone(orphans, p);
-  if (!ripe) return;
-  orphans_since_p_.reset();
-  const std::uint32_t version = allocation_.version + 1;
-  const types::Allocation next = coordination::Reallocate(
-      allocation_, grid_, searchers, scenario_.comms.range_m, self_, election_.term(), version, t);
-  out->allocation.push_back(next);
+  const auto next = reallocator_.LeaderStep(ViewAt(v, t));
+  if (!next) return;
+  out->allocation.push_back(*next);
   Emit(out, t, types::Severity::kWarning, "reallocation",
        "leader " + std::to_string(self_) + " re-allocates the uncovered area: v" +
-           std::to_string(version) + ", " + std::to_string(next.assignments.size()) +
+           std::to_string(next->version) + ", " + std::to_string(next->assignments.size()) +
            " searcher(s)");
-  Adopt(next, t, out);
+  Adopt(*next, t, out);
 }
 
 std::vector<RescuerView> Brain::Rescuers(const VehicleView& v) const {
@@ -1483,18 +1447,12 @@ void Brain::CheckSearchOver(const VehicleView& v, double t, Outbox* out) {
   }
 }
 
-// When each searcher stopped being available, as this agent sees it (for orphan persistence:
-// kept by every agent, so that a new leader knows how long cells have been orphaned).
+// When each searcher stopped being available, as this agent sees it, and whether there is a
+// leader (kept by every agent, so that a new leader knows how long cells have been orphaned).
 void Brain::TrackAvailability(const VehicleView& v, double p) {
   std::set<AgentId> now_available;
   for (const auto& a : AvailableSearchers(v)) now_available.insert(a.id);
-  for (const auto& a : scenario_.agents) {
-    if (now_available.count(a.id)) {
-      unavailable_since_p_.erase(a.id);
-    } else {
-      unavailable_since_p_.emplace(a.id, p);
-    }
-  }
+  reallocator_.Track(AllIds(scenario_), now_available, election_.leader() == types::kNoAgent, p);
 }
 
 // What others must end up holding is said again every republish period, since a message can
@@ -1548,14 +1506,9 @@ void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
   if (election_.leader() == self_ && election_.role() == coordination::ElectionRole::kLeader) {
     LeaderDuties(v, t, out);
   }
-  if (election_.leader() == types::kNoAgent) {
-    if (!leaderless_since_p_) leaderless_since_p_ = p;
-  } else {
-    leaderless_since_p_.reset();
-  }
-  if (leaderless_since_p_ && p - *leaderless_since_p_ >= params_.leaderless_takeover_s &&
-      spec_.role == types::Role::kSearch && flight_ == FlightState::kLoiter &&
-      operator_ == OperatorState::kFree && !search_complete_ && Available(self_)) {
+  if (reallocator_.TakeoverDue(p) && spec_.role == types::Role::kSearch &&
+      flight_ == FlightState::kLoiter && operator_ == OperatorState::kFree && !search_complete_ &&
+      Available(self_)) {
     TakeOverOrphans(v, t, out);
   }
   if (search_complete_ && spec_.role == types::Role::kSearch && !going_home_ &&

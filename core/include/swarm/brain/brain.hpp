@@ -26,6 +26,7 @@
 #include "swarm/brain/guidance.hpp"
 #include "swarm/brain/io.hpp"
 #include "swarm/brain/params.hpp"
+#include "swarm/brain/reallocator.hpp"
 #include "swarm/brain/rescue_dispatcher.hpp"
 #include "swarm/brain/search_strategy.hpp"
 #include "swarm/brain/sweep_bound.hpp"
@@ -223,10 +224,11 @@ class Brain {
   std::vector<types::AgentId> KeepingTheirCells(std::vector<types::AgentId> available,
                                                 double p) const;
   void TakeOverOrphans(const VehicleView& v, double t, Outbox* out);
+  /// The swarm as this agent sees it at mission time t, for the reallocator.
+  SwarmView ViewAt(const VehicleView& v, double t) const;
   void MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out);
   /// The rescuers as the dispatcher needs them: alive, mode, where.
   std::vector<RescuerView> Rescuers(const VehicleView& v) const;
-  bool OwnersLongGone(const std::vector<int>& cells, double p) const;
   double RescueLevel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   /// What the detection desk needs to know of the swarm at mission time t.
   DeskContext DeskAt(double t) const;
@@ -259,6 +261,7 @@ class Brain {
   CoveragePublisher publisher_;
   DetectionDesk desk_;
   RescueDispatcher dispatcher_;  // the leader's: survivors into tasks, tasks to rescuers
+  Reallocator reallocator_;      // orphaned cells, their clocks, the leaderless takeover
   FlightState flight_ = FlightState::kGround;  // changed only by Go, along FlightTable()
   bool flown_ = false;
   bool low_battery_ = false;
@@ -278,13 +281,9 @@ class Brain {
 
   types::AgentId last_leader_ = types::kNoAgent;
   double leader_since_p_ = 0.0;
-  std::optional<double> orphans_since_p_;
   std::optional<double> exhausted_since_p_;  // no searcher able since (protocol s)
   double climb_m_ = 0.0;                     // giving way: above the planned level
   std::map<types::AgentId, int> ranks_;      // every agent's LayerRank
-  /// Searchers not available (as this agent sees them), since when (protocol s).
-  std::map<types::AgentId, double> unavailable_since_p_;
-  std::optional<double> leaderless_since_p_;
   double next_republish_p_ = 0.0;
   double next_report_p_ = 0.0;
 };
