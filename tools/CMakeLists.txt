@@ -50,7 +50,7 @@ target_include_directories(swarm_campaign_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(swarm_campaign_file PUBLIC swarm::campaign swarm::mission PRIVATE swarm::app yaml-cpp)
 swarm_warnings(swarm_campaign_file)
 
-add_executable(swarm_faults faults/main.cpp faults/sim.cpp faults/live.cpp faults/stats.cpp
+add_executable(swarm_faults faults/main.cpp faults/sim.cpp faults/live.cpp faults/live_judge.cpp faults/stats.cpp
                             faults/fuzz.cpp faults/kill.cpp)
 target_link_libraries(swarm_faults PRIVATE swarm::app swarm::campaign swarm_campaign_file
                                            swarm_launch_lib swarm_netlab yaml-cpp Threads::Threads)
