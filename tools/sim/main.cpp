@@ -65,121 +65,164 @@ json ClosestJson(const sim::MissionSim::Closest& c) {
           {"p_enu_m", {at(c.p_a), at(c.p_b)}}};
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App cli{"swarmsar deterministic mission simulation"};
+struct Options {
   std::string scenario_path;
   std::uint64_t seed = 1;
   double loss = 0.0, duplicate = 0.0, max_s = 0.0, progress_s = 60.0;
   std::vector<std::string> crashes, failures;
   bool quiet = false, trace = false;
-  cli.add_option("--scenario", scenario_path, "scenario file (YAML)")->required();
-  cli.add_option("--seed", seed, "seed of the run (network, sensors, elections)");
-  cli.add_option("--loss", loss, "probability a message copy is lost")->check(CLI::Range(0.0, 0.9));
-  cli.add_option("--duplicate", duplicate, "probability a message copy is duplicated")
+};
+
+void AddOptions(CLI::App* cli, Options* o) {
+  cli->add_option("--scenario", o->scenario_path, "scenario file (YAML)")->required();
+  cli->add_option("--seed", o->seed, "seed of the run (network, sensors, elections)");
+  cli->add_option("--loss", o->loss, "probability a message copy is lost")
       ->check(CLI::Range(0.0, 0.9));
-  cli.add_option("--crash", crashes,
-                 "kill agent ID silently at mission time T seconds: ID@T (repeatable)");
-  cli.add_option("--fail", failures,
-                 "agent ID fails at mission time T seconds and says so: ID@T (repeatable)");
-  cli.add_option("--max-time", max_s, "mission seconds before giving up (default: the scenario's)");
-  cli.add_option("--progress", progress_s, "mission seconds between progress lines");
-  cli.add_flag("--quiet", quiet, "only the JSON result");
-  cli.add_flag("--trace", trace, "print every agent's mode changes");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : app::kExitUsage;
-  }
-  swarm::mission::Scenario scenario;
-  if (!app::LoadScenarioOrReport(scenario_path, &scenario)) return app::kExitUsage;
-  std::vector<Crash> plan;
-  for (const auto& [option, list] : {std::pair{"--crash", &crashes}, {"--fail", &failures}}) {
+  cli->add_option("--duplicate", o->duplicate, "probability a message copy is duplicated")
+      ->check(CLI::Range(0.0, 0.9));
+  cli->add_option("--crash", o->crashes,
+                  "kill agent ID silently at mission time T seconds: ID@T (repeatable)");
+  cli->add_option("--fail", o->failures,
+                  "agent ID fails at mission time T seconds and says so: ID@T (repeatable)");
+  cli->add_option("--max-time", o->max_s,
+                  "mission seconds before giving up (default: the scenario's)");
+  cli->add_option("--progress", o->progress_s, "mission seconds between progress lines");
+  cli->add_flag("--quiet", o->quiet, "only the JSON result");
+  cli->add_flag("--trace", o->trace, "print every agent's mode changes");
+}
+
+// The --crash and --fail options as a plan; false (said on stderr) when one is malformed or
+// names no agent of the scenario.
+bool PlanCrashes(const Options& o,
+                 const swarm::mission::Scenario& scenario,
+                 std::vector<Crash>* plan) {
+  for (const auto& [option, list] : {std::pair{"--crash", &o.crashes}, {"--fail", &o.failures}}) {
     for (const auto& c : *list) {
       Crash k;
-      k.announced = list == &failures;
+      k.announced = list == &o.failures;
       if (!ParseCrash(c, &k) || scenario.FindAgent(k.id) == nullptr) {
         std::cerr << option << ": expected ID@SECONDS with an agent of the scenario (got " << c
                   << ")\n";
-        return app::kExitUsage;
+        return false;
       }
-      plan.push_back(k);
+      plan->push_back(k);
     }
   }
-  sim::MissionSimParams params;
-  params.network.loss = loss;
-  params.network.duplicate = duplicate;
-  sim::MissionSim sim(scenario, params, seed);
-  const double limit = max_s > 0.0 ? max_s : scenario.max_duration_s + 600.0;
-  double next_progress = 0.0;
-  const double wall0 = app::MonotonicNowS();
-  bool complete = false;
-  std::map<swarm::types::AgentId, swarm::types::Mode> modes;
-  while (sim.mission_time() < limit) {
-    sim.Step();
-    if (trace) {
-      for (auto id : sim.ids()) {
-        if (!sim.Alive(id)) continue;
-        const auto m = sim.agent(id).brain().mode();
-        if (modes.count(id) && modes[id] == m) continue;
-        modes[id] = m;
-        const auto& p = sim.agent(id).vehicle().quadrotor().state().body.p_W;
-        std::printf("t=%7.1f s  agent %u %s at (%.0f, %.0f, %.0f)\n", sim.mission_time(), id,
-                    swarm::types::ToString(m), p.x(), p.y(), p.z());
-      }
-    }
-    for (auto& c : plan) {
-      if (c.id != 0 && sim.mission_time() >= c.at_s) {
-        if (c.announced) {
-          sim.Fail(c.id, "swarm_sim --fail");
-        } else {
-          sim.Crash(c.id);
-        }
-        if (!quiet) {
-          std::printf("t=%7.1f s  agent %u %s\n", sim.mission_time(), c.id,
-                      c.announced ? "fails (announced)" : "killed");
-        }
-        c.id = 0;
-      }
-    }
-    const auto& tr = sim.tracker();
-    if (!quiet && sim.mission_time() >= next_progress) {
-      std::printf(
-          "t=%7.1f s  coverage %5.1f %%  survivors found %d/%zu rescued %d  alive %d  "
-          "leader %u term %u\n",
-          sim.mission_time(), 100.0 * tr.coverage(), tr.TrueSurvivorsFound(),
-          scenario.survivors.size(), tr.TrueSurvivorsRescued(), tr.AgentsAlive(), tr.leader(),
-          tr.term());
-      std::fflush(stdout);
-      next_progress += progress_s;
-    }
-    if (tr.MissionComplete()) {
-      complete = true;
-      break;
-    }
+  return true;
+}
+
+// One run: the simulation stepped until the mission is complete or the limit, with the
+// planned crashes, the mode trace and the progress lines.
+class Run {
+ public:
+  Run(const Options& o, const swarm::mission::Scenario& scenario, std::vector<Crash> plan)
+      : o_(o), scenario_(scenario), plan_(std::move(plan)), sim_(scenario, Params(o), o.seed) {}
+  bool Fly();  ///< true when the mission completed
+  const sim::MissionSim& sim() const { return sim_; }
+
+ private:
+  static sim::MissionSimParams Params(const Options& o) {
+    sim::MissionSimParams params;
+    params.network.loss = o.loss;
+    params.network.duplicate = o.duplicate;
+    return params;
   }
-  const auto& tr = sim.tracker();
-  const ledger::Verdict verdict = ledger::Judge(scenario, tr, {complete, sim.mission_time(), true});
-  const bool partition_ok = sim.partition_violations() == 0;
-  json out_allocations = json::array();
+  void Trace();
+  void Crashes();
+  void Progress();
+
+  const Options& o_;
+  const swarm::mission::Scenario& scenario_;
+  std::vector<Crash> plan_;
+  sim::MissionSim sim_;
+  std::map<swarm::types::AgentId, swarm::types::Mode> modes_;
+  double next_progress_ = 0.0;
+};
+
+void Run::Trace() {
+  for (auto id : sim_.ids()) {
+    if (!sim_.Alive(id)) continue;
+    const auto m = sim_.agent(id).brain().mode();
+    if (modes_.count(id) && modes_[id] == m) continue;
+    modes_[id] = m;
+    const auto& p = sim_.agent(id).vehicle().quadrotor().state().body.p_W;
+    std::printf("t=%7.1f s  agent %u %s at (%.0f, %.0f, %.0f)\n", sim_.mission_time(), id,
+                swarm::types::ToString(m), p.x(), p.y(), p.z());
+  }
+}
+
+void Run::Crashes() {
+  for (auto& c : plan_) {
+    if (c.id == 0 || sim_.mission_time() < c.at_s) continue;
+    if (c.announced) {
+      sim_.Fail(c.id, "swarm_sim --fail");
+    } else {
+      sim_.Crash(c.id);
+    }
+    if (!o_.quiet) {
+      std::printf("t=%7.1f s  agent %u %s\n", sim_.mission_time(), c.id,
+                  c.announced ? "fails (announced)" : "killed");
+    }
+    c.id = 0;
+  }
+}
+
+void Run::Progress() {
+  const auto& tr = sim_.tracker();
+  if (o_.quiet || sim_.mission_time() < next_progress_) return;
+  std::printf(
+      "t=%7.1f s  coverage %5.1f %%  survivors found %d/%zu rescued %d  alive %d  "
+      "leader %u term %u\n",
+      sim_.mission_time(), 100.0 * tr.coverage(), tr.TrueSurvivorsFound(),
+      scenario_.survivors.size(), tr.TrueSurvivorsRescued(), tr.AgentsAlive(), tr.leader(),
+      tr.term());
+  std::fflush(stdout);
+  next_progress_ += o_.progress_s;
+}
+
+bool Run::Fly() {
+  const double limit = o_.max_s > 0.0 ? o_.max_s : scenario_.max_duration_s + 600.0;
+  while (sim_.mission_time() < limit) {
+    sim_.Step();
+    if (o_.trace) Trace();
+    Crashes();
+    Progress();
+    if (sim_.tracker().MissionComplete()) return true;
+  }
+  return false;
+}
+
+json AllocationsJson(const sim::MissionSim& sim) {
+  json out = json::array();
   for (const auto& a : sim.allocations()) {
     json as;
     for (const auto& x : a.assignments)
       as.push_back({{"agent", x.agent_id}, {"regions", x.regions.size()}});
-    out_allocations.push_back({{"issuer", a.issuer_id},
-                               {"term", a.term},
-                               {"version", a.version},
-                               {"mission_time_s", a.mission_time_s},
-                               {"assignments", as}});
+    out.push_back({{"issuer", a.issuer_id},
+                   {"term", a.term},
+                   {"version", a.version},
+                   {"mission_time_s", a.mission_time_s},
+                   {"assignments", as}});
   }
+  return out;
+}
+
+// The run's result: the verdict, the ledger's figures, the allocations, the safety figures
+// and every agent's last state.
+json ResultJson(const Options& o,
+                const swarm::mission::Scenario& scenario,
+                const sim::MissionSim& sim,
+                const ledger::Verdict& verdict,
+                bool complete,
+                double wall_s) {
+  const auto& tr = sim.tracker();
   int leaders_violations = 0;
   for (const auto& [term, who] : sim.leaders_by_term()) {
     if (who.size() > 1) ++leaders_violations;
   }
   json out = {
       {"scenario", scenario.name},
-      {"seed", seed},
+      {"seed", o.seed},
       {"outcome", ledger::ToString(verdict.outcome)},
       {"complete", verdict.outcome == ledger::Outcome::kComplete},
       {"ended", complete},
@@ -198,12 +241,12 @@ int main(int argc, char** argv) {
       {"implausible_coverage_claims", tr.implausible_coverage_claims()},
       {"implausible_coverage_held", tr.implausible_coverage_held()},
       {"agents_implausible_coverage_claims", AgentsImplausibleClaims(sim)},
-      {"allocations", out_allocations},
+      {"allocations", AllocationsJson(sim)},
       {"terms_with_two_leaders", leaders_violations},
       {"min_separation_m", sim.min_separation_m()},
       {"closest_pair", ClosestJson(sim.closest())},
-      {"partition_ok", partition_ok},
-      {"wall_s", app::MonotonicNowS() - wall0}};
+      {"partition_ok", sim.partition_violations() == 0},
+      {"wall_s", wall_s}};
   for (const auto& [id, st] : tr.agents()) {
     out["agents"].push_back({{"id", id},
                              {"mode", swarm::types::ToString(st.mode)},
@@ -211,7 +254,33 @@ int main(int argc, char** argv) {
                              {"battery_soc", st.battery_soc},
                              {"p_enu_m", {st.p_W.x(), st.p_W.y(), st.p_W.z()}}});
   }
-  if (!quiet) {
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"swarmsar deterministic mission simulation"};
+  Options o;
+  AddOptions(&cli, &o);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : app::kExitUsage;
+  }
+  swarm::mission::Scenario scenario;
+  std::vector<Crash> plan;
+  if (!app::LoadScenarioOrReport(o.scenario_path, &scenario) || !PlanCrashes(o, scenario, &plan)) {
+    return app::kExitUsage;
+  }
+  const double wall0 = app::MonotonicNowS();
+  Run run(o, scenario, std::move(plan));
+  const bool complete = run.Fly();
+  const sim::MissionSim& sim = run.sim();
+  const ledger::Verdict verdict =
+      ledger::Judge(scenario, sim.tracker(), {complete, sim.mission_time(), true});
+  const json out = ResultJson(o, scenario, sim, verdict, complete, app::MonotonicNowS() - wall0);
+  if (!o.quiet) {
     std::printf("mission %s\n", ledger::ToString(verdict.outcome));
     for (const auto& r : verdict.reasons) std::printf("  %s: %s\n", r.code.c_str(), r.text.c_str());
     std::fflush(stdout);
