@@ -46,6 +46,7 @@ struct InjectOptions {
   std::string kind;
   int index = 0;
   double magnitude = 0.0, at_s = 0.0, duration_s = 0.0, timeout_s = 30.0;
+  int signal = SIGKILL;  ///< --kind kill
   app::DdsOptions dds;
 };
 
@@ -129,105 +130,133 @@ int Inject(const InjectOptions& io) {
   return silent == 0 ? app::kExitOk : app::kExitFailure;
 }
 
+void AddInject(CLI::App* inject, InjectOptions* io) {
+  inject->add_option("--scenario", io->scenario, "scenario file (YAML)")->required();
+  inject->add_option("--target", io->target, "agent id (0: every agent)")
+      ->required()
+      ->check(CLI::Range(0, 99));
+  io->kind = "crash";
+  inject
+      ->add_option("--kind", io->kind,
+                   "motor, battery_drain, sensor_noise, comms_mute, crash (faults on swarm/fault), "
+                   "or kill (a signal to the agent's process on this host)")
+      ->check(
+          CLI::IsMember({"motor", "battery_drain", "sensor_noise", "comms_mute", "crash", "kill"}));
+  inject
+      ->add_option("--signal", io->signal,
+                   "signal for --kind kill (default 9, SIGKILL; 19 SIGSTOP freezes, 18 SIGCONT "
+                   "thaws)")
+      ->check(CLI::Range(1, 64));
+  inject->add_option("--index", io->index, "motor index, 0-3 (motor faults)")
+      ->check(CLI::Range(0, 7));
+  inject
+      ->add_option("--magnitude", io->magnitude,
+                   "thrust scale (motor: 0 cuts it), or drain/noise multiplier")
+      ->check(CLI::Range(0.0, 1000.0));
+  inject->add_option("--at", io->at_s, "mission time the fault starts, s (default 0: at once)")
+      ->check(CLI::Range(0.0, 1e6));
+  inject->add_option("--duration", io->duration_s, "seconds of mission time (0: until the end)")
+      ->check(CLI::Range(0.0, 1e6));
+  inject
+      ->add_option("--timeout", io->timeout_s,
+                   "wall seconds to wait for the answer (every agent's, for --target 0), sending "
+                   "again each second until then")
+      ->check(CLI::Range(0.1, 600.0));
+  app::AddDdsOptions(inject, &io->dds);
+}
+
+// The one seed of --seed, a replay (its option, to tell it was given).
+struct OneSeed {
+  std::uint64_t value = 0;
+  CLI::Option* option = nullptr;
+};
+
+void AddSim(CLI::App* sim, swarm::faults::SimOptions* so, OneSeed* seed) {
+  sim->add_option("--campaign", so->campaign, "campaign file (YAML)")->required();
+  sim->add_option("--scenario", so->scenario, "scenario file (default: the campaign's)");
+  sim->add_option("--seeds", so->seeds, "how many seeds (default: the campaign's)")
+      ->check(CLI::Range(1, 10000000));
+  sim->add_option("--first-seed", so->first_seed, "the first seed (default 1)");
+  seed->option = sim->add_option("--seed", seed->value, "run this one seed (a replay)");
+  sim->add_option("--jobs", so->jobs, "parallel runs (default 2)")->check(CLI::Range(1, 256));
+  sim->add_option("--out", so->out, "where verdict.json goes (default runs/faults/<name>-<time>)");
+  sim->add_flag("--verbose", so->verbose, "print every run: its faults and violations");
+  sim->add_flag("--quiet", so->quiet, "no progress lines");
+}
+
+void AddFuzz(CLI::App* fuzz, swarm::faults::FuzzOptions* fo, OneSeed* seed) {
+  fuzz->add_option("--count", fo->count, "how many scenarios (default 100)")
+      ->check(CLI::Range(1, 100000000));
+  fuzz->add_option("--first-seed", fo->first_seed, "the first scenario's seed (default 1)");
+  seed->option = fuzz->add_option("--seed", seed->value, "fly this one scenario (a replay)");
+  fuzz->add_option("--jobs", fo->jobs, "parallel runs (default 2)")->check(CLI::Range(1, 256));
+  fuzz->add_option("--out", fo->out,
+                   "where fuzz.json and failing scenarios go (default runs/faults/fuzz-<time>)");
+  fuzz->add_option("--max-agents", fo->generator.max_agents, "agents per scenario, at most")
+      ->check(CLI::Range(1, 100));
+  fuzz->add_option("--max-area-km2", fo->generator.max_area_km2, "area, at most (km2)")
+      ->check(CLI::Range(0.1, 100.0));
+  fuzz->add_option("--max-wind", fo->generator.max_wind_m_s, "wind at 20 ft, at most (m/s)")
+      ->check(CLI::Range(0.0, 30.0));
+  fuzz->add_flag("--quiet", fo->quiet, "no progress lines");
+  fuzz->add_option("--require", fo->require,
+                   "invariants whose violation fails the run, comma-separated (default: all)")
+      ->delimiter(',');
+}
+
+void AddRun(CLI::App* run, swarm::faults::LiveOptions* lo) {
+  run->add_option("--campaign", lo->campaign, "campaign file (YAML)")->required();
+  run->add_option("--scenario", lo->scenario, "scenario file (default: the campaign's)");
+  run->add_option("--runs", lo->runs, "how many runs (default: the campaign's)")
+      ->check(CLI::Range(1, 100000));
+  run->add_option("--first-run", lo->first_run, "the first run's number, which seeds its faults");
+  run->add_option("--time-scale", lo->time_scale, "mission s per wall s (default: the scenario's)")
+      ->check(CLI::Range(swarm::types::kMinTimeScale, swarm::types::kMaxTimeScale));
+  run->add_option("--out", lo->out, "where the runs and verdict.json go");
+  run->add_option("--bin-dir", lo->bin_dir, "where swarm_agent and swarm_gs are (default: here)");
+  run->add_flag("--verbose", lo->verbose, "print every fault and violation");
+  run->add_flag("--netns", lo->netns,
+                "a host per process in network namespaces (root): partitions and loss act on "
+                "real packets; exit 77 where namespaces cannot be made");
+  app::AddDdsOptions(run, &lo->dds);
+}
+
+// `inject --kind kill`: a signal to the agent's process on this host.
+int Kill(const InjectOptions& io) {
+  swarm::mission::Scenario scenario;
+  if (!app::LoadScenarioOrReport(io.scenario, &scenario)) return app::kExitUsage;
+  if (io.target == 0 || scenario.FindAgent(static_cast<types::AgentId>(io.target)) == nullptr) {
+    std::cerr << io.scenario << ": agents: no agent with id " << io.target
+              << " (--target: kill takes one agent)\n";
+    return app::kExitUsage;
+  }
+  return swarm::faults::KillAgent(io.target, io.scenario, io.dds.domain_id, io.signal);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   app::InstallStopSignals();
   CLI::App cli{"swarmsar fault injection"};
   cli.require_subcommand(1);
+  InjectOptions io;
   CLI::App* inject = cli.add_subcommand("inject", "publish one fault on swarm/fault");
-  std::string scenario_path, kind = "crash";
-  int target = 0, index = 0;
-  double magnitude = 0.0, at_s = 0.0, duration_s = 0.0, timeout_s = 30.0;
-  app::DdsOptions dds;
-  inject->add_option("--scenario", scenario_path, "scenario file (YAML)")->required();
-  inject->add_option("--target", target, "agent id (0: every agent)")
-      ->required()
-      ->check(CLI::Range(0, 99));
-  inject
-      ->add_option("--kind", kind,
-                   "motor, battery_drain, sensor_noise, comms_mute, crash (faults on swarm/fault), "
-                   "or kill (a signal to the agent's process on this host)")
-      ->check(
-          CLI::IsMember({"motor", "battery_drain", "sensor_noise", "comms_mute", "crash", "kill"}));
-  int signal = SIGKILL;
-  inject
-      ->add_option("--signal", signal,
-                   "signal for --kind kill (default 9, SIGKILL; 19 SIGSTOP freezes, 18 SIGCONT "
-                   "thaws)")
-      ->check(CLI::Range(1, 64));
-  inject->add_option("--index", index, "motor index, 0-3 (motor faults)")->check(CLI::Range(0, 7));
-  inject
-      ->add_option("--magnitude", magnitude,
-                   "thrust scale (motor: 0 cuts it), or drain/noise multiplier")
-      ->check(CLI::Range(0.0, 1000.0));
-  inject->add_option("--at", at_s, "mission time the fault starts, s (default 0: at once)")
-      ->check(CLI::Range(0.0, 1e6));
-  inject->add_option("--duration", duration_s, "seconds of mission time (0: until the end)")
-      ->check(CLI::Range(0.0, 1e6));
-  inject
-      ->add_option("--timeout", timeout_s,
-                   "wall seconds to wait for the answer (every agent's, for --target 0), sending "
-                   "again each second until then")
-      ->check(CLI::Range(0.1, 600.0));
-  app::AddDdsOptions(inject, &dds);
-
+  AddInject(inject, &io);
+  swarm::faults::SimOptions so;
+  OneSeed sim_seed, fuzz_seed;
   CLI::App* sim =
       cli.add_subcommand("sim", "run a campaign in deterministic simulation, over seeds");
-  swarm::faults::SimOptions so;
-  std::uint64_t one_seed = 0;
-  sim->add_option("--campaign", so.campaign, "campaign file (YAML)")->required();
-  sim->add_option("--scenario", so.scenario, "scenario file (default: the campaign's)");
-  sim->add_option("--seeds", so.seeds, "how many seeds (default: the campaign's)")
-      ->check(CLI::Range(1, 10000000));
-  sim->add_option("--first-seed", so.first_seed, "the first seed (default 1)");
-  auto* seed_opt = sim->add_option("--seed", one_seed, "run this one seed (a replay)");
-  sim->add_option("--jobs", so.jobs, "parallel runs (default 2)")->check(CLI::Range(1, 256));
-  sim->add_option("--out", so.out, "where verdict.json goes (default runs/faults/<name>-<time>)");
-  sim->add_flag("--verbose", so.verbose, "print every run: its faults and violations");
-  sim->add_flag("--quiet", so.quiet, "no progress lines");
-
+  AddSim(sim, &so, &sim_seed);
+  swarm::faults::FuzzOptions fo;
   CLI::App* fuzz = cli.add_subcommand(
       "fuzz", "fly random valid scenarios in deterministic simulation and judge each mission");
-  swarm::faults::FuzzOptions fo;
-  std::uint64_t fuzz_seed = 0;
-  fuzz->add_option("--count", fo.count, "how many scenarios (default 100)")
-      ->check(CLI::Range(1, 100000000));
-  fuzz->add_option("--first-seed", fo.first_seed, "the first scenario's seed (default 1)");
-  auto* fuzz_seed_opt = fuzz->add_option("--seed", fuzz_seed, "fly this one scenario (a replay)");
-  fuzz->add_option("--jobs", fo.jobs, "parallel runs (default 2)")->check(CLI::Range(1, 256));
-  fuzz->add_option("--out", fo.out,
-                   "where fuzz.json and failing scenarios go (default runs/faults/fuzz-<time>)");
-  fuzz->add_option("--max-agents", fo.generator.max_agents, "agents per scenario, at most")
-      ->check(CLI::Range(1, 100));
-  fuzz->add_option("--max-area-km2", fo.generator.max_area_km2, "area, at most (km2)")
-      ->check(CLI::Range(0.1, 100.0));
-  fuzz->add_option("--max-wind", fo.generator.max_wind_m_s, "wind at 20 ft, at most (m/s)")
-      ->check(CLI::Range(0.0, 30.0));
-  fuzz->add_flag("--quiet", fo.quiet, "no progress lines");
-  fuzz->add_option("--require", fo.require,
-                   "invariants whose violation fails the run, comma-separated (default: all)")
-      ->delimiter(',');
-
+  AddFuzz(fuzz, &fo, &fuzz_seed);
+  swarm::faults::LiveOptions lo;
   CLI::App* run = cli.add_subcommand(
       "run",
       "run a campaign over real agent processes and a ground station (loopback DDS, or a "
       "network of namespaces with --netns)");
-  swarm::faults::LiveOptions lo;
-  run->add_option("--campaign", lo.campaign, "campaign file (YAML)")->required();
-  run->add_option("--scenario", lo.scenario, "scenario file (default: the campaign's)");
-  run->add_option("--runs", lo.runs, "how many runs (default: the campaign's)")
-      ->check(CLI::Range(1, 100000));
-  run->add_option("--first-run", lo.first_run, "the first run's number, which seeds its faults");
-  run->add_option("--time-scale", lo.time_scale, "mission s per wall s (default: the scenario's)")
-      ->check(CLI::Range(swarm::types::kMinTimeScale, swarm::types::kMaxTimeScale));
-  run->add_option("--out", lo.out, "where the runs and verdict.json go");
-  run->add_option("--bin-dir", lo.bin_dir, "where swarm_agent and swarm_gs are (default: here)");
-  run->add_flag("--verbose", lo.verbose, "print every fault and violation");
-  run->add_flag("--netns", lo.netns,
-                "a host per process in network namespaces (root): partitions and loss act on "
-                "real packets; exit 77 where namespaces cannot be made");
-  app::AddDdsOptions(run, &lo.dds);
+  AddRun(run, &lo);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -235,32 +264,12 @@ int main(int argc, char** argv) {
   }
   if (run->parsed()) return swarm::faults::RunLive(lo);
   if (fuzz->parsed()) {
-    if (fuzz_seed_opt->count() > 0) fo.seed = fuzz_seed;
+    if (fuzz_seed.option->count() > 0) fo.seed = fuzz_seed.value;
     return swarm::faults::RunFuzz(fo);
   }
   if (sim->parsed()) {
-    if (seed_opt->count() > 0) so.seed = one_seed;
+    if (sim_seed.option->count() > 0) so.seed = sim_seed.value;
     return swarm::faults::RunSim(so);
   }
-  if (kind == "kill") {
-    swarm::mission::Scenario scenario;
-    if (!app::LoadScenarioOrReport(scenario_path, &scenario)) return app::kExitUsage;
-    if (target == 0 || scenario.FindAgent(static_cast<types::AgentId>(target)) == nullptr) {
-      std::cerr << scenario_path << ": agents: no agent with id " << target
-                << " (--target: kill takes one agent)\n";
-      return app::kExitUsage;
-    }
-    return swarm::faults::KillAgent(target, scenario_path, dds.domain_id, signal);
-  }
-  InjectOptions io;
-  io.scenario = scenario_path;
-  io.target = target;
-  io.kind = kind;
-  io.index = index;
-  io.magnitude = magnitude;
-  io.at_s = at_s;
-  io.duration_s = duration_s;
-  io.timeout_s = timeout_s;
-  io.dds = dds;
-  return Inject(io);
+  return io.kind == "kill" ? Kill(io) : Inject(io);
 }
