@@ -9,7 +9,7 @@ target_include_directories(swarm_launch_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/l
 target_link_libraries(swarm_launch_lib PUBLIC swarm::app swarm::mission PRIVATE yaml-cpp)
 swarm_warnings(swarm_launch_lib)
 
-add_executable(swarm_launch launch/main.cpp)
+add_executable(swarm_launch launch/main.cpp launch/local.cpp launch/placed.cpp launch/supervise.cpp)
 target_link_libraries(swarm_launch PRIVATE swarm_launch_lib swarm_netlab)
 swarm_warnings(swarm_launch)
 
