@@ -227,6 +227,110 @@ bool PrepareDir(const fs::path& dir, std::string* error) {
   return true;
 }
 
+// init: the CA (if absent), every identity (if absent), their permissions and the governance.
+int Init(Pki k,
+         const std::string& dir,
+         const std::string& scenario_path,
+         std::vector<int> agents,
+         int ground_stations) {
+  std::string error;
+  if (!scenario_path.empty()) {
+    swarm::mission::Scenario scenario;
+    if (!swarm::app::LoadScenarioOrReport(scenario_path, &scenario)) {
+      return swarm::app::kExitUsage;
+    }
+    for (const auto& a : scenario.agents) agents.push_back(a.id);
+  }
+  if (agents.empty()) {
+    std::cerr << "init: give --scenario or --agents\n";
+    return swarm::app::kExitUsage;
+  }
+  std::cout << "swarm PKI in " << dir << (k.faults ? " (fault injection granted)" : "") << "\n";
+  if (!PrepareDir(k.dir, &error) || !MakeCa(k, &error)) {
+    std::cerr << error << "\n";
+    return swarm::app::kExitFailure;
+  }
+  const auto names = Names(agents, ground_stations);
+  for (const auto& name : names) {
+    if (!MakeIdentity(k, name, &error) || !WritePermissions(k, name, &error)) {
+      std::cerr << error << "\n";
+      return swarm::app::kExitFailure;
+    }
+  }
+  if (!WriteGovernance(k, &error)) {
+    std::cerr << error << "\n";
+    return swarm::app::kExitFailure;
+  }
+  std::cout << "  " << names.size() << " identities with signed permissions; governance signed\n"
+            << "use: --security " << dir << " (or comms: {security: " << dir
+            << "} in the scenario)\n";
+  return swarm::app::kExitOk;
+}
+
+// rotate: one identity retired (to retired/<time>/) and issued a new key and certificate.
+int Rotate(Pki k, const std::string& rotate_name) {
+  std::string error;
+  if (!fs::exists(k.dir / sec::CertFile(rotate_name))) {
+    std::cerr << (k.dir / sec::CertFile(rotate_name)).string() << ": no such identity\n";
+    return swarm::app::kExitUsage;
+  }
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::gmtime(&now));
+  const fs::path retired = k.dir / "retired" / stamp;
+  std::error_code ec;
+  fs::create_directories(retired, ec);
+  for (const auto& f : {sec::KeyFile(rotate_name), sec::CertFile(rotate_name)}) {
+    fs::rename(k.dir / f, retired / f, ec);
+    if (ec) {
+      std::cerr << (k.dir / f).string() << ": cannot retire it: " << ec.message() << "\n";
+      return swarm::app::kExitFailure;
+    }
+  }
+  // The grant keeps the fault permission it had.
+  std::ifstream perms(k.dir / ("permissions_" + rotate_name + ".xml"));
+  const std::string text((std::istreambuf_iterator<char>(perms)), std::istreambuf_iterator<char>());
+  k.faults = text.find("swarm/fault") != std::string::npos;
+  if (!MakeIdentity(k, rotate_name, &error) || !WritePermissions(k, rotate_name, &error)) {
+    std::cerr << error << "\n";
+    return swarm::app::kExitFailure;
+  }
+  std::cout << rotate_name << ": rotated; the old key and certificate are in " << retired.string()
+            << "\nrestart that participant with the new files; peers need nothing new (same CA)\n";
+  return swarm::app::kExitOk;
+}
+
+// check: every identity verified against the CA, its key private, its permissions signed.
+int Check(const Pki& k, const std::string& dir) {
+  int bad = 0;
+  const auto names = Existing(k.dir);
+  if (names.empty()) {
+    std::cerr << dir << ": no identities\n";
+    return swarm::app::kExitUsage;
+  }
+  for (const auto& name : names) {
+    std::string out;
+    const int rc = RunCommand({"openssl", "verify", "-CAfile", (k.dir / sec::kCaCert).string(),
+                               (k.dir / sec::CertFile(name)).string()},
+                              &out);
+    struct stat st {};
+    const bool key_private =
+        stat((k.dir / sec::KeyFile(name)).c_str(), &st) == 0 && (st.st_mode & 077) == 0;
+    const bool perms = fs::exists(k.dir / sec::PermissionsFile(name));
+    const bool ok = rc == 0 && key_private && perms;
+    bad += !ok;
+    std::cout << "  " << name << ": " << (ok ? "ok" : "BAD")
+              << (rc != 0 ? " (certificate does not verify against the CA)" : "")
+              << (!key_private ? " (key missing or readable by others)" : "")
+              << (!perms ? " (no signed permissions)" : "") << "\n";
+  }
+  if (!fs::exists(k.dir / sec::kGovernance)) {
+    std::cout << "  governance: missing\n";
+    ++bad;
+  }
+  return bad == 0 ? swarm::app::kExitOk : swarm::app::kExitFailure;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -270,105 +374,12 @@ int main(int argc, char** argv) {
     return cli.exit(e) == 0 ? 0 : swarm::app::kExitUsage;
   }
   k.dir = dir;
-  std::string error;
   if (RunCommand({"openssl", "version"}) != 0) {
     std::cerr << "swarm_pki: openssl not found (Debian: apt-get install openssl)\n";
     return swarm::app::kExitFailure;
   }
 
-  if (*init) {
-    if (!scenario_path.empty()) {
-      swarm::mission::Scenario scenario;
-      if (!swarm::app::LoadScenarioOrReport(scenario_path, &scenario)) {
-        return swarm::app::kExitUsage;
-      }
-      for (const auto& a : scenario.agents) agents.push_back(a.id);
-    }
-    if (agents.empty()) {
-      std::cerr << "init: give --scenario or --agents\n";
-      return swarm::app::kExitUsage;
-    }
-    std::cout << "swarm PKI in " << dir << (k.faults ? " (fault injection granted)" : "") << "\n";
-    if (!PrepareDir(k.dir, &error) || !MakeCa(k, &error)) {
-      std::cerr << error << "\n";
-      return swarm::app::kExitFailure;
-    }
-    const auto names = Names(agents, ground_stations);
-    for (const auto& name : names) {
-      if (!MakeIdentity(k, name, &error) || !WritePermissions(k, name, &error)) {
-        std::cerr << error << "\n";
-        return swarm::app::kExitFailure;
-      }
-    }
-    if (!WriteGovernance(k, &error)) {
-      std::cerr << error << "\n";
-      return swarm::app::kExitFailure;
-    }
-    std::cout << "  " << names.size() << " identities with signed permissions; governance signed\n"
-              << "use: --security " << dir << " (or comms: {security: " << dir
-              << "} in the scenario)\n";
-    return swarm::app::kExitOk;
-  }
-
-  if (*rotate) {
-    if (!fs::exists(k.dir / sec::CertFile(rotate_name))) {
-      std::cerr << (k.dir / sec::CertFile(rotate_name)).string() << ": no such identity\n";
-      return swarm::app::kExitUsage;
-    }
-    char stamp[32];
-    const std::time_t now = std::time(nullptr);
-    std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::gmtime(&now));
-    const fs::path retired = k.dir / "retired" / stamp;
-    std::error_code ec;
-    fs::create_directories(retired, ec);
-    for (const auto& f : {sec::KeyFile(rotate_name), sec::CertFile(rotate_name)}) {
-      fs::rename(k.dir / f, retired / f, ec);
-      if (ec) {
-        std::cerr << (k.dir / f).string() << ": cannot retire it: " << ec.message() << "\n";
-        return swarm::app::kExitFailure;
-      }
-    }
-    // The grant keeps the fault permission it had.
-    std::ifstream perms(k.dir / ("permissions_" + rotate_name + ".xml"));
-    const std::string text((std::istreambuf_iterator<char>(perms)),
-                           std::istreambuf_iterator<char>());
-    k.faults = text.find("swarm/fault") != std::string::npos;
-    if (!MakeIdentity(k, rotate_name, &error) || !WritePermissions(k, rotate_name, &error)) {
-      std::cerr << error << "\n";
-      return swarm::app::kExitFailure;
-    }
-    std::cout
-        << rotate_name << ": rotated; the old key and certificate are in " << retired.string()
-        << "\nrestart that participant with the new files; peers need nothing new (same CA)\n";
-    return swarm::app::kExitOk;
-  }
-
-  // check
-  int bad = 0;
-  const auto names = Existing(k.dir);
-  if (names.empty()) {
-    std::cerr << dir << ": no identities\n";
-    return swarm::app::kExitUsage;
-  }
-  for (const auto& name : names) {
-    std::string out;
-    const int rc = RunCommand({"openssl", "verify", "-CAfile", (k.dir / sec::kCaCert).string(),
-                               (k.dir / sec::CertFile(name)).string()},
-                              &out);
-    struct stat st {};
-    const bool key_private =
-        stat((k.dir / sec::KeyFile(name)).c_str(), &st) == 0 && (st.st_mode & 077) == 0;
-    const bool perms = fs::exists(k.dir / sec::PermissionsFile(name));
-    const bool ok = rc == 0 && key_private && perms;
-    bad += !ok;
-    std::cout << "  " << name << ": " << (ok ? "ok" : "BAD")
-              << (rc != 0 ? " (certificate does not verify against the CA)" : "")
-              << (!key_private ? " (key missing or readable by others)" : "")
-              << (!perms ? " (no signed permissions)" : "") << "\n";
-  }
-  if (!fs::exists(k.dir / sec::kGovernance)) {
-    std::cout << "  governance: missing\n";
-    ++bad;
-  }
-  return bad == 0 ? swarm::app::kExitOk : swarm::app::kExitFailure;
+  if (*init) return Init(k, dir, scenario_path, agents, ground_stations);
+  if (*rotate) return Rotate(k, rotate_name);
+  return Check(k, dir);
 }
