@@ -1,24 +1,26 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})  # support/: what the tests share
 set(SWARM_TEST_DEFS SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SWARM_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 
 # Pure unit tests: no DDS, no processes.
 add_executable(swarm_unit_tests
-  unit/scenario_test.cpp
-  unit/generator_test.cpp
-  unit/membership_test.cpp
-  unit/until_test.cpp
-  unit/console_test.cpp
-  unit/json_test.cpp
-  unit/vehicle_test.cpp
+  unit/mission/scenario_test.cpp
+  unit/mission/shipped_scenarios_test.cpp
+  unit/mission/generator_test.cpp
+  unit/coordination/membership_test.cpp
+  unit/groundstation/until_test.cpp
+  unit/groundstation/console_test.cpp
+  unit/app/json_test.cpp
+  unit/mission/vehicle_test.cpp
   unit/coordination/allocation_test.cpp
   unit/coordination/election_test.cpp
   unit/coordination/claim_screen_test.cpp
   unit/coordination/duplicate_id_test.cpp
   unit/coordination/scenario_agreement_test.cpp
-  unit/campaign_file_test.cpp
-  unit/process_test.cpp
+  unit/tools/campaign_file_test.cpp
+  unit/app/process_test.cpp
   unit/app/command_line_test.cpp)
 target_link_libraries(swarm_unit_tests PRIVATE swarm::mission swarm::coordination swarm_gs_lib
                                                swarm_campaign_file
@@ -84,11 +86,11 @@ gtest_discover_tests(swarm_planning_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOU
 
 # The DDS edge: conversions, CDR round trips, QoS, two participants in one process.
 add_executable(swarm_comms_tests
-  unit/convert_test.cpp
-  unit/rejections_test.cpp
-  unit/id_quota_test.cpp
-  unit/silence_watch_test.cpp
-  unit/comms_test.cpp)
+  unit/comms/convert_test.cpp
+  unit/comms/rejections_test.cpp
+  unit/comms/id_quota_test.cpp
+  unit/comms/silence_watch_test.cpp
+  unit/comms/comms_test.cpp)
 target_link_libraries(swarm_comms_tests PRIVATE swarm::comms swarm::app GTest::gtest_main)
 target_compile_definitions(swarm_comms_tests PRIVATE ${SWARM_TEST_DEFS})
 swarm_warnings(swarm_comms_tests)

@@ -16,8 +16,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "../test_domain.hpp"
 #include "pki_util.hpp"
+#include "support/fixtures.hpp"
+#include "support/test_domain.hpp"
 #include "swarm/comms/pubsub.hpp"
 #include "swarm/mission/scenario.hpp"
 
@@ -41,21 +42,17 @@ struct Events {
 
 // A forger copies what it hears: the agents' scenario digest is in every state.
 std::uint64_t ScenarioDigest() {
-  static const std::uint64_t digest =
-      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/five_agents.yaml")
-          .digest;
+  static const std::uint64_t digest = testing::TestScenario("five_agents.yaml").digest;
   return digest;
 }
 
 types::AgentState State(types::AgentId id, std::uint32_t term, std::uint32_t seq) {
-  types::AgentState s;
-  s.scenario_digest = ScenarioDigest();
-  s.agent_id = id;
-  s.incarnation = 9;
-  s.seq = seq;
-  s.term = term;
-  s.p_W = {1, 2, 30};
-  return s;
+  return testing::StateOf(id)
+      .Digest(ScenarioDigest())
+      .Incarnation(9)
+      .Seq(seq)
+      .Term(term)
+      .At({1, 2, 30});
 }
 
 types::ElectionMessage Leader(types::AgentId id, std::uint32_t term) {
@@ -76,7 +73,7 @@ TEST(Hostile, AnAgentRejectsForgedAndStaleSamplesAndReportsThemOncePerPeriod) {
   ASSERT_GE(agent, 0);
   if (agent == 0) {
     if (freopen(log.c_str(), "w", stdout) == nullptr || dup2(fileno(stdout), 2) < 0) _exit(127);
-    const std::string scenario = std::string(SWARM_SOURCE_DIR) + "/tests/data/five_agents.yaml";
+    const std::string scenario = testing::TestData("five_agents.yaml");
     execl(Bin("swarm_agent").c_str(), "swarm_agent", "--id", "1", "--scenario", scenario.c_str(),
           "--wait-start", "--domain", std::to_string(domain).c_str(), nullptr);
     _exit(127);
@@ -248,7 +245,7 @@ void RunAttackedMission(const Attacker& who) {
       fs::temp_directory_path() / ("swarm_hostile_" + who.name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string scenario = std::string(SWARM_SOURCE_DIR) + "/tests/data/mission_3.yaml";
+  const std::string scenario = testing::TestData("mission_3.yaml");
   std::vector<std::string> args = {
       Bin("swarm_launch"), "--scenario",           scenario,      "--run-dir", dir + "/run",
       "--domain",          std::to_string(domain), "--transport", "udp"};

@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "../test_domain.hpp"
 #include "process_util.hpp"
+#include "support/test_domain.hpp"
 
 namespace swarm::testing {
 namespace {

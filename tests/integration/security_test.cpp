@@ -14,8 +14,9 @@
 
 #include <gtest/gtest.h>
 
-#include "../test_domain.hpp"
 #include "pki_util.hpp"
+#include "support/fixtures.hpp"
+#include "support/test_domain.hpp"
 #include "swarm/app/process.hpp"
 #include "swarm/comms/pubsub.hpp"
 #include "swarm/comms/security.hpp"
@@ -68,12 +69,7 @@ struct Count {
 };
 
 types::AgentState State(types::AgentId id, std::uint32_t seq) {
-  types::AgentState s;
-  s.agent_id = id;
-  s.incarnation = 1;
-  s.seq = seq;
-  s.p_W = {1, 2, 30};
-  return s;
+  return testing::StateOf(id).Incarnation(1).Seq(seq).At({1, 2, 30});
 }
 
 TEST(Security, PkiFilesArePrivateAndCheck) {

@@ -2,6 +2,7 @@
 // to base and land one agent, re-task a searcher, and the refusals.
 #include <gtest/gtest.h>
 
+#include "support/fixtures.hpp"
 #include "swarm/mission/scenario.hpp"
 #include "swarm/planning/geometry.hpp"
 #include "swarm/sim/mission_sim.hpp"
@@ -11,9 +12,7 @@ namespace {
 
 using types::CommandKind;
 
-mission::Scenario Load(const std::string& name) {
-  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/" + name);
-}
+mission::Scenario Load(const std::string& name) { return testing::TestScenario(name); }
 
 types::MissionCommand Cmd(CommandKind kind, types::AgentId target, std::uint64_t id) {
   types::MissionCommand c;

@@ -2,6 +2,7 @@
 // each republish period and when a member or a leader is new, nothing for what it merged.
 #include <gtest/gtest.h>
 
+#include "support/fixtures.hpp"
 #include "swarm/brain/brain.hpp"
 #include "swarm/mission/scenario.hpp"
 #include "swarm/planning/geometry.hpp"
@@ -9,9 +10,7 @@
 namespace swarm::brain {
 namespace {
 
-mission::Scenario Load(const std::string& name) {
-  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/" + name);
-}
+mission::Scenario Load(const std::string& name) { return testing::TestScenario(name); }
 
 std::vector<types::CoverageState> Tick(Brain* b, double t) {
   Outbox out;
@@ -33,11 +32,12 @@ types::AgentState Idle(types::AgentId id,
 
 // Agent id's state searching at 50 m above p: where its camera was.
 types::AgentState Above(types::AgentId id, std::uint32_t seq, const Eigen::Vector2d& p, double t) {
-  types::AgentState s = Idle(id, seq);
-  s.mode = types::Mode::kSearch;
-  s.p_W = Eigen::Vector3d(p.x(), p.y(), 50.0);
-  s.mission_time_s = t;
-  return s;
+  return testing::StateOf(id)
+      .Incarnation(1)
+      .Seq(seq)
+      .Mode(types::Mode::kSearch)
+      .At({p.x(), p.y(), 50.0})
+      .Time(t);
 }
 
 TEST(CoveragePublication, WindowsOfOwnSweepsSnapshotsOfEverythingEachRepublishPeriod) {
@@ -90,14 +90,12 @@ types::AgentState Idle(types::AgentId id,
                        std::uint32_t seq,
                        std::uint32_t term,
                        types::AgentId leader) {
-  types::AgentState s;
-  s.agent_id = id;
-  s.incarnation = 1;
-  s.seq = seq;
-  s.mode = types::Mode::kIdle;
-  s.term = term;
-  s.leader_id = leader;
-  return s;
+  return testing::StateOf(id)
+      .Incarnation(1)
+      .Seq(seq)
+      .Mode(types::Mode::kIdle)
+      .Term(term)
+      .Leader(leader);
 }
 
 TEST(CoveragePublication, ANewMemberGetsTheLeadersSnapshotAtOnce) {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/fixtures.hpp"
 #include "swarm/campaign/campaign.hpp"
 #include "swarm/mission/scenario.hpp"
 
@@ -14,9 +15,7 @@ namespace {
 
 using types::AgentId;
 
-mission::Scenario Load(const std::string& name) {
-  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/" + name);
-}
+mission::Scenario Load(const std::string& name) { return testing::TestScenario(name); }
 
 PlannedFault At(FaultAction a, TargetRule r, double t, double duration = 30.0) {
   PlannedFault f;

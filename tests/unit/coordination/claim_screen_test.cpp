@@ -1,6 +1,7 @@
 // The edge's memory of each agent's term: replays and forgeries that go back in term are
 // caught; what honest agents do (elections, a cut-off leader, a restart) passes.
 #include "swarm/coordination/claim_screen.hpp"
+#include "support/fixtures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,11 +9,7 @@ namespace swarm::coordination {
 namespace {
 
 types::AgentState State(types::AgentId id, std::uint32_t incarnation, std::uint32_t term) {
-  types::AgentState s;
-  s.agent_id = id;
-  s.incarnation = incarnation;
-  s.term = term;
-  return s;
+  return testing::StateOf(id).Incarnation(incarnation).Term(term);
 }
 
 types::ElectionMessage Leader(types::AgentId id, std::uint32_t term) {

@@ -1,15 +1,14 @@
 // The mission's verdict: "complete" only when the area was swept, every true survivor named by
 // a report and no agent lost without an injected fault; otherwise what went wrong, by reason.
 #include "swarm/ledger/verdict.hpp"
+#include "support/fixtures.hpp"
 
 #include <gtest/gtest.h>
 
 namespace swarm::ledger {
 namespace {
 
-mission::Scenario Small() {
-  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/small_3.yaml");
-}
+mission::Scenario Small() { return testing::TestScenario("small_3.yaml"); }
 
 void Swept(const mission::Scenario& sc, MissionTracker* tr, double fraction = 1.0) {
   planning::CoverageGrid g(sc.area_W, sc.coverage_cell_m);

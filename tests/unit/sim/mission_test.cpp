@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/fixtures.hpp"
 #include "swarm/coordination/allocation.hpp"
 #include "swarm/ledger/tracker.hpp"
 #include "swarm/ledger/verdict.hpp"
@@ -16,13 +17,11 @@
 namespace swarm::sim {
 namespace {
 
-mission::Scenario Load(const std::string& name) {
-  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/" + name);
-}
+mission::Scenario Load(const std::string& name) { return testing::TestScenario(name); }
 
 // A scenario of tests/data flown to its end (or to its max_duration_s and 600 s more).
 std::unique_ptr<MissionSim> FlyData(const std::string& name, std::uint64_t seed) {
-  const auto sc = mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/" + name);
+  const auto sc = testing::TestScenario(name);
   auto sim = std::make_unique<MissionSim>(sc, MissionSimParams{}, seed);
   EXPECT_TRUE(sim->Run(sc.max_duration_s + 600.0)) << name << " did not end";
   return sim;
@@ -427,8 +426,7 @@ TEST(MissionSim, AnAgentLandingDoesNotClimbBackIntoTheLevelOfOneCrossingOverIt) 
 }
 
 TEST(MissionSim, ARowOfBasesDepartsALayerApart) {
-  const auto sc =
-      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/row_departure.yaml");
+  const auto sc = testing::TestScenario("row_departure.yaml");
   MissionSim sim(sc, {}, 20);
   ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
   EXPECT_GE(sim.min_separation_m(), 5.0);
@@ -457,8 +455,7 @@ TEST(MissionSim, SearchersComingHomeOnWhatIsLeftLandSafely) {
 
 TEST(MissionSim, TheSearchBoundOfALongStripIsTheWayToItsFarEnd) {
   // tests/data/long_strip.yaml: A / (N W v) is 243 s, but the far end is 3 km from the base.
-  const auto sc =
-      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/long_strip.yaml");
+  const auto sc = testing::TestScenario("long_strip.yaml");
   const brain::BrainParams params;
   const double w = params.camera.SweepWidth(sc.search_height_m);
   const double climb = sc.search_height_m / params.climb_rate_m_s;
@@ -499,8 +496,7 @@ TEST(MissionSim, ASquadronMemberLateAtItsStartJoinsItsSlotAtBoundedRates) {
 TEST(MissionSim, WhenNoRescuerCanFlyAnyMoreTheMissionEndsAndSaysWhatWasLeft) {
   // tests/data/spent_rescuer.yaml: its one rescuer serves four or five and lands spent. The
   // mission ran to max_duration_s; now the leader says rescue_exhausted and it ends.
-  const auto sc =
-      mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/spent_rescuer.yaml");
+  const auto sc = testing::TestScenario("spent_rescuer.yaml");
   MissionSim sim(sc, {}, 5);
   ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
   const auto& tr = sim.tracker();

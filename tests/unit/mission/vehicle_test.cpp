@@ -1,6 +1,7 @@
 // A scenario agent's simulated airframe: placed on the scenario's terrain, idle, draining its
 // battery through the avionics only.
 #include "swarm/mission/vehicle.hpp"
+#include "support/fixtures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +10,7 @@ namespace {
 
 TEST(SimulatedVehicleTest, IdleOnTheTerrainDrainsOnlyTheAvionics) {
   // Given agent 2 of the case study, whose start lies on a mountain's foot
-  const Scenario s =
-      LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/case_study.yaml");
+  const Scenario s = testing::TestScenario("case_study.yaml");
   const AgentSpec& agent = *s.FindAgent(2);
   SimulatedVehicle v(s, agent);
   const double ground = physics::Terrain(s.terrain).Height(agent.start_W.head<2>());
@@ -31,7 +31,7 @@ TEST(SimulatedVehicleTest, IdleOnTheTerrainDrainsOnlyTheAvionics) {
 }
 
 TEST(SimulatedVehicleTest, AdvanceIsBoundedAndResumable) {
-  const Scenario s = LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/small_3.yaml");
+  const Scenario s = testing::TestScenario("small_3.yaml");
   SimulatedVehicle v(s, s.agents[0]);
   EXPECT_EQ(v.AdvanceTo(10.0, 500), 500);  // capped
   EXPECT_NEAR(v.time_s(), 0.5, 1e-9);
@@ -40,7 +40,7 @@ TEST(SimulatedVehicleTest, AdvanceIsBoundedAndResumable) {
 }
 
 TEST(SimulatedVehicleTest, UnknownAirframeIsRefused) {
-  Scenario s = LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/small_3.yaml");
+  Scenario s = testing::TestScenario("small_3.yaml");
   AgentSpec a = s.agents[0];
   a.airframe = "zeppelin";
   EXPECT_THROW(SimulatedVehicle(s, a), std::invalid_argument);

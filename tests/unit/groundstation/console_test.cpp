@@ -4,29 +4,25 @@
 
 #include "console_model.hpp"
 #include "map_view.hpp"
+#include "support/fixtures.hpp"
 #include "swarm/mission/scenario.hpp"
 
 namespace swarm::gs {
 namespace {
 
-mission::Scenario Small() {
-  return mission::LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tests/data/small_3.yaml");
-}
+mission::Scenario Small() { return testing::TestScenario("small_3.yaml"); }
 
 types::AgentState State(types::AgentId id, std::uint32_t seq, double t) {
-  types::AgentState s;
-  s.agent_id = id;
-  s.incarnation = 100 + id;
-  s.seq = seq;
-  s.mission_time_s = t;
-  s.mode = types::Mode::kSearch;
-  s.p_W = {100.0, 120.0, 50.0};
-  s.v_W = {0.0, 8.0, 0.0};
-  s.battery_soc = 0.8;
-  s.battery_voltage_v = 15.9;
-  s.term = 1;
-  s.leader_id = 2;
-  return s;
+  return testing::StateOf(id)
+      .Incarnation(100u + id)
+      .Seq(seq)
+      .Time(t)
+      .Mode(types::Mode::kSearch)
+      .At({100.0, 120.0, 50.0})
+      .Velocity({0.0, 8.0, 0.0})
+      .Battery(0.8, 15.9)
+      .Term(1)
+      .Leader(2);
 }
 
 int Count(const ConsoleModel& m, const std::string& kind) {

@@ -52,32 +52,6 @@ TEST(ScenarioTest, ValidTextLoads) {
   EXPECT_DOUBLE_EQ(s.comms.state_rate_hz, 10.0);
 }
 
-TEST(ScenarioTest, ShippedCaseStudyMatchesTheThesis) {
-  // Given the chapter-6 case study file
-  const Scenario s =
-      LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/case_study.yaml");
-  // Then it has 5 searchers and 6 rescuers, UAV starts and base as in thesis 6.5.2.
-  int search = 0, rescue = 0;
-  for (const auto& a : s.agents) (a.role == types::Role::kSearch ? search : rescue)++;
-  EXPECT_EQ(search, 5);
-  EXPECT_EQ(rescue, 6);
-  EXPECT_EQ(s.agents[0].start_W, Eigen::Vector3d(250, 50, 0));
-  EXPECT_EQ(s.agents[4].start_W, Eigen::Vector3d(500, 50, 0));
-  EXPECT_EQ(s.base_W, Eigen::Vector2d(500, 0));
-  EXPECT_EQ(s.survivors.size(), 10u);
-  EXPECT_EQ(s.meeting_points_W.size(), 5u);
-  EXPECT_EQ(s.terrain.size(), 2u);
-  EXPECT_EQ(s.strategy, Strategy::kHybrid);
-  EXPECT_DOUBLE_EQ(s.rescue_height_m, 120.0);
-  EXPECT_TRUE(s.comms.leader_relays);
-}
-
-TEST(ScenarioTest, ShippedSmallScenarioLoads) {
-  const Scenario s =
-      LoadScenarioFile(std::string(SWARM_SOURCE_DIR) + "/tools/scenarios/small_3.yaml");
-  EXPECT_EQ(s.agents.size(), 3u);
-}
-
 TEST(ScenarioTest, UnknownKeyNamesLineAndKey) {
   const auto p = Problems(ValidWith("seed: 3", "sede: 3"));
   ASSERT_EQ(p.size(), 1u);

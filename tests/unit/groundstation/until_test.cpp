@@ -1,5 +1,6 @@
 // The ground station's --until conditions and roster bookkeeping.
 #include "roster.hpp"
+#include "support/fixtures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,11 +19,7 @@ agents:
 }
 
 types::AgentState State(types::AgentId id, uint32_t seq) {
-  types::AgentState s;
-  s.agent_id = id;
-  s.incarnation = 1;
-  s.seq = seq;
-  return s;
+  return testing::StateOf(id).Incarnation(1).Seq(seq);
 }
 
 TEST(UntilTest, ParsesEveryClause) {

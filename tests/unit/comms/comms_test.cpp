@@ -18,7 +18,8 @@
 
 #include <fastdds/dds/core/StackAllocatedSequence.hpp>
 
-#include "../test_domain.hpp"
+#include "support/fixtures.hpp"
+#include "support/test_domain.hpp"
 #include "swarm/comms/addressed_filter.hpp"
 #include "swarm/comms/pubsub.hpp"
 #include "swarm/comms/static_discovery.hpp"
@@ -69,12 +70,7 @@ struct SinkOf {
 using Sink = SinkOf<topics::State>;
 
 types::AgentState State(uint32_t seq) {
-  types::AgentState s;
-  s.agent_id = 1;
-  s.incarnation = 5;
-  s.seq = seq;
-  s.p_W = {1, 2, 3};
-  return s;
+  return testing::StateOf(1).Incarnation(5).Seq(seq).At({1, 2, 3});
 }
 
 class CommsTest : public ::testing::TestWithParam<Transport> {};

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/fixtures.hpp"
 #include "swarm/app/json.hpp"
 
 namespace swarm::app {
@@ -39,25 +40,22 @@ TEST(Base64Test, RefusesWhatIsNotBase64) {
 
 // A state with every field set, the digest above 2^53 (whole only as a string).
 types::AgentState SampleState() {
-  types::AgentState s;
-  s.agent_id = 3;
-  s.incarnation = 9;
-  s.seq = 41;
-  s.mission_time_s = 12.5;
-  s.role = types::Role::kRescue;
-  s.mode = types::Mode::kReturnToBase;
-  s.p_W = {1, 2, 3};
-  s.v_W = {-1, 0.5, 2};
-  s.q_WB = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);
-  s.battery_soc = 0.25;
-  s.battery_voltage_v = 22.2;
-  s.health = 0.75;
-  s.term = 4;
-  s.leader_id = 2;
-  s.allocation_version = 7;
-  s.unacked_reports = 2;
-  s.scenario_digest = 0xfedcba9876543210ULL;
-  return s;
+  return testing::StateOf(3)
+      .Incarnation(9)
+      .Seq(41)
+      .Time(12.5)
+      .Role(types::Role::kRescue)
+      .Mode(types::Mode::kReturnToBase)
+      .At({1, 2, 3})
+      .Velocity({-1, 0.5, 2})
+      .Attitude(Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5))
+      .Battery(0.25, 22.2)
+      .Health(0.75)
+      .Term(4)
+      .Leader(2)
+      .AllocationVersion(7)
+      .UnackedReports(2)
+      .Digest(0xfedcba9876543210ULL);
 }
 
 TEST(FromJsonTest, WhatTheRunLogHoldsComesBack) {

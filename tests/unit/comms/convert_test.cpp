@@ -8,6 +8,7 @@
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 
+#include "support/fixtures.hpp"
 #include "swarm/comms/topics.hpp"
 
 namespace swarm::comms {
@@ -20,23 +21,20 @@ types::Region Square(double x, double y, double side) {
 }
 
 types::AgentState SampleState() {
-  types::AgentState s;
-  s.agent_id = 7;
-  s.incarnation = 0xDEADBEEF;
-  s.seq = 123456;
-  s.mission_time_s = 812.125;
-  s.role = types::Role::kRescue;
-  s.mode = types::Mode::kReturnToBase;
-  s.p_W = {101.5, -3.25, 99.0};
-  s.v_W = {1.0, 2.0, -0.5};
-  s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
-  s.battery_soc = 0.61;
-  s.battery_voltage_v = 11.4;
-  s.health = 0.9;
-  s.term = 4;
-  s.leader_id = 5;
-  s.allocation_version = 9;
-  return s;
+  return testing::StateOf(7)
+      .Incarnation(0xDEADBEEF)
+      .Seq(123456)
+      .Time(812.125)
+      .Role(types::Role::kRescue)
+      .Mode(types::Mode::kReturnToBase)
+      .At({101.5, -3.25, 99.0})
+      .Velocity({1.0, 2.0, -0.5})
+      .Attitude(Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized())))
+      .Battery(0.61, 11.4)
+      .Health(0.9)
+      .Term(4)
+      .Leader(5)
+      .AllocationVersion(9);
 }
 
 // Serialises the IDL form to CDR and back, as DDS does on the wire.
