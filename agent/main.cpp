@@ -67,11 +67,7 @@ int main(int argc, char** argv) {
   cli.add_option("--log-level", o.log_level, "trace, debug, info, warn, error")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error"}));
   app::AddDdsOptions(&cli, &o.agent.dds);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : app::kExitUsage;
-  }
+  if (const auto rc = app::ParseCommandLine(&cli, argc, argv)) return *rc;
   spdlog::set_pattern("%H:%M:%S.%e [agent " + std::to_string(o.agent.id) + "] %^%l%$ %v");
   spdlog::set_level(spdlog::level::from_str(o.log_level));
   if (o.clock_offset_ms != 0.0) {

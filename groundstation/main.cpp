@@ -262,11 +262,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.05, 3600.0));
   cli.add_flag("--quiet", o.quiet, "headless: print only the final roster and summary");
   app::AddDdsOptions(&cli, &o.dds);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : app::kExitUsage;
-  }
+  if (const auto rc = app::ParseCommandLine(&cli, argc, argv)) return *rc;
   if (o.headless && o.console) {
     std::cerr << "--headless and --console exclude each other\n";
     return app::kExitUsage;

@@ -156,6 +156,15 @@ int RunCommand(const std::vector<std::string>& argv, std::string* output) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
+std::optional<int> ParseCommandLine(CLI::App* cli, int argc, char** argv) {
+  try {
+    cli->parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli->exit(e) == 0 ? 0 : kExitUsage;
+  }
+  return std::nullopt;
+}
+
 void AddDdsOptions(CLI::App* app, DdsOptions* o) {
   app->add_option("--domain", o->domain_id, "DDS domain id (0-200); tests use a private one")
       ->envname("SWARM_DOMAIN")

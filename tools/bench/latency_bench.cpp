@@ -252,10 +252,6 @@ int main(int argc, char** argv) {
   cli.add_option("--samples", o.samples, "measured round trips")->check(CLI::Range(10, 10000000));
   cli.add_option("--warmup", o.warmup, "unmeasured round trips first")
       ->check(CLI::Range(0, 100000));
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : app::kExitUsage;
-  }
+  if (const auto rc = app::ParseCommandLine(&cli, argc, argv)) return *rc;
   return o.role == "pong" ? RunPong(o) : RunPing(o, "/proc/self/exe");
 }

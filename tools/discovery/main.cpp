@@ -86,10 +86,6 @@ int main(int argc, char** argv) {
   cli.add_option("--listen", o.listen, "IPv4:PORT to listen on, e.g. 10.0.0.1:11811")->required();
   cli.add_option("--domain", o.domain, "DDS domain id (user traffic; discovery ignores it)")
       ->check(CLI::Range(0, comms::kMaxDomain));
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : app::kExitUsage;
-  }
+  if (const auto rc = app::ParseCommandLine(&cli, argc, argv)) return *rc;
   return Run(o);
 }

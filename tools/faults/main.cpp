@@ -257,11 +257,7 @@ int main(int argc, char** argv) {
       "run a campaign over real agent processes and a ground station (loopback DDS, or a "
       "network of namespaces with --netns)");
   AddRun(run, &lo);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : app::kExitUsage;
-  }
+  if (const auto rc = app::ParseCommandLine(&cli, argc, argv)) return *rc;
   if (run->parsed()) return swarm::faults::RunLive(lo);
   if (fuzz->parsed()) {
     if (fuzz_seed.option->count() > 0) fo.seed = fuzz_seed.value;

@@ -77,10 +77,6 @@ int main(int argc, char** argv) {
   CLI::App cli{"swarmsar launcher: a scenario's agents and the ground station on this host"};
   Options o;
   AddOptions(&cli, &o);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : app::kExitUsage;
-  }
+  if (const auto rc = app::ParseCommandLine(&cli, argc, argv)) return *rc;
   return Run(o);
 }

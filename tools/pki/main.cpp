@@ -368,11 +368,7 @@ int main(int argc, char** argv) {
 
   CLI::App* check = cli.add_subcommand("check", "verify every identity against the CA");
   check->add_option("--dir", dir, "the PKI directory")->required();
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : swarm::app::kExitUsage;
-  }
+  if (const auto rc = swarm::app::ParseCommandLine(&cli, argc, argv)) return *rc;
   k.dir = dir;
   if (RunCommand({"openssl", "version"}) != 0) {
     std::cerr << "swarm_pki: openssl not found (Debian: apt-get install openssl)\n";

@@ -30,11 +30,7 @@ int main(int argc, char** argv) {
   CLI::App* ch6 =
       cli.add_subcommand("ch6", "chapter 6: squadron and distributed search, case study");
   ch6->add_option("--out", out, "output directory (report and plots)");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : swarm::app::kExitUsage;
-  }
+  if (const auto rc = swarm::app::ParseCommandLine(&cli, argc, argv)) return *rc;
   std::string error;
   if (!swarm::app::MakeDirs(out, &error)) {
     std::cerr << error << "\n";

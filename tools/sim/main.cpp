@@ -263,11 +263,7 @@ int main(int argc, char** argv) {
   CLI::App cli{"swarmsar deterministic mission simulation"};
   Options o;
   AddOptions(&cli, &o);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : app::kExitUsage;
-  }
+  if (const auto rc = app::ParseCommandLine(&cli, argc, argv)) return *rc;
   swarm::mission::Scenario scenario;
   std::vector<Crash> plan;
   if (!app::LoadScenarioOrReport(o.scenario_path, &scenario) || !PlanCrashes(o, scenario, &plan)) {

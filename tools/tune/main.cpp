@@ -23,11 +23,7 @@ int main(int argc, char** argv) {
   cli.add_option("--generations", params.generations, "generations");
   cli.add_option("--seed", params.seed, "random seed");
   cli.add_option("--out", out_dir, "directory for front.csv and front.svg");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? 0 : swarm::app::kExitUsage;
-  }
+  if (const auto rc = swarm::app::ParseCommandLine(&cli, argc, argv)) return *rc;
   std::string error;
   swarm::physics::Airframe airframe;
   swarm::physics::AirframeByName(airframe_name, &airframe);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,9 @@ struct DdsOptions {
   std::string security_identity;  ///< empty: by participant id (gs, agentN, tools)
 };
 void AddDdsOptions(CLI::App* app, DdsOptions* options);
+/// Parses a program's command line: nothing when the program goes on, else its exit code (0
+/// after --help, kExitUsage on a bad option, CLI11's message printed either way).
+std::optional<int> ParseCommandLine(CLI::App* cli, int argc, char** argv);
 /// The command-line arguments that give a child process the same options (all but the
 /// security identity: each child takes its own, by role).
 std::vector<std::string> DdsArgs(const DdsOptions& options);
