@@ -60,26 +60,6 @@ bool TaskNewer(const types::RescueTask& a, const types::RescueTask& b) {
 
 }  // namespace
 
-int LayerRank(const mission::Scenario& scenario, AgentId id) {
-  const types::Role lower = scenario.rescue_height_m < scenario.search_height_m
-                                ? types::Role::kRescue
-                                : types::Role::kSearch;
-  const types::Role* role = nullptr;
-  for (const auto& a : scenario.agents) {
-    if (a.id == id) role = &a.role;
-  }
-  if (role == nullptr) return 0;
-  int rank = 0;
-  for (const auto& a : scenario.agents) {
-    if (a.id == id) break;
-    if (a.role == *role) ++rank;
-  }
-  if (*role == lower) return rank;
-  int band = 0;  // the lower role's agents
-  for (const auto& a : scenario.agents) band += a.role == lower ? 1 : 0;
-  return band + rank;
-}
-
 double SearchLowerBoundS(const mission::Scenario& s, const BrainParams& params) {
   int n = 0;
   double transit = 0.0;
@@ -133,6 +113,7 @@ Brain::Brain(const mission::Scenario& scenario,
       incarnation_(incarnation),
       params_(FittedBrainParams(params, scenario.TrafficScale(), AirframeOf(spec_))),
       time_scale_(scenario.time_scale > 0.0 ? scenario.time_scale : 1.0),
+      routes_(scenario, self, params_.Routes()),
       terrain_(scenario.terrain),
       area_(scenario.area_W),
       grid_(scenario.area_W, scenario.coverage_cell_m),
@@ -154,9 +135,6 @@ Brain::Brain(const mission::Scenario& scenario,
               params_.climb_rate_m_s,
               params_.descent_rate_m_s) {
   for (const auto& a : scenario_.agents) ranks_[a.id] = LayerRank(scenario_, a.id);
-  layer_m_ = ranks_.at(self_) * params_.layer_spacing_m;
-  lattice_ = ComputeLattice();
-  approach_W_ = ComputeApproachPoint();
   StrategyInputs in;
   in.scenario = &scenario_;
   in.self = self_;
@@ -356,52 +334,17 @@ void Brain::Adopt(const types::Allocation& a, double t, Outbox* out) {
 std::vector<Leg> Brain::SweepLegs(const planning::Polygon& box, const Eigen::Vector3d& from) {
   const double h = scenario_.search_height_m;
   const double spacing = (1.0 - params_.sweep_overlap) * params_.camera.SweepWidth(h);
-  return TrackLegs(planning::ParallelTrack(box, spacing, from.head<2>()), from);
-}
-
-// A track flown at the search level: transit to its first point, then every leg re-sampled so
-// the reference keeps the search height above the terrain.
-std::vector<Leg> Brain::TrackLegs(const planning::Path& track, const Eigen::Vector3d& from) {
-  std::vector<Leg> legs;
-  if (track.empty()) return legs;
-  auto level = [&](const Eigen::Vector2d& p) { return TerrainLevel(p); };
-  legs = TransitLegs(terrain_, from, Eigen::Vector3d(track[0].x(), track[0].y(), level(track[0])),
-                     params_.transit_clearance_m, params_.cruise_speed_m_s, params_.climb_rate_m_s,
-                     Mode::kTransit, lattice_);
-  if (!flown_ && !legs.empty()) legs.front().mode = Mode::kTakeoff;
-  for (size_t i = 1; i < track.size(); ++i) {
-    const Eigen::Vector2d a = track[i - 1], b = track[i];
-    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / params_.terrain_step_m)));
-    for (int k = 1; k <= n; ++k) {
-      const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / n);
-      legs.push_back(
-          {Eigen::Vector3d(p.x(), p.y(), level(p)), params_.cruise_speed_m_s, Mode::kSearch});
-    }
-  }
-  if (track.size() == 1) legs.back().mode = Mode::kSearch;
-  return legs;
+  return routes_.Track(planning::ParallelTrack(box, spacing, from.head<2>()), from, flown_);
 }
 
 // --- Hybrid search ---------------------------------------------------------------------------
-
-// The search level at p: the search height above the highest ground nearby.
-double Brain::TerrainLevel(const Eigen::Vector2d& p) const {
-  double top = terrain_.Height(p);
-  const double r = params_.terrain_window_m;
-  for (int k = 0; k < 8; ++k) {
-    const double a = k * M_PI / 4.0;
-    top = std::max(top, terrain_.Height(p + r * Eigen::Vector2d(std::cos(a), std::sin(a))));
-  }
-  return top + scenario_.search_height_m + layer_m_;
-}
 
 // --- Squadron search -------------------------------------------------------------------------
 
 Command Brain::FlyFormation(const VehicleView& v, double t, double dt, Outbox* out) {
   // The level clears the terrain on the way to the slot, not only under it.
   const auto level = [&](const Eigen::Vector2d& slot) {
-    return std::max(TerrainLevel(slot), MaxTerrainAlong(terrain_, v.p_W.head<2>(), slot, 5.0) +
-                                            scenario_.search_height_m + layer_m_);
+    return routes_.SlotLevel(v.p_W.head<2>(), slot);
   };
   const FormationStep step = strategy_->Fly(t, dt, v.p_W, level);
   Command cmd;
@@ -436,7 +379,7 @@ bool Brain::PlanRegions(const std::vector<types::Region>& regions,
     if (r.vertices_W.size() < 3) continue;
     if (const planning::Path own = strategy_->OwnTrack(r); !own.empty()) {
       planned_.push_back(r);
-      const auto more = TrackLegs(own, at);
+      const auto more = routes_.Track(own, at, flown_);
       legs.insert(legs.end(), more.begin(), more.end());
       if (!more.empty()) at = more.back().to_W;
       continue;
@@ -494,12 +437,6 @@ bool Brain::PlanSearch(const Eigen::Vector3d& from, double, Outbox*) {
 
 // --- Rescue ----------------------------------------------------------------------------------
 
-double Brain::RescueLevel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
-  return std::max(scenario_.rescue_height_m,
-                  MaxTerrainAlong(terrain_, a, b, 5.0) + params_.rescue_clearance_m) +
-         layer_m_;
-}
-
 std::optional<types::RescueTask> Brain::NextTask() const {
   for (const auto& [id, task] : tasks_) {
     if (task.rescuer_id == self_ && !Finished(task.status) && !served_.count(id)) return task;
@@ -517,25 +454,11 @@ void Brain::PublishTask(types::RescueTask task, types::RescueStatus status, doub
   out->rescue.push_back(task);
 }
 
-std::vector<Leg> Brain::RescueLegs(const types::RescueTask& task,
-                                   const Eigen::Vector3d& from) const {
-  const double level = RescueLevel(from.head<2>(), task.center_W);
-  const double drop = terrain_.Height(task.center_W) + params_.delivery_height_m;
-  std::vector<Leg> legs;
-  legs.push_back({Eigen::Vector3d(from.x(), from.y(), level), params_.climb_rate_m_s,
-                  flown_ ? Mode::kRescue : Mode::kTakeoff});
-  legs.push_back({Eigen::Vector3d(task.center_W.x(), task.center_W.y(), level),
-                  params_.cruise_speed_m_s, Mode::kRescue});
-  legs.push_back({Eigen::Vector3d(task.center_W.x(), task.center_W.y(), drop),
-                  params_.descent_rate_m_s, Mode::kRescue});
-  return legs;
-}
-
 double Brain::SocForTask(const types::RescueTask& task,
                          const Eigen::Vector3d& from,
                          double soc_now) const {
-  std::vector<Leg> legs = RescueLegs(task, from);
-  const auto home = HomeLegs(legs.back().to_W);
+  std::vector<Leg> legs = routes_.Rescue(task, from, flown_);
+  const auto home = routes_.Home(legs.back().to_W);
   legs.insert(legs.end(), home.begin(), home.end());
   std::vector<Eigen::Vector3d> points = {from};
   for (const Leg& l : legs) points.push_back(l.to_W);
@@ -547,85 +470,12 @@ void Brain::PlanRescue(const types::RescueTask& task,
                        const Eigen::Vector3d& from,
                        double t,
                        Outbox* out) {
-  follower_.Set(from, RescueLegs(task, from));
+  follower_.Set(from, routes_.Rescue(task, from, flown_));
   Go(FlightEvent::kPlanRescue);
   current_task_ = task.task_id;
   PublishTask(task, types::RescueStatus::kEnRoute, t, out);
   Emit(out, t, types::Severity::kInfo, "rescue_en_route",
        "agent " + std::to_string(self_) + " flies task " + std::to_string(task.task_id));
-}
-
-LevelLattice Brain::ComputeLattice() const {
-  double ground = -1e18;
-  for (const auto& a : scenario_.agents) {
-    ground = std::max(ground, terrain_.Height(a.start_W.head<2>()));
-  }
-  // Ranks are unique among all agents: over a stack of every layer, levels a layer apart.
-  const auto stack = static_cast<double>(std::max<std::size_t>(1, scenario_.agents.size()));
-  return {ground + scenario_.search_height_m + layer_m_, stack * params_.layer_spacing_m};
-}
-
-Eigen::Vector2d Brain::ComputeApproachPoint() const {
-  // Every agent comes home over a point `approach_m` beyond the bases' line on the side of the
-  // area, then straight to its own base at its own level, and only then descends. The line's
-  // side is across its principal axis (a row of bases: across the row), so the approaches are
-  // parallel and no one's homeward transit overflies another's base while it descends through
-  // the layers there. (Taken along the way from the bases to the area, a row lying that way
-  // had every approach on one point and each agent flew home along the row, over the others'
-  // bases: two passed 0.45 m apart.)
-  const Eigen::Vector2d home = spec_.start_W.head<2>();
-  if (scenario_.agents.size() < 2) return home;
-  Eigen::Vector2d bases = Eigen::Vector2d::Zero(), area = Eigen::Vector2d::Zero();
-  for (const auto& a : scenario_.agents) bases += a.start_W.head<2>();
-  bases /= static_cast<double>(scenario_.agents.size());
-  for (const auto& v : area_) area += v;
-  area /= static_cast<double>(std::max<std::size_t>(1, area_.size()));
-  Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
-  for (const auto& a : scenario_.agents) {
-    const Eigen::Vector2d d = a.start_W.head<2>() - bases;
-    spread += d * d.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> axes(spread);
-  const Eigen::Vector2d towards = area - bases;
-  Eigen::Vector2d n = towards.norm() > 1.0 ? towards.normalized() : Eigen::Vector2d::UnitY();
-  // Bases spread along a line (a row, or a field longer than wide): across it.
-  if (axes.eigenvalues()(1) > 4.0 * axes.eigenvalues()(0) + 1.0) {
-    const Eigen::Vector2d across = axes.eigenvectors().col(0);
-    n = across.dot(towards) >= 0.0 ? across : Eigen::Vector2d(-across);
-  }
-  double furthest = -1e18;
-  for (const auto& a : scenario_.agents) furthest = std::max(furthest, a.start_W.head<2>().dot(n));
-  return home + (furthest - home.dot(n) + params_.approach_m) * n;
-}
-
-std::vector<Leg> Brain::HomeLegs(const Eigen::Vector3d& from) const {
-  const Eigen::Vector2d home = spec_.start_W.head<2>();
-  const Eigen::Vector2d approach = approach_W_;
-  const double ground = terrain_.Height(home);
-  // Searchers come home on their own layer over one level for all, the search height above
-  // the highest base, or a whole stack of layers up at a time where the terrain on the way
-  // needs it: from the level they were at, or the terrain's own, two searchers over uneven
-  // ground came home at one height.
-  const double level =
-      spec_.role == types::Role::kRescue
-          ? std::max(RescueLevel(from.head<2>(), approach), RescueLevel(approach, home))
-          : OnLattice(lattice_, std::max({lattice_.offset_m,
-                                          MaxTerrainAlong(terrain_, from.head<2>(), approach, 5.0) +
-                                              params_.transit_clearance_m + layer_m_,
-                                          MaxTerrainAlong(terrain_, approach, home, 5.0) +
-                                              params_.transit_clearance_m + layer_m_}));
-  std::vector<Leg> legs;
-  if (from.z() < level) {
-    legs.push_back(
-        {Eigen::Vector3d(from.x(), from.y(), level), params_.climb_rate_m_s, Mode::kReturnToBase});
-  }
-  legs.push_back({Eigen::Vector3d(approach.x(), approach.y(), level), params_.cruise_speed_m_s,
-                  Mode::kReturnToBase});
-  legs.push_back(
-      {Eigen::Vector3d(home.x(), home.y(), level), params_.cruise_speed_m_s, Mode::kReturnToBase});
-  legs.push_back({Eigen::Vector3d(home.x(), home.y(), ground + 3.0), params_.descent_rate_m_s,
-                  Mode::kReturnToBase});
-  return legs;
 }
 
 double Brain::SocToFly(const Eigen::Vector3d& from,
@@ -639,7 +489,7 @@ double Brain::SocToFly(const Eigen::Vector3d& from,
 
 void Brain::GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why) {
   going_home_ = true;
-  follower_.Set(from, HomeLegs(from));
+  follower_.Set(from, routes_.Home(from));
   Go(FlightEvent::kPlanHome);
   publisher_.Hurry();  // what it swept goes out now
   Emit(out, t, types::Severity::kInfo, "return_to_base",
@@ -906,7 +756,7 @@ void Brain::CheckEnergy(const VehicleView& v, double t, Outbox* out) {
   const bool floor = v.battery_soc < params_.low_battery_soc;
   const double need = going_home_ || flight_ == FlightState::kLand
                           ? 0.0
-                          : SocToFly(v.p_W, HomeLegs(v.p_W), v.battery_soc);
+                          : SocToFly(v.p_W, routes_.Home(v.p_W), v.battery_soc);
   if (!floor && v.battery_soc >= need) return;
   low_battery_ = true;
   const std::string left = std::to_string(std::lround(100.0 * v.battery_soc)) + " %";
@@ -1016,10 +866,9 @@ Command Brain::FromGround(const VehicleView& v, double t, Outbox* out) {
   } else if (may_search && departure.kind == Departure::Kind::kToSlot) {
     // To this agent's slot of the formation's first leg, at the search level.
     const Eigen::Vector2d slot = departure.slot_W;
-    follower_.Set(
-        v.p_W, TransitLegs(terrain_, v.p_W, Eigen::Vector3d(slot.x(), slot.y(), TerrainLevel(slot)),
-                           params_.transit_clearance_m, params_.cruise_speed_m_s,
-                           params_.climb_rate_m_s, Mode::kTakeoff, lattice_));
+    follower_.Set(v.p_W, routes_.Transit(
+                             v.p_W, Eigen::Vector3d(slot.x(), slot.y(), routes_.SearchLevel(slot)),
+                             Mode::kTakeoff));
     Go(FlightEvent::kPlanFormationStart);
     cmd.motors_off = false;
   } else if (may_search) {
@@ -1334,8 +1183,10 @@ void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
   in.self = self_;
   in.term = election_.term();
   in.protocol_s = ProtocolTime(t);
-  const Dispatch d = dispatcher_.Step(
-      in, [this](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return RescueLevel(a, b); });
+  const Dispatch d =
+      dispatcher_.Step(in, [this](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+        return routes_.RescueLevel(a, b);
+      });
   for (const auto& task : d.reassigned) {
     PublishTask(task, types::RescueStatus::kDispatched, t, out);
     Emit(out, t, types::Severity::kWarning, "rescue_reassigned",

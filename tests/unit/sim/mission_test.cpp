@@ -135,23 +135,6 @@ TEST(MissionSim, CaseStudyCompletesOverALossyNetwork) {
   }
 }
 
-TEST(Layers, AreUniqueInTheSwarmAndEachRoleHoldsOneBand) {
-  auto sc = Load("case_study.yaml");  // searchers 1-5, rescuers 6-11; rescuers fly higher
-  std::set<int> searchers, rescuers;
-  for (const auto& a : sc.agents) {
-    (a.role == types::Role::kSearch ? searchers : rescuers).insert(brain::LayerRank(sc, a.id));
-  }
-  EXPECT_EQ(searchers, (std::set<int>{0, 1, 2, 3, 4}));
-  EXPECT_EQ(rescuers, (std::set<int>{5, 6, 7, 8, 9, 10}));
-  EXPECT_EQ(brain::LayerRank(sc, 6), 5) << "the first rescuer is above the last searcher";
-
-  sc.rescue_height_m = sc.search_height_m - 30.0;  // rescuers lower: they take the first band
-  EXPECT_EQ(brain::LayerRank(sc, 6), 0);
-  EXPECT_EQ(brain::LayerRank(sc, 11), 5);
-  EXPECT_EQ(brain::LayerRank(sc, 1), 6);
-  EXPECT_EQ(brain::LayerRank(sc, 5), 10);
-}
-
 int Reassignments(const MissionSim& sim) {
   int n = 0;
   for (const auto& e : sim.events()) n += e.code == "rescue_reassigned" ? 1 : 0;

@@ -28,6 +28,7 @@
 #include "swarm/brain/params.hpp"
 #include "swarm/brain/reallocator.hpp"
 #include "swarm/brain/rescue_dispatcher.hpp"
+#include "swarm/brain/routes.hpp"
 #include "swarm/brain/search_strategy.hpp"
 #include "swarm/brain/sweep_bound.hpp"
 #include "swarm/coordination/allocation.hpp"
@@ -50,13 +51,6 @@ double SearchLowerBoundS(const mission::Scenario& scenario, const BrainParams& p
 /// The distance from the place of the area (sampled) farthest from its nearest start.
 double FarthestFromStarts(const mission::Scenario& scenario,
                           const std::vector<Eigen::Vector2d>& starts_W);
-
-/// An agent's altitude layer, in layer spacings above its role's levels. Layers are unique in
-/// the swarm and each role holds one band of them: the role flying lower (searchers, unless the
-/// scenario's rescue height is below its search height) takes the first band, the other the
-/// band after it, each in scenario order. So over level ground no two agents share a level: a
-/// searcher's top layer and a rescuer's first cannot meet, as per-role ranks let them.
-int LayerRank(const mission::Scenario& scenario, types::AgentId id);
 
 class Brain {
  public:
@@ -141,9 +135,7 @@ class Brain {
   double search_height_m() const { return scenario_.search_height_m; }
 
  private:
-  std::vector<Leg> TrackLegs(const planning::Path& track, const Eigen::Vector3d& from);
   Command FlyFormation(const VehicleView& v, double t, double dt, Outbox* out);
-  double TerrainLevel(const Eigen::Vector2d& p) const;
   void Emit(
       Outbox* out, double t, types::Severity sev, const std::string& code, const std::string& text);
   void HandleMemberEvents(const std::vector<coordination::MemberEvent>& events,
@@ -157,7 +149,6 @@ class Brain {
                    const Eigen::Vector3d& from,
                    bool append);
   bool PlanSearch(const Eigen::Vector3d& from, double t, Outbox* out);
-  std::vector<Leg> RescueLegs(const types::RescueTask& task, const Eigen::Vector3d& from) const;
   /// Charge a task takes from `from` with `soc_now` left: there, the delivery, and home.
   double SocForTask(const types::RescueTask& task,
                     const Eigen::Vector3d& from,
@@ -166,14 +157,6 @@ class Brain {
                   const Eigen::Vector3d& from,
                   double t,
                   Outbox* out);
-  /// The levels a searcher departs and comes home at: its layer above the search height over
-  /// the highest base, then a whole stack of layers (every agent's) up at a time. Fixed by
-  /// the scenario: computed once.
-  LevelLattice ComputeLattice() const;
-  /// Where this agent turns in for its base. Fixed by the scenario: computed once.
-  Eigen::Vector2d ComputeApproachPoint() const;
-  /// The way home from `from`: up to the level, over the approach point, to the base, down.
-  std::vector<Leg> HomeLegs(const Eigen::Vector3d& from) const;
   /// Charge it takes to fly `legs` from `from` with `soc_now` left and land (energy_).
   double SocToFly(const Eigen::Vector3d& from, const std::vector<Leg>& legs, double soc_now) const;
   /// Goes home when the charge left is what the way home needs (or below the floor).
@@ -229,7 +212,6 @@ class Brain {
   void MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out);
   /// The rescuers as the dispatcher needs them: alive, mode, where.
   std::vector<RescuerView> Rescuers(const VehicleView& v) const;
-  double RescueLevel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   /// What the detection desk needs to know of the swarm at mission time t.
   DeskContext DeskAt(double t) const;
   bool SoleOtherSearcher(types::AgentId id) const;
@@ -240,9 +222,7 @@ class Brain {
   std::uint32_t incarnation_;
   BrainParams params_;
   double time_scale_;
-  double layer_m_ = 0.0;  // this agent's altitude layer above its role's levels
-  LevelLattice lattice_;  // ComputeLattice
-  Eigen::Vector2d approach_W_ = Eigen::Vector2d::Zero();  // ComputeApproachPoint
+  Routes routes_;  // its layer, levels, approach point and the legs of every way it flies
   physics::Terrain terrain_;
   planning::Polygon area_;
   planning::CoverageGrid grid_;

@@ -9,6 +9,7 @@
 #include "swarm/brain/detections.hpp"
 #include "swarm/brain/energy.hpp"
 #include "swarm/brain/guidance.hpp"
+#include "swarm/brain/routes.hpp"
 #include "swarm/coordination/election.hpp"
 #include "swarm/coordination/membership.hpp"
 #include "swarm/physics/airframe.hpp"
@@ -95,6 +96,12 @@ struct BrainParams {
   coordination::MembershipParams membership;
   coordination::ElectionParams election;
   DeconflictionParams deconfliction;
+  /// The routes' share of these.
+  RouteParams Routes() const {
+    return {cruise_speed_m_s,   climb_rate_m_s,      descent_rate_m_s, terrain_window_m,
+            terrain_step_m,     transit_clearance_m, layer_spacing_m,  delivery_height_m,
+            rescue_clearance_m, approach_m};
+  }
   /// The detection desk's share of these.
   DetectionParams Detection() const {
     return {detection_prior, confirm_posterior, association_m, min_sightings, defer_to_owner_s};
