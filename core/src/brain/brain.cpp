@@ -48,16 +48,6 @@ bool Searching(Mode m) {
          m == Mode::kHold;
 }
 
-// The task's later word wins: a higher term; in one term, a higher revision (each update is
-// one more than the last its writer knew of). Only two updates made from the same revision
-// (the leader and the rescuer at once) fall back to their times, clocks that may disagree.
-bool TaskNewer(const types::RescueTask& a, const types::RescueTask& b) {
-  if (a.term != b.term) return a.term > b.term;
-  if (a.revision != b.revision) return a.revision > b.revision;
-  if (a.mission_time_s != b.mission_time_s) return a.mission_time_s > b.mission_time_s;
-  return static_cast<int>(a.status) > static_cast<int>(b.status);
-}
-
 }  // namespace
 
 double SearchLowerBoundS(const mission::Scenario& s, const BrainParams& params) {
@@ -133,7 +123,8 @@ Brain::Brain(const mission::Scenario& scenario,
               AirframeOf(spec_),
               params_.cruise_speed_m_s,
               params_.climb_rate_m_s,
-              params_.descent_rate_m_s) {
+              params_.descent_rate_m_s),
+      book_(self) {
   for (const auto& a : scenario_.agents) ranks_[a.id] = LayerRank(scenario_, a.id);
   StrategyInputs in;
   in.scenario = &scenario_;
@@ -249,18 +240,15 @@ void Brain::OnDetection(const types::Detection& d, double) { desk_.OnDetection(d
 void Brain::OnDetectionAck(const types::DetectionAck& a, double) { desk_.OnAck(a); }
 
 void Brain::OnRescue(const types::RescueTask& r, double t, Outbox* out) {
-  const auto it = tasks_.find(r.task_id);
-  if (it != tasks_.end() && !TaskNewer(r, it->second)) return;
-  if (it != tasks_.end() && Finished(it->second.status) && !Finished(r.status)) return;
-  tasks_[r.task_id] = r;
+  if (!book_.Hear(r)) return;
   if (StoodDown(operator_) && r.rescuer_id == self_ &&
       r.status == types::RescueStatus::kDispatched) {
     PublishTask(r, types::RescueStatus::kAborted, t, out);  // stood down: it flies no tasks
     return;
   }
   // A task of ours given to another rescuer: drop it (go home if it was the one being flown).
-  if (current_task_ && *current_task_ == r.task_id && r.rescuer_id != self_) {
-    current_task_.reset();
+  if (book_.flying_id() == r.task_id && r.rescuer_id != self_) {
+    book_.Drop();
     if (OnAPath(flight_) || flight_ == FlightState::kDeliver) {
       GoHome(follower_.reference(), t, out, "task " + std::to_string(r.task_id) + " reassigned");
     }
@@ -437,21 +425,8 @@ bool Brain::PlanSearch(const Eigen::Vector3d& from, double, Outbox*) {
 
 // --- Rescue ----------------------------------------------------------------------------------
 
-std::optional<types::RescueTask> Brain::NextTask() const {
-  for (const auto& [id, task] : tasks_) {
-    if (task.rescuer_id == self_ && !Finished(task.status) && !served_.count(id)) return task;
-  }
-  return std::nullopt;
-}
-
 void Brain::PublishTask(types::RescueTask task, types::RescueStatus status, double t, Outbox* out) {
-  task.status = status;
-  task.mission_time_s = t;
-  const auto known = tasks_.find(task.task_id);
-  task.revision =
-      (known != tasks_.end() ? std::max(known->second.revision, task.revision) : task.revision) + 1;
-  tasks_[task.task_id] = task;
-  out->rescue.push_back(task);
+  out->rescue.push_back(book_.Say(std::move(task), status, t));
 }
 
 double Brain::SocForTask(const types::RescueTask& task,
@@ -472,7 +447,7 @@ void Brain::PlanRescue(const types::RescueTask& task,
                        Outbox* out) {
   follower_.Set(from, routes_.Rescue(task, from, flown_));
   Go(FlightEvent::kPlanRescue);
-  current_task_ = task.task_id;
+  book_.Fly(task.task_id);
   PublishTask(task, types::RescueStatus::kEnRoute, t, out);
   Emit(out, t, types::Severity::kInfo, "rescue_en_route",
        "agent " + std::to_string(self_) + " flies task " + std::to_string(task.task_id));
@@ -534,10 +509,8 @@ CommandReply Brain::OnCommand(const types::MissionCommand& c,
 // Standing down: the current rescue task goes back to the leader's pool.
 void Brain::StandDown(double t, Outbox* out) {
   Apply(OperatorEvent::kStandDown);
-  if (current_task_ && tasks_.count(*current_task_)) {
-    PublishTask(tasks_.at(*current_task_), types::RescueStatus::kAborted, t, out);
-  }
-  current_task_.reset();
+  if (const auto* task = book_.Flying()) PublishTask(*task, types::RescueStatus::kAborted, t, out);
+  book_.Drop();
 }
 
 CommandReply Brain::CommandHome(bool abort, const VehicleView& v, double t, Outbox* out) {
@@ -670,13 +643,15 @@ void Brain::OnPathDone(const VehicleView& v, double t, Outbox* out) {
       strategy_->AtFormationStart();
       return;
     case FlightState::kRescuePath: {
-      if (!current_task_ || !tasks_.count(*current_task_)) {
+      const auto* task = book_.Flying();
+      if (!task) {
         GoHome(follower_.reference(), t, out, "no task");
         return;
       }
-      PublishTask(tasks_.at(*current_task_), types::RescueStatus::kArrived, t, out);
+      const std::uint32_t id = task->task_id;
+      PublishTask(*task, types::RescueStatus::kArrived, t, out);
       Emit(out, t, types::Severity::kInfo, "rescue_arrived",
-           "agent " + std::to_string(self_) + " over collection " + std::to_string(*current_task_));
+           "agent " + std::to_string(self_) + " over collection " + std::to_string(id));
       Go(FlightEvent::kOverCollection);
       deliver_until_ = t + params_.delivery_time_s;
       return;
@@ -767,9 +742,9 @@ void Brain::CheckEnergy(const VehicleView& v, double t, Outbox* out) {
                         " % to get home against the wind)") +
            ", handing its task back");
   // A rescuer hands its task back to the leader's pool: it is spent.
-  if (current_task_ && tasks_.count(*current_task_)) {
-    PublishTask(tasks_.at(*current_task_), types::RescueStatus::kAborted, t, out);
-    current_task_.reset();
+  if (const auto* task = book_.Flying()) {
+    PublishTask(*task, types::RescueStatus::kAborted, t, out);
+    book_.Drop();
   }
   if (!going_home_ && flight_ != FlightState::kLand)
     GoHome(follower_.reference(), t, out, "low battery");
@@ -874,7 +849,7 @@ Command Brain::FromGround(const VehicleView& v, double t, Outbox* out) {
   } else if (may_search) {
     if (PlanSearch(v.p_W, t, out)) cmd.motors_off = false;
   } else if (spec_.role == types::Role::kRescue) {
-    if (const auto task = NextTask()) {
+    if (const auto task = book_.Next()) {
       PlanRescue(*task, v.p_W, t, out);
       cmd.motors_off = false;
     }
@@ -901,14 +876,13 @@ Command Brain::InFormation(const VehicleView& v, double t, double dt, Outbox* ou
 Command Brain::Delivering(double t, Outbox* out) {
   Command cmd;
   cmd.setpoint = follower_.Hold(0.0);
-  if (t < deliver_until_ || !current_task_) return cmd;
-  const std::uint32_t id = *current_task_;
-  served_.insert(id);
-  current_task_.reset();
-  PublishTask(tasks_.at(id), types::RescueStatus::kDelivered, t, out);
+  if (t < deliver_until_ || !book_.flying_id()) return cmd;
+  const types::RescueTask served = book_.Served();
+  const std::uint32_t id = served.task_id;
+  PublishTask(served, types::RescueStatus::kDelivered, t, out);
   Emit(out, t, types::Severity::kInfo, "rescue_delivered",
        "agent " + std::to_string(self_) + " delivered task " + std::to_string(id));
-  if (const auto next = NextTask()) {
+  if (const auto next = book_.Next()) {
     PlanRescue(*next, follower_.reference(), t, out);
   } else {
     GoHome(follower_.reference(), t, out, "delivered");
@@ -922,7 +896,7 @@ Command Brain::OnceLanded(const VehicleView& v, double t, Outbox* out) {
   cmd.motors_off = true;
   cmd.setpoint = follower_.Hold(0.0);
   if (spec_.role != types::Role::kRescue || StoodDown(operator_)) return cmd;
-  const auto task = NextTask();
+  const auto task = book_.Next();
   if (!task) return cmd;
   if (low_battery_ || v.battery_soc < SocForTask(*task, v.p_W, v.battery_soc)) {
     // It cannot fly this task and come back: the task goes back to the leader's pool, and
@@ -1176,7 +1150,7 @@ std::vector<RescuerView> Brain::Rescuers(const VehicleView& v) const {
 // The dispatcher's tasks published, each with its event, in the order it gives them.
 void Brain::MaybeDispatchRescue(const VehicleView& v, double t, Outbox* out) {
   DispatchInputs in;
-  in.tasks = &tasks_;
+  in.tasks = &book_.tasks();
   in.detections = &desk_.detections();
   in.rescuers = Rescuers(v);
   in.gone = [&](AgentId id) { return RescuerGone(id, t); };
@@ -1330,11 +1304,7 @@ void Brain::Publish(double t, Outbox* out) {
     next_republish_p_ = p + params_.republish_period_s;
     const bool leader = election_.leader() == self_;
     if (leader && allocation_.issuer_id == self_) out->allocation.push_back(allocation_);
-    for (const auto& [id, task] : tasks_) {
-      const bool mine = task.rescuer_id == self_ && task.status != types::RescueStatus::kDispatched;
-      const bool open_dispatch = leader && task.status == types::RescueStatus::kDispatched;
-      if (mine || open_dispatch) out->rescue.push_back(task);
-    }
+    for (const auto& task : book_.ToRepeat(leader)) out->rescue.push_back(task);
   }
   // Unacknowledged reports go again at the coverage rate: the ground station must have them
   // before the mission can end. Acknowledged ones go again each republish period: the topic

@@ -31,6 +31,7 @@
 #include "swarm/brain/routes.hpp"
 #include "swarm/brain/search_strategy.hpp"
 #include "swarm/brain/sweep_bound.hpp"
+#include "swarm/brain/task_book.hpp"
 #include "swarm/coordination/allocation.hpp"
 #include "swarm/coordination/election.hpp"
 #include "swarm/coordination/membership.hpp"
@@ -129,7 +130,7 @@ class Brain {
   /// Distinct such cells held back now (not confirmed by a second agent or the leader).
   std::size_t implausible_coverage_held() const { return sweep_bound_.held(); }
   const std::map<std::uint64_t, types::Detection>& detections() const { return desk_.detections(); }
-  const std::map<std::uint32_t, types::RescueTask>& rescue_tasks() const { return tasks_; }
+  const std::map<std::uint32_t, types::RescueTask>& rescue_tasks() const { return book_.tasks(); }
   bool search_complete() const { return search_complete_; }
   double ProtocolTime(double t) const { return t / time_scale_; }
   double search_height_m() const { return scenario_.search_height_m; }
@@ -175,7 +176,6 @@ class Brain {
                              Outbox* out);
   /// The one place the operator's hold changes, along OperatorTable().
   void Apply(OperatorEvent event);
-  std::optional<types::RescueTask> NextTask() const;
   void PublishTask(types::RescueTask task, types::RescueStatus status, double t, Outbox* out);
   bool Available(types::AgentId id) const;
   /// A peer searcher whose last state says it is searching with charge to go on.
@@ -252,9 +252,7 @@ class Brain {
   bool search_complete_ = false;
   OperatorState operator_ = OperatorState::kFree;  // changed only by Apply
 
-  std::map<std::uint32_t, types::RescueTask> tasks_;
-  std::set<std::uint32_t> served_;
-  std::optional<std::uint32_t> current_task_;
+  TaskBook book_;  // the rescue tasks: the latest word on each, the one flown, those served
   double deliver_until_ = 0.0;
 
   std::unique_ptr<SearchStrategy> strategy_;  // chosen once, from the scenario
