@@ -206,13 +206,12 @@ bool RequiredBroken(const std::vector<FuzzResult>& results,
   return broken;
 }
 
-}  // namespace
-
-int RunFuzz(const FuzzOptions& o) {
+// The generator's bounds and the --require names valid; else false, said on stderr.
+bool CheckOptions(const FuzzOptions& o) {
   std::string error;
   if (!o.generator.IsValid(&error)) {
     std::cerr << "swarm_faults fuzz: " << error << "\n";
-    return app::kExitUsage;
+    return false;
   }
   for (const auto& name : o.require) {
     const auto known = campaign::InvariantFromString(name);
@@ -220,15 +219,29 @@ int RunFuzz(const FuzzOptions& o) {
       std::cerr << "swarm_faults fuzz: --require: no invariant '" << name << "' (one of:";
       for (const auto i : kChecked) std::cerr << " " << campaign::ToString(i);
       std::cerr << ")\n";
-      return app::kExitUsage;
+      return false;
     }
   }
+  return true;
+}
+
+// The scenarios' seeds: the one replayed, or --count of them from the first.
+std::vector<std::uint64_t> Seeds(const FuzzOptions& o) {
   std::vector<std::uint64_t> seeds;
   if (o.seed) {
     seeds.push_back(*o.seed);
   } else {
     for (int k = 0; k < o.count; ++k) seeds.push_back(o.first_seed + static_cast<std::uint64_t>(k));
   }
+  return seeds;
+}
+
+}  // namespace
+
+int RunFuzz(const FuzzOptions& o) {
+  if (!CheckOptions(o)) return app::kExitUsage;
+  const std::vector<std::uint64_t> seeds = Seeds(o);
+  std::string error;
   const std::string out_dir = o.out.empty() ? DefaultOut("fuzz") : o.out;
   if (!app::MakeDirs(out_dir, &error)) {
     std::cerr << error << "\n";

@@ -56,6 +56,37 @@ struct FaultAnswers {
   std::map<types::AgentId, types::CommandAck> by_agent;
 };
 
+// The fault the options describe, under a random id.
+types::FaultCommand FaultOf(const InjectOptions& io) {
+  types::FaultCommand f;
+  f.target_id = static_cast<types::AgentId>(io.target);
+  f.fault_id = std::random_device{}() | (static_cast<std::uint64_t>(std::random_device{}()) << 32);
+  f.kind = kKinds.at(io.kind);
+  f.index = static_cast<std::uint16_t>(io.index);
+  f.magnitude = io.magnitude;
+  f.start_mission_s = io.at_s;
+  f.duration_s = io.duration_s;
+  return f;
+}
+
+// Each answer printed, each agent that never answered said. @returns 0 when all answered.
+int ReportAnswers(FaultAnswers* answers,
+                  const std::set<types::AgentId>& expected,
+                  double timeout_s) {
+  std::lock_guard<std::mutex> lock(answers->mutex);
+  for (const auto& [id, a] : answers->by_agent) {
+    std::cout << "agent " << id << ": " << (a.accepted ? "accepted" : "refused: " + a.reason)
+              << std::endl;
+  }
+  int silent = 0;
+  for (const auto id : expected) {
+    if (answers->by_agent.count(id)) continue;
+    std::cerr << "agent " << id << ": no answer within " << timeout_s << " s\n";
+    ++silent;
+  }
+  return silent == 0 ? app::kExitOk : app::kExitFailure;
+}
+
 // Publishes one fault and waits for the answer of its target (of every agent, target 0),
 // sending it again each second: swarm/fault is volatile, so a fault written before an agent's
 // reader matched would never reach it. Agents take a fault id once and answer repeats again.
@@ -74,14 +105,7 @@ int Inject(const InjectOptions& io) {
     std::cerr << error << "\n";
     return app::kExitUsage;
   }
-  types::FaultCommand f;
-  f.target_id = static_cast<types::AgentId>(io.target);
-  f.fault_id = std::random_device{}() | (static_cast<std::uint64_t>(std::random_device{}()) << 32);
-  f.kind = kKinds.at(io.kind);
-  f.index = static_cast<std::uint16_t>(io.index);
-  f.magnitude = io.magnitude;
-  f.start_mission_s = io.at_s;
-  f.duration_s = io.duration_s;
+  const types::FaultCommand f = FaultOf(io);
   FaultAnswers answers;
   auto node = comms::Node::Create(config, &error);
   comms::Reader<comms::topics::CommandAckTopic>::Callbacks cb;
@@ -116,18 +140,7 @@ int Inject(const InjectOptions& io) {
     }
     app::SleepUntil(app::MonotonicNowS() + 0.02);
   }
-  std::lock_guard<std::mutex> lock(answers.mutex);
-  for (const auto& [id, a] : answers.by_agent) {
-    std::cout << "agent " << id << ": " << (a.accepted ? "accepted" : "refused: " + a.reason)
-              << std::endl;
-  }
-  int silent = 0;
-  for (const auto id : expected) {
-    if (answers.by_agent.count(id)) continue;
-    std::cerr << "agent " << id << ": no answer within " << io.timeout_s << " s\n";
-    ++silent;
-  }
-  return silent == 0 ? app::kExitOk : app::kExitFailure;
+  return ReportAnswers(&answers, expected, io.timeout_s);
 }
 
 void AddInject(CLI::App* inject, InjectOptions* io) {

@@ -123,6 +123,31 @@ int RunConsole(ChildSpec gs, Supervisor* sup, const std::string& run_dir) {
   return pid > 0 && WIFEXITED(st) ? WEXITSTATUS(st) : app::kExitFailure;
 }
 
+// Headless: the ground station started after the agents, supervised to its end, then every
+// exit reported. @returns the launch's exit code.
+int RunHeadless(const ChildSpec& gs,
+                const std::string& until,
+                Supervisor* sup,
+                const std::string& run_dir) {
+  std::string error;
+  if (!sup->Spawn(gs, &error)) {
+    std::cerr << "launcher: " << error << "\n";
+    sup->StopAll(3.0);
+    return app::kExitFailure;
+  }
+  const std::size_t gs_index = sup->children().size() - 1;
+  std::cout << "launcher: started the ground station (pid " << sup->children().back().pid
+            << "); waiting for: " << until << std::endl;
+  SuperviseUntilGroundStationEnds(sup, gs_index, nullptr);
+  std::cout << "launcher: exit status of every process\n";
+  const bool all_clean = ReportExits(*sup, run_dir);
+  if (fs::exists(run_dir + "/report.html")) {
+    std::cout << "launcher: mission report: " << run_dir << "/report.html" << std::endl;
+  }
+  CleanStaleSharedMemory();
+  return LaunchExitCode(*sup, gs_index, all_clean);
+}
+
 // --print-commands: every process' command, one per line, instead of running them.
 int PrintCommands(const std::vector<ChildSpec>& specs, const ChildSpec& gs) {
   for (const auto& s : specs) {
@@ -188,24 +213,7 @@ int RunLocal(const Options& o, const mission::Scenario& scenario) {
   Supervisor sup;
   if (!StartAgents(specs, stagger_ms, &sup)) return app::kExitFailure;
   if (o.console) return RunConsole(gs, &sup, run_dir);
-  if (!sup.Spawn(gs, &error)) {
-    std::cerr << "launcher: " << error << "\n";
-    sup.StopAll(3.0);
-    return app::kExitFailure;
-  }
-  const std::size_t gs_index = sup.children().size() - 1;
-  std::cout << "launcher: started the ground station (pid " << sup.children().back().pid
-            << "); waiting for: " << station.until << std::endl;
-
-  SuperviseUntilGroundStationEnds(&sup, gs_index, nullptr);
-
-  std::cout << "launcher: exit status of every process\n";
-  const bool all_clean = ReportExits(sup, run_dir);
-  if (fs::exists(run_dir + "/report.html")) {
-    std::cout << "launcher: mission report: " << run_dir << "/report.html" << std::endl;
-  }
-  CleanStaleSharedMemory();
-  return LaunchExitCode(sup, gs_index, all_clean);
+  return RunHeadless(gs, station.until, &sup, run_dir);
 }
 
 }  // namespace swarm::launch

@@ -473,37 +473,55 @@ void Brain::GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std
 
 // --- Operator commands -----------------------------------------------------------------------
 
+CommandSituation Brain::Situation(const VehicleView& v) const {
+  CommandSituation s;
+  s.flight = flight_;
+  s.op = operator_;
+  s.role = spec_.role;
+  s.landed = v.landed;
+  s.going_home = going_home_;
+  s.landing_path = follower_.mode() == Mode::kLanding;
+  s.area = &area_;
+  return s;
+}
+
 CommandReply Brain::OnCommand(const types::MissionCommand& c,
                               const VehicleView& v,
                               double t,
                               Outbox* out) {
-  using K = types::CommandKind;
+  const CommandDecision d = DecideCommand(c, Situation(v));
   const std::string me = "agent " + std::to_string(self_);
-  if (c.kind == K::kStart) return {false, "start is handled by the agent process"};
-  if (flight_ == FlightState::kEmergency) return {false, "failed: making an emergency landing"};
-  switch (c.kind) {
-    case K::kPause:
-      if (Held(operator_)) return {true, "already on hold"};
+  switch (d.action) {
+    case CommandAction::kNone:
+      break;
+    case CommandAction::kHold:
       Apply(OperatorEvent::kPause);
       follower_.Stop();
       Emit(out, t, types::Severity::kWarning, "hold", me + " on hold by the operator");
-      return {true, ""};
-    case K::kResume:
-      if (!Held(operator_)) return {false, "not on hold"};
+      break;
+    case CommandAction::kResume:
       Apply(OperatorEvent::kResume);
       Emit(out, t, types::Severity::kInfo, "resume", me + " resumes");
-      return {true, ""};
-    case K::kAbort:
-    case K::kReturnToBase:
-      return CommandHome(c.kind == K::kAbort, v, t, out);
-    case K::kLand:
-      return CommandLand(v, t, out);
-    case K::kRetask:
-      return CommandRetask(c.region, v, t, out);
-    case K::kStart:
       break;
+    case CommandAction::kHome:
+      if (d.abort) Apply(OperatorEvent::kAbort);
+      StandDown(t, out);
+      if (d.fly) {
+        GoHome(follower_.reference(), t, out,
+               d.abort ? "mission aborted by the operator" : "operator command");
+      } else if (d.on_ground) {
+        going_home_ = true;
+      }
+      break;
+    case CommandAction::kLand:
+      StandDown(t, out);
+      going_home_ = true;
+      if (d.fly) LandHere(t, out);
+      break;
+    case CommandAction::kRetask:
+      return Retask(c.region, d.centroid_W, v, t, out);
   }
-  return {false, "unknown command"};
+  return d.reply;
 }
 
 // Standing down: the current rescue task goes back to the leader's pool.
@@ -513,59 +531,23 @@ void Brain::StandDown(double t, Outbox* out) {
   book_.Drop();
 }
 
-CommandReply Brain::CommandHome(bool abort, const VehicleView& v, double t, Outbox* out) {
-  const bool was_stopped = StoodDown(operator_);  // by the operator, before this command
-  if (abort) Apply(OperatorEvent::kAbort);
-  StandDown(t, out);
-  if (v.landed && (flight_ == FlightState::kGround || flight_ == FlightState::kLanded)) {
-    going_home_ = true;
-    return {true, "on the ground"};
-  }
-  if (flight_ == FlightState::kLand || flight_ == FlightState::kLanded ||
-      (was_stopped && going_home_)) {
-    return {true, "already returning or landing"};
-  }
-  GoHome(follower_.reference(), t, out,
-         abort ? "mission aborted by the operator" : "operator command");
-  return {true, ""};
-}
-
-CommandReply Brain::CommandLand(const VehicleView& v, double t, Outbox* out) {
-  StandDown(t, out);
-  going_home_ = true;
-  if (v.landed) return {true, "on the ground"};
-  if (flight_ == FlightState::kLand || flight_ == FlightState::kLanded ||
-      (OnAPath(flight_) && follower_.mode() == Mode::kLanding)) {
-    return {true, "already landing"};
-  }
+// Down to 3 m above the ground where it is, then the touchdown (as at the base).
+void Brain::LandHere(double t, Outbox* out) {
   const Eigen::Vector3d at = follower_.reference();
-  // Down to 3 m above the ground, then the touchdown (as at the base).
   follower_.Set(at, {{Eigen::Vector3d(at.x(), at.y(), terrain_.Height(at.head<2>()) + 3.0),
                       params_.descent_rate_m_s, Mode::kLanding}});
   Go(FlightEvent::kPlanHome);
   publisher_.Hurry();
   Emit(out, t, types::Severity::kWarning, "land",
        "agent " + std::to_string(self_) + " lands where it is (operator command)");
-  return {true, ""};
 }
 
-CommandReply Brain::CommandRetask(const types::Region& region,
-                                  const VehicleView& v,
-                                  double t,
-                                  Outbox* out) {
-  if (!NextOperatorState(operator_, OperatorEvent::kRetask)) {
-    return {false, "the mission is aborted"};
-  }
-  if (spec_.role != types::Role::kSearch) return {false, "a rescuer carries no sensor"};
-  const auto& r = region.vertices_W;
-  if (r.size() < 3) return {false, "the region needs at least 3 vertices"};
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  for (const auto& p : r) {
-    if (!p.allFinite()) return {false, "a region vertex is not finite"};
-    centroid += p;
-  }
-  centroid /= static_cast<double>(r.size());
-  if (!planning::Contains(area_, centroid)) return {false, "the region is outside the area"};
+// The region's uncovered part swept first, then the agent's own cells.
+CommandReply Brain::Retask(const types::Region& region,
+                           const Eigen::Vector2d& centroid,
+                           const VehicleView& v,
+                           double t,
+                           Outbox* out) {
   planned_.clear();
   const Eigen::Vector3d from = !v.landed ? follower_.reference() : v.p_W;
   if (!PlanRegions({region}, from, false)) return {false, "the region is already covered"};
@@ -610,52 +592,61 @@ void Brain::Fail(const std::string& why, double t, Outbox* out) {
        "agent " + std::to_string(self_) + ": " + why + "; landing where it is");
 }
 
-void Brain::OnPathDone(const VehicleView& v, double t, Outbox* out) {
-  switch (flight_) {
-    case FlightState::kSearchPath: {
-      const auto missed = MyUncoveredCells();
-      if (!missed.empty() && rescans_ < params_.max_rescans) {
-        ++rescans_;
-        planned_.clear();
-        const auto regions = coordination::CellsToRegions(grid_, missed);
-        std::vector<Leg> legs;
-        Eigen::Vector3d at = follower_.reference();
-        for (const auto& r : regions) {
-          const auto more = SweepLegs(r.vertices_W, at);
-          legs.insert(legs.end(), more.begin(), more.end());
-          if (!more.empty()) at = more.back().to_W;
-        }
-        if (const auto* mine = MyAssignment()) planned_ = mine->regions;
-        if (!legs.empty()) {
-          follower_.Set(follower_.reference(), legs);
-          return;
-        }
-      }
-      if (search_complete_) {
-        GoHome(follower_.reference(), t, out, "search complete");
-      } else {
-        Go(FlightEvent::kSearchEnded);
-      }
+// Its sweeps flown: the cells still uncovered swept again (up to max_rescans), then home if
+// the search is over, else a loiter for more.
+void Brain::SearchPathDone(double t, Outbox* out) {
+  const auto missed = MyUncoveredCells();
+  if (!missed.empty() && rescans_ < params_.max_rescans) {
+    ++rescans_;
+    planned_.clear();
+    const auto regions = coordination::CellsToRegions(grid_, missed);
+    std::vector<Leg> legs;
+    Eigen::Vector3d at = follower_.reference();
+    for (const auto& r : regions) {
+      const auto more = SweepLegs(r.vertices_W, at);
+      legs.insert(legs.end(), more.begin(), more.end());
+      if (!more.empty()) at = more.back().to_W;
+    }
+    if (const auto* mine = MyAssignment()) planned_ = mine->regions;
+    if (!legs.empty()) {
+      follower_.Set(follower_.reference(), legs);
       return;
     }
+  }
+  if (search_complete_) {
+    GoHome(follower_.reference(), t, out, "search complete");
+  } else {
+    Go(FlightEvent::kSearchEnded);
+  }
+}
+
+// Over the collection: the task's arrival said, the delivery begins.
+void Brain::RescuePathDone(double t, Outbox* out) {
+  const auto* task = book_.Flying();
+  if (!task) {
+    GoHome(follower_.reference(), t, out, "no task");
+    return;
+  }
+  const std::uint32_t id = task->task_id;
+  PublishTask(*task, types::RescueStatus::kArrived, t, out);
+  Emit(out, t, types::Severity::kInfo, "rescue_arrived",
+       "agent " + std::to_string(self_) + " over collection " + std::to_string(id));
+  Go(FlightEvent::kOverCollection);
+  deliver_until_ = t + params_.delivery_time_s;
+}
+
+void Brain::OnPathDone(const VehicleView& v, double t, Outbox* out) {
+  switch (flight_) {
+    case FlightState::kSearchPath:
+      SearchPathDone(t, out);
+      return;
     case FlightState::kToFormation:
       Go(FlightEvent::kAtSlot);
       strategy_->AtFormationStart();
       return;
-    case FlightState::kRescuePath: {
-      const auto* task = book_.Flying();
-      if (!task) {
-        GoHome(follower_.reference(), t, out, "no task");
-        return;
-      }
-      const std::uint32_t id = task->task_id;
-      PublishTask(*task, types::RescueStatus::kArrived, t, out);
-      Emit(out, t, types::Severity::kInfo, "rescue_arrived",
-           "agent " + std::to_string(self_) + " over collection " + std::to_string(id));
-      Go(FlightEvent::kOverCollection);
-      deliver_until_ = t + params_.delivery_time_s;
+    case FlightState::kRescuePath:
+      RescuePathDone(t, out);
       return;
-    }
     case FlightState::kHomePath: {
       const double ground = terrain_.Height(v.p_W.head<2>());
       follower_.Set(follower_.reference(), {{Eigen::Vector3d(v.p_W.x(), v.p_W.y(), ground - 2.0),

@@ -25,6 +25,7 @@
 #include "swarm/brain/flight_states.hpp"
 #include "swarm/brain/guidance.hpp"
 #include "swarm/brain/io.hpp"
+#include "swarm/brain/operator_commands.hpp"
 #include "swarm/brain/params.hpp"
 #include "swarm/brain/reallocator.hpp"
 #include "swarm/brain/rescue_dispatcher.hpp"
@@ -164,16 +165,20 @@ class Brain {
   void CheckEnergy(const VehicleView& v, double t, Outbox* out);
   void GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why);
   void OnPathDone(const VehicleView& v, double t, Outbox* out);
+  void SearchPathDone(double t, Outbox* out);
+  void RescuePathDone(double t, Outbox* out);
   /// The one place the flight state changes: along the table, or an abort (a brain bug).
   void Go(FlightEvent event);
-  // Operator commands: return to base (or abort), land where it is, re-task.
+  // Operator commands, as DecideCommand decides them: the agent's situation, standing down,
+  // landing where it is, a re-task.
+  CommandSituation Situation(const VehicleView& v) const;
   void StandDown(double t, Outbox* out);
-  CommandReply CommandHome(bool abort, const VehicleView& v, double t, Outbox* out);
-  CommandReply CommandLand(const VehicleView& v, double t, Outbox* out);
-  CommandReply CommandRetask(const types::Region& region,
-                             const VehicleView& v,
-                             double t,
-                             Outbox* out);
+  void LandHere(double t, Outbox* out);
+  CommandReply Retask(const types::Region& region,
+                      const Eigen::Vector2d& centroid,
+                      const VehicleView& v,
+                      double t,
+                      Outbox* out);
   /// The one place the operator's hold changes, along OperatorTable().
   void Apply(OperatorEvent event);
   void PublishTask(types::RescueTask task, types::RescueStatus status, double t, Outbox* out);
