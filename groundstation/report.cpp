@@ -329,21 +329,14 @@ json MissionJson(const mission::Scenario& sc, const ledger::MissionTracker& tr, 
           {"rescue_tasks", tasks}};
 }
 
-// Over 80 lines: one HTML page written section by section; the ground station's parts move to
-// their own files in #23 (M13), this with them.
-bool WriteReport(const mission::Scenario& sc,
+namespace {
+
+// The page's head and style, the mission's description and its verdict.
+void WriteHeader(std::ostream& o,
+                 const mission::Scenario& sc,
                  const ledger::MissionTracker& tr,
-                 const std::string& run_log_path,
                  const json& summary,
-                 const std::string& out_path,
-                 std::string* error) {
-  const LogData d = ReadLog(run_log_path);
-  double end_s = 1.0;
-  for (const auto& [id, v] : d.states) {
-    if (!v.empty()) end_s = std::max(end_s, v.back().t);
-  }
-  const json m = MissionJson(sc, tr, end_s);
-  std::ostringstream o;
+                 double end_s) {
   o << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>swarmsar mission report: "
     << app::XmlEscape(sc.name) << "</title><style>"
     << "body{font-family:sans-serif;margin:24px;max-width:1000px;color:#222}"
@@ -371,8 +364,13 @@ bool WriteReport(const mission::Scenario& sc,
     }
     o << "</ul>";
   }
+}
 
-  // Headline table.
+// The headline table: search time against its bound and the thesis, coverage, reports,
+// separation, rescues, the swarm at the end.
+void WriteSearchTable(std::ostream& o,
+                      const mission::Scenario& sc,
+                      const ledger::MissionTracker& tr) {
   const int n = Searchers(sc);
   const double lb = brain::SearchLowerBoundS(sc);
   o << "<h2>Search</h2><table><tr><th class='l'>figure</th><th>this run</th><th>reference</th>"
@@ -426,7 +424,14 @@ bool WriteReport(const mission::Scenario& sc,
     << sc.agents.size() << "</td><td></td></tr>";
   o << "<tr><td class='l'>leader, term</td><td>" << tr.leader() << ", " << tr.term()
     << "</td><td></td></tr></table>";
+}
 
+// The map of the tracks with its legend, and the timeline of modes.
+void WriteMapAndTimeline(std::ostream& o,
+                         const mission::Scenario& sc,
+                         const ledger::MissionTracker& tr,
+                         const LogData& d,
+                         double end_s) {
   o << "<h2>Map</h2><p>Tracks over the terrain (brown: height), area boundary, base (black "
     << "square), survivors (black crosses), reports (green: a true survivor; orange: a false "
     << "report), collections (dashed orange circles), cells never swept (red).</p>"
@@ -442,7 +447,9 @@ bool WriteReport(const mission::Scenario& sc,
   o << "<h2>Timeline</h2><p>Mode of each agent over mission time; green ticks: survivor "
     << "reports; orange dots: rescuers over their collection.</p>" << TimelineSvg(sc, tr, d, end_s)
     << Legend();
+}
 
+void WriteBattery(std::ostream& o, const LogData& d) {
   app::SvgChart battery("Battery", "mission time, s", "state of charge, %");
   std::size_t k = 0;
   for (const auto& [id, v] : d.states) {
@@ -457,8 +464,13 @@ bool WriteReport(const mission::Scenario& sc,
     battery.AddSeries("agent " + std::to_string(id), x, y, Color(k++));
   }
   o << "<h2>Battery</h2>" << battery.Render(760, 380);
+}
 
-  // Rescue (Table 6.1).
+// The rescue tasks, as thesis Table 6.1.
+void WriteRescueTable(std::ostream& o,
+                      const mission::Scenario& sc,
+                      const ledger::MissionTracker& tr,
+                      const LogData& d) {
   o << "<h2>Rescue</h2><table><tr><th>task</th><th>rescuer</th><th>survivor reports</th>"
     << "<th>dispatched, s</th><th>arrived, s</th><th>delivered, s</th><th>rescue time, s"
     << "</th><th>thesis Table 6.1, s</th></tr>";
@@ -486,7 +498,10 @@ bool WriteReport(const mission::Scenario& sc,
   }
   o << "</table><p>Rescue time: from dispatch to arrival over the collection (take-off, climb "
     << "to the flight level, transit, descent).</p>";
+}
 
+// The events (at most 300, without the routine landings and departures).
+void WriteEvents(std::ostream& o, const LogData& d) {
   o << "<h2>Events</h2><table><tr><th>t, s</th><th>agent</th><th class='l'>severity</th>"
     << "<th class='l'>event</th></tr>";
   int shown = 0;
@@ -499,7 +514,30 @@ bool WriteReport(const mission::Scenario& sc,
       << app::XmlEscape(e.value("severity", "")) << "</td><td class='l'>"
       << app::XmlEscape(e.value("text", "")) << "</td></tr>";
   }
-  o << "</table><h2>Figures as JSON</h2><pre>" << app::XmlEscape(m.dump(1))
+  o << "</table>";
+}
+
+}  // namespace
+
+bool WriteReport(const mission::Scenario& sc,
+                 const ledger::MissionTracker& tr,
+                 const std::string& run_log_path,
+                 const json& summary,
+                 const std::string& out_path,
+                 std::string* error) {
+  const LogData d = ReadLog(run_log_path);
+  double end_s = 1.0;
+  for (const auto& [id, v] : d.states) {
+    if (!v.empty()) end_s = std::max(end_s, v.back().t);
+  }
+  std::ostringstream o;
+  WriteHeader(o, sc, tr, summary, end_s);
+  WriteSearchTable(o, sc, tr);
+  WriteMapAndTimeline(o, sc, tr, d, end_s);
+  WriteBattery(o, d);
+  WriteRescueTable(o, sc, tr, d);
+  WriteEvents(o, d);
+  o << "<h2>Figures as JSON</h2><pre>" << app::XmlEscape(MissionJson(sc, tr, end_s).dump(1))
     << "</pre></body></html>\n";
   std::ofstream out(out_path);
   if (!out) {
