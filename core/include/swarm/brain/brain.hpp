@@ -1,8 +1,10 @@
-// One agent's brain: coordination, planning and guidance in one pure state machine. It is fed
-// with what the agent hears (states, votes, allocations, coverage, detections, rescue tasks),
-// what its camera sees and where its vehicle is, and the mission time; it returns the messages
-// to send and the flight controller's setpoint. No DDS, threads, clocks or files: the agent
-// process and the deterministic mission simulation drive the same code.
+// One agent's brain: the facade the drivers call over its parts (flight and operator tables,
+// the search strategy, routes, the detection desk, coverage publication, the reallocator, the
+// rescue dispatcher and task book; docs/architecture.md). It is fed with what the agent hears
+// (states, votes, allocations, coverage, detections, rescue tasks), what its camera sees and where
+// its vehicle is, and the mission time; it returns the messages to send and the flight controller's
+// setpoint. No DDS, threads, clocks or files: the agent process and the deterministic mission
+// simulation drive the same code.
 //
 // Two time bases: flight and planning run on mission time t; the protocols (membership,
 // election, publication periods) on protocol time t / time_scale, which is wall time since the
