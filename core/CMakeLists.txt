@@ -63,7 +63,8 @@ add_library(swarm_brain STATIC src/brain/brain.cpp src/brain/deconfliction.cpp s
                                src/brain/search_strategy.cpp src/brain/squadron_search.cpp
                                src/brain/hybrid_search.cpp src/brain/rescue_dispatcher.cpp
                                src/brain/reallocator.cpp src/brain/routes.cpp
-                               src/brain/task_book.cpp src/brain/operator_commands.cpp)
+                               src/brain/task_book.cpp src/brain/operator_commands.cpp
+                               src/brain/peers.cpp)
 add_library(swarm::brain ALIAS swarm_brain)
 target_link_libraries(swarm_brain PUBLIC swarm::mission swarm::control swarm::coordination
                                          swarm::planning swarm::physics swarm::types)

@@ -72,7 +72,8 @@ add_executable(swarm_brain_tests
   unit/brain/reallocator_test.cpp
   unit/brain/routes_test.cpp
   unit/brain/task_book_test.cpp
-  unit/brain/operator_commands_test.cpp)
+  unit/brain/operator_commands_test.cpp
+  unit/brain/peers_test.cpp)
 target_link_libraries(swarm_brain_tests PRIVATE swarm::brain swarm::ledger swarm::simulation
                                                 swarm::campaign GTest::gtest_main)
 target_compile_definitions(swarm_brain_tests PRIVATE ${SWARM_TEST_DEFS})

@@ -43,11 +43,6 @@ physics::Airframe AirframeOf(const mission::AgentSpec& spec) {
   return airframe;
 }
 
-bool Searching(Mode m) {
-  return m == Mode::kIdle || m == Mode::kTakeoff || m == Mode::kTransit || m == Mode::kSearch ||
-         m == Mode::kHold;
-}
-
 }  // namespace
 
 double SearchLowerBoundS(const mission::Scenario& s, const BrainParams& params) {
@@ -108,7 +103,7 @@ Brain::Brain(const mission::Scenario& scenario,
       area_(scenario.area_W),
       grid_(scenario.area_W, scenario.coverage_cell_m),
       sweep_bound_(grid_, terrain_, SweepBoundParams{params_.camera}),
-      membership_(params_.membership),
+      peers_(params_.membership, params_.low_battery_soc),
       election_(self, AllIds(scenario), params_.election, seed),
       follower_(params_.guidance),
       events_(self),
@@ -163,9 +158,7 @@ void Brain::Emit(
 void Brain::OnState(const types::AgentState& s, double t, Outbox* out) {
   if (s.agent_id == self_ || scenario_.FindAgent(s.agent_id) == nullptr) return;
   std::vector<coordination::MemberEvent> events;
-  if (membership_.OnHeard(s.agent_id, s.incarnation, s.seq, s.mode == Mode::kFailed,
-                          ProtocolTime(t), &events)) {
-    peers_[s.agent_id] = s;
+  if (peers_.Hear(s, ProtocolTime(t), &events)) {
     // What it claimed before this state put its camera within reach is taken now.
     const auto taken = sweep_bound_.Witness(s.agent_id, s.p_W, s.mission_time_s);
     if (!taken.empty()) grid_.Merge(taken);
@@ -176,7 +169,7 @@ void Brain::OnState(const types::AgentState& s, double t, Outbox* out) {
 
 void Brain::OnPeerLost(AgentId id, double t, Outbox* out) {
   std::vector<coordination::MemberEvent> events;
-  membership_.OnTransportLost(id, ProtocolTime(t), &events);
+  peers_.TransportLost(id, ProtocolTime(t), &events);
   HandleMemberEvents(events, t, out);
 }
 
@@ -681,7 +674,7 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
       (OnAPath(flight_) || flight_ == FlightState::kLoiter || flight_ == FlightState::kDeliver);
   if (steer) {
     std::vector<Traffic> traffic;
-    for (const auto& [id, s] : peers_) {
+    for (const auto& [id, s] : peers_.states()) {
       const double age = t - s.mission_time_s;
       if (!AliveMember(id) || age > params_.deconfliction.max_age_s || age < -1.0) continue;
       if (s.mode == Mode::kIdle || s.mode == Mode::kLanded || s.mode == Mode::kStaticHold) continue;
@@ -980,10 +973,7 @@ void Brain::OnLook(const planning::Polygon& fp,
 
 bool Brain::AliveMember(AgentId id) const {
   if (id == self_) return flight_ != FlightState::kEmergency;
-  const auto it = membership_.members().find(id);
-  if (it == membership_.members().end()) return false;
-  return it->second.status == coordination::MemberStatus::kAlive ||
-         it->second.status == coordination::MemberStatus::kSuspected;
+  return peers_.Alive(id);
 }
 
 // A task's rescuer is gone once it announced its failure, or once it has been silent for the
@@ -992,7 +982,8 @@ bool Brain::AliveMember(AgentId id) const {
 // a rescuer's task on as it hovered over the survivors: it turned home undelivered, and a
 // second rescuer flew the 800 m out again.
 bool Brain::RescuerGone(AgentId id, double t) const {
-  return !AliveMember(id) && !RecentlyLost(id, ProtocolTime(t), params_.membership.lost_after_s);
+  return !AliveMember(id) &&
+         !peers_.RecentlyLost(id, ProtocolTime(t), params_.membership.lost_after_s);
 }
 
 // Whether `id` is the only other searcher alive: no second agent is left to confirm its claims.
@@ -1011,22 +1002,10 @@ bool Brain::SoleOtherSearcher(AgentId id) const {
 bool Brain::Available(AgentId id) const {
   if (!AliveMember(id)) return false;
   if (id == self_) {
-    return spec_.role == types::Role::kSearch && !going_home_ && !low_battery_ && Searching(mode());
+    return spec_.role == types::Role::kSearch && !going_home_ && !low_battery_ &&
+           SearchingMode(mode());
   }
-  return PeerSearching(id);
-}
-
-bool Brain::PeerSearching(AgentId id) const {
-  const auto it = peers_.find(id);
-  return it != peers_.end() && it->second.role == types::Role::kSearch &&
-         Searching(it->second.mode) && it->second.battery_soc >= params_.low_battery_soc;
-}
-
-bool Brain::RecentlyLost(AgentId id, double p, double within_s) const {
-  const auto it = membership_.members().find(id);
-  return it != membership_.members().end() &&
-         it->second.status == coordination::MemberStatus::kLost &&
-         p - it->second.last_heard_s < within_s;
+  return peers_.Searching(id);
 }
 
 std::vector<coordination::SearcherStatus> Brain::AvailableSearchers(const VehicleView& v) const {
@@ -1039,8 +1018,8 @@ std::vector<coordination::SearcherStatus> Brain::AvailableSearchers(const Vehicl
       s.p_W = v.p_W.head<2>();
       s.health = v.health;
     } else {
-      s.p_W = peers_.at(spec.id).p_W.head<2>();
-      s.health = peers_.at(spec.id).health;
+      s.p_W = peers_.state(spec.id)->p_W.head<2>();
+      s.health = peers_.state(spec.id)->health;
     }
     searchers.push_back(s);
   }
@@ -1070,8 +1049,8 @@ void Brain::TakeOverOrphans(const VehicleView& v, double t, Outbox* out) {
 
 std::vector<AgentId> Brain::KeepingTheirCells(std::vector<AgentId> available, double p) const {
   for (const auto& spec : scenario_.agents) {
-    if (spec.id != self_ && RecentlyLost(spec.id, p, params_.lost_searcher_keeps_cells_s) &&
-        PeerSearching(spec.id)) {
+    if (spec.id != self_ && peers_.RecentlyLost(spec.id, p, params_.lost_searcher_keeps_cells_s) &&
+        peers_.Searching(spec.id)) {
       available.push_back(spec.id);
     }
   }
@@ -1083,7 +1062,7 @@ SwarmView Brain::ViewAt(const VehicleView& v, double t) const {
   view.allocation = &allocation_;
   view.owner = &owner_;
   view.grid = &grid_;
-  view.members = &membership_.members();
+  view.members = &peers_.membership().members();
   view.searchers = AvailableSearchers(v);
   view.self = self_;
   view.term = election_.term();
@@ -1094,14 +1073,14 @@ SwarmView Brain::ViewAt(const VehicleView& v, double t) const {
   for (const auto& s : view.searchers) available.push_back(s.id);
   view.keeping = KeepingTheirCells(available, view.p);
   for (const auto& spec : scenario_.agents) {
-    view.everyone_heard =
-        view.everyone_heard && (spec.id == self_ || membership_.members().count(spec.id) > 0);
+    view.everyone_heard = view.everyone_heard &&
+                          (spec.id == self_ || peers_.membership().members().count(spec.id) > 0);
   }
-  for (const auto& [id, m] : membership_.members()) {
+  for (const auto& [id, m] : peers_.membership().members()) {
     view.heard_alive += id != self_ && m.status == coordination::MemberStatus::kAlive;
   }
   view.quorum = election_.quorum();
-  for (const auto& [id, s] : peers_) {
+  for (const auto& [id, s] : peers_.states()) {
     view.peers_disagree =
         view.peers_disagree || (AliveMember(id) && s.allocation_version != allocation_.version);
   }
@@ -1129,7 +1108,7 @@ std::vector<RescuerView> Brain::Rescuers(const VehicleView& v) const {
     if (spec.id == self_) {
       r.mode = mode();
       r.p_W = v.p_W.head<2>();
-    } else if (const auto it = peers_.find(spec.id); it != peers_.end()) {
+    } else if (const auto it = peers_.states().find(spec.id); it != peers_.states().end()) {
       r.mode = it->second.mode;
       r.p_W = it->second.p_W.head<2>();
     }
@@ -1198,7 +1177,7 @@ void Brain::TickElection(const VehicleView& v, double t, Outbox* out) {
   // Score: battery, health, nearness to the swarm's centre; rescuers rank below searchers.
   Eigen::Vector2d centre = v.p_W.head<2>();
   int n = 1;
-  for (const auto& [id, s] : peers_) {
+  for (const auto& [id, s] : peers_.states()) {
     if (!AliveMember(id)) continue;
     centre += s.p_W.head<2>();
     ++n;
@@ -1215,7 +1194,7 @@ void Brain::TickElection(const VehicleView& v, double t, Outbox* out) {
   for (const auto& a : scenario_.agents) {
     if (a.role == types::Role::kSearch && a.id != self_ &&
         (AliveMember(a.id) ||
-         (p < params_.startup_grace_s && !membership_.members().count(a.id)))) {
+         (p < params_.startup_grace_s && !peers_.membership().members().count(a.id)))) {
       searcher_alive = true;
     }
   }
@@ -1309,7 +1288,7 @@ void Brain::Publish(double t, Outbox* out) {
 void Brain::Tick(const VehicleView& v, double t, Outbox* out) {
   const double p = ProtocolTime(t);
   std::vector<coordination::MemberEvent> events;
-  membership_.Tick(p, &events);
+  peers_.Tick(p, &events);
   HandleMemberEvents(events, t, out);
   TickElection(v, t, out);
   desk_.Confirm(DeskAt(t), &events_, out);  // deferred ones

@@ -29,6 +29,7 @@
 #include "swarm/brain/io.hpp"
 #include "swarm/brain/operator_commands.hpp"
 #include "swarm/brain/params.hpp"
+#include "swarm/brain/peers.hpp"
 #include "swarm/brain/reallocator.hpp"
 #include "swarm/brain/rescue_dispatcher.hpp"
 #include "swarm/brain/routes.hpp"
@@ -125,7 +126,7 @@ class Brain {
   types::AgentId id() const { return self_; }
   types::Role role() const { return spec_.role; }
   const coordination::Election& election() const { return election_; }
-  const coordination::Membership& membership() const { return membership_; }
+  const coordination::Membership& membership() const { return peers_.membership(); }
   const types::Allocation& allocation() const { return allocation_; }
   const planning::CoverageGrid& coverage() const { return grid_; }
   /// Claims of cells no peer's reported camera could have seen (dropped; repeats counted).
@@ -185,11 +186,6 @@ class Brain {
   void Apply(OperatorEvent event);
   void PublishTask(types::RescueTask task, types::RescueStatus status, double t, Outbox* out);
   bool Available(types::AgentId id) const;
-  /// A peer searcher whose last state says it is searching with charge to go on.
-  bool PeerSearching(types::AgentId id) const;
-  /// Lost (by the transport's lease, not by its own word) and silent for less than within_s
-  /// at protocol time p: a lossy link may have done it to a live one.
-  bool RecentlyLost(types::AgentId id, double p, double within_s) const;
   bool AliveMember(types::AgentId id) const;
   bool RescuerGone(types::AgentId id, double t) const;
   Command ControlPlanned(const VehicleView& v, double t, double dt, Outbox* out);
@@ -236,9 +232,8 @@ class Brain {
   SweepBound sweep_bound_;               // what peers could have swept, from their states
   std::uint64_t implausible_cells_ = 0;  // claims of cells no witnessed camera reached, dropped
   std::size_t held_reported_ = 0;        // held cells last said on swarm/event
-  coordination::Membership membership_;
+  Peers peers_;                          // the membership and each peer's latest state
   coordination::Election election_;
-  std::map<types::AgentId, types::AgentState> peers_;
 
   types::Allocation allocation_;
   std::vector<types::AgentId> owner_;
