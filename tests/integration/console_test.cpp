@@ -98,6 +98,8 @@ class Tmux {
   std::string name_;
 };
 
+// Over 80 lines: one console session driven key by key (roster, start, hold, resume), each
+// step waiting on what the screen shows before the next; kept whole as the session it is.
 TEST(ConsoleTest, RosterRendersAndStartAndHoldRoundTripToEveryAgent) {
   const std::string tmux_path = TmuxPath();
   if (tmux_path.empty()) GTEST_SKIP() << "tmux is not installed (tools/run.sh installs it)";

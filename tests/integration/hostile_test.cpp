@@ -65,6 +65,8 @@ std::size_t CountTopic(const std::vector<types::Event>& events, const std::strin
   return n;
 }
 
+// Over 80 lines: one agent process fed every kind of forged and stale sample in turn, each
+// followed by the check of its rejection; kept whole so that each check stands beside its attack.
 TEST(Hostile, AnAgentRejectsForgedAndStaleSamplesAndReportsThemOncePerPeriod) {
   const int domain = swarm::testing::PrivateDomain();
   const std::string log =
