@@ -20,7 +20,8 @@ bool DetectionParams::IsValid(std::string* error) const {
     return fail("confirm_posterior must be in (detection_prior, 1)");
   }
   if (!(association_m > 0.0)) return fail("association_m must be positive");
-  if (min_sightings < 1) return fail("min_sightings must be at least 1");
+  // The coverage grid counts a place seen once that many detections are likely (at most 16).
+  if (min_sightings < 1 || min_sightings > 16) return fail("min_sightings must be in [1, 16]");
   if (!(defer_to_owner_s >= 0.0)) return fail("defer_to_owner_s must not be negative");
   return true;
 }

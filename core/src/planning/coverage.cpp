@@ -3,11 +3,36 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace swarm::planning {
 
-CoverageGrid::CoverageGrid(const Polygon& area, double cell_m, double swept_pod)
+void CoverageGrid::Tallies::Reset(std::size_t points, int sightings) {
+  m_ = sightings;
+  p_.assign(points * static_cast<std::size_t>(m_), 0.0f);
+  for (std::size_t k = 0; k < points; ++k) p_[k * static_cast<std::size_t>(m_)] = 1.0f;
+}
+
+void CoverageGrid::Tallies::Look(std::size_t point, float pod) {
+  float* p = &p_[point * static_cast<std::size_t>(m_)];
+  for (int j = m_ - 1; j >= 1; --j) p[j] = p[j] * (1.0f - pod) + p[j - 1] * pod;
+  p[0] *= 1.0f - pod;
+}
+
+float CoverageGrid::Tallies::Short(std::size_t point) const {
+  const float* p = &p_[point * static_cast<std::size_t>(m_)];
+  float sum = 0.0f;
+  for (int j = 0; j < m_; ++j) sum += p[j];
+  return sum;
+}
+
+CoverageGrid::CoverageGrid(const Polygon& area, double cell_m, double swept_pod, int sightings)
     : cell_m_(cell_m), seen_miss_(static_cast<float>(1.0 - std::clamp(swept_pod, 0.0, 1.0))) {
+  if (sightings < 1 || sightings > 16) {
+    throw std::invalid_argument("coverage grid: sightings must be in [1, 16], not " +
+                                std::to_string(sightings));
+  }
   const auto [lo, hi] = Bounds(area);
   origin_ = lo;
   cols_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / cell_m - 1e-9)));
@@ -21,9 +46,9 @@ CoverageGrid::CoverageGrid(const Polygon& area, double cell_m, double swept_pod)
       area_cells_.push_back(i);
     }
   }
-  centre_miss_.assign(CellCount(), 1.0f);
+  centres_.Reset(static_cast<std::size_t>(CellCount()), sightings);
   corner_owed_.assign(static_cast<std::size_t>((cols_ + 1) * (rows_ + 1)), false);
-  corner_miss_.assign(corner_owed_.size(), 1.0f);
+  corners_.Reset(corner_owed_.size(), sightings);
   has_extra_.assign(CellCount(), false);
   for (int r = 0; r <= rows_; ++r) {
     for (int c = 0; c <= cols_; ++c) {
@@ -47,24 +72,25 @@ CoverageGrid::CoverageGrid(const Polygon& area, double cell_m, double swept_pod)
       }
     }
     if (best >= 0) {
-      extras_.push_back({best, v, 1.0f});
+      extras_.push_back({best, v});
       has_extra_[static_cast<std::size_t>(best)] = true;
     }
   }
+  extra_tallies_.Reset(extras_.size(), sightings);
 }
 
 bool CoverageGrid::AllSeen(int i) const {
-  if (!Seen(centre_miss_[static_cast<std::size_t>(i)])) return false;
+  if (!Seen(centres_, static_cast<std::size_t>(i))) return false;
   const int r = i / cols_, c = i % cols_;
   for (int dr = 0; dr <= 1; ++dr) {
     for (int dc = 0; dc <= 1; ++dc) {
       const auto k = static_cast<std::size_t>((r + dr) * (cols_ + 1) + c + dc);
-      if (corner_owed_[k] && !Seen(corner_miss_[k])) return false;
+      if (corner_owed_[k] && !Seen(corners_, k)) return false;
     }
   }
   if (!has_extra_[static_cast<std::size_t>(i)]) return true;
-  for (const auto& e : extras_) {
-    if (e.cell == i && !Seen(e.miss)) return false;
+  for (std::size_t e = 0; e < extras_.size(); ++e) {
+    if (extras_[e].cell == i && !Seen(extra_tallies_, e)) return false;
   }
   return true;
 }
@@ -113,24 +139,24 @@ int CoverageGrid::RecordLook(const Polygon& fp, double pod) {
   const CellSpan span = Spanned(fp);
   if (span.c0 > span.c1 || span.r0 > span.r1) return 0;
   // The sample points the footprint holds: corners of the spanned cells, centres, vertices;
-  // each one's chance of a miss so far falls by this look's.
-  const auto miss = static_cast<float>(1.0 - std::clamp(pod, 0.0, 1.0));
+  // each one's tally of detections takes this look's.
+  const auto p = static_cast<float>(std::clamp(pod, 0.0, 1.0));
   for (int r = span.r0; r <= span.r1 + 1; ++r) {
     for (int c = span.c0; c <= span.c1 + 1; ++c) {
       const auto k = static_cast<std::size_t>(r * (cols_ + 1) + c);
-      if (corner_owed_[k] && !Seen(corner_miss_[k]) && Contains(fp, Corner(r, c))) {
-        corner_miss_[k] *= miss;
+      if (corner_owed_[k] && !Seen(corners_, k) && Contains(fp, Corner(r, c))) {
+        corners_.Look(k, p);
       }
     }
   }
-  for (auto& e : extras_) {
-    if (!Seen(e.miss) && Contains(fp, e.p_W)) e.miss *= miss;
+  for (std::size_t e = 0; e < extras_.size(); ++e) {
+    if (!Seen(extra_tallies_, e) && Contains(fp, extras_[e].p_W)) extra_tallies_.Look(e, p);
   }
   for (int r = span.r0; r <= span.r1; ++r) {
     for (int c = span.c0; c <= span.c1; ++c) {
       const int i = r * cols_ + c;
       if (!Contains(fp, CellCenter(i))) continue;
-      centre_miss_[static_cast<std::size_t>(i)] *= miss;
+      centres_.Look(static_cast<std::size_t>(i), p);
       pod_[i] = 1.0 - (1.0 - pod_[i]) * (1.0 - pod);
     }
   }

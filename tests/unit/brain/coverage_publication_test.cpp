@@ -19,10 +19,12 @@ std::vector<types::CoverageState> Tick(Brain* b, double t) {
   return out.coverage;
 }
 
-// A look that cannot miss: one sweeps what it holds.
+// Looks that cannot miss, as many as a report needs (min_sightings): they sweep what they hold.
 void Look(Brain* b, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, double t) {
   Outbox out;
-  b->OnLook(planning::Rectangle(lo, hi), {}, planning::DetectionRates{0.0, 0.0, false}, t, &out);
+  for (int k = 0; k < BrainParams{}.min_sightings; ++k) {
+    b->OnLook(planning::Rectangle(lo, hi), {}, planning::DetectionRates{0.0, 0.0, false}, t, &out);
+  }
 }
 
 types::AgentState Idle(types::AgentId id,

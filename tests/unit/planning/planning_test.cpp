@@ -126,6 +126,29 @@ TEST(CoverageTest, APlaceCountsAsSweptOnceItsLooksTogetherReachTheSweptPod) {
   EXPECT_FALSE(g.Swept(g.CellAt({55, 5})));
 }
 
+TEST(CoverageTest, APlaceNeedingSeveralSightingsCountsOnceThatManyDetectionsAreLikely) {
+  const Polygon area = Rectangle({0, 0}, {100, 100});
+  const Polygon half = Rectangle({0, 0}, {50, 100});
+  // Given a grid whose searcher reports after 3 sightings: with certain looks, 3 looks.
+  CoverageGrid sure(area, 10, kSweptPod, 3);
+  sure.RecordLook(half, 1.0);
+  sure.RecordLook(half, 1.0);
+  EXPECT_EQ(sure.CoveredFraction(), 0.0);
+  sure.RecordLook(half, 1.0);
+  EXPECT_NEAR(sure.CoveredFraction(), 0.5, 1e-12);
+  // With looks of POD 0.5: P(fewer than 3 of n) is 1.9 % at n = 12, 1.1 % at 13, 0.65 % at 14.
+  CoverageGrid coin(area, 10, kSweptPod, 3);
+  for (int n = 1; n <= 13; ++n) coin.RecordLook(half, 0.5);
+  EXPECT_EQ(coin.CoveredFraction(), 0.0);
+  coin.RecordLook(half, 0.5);
+  EXPECT_NEAR(coin.CoveredFraction(), 0.5, 1e-12);
+  // One sighting is the grid of before: one certain look.
+  CoverageGrid one(area, 10, kSweptPod, 1);
+  one.RecordLook(half, 1.0);
+  EXPECT_NEAR(one.CoveredFraction(), 0.5, 1e-12);
+  EXPECT_THROW(CoverageGrid(area, 10, kSweptPod, 0), std::invalid_argument);
+}
+
 // The covered fraction is kept as cells are swept and merged: it always equals a count of the
 // swept area cells, on a triangle whose bounding box has cells outside the area.
 TEST(CoverageTest, TheKeptFractionEqualsACountAfterLooksAndMerges) {

@@ -19,8 +19,12 @@ constexpr double kSweptPod = 0.99;
 class CoverageGrid {
  public:
   /// Cells of `cell_m` covering the area's bounding box from its south-west corner; a sample
-  /// point counts as seen once the looks that held it reach `swept_pod` together.
-  CoverageGrid(const Polygon& area, double cell_m, double swept_pod = kSweptPod);
+  /// point counts as seen once the looks that held it would, with probability `swept_pod`,
+  /// have detected a survivor there at least `sightings` times: the number of sightings a
+  /// searcher needs before it reports (BrainParams::min_sightings). With one look's POD p, a
+  /// point under n looks is seen at P(Binomial(n, p) >= sightings) >= swept_pod.
+  /// @throws std::invalid_argument if sightings is not in [1, 16].
+  CoverageGrid(const Polygon& area, double cell_m, double swept_pod = kSweptPod, int sightings = 1);
 
   int cols() const { return cols_; }
   int rows() const { return rows_; }
@@ -82,17 +86,29 @@ class CoverageGrid {
   std::vector<double> pod_;
   std::vector<int> area_cells_;
   std::vector<bool> in_area_;
-  // Sample points: corner (r, c) at index r * (cols + 1) + c, owed if in the area; a centre is
-  // seen once a look held it; the area's vertices, each owed by its nearest area cell.
+  // Per sample point, the chance of each number of detections so far short of `sightings`
+  // (j = 0 .. sightings - 1); their sum is the chance a survivor there would not yet have been
+  // seen often enough to be reported.
+  class Tallies {
+   public:
+    void Reset(std::size_t points, int sightings);
+    void Look(std::size_t point, float pod);
+    float Short(std::size_t point) const;
+
+   private:
+    int m_ = 1;
+    std::vector<float> p_;
+  };
+  // Sample points: corner (r, c) at index r * (cols + 1) + c, owed if in the area; each cell's
+  // centre; the area's vertices (extras), each owed by its nearest area cell.
   struct Extra {
     int cell;
     Eigen::Vector2d p_W;
-    float miss = 1.0f;  // the chance every look that held it missed a survivor there
   };
-  float seen_miss_;  // a point is seen once its miss is down to this
-  bool Seen(float miss) const { return miss <= seen_miss_; }
+  float seen_miss_;  // a point is seen once its Short is down to this
+  bool Seen(const Tallies& t, std::size_t point) const { return t.Short(point) <= seen_miss_; }
   std::vector<bool> corner_owed_;
-  std::vector<float> corner_miss_, centre_miss_;
+  Tallies corners_, centres_, extra_tallies_;
   std::vector<Extra> extras_;
   std::vector<bool> has_extra_;  // per cell: whether any extra belongs to it (AllSeen skips)
   Eigen::Vector2d Corner(int r, int c) const { return origin_ + cell_m_ * Eigen::Vector2d(c, r); }
