@@ -83,7 +83,8 @@ gtest_discover_tests(swarm_brain_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 3
 # Planning: pure.
 add_executable(swarm_planning_tests
   unit/planning/patterns_test.cpp
-  unit/planning/planning_test.cpp)
+  unit/planning/planning_test.cpp
+  unit/planning/turns_test.cpp)
 target_link_libraries(swarm_planning_tests PRIVATE swarm::planning GTest::gtest_main)
 swarm_warnings(swarm_planning_tests)
 gtest_discover_tests(swarm_planning_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)
@@ -171,6 +172,12 @@ add_test(NAME faults.short_netns_campaign
                  --runs 2 --netns --domain 79 --out ${CMAKE_BINARY_DIR}/faults/short_netns)
 set_tests_properties(faults.short_netns_campaign PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
                                                      FIXTURES_REQUIRED faults_out)
+
+# The search's speed ratchet: chapter 6's deterministic cases, each search time over its lower
+# bound at or under the ceiling tools/repro/ch6.cpp keeps (the ratio last measured).
+add_test(NAME search_speed.ch6_ratchet
+         COMMAND swarm_repro ch6 --out ${CMAKE_BINARY_DIR}/search_speed)
+set_tests_properties(search_speed.ch6_ratchet PROPERTIES TIMEOUT 300)
 
 add_test(NAME dependency_rule.pure_sources_include_no_dds
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}

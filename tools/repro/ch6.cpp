@@ -1,7 +1,9 @@
 // Chapter 6: search with a swarm. Squadron (centralised, decentralised) and distributed
 // search with 2, 5 and 10 searchers, distributed search with agent 2 failing at Y = 450 m, and
 // the full case study with its rescue; every run is the deterministic mission simulation of
-// the same brains the agent processes fly.
+// the same brains the agent processes fly. Each case's search time over its lower bound has a
+// ceiling, the ratio last measured: a run above it fails, so the search cannot silently slow
+// (ctest runs it). A ceiling comes down when the search speeds up, never up.
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -28,7 +30,33 @@ struct Case {
   bool fail_agent_2 = false;
   double thesis_s = 0.0;     // 0: no thesis figure
   bool distributed = false;  // fly the scenario as distributed search, whatever it says
+  double ceiling = 0.0;      // search time / lower bound, at most
+  double target = 0.0;       // the ratio the search is meant to reach (0: none set)
 };
+
+// The ratchet: the ratio each case flew at when last measured (rounded up, and 0.01 more for
+// the last digit of a float), and the targets of the search's own speed.
+struct Ratchet {
+  double ceiling, target;
+};
+Ratchet RatchetOf(const std::string& id) {
+  static const std::map<std::string, Ratchet> kRatchet = {
+      {"squadron_centralised_2", {1.52, 1.20}},
+      {"squadron_decentralised_2", {1.42, 1.20}},
+      {"distributed_2", {1.21, 1.08}},
+      {"squadron_centralised_5", {1.77, 1.20}},
+      {"squadron_decentralised_5", {1.64, 1.20}},
+      {"distributed_5", {1.26, 1.08}},
+      {"squadron_centralised_10", {1.60, 1.20}},
+      {"squadron_decentralised_10", {1.42, 1.20}},
+      {"distributed_10", {1.40, 1.08}},
+      {"distributed_5_agent2_fails", {1.91, 0.0}},
+      {"distributed_10_agent2_fails", {1.69, 0.0}},
+      {"case_study", {3.13, 1.30}},
+      {"case_study_distributed", {1.36, 1.08}},
+  };
+  return kRatchet.at(id);
+}
 
 struct Result {
   bool complete = false;
@@ -129,6 +157,11 @@ int RunCh6(const std::string& out_dir) {
   cases.push_back({"case_study_distributed", "case_study.yaml",
                    "the case study flown as distributed search", 5, false, 0.0, true});
 
+  for (auto& c : cases) {
+    const Ratchet r = RatchetOf(c.id);
+    c.ceiling = r.ceiling;
+    c.target = r.target;
+  }
   std::ostringstream md;
   md << "# Chapter 6 reproduced: search and rescue with a swarm\n\n"
      << "Every row is one run of the deterministic mission simulation (seed 1): the agents' "
@@ -137,10 +170,13 @@ int RunCh6(const std::string& out_dir) {
         "plus the transit to the area and the climb to the search height (W = "
      << F(planning::CameraParams{}.SweepWidth(100.0), 1)
      << " m at 100 m, v = 10 m/s, 5 m/s climb). Thesis: fig. 6.11 (time to scan the area and "
-        "find all 10 survivors).\n\n"
-     << "| case | N | search time, s | all 10 found, s | lower bound, s | ratio | thesis, s | "
-        "coverage | found | false | allocations issued | min separation, m | wall, s |\n"
-     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "find all 10 survivors). Ceiling: the ratio a run may not exceed (the last measured); "
+        "target: the ratio the search is meant to reach.\n\n"
+     << "| case | N | search time, s | all 10 found, s | lower bound, s | ratio | ceiling | "
+        "target | thesis, s | coverage | found | false | allocations issued | min separation, m "
+        "| wall, s |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | "
+        "--- |\n";
   json out = json::array();
   std::map<int, std::vector<std::pair<std::string, Result>>> by_n;
   Result study;
@@ -148,22 +184,27 @@ int RunCh6(const std::string& out_dir) {
   for (const auto& c : cases) {
     std::cout << "ch6: " << c.id << " ..." << std::flush;
     const Result r = Fly(c, root);
+    const double ratio = r.search_s > 0 ? r.search_s / r.bound_s : -1.0;
+    const bool slower = !(ratio > 0.0 && ratio <= c.ceiling);
     std::cout << " search " << F(r.search_s, 1) << " s, "
-              << (r.complete ? "complete" : "NOT complete") << " (" << F(r.wall_s, 1) << " s wall)"
-              << std::endl;
-    failures += r.complete ? 0 : 1;
+              << (r.complete ? "complete" : "NOT complete") << ", " << F(ratio, 3) << " x the bound"
+              << (slower ? " ABOVE its ceiling " + F(c.ceiling, 2) : "") << " (" << F(r.wall_s, 1)
+              << " s wall)" << std::endl;
+    failures += r.complete && !slower ? 0 : 1;
     md << "| " << c.label << (c.fail_agent_2 ? " (" + r.failed_at + ")" : "") << " | "
        << c.searchers << " | " << F(r.search_s, 1) << " | " << F(r.all_found_s, 1) << " | "
-       << F(r.bound_s, 1) << " | " << (r.search_s > 0 ? F(r.search_s / r.bound_s, 2) : "–") << " | "
-       << (c.thesis_s > 0 ? F(c.thesis_s) : "–") << " | " << F(100.0 * r.coverage, 1) << " % | "
-       << r.found << " | " << r.false_reports << " | " << r.allocations << " | "
-       << F(r.min_sep_m, 1) << " | " << F(r.wall_s, 1) << " |\n";
+       << F(r.bound_s, 1) << " | " << F(ratio, 2) << " | " << F(c.ceiling, 2) << " | "
+       << (c.target > 0 ? F(c.target, 2) : "–") << " | " << (c.thesis_s > 0 ? F(c.thesis_s) : "–")
+       << " | " << F(100.0 * r.coverage, 1) << " % | " << r.found << " | " << r.false_reports
+       << " | " << r.allocations << " | " << F(r.min_sep_m, 1) << " | " << F(r.wall_s, 1) << " |\n";
     out.push_back({{"case", c.id},
                    {"searchers", c.searchers},
                    {"complete", r.complete},
                    {"search_time_s", r.search_s},
                    {"all_found_s", r.all_found_s},
                    {"lower_bound_s", r.bound_s},
+                   {"ratio_ceiling", c.ceiling},
+                   {"ratio_target", c.target},
                    {"thesis_s", c.thesis_s},
                    {"coverage", r.coverage},
                    {"survivors_found", r.found},
@@ -191,8 +232,8 @@ int RunCh6(const std::string& out_dir) {
   md << "\nCase study: search " << F(study.search_s, 1) << " s, all survivors found at "
      << F(study.all_found_s, 1) << " s, " << study.rescued << " of 10 rescued, mission over at "
      << F(study.end_s, 1)
-     << " s. Its strategy is hybrid in the thesis (expanding square and "
-        "contour with meeting points); here it is flown as distributed search.\n";
+     << " s, flown as the thesis' hybrid plan (expanding squares and contour search from "
+        "meeting points).\n";
   // Coverage over time, one chart per swarm size.
   const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728"};
   md << "\n## Coverage over time\n\n";

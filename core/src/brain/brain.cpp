@@ -16,6 +16,7 @@
 #include "swarm/planning/partition.hpp"
 #include "swarm/planning/patterns.hpp"
 #include "swarm/planning/rescue.hpp"
+#include "swarm/planning/turns.hpp"
 
 namespace swarm::brain {
 namespace {
@@ -315,7 +316,14 @@ void Brain::Adopt(const types::Allocation& a, double t, Outbox* out) {
 std::vector<Leg> Brain::SweepLegs(const planning::Polygon& box, const Eigen::Vector3d& from) {
   const double h = scenario_.search_height_m;
   const double spacing = (1.0 - params_.sweep_overlap) * params_.camera.SweepWidth(h);
-  return routes_.Track(planning::ParallelTrack(box, spacing, from.head<2>()), from, flown_);
+  // Tracks joined by turns flown at cruise speed within the guidance's lateral acceleration.
+  planning::TurnParams turns;
+  turns.radius_m =
+      params_.cruise_speed_m_s * params_.cruise_speed_m_s / params_.guidance.turn_accel_m_s2;
+  turns.overrun_m = params_.turn_overrun_m;
+  return routes_.Track(
+      planning::JoinTracks(planning::ParallelTrack(box, spacing, from.head<2>()), turns), from,
+      flown_);
 }
 
 // --- Hybrid search ---------------------------------------------------------------------------

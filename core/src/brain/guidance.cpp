@@ -16,6 +16,9 @@ bool GuidanceParams::IsValid(std::string* error) const {
   if (!(accel_m_s2 > 0.0 && std::isfinite(accel_m_s2))) return fail("accel_m_s2 must be positive");
   if (!(corner_speed_m_s >= 0.0)) return fail("corner_speed_m_s must not be negative");
   if (!(max_lead_m > 0.0)) return fail("max_lead_m must be positive");
+  if (!(turn_accel_m_s2 > 0.0 && std::isfinite(turn_accel_m_s2))) {
+    return fail("turn_accel_m_s2 must be positive");
+  }
   return true;
 }
 
@@ -28,6 +31,7 @@ void PathFollower::Set(const Eigen::Vector3d& from_W, std::vector<Leg> legs) {
   legs_ = std::move(legs);
   leg_ = 0;
   p_ = from_W;
+  start_W_ = from_W;
   speed_ = 0.0;
   // Legs of zero length would give no direction: drop them.
   std::vector<Leg> kept;
@@ -65,14 +69,37 @@ double PathFollower::Remaining() const {
   return d;
 }
 
-// The speed the reference may have when it reaches the end of leg k.
+// The start of leg k.
+Eigen::Vector3d PathFollower::LegStart(size_t k) const {
+  return k == 0 ? start_W_ : legs_[k - 1].to_W;
+}
+
+// The turn at the end of leg k: its angle, and the curvature of the curve its vertices sample
+// (the angle over the shorter of the two legs), with the direction it turns towards.
+PathFollower::Turn PathFollower::TurnAt(size_t k) const {
+  Turn turn;
+  if (k + 1 >= legs_.size()) return turn;
+  const Eigen::Vector3d in = legs_[k].to_W - LegStart(k);
+  const Eigen::Vector3d out = legs_[k + 1].to_W - legs_[k].to_W;
+  const Eigen::Vector3d a = in.normalized(), b = out.normalized();
+  turn.angle_rad = std::acos(std::clamp(a.dot(b), -1.0, 1.0));
+  const Eigen::Vector3d across = b - a.dot(b) * a;
+  if (turn.angle_rad > 1e-9 && across.norm() > 1e-12) {
+    turn.curvature_W = turn.angle_rad / std::min(in.norm(), out.norm()) * across.normalized();
+  }
+  return turn;
+}
+
+// The speed the reference may have when it reaches the end of leg k: through a corner sharper
+// than 30 degrees the corner speed; through the gentle vertices of a sampled curve as fast as
+// the lateral acceleration allows on the curve's radius.
 double PathFollower::ExitSpeed(size_t k) const {
   if (k + 1 >= legs_.size()) return 0.0;
-  const Eigen::Vector3d start = k == 0 ? p_ : legs_[k - 1].to_W;
-  const Eigen::Vector3d a = (legs_[k].to_W - start).normalized();
-  const Eigen::Vector3d b = (legs_[k + 1].to_W - legs_[k].to_W).normalized();
   const double next = std::min(legs_[k].speed_m_s, legs_[k + 1].speed_m_s);
-  return a.dot(b) >= std::cos(M_PI / 6.0) ? next : std::min(next, params_.corner_speed_m_s);
+  const Turn turn = TurnAt(k);
+  if (turn.angle_rad > M_PI / 6.0) return std::min(next, params_.corner_speed_m_s);
+  const double kappa = turn.curvature_W.norm();
+  return kappa > 0.0 ? std::min(next, std::sqrt(params_.turn_accel_m_s2 / kappa)) : next;
 }
 
 control::FlatOutput PathFollower::Step(const Eigen::Vector3d& vehicle_p_W,
@@ -118,7 +145,13 @@ control::FlatOutput PathFollower::Step(const Eigen::Vector3d& vehicle_p_W,
   control::FlatOutput sp;
   sp.p_W = p_;
   sp.v_W = Done() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(speed_ * dir_);
-  sp.a_W = Done() ? Eigen::Vector3d::Zero() : Eigen::Vector3d((speed_ - before) / dt * dir_);
+  // Along the path the change of speed; across it, on a sampled curve, the centripetal
+  // acceleration of its radius.
+  if (!Done()) {
+    sp.a_W = (speed_ - before) / dt * dir_;
+    const Turn turn = TurnAt(leg_);
+    if (turn.angle_rad <= M_PI / 6.0) sp.a_W += speed_ * speed_ * turn.curvature_W;
+  }
   sp.yaw_rad = yaw_rad;
   return sp;
 }

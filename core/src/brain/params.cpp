@@ -49,7 +49,9 @@ bool FlightValid(const BrainParams& p, Checker& c) {
          c.Positive("touchdown_speed_m_s", p.touchdown_speed_m_s) &&
          c.NonNegative("transit_clearance_m", p.transit_clearance_m) &&
          c.NonNegative("layer_spacing_m", p.layer_spacing_m) &&
-         c.Fraction("sweep_overlap", p.sweep_overlap) && c.NonNegative("approach_m", p.approach_m);
+         c.Fraction("sweep_overlap", p.sweep_overlap) &&
+         c.NonNegative("turn_overrun_m", p.turn_overrun_m) &&
+         c.NonNegative("approach_m", p.approach_m);
 }
 
 bool EnergyAndRescueValid(const BrainParams& p, Checker& c) {

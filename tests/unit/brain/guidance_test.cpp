@@ -6,6 +6,7 @@
 #include "swarm/mission/scenario.hpp"
 #include "swarm/mission/vehicle.hpp"
 #include "swarm/physics/battery.hpp"
+#include "swarm/planning/turns.hpp"
 
 namespace swarm::brain {
 namespace {
@@ -29,6 +30,50 @@ TEST(PathFollower, ReachesTheEndAtRestAndSlowsForCorners) {
   // 200 m at 10 m/s with 3 m/s^2 ramps: 20 s plus about 3.3 s per stop.
   EXPECT_GT(t, 20.0);
   EXPECT_LT(t, 30.0);
+}
+
+// Two 300 m tracks 110 m apart at 10 m/s, joined by a U-turn of the radius the turn
+// acceleration allows at that speed, sampled every 10 degrees.
+std::vector<Leg> UTurnLegs(double z) {
+  const double v = 10.0, r = v * v / GuidanceParams{}.turn_accel_m_s2;
+  planning::TurnParams turns;
+  turns.radius_m = r;
+  const planning::Path joined =
+      planning::JoinTracks({{0, 0}, {300, 0}, {300, 110}, {0, 110}}, turns);
+  std::vector<Leg> legs;
+  for (size_t i = 1; i < joined.size(); ++i) {
+    legs.push_back({{joined[i].x(), joined[i].y(), z}, v, Mode::kSearch});
+  }
+  return legs;
+}
+
+TEST(PathFollower, FliesASampledTurnAtSpeedWithinTheTurnAcceleration) {
+  // Given the U-turn's legs, flown by a vehicle that is always on the reference
+  PathFollower f;
+  f.Set({0, 0, 100}, UTurnLegs(100));
+  double t = 0.0, min_turn_speed = 1e9, max_lateral = 0.0;
+  while (!f.Done() && t < 200.0) {
+    const control::FlatOutput sp = f.Step(f.reference(), 0.005, 0.0);
+    t += 0.005;
+    if (sp.p_W.x() > 300.0) {  // in the turn
+      min_turn_speed = std::min(min_turn_speed, sp.v_W.norm());
+      const Eigen::Vector3d u = sp.v_W.normalized();
+      max_lateral = std::max(max_lateral, (sp.a_W - sp.a_W.dot(u) * u).norm());
+    }
+  }
+  // Then the turn is flown at the cruise speed (to the rounding of its sampled radius)
+  EXPECT_GT(min_turn_speed, 9.9);
+  // with the centripetal acceleration fed forward, no more than the turn acceleration
+  EXPECT_GT(max_lateral, 0.9 * GuidanceParams{}.turn_accel_m_s2);
+  EXPECT_LT(max_lateral, 1.02 * GuidanceParams{}.turn_accel_m_s2);
+  // and the whole flight takes its length at 10 m/s and one start and one stop: no more.
+  double length = 0.0;
+  Eigen::Vector3d at(0, 0, 100);
+  for (const auto& l : UTurnLegs(100)) {
+    length += (l.to_W - at).norm();
+    at = l.to_W;
+  }
+  EXPECT_LT(t, length / 10.0 + 10.0 / GuidanceParams{}.accel_m_s2 + 0.5);
 }
 
 TEST(PathFollower, WaitsForAVehicleThatLags) {
@@ -101,6 +146,16 @@ TEST(GuidedFlight, TakesOffAndCruisesAtTheCommandedSpeed) {
   // 500 m at 10 m/s is 50 s; the climb and the ramps add about 20 s.
   EXPECT_LT(across.time_s, 50.0 + 25.0);
   EXPECT_LT(across.max_error_m, GuidanceParams{}.max_lead_m + 2.0);
+}
+
+TEST(GuidedFlight, FliesAUTurnAtSpeedCloseToItsReference) {
+  // Up to 30 m, then the U-turn's tracks and turn at that height.
+  std::vector<Leg> legs = {{{0, 0, 30}, 3.0, Mode::kTakeoff}};
+  for (const auto& l : UTurnLegs(30)) legs.push_back(l);
+  const Flight f = Fly(legs, 300.0);
+  // 300 + 300 m of track and a turn of 20 pi + 70 m at 10 m/s, the climb and two ramps.
+  EXPECT_LT(f.time_s, (600.0 + 20.0 * M_PI + 70.0) / 10.0 + 10.0 + 8.0);
+  EXPECT_LT(f.max_error_m, GuidanceParams{}.max_lead_m + 2.0);
 }
 
 TEST(StepTowards, OnASlotMovingSlowerThanTheClosingSpeedItIsTheSlot) {

@@ -237,11 +237,11 @@ TEST(MissionSim, AtFivePercentLossNoLiveSearcherLosesItsCells) {
 
 TEST(MissionSim, CrossingAgentsGiveWayUpwards) {
   // Two rescuers crossed on adjacent layers 5.03 m apart, the layer spacing less their
-  // tracking error (seed 9 once; with no re-allocation on live searchers, seed 1 has one
-  // crossing). The higher-ranked one now climbs clear of the other.
+  // tracking error (seed 9 once; then seed 1, until sweeps came to turn at speed; seeds 3, 6,
+  // 11, 14 and 15 of 1-16 have a crossing now). The higher-ranked one now climbs clear.
   MissionSimParams p;
   p.network.loss = 0.05;
-  MissionSim sim(Load("case_study.yaml"), p, 1);
+  MissionSim sim(Load("case_study.yaml"), p, 3);
   ASSERT_TRUE(sim.Run(2400.0));
   ExpectSound(sim, true);
   EXPECT_GT(sim.min_separation_m(), 8.0);

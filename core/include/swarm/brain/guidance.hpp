@@ -1,6 +1,7 @@
 // Guidance: the flight plan as a 3-D polyline with a speed per leg, and a follower that moves a
-// reference point ("carrot") along it with bounded acceleration, slowing for corners and
-// waiting for a vehicle that lags. Its output is the flight controller's flat setpoint.
+// reference point ("carrot") along it with bounded acceleration, slowing for corners, flying
+// the curves its gentle vertices sample at the speed their radius allows, and waiting for a
+// vehicle that lags. Its output is the flight controller's flat setpoint.
 // Pure and deterministic.
 #pragma once
 
@@ -26,6 +27,9 @@ struct GuidanceParams {
   double accel_m_s2 = 3.0;        ///< along-path acceleration and braking of the reference
   double corner_speed_m_s = 0.5;  ///< through a turn sharper than 30 degrees
   double max_lead_m = 6.0;        ///< the reference waits when this far ahead of the vehicle
+  /// Across the path on a curve (a turn sampled by gentle vertices): the speed there is at most
+  /// sqrt(turn_accel_m_s2 * radius). A turn of radius v^2 / turn_accel_m_s2 is flown at v.
+  double turn_accel_m_s2 = 5.0;
   bool IsValid(std::string* error) const;
 };
 
@@ -55,12 +59,19 @@ class PathFollower {
   double Remaining() const;
 
  private:
+  struct Turn {
+    double angle_rad = 0.0;
+    Eigen::Vector3d curvature_W = Eigen::Vector3d::Zero();  ///< 1/m, towards the turn
+  };
+  Eigen::Vector3d LegStart(size_t leg) const;
+  Turn TurnAt(size_t leg) const;
   double ExitSpeed(size_t leg) const;
 
   GuidanceParams params_;
   std::vector<Leg> legs_;
   size_t leg_ = 0;
-  Eigen::Vector3d p_ = Eigen::Vector3d::Zero();  // the reference
+  Eigen::Vector3d p_ = Eigen::Vector3d::Zero();        // the reference
+  Eigen::Vector3d start_W_ = Eigen::Vector3d::Zero();  // where the plan started
   double speed_ = 0.0;
   Eigen::Vector3d dir_ = Eigen::Vector3d::UnitX();
 };

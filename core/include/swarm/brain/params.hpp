@@ -32,6 +32,13 @@ struct BrainParams {
   /// crossing transits are separated vertically.
   double layer_spacing_m = 6.0;  ///< between layers: 5 m kept with 1 m of tracking error
   double sweep_overlap = 0.05;   ///< track spacing S = (1 - overlap) W
+  /// A sweep's tracks are joined by turns flown at cruise speed (radius v^2 over the guidance's
+  /// turn_accel_m_s2), each track flown this far past its end before it turns. A survivor at
+  /// the edge of the area is under the footprint only while the vehicle is within W/2 of the
+  /// edge: past the track's end (S/2 inside the edge) by the overlap's (W - S)/2 = 2.9 m and
+  /// this: 13 m makes a window of 15.9 m, which holds min_sightings' three looks 5 m apart (a
+  /// look every 0.5 s at 10 m/s) wherever they fall, with a metre to spare.
+  double turn_overrun_m = 13.0;
   planning::CameraParams camera;
   GuidanceParams guidance;
   /// Going home on the energy it takes (against the forecast wind) rather than at a fixed
