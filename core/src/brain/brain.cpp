@@ -352,6 +352,31 @@ Command Brain::FlyFormation(const VehicleView& v, double t, double dt, Outbox* o
   return cmd;
 }
 
+// Sweeps of the boxes one after another, each time the one with the corner nearest to where the
+// last sweep ended.
+std::vector<Leg> Brain::SweepNearestFirst(std::vector<planning::Polygon> boxes,
+                                          Eigen::Vector3d at) {
+  std::vector<Leg> legs;
+  while (!boxes.empty()) {
+    size_t best = 0;
+    double best_d = 1e18;
+    for (size_t k = 0; k < boxes.size(); ++k) {
+      for (const auto& v : boxes[k]) {
+        const double d = (v - at.head<2>()).norm();
+        if (d < best_d) {
+          best_d = d;
+          best = k;
+        }
+      }
+    }
+    const auto more = SweepLegs(boxes[best], at);
+    legs.insert(legs.end(), more.begin(), more.end());
+    if (!more.empty()) at = more.back().to_W;
+    boxes.erase(boxes.begin() + static_cast<long>(best));
+  }
+  return legs;
+}
+
 // Plans sweeps over the uncovered cells of `regions`, nearest first.
 bool Brain::PlanRegions(const std::vector<types::Region>& regions,
                         const Eigen::Vector3d& from,
@@ -389,23 +414,10 @@ bool Brain::PlanRegions(const std::vector<types::Region>& regions,
     hi = hi.cwiseMin(rhi);
     boxes.push_back({r, planning::Rectangle(lo, hi)});
   }
-  while (!boxes.empty()) {
-    size_t best = 0;
-    double best_d = 1e18;
-    for (size_t k = 0; k < boxes.size(); ++k) {
-      for (const auto& v : boxes[k].box) {
-        const double d = (v - at.head<2>()).norm();
-        if (d < best_d) {
-          best_d = d;
-          best = k;
-        }
-      }
-    }
-    const auto more = SweepLegs(boxes[best].box, at);
-    legs.insert(legs.end(), more.begin(), more.end());
-    if (!more.empty()) at = more.back().to_W;
-    boxes.erase(boxes.begin() + static_cast<long>(best));
-  }
+  std::vector<planning::Polygon> polygons;
+  for (const auto& b : boxes) polygons.push_back(b.box);
+  const auto swept = SweepNearestFirst(std::move(polygons), at);
+  legs.insert(legs.end(), swept.begin(), swept.end());
   if (legs.empty()) return false;
   if (append) {
     follower_.Append(legs);
@@ -600,14 +612,9 @@ void Brain::SearchPathDone(double t, Outbox* out) {
   if (!missed.empty() && rescans_ < params_.max_rescans) {
     ++rescans_;
     planned_.clear();
-    const auto regions = coordination::CellsToRegions(grid_, missed);
-    std::vector<Leg> legs;
-    Eigen::Vector3d at = follower_.reference();
-    for (const auto& r : regions) {
-      const auto more = SweepLegs(r.vertices_W, at);
-      legs.insert(legs.end(), more.begin(), more.end());
-      if (!more.empty()) at = more.back().to_W;
-    }
+    std::vector<planning::Polygon> boxes;
+    for (auto& r : coordination::CellsToRegions(grid_, missed)) boxes.push_back(r.vertices_W);
+    const std::vector<Leg> legs = SweepNearestFirst(std::move(boxes), follower_.reference());
     if (const auto* mine = MyAssignment()) planned_ = mine->regions;
     if (!legs.empty()) {
       follower_.Set(follower_.reference(), legs);

@@ -237,17 +237,20 @@ TEST(MissionSim, AtFivePercentLossNoLiveSearcherLosesItsCells) {
 
 TEST(MissionSim, CrossingAgentsGiveWayUpwards) {
   // Two rescuers crossed on adjacent layers 5.03 m apart, the layer spacing less their
-  // tracking error (seed 9 once; then seed 1, until sweeps came to turn at speed; seeds 3, 6,
-  // 11, 14 and 15 of 1-16 have a crossing now). The higher-ranked one now climbs clear.
-  MissionSimParams p;
-  p.network.loss = 0.05;
-  MissionSim sim(Load("case_study.yaml"), p, 3);
-  ASSERT_TRUE(sim.Run(2400.0));
-  ExpectSound(sim, true);
-  EXPECT_GT(sim.min_separation_m(), 8.0);
-  int gave_way = 0;
-  for (const auto& e : sim.events()) gave_way += e.code == "give_way" ? 1 : 0;
-  EXPECT_GT(gave_way, 0);
+  // tracking error. The higher-ranked one now climbs clear. Which seed has a crossing moves
+  // with every change of timing (seed 9 once, then 1, then 3): the seeds are flown in turn up
+  // to the first that has one, and every one flown keeps its distance.
+  int gave_way = 0, seed = 0;
+  while (gave_way == 0 && seed < 16) {
+    MissionSimParams p;
+    p.network.loss = 0.05;
+    MissionSim sim(Load("case_study.yaml"), p, ++seed);
+    ASSERT_TRUE(sim.Run(2400.0)) << "seed " << seed;
+    ExpectSound(sim, true);
+    EXPECT_GT(sim.min_separation_m(), 8.0) << "seed " << seed;
+    for (const auto& e : sim.events()) gave_way += e.code == "give_way" ? 1 : 0;
+  }
+  EXPECT_GT(gave_way, 0) << "no crossing in seeds 1-16: the test no longer tests giving way";
 }
 
 TEST(MissionSim, RescuersCanGoAsSurvivorsAreReported) {

@@ -150,6 +150,7 @@ class Brain {
   const types::AreaAssignment* MyAssignment() const;
   std::vector<int> MyUncoveredCells() const;
   std::vector<Leg> SweepLegs(const planning::Polygon& cells_box, const Eigen::Vector3d& from);
+  std::vector<Leg> SweepNearestFirst(std::vector<planning::Polygon> boxes, Eigen::Vector3d at);
   bool PlanRegions(const std::vector<types::Region>& regions,
                    const Eigen::Vector3d& from,
                    bool append);
