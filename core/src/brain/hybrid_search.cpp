@@ -34,7 +34,6 @@ std::optional<HybridSearch> HybridSearch::Build(const StrategyInputs& in) {
     if (searchers[k]->id != in.self) continue;
     h.own_cell_ = true;
     h.region_ = as.regions.front();
-    h.meeting_point_W_ = mp[k];
     h.datum_W_ = mp[k];
     // A mountain in the cell: the square expands from its peak and the agent keeps the
     // search height above its slopes (a contour search of the mountain).
@@ -50,10 +49,8 @@ std::optional<HybridSearch> HybridSearch::Build(const StrategyInputs& in) {
 
 planning::Path HybridSearch::OwnTrack(const types::Region& r) {
   if (!own_cell_ || flown_ || !(r == region_)) return {};
-  planning::Path track = planning::ExpandingSquare(region_.vertices_W, datum_W_, spacing_m_, 0.0);
-  track.push_back(meeting_point_W_);  // then to the meeting point
   flown_ = true;
-  return track;
+  return planning::ExpandingSquare(region_.vertices_W, datum_W_, spacing_m_, 0.0);
 }
 
 }  // namespace swarm::brain

@@ -1,5 +1,5 @@
 // Hybrid search: Voronoi cells of the meeting points, the square from the datum (a peak's top
-// when the cell holds a mountain), flown once, ending at the meeting point.
+// when the cell holds a mountain), flown once, within the cell.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -14,7 +14,7 @@ using testing::Area;
 using testing::Built;
 using testing::ExpectEveryCellOwnedOnce;
 
-TEST(HybridSearch, EachSearcherSquaresItsCellFromItsDatumOnceThenMeets) {
+TEST(HybridSearch, EachSearcherSquaresItsCellFromItsDatumOnce) {
   Built b(Area("hybrid"), 4);
   auto h = HybridSearch::Build(b.in);
   ASSERT_TRUE(h.has_value());
@@ -29,7 +29,9 @@ TEST(HybridSearch, EachSearcherSquaresItsCellFromItsDatumOnceThenMeets) {
   EXPECT_TRUE(h->OwnTrack(other).empty()) << "another's cell is not this agent's square";
   const planning::Path track = h->OwnTrack(mine);
   ASSERT_GT(track.size(), 4u);
-  EXPECT_TRUE(track.back().isApprox(h->meeting_point_W()));
+  // The square from the datum, then no flight back to the meeting point: it ends in the cell.
+  EXPECT_TRUE(track.front().isApprox(h->datum_W()));
+  for (const auto& p : track) EXPECT_TRUE(planning::Contains(mine.vertices_W, p)) << p.transpose();
   EXPECT_TRUE(h->OwnTrack(mine).empty()) << "flown once; then the uncovered cells are swept";
   EXPECT_FALSE(HybridSearch::Build(Built(Area("hybrid", 3), 1).in).has_value());
 }

@@ -1,7 +1,8 @@
 // Hybrid search (thesis 6.5.2): each searcher takes the Voronoi cell of its meeting point and
 // flies an expanding square from the cell's datum (the peak of a mountain in it, flown at the
-// search height above the slopes: a contour search; else the meeting point), then meets at its
-// meeting point. What the square leaves uncovered is swept as in distributed search.
+// search height above the slopes: a contour search; else the meeting point). What the square
+// leaves uncovered is swept as in distributed search. (The thesis' swarm meets at the meeting
+// points at the end to exchange what it found; this one exchanges it by radio all along.)
 #pragma once
 
 #include <optional>
@@ -17,11 +18,10 @@ class HybridSearch : public SearchStrategy {
   static std::optional<HybridSearch> Build(const StrategyInputs& in);
 
   types::Allocation Initial() const override { return initial_; }
-  /// The expanding square of this agent's cell, then its meeting point: once.
+  /// The expanding square of this agent's cell: once.
   planning::Path OwnTrack(const types::Region& r) override;
 
   const Eigen::Vector2d& datum_W() const { return datum_W_; }
-  const Eigen::Vector2d& meeting_point_W() const { return meeting_point_W_; }
 
  private:
   HybridSearch() = default;
@@ -30,7 +30,6 @@ class HybridSearch : public SearchStrategy {
   bool flown_ = false;
   types::Region region_;
   Eigen::Vector2d datum_W_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d meeting_point_W_ = Eigen::Vector2d::Zero();
   double spacing_m_ = 0.0;
 };
 
