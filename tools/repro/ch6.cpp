@@ -133,12 +133,8 @@ std::string F(double v, int digits = 0) {
   return b;
 }
 
-}  // namespace
-
-// Over 80 lines: the chapter's table, plots and JSON written in the order the document reads;
-// every figure comes from Fly.
-int RunCh6(const std::string& out_dir) {
-  const std::string root = std::string(SWARM_SOURCE_DIR) + "/tools/scenarios";
+// The chapter's cases, each with its ratchet.
+std::vector<Case> Cases() {
   const std::map<int, double> thesis = {{2, 817.0}, {5, 330.0}, {10, 165.0}};
   std::vector<Case> cases;
   for (int n : {2, 5, 10}) {
@@ -162,7 +158,12 @@ int RunCh6(const std::string& out_dir) {
     c.ceiling = r.ceiling;
     c.target = r.target;
   }
-  std::ostringstream md;
+  return cases;
+}
+
+// The document's head and the table's.
+void WriteHeader(std::ostringstream* out) {
+  std::ostringstream& md = *out;
   md << "# Chapter 6 reproduced: search and rescue with a swarm\n\n"
      << "Every row is one run of the deterministic mission simulation (seed 1): the agents' "
         "brains, controllers and airframes as the agent processes fly them, over a simulated "
@@ -177,6 +178,46 @@ int RunCh6(const std::string& out_dir) {
         "| wall, s |\n"
      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | "
         "--- |\n";
+}
+
+// A case's row of the table and its JSON record.
+void WriteRow(
+    const Case& c, const Result& r, double ratio, std::ostringstream* out, json* records) {
+  std::ostringstream& md = *out;
+  md << "| " << c.label << (c.fail_agent_2 ? " (" + r.failed_at + ")" : "") << " | " << c.searchers
+     << " | " << F(r.search_s, 1) << " | " << F(r.all_found_s, 1) << " | " << F(r.bound_s, 1)
+     << " | " << F(ratio, 2) << " | " << F(c.ceiling, 2) << " | "
+     << (c.target > 0 ? F(c.target, 2) : "–") << " | " << (c.thesis_s > 0 ? F(c.thesis_s) : "–")
+     << " | " << F(100.0 * r.coverage, 1) << " % | " << r.found << " | " << r.false_reports << " | "
+     << r.allocations << " | " << F(r.min_sep_m, 1) << " | " << F(r.wall_s, 1) << " |\n";
+  records->push_back({{"case", c.id},
+                      {"searchers", c.searchers},
+                      {"complete", r.complete},
+                      {"search_time_s", r.search_s},
+                      {"all_found_s", r.all_found_s},
+                      {"lower_bound_s", r.bound_s},
+                      {"ratio_ceiling", c.ceiling},
+                      {"ratio_target", c.target},
+                      {"thesis_s", c.thesis_s},
+                      {"coverage", r.coverage},
+                      {"survivors_found", r.found},
+                      {"survivors_rescued", r.rescued},
+                      {"false_reports", r.false_reports},
+                      {"reallocations", r.allocations},
+                      {"min_separation_m", r.min_sep_m},
+                      {"mission_end_s", r.end_s},
+                      {"wall_s", r.wall_s}});
+}
+
+}  // namespace
+
+// Over 60 lines: the chapter's table, plots and JSON written in the order the document reads;
+// every figure comes from Fly.
+int RunCh6(const std::string& out_dir) {
+  const std::string root = std::string(SWARM_SOURCE_DIR) + "/tools/scenarios";
+  const std::vector<Case> cases = Cases();
+  std::ostringstream md;
+  WriteHeader(&md);
   json out = json::array();
   std::map<int, std::vector<std::pair<std::string, Result>>> by_n;
   Result study;
@@ -191,29 +232,7 @@ int RunCh6(const std::string& out_dir) {
               << (slower ? " ABOVE its ceiling " + F(c.ceiling, 2) : "") << " (" << F(r.wall_s, 1)
               << " s wall)" << std::endl;
     failures += r.complete && !slower ? 0 : 1;
-    md << "| " << c.label << (c.fail_agent_2 ? " (" + r.failed_at + ")" : "") << " | "
-       << c.searchers << " | " << F(r.search_s, 1) << " | " << F(r.all_found_s, 1) << " | "
-       << F(r.bound_s, 1) << " | " << F(ratio, 2) << " | " << F(c.ceiling, 2) << " | "
-       << (c.target > 0 ? F(c.target, 2) : "–") << " | " << (c.thesis_s > 0 ? F(c.thesis_s) : "–")
-       << " | " << F(100.0 * r.coverage, 1) << " % | " << r.found << " | " << r.false_reports
-       << " | " << r.allocations << " | " << F(r.min_sep_m, 1) << " | " << F(r.wall_s, 1) << " |\n";
-    out.push_back({{"case", c.id},
-                   {"searchers", c.searchers},
-                   {"complete", r.complete},
-                   {"search_time_s", r.search_s},
-                   {"all_found_s", r.all_found_s},
-                   {"lower_bound_s", r.bound_s},
-                   {"ratio_ceiling", c.ceiling},
-                   {"ratio_target", c.target},
-                   {"thesis_s", c.thesis_s},
-                   {"coverage", r.coverage},
-                   {"survivors_found", r.found},
-                   {"survivors_rescued", r.rescued},
-                   {"false_reports", r.false_reports},
-                   {"reallocations", r.allocations},
-                   {"min_separation_m", r.min_sep_m},
-                   {"mission_end_s", r.end_s},
-                   {"wall_s", r.wall_s}});
+    WriteRow(c, r, ratio, &md, &out);
     if (!c.fail_agent_2 && c.id.rfind("case_study", 0) != 0) {
       by_n[c.searchers].push_back({c.label, r});
     }
