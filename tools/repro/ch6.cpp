@@ -63,10 +63,46 @@ struct Result {
   double search_s = -1.0, all_found_s = -1.0, end_s = 0.0, wall_s = 0.0, bound_s = 0.0;
   int found = 0, rescued = 0, false_reports = 0, allocations = 0;
   double coverage = 0.0, min_sep_m = 0.0;
-  std::vector<double> t, cov;                              // coverage over time
-  std::vector<std::pair<std::uint32_t, double>> rescue_s;  // rescuer, dispatch to arrival
+  std::vector<double> t, cov;                                     // coverage over time
+  std::map<std::uint32_t, std::vector<double>> track_x, track_y;  // each searcher's, searching
+  std::vector<std::pair<std::uint32_t, double>> rescue_s;         // rescuer, dispatch to arrival
   std::string failed_at;
 };
+
+// Where each searcher is, until the search is complete.
+void SampleTracks(const mission::Scenario& sc, const sim::MissionSim& sim, Result* r) {
+  if (sim.tracker().search_complete_s()) return;
+  for (const auto& a : sc.agents) {
+    if (a.role != types::Role::kSearch) continue;
+    const auto& p = sim.agent(a.id).vehicle().quadrotor().state().body.p_W;
+    r->track_x[a.id].push_back(p.x());
+    r->track_y[a.id].push_back(p.y());
+  }
+}
+
+// The searchers' flights over the area until the search was complete, one colour each.
+void TrackPicture(const std::string& path,
+                  const std::string& title,
+                  const mission::Scenario& sc,
+                  const Result& r) {
+  app::SvgChart chart(title, "x (m)", "y (m)");
+  const auto [lo, hi] = sc.AreaBounds();
+  chart.AddSeries("area", {lo.x(), hi.x(), hi.x(), lo.x(), lo.x()},
+                  {lo.y(), lo.y(), hi.y(), hi.y(), lo.y()}, "#000000");
+  const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"};
+  size_t k = 0;
+  for (const auto& [id, xs] : r.track_x) {
+    chart.AddSeries("searcher " + std::to_string(id), xs, r.track_y.at(id), colors[k++ % 6]);
+  }
+  std::vector<double> mx, my;
+  for (const auto& m : sc.meeting_points_W) {
+    mx.push_back(m.x());
+    my.push_back(m.y());
+  }
+  if (!mx.empty()) chart.AddSeries("meeting point", mx, my, "#000000", true);
+  chart.SetEqualAxes(true);
+  chart.Write(path, 640, 640);
+}
 
 Result Fly(const Case& c, const std::string& root) {
   mission::Scenario sc = mission::LoadScenarioFile(root + "/" + c.scenario);
@@ -95,6 +131,7 @@ Result Fly(const Case& c, const std::string& root) {
       r.t.push_back(t);
       r.cov.push_back(100.0 * sim.tracker().coverage());
       next_sample += 2.0;
+      SampleTracks(sc, sim, &r);
     }
     for (const auto& [id, task] : sim.tracker().tasks()) {
       dispatched.emplace(id, task.mission_time_s);  // first heard of: its dispatch
@@ -221,6 +258,7 @@ int RunCh6(const std::string& out_dir) {
   json out = json::array();
   std::map<int, std::vector<std::pair<std::string, Result>>> by_n;
   Result study;
+  std::map<std::string, Result> flights;  // the case study's, for their pictures
   int failures = 0;
   for (const auto& c : cases) {
     std::cout << "ch6: " << c.id << " ..." << std::flush;
@@ -238,6 +276,7 @@ int RunCh6(const std::string& out_dir) {
     }
     if (c.fail_agent_2) by_n[-c.searchers].push_back({c.label, r});
     if (c.id == "case_study") study = r;
+    if (c.id.rfind("case_study", 0) == 0) flights[c.id] = r;
   }
   md << "\n## Case study rescue (thesis Table 6.1)\n\n"
      << "| rescuer | rescue time (dispatch to arrival), s | thesis Table 6.1 (R1-R6), s |\n"
@@ -265,6 +304,16 @@ int RunCh6(const std::string& out_dir) {
     const std::string file =
         "ch6_coverage_" + (n > 0 ? std::to_string(n) : "fail_" + std::to_string(-n)) + ".svg";
     chart.Write(out_dir + "/" + file);
+    md << "![" << file << "](" << file << ")\n\n";
+  }
+  // The case study's search flights, hybrid and distributed.
+  md << "## The case study's search flights\n\n";
+  const mission::Scenario study_sc = mission::LoadScenarioFile(root + "/case_study.yaml");
+  for (const char* id : {"case_study", "case_study_distributed"}) {
+    const std::string file = std::string("ch6_") + id + "_tracks.svg";
+    const Result& r = flights.at(id);
+    TrackPicture(out_dir + "/" + file,
+                 std::string(id) + ": search complete at " + F(r.search_s, 1) + " s", study_sc, r);
     md << "![" << file << "](" << file << ")\n\n";
   }
   std::ofstream(out_dir + "/ch6.md") << md.str();
