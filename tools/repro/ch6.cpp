@@ -3,7 +3,8 @@
 // the full case study with its rescue; every run is the deterministic mission simulation of
 // the same brains the agent processes fly. Each case's search time over its lower bound has a
 // ceiling, the ratio last measured: a run above it fails, so the search cannot silently slow
-// (ctest runs it). A ceiling comes down when the search speeds up, never up.
+// (ctest runs it), and so has the case study's rescues' total time. A ceiling comes down when
+// the mission speeds up, never up.
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -246,6 +247,33 @@ void WriteRow(
                       {"wall_s", r.wall_s}});
 }
 
+// The case study's rescue beside Table 6.1, and whether its rescues together took no longer
+// than the ceiling (their sum last measured: it comes down, never up).
+bool WriteRescue(const Result& study, std::ostringstream* md) {
+  constexpr double kRescueCeilingS = 512.0;
+  *md << "\n## Case study rescue (thesis Table 6.1)\n\n"
+      << "| rescuer | rescue time (dispatch to arrival), s | thesis Table 6.1 (R1-R6), s |\n"
+      << "| --- | --- | --- |\n";
+  const std::vector<double> table61 = {100, 70, 100, 140, 60, 90};
+  double total = 0.0;
+  for (size_t i = 0; i < study.rescue_s.size(); ++i) {
+    *md << "| agent " << study.rescue_s[i].first << " (R" << i + 1 << ") | "
+        << F(study.rescue_s[i].second, 1) << " | " << (i < table61.size() ? F(table61[i]) : "–")
+        << " |\n";
+    total += study.rescue_s[i].second;
+  }
+  const bool ok = study.rescue_s.size() == table61.size() && total <= kRescueCeilingS;
+  *md << "\nCase study: search " << F(study.search_s, 1) << " s, all survivors found at "
+      << F(study.all_found_s, 1) << " s, " << study.rescued << " of 10 rescued, mission over at "
+      << F(study.end_s, 1) << " s, rescues " << F(total, 1) << " s together (ceiling "
+      << F(kRescueCeilingS, 0) << " s, thesis 560 s), flown as the thesis' hybrid plan "
+      << "(expanding squares and contour search from meeting points).\n";
+  std::cout << "ch6: the case study's " << study.rescue_s.size() << " rescues " << F(total, 1)
+            << " s together" << (ok ? "" : ", ABOVE the ceiling " + F(kRescueCeilingS, 0) + " s")
+            << std::endl;
+  return ok;
+}
+
 }  // namespace
 
 // Over 60 lines: the chapter's table, plots and JSON written in the order the document reads;
@@ -278,20 +306,7 @@ int RunCh6(const std::string& out_dir) {
     if (c.id == "case_study") study = r;
     if (c.id.rfind("case_study", 0) == 0) flights[c.id] = r;
   }
-  md << "\n## Case study rescue (thesis Table 6.1)\n\n"
-     << "| rescuer | rescue time (dispatch to arrival), s | thesis Table 6.1 (R1-R6), s |\n"
-     << "| --- | --- | --- |\n";
-  const std::vector<double> table61 = {100, 70, 100, 140, 60, 90};
-  for (size_t i = 0; i < study.rescue_s.size(); ++i) {
-    md << "| agent " << study.rescue_s[i].first << " (R" << i + 1 << ") | "
-       << F(study.rescue_s[i].second, 1) << " | " << (i < table61.size() ? F(table61[i]) : "–")
-       << " |\n";
-  }
-  md << "\nCase study: search " << F(study.search_s, 1) << " s, all survivors found at "
-     << F(study.all_found_s, 1) << " s, " << study.rescued << " of 10 rescued, mission over at "
-     << F(study.end_s, 1)
-     << " s, flown as the thesis' hybrid plan (expanding squares and contour search from "
-        "meeting points).\n";
+  failures += WriteRescue(study, &md) ? 0 : 1;
   // Coverage over time, one chart per swarm size.
   const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728"};
   md << "\n## Coverage over time\n\n";

@@ -1,7 +1,8 @@
 # Thesis chapter 6.5.2, the full case study: five searchers sweep a 1 km x 1 km hybrid area
 # (two 100 m mountains, ten survivors) with the expanding/contour plan and its meeting points;
 # UAV 5 leads and is the only one that talks to the base. Then six rescuers R1-R6 fly from the
-# base at 120 m to the survivor collections (radius 100 m).
+# base to the survivor collections (radius 100 m), at the lowest level the terrain on their way
+# allows (`rescue_level: fixed` flies them at the thesis' 120 m).
 name: case_study
 description: thesis 6.5.2 full case study, 5 searchers + 6 rescuers, hybrid area
 seed: 20190612

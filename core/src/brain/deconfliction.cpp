@@ -52,12 +52,17 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
     // protect_v_m above that peer through the whole time: the gap changes linearly, so its
     // ends are the worst.
     double need = 0.0;
-    bool close = false;
+    bool close = false, over = true;
     for (const double t : {t1, t2}) {
       const double below = p_W.z() - o.p_W.z() + t * (v_W.z() - o.v_W.z());  // its gap under us
       close = close || below < params.enough_v_m;
+      over = over && -below >= params.enough_v_m;
       need = std::max(need, params.protect_v_m - below);
     }
+    // It stays enough_v_m above through the conflict: a layer apart already, and a climb would
+    // cross its level (a rescuer a layer under a searcher's level, head on, climbed through it
+    // and passed 2.8 m from it).
+    if (over) continue;
     // Under it now, the conflict still ahead, and no way to be above it by the time it begins:
     // climbing would cross its level as it passes. Keeping to the plan is no worse.
     const bool under = o.p_W.z() > p_W.z();

@@ -217,9 +217,13 @@ double MaxTerrain(const physics::Terrain& terrain, const planning::Polygon& area
 }
 
 double OnLattice(const LevelLattice& lattice, double level_m) {
+  return AtOrAbove(lattice, std::max(level_m, lattice.offset_m));
+}
+
+double AtOrAbove(const LevelLattice& lattice, double level_m) {
   if (!(lattice.period_m > 0.0)) return level_m;
   const double k = std::ceil((level_m - lattice.offset_m) / lattice.period_m - 1e-9);
-  return lattice.offset_m + std::max(0.0, k) * lattice.period_m;
+  return lattice.offset_m + k * lattice.period_m;
 }
 
 std::vector<Leg> TransitLegs(const physics::Terrain& terrain,

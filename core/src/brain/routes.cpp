@@ -83,6 +83,7 @@ Routes::Routes(const mission::Scenario& scenario, AgentId self, const RouteParam
       terrain_(scenario.terrain),
       search_height_m_(scenario.search_height_m),
       rescue_height_m_(scenario.rescue_height_m),
+      fixed_rescue_level_(scenario.rescue_fixed_level),
       layer_m_(LayerRank(scenario, self) * params.layer_spacing_m),
       lattice_(ComputeLattice(scenario)),
       approach_W_(ComputeApproachPoint(scenario)) {}
@@ -146,10 +147,17 @@ double Routes::SlotLevel(const Eigen::Vector2d& from, const Eigen::Vector2d& slo
                   MaxTerrainAlong(terrain_, from, slot, 5.0) + search_height_m_ + layer_m_);
 }
 
+// Fixed: the scenario's level, raised where the terrain asks. By the terrain: the lowest level of
+// the departure lattice, extended below its offset, a layer above the delivery height over the
+// highest ground on the way; on the lattice, so it differs by a layer from every other agent's.
 double Routes::RescueLevel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
-  return std::max(rescue_height_m_,
-                  MaxTerrainAlong(terrain_, a, b, 5.0) + params_.rescue_clearance_m) +
-         layer_m_;
+  const double ground = MaxTerrainAlong(terrain_, a, b, 5.0);
+  if (fixed_rescue_level_) {
+    return std::max(rescue_height_m_, ground + params_.rescue_clearance_m) + layer_m_;
+  }
+  const double floor = ground + std::max(params_.rescue_clearance_m,
+                                         params_.delivery_height_m + params_.layer_spacing_m);
+  return AtOrAbove(lattice_, floor);
 }
 
 std::vector<Leg> Routes::Transit(const Eigen::Vector3d& from,
@@ -183,18 +191,58 @@ std::vector<Leg> Routes::Track(const planning::Path& track,
   return legs;
 }
 
+// Whether the straight line from (a, level) down to (b, drop) keeps rescue_clearance_m above
+// the ground, sampled every 5 m.
+bool Routes::GlideClears(const Eigen::Vector2d& a,
+                         double level,
+                         const Eigen::Vector2d& b,
+                         double drop) const {
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 5.0)));
+  for (int k = 0; k <= n; ++k) {
+    const double f = static_cast<double>(k) / n;
+    const double z = level + (drop - level) * f;
+    if (z - terrain_.Height(a + (b - a) * f) < params_.rescue_clearance_m) return false;
+  }
+  return true;
+}
+
+// Up to the rescue level where it is, across, and down over the collection. At a level by the
+// terrain, on a glide at the descent rate as it approaches where the glide clears the ground
+// under it by rescue_clearance_m; else (and at the
+// fixed level, as the thesis flies it) straight down at the end.
 std::vector<Leg> Routes::Rescue(const types::RescueTask& task,
                                 const Eigen::Vector3d& from,
                                 bool flown) const {
-  const double level = RescueLevel(from.head<2>(), task.center_W);
-  const double drop = terrain_.Height(task.center_W) + params_.delivery_height_m;
+  const Eigen::Vector2d to = task.center_W;
+  const double level = RescueLevel(from.head<2>(), to);
+  const double drop = terrain_.Height(to) + params_.delivery_height_m;
   std::vector<Leg> legs;
   legs.push_back({Eigen::Vector3d(from.x(), from.y(), level), params_.climb_rate_m_s,
                   flown ? Mode::kRescue : Mode::kTakeoff});
-  legs.push_back({Eigen::Vector3d(task.center_W.x(), task.center_W.y(), level),
-                  params_.cruise_speed_m_s, Mode::kRescue});
-  legs.push_back({Eigen::Vector3d(task.center_W.x(), task.center_W.y(), drop),
-                  params_.descent_rate_m_s, Mode::kRescue});
+  const double d = (to - from.head<2>()).norm();
+  const double glide = (level - drop) * params_.cruise_speed_m_s / params_.descent_rate_m_s;
+  const Eigen::Vector2d start = d > glide && d > 1e-9
+                                    ? Eigen::Vector2d(to + (from.head<2>() - to) * (glide / d))
+                                    : Eigen::Vector2d(from.head<2>());
+  const bool glides = !fixed_rescue_level_ && level > drop && GlideClears(start, level, to, drop);
+  if (!glides) {
+    legs.push_back(
+        {Eigen::Vector3d(to.x(), to.y(), level), params_.cruise_speed_m_s, Mode::kRescue});
+    legs.push_back(
+        {Eigen::Vector3d(to.x(), to.y(), drop), params_.descent_rate_m_s, Mode::kRescue});
+    return legs;
+  }
+  if ((start - from.head<2>()).norm() > 1e-6) {
+    legs.push_back(
+        {Eigen::Vector3d(start.x(), start.y(), level), params_.cruise_speed_m_s, Mode::kRescue});
+  }
+  // A glide shorter than the full one (the collection is near) is steeper: flown slower, so
+  // that it comes down no faster than the descent rate.
+  const Eigen::Vector3d end(to.x(), to.y(), drop);
+  const double length = (end - legs.back().to_W).norm();
+  legs.push_back(
+      {end, std::min(params_.cruise_speed_m_s, params_.descent_rate_m_s * length / (level - drop)),
+       Mode::kRescue});
   return legs;
 }
 

@@ -255,6 +255,9 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
   y << "]}\nbase_enu_m: " << Point(base) << "\nsearch_height_m: " << Num(height_m)
     << "\ncoverage_cell_m: 10\nmax_duration_s: 3600\n";
   if (Chance(&rng, 0.5)) y << "rescue_dispatch: as_found\n";
+  // One seed in four flies the thesis' fixed rescue level; drawn from the seed, not the stream,
+  // so the rest of a seed's scenario is what it was before the key existed.
+  if (seed % 4 == 3) y << "rescue_level: fixed\n";
   // A wind the airframe is flown in where the agents fly (the loader refuses stronger ones).
   const double top_m = rescuers > 0 ? std::max(height_m, Scenario{}.rescue_height_m) : height_m;
   const double wind =

@@ -389,6 +389,7 @@ Scenario Parse(const YAML::Node& root, Checker& c) {
                "search_height_m",
                "rescue_height_m",
                "rescue_dispatch",
+               "rescue_level",
                "coverage_cell_m",
                "max_duration_s",
                "fault_injection",
@@ -420,6 +421,8 @@ Scenario Parse(const YAML::Node& root, Checker& c) {
     static const std::map<std::string, bool> kDispatch = {{"after_search", false},
                                                           {"as_found", true}};
     c.Choice(root, "rescue_dispatch", "", kDispatch, &s.rescue_as_found);
+    static const std::map<std::string, bool> kLevel = {{"terrain", false}, {"fixed", true}};
+    c.Choice(root, "rescue_level", "", kLevel, &s.rescue_fixed_level);
   }
   c.Number(root, "coverage_cell_m", "", 0.5, 1000.0, &s.coverage_cell_m);
   c.Number(root, "max_duration_s", "", 1.0, 1e6, &s.max_duration_s);

@@ -67,15 +67,32 @@ TEST(ClimbToClear, APeerAboveThatCannotBeToppedBeforeTheConflictIsNotClimbedThro
   Traffic far = over;
   far.p_W.x() = 100.0;
   EXPECT_EQ(ClimbToClear(p, v, 5, {far}, kParams), 0.0);
-  // Hovering instead, the peer 60 m away: 5.9 s to the conflict, 27.5 m to climb, which 5 m/s
-  // makes in time: it is flown.
+  // Hovering instead, the peer 60 m away and 4 m above: 5.9 s to the conflict, 14 m to climb,
+  // which 5 m/s makes in time: it is flown.
   Traffic mid = over;
   mid.p_W.x() = 60.0;
-  EXPECT_NEAR(ClimbToClear(p, Eigen::Vector3d::Zero(), 5, {mid}, kParams), 27.5, 1e-9);
+  mid.p_W.z() = 189.0;
+  EXPECT_NEAR(ClimbToClear(p, Eigen::Vector3d::Zero(), 5, {mid}, kParams), 14.0, 1e-9);
   // A peer 3 m below is climbed above as before.
   Traffic under = over;
   under.p_W.z() = 182.0;
   EXPECT_NEAR(ClimbToClear(p, Eigen::Vector3d::Zero(), 5, {under}, kParams), 7.0, 1e-9);
+}
+
+TEST(ClimbToClear, APeerThatStaysALayerAboveIsLeftAlone) {
+  // A rescuer at 84 m head on with a searcher at 90 m, 100 m apart, 10 m/s each: a layer apart,
+  // and a climb to 10 m above the searcher would cross its level as they meet.
+  const Eigen::Vector3d p(0, 0, 84), v(10, 0, 0);
+  const Traffic searcher{1, 0, Eigen::Vector3d(100, 0, 90), Eigen::Vector3d(-10, 0, 0)};
+  EXPECT_EQ(ClimbToClear(p, v, 5, {searcher}, kParams), 0.0);
+  // Far under it and hovering as it passes over: left alone too.
+  Traffic high = searcher;
+  high.p_W = Eigen::Vector3d(3, 0, 140);
+  EXPECT_EQ(ClimbToClear(p, Eigen::Vector3d::Zero(), 5, {high}, kParams), 0.0);
+  // 3 m above, passing over now: climbed above as before, to 10 m over it.
+  Traffic near = high;
+  near.p_W.z() = 87.0;
+  EXPECT_NEAR(ClimbToClear(p, Eigen::Vector3d::Zero(), 5, {near}, kParams), 13.0, 1e-9);
 }
 
 TEST(DeconflictionParams, AreValidated) {

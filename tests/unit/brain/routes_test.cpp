@@ -1,8 +1,10 @@
 // The ways an agent flies: altitude layers unique in the swarm, a band per role; the way home
-// over the approach point at a level of the lattice; a rescue at its level down to the
-// delivery height; the search level over the terrain; params refused by name.
+// over the approach point at a level of the lattice; a rescue at a fixed level or the lowest
+// the terrain allows, down to the delivery height on a glide; the search level over the
+// terrain; params refused by name.
 #include "swarm/brain/routes.hpp"
 
+#include <cmath>
 #include <set>
 #include <stdexcept>
 
@@ -71,18 +73,76 @@ TEST(Routes, TheWayHomeClimbsToALatticeLevelTurnsInOverTheApproachAndDescends) {
   EXPECT_EQ(f.second.Home({100, 250, 80}).size(), 3u);
 }
 
-TEST(Routes, ARescueFliesAtItsLevelAndComesDownToTheDeliveryHeight) {
+TEST(Routes, AFixedLevelRescueFliesAtItsLevelAndComesDownToTheDeliveryHeight) {
   SmallThree f;
+  f.sc.rescue_fixed_level = true;
+  const Routes second(f.sc, 2, RouteParams{});
   types::RescueTask task;
   task.center_W = {200, 200};
-  const auto legs = f.second.Rescue(task, {150, 5, 0}, /*flown=*/false);
+  const auto legs = second.Rescue(task, {150, 5, 0}, /*flown=*/false);
   ASSERT_EQ(legs.size(), 3u);
-  const double level = f.second.RescueLevel({150, 5}, task.center_W);
+  const double level = second.RescueLevel({150, 5}, task.center_W);
   EXPECT_DOUBLE_EQ(level, f.sc.rescue_height_m + 6.0);
   EXPECT_EQ(legs[0].mode, Mode::kTakeoff) << "from the ground: a take-off";
   EXPECT_TRUE(legs[1].to_W.isApprox(Eigen::Vector3d(200, 200, level)));
   EXPECT_TRUE(legs[2].to_W.isApprox(Eigen::Vector3d(200, 200, RouteParams{}.delivery_height_m)));
-  EXPECT_EQ(f.second.Rescue(task, {150, 5, 30}, true)[0].mode, Mode::kRescue);
+  EXPECT_EQ(second.Rescue(task, {150, 5, 30}, true)[0].mode, Mode::kRescue);
+}
+
+// The vertical speed of each leg from `from` on: no descent faster than the descent rate.
+double FastestDescent(const Eigen::Vector3d& from, const std::vector<Leg>& legs) {
+  double fastest = 0.0;
+  Eigen::Vector3d at = from;
+  for (const auto& l : legs) {
+    const Eigen::Vector3d d = l.to_W - at;
+    if (d.z() < 0.0) fastest = std::max(fastest, -d.z() / d.norm() * l.speed_m_s);
+    at = l.to_W;
+  }
+  return fastest;
+}
+
+TEST(Routes, ARescueByTheTerrainFliesALatticeLevelALayerOverTheDropAndGlidesDown) {
+  SmallThree f;
+  const RouteParams p;
+  types::RescueTask task;
+  task.center_W = {200, 200};
+  // Flat: a layer over the delivery height (26 m) at least; the lattice (56 + 18 k) gives 38.
+  const double level = f.second.RescueLevel({150, 5}, task.center_W);
+  EXPECT_DOUBLE_EQ(level, 38.0);
+  const Eigen::Vector3d base(150, 5, 0);
+  const auto legs = f.second.Rescue(task, base, /*flown=*/false);
+  ASSERT_EQ(legs.size(), 3u);
+  EXPECT_TRUE(legs[0].to_W.isApprox(Eigen::Vector3d(150, 5, level))) << "straight up first";
+  // Across, then a glide at the descent rate's slope: (38 - 20) m down over 60 m.
+  const Eigen::Vector2d glide_start = legs[1].to_W.head<2>();
+  EXPECT_DOUBLE_EQ(legs[1].to_W.z(), level);
+  EXPECT_NEAR((glide_start - task.center_W).norm(), 18.0 * p.cruise_speed_m_s / p.descent_rate_m_s,
+              1e-9);
+  EXPECT_TRUE(legs[2].to_W.isApprox(Eigen::Vector3d(200, 200, p.delivery_height_m)));
+  EXPECT_LE(FastestDescent(base, legs), p.descent_rate_m_s + 1e-9);
+  // From a delivery 14 m away: the glide is steeper, so flown slower.
+  const Eigen::Vector3d near(190, 190, p.delivery_height_m);
+  const auto hop = f.second.Rescue(task, near, true);
+  ASSERT_EQ(hop.size(), 2u);
+  EXPECT_NEAR(FastestDescent(near, hop), p.descent_rate_m_s, 1e-9);
+}
+
+TEST(Routes, ARescueByTheTerrainClearsAHillOnTheWayAndComesStraightDownBesideOne) {
+  SmallThree f;
+  f.sc.terrain = {{{200, 100}, 60.0, 30.0, 30.0}};  // a 60 m hill on the way
+  const Routes second(f.sc, 2, RouteParams{});
+  types::RescueTask task;
+  task.center_W = {250, 200};
+  const double level = second.RescueLevel({150, 5}, task.center_W);
+  EXPECT_GE(level, physics::Terrain(f.sc.terrain).Height({200, 100}) + 26.0 - 1e-9);
+  EXPECT_DOUBLE_EQ(std::fmod(level - second.lattice().offset_m + 10 * 18.0, 18.0), 0.0)
+      << "a level of its lattice";
+  // The collection at the hill's foot: the glide would pass too low over it; straight down.
+  task.center_W = {200, 140};
+  const auto legs = second.Rescue(task, {150, 5, 0}, false);
+  ASSERT_EQ(legs.size(), 3u);
+  EXPECT_TRUE(legs[1].to_W.head<2>().isApprox(task.center_W));
+  EXPECT_TRUE(legs[2].to_W.head<2>().isApprox(task.center_W));
 }
 
 TEST(Routes, ATrackIsFlownAtTheSearchLevelAfterATransit) {

@@ -163,6 +163,17 @@ TEST(ScenarioTest, RescueDispatchIsRead) {
   EXPECT_TRUE(s.rescue_as_found);
 }
 
+TEST(ScenarioTest, RescueLevelIsReadAndByTheTerrainUnlessSaid) {
+  EXPECT_FALSE(ParseScenario(ValidWith("seed: 3", "seed: 3"), "ok.yaml").rescue_fixed_level);
+  EXPECT_TRUE(ParseScenario(ValidWith("seed: 3", "seed: 3\nrescue_level: fixed"), "ok.yaml")
+                  .rescue_fixed_level);
+  const auto p = Problems(ValidWith("seed: 3", "seed: 3\nrescue_level: high"));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("rescue_level: must be one of: fixed, terrain (got 'high')"),
+            std::string::npos)
+      << p[0];
+}
+
 TEST(ScenarioTest, MissingRequiredFields) {
   const auto p = Problems("name: x\n");
   // area, base and agents are required

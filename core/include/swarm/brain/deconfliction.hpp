@@ -19,8 +19,8 @@ struct DeconflictionParams {
   double horizon_s = 8.0;     ///< mission s looked ahead
   double protect_h_m = 8.0;   ///< a predicted horizontal miss below this is a conflict
   double protect_v_m = 10.0;  ///< the vertical separation kept in a conflict
-  /// A peer that stays this far below through the conflict is left alone: agents a layer
-  /// apart flying one line climbed for each other, and each climb put one into the next
+  /// A peer that stays this far below (or above) through the conflict is left alone: agents a
+  /// layer apart flying one line climbed for each other, and each climb put one into the next
   /// one's layer (two came within 1.3 m so).
   double enough_v_m = 5.0;
   double max_age_s = 6.0;     ///< a peer's state older than this (mission s) is not used
@@ -44,7 +44,8 @@ struct Traffic {
 /// How far (m, >= 0) above its planned position `p_W` (moving at `v_W`) an agent of `rank` must
 /// fly to keep protect_v_m above every lower-ranked peer it would pass within protect_h_m of
 /// in the next horizon_s, at most max_climb_m; a peer above it now that it could not top at
-/// climb_rate_m_s before the conflict begins is left alone (climbing would cross its level).
+/// climb_rate_m_s before the conflict begins is left alone (climbing would cross its level), as
+/// is one that stays enough_v_m above it through the conflict.
 double ClimbToClear(const Eigen::Vector3d& p_W,
                     const Eigen::Vector3d& v_W,
                     int rank,

@@ -89,6 +89,9 @@ struct LevelLattice {
 
 /// The lowest level on the lattice at or above `level_m` (and not under its offset).
 double OnLattice(const LevelLattice& lattice, double level_m);
+/// The lowest level offset_m + k period_m, k any integer, at or above `level_m`: the lattice
+/// extended below its offset.
+double AtOrAbove(const LevelLattice& lattice, double level_m);
 
 /// Legs from `from_W` to `to_W` avoiding the terrain: straight up (or down) to a level that
 /// clears the terrain under the straight line by `clearance_m`, across, then to `to_W`. In the

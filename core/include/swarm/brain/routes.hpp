@@ -55,7 +55,8 @@ class Routes {
   double SearchLevel(const Eigen::Vector2d& p) const;
   /// The level to a formation slot from `from`: the slot's search level, clearing the way.
   double SlotLevel(const Eigen::Vector2d& from, const Eigen::Vector2d& slot) const;
-  /// The flight level of a rescue from a to b.
+  /// The flight level of a rescue from a to b: the scenario's fixed level, or (by default) the
+  /// lowest on this agent's lattice a layer above the delivery height over the ground on the way.
   double RescueLevel(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
 
   /// A transit from `from` to `to` clearing the terrain, departing on the lattice.
@@ -78,12 +79,17 @@ class Routes {
  private:
   LevelLattice ComputeLattice(const mission::Scenario& scenario) const;
   Eigen::Vector2d ComputeApproachPoint(const mission::Scenario& scenario) const;
+  bool GlideClears(const Eigen::Vector2d& a,
+                   double level,
+                   const Eigen::Vector2d& b,
+                   double drop) const;
 
   RouteParams params_;
   mission::AgentSpec spec_;
   physics::Terrain terrain_;
   double search_height_m_;
   double rescue_height_m_;
+  bool fixed_rescue_level_ = false;
   double layer_m_ = 0.0;
   LevelLattice lattice_;
   Eigen::Vector2d approach_W_ = Eigen::Vector2d::Zero();

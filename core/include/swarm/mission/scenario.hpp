@@ -89,7 +89,12 @@ struct Scenario {
   Eigen::Vector2d base_W = Eigen::Vector2d::Zero();
   Strategy strategy = Strategy::kDistributed;
   double search_height_m = 100.0;
+  /// The fixed level rescuers transit at (with `rescue_fixed_level`; raised where the terrain on
+  /// the way asks for more). Also which role holds the lower altitude layers (LayerRank).
   double rescue_height_m = 120.0;
+  /// Rescuers transit at rescue_height_m (the thesis' 120 m), not at the lowest level that
+  /// clears the terrain on their way (the default, `rescue_level: terrain`).
+  bool rescue_fixed_level = false;
   /// Rescuers go once the search is complete (thesis 6.5.2), or as survivors are reported.
   bool rescue_as_found = false;
   /// The mission allows fault injection: agents honour swarm/fault (as with --accept-faults)
