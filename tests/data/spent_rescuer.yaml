@@ -1,6 +1,7 @@
 # One rescuer for eleven survivors over 1.1 km2 (a fuzzed scenario, swarm_faults fuzz seed 5 of
 # the first generator): it serves one collection and comes home spent. The rest can only be
-# left unserved, and the mission must say so and end, not wait for max_duration_s.
+# left unserved, and the mission must say so and end, not wait for max_duration_s. At the
+# thesis' fixed rescue level: at the level the terrain allows, its one rescuer serves all eleven.
 name: spent_rescuer
 seed: 5
 time_scale: 50
@@ -10,6 +11,7 @@ base_enu_m: [33, 1162]
 search_height_m: 110
 coverage_cell_m: 10
 max_duration_s: 3600
+rescue_level: fixed
 wind: {speed_20ft_m_s: 1.3, from_direction_deg: 15, turbulence: false}
 survivors:
   - {id: 1, position_enu_m: [346.954267828, 461.430951474]}

@@ -696,7 +696,7 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
       traffic.push_back({id, ranks_.at(id), s.p_W + std::max(age, 0.0) * s.v_W, s.v_W});
     }
     want = ClimbToClear(cmd.setpoint.p_W, cmd.setpoint.v_W, ranks_.at(self_), traffic,
-                        params_.deconfliction);
+                        params_.deconfliction, climb_m_);
   }
   // Down again at what the descent rate leaves of the plan's own descent (the two together
   // came down at twice the rate over the base, too fast to brake on a spent battery: a

@@ -29,7 +29,8 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
                     const Eigen::Vector3d& v_W,
                     int rank,
                     const std::vector<Traffic>& traffic,
-                    const DeconflictionParams& params) {
+                    const DeconflictionParams& params,
+                    double climbed_m) {
   double climb = 0.0;
   for (const auto& o : traffic) {
     if (o.rank >= rank) continue;  // that one gives way to this one, or is this one
@@ -56,17 +57,20 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
     for (const double t : {t1, t2}) {
       const double below = p_W.z() - o.p_W.z() + t * (v_W.z() - o.v_W.z());  // its gap under us
       close = close || below < params.enough_v_m;
-      over = over && -below >= params.enough_v_m;
+      over = over && -(below + climbed_m) >= params.enough_v_m;
       need = std::max(need, params.protect_v_m - below);
     }
     // It stays enough_v_m above through the conflict: a layer apart already, and a climb would
     // cross its level (a rescuer a layer under a searcher's level, head on, climbed through it
     // and passed 2.8 m from it).
     if (over) continue;
-    // Under it now, the conflict still ahead, and no way to be above it by the time it begins:
-    // climbing would cross its level as it passes. Keeping to the plan is no worse.
-    const bool under = o.p_W.z() > p_W.z();
-    if (under && t1 > 0.0 && need > params.climb_rate_m_s * t1) continue;
+    // Under it now (with the climb flown so far), the conflict still ahead, and no way to be
+    // above it by the time it begins: climbing would cross its level as it passes. Keeping to
+    // the plan is no worse. Above it thanks to the climb, the climb is held however far the
+    // plan goes down under the peer (a landing agent let go of its climb over its base as one
+    // crossed over, its plan already under that one, and came down onto it: 4.5 m).
+    const bool under = o.p_W.z() > p_W.z() + climbed_m;
+    if (under && t1 > 0.0 && need - climbed_m > params.climb_rate_m_s * t1) continue;
     if (close) climb = std::max(climb, need);
   }
   return std::clamp(climb, 0.0, params.max_climb_m);

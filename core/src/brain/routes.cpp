@@ -262,10 +262,13 @@ std::vector<Leg> Routes::Home(const Eigen::Vector3d& from) const {
                                               params_.transit_clearance_m + layer_m_,
                                           MaxTerrainAlong(terrain_, approach, home, 5.0) +
                                               params_.transit_clearance_m + layer_m_}));
+  // Straight up or down to that level first, then across on it: coming down on the way from
+  // a higher transit, agents descended through each other's levels (two 2.6 m apart).
   std::vector<Leg> legs;
-  if (from.z() < level) {
-    legs.push_back(
-        {Eigen::Vector3d(from.x(), from.y(), level), params_.climb_rate_m_s, Mode::kReturnToBase});
+  if (std::abs(from.z() - level) > 0.5) {
+    legs.push_back({Eigen::Vector3d(from.x(), from.y(), level),
+                    from.z() < level ? params_.climb_rate_m_s : params_.descent_rate_m_s,
+                    Mode::kReturnToBase});
   }
   legs.push_back({Eigen::Vector3d(approach.x(), approach.y(), level), params_.cruise_speed_m_s,
                   Mode::kReturnToBase});

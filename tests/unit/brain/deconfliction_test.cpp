@@ -95,6 +95,17 @@ TEST(ClimbToClear, APeerThatStaysALayerAboveIsLeftAlone) {
   EXPECT_NEAR(ClimbToClear(p, Eigen::Vector3d::Zero(), 5, {near}, kParams), 13.0, 1e-9);
 }
 
+TEST(ClimbToClear, AClimbFlownOverAPeerIsHeldAsThePlanGoesDownUnderIt) {
+  // Descending to land, its plan at 180.7 m and 15.8 m of give-way climb flown (196.5 m), while
+  // a lower-ranked peer crosses over its base at 186.7 m, 14.8 m away at 10 m/s. From the plan
+  // alone the peer is above and cannot be topped in time, and the climb was let go (4.5 m).
+  const Eigen::Vector3d p(0, 0, 180.7), v(0, 0, -3);
+  const Traffic crossing{1, 2, Eigen::Vector3d(14.8, 0, 186.7), Eigen::Vector3d(-10, 0, 0)};
+  EXPECT_EQ(ClimbToClear(p, v, 3, {crossing}, kParams), 0.0) << "from the plan alone";
+  const double climb = ClimbToClear(p, v, 3, {crossing}, kParams, 15.8);
+  EXPECT_GE(p.z() + climb, crossing.p_W.z() + kParams.protect_v_m) << "held above it";
+}
+
 TEST(DeconflictionParams, AreValidated) {
   std::string error;
   EXPECT_TRUE(DeconflictionParams{}.IsValid(&error)) << error;

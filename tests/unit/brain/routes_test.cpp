@@ -69,8 +69,13 @@ TEST(Routes, TheWayHomeClimbsToALatticeLevelTurnsInOverTheApproachAndDescends) {
   EXPECT_TRUE(legs[2].to_W.isApprox(Eigen::Vector3d(150, 5, level)));
   EXPECT_TRUE(legs[3].to_W.isApprox(Eigen::Vector3d(150, 5, 3.0))) << "down over its base";
   for (const auto& l : legs) EXPECT_EQ(l.mode, Mode::kReturnToBase);
-  // From above the level it does not climb
-  EXPECT_EQ(f.second.Home({100, 250, 80}).size(), 3u);
+  // From above the level it comes straight down to it before it crosses: no descent on the
+  // way through the levels of others.
+  const auto high = f.second.Home({100, 250, 80});
+  ASSERT_EQ(high.size(), 4u);
+  EXPECT_TRUE(high[0].to_W.isApprox(Eigen::Vector3d(100, 250, level)));
+  EXPECT_DOUBLE_EQ(high[0].speed_m_s, RouteParams{}.descent_rate_m_s);
+  EXPECT_EQ(f.second.Home({100, 250, level + 0.2}).size(), 3u) << "at its level: across at once";
 }
 
 TEST(Routes, AFixedLevelRescueFliesAtItsLevelAndComesDownToTheDeliveryHeight) {

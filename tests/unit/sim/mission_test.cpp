@@ -419,6 +419,22 @@ TEST(MissionSim, ARowOfBasesDepartsALayerApart) {
   EXPECT_DOUBLE_EQ(sim.tracker().coverage(), 1.0);
 }
 
+TEST(MissionSim, AgentsComingHomeFromAboveTheirLevelComeDownBeforeTheyCross) {
+  const auto sc = testing::TestScenario("home_from_above.yaml");
+  MissionSim sim(sc, {}, 32);
+  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
+  EXPECT_GE(sim.min_separation_m(), 5.0);
+  EXPECT_DOUBLE_EQ(sim.tracker().coverage(), 1.0);
+}
+
+TEST(MissionSim, ALandingAgentHoldsItsClimbOverAPeerCrossingItsBase) {
+  const auto sc = testing::TestScenario("landing_under_crossing.yaml");
+  MissionSim sim(sc, {}, 183);
+  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
+  EXPECT_GE(sim.min_separation_m(), 5.0);
+  EXPECT_DOUBLE_EQ(sim.tracker().coverage(), 1.0);
+}
+
 // Every agent down on its own base, unhurt, with the landing charge of its airframe left.
 void ExpectHomeWithTheLandingCharge(const MissionSim& sim, const std::string& airframe_name) {
   physics::Airframe airframe;

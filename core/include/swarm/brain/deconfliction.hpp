@@ -46,10 +46,13 @@ struct Traffic {
 /// in the next horizon_s, at most max_climb_m; a peer above it now that it could not top at
 /// climb_rate_m_s before the conflict begins is left alone (climbing would cross its level), as
 /// is one that stays enough_v_m above it through the conflict.
+/// `climbed_m`: how far above `p_W` the agent is, from the climb it has flown so far; whether
+/// it is under or over a peer is judged from there.
 double ClimbToClear(const Eigen::Vector3d& p_W,
                     const Eigen::Vector3d& v_W,
                     int rank,
                     const std::vector<Traffic>& traffic,
-                    const DeconflictionParams& params);
+                    const DeconflictionParams& params,
+                    double climbed_m = 0.0);
 
 }  // namespace swarm::brain

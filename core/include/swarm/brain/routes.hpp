@@ -69,11 +69,13 @@ class Routes {
   std::vector<Leg> Track(const planning::Path& track,
                          const Eigen::Vector3d& from,
                          bool flown) const;
-  /// Up to the rescue level, over the collection's centre, down to the delivery height.
+  /// Up to the rescue level, across, and down to the delivery height over the collection: on a
+  /// glide as it approaches at a level by the terrain, where the glide clears the ground.
   std::vector<Leg> Rescue(const types::RescueTask& task,
                           const Eigen::Vector3d& from,
                           bool flown) const;
-  /// The way home from `from`: up to the level, over the approach point, to the base, down.
+  /// The way home from `from`: straight up or down to the level, over the approach point, to
+  /// the base, down.
   std::vector<Leg> Home(const Eigen::Vector3d& from) const;
 
  private:
