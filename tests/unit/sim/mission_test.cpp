@@ -411,28 +411,23 @@ TEST(MissionSim, AnAgentLandingDoesNotClimbBackIntoTheLevelOfOneCrossingOverIt) 
   EXPECT_GE(sim->min_separation_m(), 5.0);
 }
 
-TEST(MissionSim, ARowOfBasesDepartsALayerApart) {
-  const auto sc = testing::TestScenario("row_departure.yaml");
-  MissionSim sim(sc, {}, 20);
+// Flies tests/data/`file` with `seed`: no two agents within 5 m, and the whole area swept.
+void ExpectApartAndSwept(const std::string& file, std::uint64_t seed) {
+  const auto sc = testing::TestScenario(file);
+  MissionSim sim(sc, {}, seed);
   ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
   EXPECT_GE(sim.min_separation_m(), 5.0);
   EXPECT_DOUBLE_EQ(sim.tracker().coverage(), 1.0);
 }
 
+TEST(MissionSim, ARowOfBasesDepartsALayerApart) { ExpectApartAndSwept("row_departure.yaml", 20); }
+
 TEST(MissionSim, AgentsComingHomeFromAboveTheirLevelComeDownBeforeTheyCross) {
-  const auto sc = testing::TestScenario("home_from_above.yaml");
-  MissionSim sim(sc, {}, 32);
-  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
-  EXPECT_GE(sim.min_separation_m(), 5.0);
-  EXPECT_DOUBLE_EQ(sim.tracker().coverage(), 1.0);
+  ExpectApartAndSwept("home_from_above.yaml", 32);
 }
 
 TEST(MissionSim, ALandingAgentHoldsItsClimbOverAPeerCrossingItsBase) {
-  const auto sc = testing::TestScenario("landing_under_crossing.yaml");
-  MissionSim sim(sc, {}, 183);
-  ASSERT_TRUE(sim.Run(sc.max_duration_s + 600.0));
-  EXPECT_GE(sim.min_separation_m(), 5.0);
-  EXPECT_DOUBLE_EQ(sim.tracker().coverage(), 1.0);
+  ExpectApartAndSwept("landing_under_crossing.yaml", 183);
 }
 
 // Every agent down on its own base, unhurt, with the landing charge of its airframe left.
