@@ -217,6 +217,7 @@ double MaxTerrain(const physics::Terrain& terrain, const planning::Polygon& area
 }
 
 double OnLattice(const LevelLattice& lattice, double level_m) {
+  if (!(lattice.period_m > 0.0)) return level_m;  // any level, its offset no floor
   return AtOrAbove(lattice, std::max(level_m, lattice.offset_m));
 }
 
