@@ -208,8 +208,8 @@ bool Routes::GlideClears(const Eigen::Vector2d& a,
 
 // Up to the rescue level where it is, across, and down over the collection. At a level by the
 // terrain, on a glide at the descent rate as it approaches where the glide clears the ground
-// under it by rescue_clearance_m; else (and at the
-// fixed level, as the thesis flies it) straight down at the end.
+// under it by rescue_clearance_m; else (and at the fixed level, as the thesis flies it)
+// straight down at the end.
 std::vector<Leg> Routes::Rescue(const types::RescueTask& task,
                                 const Eigen::Vector3d& from,
                                 bool flown) const {
