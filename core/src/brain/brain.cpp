@@ -110,8 +110,8 @@ Brain::Brain(const mission::Scenario& scenario,
       events_(self),
       publisher_(self, params_.coverage_period_s),
       desk_(self, incarnation, params_.Detection(), terrain_),
-      dispatcher_(
-          {params_.association_m, params_.collection_radius_m, params_.search_exhausted_after_s}),
+      dispatcher_({params_.association_m, params_.collection_radius_m,
+                   params_.search_exhausted_after_s, scenario.battery_swap_s > 0.0}),
       reallocator_(
           {params_.orphan_persistence_s, params_.startup_grace_s, params_.leaderless_takeover_s}),
       energy_(params_.energy,
@@ -276,8 +276,11 @@ void Brain::Adopt(const types::Allocation& a, double t, Outbox* out) {
        "adopted allocation v" + std::to_string(a.version) + " term " + std::to_string(a.term) +
            " from agent " + std::to_string(a.issuer_id) + ": " + std::to_string(regions.size()) +
            " region(s) here");
+  // Landed, nothing is planned; ready on a fresh pack, WhenReady plans its next check.
   if (spec_.role != types::Role::kSearch || going_home_ || flight_ == FlightState::kEmergency ||
-      flight_ == FlightState::kLand || flight_ == FlightState::kLanded) {
+      flight_ == FlightState::kLand || flight_ == FlightState::kLanded ||
+      flight_ == FlightState::kReady) {
+    next_ready_check_s_ = 0.0;
     return;
   }
   if (flight_ == FlightState::kGround) return;  // planned at take-off
@@ -668,6 +671,7 @@ void Brain::OnPathDone(const VehicleView& v, double t, Outbox* out) {
     case FlightState::kDeliver:
     case FlightState::kLand:
     case FlightState::kLanded:
+    case FlightState::kReady:
     case FlightState::kEmergency:
       return;  // no plan ends here
   }
@@ -821,6 +825,8 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
       return cmd;
     case FlightState::kLanded:
       return OnceLanded(v, t, out);
+    case FlightState::kReady:
+      return WhenReady(v, t, out);
   }
   return cmd;
 }
@@ -889,11 +895,24 @@ Command Brain::Delivering(double t, Outbox* out) {
   return cmd;
 }
 
-// A rescuer back at base takes the next task it is given (unless stood down or spent).
+// A fresh pack makes a landed agent ready to fly again; a rescuer back at base takes the next
+// task it is given (unless stood down or spent).
 Command Brain::OnceLanded(const VehicleView& v, double t, Outbox* out) {
   Command cmd;
   cmd.motors_off = true;
   cmd.setpoint = follower_.Hold(0.0);
+  if (MayFlyAgain(v)) {
+    low_battery_ = false;
+    going_home_ = false;
+    flown_ = false;  // its next climb is a take-off
+    rescans_ = 0;
+    next_ready_check_s_ = 0.0;
+    Go(FlightEvent::kFreshPack);
+    Emit(out, t, types::Severity::kInfo, "fresh_pack",
+         "agent " + std::to_string(self_) + ": a fresh pack (" +
+             std::to_string(std::lround(100.0 * v.battery_soc)) + " %), ready to fly again");
+    return cmd;
+  }
   if (spec_.role != types::Role::kRescue || StoodDown(operator_)) return cmd;
   const auto task = book_.Next();
   if (!task) return cmd;
@@ -913,6 +932,35 @@ Command Brain::OnceLanded(const VehicleView& v, double t, Outbox* out) {
   going_home_ = false;
   PlanRescue(*task, v.p_W, t, out);
   cmd.motors_off = false;
+  return cmd;
+}
+
+bool Brain::MayFlyAgain(const VehicleView& v) const {
+  if (flight_ != FlightState::kLanded || !v.landed || !flown_ || StoodDown(operator_)) return false;
+  if (v.battery_soc < params_.fresh_pack_soc) return false;
+  return spec_.role == types::Role::kRescue || !search_complete_;
+}
+
+// On a fresh pack at the base: a searcher flies what is left of its share of the area (its own
+// cells missed, or those re-allocated to it), a rescuer its next task; a searcher is landed
+// again once the search is over.
+Command Brain::WhenReady(const VehicleView& v, double t, Outbox* out) {
+  if (spec_.role == types::Role::kRescue) return OnceLanded(v, t, out);
+  Command cmd;
+  cmd.motors_off = true;
+  cmd.setpoint = follower_.Hold(0.0);
+  if (search_complete_ || StoodDown(operator_)) {
+    Go(FlightEvent::kSearchEnded);
+    return cmd;
+  }
+  if (t < next_ready_check_s_) return cmd;
+  next_ready_check_s_ = t + 1.0;
+  planned_.clear();
+  const auto* mine = MyAssignment();
+  if (mine && PlanRegions(mine->regions, v.p_W, false)) {
+    Go(FlightEvent::kPlanSearch);
+    cmd.motors_off = false;
+  }
   return cmd;
 }
 
@@ -936,6 +984,8 @@ types::Mode Brain::mode() const {
       return Mode::kLanding;
     case FlightState::kLanded:
       return Mode::kLanded;
+    case FlightState::kReady:
+      return Mode::kIdle;  // on the ground, waiting for work, as before the first take-off
     case FlightState::kEmergency:
       return Mode::kFailed;
   }
@@ -1228,7 +1278,7 @@ void Brain::TickElection(const VehicleView& v, double t, Outbox* out) {
 }
 
 // The search is over: the whole area covered, the mission's time up, or no searcher able to
-// search for search_exhausted_after_s.
+// search for search_exhausted_after_s (and none alive for a fresh pack to bring back).
 void Brain::CheckSearchOver(const VehicleView& v, double t, Outbox* out) {
   const double p = ProtocolTime(t);
   if (!search_complete_ && grid_.CoveredFraction() >= 1.0 - 1e-12) {
@@ -1243,7 +1293,7 @@ void Brain::CheckSearchOver(const VehicleView& v, double t, Outbox* out) {
              std::to_string(100.0 * grid_.CoveredFraction()) + " % covered");
   }
   if (!search_complete_ && !Aborted(operator_) && grid_.CoveredFraction() > 0.0 &&
-      AvailableSearchers(v).empty()) {
+      AvailableSearchers(v).empty() && !SearcherMayComeBack()) {
     if (!exhausted_since_p_) exhausted_since_p_ = p;
     if (p - *exhausted_since_p_ >= params_.search_exhausted_after_s) {
       search_complete_ = true;
@@ -1255,6 +1305,14 @@ void Brain::CheckSearchOver(const VehicleView& v, double t, Outbox* out) {
   } else {
     exhausted_since_p_.reset();
   }
+}
+
+bool Brain::SearcherMayComeBack() const {
+  if (scenario_.battery_swap_s <= 0.0) return false;
+  for (const auto& spec : scenario_.agents) {
+    if (spec.role == types::Role::kSearch && AliveMember(spec.id)) return true;
+  }
+  return false;
 }
 
 // When each searcher stopped being available, as this agent sees it, and whether there is a

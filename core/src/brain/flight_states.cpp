@@ -18,6 +18,7 @@ constexpr std::array<FlightTransition, kFlightTransitionCount> kFlight{{
     {S::kHomePath, E::kPlanSearch, S::kSearchPath},
     {S::kLand, E::kPlanSearch, S::kSearchPath},
     {S::kLanded, E::kPlanSearch, S::kSearchPath},
+    {S::kReady, E::kPlanSearch, S::kSearchPath},
     {S::kSearchPath, E::kSearchEnded, S::kLoiter},
     {S::kLoiter, E::kSearchEnded, S::kLoiter},
     // Squadron search.
@@ -27,6 +28,7 @@ constexpr std::array<FlightTransition, kFlightTransitionCount> kFlight{{
     {S::kGround, E::kPlanRescue, S::kRescuePath},
     {S::kDeliver, E::kPlanRescue, S::kRescuePath},
     {S::kLanded, E::kPlanRescue, S::kRescuePath},
+    {S::kReady, E::kPlanRescue, S::kRescuePath},
     {S::kRescuePath, E::kOverCollection, S::kDeliver},
     // Home: from anything airborne but the touchdown and an emergency (return to base, low
     // battery, the search over, a task gone, the operator's land where it is).
@@ -40,6 +42,9 @@ constexpr std::array<FlightTransition, kFlightTransitionCount> kFlight{{
     {S::kDeliver, E::kPlanHome, S::kHomePath},
     {S::kHomePath, E::kHomeFlown, S::kLand},
     {S::kLand, E::kTouchdown, S::kLanded},
+    // A fresh pack at the base: ready to fly again; back to landed once nothing is left to fly.
+    {S::kLanded, E::kFreshPack, S::kReady},
+    {S::kReady, E::kSearchEnded, S::kLanded},
     // An emergency ends every other state, for good.
     {S::kGround, E::kEmergency, S::kEmergency},
     {S::kSearchPath, E::kEmergency, S::kEmergency},
@@ -51,6 +56,7 @@ constexpr std::array<FlightTransition, kFlightTransitionCount> kFlight{{
     {S::kDeliver, E::kEmergency, S::kEmergency},
     {S::kLand, E::kEmergency, S::kEmergency},
     {S::kLanded, E::kEmergency, S::kEmergency},
+    {S::kReady, E::kEmergency, S::kEmergency},
 }};
 
 using O = OperatorState;
@@ -107,6 +113,8 @@ const char* ToString(FlightState s) {
       return "land";
     case S::kLanded:
       return "landed";
+    case S::kReady:
+      return "ready";
     case S::kEmergency:
       return "emergency";
   }
@@ -133,6 +141,8 @@ const char* ToString(FlightEvent e) {
       return "home_flown";
     case E::kTouchdown:
       return "touchdown";
+    case E::kFreshPack:
+      return "fresh_pack";
     case E::kEmergency:
       return "emergency";
   }

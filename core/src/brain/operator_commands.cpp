@@ -21,7 +21,8 @@ bool Landing(const CommandSituation& s) {
 CommandDecision Home(bool abort, const CommandSituation& s) {
   CommandDecision d = Answer(CommandAction::kHome);
   d.abort = abort;
-  if (s.landed && (s.flight == FlightState::kGround || s.flight == FlightState::kLanded)) {
+  if (s.landed && (s.flight == FlightState::kGround || s.flight == FlightState::kLanded ||
+                   s.flight == FlightState::kReady)) {
     d.on_ground = true;
     d.reply.reason = "on the ground";
   } else if (Landing(s) || (StoodDown(s.op) && s.going_home)) {

@@ -59,6 +59,9 @@ bool EnergyAndRescueValid(const BrainParams& p, Checker& c) {
          c.Check("low_battery_soc", p.low_battery_soc,
                  p.low_battery_soc > p.critical_battery_soc && p.low_battery_soc < 1.0,
                  "must be in (critical_battery_soc, 1)") &&
+         c.Check("fresh_pack_soc", p.fresh_pack_soc,
+                 p.fresh_pack_soc > p.low_battery_soc && p.fresh_pack_soc <= 1.0,
+                 "must be in (low_battery_soc, 1]") &&
          c.Positive("collection_radius_m", p.collection_radius_m) &&
          c.Positive("delivery_height_m", p.delivery_height_m) &&
          c.NonNegative("delivery_time_s", p.delivery_time_s) &&

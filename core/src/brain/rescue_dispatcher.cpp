@@ -44,15 +44,26 @@ RescueDispatcher::RescueDispatcher(RescueDispatchParams params) : params_(params
   if (!params_.IsValid(&error)) throw std::invalid_argument("rescue dispatcher: " + error);
 }
 
+// A rescuer on the ground on a fresh pack (it says idle again) takes tasks again.
+bool RescueDispatcher::Rearmed(const DispatchInputs& in, AgentId id) const {
+  if (!params_.packs_swapped) return false;
+  for (const auto& r : in.rescuers) {
+    if (r.id == id) return r.alive && r.mode == types::Mode::kIdle;
+  }
+  return false;
+}
+
 // Survivors not in any task yet (one per survivor: reports close together are one), and the
-// rescuers that aborted a task (recalled or spent).
+// rescuers that aborted a task (recalled or spent) and are not back on a fresh pack.
 RescueDispatcher::Untasked RescueDispatcher::FindUntasked(const DispatchInputs& in) const {
   Untasked u;
   std::vector<Eigen::Vector2d> in_tasks;
   std::set<std::uint64_t> tasked;
   for (const auto& [id, task] : *in.tasks) {
     if (task.status == types::RescueStatus::kAborted) {
-      if (!Contains(u.stood_down, task.rescuer_id)) u.stood_down.push_back(task.rescuer_id);
+      if (!Contains(u.stood_down, task.rescuer_id) && !Rearmed(in, task.rescuer_id)) {
+        u.stood_down.push_back(task.rescuer_id);
+      }
       continue;
     }
     for (auto d : task.detection_ids) {
@@ -147,8 +158,11 @@ std::optional<std::size_t> RescueDispatcher::CheckExhausted(
   for (const auto& [id, task] : tasks) {
     if (!Finished(task.status) && in.gone(task.rescuer_id)) unserved += 1;
   }
+  // Where packs are swapped, a rescuer alive may come back on a fresh one.
   bool able = false;
-  for (const auto& r : in.rescuers) able = able || (r.alive && !Contains(stood_down, r.id));
+  for (const auto& r : in.rescuers) {
+    able = able || (r.alive && (params_.packs_swapped || !Contains(stood_down, r.id)));
+  }
   if (unserved == 0 || able) {
     exhausted_since_p_.reset();
     return std::nullopt;

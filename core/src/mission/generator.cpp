@@ -258,6 +258,9 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
   // One seed in four flies the thesis' fixed rescue level; drawn from the seed, not the stream,
   // so the rest of a seed's scenario is what it was before the key existed.
   if (seed % 4 == 3) y << "rescue_level: fixed\n";
+  // Four seeds in five have a crew at the base swapping spent packs, in 90-180 s (likewise
+  // from the seed); the fifth searches on the packs it took off with.
+  if (seed % 5 != 0) y << "battery_swap_s: " << 60 + 30 * (seed % 5) << "\n";
   // A wind the airframe is flown in where the agents fly (the loader refuses stronger ones).
   const double top_m = rescuers > 0 ? std::max(height_m, Scenario{}.rescue_height_m) : height_m;
   const double wind =

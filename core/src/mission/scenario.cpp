@@ -392,6 +392,7 @@ Scenario Parse(const YAML::Node& root, Checker& c) {
                "rescue_level",
                "coverage_cell_m",
                "max_duration_s",
+               "battery_swap_s",
                "fault_injection",
                "comms",
                "wind",
@@ -426,6 +427,7 @@ Scenario Parse(const YAML::Node& root, Checker& c) {
   }
   c.Number(root, "coverage_cell_m", "", 0.5, 1000.0, &s.coverage_cell_m);
   c.Number(root, "max_duration_s", "", 1.0, 1e6, &s.max_duration_s);
+  c.Number(root, "battery_swap_s", "", 0.0, 3600.0, &s.battery_swap_s);
   c.Bool(root, "fault_injection", "", &s.fault_injection);
   if (root["comms"].IsDefined() &&
       c.Keys(root["comms"], "comms",

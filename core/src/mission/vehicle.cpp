@@ -26,7 +26,9 @@ SimulatedVehicle::SimulatedVehicle(const Scenario& scenario,
       quad_(AirframeOf(agent), &terrain_, options),
       // Each agent meets its own turbulence, reproducibly: the seed mixes scenario and id.
       wind_(scenario.wind, scenario.seed * 1000003ULL + agent.id),
-      role_(agent.role) {
+      role_(agent.role),
+      pad_W_(agent.start_W.head<2>()),
+      swap_s_(scenario.battery_swap_s) {
   quad_.Reset(agent.start_W, 0.0);
   // An agent that starts in the air starts hovering.
   if (!quad_.state().landed) quad_.TrimHover();
@@ -50,6 +52,25 @@ void SimulatedVehicle::Step(const std::array<double, physics::kRotors>& pwm_us,
   const double agl = s.body.p_W.z() - terrain_.Height(s.body.p_W.head<2>());
   const Eigen::Vector3d wind = wind_.Step(s.time_s, dt, std::max(0.0, agl), s.body.v_W);
   quad_.StepPwm(pwm_us, wind, faults);
+  SwapPackOnItsPad();
+}
+
+// Landed on its pad with a spent pack, intact, for swap_s: the crew puts in a full one.
+void SimulatedVehicle::SwapPackOnItsPad() {
+  if (swap_s_ <= 0.0) return;
+  const physics::QuadrotorState& s = quad_.state();
+  const bool waiting = s.landed && !s.crashed &&
+                       (s.body.p_W.head<2>() - pad_W_).norm() <= kOnItsPadM &&
+                       s.battery.Soc(quad_.airframe().battery) < kSwapBelowSoc;
+  if (!waiting) {
+    waiting_since_s_.reset();
+    return;
+  }
+  if (!waiting_since_s_) waiting_since_s_ = s.time_s;
+  if (s.time_s - *waiting_since_s_ < swap_s_) return;
+  quad_.mutable_state()->battery.discharged_ah = 0.0;
+  waiting_since_s_.reset();
+  ++packs_swapped_;
 }
 
 void SimulatedVehicle::FillState(types::AgentState* out) const {

@@ -60,6 +60,24 @@ TEST(FlightStates, EveryStateIsReachableFromTheGroundAndNoneLeadsBackToIt) {
   for (const auto& row : FlightTable()) EXPECT_NE(row.to, FlightState::kGround);
 }
 
+TEST(FlightStates, AFreshPackReadiesOnlyALandedAgentWhichThenFliesAgainOrStaysDown) {
+  for (std::size_t s = 0; s < kFlightStateCount; ++s) {
+    const auto next = NextFlightState(StateAt(s), FlightEvent::kFreshPack);
+    if (StateAt(s) == FlightState::kLanded) {
+      EXPECT_EQ(next, FlightState::kReady);
+    } else {
+      EXPECT_FALSE(next.has_value()) << ToString(StateAt(s));
+    }
+  }
+  EXPECT_EQ(NextFlightState(FlightState::kReady, FlightEvent::kPlanSearch),
+            FlightState::kSearchPath);
+  EXPECT_EQ(NextFlightState(FlightState::kReady, FlightEvent::kPlanRescue),
+            FlightState::kRescuePath);
+  EXPECT_EQ(NextFlightState(FlightState::kReady, FlightEvent::kSearchEnded), FlightState::kLanded);
+  // On the ground there is no way home to fly.
+  EXPECT_FALSE(NextFlightState(FlightState::kReady, FlightEvent::kPlanHome));
+}
+
 TEST(FlightStates, ThePlansEndWhereTheirPurposeSays) {
   EXPECT_EQ(NextFlightState(FlightState::kSearchPath, FlightEvent::kSearchEnded),
             FlightState::kLoiter);

@@ -1,5 +1,6 @@
 // The leader's rescue dispatch: collections to the nearest free rescuers, a gone rescuer's task
-// handed on, a busy or stood-down rescuer left alone, and "no rescuer left" said once.
+// handed on, a busy or stood-down rescuer left alone (until a fresh pack where packs are
+// swapped), and "no rescuer left" said once.
 #include "swarm/brain/rescue_dispatcher.hpp"
 
 #include <set>
@@ -127,6 +128,34 @@ TEST(RescueDispatcher, NoRescuerLeftIsSaidOnceAfterTheSettlingTime) {
   ASSERT_TRUE(said);
   EXPECT_EQ(*said, 1u);
   EXPECT_FALSE(f.dispatcher.Step(f.In(dead, 20.0), Fixture::Level).exhausted) << "once";
+}
+
+TEST(RescueDispatcher, WherePacksAreSwappedASpentRescuerIsBackOnAFreshOne) {
+  Fixture f;
+  f.dispatcher = RescueDispatcher{RescueDispatchParams{15.0, 100.0, 2.0, true}};
+  f.detections = {{10, Report(10, 0, 500)}};
+  types::RescueTask spent;  // rescuer 9, the only one, handed its task back
+  spent.task_id = 2;
+  spent.rescuer_id = 9;
+  spent.status = types::RescueStatus::kAborted;
+  f.tasks = {{2, spent}};
+  // Landed on its spent pack it is stood down, but not for good: no "no rescuer left"
+  for (double p : {10.0, 20.0, 60.0}) {
+    const Dispatch d =
+        f.dispatcher.Step(f.In({Rescuer(9, 0, 0, Mode::kLanded)}, p), Fixture::Level);
+    EXPECT_TRUE(d.dispatched.empty());
+    EXPECT_FALSE(d.exhausted) << p;
+  }
+  // On a fresh pack (idle again) it is given the survivor
+  const Dispatch d = f.dispatcher.Step(f.In({Rescuer(9, 0, 0, Mode::kIdle)}, 61.0), Fixture::Level);
+  ASSERT_EQ(d.dispatched.size(), 1u);
+  EXPECT_EQ(d.dispatched[0].rescuer_id, 9);
+  // Dead, it is no rescuer left
+  f.tasks = {{2, spent}};
+  RescueDispatcher fresh{RescueDispatchParams{15.0, 100.0, 2.0, true}};
+  const std::vector<RescuerView> dead = {Rescuer(9, 0, 0, Mode::kFailed, false)};
+  EXPECT_FALSE(fresh.Step(f.In(dead, 100.0), Fixture::Level).exhausted);
+  EXPECT_TRUE(fresh.Step(f.In(dead, 102.0), Fixture::Level).exhausted);
 }
 
 TEST(RescueDispatcher, ParamsAreValidatedWhereAccepted) {

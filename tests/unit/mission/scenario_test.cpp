@@ -174,6 +174,17 @@ TEST(ScenarioTest, RescueLevelIsReadAndByTheTerrainUnlessSaid) {
       << p[0];
 }
 
+TEST(ScenarioTest, BatterySwapIsReadAndNoneUnlessSaid) {
+  EXPECT_EQ(ParseScenario(ValidWith("seed: 3", "seed: 3"), "ok.yaml").battery_swap_s, 0.0);
+  EXPECT_EQ(
+      ParseScenario(ValidWith("seed: 3", "seed: 3\nbattery_swap_s: 90"), "ok.yaml").battery_swap_s,
+      90.0);
+  const auto p = Problems(ValidWith("seed: 3", "seed: 3\nbattery_swap_s: -5"));
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_NE(p[0].find("battery_swap_s"), std::string::npos) << p[0];
+  EXPECT_NE(p[0].find("-5"), std::string::npos) << p[0];
+}
+
 TEST(ScenarioTest, MissingRequiredFields) {
   const auto p = Problems("name: x\n");
   // area, base and agents are required

@@ -430,6 +430,32 @@ TEST(MissionSim, ALandingAgentHoldsItsClimbOverAPeerCrossingItsBase) {
   ExpectApartAndSwept("landing_under_crossing.yaml", 183);
 }
 
+TEST(MissionSim, ASearcherOnAFreshPackFliesBackOutToFinishTheSearch) {
+  // tests/data/two_packs.yaml: one pack does not sweep the area against the wind.
+  mission::Scenario one_pack = Load("two_packs.yaml");
+  one_pack.battery_swap_s = 0.0;
+  MissionSim short_of_it(one_pack, {}, 317);
+  ASSERT_TRUE(short_of_it.Run(one_pack.max_duration_s + 600.0));
+  EXPECT_LT(short_of_it.tracker().coverage(), 1.0);
+  EXPECT_TRUE(short_of_it.tracker().search_ended_s());
+  EXPECT_EQ(short_of_it.agent(1).vehicle().packs_swapped(), 0);
+
+  const auto sim = FlyData("two_packs.yaml", 317);
+  ExpectCompleteWithoutLoss(*sim);
+  EXPECT_DOUBLE_EQ(sim->tracker().coverage(), 1.0);
+  EXPECT_EQ(sim->tracker().TrueSurvivorsFound(), 2);
+  EXPECT_EQ(sim->agent(1).vehicle().packs_swapped(), 1);
+  int fresh = 0, low = 0;
+  for (const auto& e : sim->events()) {
+    fresh += e.code == "fresh_pack";
+    low += e.code == "low_battery";
+    EXPECT_NE(e.code, "search_exhausted") << "a searcher alive comes back on a fresh pack";
+  }
+  EXPECT_EQ(low, 1);
+  EXPECT_EQ(fresh, 1);
+  EXPECT_EQ(sim->agent(1).brain().mode(), types::Mode::kLanded) << "down for good at the end";
+}
+
 // Every agent down on its own base, unhurt, with the landing charge of its airframe left.
 void ExpectHomeWithTheLandingCharge(const MissionSim& sim, const std::string& airframe_name) {
   physics::Airframe airframe;

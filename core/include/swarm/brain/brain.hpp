@@ -197,6 +197,11 @@ class Brain {
   Command InFormation(const VehicleView& v, double t, double dt, Outbox* out);
   Command Delivering(double t, Outbox* out);
   Command OnceLanded(const VehicleView& v, double t, Outbox* out);
+  Command WhenReady(const VehicleView& v, double t, Outbox* out);
+  /// Landed after a flight on a fresh pack, with work it may still be given.
+  bool MayFlyAgain(const VehicleView& v) const;
+  /// A searcher alive that a fresh pack at the base may bring back (Scenario::battery_swap_s).
+  bool SearcherMayComeBack() const;
   void LeaderDuties(const VehicleView& v, double t, Outbox* out);
   // The steps of Tick.
   void TickElection(const VehicleView& v, double t, Outbox* out);
@@ -250,6 +255,7 @@ class Brain {
   bool low_battery_ = false;
   EnergyReserve energy_;
   double next_energy_check_s_ = 0.0;
+  double next_ready_check_s_ = 0.0;  // kReady: when its share of the area is looked at again
   bool going_home_ = false;
   int rescans_ = 0;
   bool search_complete_ = false;

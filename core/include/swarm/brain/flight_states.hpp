@@ -21,9 +21,10 @@ enum class FlightState : std::uint8_t {
   kDeliver,      ///< over a collection, delivering
   kLand,         ///< the touchdown
   kLanded,
+  kReady,      ///< landed at the base on a fresh pack: flies again where work is left
   kEmergency,  ///< landing where it is, for good (failed, crashed, battery critical)
 };
-constexpr std::size_t kFlightStateCount = 11;
+constexpr std::size_t kFlightStateCount = 12;
 
 enum class FlightEvent : std::uint8_t {
   kPlanSearch,          ///< sweeps planned
@@ -35,9 +36,10 @@ enum class FlightEvent : std::uint8_t {
   kOverCollection,      ///< over the collection
   kHomeFlown,           ///< over the base (or the landing place)
   kTouchdown,
+  kFreshPack,  ///< landed, a full pack swapped in at the base
   kEmergency,
 };
-constexpr std::size_t kFlightEventCount = 10;
+constexpr std::size_t kFlightEventCount = 11;
 
 const char* ToString(FlightState s);
 const char* ToString(FlightEvent e);
@@ -48,7 +50,7 @@ struct FlightTransition {
   FlightState to;
 };
 
-constexpr std::size_t kFlightTransitionCount = 36;
+constexpr std::size_t kFlightTransitionCount = 41;
 /// Every allowed transition; an event not in the table from a state is a programmer error.
 const std::array<FlightTransition, kFlightTransitionCount>& FlightTable();
 /// The state `event` leads to from `from`, if the table allows it.

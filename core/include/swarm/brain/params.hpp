@@ -57,6 +57,9 @@ struct BrainParams {
   double low_battery_soc = 0.25;  ///< hand the task back and go home
   /// Emergency landing where it is; raised to where the airframe's pack still gives 1.2 g.
   double critical_battery_soc = 0.05;
+  /// Landed after a flight with at least this much: a fresh pack (swapped at the base), the
+  /// agent flies again where work is left.
+  double fresh_pack_soc = 0.95;
   // Rescue.
   double collection_radius_m = 100.0;
   double delivery_height_m = 20.0;  ///< above the terrain at the collection

@@ -26,6 +26,9 @@ struct RescueDispatchParams {
   double association_m = 15.0;         ///< reports this close are one survivor
   double collection_radius_m = 100.0;  ///< survivors a rescuer serves in one flight
   double exhausted_after_s = 2.0;      ///< unserved with no rescuer able this long: said
+  /// Packs are swapped at the base (Scenario::battery_swap_s): a rescuer spent is not for good,
+  /// it is able again on a fresh one (then idle on the ground).
+  bool packs_swapped = false;
   bool IsValid(std::string* error) const;
 };
 
@@ -74,6 +77,7 @@ class RescueDispatcher {
     std::vector<types::AgentId> stood_down;
   };
   Untasked FindUntasked(const DispatchInputs& in) const;
+  bool Rearmed(const DispatchInputs& in, types::AgentId id) const;
   Free FreeRescuers(const DispatchInputs& in, const std::vector<types::AgentId>& stood_down) const;
   std::optional<std::size_t> CheckExhausted(const DispatchInputs& in,
                                             const std::map<std::uint32_t, types::RescueTask>& tasks,

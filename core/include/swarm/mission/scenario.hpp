@@ -102,6 +102,10 @@ struct Scenario {
   bool fault_injection = false;
   double coverage_cell_m = 10.0;
   double max_duration_s = 3600.0;
+  /// A ground crew at the base swaps the pack of an agent that landed there with less than
+  /// kSwapBelowSoc (vehicle.hpp) left, this many seconds after the touchdown; the agent flies again
+  /// where work is left. 0: no swap, the pack it took off with is all it has.
+  double battery_swap_s = 0.0;
   CommsSpec comms;
   WindSpec wind;
   std::vector<TerrainPeak> terrain;
