@@ -95,6 +95,21 @@ TEST(ClimbToClear, APeerThatStaysALayerAboveIsLeftAlone) {
   EXPECT_NEAR(ClimbToClear(p, Eigen::Vector3d::Zero(), 5, {near}, kParams), 13.0, 1e-9);
 }
 
+TEST(ClimbToClear, AClimbForOnePeerStaysALayerUnderAnotherComingDownOntoTheWay) {
+  // Giving way upwards to a searcher head on at its level, 50 m away, while another comes down
+  // onto its base 40 m ahead from 24 m above: the climb for the first stops a layer under where
+  // the second will be as they pass (a rescuer climbed into such a one over a row of bases and
+  // passed 1.6 m from it).
+  const Eigen::Vector3d p(0, 0, 76), v(10, 0, 0);
+  const Traffic head_on{1, 1, Eigen::Vector3d(50, 0, 76), Eigen::Vector3d(-10, 0, 0)};
+  EXPECT_NEAR(ClimbToClear(p, v, 5, {head_on}, kParams), kParams.protect_v_m, 1e-9);
+  // Over its base 40 m ahead: within 8 m across from 3.2 s to 4.8 s, then 9.6 m above.
+  const Traffic landing{2, 7, Eigen::Vector3d(40, 0, 100), Eigen::Vector3d(0, 0, -3)};
+  EXPECT_NEAR(ClimbToClear(p, v, 5, {head_on, landing}, kParams), 9.6 - kParams.enough_v_m, 1e-9);
+  // Alone, the landing one is left alone: it stays above.
+  EXPECT_EQ(ClimbToClear(p, v, 5, {landing}, kParams), 0.0);
+}
+
 TEST(ClimbToClear, AClimbFlownOverAPeerIsHeldAsThePlanGoesDownUnderIt) {
   // Descending to land, its plan at 180.7 m and 15.8 m of give-way climb flown (196.5 m), while
   // a lower-ranked peer crosses over its base at 186.7 m, 14.8 m away at 10 m/s. From the plan

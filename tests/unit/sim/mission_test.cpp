@@ -456,6 +456,10 @@ TEST(MissionSim, ASearcherOnAFreshPackFliesBackOutToFinishTheSearch) {
   EXPECT_EQ(sim->agent(1).brain().mode(), types::Mode::kLanded) << "down for good at the end";
 }
 
+TEST(MissionSim, AClimbToGiveWayStaysUnderOneComingDownOntoItsBase) {
+  ExpectApartAndSwept("rescuer_over_a_row.yaml", 269);
+}
+
 // Every agent down on its own base, unhurt, with the landing charge of its airframe left.
 void ExpectHomeWithTheLandingCharge(const MissionSim& sim, const std::string& airframe_name) {
   physics::Airframe airframe;
