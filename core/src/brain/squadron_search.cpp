@@ -17,40 +17,82 @@ SquadronSearch::SquadronSearch(const StrategyInputs& in, bool centralised)
       cell_m_(in.grid->cell_m()),
       spacing_m_(in.spacing_m),
       centralised_(centralised) {
+  std::vector<mission::AgentSpec> searchers;
   for (const auto& a : in.scenario->agents) {
-    if (a.role == types::Role::kSearch) searchers_.push_back(a);
+    if (a.role == types::Role::kSearch) searchers.push_back(a);
   }
-  if (searchers_.empty()) return;
-  const int n = static_cast<int>(searchers_.size());
-  Passes g;
-  std::tie(g.lo, g.hi) = planning::Bounds(area_);
+  if (searchers.empty()) return;
+  Passes box;
+  std::tie(box.lo, box.hi) = planning::Bounds(area_);
   // Legs along the long axis; the formation advances across it.
-  const bool legs_along_y = (g.hi.y() - g.lo.y()) >= (g.hi.x() - g.lo.x());
-  g.a_axis = legs_along_y ? 1 : 0;
-  g.c_axis = 1 - g.a_axis;
+  const bool legs_along_y = (box.hi.y() - box.lo.y()) >= (box.hi.x() - box.lo.x());
+  box.a_axis = legs_along_y ? 1 : 0;
+  box.c_axis = 1 - box.a_axis;
   across_ = Eigen::Vector2d::Zero();
-  across_[g.c_axis] = 1.0;
-  const double width = g.hi[g.c_axis] - g.lo[g.c_axis];
-  g.swath_m = n * spacing_m_;  // the formation's swath
-  g.count = std::max(1, static_cast<int>(std::ceil(width / g.swath_m - 1e-9)));
-  g.c_first = g.lo[g.c_axis] + 0.5 * (width - g.count * g.swath_m) + 0.5 * g.swath_m;
-  PlaceSlots(g);
-  const auto pts = ReferencePoints(g);
-  TimeReference(pts);
-  ready_s_ = ReadyS(pts[0]);
+  across_[box.c_axis] = 1.0;
+  for (auto& sq : Squadrons(box, std::move(searchers))) {
+    PlaceSlots(sq);
+    const bool mine = std::any_of(sq.members.begin(), sq.members.end(),
+                                  [&](const auto& a) { return a.id == self_; });
+    if (mine) {
+      const auto pts = ReferencePoints(sq.g);
+      TimeReference(pts);
+      ready_s_ = ReadyS(sq, pts[0]);
+    }
+    const types::Allocation swaths = Swaths(sq);
+    plan_.assignments.insert(plan_.assignments.end(), swaths.assignments.begin(),
+                             swaths.assignments.end());
+  }
+  if (reference_.empty()) reference_.push_back({});  // not a searcher: no formation of its own
   t0_s_ = centralised_ ? 1e18 : ready_s_;
-  plan_ = Swaths(g);
+}
+
+// As many formations as the area's width fills: one while the searchers line abreast are no
+// wider than two of its widths, else one per width's worth of them, each over a band of the
+// area along the legs (twenty-one searchers line abreast over a 550 m wide area flew slots up to
+// 840 m beyond its edge). Members go to the bands in the order of their
+// starts along the legs.
+std::vector<SquadronSearch::Squadron> SquadronSearch::Squadrons(
+    const Passes& box, std::vector<mission::AgentSpec> searchers) const {
+  const int n = static_cast<int>(searchers.size());
+  const double width = box.hi[box.c_axis] - box.lo[box.c_axis];
+  const int abreast = std::max(1, static_cast<int>(std::ceil(width / spacing_m_ - 1e-9)));
+  const int count = std::max(1, n / abreast);
+  std::sort(searchers.begin(), searchers.end(), [&](const auto& x, const auto& y) {
+    const double px = x.start_W[box.a_axis], py = y.start_W[box.a_axis];
+    return px != py ? px < py : x.id < y.id;
+  });
+  std::vector<Squadron> out;
+  const double length = box.hi[box.a_axis] - box.lo[box.a_axis];
+  size_t next = 0;
+  for (int j = 0; j < count; ++j) {
+    Squadron sq;
+    const int size = n / count + (j < n % count ? 1 : 0);
+    sq.members.assign(searchers.begin() + static_cast<long>(next),
+                      searchers.begin() + static_cast<long>(next + static_cast<size_t>(size)));
+    next += static_cast<size_t>(size);
+    sq.g = box;
+    sq.g.lo[box.a_axis] = box.lo[box.a_axis] + length * j / count;
+    sq.g.hi[box.a_axis] = box.lo[box.a_axis] + length * (j + 1) / count;
+    sq.g.swath_m = size * spacing_m_;  // the formation's swath
+    sq.g.count = std::max(1, static_cast<int>(std::ceil(width / sq.g.swath_m - 1e-9)));
+    sq.g.c_first =
+        box.lo[box.c_axis] + 0.5 * (width - sq.g.count * sq.g.swath_m) + 0.5 * sq.g.swath_m;
+    out.push_back(std::move(sq));
+  }
+  return out;
 }
 
 // Slots in the order of the starts across the legs, so nobody crosses on the way.
-void SquadronSearch::PlaceSlots(const Passes& g) {
-  std::sort(searchers_.begin(), searchers_.end(), [&](const auto& x, const auto& y) {
-    const double px = x.start_W[g.c_axis], py = y.start_W[g.c_axis];
+void SquadronSearch::PlaceSlots(Squadron& sq) {
+  const int c = sq.g.c_axis;
+  std::sort(sq.members.begin(), sq.members.end(), [&](const auto& x, const auto& y) {
+    const double px = x.start_W[c], py = y.start_W[c];
     return px != py ? px < py : x.id < y.id;
   });
-  const int n = static_cast<int>(searchers_.size());
+  const int n = static_cast<int>(sq.members.size());
   for (int k = 0; k < n; ++k) {
-    slot_offset_m_[searchers_[static_cast<size_t>(k)].id] = (k - 0.5 * (n - 1)) * spacing_m_;
+    slot_offset_m_[sq.members[static_cast<size_t>(k)].id] = (k - 0.5 * (n - 1)) * spacing_m_;
   }
 }
 
@@ -91,10 +133,11 @@ void SquadronSearch::TimeReference(const std::vector<Eigen::Vector2d>& pts) {
   }
 }
 
-// Start once every slot can be reached: climb, then straight across, with a margin.
-double SquadronSearch::ReadyS(const Eigen::Vector2d& first_W) const {
+// Start once every slot of its squadron can be reached: climb, then straight across, with a
+// margin.
+double SquadronSearch::ReadyS(const Squadron& sq, const Eigen::Vector2d& first_W) const {
   double ready = 0.0;
-  for (const auto& a : searchers_) {
+  for (const auto& a : sq.members) {
     const Eigen::Vector2d slot = first_W + slot_offset_m_.at(a.id) * across_;
     ready = std::max(ready, search_height_m_ / params_.climb_rate_m_s +
                                 (slot - a.start_W.head<2>()).norm() / params_.cruise_speed_m_s);
@@ -102,12 +145,21 @@ double SquadronSearch::ReadyS(const Eigen::Vector2d& first_W) const {
   return 1.1 * ready + 5.0;
 }
 
-// Ownership: each slot's swath along every pass (the coverage bookkeeping and what a
-// re-allocation hands out if a member is lost).
-types::Allocation SquadronSearch::Swaths(const Passes& g) const {
+// Edges through cell centres would give those cells two owners: nudge them.
+void SquadronSearch::OffCellCentres(int axis, Eigen::Vector2d* v) const {
+  const double u = ((*v)[axis] - grid_origin_W_[axis]) / cell_m_ - 0.5;
+  if (std::abs(u - std::round(u)) < 1e-9) (*v)[axis] += 1e-6;
+}
+
+// Ownership: each slot's swath along every pass over its squadron's band (the coverage
+// bookkeeping and what a re-allocation hands out if a member is lost).
+types::Allocation SquadronSearch::Swaths(const Squadron& sq) const {
+  const Passes& g = sq.g;
   types::Allocation plan;
   const double S = spacing_m_;
-  for (const auto& a : searchers_) {
+  double lowest = 1e18;
+  for (const auto& a : sq.members) lowest = std::min(lowest, slot_offset_m_.at(a.id));
+  for (const auto& a : sq.members) {
     types::AreaAssignment as;
     as.agent_id = a.id;
     as.pattern = types::SearchPattern::kParallelTrack;
@@ -119,14 +171,11 @@ types::Allocation SquadronSearch::Swaths(const Passes& g) const {
       // The outer slots reach the area's edge, so nothing is left between slot and edge.
       rlo[g.c_axis] = std::max(g.lo[g.c_axis], c - 0.5 * S);
       rhi[g.c_axis] = std::min(g.hi[g.c_axis], c + 0.5 * S);
-      if (i == 0 && slot_offset_m_.at(a.id) <= slot_offset_m_.begin()->second) {
-        rlo[g.c_axis] = g.lo[g.c_axis];
-      }
+      if (i == 0 && slot_offset_m_.at(a.id) <= lowest) rlo[g.c_axis] = g.lo[g.c_axis];
       if (rhi[g.c_axis] - rlo[g.c_axis] <= 1e-6) continue;
-      // Edges through cell centres would give those cells two owners: nudge them.
       for (Eigen::Vector2d* v : {&rlo, &rhi}) {
-        const double u = ((*v)[g.c_axis] - grid_origin_W_[g.c_axis]) / cell_m_ - 0.5;
-        if (std::abs(u - std::round(u)) < 1e-9) (*v)[g.c_axis] += 1e-6;
+        OffCellCentres(g.c_axis, v);
+        OffCellCentres(g.a_axis, v);
       }
       as.regions.push_back({planning::Rectangle(rlo, rhi)});
     }

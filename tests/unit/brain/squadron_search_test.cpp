@@ -1,7 +1,10 @@
 // Squadron search: slots line abreast, one start, the centralised plan issued once, a slot
-// joined at bounded speed, and the formation's end.
+// joined at bounded speed, the formation's end, and more searchers than the width fills split
+// into formations over bands of the area.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
 #include <set>
 
 #include "strategy_fixture.hpp"
@@ -72,6 +75,41 @@ TEST(SquadronSearch, ASlotIsJoinedAtBoundedSpeedAndTheSweepEnds) {
   EXPECT_LT((step.p_W - vehicle).norm(), 10.0) << "not the raw slot, hundreds of metres away";
   // After its sweep time the formation is over.
   EXPECT_TRUE(s.Fly(t0 + s.sweep_s() + 1.0, dt, step.p_W, level).over);
+}
+
+TEST(SquadronSearch, MoreSearchersThanTheWidthFillsFlyOneFormationPerBandNotBeyondTheArea) {
+  // Sixteen searchers over the 600 x 400 m area: line abreast they would be 16 S (about 1 km)
+  // wide, legs along x; the width takes ceil(400 / S) of them.
+  mission::Scenario sc = Area("squadron_decentralised");
+  sc.agents.resize(4);
+  for (types::AgentId id = 5; id <= 16; ++id) {
+    sc.agents.push_back(sc.agents[0]);
+    sc.agents.back().id = id;
+    sc.agents.back().start_W.x() = 210.0 + 15.0 * id;
+  }
+  const double spacing = Built(sc, 1).in.spacing_m;
+  const int abreast = static_cast<int>(std::ceil(400.0 / spacing - 1e-9));
+  ASSERT_GE(16 / abreast, 2) << "the case needs two formations";
+  std::map<double, int> members_by_start_x;  // a formation's first reference point: its band
+  for (types::AgentId id = 1; id <= 16; ++id) {
+    Built b(sc, id);
+    SquadronSearch s(b.in, false);
+    const Eigen::Vector2d slot = s.Depart().slot_W;
+    // Each slot over the area's width, give or take half a swath: not beyond it
+    EXPECT_GE(slot.y(), -0.5 * spacing - 1e-9) << "agent " << id;
+    EXPECT_LE(slot.y(), 400.0 + 0.5 * spacing + 1e-9) << "agent " << id;
+    ++members_by_start_x[std::round(s.Reference(s.formation_start_s(), nullptr).x())];
+    ExpectEveryCellOwnedOnce(s.Initial(), b.grid);
+    EXPECT_EQ(s.Initial().assignments.size(), 16u);
+  }
+  ASSERT_EQ(members_by_start_x.size(), static_cast<size_t>(16 / abreast));
+  for (const auto& [x, n] : members_by_start_x) {
+    EXPECT_GE(n, abreast) << "the formation starting at x = " << x << " fills the width";
+  }
+  // The bands split the area along the legs: one formation starts in the west half, one in the
+  // east.
+  EXPECT_LT(members_by_start_x.begin()->first, 300.0);
+  EXPECT_GT(members_by_start_x.rbegin()->first, 300.0);
 }
 
 }  // namespace

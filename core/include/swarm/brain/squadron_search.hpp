@@ -1,8 +1,10 @@
-// Squadron search (thesis 6.3.1): the searchers fly line abreast and sweep as one wide sensor.
-// Every searcher flies its slot, offset across the legs from a reference that moves along the
-// formation's path on mission time. Decentralised, every agent derives the plan and its start
-// time from the scenario and takes off at once; centralised, the leader issues the plan
-// (allocation version 1) and the formation starts a fixed time after it was issued.
+// Squadron search (thesis 6.3.1): the searchers fly line abreast and sweep as one wide sensor
+// (more of them than the area's width fills: one formation per width's worth, each over a band
+// of the area). Every searcher flies its slot, offset across the legs from its formation's
+// reference, which moves along the formation's path on mission time. Decentralised, every agent
+// derives the plan and its start time from the scenario and takes off at once; centralised, the
+// leader issues the plan (allocation version 1) and the formation starts a fixed time after it was
+// issued.
 #pragma once
 
 #include <map>
@@ -48,11 +50,18 @@ class SquadronSearch : public SearchStrategy {
     double c_first = 0.0, swath_m = 0.0;
     Eigen::Vector2d lo = Eigen::Vector2d::Zero(), hi = Eigen::Vector2d::Zero();
   };
-  void PlaceSlots(const Passes& g);
+  struct Squadron {
+    std::vector<mission::AgentSpec> members;  // in slot order, once placed
+    Passes g;                                 // over its band of the area
+  };
+  std::vector<Squadron> Squadrons(const Passes& box,
+                                  std::vector<mission::AgentSpec> searchers) const;
+  void PlaceSlots(Squadron& sq);
   std::vector<Eigen::Vector2d> ReferencePoints(const Passes& g) const;
   void TimeReference(const std::vector<Eigen::Vector2d>& pts);
-  double ReadyS(const Eigen::Vector2d& first_W) const;
-  types::Allocation Swaths(const Passes& g) const;
+  double ReadyS(const Squadron& sq, const Eigen::Vector2d& first_W) const;
+  void OffCellCentres(int axis, Eigen::Vector2d* v) const;
+  types::Allocation Swaths(const Squadron& sq) const;
 
   types::AgentId self_;
   BrainParams params_;
@@ -62,13 +71,12 @@ class SquadronSearch : public SearchStrategy {
   double cell_m_;
   double spacing_m_;
   bool centralised_;
-  std::vector<mission::AgentSpec> searchers_;       // in slot order
-  std::map<types::AgentId, double> slot_offset_m_;  // along across_
+  std::map<types::AgentId, double> slot_offset_m_;  // along across_, in its squadron
   Eigen::Vector2d across_ = Eigen::Vector2d::UnitX();
-  std::vector<Sample> reference_;          // from the start of the sweep
-  double ready_s_ = 0.0;                   // from take-off until every slot can be reached
-  double t0_s_ = 0.0;                      // the formation's start (mission time)
-  types::Allocation plan_;                 // each slot's swath along every pass
+  std::vector<Sample> reference_;          // its squadron's, from the start of the sweep
+  double ready_s_ = 0.0;                   // from take-off until its squadron's slots are reached
+  double t0_s_ = 0.0;                      // its formation's start (mission time)
+  types::Allocation plan_;                 // each slot's swath along every pass, all squadrons
   bool plan_received_ = false;             // centralised: the leader's plan is in hand
   std::optional<Eigen::Vector3d> join_W_;  // the formation setpoint, brought to the slot
 };
