@@ -42,14 +42,14 @@ struct Ratchet {
 };
 Ratchet RatchetOf(const std::string& id) {
   static const std::map<std::string, Ratchet> kRatchet = {
-      {"squadron_centralised_2", {1.52, 1.20}},
-      {"squadron_decentralised_2", {1.42, 1.20}},
+      {"squadron_centralised_2", {1.49, 1.20}},
+      {"squadron_decentralised_2", {1.39, 1.20}},
       {"distributed_2", {1.21, 1.08}},
-      {"squadron_centralised_5", {1.77, 1.20}},
-      {"squadron_decentralised_5", {1.64, 1.20}},
+      {"squadron_centralised_5", {1.70, 1.20}},
+      {"squadron_decentralised_5", {1.57, 1.20}},
       {"distributed_5", {1.26, 1.08}},
-      {"squadron_centralised_10", {1.60, 1.20}},
-      {"squadron_decentralised_10", {1.42, 1.20}},
+      {"squadron_centralised_10", {1.55, 1.20}},
+      {"squadron_decentralised_10", {1.33, 1.20}},
       {"distributed_10", {1.40, 1.08}},
       {"distributed_5_agent2_fails", {1.91, 0.0}},
       {"distributed_10_agent2_fails", {1.69, 0.0}},

@@ -74,10 +74,17 @@ std::vector<SquadronSearch::Squadron> SquadronSearch::Squadrons(
     sq.g = box;
     sq.g.lo[box.a_axis] = box.lo[box.a_axis] + length * j / count;
     sq.g.hi[box.a_axis] = box.lo[box.a_axis] + length * (j + 1) / count;
-    sq.g.swath_m = size * spacing_m_;  // the formation's swath
-    sq.g.count = std::max(1, static_cast<int>(std::ceil(width / sq.g.swath_m - 1e-9)));
-    sq.g.c_first =
-        box.lo[box.c_axis] + 0.5 * (width - sq.g.count * sq.g.swath_m) + 0.5 * sq.g.swath_m;
+    // As many passes as the width takes at S between slots, then the slots drawn in so that
+    // they fill it exactly: no swath beyond the area's edges (8 searchers in passes 640 m wide
+    // over 696 m flew 290 m outside on either side).
+    sq.g.count = std::max(1, static_cast<int>(std::ceil(width / (size * spacing_m_) - 1e-9)));
+    sq.g.slot_m = std::min(spacing_m_, width / (sq.g.count * size));
+    sq.g.swath_m = size * sq.g.slot_m;  // the formation's swath
+    sq.g.c_first = box.lo[box.c_axis] + 0.5 * sq.g.swath_m;
+    sq.g.centre_W = Eigen::Vector2d::Zero();
+    for (const auto& a : sq.members) sq.g.centre_W += a.start_W.head<2>();
+    sq.g.centre_W /= static_cast<double>(size);
+    StartNearTheBases(&sq.g);
     out.push_back(std::move(sq));
   }
   return out;
@@ -92,7 +99,7 @@ void SquadronSearch::PlaceSlots(Squadron& sq) {
   });
   const int n = static_cast<int>(sq.members.size());
   for (int k = 0; k < n; ++k) {
-    slot_offset_m_[sq.members[static_cast<size_t>(k)].id] = (k - 0.5 * (n - 1)) * spacing_m_;
+    slot_offset_m_[sq.members[static_cast<size_t>(k)].id] = (k - 0.5 * (n - 1)) * sq.g.slot_m;
   }
 }
 
@@ -100,16 +107,38 @@ void SquadronSearch::PlaceSlots(Squadron& sq) {
 std::vector<Eigen::Vector2d> SquadronSearch::ReferencePoints(const Passes& g) const {
   std::vector<Eigen::Vector2d> pts;
   for (int i = 0; i < g.count; ++i) {
-    const double c = g.c_first + i * g.swath_m;
+    const int pass = g.c_reversed ? g.count - 1 - i : i;
+    const double c = g.c_first + pass * g.swath_m;
     Eigen::Vector2d a, b;
     a[g.c_axis] = b[g.c_axis] = c;
     a[g.a_axis] = g.lo[g.a_axis] + 0.5 * spacing_m_;
     b[g.a_axis] = g.hi[g.a_axis] - 0.5 * spacing_m_;
-    if (i % 2 == 1) std::swap(a, b);
+    if ((i % 2 == 1) != g.a_reversed) std::swap(a, b);
     pts.push_back(a);
     pts.push_back(b);
   }
   return pts;
+}
+
+// The passes flown from whichever corner makes the way out to the first one and home from the
+// last the shortest, from the middle of the members' bases (a formation started at the far end
+// of its area, 1.2 km from the bases, and came home into the wind from there).
+void SquadronSearch::StartNearTheBases(Passes* g) const {
+  double best = 1e18;
+  Passes pick = *g;
+  for (const bool c_rev : {false, true}) {
+    for (const bool a_rev : {false, true}) {
+      g->c_reversed = c_rev;
+      g->a_reversed = a_rev;
+      const auto pts = ReferencePoints(*g);
+      const double way = (pts.front() - g->centre_W).norm() + (pts.back() - g->centre_W).norm();
+      if (way < best - 1e-6) {
+        best = way;
+        pick = *g;
+      }
+    }
+  }
+  *g = pick;
 }
 
 // Its timing: the reference flown by a follower that is always on it.
@@ -156,7 +185,7 @@ void SquadronSearch::OffCellCentres(int axis, Eigen::Vector2d* v) const {
 types::Allocation SquadronSearch::Swaths(const Squadron& sq) const {
   const Passes& g = sq.g;
   types::Allocation plan;
-  const double S = spacing_m_;
+  const double S = g.slot_m;
   double lowest = 1e18;
   for (const auto& a : sq.members) lowest = std::min(lowest, slot_offset_m_.at(a.id));
   for (const auto& a : sq.members) {

@@ -34,7 +34,9 @@ TEST(SquadronSearch, SlotsLineAbreastInTheOrderOfTheStartsAndTheSwathsCoverTheAr
   }
   ASSERT_EQ(offsets.size(), 4u);
   const double spacing = Built(Area("distributed"), 1).in.spacing_m;
-  EXPECT_NEAR(*offsets.rbegin() - *offsets.begin(), 3.0 * spacing, 1e-9);
+  // Two passes of four over the 400 m width: slots drawn in from S to fill it exactly.
+  const double passes = std::ceil(400.0 / (4.0 * spacing));
+  EXPECT_NEAR(*offsets.rbegin() - *offsets.begin(), 3.0 * 400.0 / (4.0 * passes), 1e-9);
   EXPECT_NEAR(*offsets.rbegin() + *offsets.begin(), 0.0, 1e-9) << "about the reference";
   // The start leaves time to climb to 60 m at 5 m/s and cross to the slot.
   EXPECT_GT(start, 60.0 / 5.0);
@@ -80,9 +82,8 @@ TEST(SquadronSearch, ASlotIsJoinedAtBoundedSpeedAndTheSweepEnds) {
 TEST(SquadronSearch, MoreSearchersThanTheWidthFillsFlyOneFormationPerBandNotBeyondTheArea) {
   // Sixteen searchers over the 600 x 400 m area: line abreast they would be 16 S (about 1 km)
   // wide, legs along x; the width takes ceil(400 / S) of them.
-  mission::Scenario sc = Area("squadron_decentralised");
-  sc.agents.resize(4);
-  for (types::AgentId id = 5; id <= 16; ++id) {
+  mission::Scenario sc = Area("squadron_decentralised");  // 1-4 search, 5 rescues
+  for (types::AgentId id = 6; id <= 17; ++id) {
     sc.agents.push_back(sc.agents[0]);
     sc.agents.back().id = id;
     sc.agents.back().start_W.x() = 210.0 + 15.0 * id;
@@ -91,7 +92,8 @@ TEST(SquadronSearch, MoreSearchersThanTheWidthFillsFlyOneFormationPerBandNotBeyo
   const int abreast = static_cast<int>(std::ceil(400.0 / spacing - 1e-9));
   ASSERT_GE(16 / abreast, 2) << "the case needs two formations";
   std::map<double, int> members_by_start_x;  // a formation's first reference point: its band
-  for (types::AgentId id = 1; id <= 16; ++id) {
+  for (types::AgentId id = 1; id <= 17; ++id) {
+    if (id == 5) continue;
     Built b(sc, id);
     SquadronSearch s(b.in, false);
     const Eigen::Vector2d slot = s.Depart().slot_W;

@@ -48,8 +48,12 @@ class SquadronSearch : public SearchStrategy {
   struct Passes {
     int a_axis = 0, c_axis = 1, count = 1;
     double c_first = 0.0, swath_m = 0.0;
+    double slot_m = 0.0;  // between slots: S, or less where that fills the width exactly
     Eigen::Vector2d lo = Eigen::Vector2d::Zero(), hi = Eigen::Vector2d::Zero();
+    bool c_reversed = false, a_reversed = false;         // from the high side across, along
+    Eigen::Vector2d centre_W = Eigen::Vector2d::Zero();  // of its members' bases
   };
+  void StartNearTheBases(Passes* g) const;
   struct Squadron {
     std::vector<mission::AgentSpec> members;  // in slot order, once placed
     Passes g;                                 // over its band of the area
