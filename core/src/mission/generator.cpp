@@ -40,6 +40,9 @@ constexpr double kClimbMS = 5.0;        // brain::BrainParams::climb_rate_m_s
 constexpr double kSweepOverlap = 0.05;  // brain::BrainParams::sweep_overlap
 constexpr double kUsableFraction = 0.7;
 constexpr double kBoundRatio[] = {1.25, 1.8, 1.8, 3.1};  // in kStrategies' order
+// The strongest wind at 20 ft a swarm without a crew at its base is sent into: one pack each,
+// sized in still air, did not sweep the area into 6.6-8.4 m/s (fuzz seeds 65, 220, 310, 540).
+constexpr double kOnePackWindMS = 4.0;
 
 double SweepableArea(const physics::Airframe& airframe,
                      int searchers,
@@ -259,12 +262,15 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
   // so the rest of a seed's scenario is what it was before the key existed.
   if (seed % 4 == 3) y << "rescue_level: fixed\n";
   // Four seeds in five have a crew at the base swapping spent packs, in 90-180 s (likewise
-  // from the seed); the fifth searches on the packs it took off with.
-  if (seed % 5 != 0) y << "battery_swap_s: " << 60 + 30 * (seed % 5) << "\n";
+  // from the seed); the fifth searches on the packs it took off with, in a wind of up to
+  // kOnePackWindMS: the area is sized to one pack in still air.
+  const bool swaps = seed % 5 != 0;
+  if (swaps) y << "battery_swap_s: " << 60 + 30 * (seed % 5) << "\n";
   // A wind the airframe is flown in where the agents fly (the loader refuses stronger ones).
   const double top_m = rescuers > 0 ? std::max(height_m, Scenario{}.rescue_height_m) : height_m;
+  const double max_wind = swaps ? g.max_wind_m_s : std::min(g.max_wind_m_s, kOnePackWindMS);
   const double wind =
-      std::min(std::round(10.0 * Uniform(&rng, 0.0, g.max_wind_m_s)) / 10.0,
+      std::min(std::round(10.0 * max_wind * Uniform(&rng, 0.0, 1.0)) / 10.0,
                FlyableW20(sar ? physics::Sar15Airframe() : physics::ThesisAirframe(), top_m));
   if (wind > 0.0) {
     y << "wind: {speed_20ft_m_s: " << Num(wind) << ", from_direction_deg: " << Int(&rng, 0, 359)

@@ -35,7 +35,7 @@ double EdgeDistance(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vecto
 TEST(ScenarioGenerator, EveryScenarioIsValidAndTheSeedsSpanTheSpace) {
   std::set<std::string> strategies;
   int concave = 0, base_outside = 0, on_edge = 0, turbulent = 0, peaks = 0, rescuers = 0, sar = 0,
-      large = 0, rescued = 0;
+      large = 0, rescued = 0, swapped = 0, strong = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     const std::string yaml = RandomScenarioYaml(seed);
     Scenario s;
@@ -52,6 +52,12 @@ TEST(ScenarioGenerator, EveryScenarioIsValidAndTheSeedsSpanTheSpace) {
     EXPECT_GE(s.agents.size(), 1u);
     EXPECT_LE(s.agents.size(), 25u);
     EXPECT_LE(s.wind.speed_20ft_m_s, 10.0);
+    // A crew swaps packs at the base, or the wind is light: the area is sized to one pack.
+    swapped += s.battery_swap_s > 0.0;
+    if (s.battery_swap_s == 0.0) {
+      EXPECT_LE(s.wind.speed_20ft_m_s, 4.0) << seed;
+    }
+    strong += s.wind.speed_20ft_m_s > 6.0;
     strategies.insert(ToString(s.strategy));
     concave += !Convex(s.area_W);
     base_outside += !PolygonContains(s.area_W, s.base_W);
@@ -76,6 +82,8 @@ TEST(ScenarioGenerator, EveryScenarioIsValidAndTheSeedsSpanTheSpace) {
     sar += s.agents.front().airframe == "sar_1_5kg";
   }
   EXPECT_GT(sar, 50);
+  EXPECT_EQ(swapped, 240) << "four seeds in five";
+  EXPECT_GT(strong, 50) << "winds over 6 m/s";
   EXPECT_GT(large, 30) << "areas of a square kilometre and more";
   EXPECT_EQ(strategies.size(), 4u);
   EXPECT_GT(concave, 50);
