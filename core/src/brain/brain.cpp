@@ -702,6 +702,11 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
     want = ClimbToClear(cmd.setpoint.p_W, cmd.setpoint.v_W, ranks_.at(self_), traffic,
                         params_.deconfliction, climb_m_);
   }
+  // A plan going down under traffic that the most the climb may give no longer tops is held
+  // where it is until the traffic is clear: a rescuer coming straight down onto a collection
+  // sank through the level of a searcher hovering 4.5 m beside it, its climb at the limit.
+  const bool topped_out = steer && want >= params_.deconfliction.max_climb_m - 1e-9;
+  descent_held_ = topped_out && (descent_held_ || cmd.setpoint.v_W.z() < -1e-6);
   // Down again at what the descent rate leaves of the plan's own descent (the two together
   // came down at twice the rate over the base, too fast to brake on a spent battery: a
   // touchdown crash); within 10 m of the ground (an operator's landing, an emergency) at a
@@ -797,7 +802,7 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
     case FlightState::kToFormation:
     case FlightState::kRescuePath:
     case FlightState::kHomePath:
-      cmd.setpoint = follower_.Step(v.p_W, dt, 0.0);
+      cmd.setpoint = descent_held_ ? follower_.Hold(0.0) : follower_.Step(v.p_W, dt, 0.0);
       // Home, the landing waits until any climb for traffic is flown out.
       if (follower_.Done() && (v.p_W - follower_.End()).norm() < 3.0 &&
           (flight_ != FlightState::kHomePath || climb_m_ < 0.5)) {

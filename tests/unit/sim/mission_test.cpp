@@ -460,6 +460,10 @@ TEST(MissionSim, AClimbToGiveWayStaysUnderOneComingDownOntoItsBase) {
   ExpectApartAndSwept("rescuer_over_a_row.yaml", 269);
 }
 
+TEST(MissionSim, ADescentIsHeldAboveAHoveringPeerItsClimbCanNoLongerTop) {
+  ExpectApartAndSwept("descent_beside_hover.yaml", 519);
+}
+
 // Every agent down on its own base, unhurt, with the landing charge of its airframe left.
 void ExpectHomeWithTheLandingCharge(const MissionSim& sim, const std::string& airframe_name) {
   physics::Airframe airframe;

@@ -255,6 +255,7 @@ class Brain {
   bool low_battery_ = false;
   EnergyReserve energy_;
   double next_energy_check_s_ = 0.0;
+  bool descent_held_ = false;        // the plan held: going down under traffic the climb cannot top
   double next_ready_check_s_ = 0.0;  // kReady: when its share of the area is looked at again
   bool going_home_ = false;
   int rescans_ = 0;
