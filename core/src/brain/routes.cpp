@@ -254,14 +254,18 @@ std::vector<Leg> Routes::Home(const Eigen::Vector3d& from) const {
   // the highest base, or a whole stack of layers up at a time where the terrain on the way
   // needs it: from the level they were at, or the terrain's own, two searchers over uneven
   // ground came home at one height.
+  // Rescuers too, since coming home at the level of their flight out they crossed the row of
+  // bases under searchers coming down onto theirs (4.5 m, fuzz seeds 74 and 269).
+  const double stack =
+      OnLattice(lattice_, std::max({lattice_.offset_m,
+                                    MaxTerrainAlong(terrain_, from.head<2>(), approach, 5.0) +
+                                        params_.transit_clearance_m + layer_m_,
+                                    MaxTerrainAlong(terrain_, approach, home, 5.0) +
+                                        params_.transit_clearance_m + layer_m_}));
   const double level =
       spec_.role == types::Role::kRescue
-          ? std::max(RescueLevel(from.head<2>(), approach), RescueLevel(approach, home))
-          : OnLattice(lattice_, std::max({lattice_.offset_m,
-                                          MaxTerrainAlong(terrain_, from.head<2>(), approach, 5.0) +
-                                              params_.transit_clearance_m + layer_m_,
-                                          MaxTerrainAlong(terrain_, approach, home, 5.0) +
-                                              params_.transit_clearance_m + layer_m_}));
+          ? std::max({stack, RescueLevel(from.head<2>(), approach), RescueLevel(approach, home)})
+          : stack;
   // Straight up or down to that level first, then across on it: coming down on the way from
   // a higher transit, agents descended through each other's levels (two 2.6 m apart).
   std::vector<Leg> legs;

@@ -78,6 +78,22 @@ TEST(Routes, TheWayHomeClimbsToALatticeLevelTurnsInOverTheApproachAndDescends) {
   EXPECT_EQ(f.second.Home({100, 250, level + 0.2}).size(), 3u) << "at its level: across at once";
 }
 
+TEST(Routes, ARescuerComesHomeOnItsLayerAboveEverySearchersNotAtItsRescueLevel) {
+  // Agent 3 a rescuer: its layer (rank 2, 12 m) above both searchers' (0 and 6 m).
+  SmallThree f;
+  f.sc.agents[2].role = types::Role::kRescue;
+  const Routes rescuer(f.sc, 3, RouteParams{});
+  const Routes searcher(f.sc, 2, RouteParams{});
+  const Eigen::Vector3d from(100, 250, 30);
+  EXPECT_DOUBLE_EQ(rescuer.RescueLevel(from.head<2>(), {160, 5}), 26.0) << "out low, by the ground";
+  const auto home = rescuer.Home(from);
+  ASSERT_FALSE(home.empty());
+  EXPECT_DOUBLE_EQ(home[0].to_W.z(), 62.0);
+  // Over the row of bases it is above any searcher climbing from or coming down to its own:
+  // coming home at 26 m, such a rescuer crossed under them (4.5 m, fuzz seed 74).
+  EXPECT_GT(home[0].to_W.z(), searcher.Home(from)[0].to_W.z());
+}
+
 TEST(Routes, AFixedLevelRescueFliesAtItsLevelAndComesDownToTheDeliveryHeight) {
   SmallThree f;
   f.sc.rescue_fixed_level = true;
