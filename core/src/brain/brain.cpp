@@ -907,15 +907,7 @@ Command Brain::OnceLanded(const VehicleView& v, double t, Outbox* out) {
   cmd.motors_off = true;
   cmd.setpoint = follower_.Hold(0.0);
   if (MayFlyAgain(v)) {
-    low_battery_ = false;
-    going_home_ = false;
-    flown_ = false;  // its next climb is a take-off
-    rescans_ = 0;
-    next_ready_check_s_ = 0.0;
-    Go(FlightEvent::kFreshPack);
-    Emit(out, t, types::Severity::kInfo, "fresh_pack",
-         "agent " + std::to_string(self_) + ": a fresh pack (" +
-             std::to_string(std::lround(100.0 * v.battery_soc)) + " %), ready to fly again");
+    ReadyAgain(v, t, out);
     return cmd;
   }
   if (spec_.role != types::Role::kRescue || StoodDown(operator_)) return cmd;
@@ -944,6 +936,18 @@ bool Brain::MayFlyAgain(const VehicleView& v) const {
   if (flight_ != FlightState::kLanded || !v.landed || !flown_ || StoodDown(operator_)) return false;
   if (v.battery_soc < params_.fresh_pack_soc) return false;
   return spec_.role == types::Role::kRescue || !search_complete_;
+}
+
+void Brain::ReadyAgain(const VehicleView& v, double t, Outbox* out) {
+  low_battery_ = false;
+  going_home_ = false;
+  flown_ = false;  // its next climb is a take-off
+  rescans_ = 0;
+  next_ready_check_s_ = 0.0;
+  Go(FlightEvent::kFreshPack);
+  Emit(out, t, types::Severity::kInfo, "fresh_pack",
+       "agent " + std::to_string(self_) + ": a fresh pack (" +
+           std::to_string(std::lround(100.0 * v.battery_soc)) + " %), ready to fly again");
 }
 
 // On a fresh pack at the base: a searcher flies what is left of its share of the area (its own

@@ -200,6 +200,8 @@ class Brain {
   Command WhenReady(const VehicleView& v, double t, Outbox* out);
   /// Landed after a flight on a fresh pack, with work it may still be given.
   bool MayFlyAgain(const VehicleView& v) const;
+  /// Landed to ready: its task and battery flags cleared, `fresh_pack` said.
+  void ReadyAgain(const VehicleView& v, double t, Outbox* out);
   /// A searcher alive that a fresh pack at the base may bring back (Scenario::battery_swap_s).
   bool SearcherMayComeBack() const;
   void LeaderDuties(const VehicleView& v, double t, Outbox* out);
