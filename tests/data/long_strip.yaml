@@ -1,6 +1,7 @@
 # A 3000 x 300 m strip searched by four searchers from a base at one short end: the place
 # farthest from them is 3 km away, so no plan finishes before about 3 km / v, whatever A/(NWv)
-# says (swarm_sim: search complete at 485 s against the bound of 309 s).
+# says (swarm_sim: search complete at 329 s, a strip 3 km long each, against the bound of
+# 309 s; cut in blocks one after another it took 483 s).
 name: long_strip
 seed: 1
 time_scale: 50

@@ -52,14 +52,23 @@ std::vector<Strip> EqualStrips(
   return mine;
 }
 
-std::vector<Strip> TransitAwareStrips(const Polygon& area,
-                                      const std::vector<Eigen::Vector2d>& starts,
-                                      double S,
-                                      double v) {
+namespace {
+
+double Makespan(const std::vector<Strip>& strips) {
+  double t = 0.0;
+  for (const auto& s : strips) t = std::max(t, s.time_s);
+  return t;
+}
+
+// The transit-aware strips cut along x (else along y).
+std::vector<Strip> StripsCutAlong(const Polygon& area,
+                                  const std::vector<Eigen::Vector2d>& starts,
+                                  double S,
+                                  double v,
+                                  bool cut_x) {
   const int n = static_cast<int>(starts.size());
   const auto bounds = Bounds(area);  // not a structured binding: the lambda below captures it
   const Eigen::Vector2d lo = bounds.first, hi = bounds.second;
-  const bool cut_x = (hi.x() - lo.x()) >= (hi.y() - lo.y());
   const double a0 = cut_x ? lo.x() : lo.y(), a1 = cut_x ? hi.x() : hi.y();
   // Legs of the spacing S, the last one partial; with more agents than that, one leg each, as
   // wide as the area over the agents (narrower than S: more overlap, no agent left idle).
@@ -104,6 +113,22 @@ std::vector<Strip> TransitAwareStrips(const Polygon& area,
     first += counts[k];
   }
   return out;
+}
+
+}  // namespace
+
+// Cut across the long axis, or along it where that finishes sooner: four searchers at one end
+// of a 3000 x 300 m strip took blocks of it one after another, the last one 2.2 km away, where
+// a long strip each finishes in one pass.
+std::vector<Strip> TransitAwareStrips(const Polygon& area,
+                                      const std::vector<Eigen::Vector2d>& starts,
+                                      double S,
+                                      double v) {
+  const auto [lo, hi] = Bounds(area);
+  const bool long_x = (hi.x() - lo.x()) >= (hi.y() - lo.y());
+  auto across = StripsCutAlong(area, starts, S, v, long_x);
+  auto along = StripsCutAlong(area, starts, S, v, !long_x);
+  return Makespan(along) < Makespan(across) - 1e-6 ? along : across;
 }
 
 double SearchTimeLowerBound(double A, int n, double W, double v, double far) {

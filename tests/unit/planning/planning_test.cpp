@@ -336,6 +336,23 @@ TEST(PartitionTest, EqualAndTransitAwareStrips) {
             << aw_max << " s\n";
 }
 
+TEST(PartitionTest, AStripSearchedFromOneEndIsCutAlongItsLength) {
+  // Four from the west end of a 3000 x 300 m strip, S = 75 m: blocks one after another would
+  // leave the last one 2.25 km to fly before its first leg; a strip 3 km long each does not.
+  const Polygon area = Rectangle({0, 0}, {3000, 300});
+  const std::vector<Eigen::Vector2d> starts = {{10, 120}, {10, 140}, {10, 160}, {10, 180}};
+  const auto strips = TransitAwareStrips(area, starts, 75, 10);
+  ExpectExactPartition(area, strips);
+  double makespan = 0;
+  for (const auto& s : strips) {
+    const auto [lo, hi] = Bounds(s.area_W);
+    EXPECT_NEAR(hi.x() - lo.x(), 3000.0, 1e-9) << "the whole length";
+    EXPECT_NEAR(hi.y() - lo.y(), 75.0, 1e-9);
+    makespan = std::max(makespan, s.time_s);
+  }
+  EXPECT_LT(makespan, 3000.0 / 10 + 20.0) << "one leg each, and the way to it";
+}
+
 TEST(PartitionTest, MoreAgentsThanLegsEachGetALegInsideTheArea) {
   // 17 agents, but only 15 legs of 100 m across 1500 m: narrower legs, every agent flies one.
   const Polygon area = Rectangle({0, 0}, {1500, 1000});

@@ -501,8 +501,8 @@ TEST(MissionSim, TheSearchBoundOfALongStripIsTheWayToItsFarEnd) {
   ASSERT_TRUE(sim.tracker().search_complete_s().has_value());
   const double ratio = *sim.tracker().search_complete_s() / bound;
   EXPECT_GT(ratio, 1.0);  // a bound
-  // 485 s, 1.57 x: strips cut one after another along the strip (issue M14 has the target).
-  EXPECT_LT(ratio, 1.60);
+  // 328.8 s, 1.06 x, a strip 3 km long each (cut in blocks one after another: 482.8 s, 1.56 x).
+  EXPECT_LT(ratio, 1.10);
 }
 
 TEST(MissionSim, SearchersFlyingHomeIntoAStrongGustyWindGetThere) {

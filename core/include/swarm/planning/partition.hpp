@@ -29,7 +29,8 @@ std::vector<Strip> EqualStrips(const Polygon& area,
 /// idealisation, with transit x_k and legs of length L, w_k = (T v - x_k) / (L / S + 1); here
 /// the legs are whole, so a binary search finds the smallest common finish time T for which
 /// the agents, in order along the cut axis, each taking as many legs as fit in T, cover the
-/// area. Agents that get no leg get an empty strip.
+/// area. Agents that get no leg get an empty strip. Cut across the long axis, or along it where
+/// that gives the earlier finish.
 std::vector<Strip> TransitAwareStrips(const Polygon& area,
                                       const std::vector<Eigen::Vector2d>& starts_W,
                                       double spacing_m,
