@@ -153,12 +153,10 @@ add_test(NAME faults.short_sim_campaign
          COMMAND swarm_faults sim --campaign ${PROJECT_SOURCE_DIR}/tools/campaigns/mixed_small.yaml
                  --seeds 200 --quiet --out ${CMAKE_BINARY_DIR}/faults/short_sim)
 set_tests_properties(faults.short_sim_campaign PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED faults_out)
-# And the mission fuzzed: 16 random scenarios in deterministic simulation. The invariants the
-# fuzzer holds on every seed so far gate it; separation and completion are still found and
-# counted (docs/faults.md), not yet required.
+# And the mission fuzzed: 16 random scenarios in deterministic simulation, every invariant
+# required (separation and completion too: seeds 1-400 held them all, docs/faults.md).
 add_test(NAME faults.short_fuzz
-         COMMAND swarm_faults fuzz --count 16 --quiet --out ${CMAKE_BINARY_DIR}/faults/short_fuzz
-                 --require scenario_valid,no_stall,every_survivor_reported,no_healthy_crash,no_healthy_loss,one_leader_per_term)
+         COMMAND swarm_faults fuzz --count 16 --quiet --out ${CMAKE_BINARY_DIR}/faults/short_fuzz)
 set_tests_properties(faults.short_fuzz PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED faults_out)
 # And a few real-process runs: agents and a ground station on loopback DDS (a domain of its own).
 add_test(NAME faults.short_live_campaign
