@@ -276,8 +276,12 @@ bool MissionTracker::MissionComplete() const {
 
 void MissionTracker::OnEvent(const types::Event& e) {
   if (e.code == "fault_accepted") faulted_.insert(e.source_id);
-  if (e.code == "search_exhausted" && !exhausted_said_) {
+  // Out of searchers, or out of time (a swarm whose packs are swapped flew on until then, and
+  // the mission never ended): either way no one will sweep again once all are down.
+  const bool timeout = e.code == "search_timeout";
+  if ((e.code == "search_exhausted" || timeout) && !exhausted_said_) {
     exhausted_said_ = true;
+    timeout_said_ = timeout;
     Update(e.mission_time_s);
   }
   if (e.code == "rescue_exhausted" && !rescue_exhausted_said_) {

@@ -33,8 +33,8 @@ void JudgeSearch(const MissionTracker& tr, const VerdictInputs& in, Verdict* v) 
     const double percent = 100.0 * tr.coverage();
     std::string text = Fixed(percent, percent > 99.9 ? 3 : 1) + " % of the area swept";
     if (tr.search_ended_s()) {
-      text +=
-          "; the search ended short at " + Fixed(*tr.search_ended_s(), 0) + " s (no searcher left)";
+      text += "; the search ended short at " + Fixed(*tr.search_ended_s(), 0) +
+              (tr.search_timed_out() ? " s (the mission's time ran out)" : " s (no searcher left)");
     }
     if (tr.implausible_coverage_held() > 0) {
       text += "; " + std::to_string(tr.implausible_coverage_held()) +

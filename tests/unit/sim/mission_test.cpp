@@ -756,6 +756,22 @@ TEST(MissionTracker, TheSearchEndsShortOnceSaidSoAndEverySearcherIsDownOrGone) {
   aborted.OnCoverage(c);
   EXPECT_FALSE(aborted.search_ended_s());
   EXPECT_FALSE(aborted.MissionComplete());
+
+  // Out of time rather than out of searchers: ended too once all are down, and says which (a
+  // swarm on swapped packs flew on to max_duration_s and the mission never ended).
+  types::Event timeout = exhausted;
+  timeout.code = "search_timeout";
+  timeout.mission_time_s = 3600.0;
+  aborted.OnEvent(timeout);
+  ASSERT_TRUE(aborted.search_ended_s());
+  EXPECT_TRUE(aborted.search_timed_out());
+  EXPECT_TRUE(aborted.MissionComplete());
+  const ledger::Verdict v = ledger::Judge(sc, aborted, {true, 3700.0, true});
+  EXPECT_EQ(v.outcome, ledger::Outcome::kIncomplete);
+  ASSERT_FALSE(v.reasons.empty());
+  EXPECT_NE(v.reasons[0].text.find("the mission's time ran out"), std::string::npos)
+      << v.reasons[0].text;
+  EXPECT_FALSE(tr.search_timed_out());
 }
 
 TEST(MissionTracker, CompleteOnlyWhenSearchedOutServedAndLanded) {

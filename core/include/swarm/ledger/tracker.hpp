@@ -67,10 +67,13 @@ class MissionTracker {
   /// Mission time at which coverage reached 100 % (from the coverage message that completed it).
   std::optional<double> search_complete_s() const { return search_complete_s_; }
   /// Mission time at which the search ended short of the whole area: an agent said no searcher
-  /// could search any more (`search_exhausted`: not after an abort), and every searcher is
-  /// gone, failed or landed (a landed searcher never takes off again), so no one will sweep
-  /// again. Unset once the area is searched out.
+  /// could search any more (`search_exhausted`: not after an abort; where packs are swapped, only
+  /// once no searcher is alive) or that the mission's time was up (`search_timeout`), and every
+  /// searcher is gone, failed or landed, so no one will sweep again. Unset once the area is
+  /// searched out.
   std::optional<double> search_ended_s() const { return search_ended_s_; }
+  /// The search ended short because the mission's time ran out (`search_timeout`).
+  bool search_timed_out() const { return timeout_said_; }
   /// Mission time at which the rescue ended short: `rescue_exhausted` said, and every rescuer
   /// failed, gone, or on the ground having handed a task back.
   std::optional<double> rescue_ended_s() const { return rescue_ended_s_; }
@@ -130,7 +133,8 @@ class MissionTracker {
   std::uint64_t implausible_claims_ = 0;
   std::optional<double> search_complete_s_;
   std::optional<double> search_ended_s_;
-  bool exhausted_said_ = false;
+  bool exhausted_said_ = false;  // search_exhausted or search_timeout heard
+  bool timeout_said_ = false;
   bool rescue_exhausted_said_ = false;
   std::optional<double> rescue_ended_s_;
   std::map<std::uint64_t, types::Detection> detections_;
