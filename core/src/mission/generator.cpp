@@ -88,6 +88,24 @@ double FlyableW20(const physics::Airframe& airframe, double height_m) {
   return std::floor(10.0 * physics::FlyableWind(airframe) / per_w20) / 10.0;
 }
 
+// The strongest W20 (rounded down to 0.1 m/s) at which a sortie to a point `far_m` away, into
+// the mean wind at `height_m` at the airframe's top level airspeed (cruise where the wind
+// allows) and back at cruise, takes at most half the usable flight: with packs swapped at the
+// base, searchers 2 km from a vertex into 7 m/s turned back each time just short of it (fuzz
+// seed 668).
+double ReachableW20(const physics::Airframe& airframe, double height_m, double far_m) {
+  const double budget_s =
+      0.5 * kUsableFraction * physics::HoverEnduranceS(airframe) - far_m / kCruiseMS;
+  if (budget_s <= 0.0) return 0.0;
+  const double ground_m_s = far_m / budget_s;  // needed into the wind
+  if (ground_m_s > kCruiseMS) return 0.0;
+  physics::WindParams unit;
+  unit.speed_20ft_m_s = 1.0;
+  const double per_w20 = physics::WindModel(unit, 0).MeanAt(height_m).norm();
+  const double wind_m_s = physics::MaxLevelAirspeed(airframe) - ground_m_s;
+  return std::max(0.0, std::floor(10.0 * wind_m_s / per_w20) / 10.0);
+}
+
 // A star-shaped polygon around the origin (vertices at increasing angles, so it is simple):
 // convex when every radius is the same, concave otherwise; scaled to `area_m2`.
 Polygon Area(Rng* rng, int n, bool convex, double area_m2) {
@@ -266,12 +284,17 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
   // kOnePackWindMS: the area is sized to one pack in still air.
   const bool swaps = seed % 5 != 0;
   if (swaps) y << "battery_swap_s: " << 60 + 30 * (seed % 5) << "\n";
-  // A wind the airframe is flown in where the agents fly (the loader refuses stronger ones).
+  // A wind the airframe is flown in where the agents fly (the loader refuses stronger ones),
+  // and in which a sortie reaches the area's farthest vertex and comes back at the level of
+  // the top layer.
   const double top_m = rescuers > 0 ? std::max(height_m, Scenario{}.rescue_height_m) : height_m;
   const double max_wind = swaps ? g.max_wind_m_s : std::min(g.max_wind_m_s, kOnePackWindMS);
+  const physics::Airframe airframe = sar ? physics::Sar15Airframe() : physics::ThesisAirframe();
+  double far_m = 0.0;
+  for (const auto& v : area) far_m = std::max(far_m, (v - base).norm());
   const double wind =
-      std::min(std::round(10.0 * max_wind * Uniform(&rng, 0.0, 1.0)) / 10.0,
-               FlyableW20(sar ? physics::Sar15Airframe() : physics::ThesisAirframe(), top_m));
+      std::min({std::round(10.0 * max_wind * Uniform(&rng, 0.0, 1.0)) / 10.0,
+                FlyableW20(airframe, top_m), ReachableW20(airframe, top_m + 6.0 * agents, far_m)});
   if (wind > 0.0) {
     y << "wind: {speed_20ft_m_s: " << Num(wind) << ", from_direction_deg: " << Int(&rng, 0, 359)
       << ", turbulence: " << (Chance(&rng, 0.5) ? "true" : "false") << "}\n";
