@@ -58,19 +58,14 @@ std::vector<SquadronSearch::Squadron> SquadronSearch::Squadrons(
   const double width = box.hi[box.c_axis] - box.lo[box.c_axis];
   const int abreast = std::max(1, static_cast<int>(std::ceil(width / spacing_m_ - 1e-9)));
   const int count = std::max(1, n / abreast);
-  std::sort(searchers.begin(), searchers.end(), [&](const auto& x, const auto& y) {
-    const double px = x.start_W[box.a_axis], py = y.start_W[box.a_axis];
-    return px != py ? px < py : x.id < y.id;
-  });
+  const std::vector<std::vector<mission::AgentSpec>> groups =
+      Grouped(box, std::move(searchers), count);
   std::vector<Squadron> out;
   const double length = box.hi[box.a_axis] - box.lo[box.a_axis];
-  size_t next = 0;
   for (int j = 0; j < count; ++j) {
     Squadron sq;
-    const int size = n / count + (j < n % count ? 1 : 0);
-    sq.members.assign(searchers.begin() + static_cast<long>(next),
-                      searchers.begin() + static_cast<long>(next + static_cast<size_t>(size)));
-    next += static_cast<size_t>(size);
+    sq.members = groups[static_cast<size_t>(j)];
+    const int size = static_cast<int>(sq.members.size());
     sq.g = box;
     sq.g.lo[box.a_axis] = box.lo[box.a_axis] + length * j / count;
     sq.g.hi[box.a_axis] = box.lo[box.a_axis] + length * (j + 1) / count;
@@ -88,6 +83,39 @@ std::vector<SquadronSearch::Squadron> SquadronSearch::Squadrons(
     out.push_back(std::move(sq));
   }
   return out;
+}
+
+// The members of each band: bases spread along the legs go to the bands in that order; a row
+// of bases across the legs is dealt out in turn along it, so each formation spreads from its
+// share of the whole row (dealt in contiguous runs, each run had to spread across the width
+// from its own end of the row, and crossed the next run's way to its band: 3.2 m).
+std::vector<std::vector<mission::AgentSpec>> SquadronSearch::Grouped(
+    const Passes& box, std::vector<mission::AgentSpec> searchers, int count) const {
+  Eigen::Vector2d lo = searchers.front().start_W.head<2>(), hi = lo;
+  for (const auto& a : searchers) {
+    lo = lo.cwiseMin(a.start_W.head<2>());
+    hi = hi.cwiseMax(a.start_W.head<2>());
+  }
+  const int a = box.a_axis, c = box.c_axis;
+  const bool across = hi[c] - lo[c] > hi[a] - lo[a];
+  const int key = across ? c : a;
+  std::sort(searchers.begin(), searchers.end(), [&](const auto& x, const auto& y) {
+    const double px = x.start_W[key], py = y.start_W[key];
+    return px != py ? px < py : x.id < y.id;
+  });
+  const int n = static_cast<int>(searchers.size());
+  std::vector<std::vector<mission::AgentSpec>> groups(static_cast<size_t>(count));
+  size_t next = 0;
+  for (int j = 0; j < count; ++j) {
+    const int size = n / count + (j < n % count ? 1 : 0);
+    for (int k = 0; k < size; ++k) {
+      // Across: every count-th along the row; along: a contiguous run.
+      const size_t i = across ? static_cast<size_t>(j + k * count) : next + static_cast<size_t>(k);
+      groups[static_cast<size_t>(j)].push_back(searchers[i]);
+    }
+    next += static_cast<size_t>(size);
+  }
+  return groups;
 }
 
 // Slots in the order of the starts across the legs, so nobody crosses on the way.

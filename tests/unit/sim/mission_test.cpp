@@ -456,6 +456,10 @@ TEST(MissionSim, ASearcherOnAFreshPackFliesBackOutToFinishTheSearch) {
   EXPECT_EQ(sim->agent(1).brain().mode(), types::Mode::kLanded) << "down for good at the end";
 }
 
+TEST(MissionSim, SquadronsFromARowAcrossTheLegsTakeTheirSharesOfTheWholeRow) {
+  ExpectApartAndSwept("squadron_row_across.yaml", 644);
+}
+
 TEST(MissionSim, AClimbToGiveWayStaysUnderOneComingDownOntoItsBase) {
   ExpectApartAndSwept("rescuer_over_a_row.yaml", 269);
 }

@@ -60,6 +60,9 @@ class SquadronSearch : public SearchStrategy {
   };
   std::vector<Squadron> Squadrons(const Passes& box,
                                   std::vector<mission::AgentSpec> searchers) const;
+  std::vector<std::vector<mission::AgentSpec>> Grouped(const Passes& box,
+                                                       std::vector<mission::AgentSpec> searchers,
+                                                       int count) const;
   void PlaceSlots(Squadron& sq);
   std::vector<Eigen::Vector2d> ReferencePoints(const Passes& g) const;
   void TimeReference(const std::vector<Eigen::Vector2d>& pts);
