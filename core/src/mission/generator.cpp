@@ -38,6 +38,7 @@ bool Chance(Rng* rng, double p) { return Uniform(rng, 0.0, 1.0) < p; }
 constexpr double kCruiseMS = 10.0;      // brain::BrainParams::cruise_speed_m_s
 constexpr double kClimbMS = 5.0;        // brain::BrainParams::climb_rate_m_s
 constexpr double kSweepOverlap = 0.05;  // brain::BrainParams::sweep_overlap
+constexpr double kLayerM = 6.0;         // brain::BrainParams::layer_spacing_m
 constexpr double kUsableFraction = 0.7;
 constexpr double kBoundRatio[] = {1.25, 1.8, 1.8, 3.1};  // in kStrategies' order
 // The strongest wind at 20 ft a swarm without a crew at its base is sent into: one pack each,
@@ -61,16 +62,18 @@ double SweepableArea(const physics::Airframe& airframe,
   return area_m2;
 }
 
+// The distance from the base to the area's farthest vertex.
+double FarthestVertexM(const Polygon& area, const Eigen::Vector2d& base) {
+  double far_m = 0.0;
+  for (const auto& v : area) far_m = std::max(far_m, (v - base).norm());
+  return far_m;
+}
+
 // How many rescue flights (a collection each) one battery makes to the area's farthest
 // vertex from the base and back, at the rescue level with the climbs and descents, in the
 // same usable share of the pack, at most two. A rescuer sent 1.2-1.5 km twice at 180 m came
 // home with too little for a third survivor, and the mission could not complete.
-int TripsPerBattery(const physics::Airframe& airframe,
-                    const Polygon& area,
-                    const Eigen::Vector2d& base,
-                    double level_m) {
-  double far_m = 0.0;
-  for (const auto& v : area) far_m = std::max(far_m, (v - base).norm());
+int TripsPerBattery(const physics::Airframe& airframe, double far_m, double level_m) {
   constexpr double kDescentMS = 3.0;   // brain::BrainParams::descent_rate_m_s
   constexpr double kDeliveryS = 10.0;  // brain::BrainParams::delivery_time_s
   const double trip_s =
@@ -244,6 +247,51 @@ bool GeneratorParams::IsValid(std::string* error) const {
   return true;
 }
 
+// The wind line (nothing in still air): its speed drawn up to `max_m_s`, held under `cap_m_s`.
+std::string WindYaml(Rng* rng, double max_m_s, double cap_m_s) {
+  const double wind = std::min(std::round(10.0 * max_m_s * Uniform(rng, 0.0, 1.0)) / 10.0, cap_m_s);
+  if (wind <= 0.0) return "";
+  std::ostringstream y;
+  y << "wind: {speed_20ft_m_s: " << Num(wind) << ", from_direction_deg: " << Int(rng, 0, 359)
+    << ", turbulence: " << (Chance(rng, 0.5) ? "true" : "false") << "}\n";
+  return y.str();
+}
+
+// Up to `count` survivors. Two people a metre apart are two reports; two on one point (one
+// corner drawn twice) are one, whatever the sensor: each is drawn again until it is at least a
+// metre from the rest.
+std::string SurvivorsYaml(Rng* rng,
+                          const Polygon& area,
+                          const std::vector<Eigen::Vector2d>& peaks,
+                          int count) {
+  std::ostringstream y;
+  if (count > 0) y << "survivors:\n";
+  std::vector<Eigen::Vector2d> placed;
+  for (int k = 0; k < count; ++k) {
+    Eigen::Vector2d p = SurvivorPoint(rng, area, peaks);
+    for (int tries = 0; tries < 20 && TooClose(p, placed, 1.0); ++tries) {
+      p = SurvivorPoint(rng, area, peaks);
+    }
+    if (TooClose(p, placed, 1.0)) continue;
+    placed.push_back(p);
+    y << "  - {id: " << placed.size() << ", position_enu_m: " << Point(p) << "}\n";
+  }
+  return y.str();
+}
+
+// Agents in a row at the base, 15 m apart, searchers first.
+std::string AgentsYaml(const Eigen::Vector2d& base, int agents, int searchers, bool sar) {
+  std::ostringstream y;
+  y << "agents:\n";
+  for (int k = 0; k < agents; ++k) {
+    const Eigen::Vector2d at = base + Eigen::Vector2d(15.0 * (k - agents / 2), 0.0);
+    y << "  - {id: " << k + 1 << ", role: " << (k < searchers ? "search" : "rescue")
+      << ", start_enu_m: [" << Num(at.x()) << ", " << Num(at.y()) << ", 0]"
+      << (sar ? ", airframe: sar_1_5kg" : "") << "}\n";
+  }
+  return y.str();
+}
+
 std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
   std::string error;
   if (!g.IsValid(&error)) throw std::invalid_argument("scenario generator: " + error);
@@ -254,12 +302,13 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
   const int searchers = agents - rescuers;
   const double height_m = std::round(Uniform(&rng, 60.0, 120.0));
   const bool sar = Chance(&rng, 0.5);
+  const physics::Airframe airframe = sar ? physics::Sar15Airframe() : physics::ThesisAirframe();
   static const char* kStrategies[] = {"distributed", "squadron_centralised",
                                       "squadron_decentralised", "hybrid"};
   const int pick = Int(&rng, 0, 3);
   const std::string strategy = kStrategies[pick];
-  const double max_m2 = SweepableArea(sar ? physics::Sar15Airframe() : physics::ThesisAirframe(),
-                                      searchers, height_m, kBoundRatio[pick], 1e6 * g.max_area_km2);
+  const double max_m2 =
+      SweepableArea(airframe, searchers, height_m, kBoundRatio[pick], 1e6 * g.max_area_km2);
   const double min_m2 = std::min(1e6 * g.min_area_km2, max_m2);
   const double area_m2 = std::exp(Uniform(&rng, std::log(min_m2), std::log(max_m2)));
   const Polygon area = Area(&rng, n, n == 3 || Chance(&rng, 0.5), area_m2);
@@ -286,53 +335,24 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
   if (swaps) y << "battery_swap_s: " << 60 + 30 * (seed % 5) << "\n";
   // A wind the airframe is flown in where the agents fly (the loader refuses stronger ones),
   // and in which a sortie reaches the area's farthest vertex and comes back at the level of
-  // the top layer.
+  // the top layer: the rescue level, or the search level, with every agent's layer above it.
   const double top_m = rescuers > 0 ? std::max(height_m, Scenario{}.rescue_height_m) : height_m;
+  const double top_layer_m = top_m + kLayerM * agents;
+  const double far_m = FarthestVertexM(area, base);
   const double max_wind = swaps ? g.max_wind_m_s : std::min(g.max_wind_m_s, kOnePackWindMS);
-  const physics::Airframe airframe = sar ? physics::Sar15Airframe() : physics::ThesisAirframe();
-  double far_m = 0.0;
-  for (const auto& v : area) far_m = std::max(far_m, (v - base).norm());
-  const double wind =
-      std::min({std::round(10.0 * max_wind * Uniform(&rng, 0.0, 1.0)) / 10.0,
-                FlyableW20(airframe, top_m), ReachableW20(airframe, top_m + 6.0 * agents, far_m)});
-  if (wind > 0.0) {
-    y << "wind: {speed_20ft_m_s: " << Num(wind) << ", from_direction_deg: " << Int(&rng, 0, 359)
-      << ", turbulence: " << (Chance(&rng, 0.5) ? "true" : "false") << "}\n";
-  }
+  y << WindYaml(&rng, max_wind,
+                std::min(FlyableW20(airframe, top_m), ReachableW20(airframe, top_layer_m, far_m)));
   if (!peaks.empty()) y << "terrain:\n  peaks:\n" << peak_yaml;
   if (strategy == "hybrid") {
     y << "meeting_points_enu_m: [";
     for (int k = 0; k < searchers; ++k) y << (k ? ", " : "") << Point(InsidePoint(&rng, area));
     y << "]\n";
   }
-  // As many survivors as the rescuers can serve: the collections a battery flies each, over
-  // the rescue level with every agent's layer above it.
-  const double rescue_level_m = top_m + 6.0 * agents;  // brain::BrainParams::layer_spacing_m
-  const int trips = TripsPerBattery(sar ? physics::Sar15Airframe() : physics::ThesisAirframe(),
-                                    area, base, rescue_level_m);
+  // As many survivors as the rescuers can serve: the collections a battery flies each.
+  const int trips = TripsPerBattery(airframe, far_m, top_layer_m);
   const int nsurv =
       Int(&rng, 0, rescuers > 0 ? std::min(g.max_survivors, trips * rescuers) : g.max_survivors);
-  if (nsurv > 0) y << "survivors:\n";
-  std::vector<Eigen::Vector2d> placed;
-  for (int k = 0; k < nsurv; ++k) {
-    // Two people a metre apart are two reports; two on one point (one corner drawn twice) are
-    // one, whatever the sensor: each is drawn again until it is at least a metre from the rest.
-    Eigen::Vector2d p = SurvivorPoint(&rng, area, peaks);
-    for (int tries = 0; tries < 20 && TooClose(p, placed, 1.0); ++tries) {
-      p = SurvivorPoint(&rng, area, peaks);
-    }
-    if (TooClose(p, placed, 1.0)) continue;
-    placed.push_back(p);
-    y << "  - {id: " << placed.size() << ", position_enu_m: " << Point(p) << "}\n";
-  }
-  // Agents in a row at the base, 15 m apart, searchers first.
-  y << "agents:\n";
-  for (int k = 0; k < agents; ++k) {
-    const Eigen::Vector2d at = base + Eigen::Vector2d(15.0 * (k - agents / 2), 0.0);
-    y << "  - {id: " << k + 1 << ", role: " << (k < searchers ? "search" : "rescue")
-      << ", start_enu_m: [" << Num(at.x()) << ", " << Num(at.y()) << ", 0]"
-      << (sar ? ", airframe: sar_1_5kg" : "") << "}\n";
-  }
+  y << SurvivorsYaml(&rng, area, peaks, nsurv) << AgentsYaml(base, agents, searchers, sar);
   return y.str();
 }
 
