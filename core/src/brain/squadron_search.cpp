@@ -58,13 +58,12 @@ std::vector<SquadronSearch::Squadron> SquadronSearch::Squadrons(
   const double width = box.hi[box.c_axis] - box.lo[box.c_axis];
   const int abreast = std::max(1, static_cast<int>(std::ceil(width / spacing_m_ - 1e-9)));
   const int count = std::max(1, n / abreast);
-  const std::vector<std::vector<mission::AgentSpec>> groups =
-      Grouped(box, std::move(searchers), count);
+  std::vector<std::vector<mission::AgentSpec>> groups = Grouped(box, std::move(searchers), count);
   std::vector<Squadron> out;
   const double length = box.hi[box.a_axis] - box.lo[box.a_axis];
   for (int j = 0; j < count; ++j) {
     Squadron sq;
-    sq.members = groups[static_cast<size_t>(j)];
+    sq.members = std::move(groups[static_cast<size_t>(j)]);
     const int size = static_cast<int>(sq.members.size());
     sq.g = box;
     sq.g.lo[box.a_axis] = box.lo[box.a_axis] + length * j / count;
@@ -76,10 +75,9 @@ std::vector<SquadronSearch::Squadron> SquadronSearch::Squadrons(
     sq.g.slot_m = std::min(spacing_m_, width / (sq.g.count * size));
     sq.g.swath_m = size * sq.g.slot_m;  // the formation's swath
     sq.g.c_first = box.lo[box.c_axis] + 0.5 * sq.g.swath_m;
-    sq.g.centre_W = Eigen::Vector2d::Zero();
-    for (const auto& a : sq.members) sq.g.centre_W += a.start_W.head<2>();
-    sq.g.centre_W /= static_cast<double>(size);
-    StartNearTheBases(&sq.g);
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const auto& a : sq.members) centre += a.start_W.head<2>();
+    StartNearTheBases(Eigen::Vector2d(centre / static_cast<double>(size)), &sq.g);
     out.push_back(std::move(sq));
   }
   return out;
@@ -149,9 +147,9 @@ std::vector<Eigen::Vector2d> SquadronSearch::ReferencePoints(const Passes& g) co
 }
 
 // The passes flown from whichever corner makes the way out to the first one and home from the
-// last the shortest, from the middle of the members' bases (a formation started at the far end
-// of its area, 1.2 km from the bases, and came home into the wind from there).
-void SquadronSearch::StartNearTheBases(Passes* g) const {
+// last the shortest, from `bases_W`, the middle of the members' bases (a formation started at
+// the far end of its area, 1.2 km from the bases, and came home into the wind from there).
+void SquadronSearch::StartNearTheBases(const Eigen::Vector2d& bases_W, Passes* g) const {
   double best = 1e18;
   Passes pick = *g;
   for (const bool c_rev : {false, true}) {
@@ -159,7 +157,7 @@ void SquadronSearch::StartNearTheBases(Passes* g) const {
       g->c_reversed = c_rev;
       g->a_reversed = a_rev;
       const auto pts = ReferencePoints(*g);
-      const double way = (pts.front() - g->centre_W).norm() + (pts.back() - g->centre_W).norm();
+      const double way = (pts.front() - bases_W).norm() + (pts.back() - bases_W).norm();
       if (way < best - 1e-6) {
         best = way;
         pick = *g;

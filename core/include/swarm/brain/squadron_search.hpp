@@ -50,10 +50,9 @@ class SquadronSearch : public SearchStrategy {
     double c_first = 0.0, swath_m = 0.0;
     double slot_m = 0.0;  // between slots: S, or less where that fills the width exactly
     Eigen::Vector2d lo = Eigen::Vector2d::Zero(), hi = Eigen::Vector2d::Zero();
-    bool c_reversed = false, a_reversed = false;         // from the high side across, along
-    Eigen::Vector2d centre_W = Eigen::Vector2d::Zero();  // of its members' bases
+    bool c_reversed = false, a_reversed = false;  // from the high side across, along
   };
-  void StartNearTheBases(Passes* g) const;
+  void StartNearTheBases(const Eigen::Vector2d& bases_W, Passes* g) const;
   struct Squadron {
     std::vector<mission::AgentSpec> members;  // in slot order, once placed
     Passes g;                                 // over its band of the area
