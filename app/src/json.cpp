@@ -49,7 +49,8 @@ json ToJson(const types::AgentState& v) {
           {"leader_id", v.leader_id},
           {"allocation_version", v.allocation_version},
           {"unacked_reports", v.unacked_reports},
-          {"scenario_digest", DigestHex(v.scenario_digest)}};
+          {"scenario_digest", DigestHex(v.scenario_digest)},
+          {"onward_vel_enu_m_s", Vec(v.onward_v_W)}};
 }
 
 json ToJson(const types::ElectionMessage& v) {
@@ -250,6 +251,7 @@ bool FromJson(const json& j, types::AgentState* out) {
     return false;
   }
   Vec3(j, "vel_enu_m_s", &s.v_W);
+  Vec3(j, "onward_vel_enu_m_s", &s.onward_v_W);  // absent in older logs: zero
   if (const auto q = j.find("att_q_wb"); q != j.end() && q->is_array() && q->size() == 4) {
     double wxyz[4];
     bool numbers = true;

@@ -27,6 +27,7 @@ class StateOf {
   StateOf& Time(double mission_s) { return Set(&types::AgentState::mission_time_s, mission_s); }
   StateOf& At(const Eigen::Vector3d& p_W) { return Set(&types::AgentState::p_W, p_W); }
   StateOf& Velocity(const Eigen::Vector3d& v_W) { return Set(&types::AgentState::v_W, v_W); }
+  StateOf& Onward(const Eigen::Vector3d& v_W) { return Set(&types::AgentState::onward_v_W, v_W); }
   StateOf& Attitude(const Eigen::Quaterniond& q_WB) { return Set(&types::AgentState::q_WB, q_WB); }
   StateOf& Battery(double soc, double voltage_v) {
     s_.battery_soc = soc;

@@ -688,6 +688,7 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
   // delivering (not landing, not in an emergency, not frozen by the operator); a climb under
   // way is flown out smoothly at the climb and descent rates.
   double want = 0.0;
+  bool wait = false;
   const bool steer =
       !v.landed && !cmd.motors_off && !Held(operator_) &&
       (OnAPath(flight_) || flight_ == FlightState::kLoiter || flight_ == FlightState::kDeliver);
@@ -697,16 +698,28 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
       const double age = t - s.mission_time_s;
       if (!AliveMember(id) || age > params_.deconfliction.max_age_s || age < -1.0) continue;
       if (s.mode == Mode::kIdle || s.mode == Mode::kLanded || s.mode == Mode::kStaticHold) continue;
-      traffic.push_back({id, ranks_.at(id), s.p_W + std::max(age, 0.0) * s.v_W, s.v_W});
+      Traffic o{id, ranks_.at(id), s.p_W + std::max(age, 0.0) * s.v_W, s.v_W, std::nullopt};
+      // Its plan from where it was heard: held then, it may be there still; set off since,
+      // it is ahead of that, so a pass predicted from there is over no sooner than the real one.
+      if (s.onward_v_W.norm() > 0.1) o.onward = Motion{s.p_W, s.onward_v_W};
+      traffic.push_back(o);
     }
     want = ClimbToClear(cmd.setpoint.p_W, cmd.setpoint.v_W, ranks_.at(self_), traffic,
                         params_.deconfliction, climb_m_);
+    wait = OnAPath(flight_) &&
+           HoldForTraffic(cmd.setpoint.p_W, follower_.Onward(), ranks_.at(self_), traffic,
+                          params_.deconfliction, climb_m_, v.v_W.head<2>().norm() < 1.0);
   }
   // A plan going down under traffic that the most the climb may give no longer tops is held
   // where it is until the traffic is clear: a rescuer coming straight down onto a collection
   // sank through the level of a searcher hovering 4.5 m beside it, its climb at the limit.
   const bool topped_out = steer && want >= params_.deconfliction.max_climb_m - 1e-9;
-  descent_held_ = topped_out && (descent_held_ || cmd.setpoint.v_W.z() < -1e-6);
+  // And a climb or descent into the level of lower-ranked traffic about to pass waits for it.
+  if (wait && !descent_held_) {
+    Emit(out, t, types::Severity::kInfo, "give_way",
+         "agent " + std::to_string(self_) + " waits for traffic crossing its way");
+  }
+  descent_held_ = wait || (topped_out && (descent_held_ || cmd.setpoint.v_W.z() < -1e-6));
   // Down again at what the descent rate leaves of the plan's own descent (the two together
   // came down at twice the rate over the base, too fast to brake on a spent battery: a
   // touchdown crash); within 10 m of the ground (an operator's landing, an emergency) at a
@@ -723,6 +736,10 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
     cmd.setpoint.p_W.z() += climb_m_;
     if (dt > 0.0) cmd.setpoint.v_W.z() += (climb_m_ - before) / dt;
   }
+  // What the state says of the way on: the plan's, held or not; else where the setpoint goes.
+  onward_W_ = v.landed || cmd.motors_off             ? Eigen::Vector3d::Zero()
+              : OnAPath(flight_) && !Held(operator_) ? follower_.Onward()
+                                                     : cmd.setpoint.v_W;
   if (before == 0.0 && climb_m_ > 0.0) {
     Emit(out, t, types::Severity::kInfo, "give_way",
          "agent " + std::to_string(self_) + " climbs clear of traffic below it");
@@ -802,6 +819,7 @@ Command Brain::ControlPlanned(const VehicleView& v, double t, double dt, Outbox*
     case FlightState::kToFormation:
     case FlightState::kRescuePath:
     case FlightState::kHomePath:
+      if (descent_held_) follower_.Stop();  // and sets off again from rest
       cmd.setpoint = descent_held_ ? follower_.Hold(0.0) : follower_.Step(v.p_W, dt, 0.0);
       // Home, the landing waits until any climb for traffic is flown out.
       if (follower_.Done() && (v.p_W - follower_.End()).norm() < 3.0 &&
@@ -1017,6 +1035,7 @@ void Brain::FillState(types::AgentState* s) const {
   s->allocation_version = allocation_.version;
   s->unacked_reports = desk_.Unacked(election_.leader() == self_);
   s->scenario_digest = scenario_.digest;
+  s->onward_v_W = onward_W_;
 }
 
 // --- Sensing ---------------------------------------------------------------------------------

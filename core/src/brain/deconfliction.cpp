@@ -36,7 +36,7 @@ struct Window {
 // taken as straight: |dp + t dv| < R for t in (t1, t2).
 Window ConflictWindow(const Eigen::Vector3d& p_W,
                       const Eigen::Vector3d& v_W,
-                      const Traffic& o,
+                      const Motion& o,
                       const DeconflictionParams& params) {
   const Eigen::Vector2d dp = (o.p_W - p_W).head<2>();
   const Eigen::Vector2d dv = (o.v_W - v_W).head<2>();
@@ -68,24 +68,28 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
   // How far a climb may go under traffic staying above through its conflict with this one
   // (a landing one coming down, whatever its rank): a rescuer giving way upwards to one agent
   // climbed into another descending onto its base, and passed 1.6 m from it.
+  // As it flies, or as its plan flies from where it was heard (a hover about to set off: one
+  // climbing for traffic below it rose into the level of one setting off over it, 3.8 m).
   double ceiling = params.max_climb_m;
   for (const auto& o : traffic) {
-    const Window w = ConflictWindow(p_W, v_W, o, params);
-    if (!w.conflict) continue;
-    double room = 1e18;
-    for (const double t : {w.t1, w.t2}) {
-      const double below = p_W.z() - o.p_W.z() + t * (v_W.z() - o.v_W.z());
-      room = std::min(room, -below - params.enough_v_m);
-    }
-    // A layer or more above this one as it flies now (the climb so far included): stay under
-    // it. (Closer, the climb over it is decided below.)
-    if (o.p_W.z() - (p_W.z() + climbed_m) >= params.enough_v_m) {
-      ceiling = std::min(ceiling, std::max(0.0, room));
+    for (const Motion& m : {Motion{o.p_W, o.v_W}, o.onward.value_or(Motion{o.p_W, o.v_W})}) {
+      const Window w = ConflictWindow(p_W, v_W, m, params);
+      if (!w.conflict) continue;
+      double room = 1e18;
+      for (const double t : {w.t1, w.t2}) {
+        const double below = p_W.z() - m.p_W.z() + t * (v_W.z() - m.v_W.z());
+        room = std::min(room, -below - params.enough_v_m);
+      }
+      // A layer or more above this one as it flies now (the climb so far included): stay
+      // under it. (Closer, the climb over it is decided below.)
+      if (m.p_W.z() - (p_W.z() + climbed_m) >= params.enough_v_m) {
+        ceiling = std::min(ceiling, std::max(0.0, room));
+      }
     }
   }
   for (const auto& o : traffic) {
     if (o.rank >= rank) continue;  // that one gives way to this one, or is this one
-    const Window w = ConflictWindow(p_W, v_W, o, params);
+    const Window w = ConflictWindow(p_W, v_W, {o.p_W, o.v_W}, params);
     if (!w.conflict) continue;
     const double t1 = w.t1, t2 = w.t2;
     // protect_v_m above that peer through the whole time: the gap changes linearly, so its
@@ -107,11 +111,63 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
     // the plan is no worse. Above it thanks to the climb, the climb is held however far the
     // plan goes down under the peer (a landing agent let go of its climb over its base as one
     // crossed over, its plan already under that one, and came down onto it: 4.5 m).
+    // Already in the conflict (t1 = 0) is no exception: a searcher climbing out of its base
+    // under one crossing over it added the climb to its own and passed 3.4 m under it.
     const bool under = o.p_W.z() > p_W.z() + climbed_m;
     if (under && t1 > 0.0 && need - climbed_m > params.climb_rate_m_s * t1) continue;
     if (close) climb = std::max(climb, need);
   }
   return std::clamp(std::min(climb, ceiling), 0.0, params.max_climb_m);
+}
+
+namespace {
+
+// Whether the gap to `o`'s level, `gap` now and changing at `rate`, closes to under protect_v_m
+// or crosses while the two pass within protect_h_m.
+bool ClosesIn(const Eigen::Vector3d& p_W,
+              const Eigen::Vector3d& v_W,
+              const Motion& o,
+              double gap,
+              double rate,
+              const DeconflictionParams& params) {
+  const Window w = ConflictWindow(p_W, v_W, o, params);
+  if (!w.conflict) return false;
+  const double g1 = gap + w.t1 * rate, g2 = gap + w.t2 * rate;
+  const bool crosses = g1 * g2 <= 0.0 || g1 * gap <= 0.0;
+  return crosses || std::min(std::abs(g1), std::abs(g2)) < params.protect_v_m;
+}
+
+}  // namespace
+
+bool HoldForTraffic(const Eigen::Vector3d& p_W,
+                    const Eigen::Vector3d& onward_W,
+                    int rank,
+                    const std::vector<Traffic>& traffic,
+                    const DeconflictionParams& params,
+                    double climbed_m,
+                    bool from_rest) {
+  constexpr double kVerticalMS = 0.5;  // slower than this up or down is flying level
+  const bool level = std::abs(onward_W.z()) < kVerticalMS;
+  for (const auto& o : traffic) {
+    const double gap = p_W.z() + climbed_m - o.p_W.z();  // over it (> 0) or under it
+    // Its own climb or descent towards a lower-ranked peer's level, wherever that one goes:
+    // on as it flies, or on as its plan flies.
+    if (o.rank < rank && !level && gap * onward_W.z() < 0.0) {
+      if (ClosesIn(p_W, onward_W, {o.p_W, o.v_W}, gap, onward_W.z() - o.v_W.z(), params)) {
+        return true;
+      }
+      if (o.onward && ClosesIn(p_W, onward_W, *o.onward, p_W.z() + climbed_m - o.onward->p_W.z(),
+                               onward_W.z() - o.onward->v_W.z(), params)) {
+        return true;
+      }
+    }
+    // Setting off level from rest across the way of a peer of any rank climbing (descending)
+    // towards its level, as it flies (not as its plan would: that one may be waiting for this).
+    const bool across =
+        from_rest && level && std::abs(o.v_W.z()) >= kVerticalMS && gap * o.v_W.z() > 0.0;
+    if (across && ClosesIn(p_W, onward_W, {o.p_W, o.v_W}, gap, -o.v_W.z(), params)) return true;
+  }
+  return false;
 }
 
 }  // namespace swarm::brain

@@ -69,6 +69,15 @@ double PathFollower::Remaining() const {
   return d;
 }
 
+// At the end of a leg (held there, say), the way on is the next leg's.
+Eigen::Vector3d PathFollower::Onward() const {
+  for (size_t k = leg_; k < legs_.size(); ++k) {
+    const Eigen::Vector3d d = legs_[k].to_W - p_;
+    if (d.norm() > 1e-3) return d.normalized() * legs_[k].speed_m_s;
+  }
+  return Eigen::Vector3d::Zero();
+}
+
 // The start of leg k.
 Eigen::Vector3d PathFollower::LegStart(size_t k) const {
   return k == 0 ? start_W_ : legs_[k - 1].to_W;

@@ -117,6 +117,7 @@ msg::AgentState ToIdl(const types::AgentState& in) {
   out.allocation_version(in.allocation_version);
   out.unacked_reports(in.unacked_reports);
   out.scenario_digest(in.scenario_digest);
+  out.onward_vel_enu_m_s(ToArray(in.onward_v_W));
   return out;
 }
 
@@ -127,6 +128,9 @@ bool FromIdl(const msg::AgentState& in, types::AgentState* out, std::string* why
   if (!std::isfinite(in.mission_time_s())) return Fail(why, "mission_time_s is not finite");
   if (!Finite(in.pos_enu_m().data(), 3)) return Fail(why, "pos_enu_m is not finite");
   if (!Finite(in.vel_enu_m_s().data(), 3)) return Fail(why, "vel_enu_m_s is not finite");
+  if (!Finite(in.onward_vel_enu_m_s().data(), 3)) {
+    return Fail(why, "onward_vel_enu_m_s is not finite");
+  }
   const auto& q = in.att_q_wb();
   if (!Finite(q.data(), 4)) return Fail(why, "att_q_wb is not finite");
   const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
@@ -158,6 +162,8 @@ bool FromIdl(const msg::AgentState& in, types::AgentState* out, std::string* why
   out->allocation_version = in.allocation_version();
   out->unacked_reports = in.unacked_reports();
   out->scenario_digest = in.scenario_digest();
+  const auto& onward = in.onward_vel_enu_m_s();
+  out->onward_v_W = Eigen::Vector3d(onward[0], onward[1], onward[2]);
   return true;
 }
 

@@ -121,6 +121,57 @@ TEST(ClimbToClear, AClimbFlownOverAPeerIsHeldAsThePlanGoesDownUnderIt) {
   EXPECT_GE(p.z() + climb, crossing.p_W.z() + kParams.protect_v_m) << "held above it";
 }
 
+TEST(ClimbToClear, StaysUnderAHoverAboveThatSaysItSetsOffOverIt) {
+  // Giving way upwards to a peer below, while one hovers 13.4 m above and 15 m aside, its plan
+  // on across at 10 m/s: the climb stops enough_v_m under it.
+  const Eigen::Vector3d p(0, 0, 245), v = Eigen::Vector3d::Zero();
+  const Traffic below{1, 0, Eigen::Vector3d(3, 0, 244), Eigen::Vector3d::Zero()};
+  Traffic hover{2, 1, Eigen::Vector3d(-15, 0, 258.4), Eigen::Vector3d::Zero()};
+  EXPECT_NEAR(ClimbToClear(p, v, 5, {below, hover}, kParams), kParams.protect_v_m - 1.0, 1e-9)
+      << "a hover that says nothing is no ceiling";
+  hover.onward = Motion{hover.p_W, Eigen::Vector3d(10, 0, 0)};
+  EXPECT_NEAR(ClimbToClear(p, v, 5, {below, hover}, kParams), 13.4 - kParams.enough_v_m, 1e-9);
+}
+
+TEST(HoldForTraffic, AClimbWaitsForALowerRankAboutToPassOverButNotForAHigherOne) {
+  // Climbing out of its base at 5 m/s, 215 m, while a peer 15 m aside crosses over at 220 m.
+  const Eigen::Vector3d p(0, 0, 215), climb(0, 0, 5);
+  const Traffic crossing{1, 3, Eigen::Vector3d(-15, 0, 220), Eigen::Vector3d(10, 0, 0)};
+  EXPECT_TRUE(HoldForTraffic(p, climb, 5, {crossing}, kParams, 0.0, false));
+  EXPECT_FALSE(HoldForTraffic(p, climb, 2, {crossing}, kParams, 0.0, false))
+      << "a lower rank never waits for a higher one's crossing";
+  // Far below it (40 m), the climb is done well before: on it goes.
+  Traffic high = crossing;
+  high.p_W.z() = 260.0;
+  EXPECT_FALSE(HoldForTraffic(p, climb, 5, {high}, kParams, 0.0, false));
+  // Going down, away from it, it goes on too.
+  EXPECT_FALSE(HoldForTraffic(p, -climb, 5, {crossing}, kParams, 0.0, false));
+  // Hovering where it was heard but saying it sets off across: waited for as well.
+  Traffic hover{1, 3, Eigen::Vector3d(-15, 0, 220), Eigen::Vector3d::Zero()};
+  EXPECT_FALSE(HoldForTraffic(p, climb, 5, {hover}, kParams, 0.0, false));
+  hover.onward = Motion{hover.p_W, Eigen::Vector3d(10, 0, 0)};
+  EXPECT_TRUE(HoldForTraffic(p, climb, 5, {hover}, kParams, 0.0, false));
+}
+
+TEST(HoldForTraffic, SettingOffLevelWaitsForAClimbUnderItsWayOfAnyRank) {
+  // At its level, 220 m, about to set off east at 10 m/s over a base 15 m away where a peer
+  // climbs at 5 m/s, now at 210 m.
+  const Eigen::Vector3d p(0, 0, 220), east(10, 0, 0);
+  const Traffic climbing{1, 9, Eigen::Vector3d(15, 0, 210), Eigen::Vector3d(0, 0, 5)};
+  EXPECT_TRUE(HoldForTraffic(p, east, 2, {climbing}, kParams, 0.0, true)) << "of any rank";
+  EXPECT_FALSE(HoldForTraffic(p, east, 2, {climbing}, kParams, 0.0, false))
+      << "under way already: giving way is the climbing one's (or a climb over it)";
+  // The climb over and done (it hovers), or heading the other way: it sets off.
+  Traffic hovering = climbing;
+  hovering.v_W.setZero();
+  EXPECT_FALSE(HoldForTraffic(p, east, 2, {hovering}, kParams, 0.0, true));
+  EXPECT_FALSE(HoldForTraffic(p, -east, 2, {climbing}, kParams, 0.0, true));
+  // 40 m down, it is still 20 m under as they pass.
+  Traffic deep = climbing;
+  deep.p_W.z() = 170.0;
+  EXPECT_FALSE(HoldForTraffic(p, east, 2, {deep}, kParams, 0.0, true));
+}
+
 TEST(DeconflictionParams, AreValidated) {
   std::string error;
   EXPECT_TRUE(DeconflictionParams{}.IsValid(&error)) << error;

@@ -32,6 +32,19 @@ TEST(PathFollower, ReachesTheEndAtRestAndSlowsForCorners) {
   EXPECT_LT(t, 30.0);
 }
 
+TEST(PathFollower, TellsTheWayOnHeldOrMovingAndAtTheEndOfALeg) {
+  PathFollower f;
+  f.Set({0, 0, 0}, {{{0, 0, 20}, 5.0, Mode::kTakeoff}, {{100, 0, 20}, 10.0, Mode::kTransit}});
+  EXPECT_TRUE(f.Onward().isApprox(Eigen::Vector3d(0, 0, 5))) << "at rest, the climb";
+  while (f.reference().z() < 20.0 - 1e-6) f.Step(f.reference(), 0.01, 0.0);
+  EXPECT_TRUE(f.Onward().isApprox(Eigen::Vector3d(10, 0, 0))) << "at the top, across";
+  f.Stop();
+  f.Hold(0.0);
+  EXPECT_TRUE(f.Onward().isApprox(Eigen::Vector3d(10, 0, 0))) << "held there, still across";
+  while (!f.Done()) f.Step(f.reference(), 0.01, 0.0);
+  EXPECT_EQ(f.Onward(), Eigen::Vector3d::Zero()) << "done: nothing to fly";
+}
+
 // Two 300 m tracks 110 m apart at 10 m/s, joined by a U-turn of the radius the turn
 // acceleration allows at that speed, sampled every 10 degrees.
 std::vector<Leg> UTurnLegs(double z) {

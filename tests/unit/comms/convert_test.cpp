@@ -29,6 +29,7 @@ types::AgentState SampleState() {
       .Mode(types::Mode::kReturnToBase)
       .At({101.5, -3.25, 99.0})
       .Velocity({1.0, 2.0, -0.5})
+      .Onward({10.0, 0.0, -3.0})
       .Attitude(Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized())))
       .Battery(0.61, 11.4)
       .Health(0.9)
@@ -92,6 +93,9 @@ TEST(ConvertTest, AgentStateRejections) {
   m = ToIdl(SampleState());
   m.pos_enu_m({0.0, kNaN, 0.0});
   EXPECT_EQ(Rejection<topics::State>(m), "pos_enu_m is not finite");
+  m = ToIdl(SampleState());
+  m.onward_vel_enu_m_s({kNaN, 0.0, 0.0});
+  EXPECT_EQ(Rejection<topics::State>(m), "onward_vel_enu_m_s is not finite");
   m = ToIdl(SampleState());
   m.att_q_wb({2.0, 0.0, 0.0, 0.0});
   EXPECT_EQ(Rejection<topics::State>(m), "att_q_wb is not a unit quaternion");

@@ -237,7 +237,8 @@ TEST(MissionSim, AtFivePercentLossNoLiveSearcherLosesItsCells) {
 
 TEST(MissionSim, CrossingAgentsGiveWayUpwards) {
   // Two rescuers crossed on adjacent layers 5.03 m apart, the layer spacing less their
-  // tracking error. The higher-ranked one now climbs clear. Which seed has a crossing moves
+  // tracking error. The higher-ranked one now gives way: it climbs clear, or its climb or
+  // descent waits for the other to pass. Which seed has a crossing moves
   // with every change of timing (seed 9 once, then 1, then 3): the seeds are flown in turn up
   // to the first that has one, and every one flown keeps its distance.
   int gave_way = 0, seed = 0;
@@ -466,6 +467,18 @@ TEST(MissionSim, AClimbToGiveWayStaysUnderOneComingDownOntoItsBase) {
 
 TEST(MissionSim, ADescentIsHeldAboveAHoveringPeerItsClimbCanNoLongerTop) {
   ExpectApartAndSwept("descent_beside_hover.yaml", 519);
+}
+
+TEST(MissionSim, OneSettingOffAcrossARowWaitsForTheClimbsUnderItsWay) {
+  ExpectApartAndSwept("set_off_over_a_climb.yaml", 812);
+}
+
+TEST(MissionSim, AGiveWayClimbStaysUnderAHoverAboutToSetOff) {
+  ExpectApartAndSwept("climb_under_a_set_off.yaml", 788);
+}
+
+TEST(MissionSim, ADescentWaitsForAHoverBelowThatSaysItSetsOffAcrossIt) {
+  ExpectApartAndSwept("descent_onto_a_set_off.yaml", 404);
 }
 
 // Every agent down on its own base, unhurt, with the landing charge of its airframe left.

@@ -257,7 +257,8 @@ class Brain {
   bool low_battery_ = false;
   EnergyReserve energy_;
   double next_energy_check_s_ = 0.0;
-  bool descent_held_ = false;        // the plan held: going down under traffic the climb cannot top
+  Eigen::Vector3d onward_W_ = Eigen::Vector3d::Zero();  // the velocity the plan flies on at
+  bool descent_held_ = false;        // the plan held: into traffic the climb cannot top, or waiting
   double next_ready_check_s_ = 0.0;  // kReady: when its share of the area is looked at again
   bool going_home_ = false;
   int rescans_ = 0;

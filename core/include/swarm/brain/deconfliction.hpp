@@ -1,12 +1,16 @@
 // Vertical conflict resolution between agents: each agent looks a few seconds ahead along its
 // own and its peers' reported motion and, where it would pass too close to a peer ranked
-// below it, climbs above that peer. Ranks are the altitude layers (LayerRank), unique in the
-// swarm, so the agent of the lowest rank never moves for anyone and each one answers only to
-// ranks below its own: two agents never chase each other up. Pure: the brain feeds it the
-// states it heard.
+// below it, climbs above that peer, or holds a climb or descent of its plan that would take it
+// through that peer's level. Ranks are the altitude layers (LayerRank), unique in the swarm, so
+// the agent of the lowest rank never moves for anyone and each one answers only to ranks below
+// its own: two agents never chase each other up. One setting off level from a hover also waits
+// for a climb or descent of any rank under (over) its way: the moment it sets off is in nobody
+// else's view. Pure: the brain feeds it the states it heard.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -33,12 +37,29 @@ struct DeconflictionParams {
   bool IsValid(std::string* error) const;
 };
 
+/// Where a peer is and how fast it goes.
+struct Motion {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+};
+
 /// A peer as last heard, moved on along its velocity to the present.
 struct Traffic {
+  Traffic() = default;
+  Traffic(types::AgentId id_,
+          int rank_,
+          const Eigen::Vector3d& p_W_,
+          const Eigen::Vector3d& v_W_,
+          std::optional<Motion> onward_ = std::nullopt)
+      : id(id_), rank(rank_), p_W(p_W_), v_W(v_W_), onward(std::move(onward_)) {}
+
   types::AgentId id = types::kNoAgent;
   int rank = 0;
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+  /// Where it was heard and the velocity its plan flies on at (AgentState::onward_v_W), when it
+  /// said one: a hover about to set off.
+  std::optional<Motion> onward;
 };
 
 /// How far (m, >= 0) above its planned position `p_W` (moving at `v_W`) an agent of `rank` must
@@ -54,5 +75,25 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
                     const std::vector<Traffic>& traffic,
                     const DeconflictionParams& params,
                     double climbed_m = 0.0);
+
+/// Whether a plan flying on at `onward_W` from `p_W` (`climbed_m` above it) must wait where it
+/// is, for one of the peers it would pass within protect_h_m of in the next horizon_s:
+///  - its climb or descent would bring it within protect_v_m of a lower-ranked peer's level, or
+///    across it (lower ranks never wait for higher ones this way, so these waits never go round
+///    in a circle). Searchers climbing out of a row of bases rose through the level of one
+///    departing across over them: 3.4 m and 4.0 m.
+///  - `from_rest`, setting off level, it would pass over (under) a peer of any rank climbing
+///    (descending) to within protect_v_m of its level or across it: a peer's climb shows in
+///    its states, the moment a hovering one sets off does not (states come seconds apart at a
+///    time scale or in a large swarm), so the one setting off is the one that sees it coming.
+///    One left its hover across the way of one coming down to its commence point: 2.6 m.
+///    (The climbing one does not wait for one hovering: no wait of either kind answers it.)
+bool HoldForTraffic(const Eigen::Vector3d& p_W,
+                    const Eigen::Vector3d& onward_W,
+                    int rank,
+                    const std::vector<Traffic>& traffic,
+                    const DeconflictionParams& params,
+                    double climbed_m,
+                    bool from_rest);
 
 }  // namespace swarm::brain

@@ -57,6 +57,9 @@ class PathFollower {
   Eigen::Vector3d End() const { return legs_.empty() ? p_ : legs_.back().to_W; }
   /// Length still to fly, m.
   double Remaining() const;
+  /// The velocity the reference flies on at along its leg at the leg's speed (zero once done),
+  /// whether it is moving now or held.
+  Eigen::Vector3d Onward() const;
 
  private:
   struct Turn {

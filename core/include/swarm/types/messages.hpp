@@ -84,6 +84,9 @@ struct AgentState {
   std::uint32_t unacked_reports = 0;
   /// The digest of the scenario file this agent flies (mission::Scenario::digest).
   std::uint64_t scenario_digest = 0;
+  /// The velocity its plan flies on at, moving now or held (zero: nothing to fly but where it
+  /// is). What its velocity does not tell of a hover about to set off: peers see it coming.
+  Eigen::Vector3d onward_v_W = Eigen::Vector3d::Zero();
 
   bool operator==(const AgentState& o) const {
     return agent_id == o.agent_id && incarnation == o.incarnation && seq == o.seq &&
@@ -93,7 +96,7 @@ struct AgentState {
            SameOrUnknown(battery_voltage_v, o.battery_voltage_v) && health == o.health &&
            term == o.term && leader_id == o.leader_id &&
            allocation_version == o.allocation_version && unacked_reports == o.unacked_reports &&
-           scenario_digest == o.scenario_digest;
+           scenario_digest == o.scenario_digest && onward_v_W == o.onward_v_W;
   }
 };
 
