@@ -124,7 +124,14 @@ control::FlatOutput PathFollower::Step(const Eigen::Vector3d& vehicle_p_W,
     // Brake so as to reach the exit speed at the leg's end.
     const double brake = std::sqrt(exit * exit + 2.0 * params_.accel_m_s2 * d);
     double target = std::min(l.speed_m_s, brake);
-    if ((p_ - vehicle_p_W).norm() > params_.max_lead_m) target = 0.0;
+    // Waits for a vehicle that lags behind it along the way, not one the wind holds off to the
+    // side (over its base at 400 m, one held 6 m downwind of a descent waited there until its
+    // pack was spent: fuzz seed 1038); nor runs away from one blown far off.
+    const Eigen::Vector3d lead = p_ - vehicle_p_W;
+    const Eigen::Vector3d way = d > 1e-9 ? Eigen::Vector3d((l.to_W - p_) / d) : dir_;
+    if (lead.dot(way) > params_.max_lead_m || lead.norm() > 3.0 * params_.max_lead_m) {
+      target = 0.0;
+    }
     if (target > speed_) {
       speed_ = std::min(target, speed_ + params_.accel_m_s2 * dt);
     } else {

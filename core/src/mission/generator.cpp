@@ -38,7 +38,6 @@ bool Chance(Rng* rng, double p) { return Uniform(rng, 0.0, 1.0) < p; }
 constexpr double kCruiseMS = 10.0;      // brain::BrainParams::cruise_speed_m_s
 constexpr double kClimbMS = 5.0;        // brain::BrainParams::climb_rate_m_s
 constexpr double kSweepOverlap = 0.05;  // brain::BrainParams::sweep_overlap
-constexpr double kLayerM = 6.0;         // brain::BrainParams::layer_spacing_m
 constexpr double kUsableFraction = 0.7;
 constexpr double kBoundRatio[] = {1.25, 1.8, 1.8, 3.1};  // in kStrategies' order
 // The strongest wind at 20 ft a swarm without a crew at its base is sent into: one pack each,
@@ -333,15 +332,16 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
   // kOnePackWindMS: the area is sized to one pack in still air.
   const bool swaps = seed % 5 != 0;
   if (swaps) y << "battery_swap_s: " << 60 + 30 * (seed % 5) << "\n";
-  // A wind the airframe is flown in where the agents fly (the loader refuses stronger ones),
-  // and in which a sortie reaches the area's farthest vertex and comes back at the level of
-  // the top layer: the rescue level, or the search level, with every agent's layer above it.
+  // A wind the airframe is flown in at the top layer (the loader refuses stronger ones), and in
+  // which a sortie reaches the area's farthest vertex and comes back at that level: the rescue
+  // level, or the search level, with every agent's layer above it.
   const double top_m = rescuers > 0 ? std::max(height_m, Scenario{}.rescue_height_m) : height_m;
-  const double top_layer_m = top_m + kLayerM * agents;
+  const double top_layer_m = top_m + kLayerSpacingM * agents;
   const double far_m = FarthestVertexM(area, base);
   const double max_wind = swaps ? g.max_wind_m_s : std::min(g.max_wind_m_s, kOnePackWindMS);
-  y << WindYaml(&rng, max_wind,
-                std::min(FlyableW20(airframe, top_m), ReachableW20(airframe, top_layer_m, far_m)));
+  y << WindYaml(
+      &rng, max_wind,
+      std::min(FlyableW20(airframe, top_layer_m), ReachableW20(airframe, top_layer_m, far_m)));
   if (!peaks.empty()) y << "terrain:\n  peaks:\n" << peak_yaml;
   if (strategy == "hybrid") {
     y << "meeting_points_enu_m: [";

@@ -98,6 +98,26 @@ TEST(PathFollower, WaitsForAVehicleThatLags) {
   EXPECT_GE(f.reference().x(), GuidanceParams{}.max_lead_m);
 }
 
+TEST(PathFollower, DoesNotWaitForAVehicleTheWindHoldsOffToTheSide) {
+  // Coming straight down over its base, the vehicle held 5.5 m downwind of the reference (a
+  // wind at that height it cannot quite stem): the descent goes on, into weaker wind.
+  PathFollower f;
+  f.Set({0, 0, 400}, {{{0, 0, 30}, 3.0, Mode::kReturnToBase}});
+  for (int i = 0; i < 4000; ++i) {
+    const Eigen::Vector3d ref = f.reference();
+    f.Step({ref.x(), ref.y() - 5.5, ref.z()}, 0.005, 0.0);
+  }
+  EXPECT_LT(f.reference().z(), 400.0 - 50.0);
+  // Blown three lead distances off, it waits.
+  PathFollower g;
+  g.Set({0, 0, 400}, {{{0, 0, 30}, 3.0, Mode::kReturnToBase}});
+  for (int i = 0; i < 4000; ++i) {
+    const Eigen::Vector3d ref = g.reference();
+    g.Step({ref.x(), ref.y() - 3.0 * GuidanceParams{}.max_lead_m - 1.0, ref.z()}, 0.005, 0.0);
+  }
+  EXPECT_GT(g.reference().z(), 400.0 - 1.0);
+}
+
 TEST(TransitLegs, ClimbOnTheWayOverOpenGroundAndOverAHill) {
   const physics::Terrain flat(std::vector<physics::TerrainPeak>{});
   // In the air: up 10 m, then a diagonal.

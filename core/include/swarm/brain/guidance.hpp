@@ -26,7 +26,7 @@ struct Leg {
 struct GuidanceParams {
   double accel_m_s2 = 3.0;        ///< along-path acceleration and braking of the reference
   double corner_speed_m_s = 0.5;  ///< through a turn sharper than 30 degrees
-  double max_lead_m = 6.0;        ///< the reference waits when this far ahead of the vehicle
+  double max_lead_m = 6.0;        ///< the reference waits this far ahead along the way (3x in all)
   /// Across the path on a curve (a turn sampled by gentle vertices): the speed there is at most
   /// sqrt(turn_accel_m_s2 * radius). A turn of radius v^2 / turn_accel_m_s2 is flown at v.
   double turn_accel_m_s2 = 5.0;

@@ -30,8 +30,8 @@ struct BrainParams {
   double transit_clearance_m = 20.0;  ///< above the terrain on transits
   /// Agents of one role fly their levels this far apart (by their rank in the scenario), so
   /// crossing transits are separated vertically.
-  double layer_spacing_m = 6.0;  ///< between layers: 5 m kept with 1 m of tracking error
-  double sweep_overlap = 0.05;   ///< track spacing S = (1 - overlap) W
+  double layer_spacing_m = mission::kLayerSpacingM;  ///< 5 m kept with 1 m of tracking error
+  double sweep_overlap = 0.05;                       ///< track spacing S = (1 - overlap) W
   /// A sweep's tracks are joined by turns flown at cruise speed (radius v^2 over the guidance's
   /// turn_accel_m_s2), each track flown this far past its end before it turns. A survivor at
   /// the edge of the area is under the footprint only while the vehicle is within W/2 of the

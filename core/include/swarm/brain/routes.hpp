@@ -31,10 +31,10 @@ struct RouteParams {
   double terrain_window_m = 25.0;     ///< the search level clears the ground this near
   double terrain_step_m = 20.0;       ///< a track's legs re-sampled this often
   double transit_clearance_m = 20.0;  ///< above the terrain on transits
-  double layer_spacing_m = 6.0;       ///< between altitude layers
-  double delivery_height_m = 20.0;    ///< above the terrain at a collection
-  double rescue_clearance_m = 10.0;   ///< above the terrain on a rescue flight
-  double approach_m = 15.0;           ///< the approach point beyond the bases' line
+  double layer_spacing_m = mission::kLayerSpacingM;  ///< between altitude layers
+  double delivery_height_m = 20.0;                   ///< above the terrain at a collection
+  double rescue_clearance_m = 10.0;                  ///< above the terrain on a rescue flight
+  double approach_m = 15.0;                          ///< the approach point beyond the bases' line
   bool IsValid(std::string* error) const;
 };
 

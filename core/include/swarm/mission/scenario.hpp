@@ -133,6 +133,10 @@ bool PolygonContains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::V
 double DistanceToPolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
 /// Agents may start (their bases may be) outside the area, up to this far from it.
 constexpr double kMaxStartDistanceM = 5000.0;
+/// Between the agents' altitude layers, one per agent above the search (rescue) height: the
+/// default of brain::RouteParams::layer_spacing_m (and what the scenario generator counts the
+/// top layer's height by).
+constexpr double kLayerSpacingM = 6.0;
 
 /// Thrown by the loader; what() holds every problem, one per line, as
 /// `FILE:LINE: FIELD: reason (got VALUE)`.
