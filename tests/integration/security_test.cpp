@@ -134,8 +134,13 @@ TEST(Security, OutsidersNeitherHearNorAreHeard) {
   }
   ASSERT_GE(at_gs.From(1), 5) << "secured participants matched";
   const int from_agent = at_gs.From(1);
-  // Outsiders keep writing for another second: nothing of theirs arrives, nothing reaches them.
-  for (int i = 0; i < 50; ++i) {
+  // Outsiders keep writing for another second at least, and on (up to 10 s, on a busy machine)
+  // until the agent's next 40 have arrived and the outsiders hear their own: nothing of theirs
+  // reaches the swarm, nothing of the swarm reaches them.
+  const auto done = [&] {
+    return at_gs.From(1) >= from_agent + 40 && at_plain.From(9) > 0 && at_stranger.From(2) > 0;
+  };
+  for (int i = 0; i < 500 && (i < 50 || !done()); ++i) {
     agent_w->Write(State(1, ++seq));
     plain_w->Write(State(9, seq));
     stranger_w->Write(State(2, seq));

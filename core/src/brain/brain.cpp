@@ -38,12 +38,6 @@ const mission::AgentSpec& SpecOf(const mission::Scenario& s, AgentId id) {
   return *spec;
 }
 
-physics::Airframe AirframeOf(const mission::AgentSpec& spec) {
-  physics::Airframe airframe;
-  if (!physics::AirframeByName(spec.airframe, &airframe)) airframe = physics::ThesisAirframe();
-  return airframe;
-}
-
 }  // namespace
 
 double SearchLowerBoundS(const mission::Scenario& s, const BrainParams& params) {
@@ -97,7 +91,7 @@ Brain::Brain(const mission::Scenario& scenario,
       self_(self),
       spec_(SpecOf(scenario, self)),
       incarnation_(incarnation),
-      params_(FittedBrainParams(params, scenario.TrafficScale(), AirframeOf(spec_))),
+      params_(FittedBrainParams(params, scenario.TrafficScale(), mission::AirframeOf(spec_))),
       time_scale_(scenario.time_scale > 0.0 ? scenario.time_scale : 1.0),
       routes_(scenario, self, params_.Routes()),
       terrain_(scenario.terrain),
@@ -116,7 +110,7 @@ Brain::Brain(const mission::Scenario& scenario,
           {params_.orphan_persistence_s, params_.startup_grace_s, params_.leaderless_takeover_s}),
       energy_(params_.energy,
               scenario.wind,
-              AirframeOf(spec_),
+              mission::AirframeOf(spec_),
               params_.cruise_speed_m_s,
               params_.climb_rate_m_s,
               params_.descent_rate_m_s),

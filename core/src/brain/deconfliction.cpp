@@ -122,19 +122,21 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
 
 namespace {
 
-// Whether the gap to `o`'s level, `gap` now and changing at `rate`, closes to under protect_v_m
-// or crosses while the two pass within protect_h_m.
+// Whether the gap to `o`'s level, `gap` now and changing at `rate`, closes to under `within_m`
+// (protect_v_m unless said) or crosses while the two pass within protect_h_m.
 bool ClosesIn(const Eigen::Vector3d& p_W,
               const Eigen::Vector3d& v_W,
               const Motion& o,
               double gap,
               double rate,
-              const DeconflictionParams& params) {
+              const DeconflictionParams& params,
+              double within_m = -1.0) {
   const Window w = ConflictWindow(p_W, v_W, o, params);
   if (!w.conflict) return false;
   const double g1 = gap + w.t1 * rate, g2 = gap + w.t2 * rate;
   const bool crosses = g1 * g2 <= 0.0 || g1 * gap <= 0.0;
-  return crosses || std::min(std::abs(g1), std::abs(g2)) < params.protect_v_m;
+  const double bound = within_m >= 0.0 ? within_m : params.protect_v_m;
+  return crosses || std::min(std::abs(g1), std::abs(g2)) < bound;
 }
 
 }  // namespace
@@ -148,18 +150,26 @@ bool HoldForTraffic(const Eigen::Vector3d& p_W,
                     bool from_rest) {
   constexpr double kVerticalMS = 0.5;  // slower than this up or down is flying level
   const bool level = std::abs(onward_W.z()) < kVerticalMS;
+  const double z = p_W.z() + climbed_m;
+  // Whether `o`, as it flies or as its plan flies, comes within `within_m` of this one's level
+  // (or across it) as it passes this one flying on at `v`.
+  auto closes = [&](const Traffic& o, const Eigen::Vector3d& v, double within_m) {
+    for (const Motion& m : {Motion{o.p_W, o.v_W}, o.onward.value_or(Motion{o.p_W, o.v_W})}) {
+      if (ClosesIn(p_W, v, m, z - m.p_W.z(), v.z() - m.v_W.z(), params, within_m)) return true;
+    }
+    return false;
+  };
+  bool towards = false, here_clear = true;
   for (const auto& o : traffic) {
-    const double gap = p_W.z() + climbed_m - o.p_W.z();  // over it (> 0) or under it
-    // Its own climb or descent towards a lower-ranked peer's level, wherever that one goes:
-    // on as it flies, or on as its plan flies.
-    if (o.rank < rank && !level && gap * onward_W.z() < 0.0) {
-      if (ClosesIn(p_W, onward_W, {o.p_W, o.v_W}, gap, onward_W.z() - o.v_W.z(), params)) {
-        return true;
-      }
-      if (o.onward && ClosesIn(p_W, onward_W, *o.onward, p_W.z() + climbed_m - o.onward->p_W.z(),
-                               onward_W.z() - o.onward->v_W.z(), params)) {
-        return true;
-      }
+    const double gap = z - o.p_W.z();  // over it (> 0) or under it
+    // Its own climb or descent towards a lower-ranked peer's level: waited out, where waiting
+    // keeps enough_v_m from every lower-ranked peer passing (held in the level of another
+    // crossing its base, a searcher climbing out waited there for one crossing above, and was
+    // passed 3.4 m away by the one below: fuzz seed 415).
+    if (o.rank < rank) {
+      const double protect = params.protect_v_m;
+      towards = towards || (!level && gap * onward_W.z() < 0.0 && closes(o, onward_W, protect));
+      here_clear = here_clear && !closes(o, Eigen::Vector3d::Zero(), params.enough_v_m);
     }
     // Setting off level from rest across the way of a peer of any rank climbing (descending)
     // towards its level, as it flies (not as its plan would: that one may be waiting for this).
@@ -167,7 +177,7 @@ bool HoldForTraffic(const Eigen::Vector3d& p_W,
         from_rest && level && std::abs(o.v_W.z()) >= kVerticalMS && gap * o.v_W.z() > 0.0;
     if (across && ClosesIn(p_W, onward_W, {o.p_W, o.v_W}, gap, -o.v_W.z(), params)) return true;
   }
-  return false;
+  return towards && here_clear;
 }
 
 }  // namespace swarm::brain

@@ -22,6 +22,21 @@ double SagFactor(double soc) {
 
 }  // namespace
 
+double FastestGroundSpeed(const Eigen::Vector2d& u,
+                          const Eigen::Vector2d& wind_W,
+                          double top_airspeed_m_s) {
+  const double along = u.dot(wind_W);
+  const double room = top_airspeed_m_s * top_airspeed_m_s - wind_W.squaredNorm() + along * along;
+  return room > 0.0 ? std::max(0.0, along + std::sqrt(room)) : 0.0;
+}
+
+double TopAirspeedIn(const physics::WindParams& wind,
+                     double max_airspeed_m_s,
+                     double height_agl_m) {
+  if (!wind.turbulence) return max_airspeed_m_s;
+  return max_airspeed_m_s - physics::DrydenAt(height_agl_m, wind.speed_20ft_m_s).sigma_u_m_s;
+}
+
 bool EnergyParams::IsValid(std::string* error) const {
   auto fail = [&](const char* why) {
     if (error) *error = why;
@@ -87,12 +102,6 @@ void EnergyReserve::Observe(double t, double soc, bool airborne) {
 
 double EnergyReserve::drain_per_s(double soc) const { return power_drain_per_s_ * SagFactor(soc); }
 
-double EnergyReserve::TopAirspeedAt(double height_agl_m) const {
-  if (!wind_.params().turbulence) return max_airspeed_m_s_;
-  return max_airspeed_m_s_ -
-         physics::DrydenAt(height_agl_m, wind_.params().speed_20ft_m_s).sigma_u_m_s;
-}
-
 double EnergyReserve::FlightTimeS(const std::vector<Eigen::Vector3d>& points,
                                   double ground_m) const {
   double total = 0.0;
@@ -104,12 +113,9 @@ double EnergyReserve::FlightTimeS(const std::vector<Eigen::Vector3d>& points,
     const Eigen::Vector2d u = d.head<2>() / h;
     const double height = std::max(1.0, 0.5 * (points[i].z() + points[i - 1].z()) - ground_m);
     const Eigen::Vector2d w = wind_.MeanAt(height).head<2>();
-    // Guidance holds the ground speed at cruise where the top airspeed A allows: along u the
-    // fastest ground speed g solves |g u - w| = A.
-    const double along = u.dot(w);
-    const double top = TopAirspeedAt(height);
-    const double room = top * top - w.squaredNorm() + along * along;
-    const double fastest = room > 0.0 ? along + std::sqrt(room) : 0.0;
+    // Guidance holds the ground speed at cruise where the top airspeed allows.
+    const double fastest =
+        FastestGroundSpeed(u, w, TopAirspeedIn(wind_.params(), max_airspeed_m_s_, height));
     if (fastest <= 1e-3) return std::numeric_limits<double>::infinity();
     const double v = std::min(cruise_m_s_, fastest);
     const double airspeed = (v * u - w).norm();

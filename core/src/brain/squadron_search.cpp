@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swarm/brain/energy.hpp"
 #include "swarm/brain/guidance.hpp"
+#include "swarm/brain/routes.hpp"
 
 namespace swarm::brain {
 
@@ -36,7 +38,7 @@ SquadronSearch::SquadronSearch(const StrategyInputs& in, bool centralised)
                                   [&](const auto& a) { return a.id == self_; });
     if (mine) {
       const auto pts = ReferencePoints(sq.g);
-      TimeReference(pts);
+      TimeReference(pts, PaceOf(*in.scenario, sq));
       ready_s_ = ReadyS(sq, pts[0]);
     }
     const types::Allocation swaths = Swaths(sq);
@@ -167,13 +169,41 @@ void SquadronSearch::StartNearTheBases(const Eigen::Vector2d& bases_W, Passes* g
   *g = pick;
 }
 
-// Its timing: the reference flown by a follower that is always on it.
-void SquadronSearch::TimeReference(const std::vector<Eigen::Vector2d>& pts) {
+// What the formation's slowest member makes against the forecast mean wind at its highest
+// member's layer: its top airspeed there, and that wind.
+SquadronSearch::Pace SquadronSearch::PaceOf(const mission::Scenario& scenario,
+                                            const Squadron& sq) const {
+  Pace pace;
+  double top_layer_m = 0.0;
+  pace.top_airspeed_m_s = 1e9;
+  for (const auto& a : sq.members) {
+    top_layer_m = std::max(top_layer_m, LayerRank(scenario, a.id) * params_.layer_spacing_m);
+    pace.top_airspeed_m_s =
+        std::min(pace.top_airspeed_m_s, physics::MaxLevelAirspeed(mission::AirframeOf(a)));
+  }
+  const double height_m = search_height_m_ + top_layer_m;
+  pace.top_airspeed_m_s = TopAirspeedIn(scenario.wind, pace.top_airspeed_m_s, height_m);
+  pace.wind_W = physics::WindModel(scenario.wind, 0).MeanAt(height_m).head<2>();
+  return pace;
+}
+
+// Its timing: the reference flown by a follower that is always on it, each leg at cruise or at
+// kPaceFraction of the fastest ground speed the pace allows along it, whichever is less. (Timed
+// at cruise into a headwind its members could not fly, the formation fell behind its slots,
+// each by its own lag, and one cut the corner of a turn across another's way: 4.9 m, fuzz seed
+// 827.)
+void SquadronSearch::TimeReference(const std::vector<Eigen::Vector2d>& pts, const Pace& pace) {
+  constexpr double kPaceFraction = 0.95;  // what is left to hold the slot in the gusts
+  constexpr double kSlowestMS = 1.0;      // a leg that makes no way is flown at this, as planned
   PathFollower ref(params_.guidance);
   std::vector<Leg> legs;
   for (size_t i = 1; i < pts.size(); ++i) {
-    legs.push_back({Eigen::Vector3d(pts[i].x(), pts[i].y(), 0.0), params_.cruise_speed_m_s,
-                    types::Mode::kSearch});
+    const Eigen::Vector2d d = pts[i] - pts[i - 1];
+    const double fastest =
+        d.norm() > 1e-9 ? FastestGroundSpeed(d.normalized(), pace.wind_W, pace.top_airspeed_m_s)
+                        : params_.cruise_speed_m_s;
+    const double speed = std::clamp(kPaceFraction * fastest, kSlowestMS, params_.cruise_speed_m_s);
+    legs.push_back({Eigen::Vector3d(pts[i].x(), pts[i].y(), 0.0), speed, types::Mode::kSearch});
   }
   ref.Set(Eigen::Vector3d(pts[0].x(), pts[0].y(), 0.0), legs);
   const double dt = 0.05;

@@ -475,6 +475,16 @@ const std::vector<std::string>& KnownAirframes() {
   return kNames;
 }
 
+physics::Airframe AirframeOf(const AgentSpec& agent) {
+  physics::Airframe a;
+  std::string error;
+  if (!physics::AirframeByName(agent.airframe, &a)) {
+    throw std::invalid_argument("unknown airframe '" + agent.airframe + "'");
+  }
+  if (!a.IsValid(&error)) throw std::invalid_argument(error);
+  return a;
+}
+
 bool PolygonContains(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
   return planning::Contains(poly, p);
 }

@@ -5,19 +5,6 @@
 #include <stdexcept>
 
 namespace swarm::mission {
-namespace {
-
-physics::Airframe AirframeOf(const AgentSpec& agent) {
-  physics::Airframe a;
-  std::string error;
-  if (!physics::AirframeByName(agent.airframe, &a)) {
-    throw std::invalid_argument("unknown airframe '" + agent.airframe + "'");
-  }
-  if (!a.IsValid(&error)) throw std::invalid_argument(error);
-  return a;
-}
-
-}  // namespace
 
 SimulatedVehicle::SimulatedVehicle(const Scenario& scenario,
                                    const AgentSpec& agent,

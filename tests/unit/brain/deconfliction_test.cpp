@@ -153,6 +153,22 @@ TEST(HoldForTraffic, AClimbWaitsForALowerRankAboutToPassOverButNotForAHigherOne)
   EXPECT_TRUE(HoldForTraffic(p, climb, 5, {hover}, kParams, 0.0, false));
 }
 
+TEST(HoldForTraffic, AClimbDoesNotWaitInTheLevelOfAnotherAboutToCrossIt) {
+  // Climbing at 164 m under one about to cross over at 177 m, while another, lower-ranked,
+  // hovers 1 m above, 45 m aside, saying it sets off across this one's base: waiting here would
+  // be in that one's way.
+  const Eigen::Vector3d p(0, 0, 164), climb(0, 0, 5);
+  Traffic above{4, 3, Eigen::Vector3d(-15, 0, 177), Eigen::Vector3d::Zero()};
+  above.onward = Motion{above.p_W, Eigen::Vector3d(10, 0, 0)};
+  EXPECT_TRUE(HoldForTraffic(p, climb, 5, {above}, kParams, 0.0, false));
+  Traffic level{2, 1, Eigen::Vector3d(-45, 0, 165), Eigen::Vector3d::Zero()};
+  level.onward = Motion{level.p_W, Eigen::Vector3d(10, 0, 0)};
+  EXPECT_FALSE(HoldForTraffic(p, climb, 5, {above, level}, kParams, 0.0, false));
+  // That one 30 m down instead: waiting is clear of it.
+  level.p_W.z() = level.onward->p_W.z() = 134.0;
+  EXPECT_TRUE(HoldForTraffic(p, climb, 5, {above, level}, kParams, 0.0, false));
+}
+
 TEST(HoldForTraffic, SettingOffLevelWaitsForAClimbUnderItsWayOfAnyRank) {
   // At its level, 220 m, about to set off east at 10 m/s over a base 15 m away where a peer
   // climbs at 5 m/s, now at 210 m.

@@ -481,6 +481,14 @@ TEST(MissionSim, ADescentWaitsForAHoverBelowThatSaysItSetsOffAcrossIt) {
   ExpectApartAndSwept("descent_onto_a_set_off.yaml", 404);
 }
 
+TEST(MissionSim, AClimbWaitsOnlyWhereWaitingIsClearOfTheLevelsBelow) {
+  ExpectApartAndSwept("wait_between_two_levels.yaml", 415);
+}
+
+TEST(MissionSim, AFormationIntoAHeadwindKeepsToThePaceItsMembersMake) {
+  ExpectApartAndSwept("formation_into_the_wind.yaml", 827);
+}
+
 // Every agent down on its own base, unhurt, with the landing charge of its airframe left.
 void ExpectHomeWithTheLandingCharge(const MissionSim& sim, const std::string& airframe_name) {
   physics::Airframe airframe;

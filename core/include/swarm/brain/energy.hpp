@@ -16,6 +16,15 @@
 
 namespace swarm::brain {
 
+/// The fastest ground speed along the unit direction `u` at `top_airspeed_m_s` in the mean wind
+/// `wind_W` (|g u - w| = A), 0 when it makes no way at all.
+double FastestGroundSpeed(const Eigen::Vector2d& u,
+                          const Eigen::Vector2d& wind_W,
+                          double top_airspeed_m_s);
+/// The top airspeed held at a height above ground in `wind`: in turbulence one standard
+/// deviation of the along-wind gusts lower than `max_airspeed_m_s`, what sustained gusts leave.
+double TopAirspeedIn(const physics::WindParams& wind, double max_airspeed_m_s, double height_agl_m);
+
 struct EnergyParams {
   double margin = 0.2;  ///< the energy home is taken this much larger
   /// Left on landing (above the critical 0.05); the brain raises it to where the airframe's
@@ -63,8 +72,6 @@ class EnergyReserve {
  private:
   /// Power at an airspeed, relative to hover.
   double PowerAt(double airspeed_m_s) const;
-  /// The top airspeed held on a leg at a height above ground.
-  double TopAirspeedAt(double height_agl_m) const;
   EnergyParams params_;
   physics::WindModel wind_;  // its mean profile only: the forecast
   double cruise_m_s_, climb_m_s_, descent_m_s_;

@@ -1,7 +1,8 @@
 // Squadron search (thesis 6.3.1): the searchers fly line abreast and sweep as one wide sensor
 // (more of them than the area's width fills: one formation per width's worth, each over a band
 // of the area). Every searcher flies its slot, offset across the legs from its formation's
-// reference, which moves along the formation's path on mission time. Decentralised, every agent
+// reference, which moves along the formation's path on mission time, on each leg at cruise or at
+// what its slowest member makes there against the forecast wind. Decentralised, every agent
 // derives the plan and its start time from the scenario and takes off at once; centralised, the
 // leader issues the plan (allocation version 1) and the formation starts a fixed time after it was
 // issued.
@@ -64,7 +65,12 @@ class SquadronSearch : public SearchStrategy {
                                                        int count) const;
   void PlaceSlots(Squadron& sq);
   std::vector<Eigen::Vector2d> ReferencePoints(const Passes& g) const;
-  void TimeReference(const std::vector<Eigen::Vector2d>& pts);
+  struct Pace {
+    double top_airspeed_m_s = 0.0;
+    Eigen::Vector2d wind_W = Eigen::Vector2d::Zero();  // the forecast mean
+  };
+  Pace PaceOf(const mission::Scenario& scenario, const Squadron& sq) const;
+  void TimeReference(const std::vector<Eigen::Vector2d>& pts, const Pace& pace);
   double ReadyS(const Squadron& sq, const Eigen::Vector2d& first_W) const;
   void OffCellCentres(int axis, Eigen::Vector2d* v) const;
   types::Allocation Swaths(const Squadron& sq) const;

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "swarm/physics/airframe.hpp"
 #include "swarm/physics/terrain.hpp"
 #include "swarm/physics/wind.hpp"
 #include "swarm/types/messages.hpp"
@@ -126,6 +127,10 @@ struct Scenario {
 
 /// Airframe names a scenario may use.
 const std::vector<std::string>& KnownAirframes();
+/// The airframe an agent flies.
+/// @throws std::invalid_argument if its name is unknown or the airframe not valid (the loader
+///         refuses both, so never for a loaded scenario).
+physics::Airframe AirframeOf(const AgentSpec& agent);
 
 /// True if p lies inside or on the boundary of the polygon.
 bool PolygonContains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
