@@ -687,17 +687,7 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
       !v.landed && !cmd.motors_off && !Held(operator_) &&
       (OnAPath(flight_) || flight_ == FlightState::kLoiter || flight_ == FlightState::kDeliver);
   if (steer) {
-    std::vector<Traffic> traffic;
-    for (const auto& [id, s] : peers_.states()) {
-      const double age = t - s.mission_time_s;
-      if (!AliveMember(id) || age > params_.deconfliction.max_age_s || age < -1.0) continue;
-      if (s.mode == Mode::kIdle || s.mode == Mode::kLanded || s.mode == Mode::kStaticHold) continue;
-      Traffic o{id, ranks_.at(id), s.p_W + std::max(age, 0.0) * s.v_W, s.v_W, std::nullopt};
-      // Its plan from where it was heard: held then, it may be there still; set off since,
-      // it is ahead of that, so a pass predicted from there is over no sooner than the real one.
-      if (s.onward_v_W.norm() > 0.1) o.onward = Motion{s.p_W, s.onward_v_W};
-      traffic.push_back(o);
-    }
+    const std::vector<Traffic> traffic = HeardTraffic(t);
     want = ClimbToClear(cmd.setpoint.p_W, cmd.setpoint.v_W, ranks_.at(self_), traffic,
                         params_.deconfliction, climb_m_);
     wait = OnAPath(flight_) &&
@@ -739,6 +729,23 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
          "agent " + std::to_string(self_) + " climbs clear of traffic below it");
   }
   return cmd;
+}
+
+// The peers in the air as last heard, each moved on along its velocity to t, with the way on it
+// said.
+std::vector<Traffic> Brain::HeardTraffic(double t) const {
+  std::vector<Traffic> traffic;
+  for (const auto& [id, s] : peers_.states()) {
+    const double age = t - s.mission_time_s;
+    if (!AliveMember(id) || age > params_.deconfliction.max_age_s || age < -1.0) continue;
+    if (s.mode == Mode::kIdle || s.mode == Mode::kLanded || s.mode == Mode::kStaticHold) continue;
+    Traffic o{id, ranks_.at(id), s.p_W + std::max(age, 0.0) * s.v_W, s.v_W, std::nullopt};
+    // Its plan from where it was heard: held then, it may be there still; set off since, it is
+    // ahead of that, so a pass predicted from there is over no sooner than the real one.
+    if (s.onward_v_W.norm() > 0.1) o.onward = Motion{s.p_W, s.onward_v_W};
+    traffic.push_back(o);
+  }
+  return traffic;
 }
 
 void Brain::CheckEnergy(const VehicleView& v, double t, Outbox* out) {
