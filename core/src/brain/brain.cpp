@@ -688,8 +688,14 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
       (OnAPath(flight_) || flight_ == FlightState::kLoiter || flight_ == FlightState::kDeliver);
   if (steer) {
     const std::vector<Traffic> traffic = HeardTraffic(t);
-    want = ClimbToClear(cmd.setpoint.p_W, cmd.setpoint.v_W, ranks_.at(self_), traffic,
-                        params_.deconfliction, climb_m_);
+    // From where the plan is and from where the vehicle is: lagging behind its setpoint, a
+    // rescuer giving way over one climbing under its way let go of the climb once the setpoint
+    // was past, itself still over the other, and came down onto it (fuzz seed 978: 3.8 m).
+    const Eigen::Vector3d flown_v(v.v_W.x(), v.v_W.y(), cmd.setpoint.v_W.z());
+    want = std::max(ClimbToClear(cmd.setpoint.p_W, cmd.setpoint.v_W, ranks_.at(self_), traffic,
+                                 params_.deconfliction, climb_m_),
+                    ClimbToClear(planned.p_W, flown_v, ranks_.at(self_), traffic,
+                                 params_.deconfliction, climb_m_));
     wait = OnAPath(flight_) &&
            HoldForTraffic(cmd.setpoint.p_W, follower_.Onward(), ranks_.at(self_), traffic,
                           params_.deconfliction, climb_m_, v.v_W.head<2>().norm() < 1.0);

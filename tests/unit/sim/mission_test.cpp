@@ -489,6 +489,10 @@ TEST(MissionSim, AFormationIntoAHeadwindKeepsToThePaceItsMembersMake) {
   ExpectApartAndSwept("formation_into_the_wind.yaml", 827);
 }
 
+TEST(MissionSim, AGiveWayClimbHoldsWhileTheVehicleIsStillOverTheOther) {
+  ExpectApartAndSwept("climb_under_a_lagging_give_way.yaml", 978);
+}
+
 // Every agent down on its own base, unhurt, with the landing charge of its airframe left.
 void ExpectHomeWithTheLandingCharge(const MissionSim& sim, const std::string& airframe_name) {
   physics::Airframe airframe;
