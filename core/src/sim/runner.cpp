@@ -155,17 +155,27 @@ int AgentRunner::AdvanceTo(double t, brain::Outbox* out, int max_steps) {
   return steps;
 }
 
-bool AgentRunner::StateDue(double t) const { return t / time_scale_ >= next_state_p_; }
+bool AgentRunner::StateDue(double t) const {
+  const double p = t / time_scale_;
+  if (p >= next_state_p_) return true;
+  if (p < last_state_p_ + 0.25 * params_.state_period_s) return false;
+  return brain_.mode() != said_mode_ || (brain_.onward_W() - said_onward_W_).norm() > 1.0;
+}
 
 types::AgentState AgentRunner::MakeState(double t) {
   const double p = t / time_scale_;
-  next_state_p_ += params_.state_period_s;
-  if (next_state_p_ <= p) next_state_p_ = p + params_.state_period_s;  // behind: no burst
+  if (p >= next_state_p_) {  // on time (an early one leaves the period's beat alone)
+    next_state_p_ += params_.state_period_s;
+    if (next_state_p_ <= p) next_state_p_ = p + params_.state_period_s;  // behind: no burst
+  }
   types::AgentState s;
   vehicle_.FillState(&s);
   brain_.FillState(&s);
   s.seq = ++state_seq_;
   s.mission_time_s = t;
+  last_state_p_ = p;
+  said_onward_W_ = s.onward_v_W;
+  said_mode_ = s.mode;
   return s;
 }
 

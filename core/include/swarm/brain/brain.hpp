@@ -122,6 +122,8 @@ class Brain {
   void FillState(types::AgentState* s) const;
 
   types::Mode mode() const;
+  /// The way on its states say: the velocity its plan flies on at.
+  const Eigen::Vector3d& onward_W() const { return onward_W_; }
   bool looking() const;  ///< camera on: a searcher in the air
   types::AgentId id() const { return self_; }
   types::Role role() const { return spec_.role; }

@@ -50,7 +50,12 @@ class AgentRunner {
   /// The state as it stands, stamped mission time 0, for the heartbeat of an agent waiting for
   /// the start command (the state timer is left alone).
   types::AgentState WaitingState();
-  /// True when a state message is due at mission time t; MakeState then stamps it.
+  /// True when a state message is due at mission time t; MakeState then stamps it. Due when its
+  /// period is up, and early (no sooner than a quarter period after the last) when the mode or
+  /// the way on changed by more than 1 m/s since the last: peers plan on what states say, and
+  /// with states seconds apart (a time scale, a large swarm) a hover setting off, a leg's end
+  /// or a climb begun would go unsaid that long (a searcher climbing in place at the end of its
+  /// sweep was heard still sweeping away from one hovering 4 m from it: fuzz seed 2119, 4.4 m).
   bool StateDue(double t) const;
   types::AgentState MakeState(double t);
 
@@ -92,6 +97,9 @@ class AgentRunner {
   double next_control_s_ = 0.0;
   double next_look_s_ = 0.0;
   double next_state_p_ = -1e9;
+  double last_state_p_ = -1e9;
+  Eigen::Vector3d said_onward_W_ = Eigen::Vector3d::Zero();  // as the last state said
+  types::Mode said_mode_ = types::Mode::kIdle;
   std::uint32_t state_seq_ = 0;
 };
 
