@@ -691,14 +691,19 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
     // From where the plan is and from where the vehicle is: lagging behind its setpoint, a
     // rescuer giving way over one climbing under its way let go of the climb once the setpoint
     // was past, itself still over the other, and came down onto it (fuzz seed 978: 3.8 m).
+    // A climb the traffic above leaves no room for waits short of the conflict instead: one
+    // giving way under another coming down through its level flew on at its level, its climb
+    // capped, into the other's descent (fuzz seed 2273: 3.8 m).
     const Eigen::Vector3d flown_v(v.v_W.x(), v.v_W.y(), cmd.setpoint.v_W.z());
+    bool blocked = false, blocked_flown = false;
     want = std::max(ClimbToClear(cmd.setpoint.p_W, cmd.setpoint.v_W, ranks_.at(self_), traffic,
-                                 params_.deconfliction, climb_m_),
+                                 params_.deconfliction, climb_m_, &blocked),
                     ClimbToClear(planned.p_W, flown_v, ranks_.at(self_), traffic,
-                                 params_.deconfliction, climb_m_));
+                                 params_.deconfliction, climb_m_, &blocked_flown));
     wait = OnAPath(flight_) &&
-           HoldForTraffic(cmd.setpoint.p_W, follower_.Onward(), ranks_.at(self_), traffic,
-                          params_.deconfliction, climb_m_, v.v_W.head<2>().norm() < 1.0);
+           (blocked || blocked_flown ||
+            HoldForTraffic(cmd.setpoint.p_W, follower_.Onward(), ranks_.at(self_), traffic,
+                           params_.deconfliction, climb_m_, v.v_W.head<2>().norm() < 1.0));
   }
   // A plan going down under traffic that the most the climb may give no longer tops is held
   // where it is until the traffic is clear: a rescuer coming straight down onto a collection

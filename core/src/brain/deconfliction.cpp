@@ -63,8 +63,9 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
                     int rank,
                     const std::vector<Traffic>& traffic,
                     const DeconflictionParams& params,
-                    double climbed_m) {
-  double climb = 0.0;
+                    double climbed_m,
+                    bool* blocked) {
+  double climb = 0.0, ahead = 0.0;
   // How far a climb may go under traffic staying above through its conflict with this one
   // (a landing one coming down, whatever its rank): a rescuer giving way upwards to one agent
   // climbed into another descending onto its base, and passed 1.6 m from it.
@@ -116,7 +117,9 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
     const bool under = o.p_W.z() > p_W.z() + climbed_m;
     if (under && t1 > 0.0 && need - climbed_m > params.climb_rate_m_s * t1) continue;
     if (close) climb = std::max(climb, need);
+    if (close && t1 > 0.0) ahead = std::max(ahead, need);
   }
+  if (blocked) *blocked = ahead > ceiling + 1e-6;
   return std::clamp(std::min(climb, ceiling), 0.0, params.max_climb_m);
 }
 
@@ -171,11 +174,13 @@ bool HoldForTraffic(const Eigen::Vector3d& p_W,
       towards = towards || (!level && gap * onward_W.z() < 0.0 && closes(o, onward_W, protect));
       here_clear = here_clear && !closes(o, Eigen::Vector3d::Zero(), params.enough_v_m);
     }
-    // Setting off level from rest across the way of a peer of any rank climbing (descending)
-    // towards its level, as it flies (not as its plan would: that one may be waiting for this).
-    const bool across =
-        from_rest && level && std::abs(o.v_W.z()) >= kVerticalMS && gap * o.v_W.z() > 0.0;
-    if (across && ClosesIn(p_W, onward_W, {o.p_W, o.v_W}, gap, -o.v_W.z(), params)) return true;
+    // Setting off from rest across the way of a peer of any rank climbing (descending) towards
+    // its level, as it flies (not as its plan would: that one may be waiting for this). Level
+    // or not: a rescuer setting off on a shallow descent along a row of bases passed under one
+    // coming down onto its base faster (fuzz seed 2004: 4.1 m).
+    const bool across = from_rest && std::abs(o.v_W.z()) >= kVerticalMS && gap * o.v_W.z() > 0.0;
+    const double closing = onward_W.z() - o.v_W.z();
+    if (across && ClosesIn(p_W, onward_W, {o.p_W, o.v_W}, gap, closing, params)) return true;
   }
   return towards && here_clear;
 }

@@ -188,6 +188,38 @@ TEST(HoldForTraffic, SettingOffLevelWaitsForAClimbUnderItsWayOfAnyRank) {
   EXPECT_FALSE(HoldForTraffic(p, east, 2, {deep}, kParams, 0.0, true));
 }
 
+TEST(HoldForTraffic, SettingOffOnADescentWaitsForAFasterDescentOntoItsLevel) {
+  // At 49 m, about to set off west at 8 m/s going down at 1 m/s, 16 m from a base where a
+  // peer comes down at 3 m/s, now at 53 m: that one reaches its level as it passes.
+  const Eigen::Vector3d p(0, 0, 49), west_down(-8, 0, -1);
+  const Traffic landing{8, 9, Eigen::Vector3d(-16, 0, 53), Eigen::Vector3d(0, 0, -3)};
+  EXPECT_TRUE(HoldForTraffic(p, west_down, 2, {landing}, kParams, 0.0, true));
+  // That one 26 m up: still 20 m over it as they pass, it sets off.
+  Traffic high = landing;
+  high.p_W.z() = 75.0;
+  EXPECT_FALSE(HoldForTraffic(p, west_down, 2, {high}, kParams, 0.0, true));
+}
+
+TEST(ClimbToClear, SaysWhenTrafficAboveLeavesNoRoomForTheClimbAConflictAheadNeeds) {
+  // Level at 115 m at 10 m/s towards a lower-ranked peer 40 m ahead coming down at 3 m/s from
+  // 126 m through this one's level: topping it would climb into it.
+  const Eigen::Vector3d p(0, 0, 115), v(10, 0, 0);
+  const Traffic descending{3, 2, Eigen::Vector3d(40, 0, 126), Eigen::Vector3d(0, 0, -3)};
+  bool blocked = false;
+  EXPECT_DOUBLE_EQ(ClimbToClear(p, v, 3, {descending}, kParams, 0.0, &blocked), 0.0);
+  EXPECT_TRUE(blocked);
+  // Hovering at 126 m instead, it stays a layer above through the pass: nothing to do.
+  Traffic hovering = descending;
+  hovering.v_W.setZero();
+  EXPECT_DOUBLE_EQ(ClimbToClear(p, v, 3, {hovering}, kParams, 0.0, &blocked), 0.0);
+  EXPECT_FALSE(blocked);
+  // The same peer level with it: the climb over it is clear, so not blocked.
+  Traffic level = hovering;
+  level.p_W.z() = 115.0;
+  EXPECT_GT(ClimbToClear(p, v, 3, {level}, kParams, 0.0, &blocked), 0.0);
+  EXPECT_FALSE(blocked);
+}
+
 TEST(DeconflictionParams, AreValidated) {
   std::string error;
   EXPECT_TRUE(DeconflictionParams{}.IsValid(&error)) << error;

@@ -489,8 +489,61 @@ TEST(MissionSim, AFormationIntoAHeadwindKeepsToThePaceItsMembersMake) {
   ExpectApartAndSwept("formation_into_the_wind.yaml", 827);
 }
 
+TEST(MissionSim, AStateGoesOutEarlyWhenTheWayOnChangesAndTheBeatHolds) {
+  // small_3.yaml at time scale 50: states 0.1 protocol s (5 mission s) apart on the beat.
+  const auto sc = Load("small_3.yaml");
+  MissionSim sim(sc, {}, 3);
+  const double period = RunnerParams{}.state_period_s;
+  std::uint32_t seq = 0;
+  double first = -1.0, said_at = -1.0, changed_at = -1.0;
+  Eigen::Vector3d said = Eigen::Vector3d::Zero();
+  types::Mode said_mode = types::Mode::kIdle;
+  int early = 0, on_beat = 0;
+  while (sim.mission_time() < 300.0) {
+    sim.Step();
+    const double p = sim.protocol_time();
+    const auto& a = sim.agent(1);
+    if (a.state_seq() != seq) {
+      if (first < 0.0) first = p;
+      const double phase = std::fmod(p - first + 1e-9, period);
+      if (phase < 0.01 || phase > period - 0.01) {
+        ++on_beat;
+      } else {
+        ++early;
+        EXPECT_GE(p - said_at, 0.25 * period - 1e-6) << "no sooner than a quarter period";
+      }
+      seq = a.state_seq();
+      said_at = p;
+      said = a.brain().onward_W();
+      said_mode = a.brain().mode();
+      changed_at = -1.0;
+    }
+    const bool changed =
+        (a.brain().onward_W() - said).norm() > 1.0 || a.brain().mode() != said_mode;
+    if (changed && changed_at < 0.0) changed_at = p;
+    if (changed_at >= 0.0) {
+      ASSERT_LE(p - std::max(changed_at, said_at + 0.25 * period), 0.01)
+          << "a change of the way on goes unsaid at mission time " << sim.mission_time();
+    }
+  }
+  EXPECT_GT(early, 3) << "take-off, legs and the mode changes say themselves early";
+  EXPECT_GE(on_beat, static_cast<int>((sim.protocol_time() - first) / period)) << "the beat";
+}
+
 TEST(MissionSim, AGiveWayClimbHoldsWhileTheVehicleIsStillOverTheOther) {
   ExpectApartAndSwept("climb_under_a_lagging_give_way.yaml", 978);
+}
+
+TEST(MissionSim, ASweepsEndAndClimbInPlaceAreSaidToAHoverBesideIt) {
+  ExpectApartAndSwept("sweep_end_beside_a_hover.yaml", 2119);
+}
+
+TEST(MissionSim, OneSettingOffOnADescentWaitsForAFasterDescentOntoItsLevel) {
+  ExpectApartAndSwept("set_off_under_a_descent.yaml", 2004);
+}
+
+TEST(MissionSim, AGiveWayWithNoRoomToClimbWaitsShortOfTheDescentItCrosses) {
+  ExpectApartAndSwept("crossing_under_a_descent.yaml", 2273);
 }
 
 // Every agent down on its own base, unhurt, with the landing charge of its airframe left.

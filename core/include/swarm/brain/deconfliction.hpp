@@ -69,12 +69,16 @@ struct Traffic {
 /// is one that stays enough_v_m above it through the conflict.
 /// `climbed_m`: how far above `p_W` the agent is, from the climb it has flown so far; whether
 /// it is under or over a peer is judged from there.
+/// `blocked` (when given): set when the climb a conflict still ahead needs is more than traffic
+/// staying above leaves room for (one coming down through this one's level as it crosses):
+/// the plan should wait short of the conflict instead.
 double ClimbToClear(const Eigen::Vector3d& p_W,
                     const Eigen::Vector3d& v_W,
                     int rank,
                     const std::vector<Traffic>& traffic,
                     const DeconflictionParams& params,
-                    double climbed_m = 0.0);
+                    double climbed_m = 0.0,
+                    bool* blocked = nullptr);
 
 /// Whether a plan flying on at `onward_W` from `p_W` (`climbed_m` above it) must wait where it
 /// is, for one of the peers it would pass within protect_h_m of in the next horizon_s:
@@ -82,7 +86,7 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
 ///    across it (lower ranks never wait for higher ones this way, so these waits never go round
 ///    in a circle). Searchers climbing out of a row of bases rose through the level of one
 ///    departing across over them: 3.4 m and 4.0 m.
-///  - `from_rest`, setting off level, it would pass over (under) a peer of any rank climbing
+///  - `from_rest`, setting off, it would pass over (under) a peer of any rank climbing
 ///    (descending) to within protect_v_m of its level or across it: a peer's climb shows in
 ///    its states, the moment a hovering one sets off does not (states come seconds apart at a
 ///    time scale or in a large swarm), so the one setting off is the one that sees it coming.
