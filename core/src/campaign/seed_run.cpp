@@ -316,6 +316,18 @@ bool SeedRun::ReallocationOver(Watch* w, const Reach& reach, double last_p, doub
   }
   w->allocations = allocs.size();
   if (sim_.tracker().coverage() >= 1.0) w->reallocate = false;  // nothing left to give
+  // Back with the swarm and searching before a re-allocation was owed (a freeze, a mute or a
+  // cut shorter than the detection and the orphans' persistence): its area is its own again.
+  // (A later allocation that happened to leave it out was counted as this one's: 1.0-1.7 s
+  // in 8 of 1000 seeds of mixed_small, all after a short freeze or mute.)
+  const types::Mode mode = sim_.agent(w->victim).brain().mode();
+  const bool searching = mode == types::Mode::kSearch || mode == types::Mode::kTransit;
+  const bool with_them =
+      std::find(reach.majority.begin(), reach.majority.end(), w->victim) != reach.majority.end();
+  if (w->reallocate && !killed_.count(w->victim) && Alive(w->victim) && !Failed(w->victim) &&
+      !sim_.agent(w->victim).CommsMuted(sim_.mission_time()) && searching && with_them) {
+    w->reallocate = false;
+  }
   return !w->reallocate;
 }
 

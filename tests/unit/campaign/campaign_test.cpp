@@ -44,6 +44,28 @@ TEST(Campaign, AKilledLeaderIsReplacedAndMeasured) {
   EXPECT_LT(r.metrics.elect_s.back(), 3.0);
 }
 
+TEST(Campaign, AReallocationIsMeasuredOnlyWhenOneWasOwed) {
+  // Searcher 1 frozen mid-search: for 10 mission s (0.2 protocol s, back before its loss is
+  // detected and its cells orphaned long enough) its area stays its own, and no later
+  // allocation counts as its re-allocation; for 60 s its area is re-allocated, and measured.
+  auto freeze = [](double duration) {
+    Campaign c;
+    c.timed = {At(FaultAction::kFreeze, TargetRule::kId, 45.0, duration)};
+    c.timed[0].id = 1;
+    return RunCampaignSeed(Load("small_3.yaml"), c, 1);
+  };
+  const RunResult brief = freeze(10.0);
+  ASSERT_TRUE(brief.faults[0].applied);
+  EXPECT_TRUE(brief.violations.empty());
+  EXPECT_TRUE(brief.metrics.reallocate_s.empty()) << brief.metrics.reallocate_s[0];
+  const RunResult frozen = freeze(60.0);
+  ASSERT_TRUE(frozen.faults[0].applied);
+  EXPECT_TRUE(frozen.violations.empty());
+  ASSERT_EQ(frozen.metrics.reallocate_with_quorum_s.size(), 1u);
+  EXPECT_GT(frozen.metrics.reallocate_with_quorum_s[0], 0.3) << "after the orphans' persistence";
+  EXPECT_LT(frozen.metrics.reallocate_with_quorum_s[0], 1.0);
+}
+
 TEST(Campaign, TheLastSearcherFinishesTheSearchWithoutAQuorum) {
   // Two of three die, one silently: no quorum can be formed (the silent one may be alive behind
   // a partition), so nobody can lead; the survivor takes over the orphaned cells anyway.
