@@ -36,6 +36,7 @@ struct FuzzResult {
   std::uint64_t seed = 0;
   std::string yaml;
   std::string summary;  // area, agents, strategy, wind: what kind of scenario it was
+  std::string kind;     // its strategy, and "one pack" without a crew swapping packs
   std::vector<Violation> violations;
   std::string outcome;
   double search_s = -1.0, bound_s = -1.0, mission_s = 0.0, min_separation_m = 0.0, wall_s = 0.0;
@@ -84,6 +85,8 @@ FuzzResult RunOne(std::uint64_t seed, const FuzzOptions& o) {
     return r;
   }
   r.summary = Describe(sc);
+  r.kind =
+      std::string(mission::ToString(sc.strategy)) + (sc.battery_swap_s > 0.0 ? "" : ", one pack");
   sim::MissionSim sim(sc, {}, seed);
   const bool ended = sim.Run(sc.max_duration_s + 600.0);
   const auto& tr = sim.tracker();
@@ -138,6 +141,13 @@ json ResultJson(const FuzzResult& r, const std::string& file) {
           {"replay", "swarm_sim --scenario " + file + " --seed " + std::to_string(r.seed)}};
 }
 
+// Each kind of scenario's figures.
+json ByKind(const std::map<std::string, std::vector<double>>& by_kind) {
+  json out = json::object();
+  for (const auto& [kind, values] : by_kind) out[kind] = Stats(values);
+  return out;
+}
+
 // The campaign's figures and failing runs, over the scenarios that ran.
 json Verdict(const std::vector<std::uint64_t>& seeds,
              const std::vector<FuzzResult>& results,
@@ -146,13 +156,17 @@ json Verdict(const std::vector<std::uint64_t>& seeds,
   std::map<std::string, int> by_invariant;
   for (const auto i : kChecked) by_invariant[campaign::ToString(i)] = 0;
   std::vector<double> ratio, separation, wall;
+  std::map<std::string, std::vector<double>> ratio_by_kind;
   int runs = 0, found = 0, survivors = 0, rescued = 0;
   json failing_runs = json::array();
   for (std::size_t k = 0; k < seeds.size(); ++k) {
     if (!ran[k]) continue;
     const FuzzResult& r = results[k];
     ++runs;
-    if (r.search_s > 0.0 && r.bound_s > 0.0) ratio.push_back(r.search_s / r.bound_s);
+    if (r.search_s > 0.0 && r.bound_s > 0.0) {
+      ratio.push_back(r.search_s / r.bound_s);
+      ratio_by_kind[r.kind].push_back(r.search_s / r.bound_s);
+    }
     if (r.min_separation_m < 1e8) separation.push_back(r.min_separation_m);
     wall.push_back(r.wall_s);
     found += r.found;
@@ -171,6 +185,7 @@ json Verdict(const std::vector<std::uint64_t>& seeds,
           {"survivors_found", found},
           {"survivors_rescued", rescued},
           {"search_time_over_bound", Stats(ratio)},
+          {"search_time_over_bound_by_kind", ByKind(ratio_by_kind)},
           {"min_separation_m", Stats(separation)},
           {"wall_s_per_scenario", Stats(wall)},
           {"failing_runs", failing_runs}};
@@ -184,6 +199,9 @@ void PrintVerdict(const json& v) {
     std::cout << "  " << (n.get<int>() == 0 ? "ok  " : "FAIL") << " " << name << ": " << n << "\n";
   }
   std::cout << "  search time / bound: " << StatsLine(v["search_time_over_bound"], "") << "\n";
+  for (const auto& [kind, stats] : v["search_time_over_bound_by_kind"].items()) {
+    std::cout << "    " << kind << ": " << StatsLine(stats, "") << "\n";
+  }
   std::cout << "  min separation: " << StatsLine(v["min_separation_m"], "m") << "\n";
 }
 
