@@ -124,9 +124,10 @@ TEST(Security, OutsidersNeitherHearNorAreHeard) {
   auto stranger_w = Writer<topics::State>::Create(stranger.get(), &error);
   ASSERT_TRUE(gs_r && plain_r && stranger_r && agent_w && plain_w && stranger_w) << error;
 
-  // The swarm's own agent reaches its ground station (the control).
+  // The swarm's own agent reaches its ground station (the control): up to 30 s for the
+  // authentication handshakes, which took longer than 4 s with both cores busy.
   std::uint32_t seq = 0;
-  for (int i = 0; i < 200 && at_gs.From(1) < 5; ++i) {
+  for (int i = 0; i < 1500 && at_gs.From(1) < 5; ++i) {
     agent_w->Write(State(1, ++seq));
     plain_w->Write(State(9, seq));
     stranger_w->Write(State(2, seq));
@@ -169,7 +170,7 @@ TEST(Security, AnAgentSpeakingForAnotherIsRejectedAndCounted) {
   auto w = Writer<topics::State>::Create(agent2.get(), &error);
   ASSERT_TRUE(gs_r && w) << error;
   std::uint32_t seq = 0;
-  for (int i = 0; i < 200 && (at_gs.From(2) < 5 || at_gs.Rejected() < 5); ++i) {
+  for (int i = 0; i < 1500 && (at_gs.From(2) < 5 || at_gs.Rejected() < 5); ++i) {
     w->Write(State(2, ++seq));  // its own state
     w->Write(State(1, seq));    // agent 1's, forged
     std::this_thread::sleep_for(20ms);
