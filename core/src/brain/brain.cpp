@@ -1045,7 +1045,7 @@ void Brain::FillState(types::AgentState* s) const {
   s->term = election_.term();
   s->leader_id = election_.leader();
   s->allocation_version = allocation_.version;
-  s->unacked_reports = desk_.Unacked(election_.leader() == self_);
+  s->unacked_reports = desk_.Unacked(election_.leader() == self_, ReporterGone());
   s->scenario_digest = scenario_.digest;
   s->onward_v_W = onward_W_;
 }
@@ -1075,6 +1075,10 @@ void Brain::OnLook(const planning::Polygon& fp,
 }
 
 // --- Protocols -------------------------------------------------------------------------------
+
+DetectionDesk::Gone Brain::ReporterGone() const {
+  return [this](AgentId id) { return id != self_ && !AliveMember(id); };
+}
 
 bool Brain::AliveMember(AgentId id) const {
   if (id == self_) return flight_ != FlightState::kEmergency;
@@ -1394,7 +1398,7 @@ void Brain::Publish(double t, Outbox* out) {
   // keeps no instance per report, so a ground station (re)started late learns them this way.
   if (p >= next_report_p_ || republish) {
     if (p >= next_report_p_) next_report_p_ = p + params_.coverage_period_s;
-    desk_.Republish(republish, election_.leader() == self_, out);
+    desk_.Republish(republish, election_.leader() == self_, ReporterGone(), out);
   }
 }
 

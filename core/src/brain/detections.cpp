@@ -173,10 +173,11 @@ void DetectionDesk::Report(const Candidate& c,
       .p_W = d.p_W;
 }
 
-void DetectionDesk::Republish(bool all, bool leader, Outbox* out) const {
+void DetectionDesk::Republish(bool all, bool leader, const Gone& gone, Outbox* out) const {
   for (const auto& [id, d] : detections_) {
-    if (acked_.count(id) && !all) continue;
-    if (leader) {
+    const bool acked = acked_.count(id) > 0;
+    if (acked && !all) continue;
+    if (leader || (!acked && d.reporter_id != self_ && gone(d.reporter_id))) {
       out->detection.push_back(Relayed(d));
     } else if (d.reporter_id == self_) {
       out->detection.push_back(d);
@@ -184,10 +185,11 @@ void DetectionDesk::Republish(bool all, bool leader, Outbox* out) const {
   }
 }
 
-std::uint32_t DetectionDesk::Unacked(bool leader) const {
+std::uint32_t DetectionDesk::Unacked(bool leader, const Gone& gone) const {
   std::uint32_t n = 0;
   for (const auto& [id, d] : detections_) {
-    if (!acked_.count(id) && (leader || d.reporter_id == self_)) ++n;
+    const bool mine = leader || d.reporter_id == self_ || gone(d.reporter_id);
+    if (!acked_.count(id) && mine) ++n;
   }
   return n;
 }

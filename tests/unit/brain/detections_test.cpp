@@ -127,24 +127,40 @@ TEST(DetectionDesk, ReportsAreSaidAgainUntilAcknowledgedAndALeaderRelaysThemAll)
   theirs.reporter_id = 5;
   theirs.p_W = Eigen::Vector3d(10, 10, 0);
   d.desk.OnDetection(theirs);
-  EXPECT_EQ(d.desk.Unacked(false), 1u);
-  EXPECT_EQ(d.desk.Unacked(true), 2u);
+  const auto none_gone = [](types::AgentId) { return false; };
+  const auto five_gone = [](types::AgentId id) { return id == 5; };
+  EXPECT_EQ(d.desk.Unacked(false, none_gone), 1u);
+  EXPECT_EQ(d.desk.Unacked(true, none_gone), 2u);
   Outbox out;
-  d.desk.Republish(false, false, &out);
+  d.desk.Republish(false, false, none_gone, &out);
   ASSERT_EQ(out.detection.size(), 1u) << "a follower says its own";
   out.Clear();
-  d.desk.Republish(false, true, &out);
+  // Its reporter gone, a follower answers for it too, relayed, until it is acknowledged.
+  EXPECT_EQ(d.desk.Unacked(false, five_gone), 2u);
+  d.desk.Republish(false, false, five_gone, &out);
+  ASSERT_EQ(out.detection.size(), 2u);
+  for (const auto& r : out.detection) {
+    EXPECT_EQ(r.relay_id, r.reporter_id == 5 ? 3u : types::kNoAgent);
+  }
+  out.Clear();
+  d.desk.Republish(false, true, none_gone, &out);
   ASSERT_EQ(out.detection.size(), 2u) << "a leader relays all it knows";
   for (const auto& r : out.detection) EXPECT_EQ(r.relay_id, 3u);
   // Acknowledged: said again only with the republish of everything.
   d.desk.OnAck(Ack(out.detection[0].detection_id));
   d.desk.OnAck(Ack(out.detection[1].detection_id));
-  EXPECT_EQ(d.desk.Unacked(true), 0u);
+  EXPECT_EQ(d.desk.Unacked(true, none_gone), 0u);
   out.Clear();
-  d.desk.Republish(false, true, &out);
+  d.desk.Republish(false, true, none_gone, &out);
   EXPECT_TRUE(out.detection.empty());
-  d.desk.Republish(true, true, &out);
+  d.desk.Republish(true, true, none_gone, &out);
   EXPECT_EQ(out.detection.size(), 2u);
+  // A follower says a gone reporter's report again only until it is acknowledged.
+  out.Clear();
+  EXPECT_EQ(d.desk.Unacked(false, five_gone), 0u);
+  d.desk.Republish(true, false, five_gone, &out);
+  ASSERT_EQ(out.detection.size(), 1u) << "acknowledged, it is the ground station's";
+  EXPECT_EQ(out.detection[0].reporter_id, 3u);
 }
 
 TEST(DetectionDesk, ParamsAreValidatedWhereAccepted) {

@@ -169,6 +169,8 @@ class Brain {
   double SocToFly(const Eigen::Vector3d& from, const std::vector<Leg>& legs, double soc_now) const;
   /// Goes home when the charge left is what the way home needs (or below the floor).
   std::vector<Traffic> HeardTraffic(double t) const;
+  /// Whether a reporter is gone, for the reports this agent answers for.
+  DetectionDesk::Gone ReporterGone() const;
   void CheckEnergy(const VehicleView& v, double t, Outbox* out);
   void GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why);
   void OnPathDone(const VehicleView& v, double t, Outbox* out);

@@ -64,11 +64,17 @@ class DetectionDesk {
   /// A report heard (kept as its reporter sent it, relay cleared).
   void OnDetection(const types::Detection& d);
   void OnAck(const types::DetectionAck& a) { acked_.insert(a.detection_id); }
+  /// Whether a reporter is gone (lost or failed): its reports are answered for by whoever
+  /// holds them.
+  using Gone = std::function<bool(types::AgentId)>;
   /// What is said again: unacknowledged reports, or with `all` every one; a leader relays
-  /// every report it knows, another agent its own.
-  void Republish(bool all, bool leader, Outbox* out) const;
+  /// every report it knows, another agent its own and the unacknowledged ones of reporters
+  /// `gone` (a searcher killed 2.6 s after its report reached one peer, the leader and the
+  /// ground station missing it: that peer, never leader, kept it to itself; campaign seed
+  /// 7968).
+  void Republish(bool all, bool leader, const Gone& gone, Outbox* out) const;
   /// Reports not yet acknowledged that this agent answers for (a leader: all it knows).
-  std::uint32_t Unacked(bool leader) const;
+  std::uint32_t Unacked(bool leader, const Gone& gone) const;
   const std::map<std::uint64_t, types::Detection>& detections() const { return detections_; }
 
  private:
