@@ -126,20 +126,19 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
 namespace {
 
 // Whether the gap to `o`'s level, `gap` now and changing at `rate`, closes to under `within_m`
-// (protect_v_m unless said) or crosses while the two pass within protect_h_m.
+// or crosses while the two pass within protect_h_m.
 bool ClosesIn(const Eigen::Vector3d& p_W,
               const Eigen::Vector3d& v_W,
               const Motion& o,
               double gap,
               double rate,
               const DeconflictionParams& params,
-              double within_m = -1.0) {
+              double within_m) {
   const Window w = ConflictWindow(p_W, v_W, o, params);
   if (!w.conflict) return false;
   const double g1 = gap + w.t1 * rate, g2 = gap + w.t2 * rate;
   const bool crosses = g1 * g2 <= 0.0 || g1 * gap <= 0.0;
-  const double bound = within_m >= 0.0 ? within_m : params.protect_v_m;
-  return crosses || std::min(std::abs(g1), std::abs(g2)) < bound;
+  return crosses || std::min(std::abs(g1), std::abs(g2)) < within_m;
 }
 
 }  // namespace
@@ -180,7 +179,10 @@ bool HoldForTraffic(const Eigen::Vector3d& p_W,
     // coming down onto its base faster (fuzz seed 2004: 4.1 m).
     const bool across = from_rest && std::abs(o.v_W.z()) >= kVerticalMS && gap * o.v_W.z() > 0.0;
     const double closing = onward_W.z() - o.v_W.z();
-    if (across && ClosesIn(p_W, onward_W, {o.p_W, o.v_W}, gap, closing, params)) return true;
+    if (across &&
+        ClosesIn(p_W, onward_W, {o.p_W, o.v_W}, gap, closing, params, params.protect_v_m)) {
+      return true;
+    }
   }
   return towards && here_clear;
 }

@@ -294,10 +294,12 @@ bool SeedRun::DetectionOver(Watch* w, const Reach& reach, double p) {
     w->detect = false;
   }
   // A thawed or unmuted agent back before everyone noticed: nothing left to detect.
-  const bool back = !killed_.count(w->victim) && Alive(w->victim) &&
-                    !sim_.agent(w->victim).CommsMuted(sim_.mission_time());
-  if (back) w->detect = false;
+  if (Back(w->victim)) w->detect = false;
   return !w->detect;
+}
+
+bool SeedRun::Back(AgentId id) const {
+  return !killed_.count(id) && Alive(id) && !sim_.agent(id).CommsMuted(sim_.mission_time());
 }
 
 // The area re-allocated: an allocation without the victim. True once nothing is owed.
@@ -316,6 +318,7 @@ bool SeedRun::ReallocationOver(Watch* w, const Reach& reach, double last_p, doub
   }
   w->allocations = allocs.size();
   if (sim_.tracker().coverage() >= 1.0) w->reallocate = false;  // nothing left to give
+  if (!w->reallocate) return true;
   // Back with the swarm and searching before a re-allocation was owed (a freeze, a mute or a
   // cut shorter than the detection and the orphans' persistence): its area is its own again.
   // (A later allocation that happened to leave it out was counted as this one's: 1.0-1.7 s
@@ -324,10 +327,7 @@ bool SeedRun::ReallocationOver(Watch* w, const Reach& reach, double last_p, doub
   const bool searching = mode == types::Mode::kSearch || mode == types::Mode::kTransit;
   const bool with_them =
       std::find(reach.majority.begin(), reach.majority.end(), w->victim) != reach.majority.end();
-  if (w->reallocate && !killed_.count(w->victim) && Alive(w->victim) && !Failed(w->victim) &&
-      !sim_.agent(w->victim).CommsMuted(sim_.mission_time()) && searching && with_them) {
-    w->reallocate = false;
-  }
+  if (Back(w->victim) && !Failed(w->victim) && searching && with_them) w->reallocate = false;
   return !w->reallocate;
 }
 

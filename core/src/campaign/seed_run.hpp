@@ -44,6 +44,8 @@ class SeedRun {
                                        const NetworkFaults& nf,
                                        const DrawnRun& drawn);
   bool Alive(types::AgentId id) const;
+  /// Not killed, not frozen, its radio on: back with the swarm after a fault that ends.
+  bool Back(types::AgentId id) const;
   bool Failed(types::AgentId id) const;
   types::AgentId LeaderNow() const;
   types::AgentId Pick(TargetRule rule, types::AgentId id);

@@ -167,10 +167,11 @@ class Brain {
                   Outbox* out);
   /// Charge it takes to fly `legs` from `from` with `soc_now` left and land (energy_).
   double SocToFly(const Eigen::Vector3d& from, const std::vector<Leg>& legs, double soc_now) const;
-  /// Goes home when the charge left is what the way home needs (or below the floor).
+  /// The peers in the air as last heard, moved on along their velocities to mission time t.
   std::vector<Traffic> HeardTraffic(double t) const;
   /// Whether a reporter is gone, for the reports this agent answers for.
   DetectionDesk::Gone ReporterGone() const;
+  /// Goes home when the charge left is what the way home needs (or below the floor).
   void CheckEnergy(const VehicleView& v, double t, Outbox* out);
   void GoHome(const Eigen::Vector3d& from, double t, Outbox* out, const std::string& why);
   void OnPathDone(const VehicleView& v, double t, Outbox* out);
