@@ -695,15 +695,13 @@ Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
     // giving way under another coming down through its level flew on at its level, its climb
     // capped, into the other's descent (fuzz seed 2273: 3.8 m).
     const Eigen::Vector3d flown_v(v.v_W.x(), v.v_W.y(), cmd.setpoint.v_W.z());
-    bool blocked = false, blocked_flown = false;
-    want = std::max(ClimbToClear(cmd.setpoint.p_W, cmd.setpoint.v_W, ranks_.at(self_), traffic,
-                                 params_.deconfliction, climb_m_, &blocked),
-                    ClimbToClear(planned.p_W, flown_v, ranks_.at(self_), traffic,
-                                 params_.deconfliction, climb_m_, &blocked_flown));
-    wait = OnAPath(flight_) &&
-           (blocked || blocked_flown ||
-            HoldForTraffic(cmd.setpoint.p_W, follower_.Onward(), ranks_.at(self_), traffic,
-                           params_.deconfliction, climb_m_, v.v_W.head<2>().norm() < 1.0));
+    bool blocked = false;
+    want = ClimbToClear({Motion{cmd.setpoint.p_W, cmd.setpoint.v_W}, Motion{planned.p_W, flown_v}},
+                        ranks_.at(self_), traffic, params_.deconfliction, climb_m_, &blocked);
+    wait =
+        OnAPath(flight_) &&
+        (blocked || HoldForTraffic(cmd.setpoint.p_W, follower_.Onward(), ranks_.at(self_), traffic,
+                                   params_.deconfliction, climb_m_, v.v_W.head<2>().norm() < 1.0));
   }
   // A plan going down under traffic that the most the climb may give no longer tops is held
   // where it is until the traffic is clear: a rescuer coming straight down onto a collection
@@ -753,7 +751,10 @@ std::vector<Traffic> Brain::HeardTraffic(double t) const {
     Traffic o{id, ranks_.at(id), s.p_W + std::max(age, 0.0) * s.v_W, s.v_W, std::nullopt};
     // Its plan from where it was heard: held then, it may be there still; set off since, it is
     // ahead of that, so a pass predicted from there is over no sooner than the real one.
-    if (s.onward_v_W.norm() > 0.1) o.onward = Motion{s.p_W, s.onward_v_W};
+    if (s.onward_v_W.norm() > 0.1) {
+      o.onward = Motion{s.p_W, s.onward_v_W};
+      o.onward_age_s = std::max(age, 0.0);
+    }
     traffic.push_back(o);
   }
   return traffic;

@@ -25,6 +25,15 @@ bool DeconflictionParams::IsValid(std::string* error) const {
   return true;
 }
 
+std::vector<Motion> Ways(const Traffic& o) {
+  std::vector<Motion> ways{{o.p_W, o.v_W}};
+  if (o.onward) {
+    ways.push_back(*o.onward);
+    ways.push_back({o.onward->p_W + o.onward_age_s * o.onward->v_W, o.onward->v_W});
+  }
+  return ways;
+}
+
 namespace {
 
 struct Window {
@@ -58,39 +67,52 @@ Window ConflictWindow(const Eigen::Vector3d& p_W,
 
 }  // namespace
 
-double ClimbToClear(const Eigen::Vector3d& p_W,
-                    const Eigen::Vector3d& v_W,
-                    int rank,
-                    const std::vector<Traffic>& traffic,
-                    const DeconflictionParams& params,
-                    double climbed_m,
-                    bool* blocked) {
-  double climb = 0.0, ahead = 0.0;
-  // How far a climb may go under traffic staying above through its conflict with this one
-  // (a landing one coming down, whatever its rank): a rescuer giving way upwards to one agent
-  // climbed into another descending onto its base, and passed 1.6 m from it.
-  // As it flies, or as its plan flies from where it was heard (a hover about to set off: one
-  // climbing for traffic below it rose into the level of one setting off over it, 3.8 m).
+namespace {
+
+// How far a give-way climb of one flying `me` may go under traffic staying above it through
+// their conflict (a landing one coming down, whatever its rank): a rescuer giving way upwards
+// to one agent climbed into another descending onto its base, and passed 1.6 m from it.
+// Each way the traffic may fly is looked at (Ways: a hover about to set off: one climbing for
+// traffic below it rose into the level of one setting off over it, 3.8 m).
+double Ceiling(const Motion& me,
+               const std::vector<Traffic>& traffic,
+               const DeconflictionParams& params,
+               double climbed_m) {
   double ceiling = params.max_climb_m;
   for (const auto& o : traffic) {
-    for (const Motion& m : {Motion{o.p_W, o.v_W}, o.onward.value_or(Motion{o.p_W, o.v_W})}) {
-      const Window w = ConflictWindow(p_W, v_W, m, params);
+    for (const Motion& m : Ways(o)) {
+      const Window w = ConflictWindow(me.p_W, me.v_W, m, params);
       if (!w.conflict) continue;
       double room = 1e18;
       for (const double t : {w.t1, w.t2}) {
-        const double below = p_W.z() - m.p_W.z() + t * (v_W.z() - m.v_W.z());
+        const double below = me.p_W.z() - m.p_W.z() + t * (me.v_W.z() - m.v_W.z());
         room = std::min(room, -below - params.enough_v_m);
       }
       // A layer or more above this one as it flies now (the climb so far included): stay
-      // under it. (Closer, the climb over it is decided below.)
-      if (m.p_W.z() - (p_W.z() + climbed_m) >= params.enough_v_m) {
+      // under it. (Closer, the climb over it is decided in Need.)
+      if (m.p_W.z() - (me.p_W.z() + climbed_m) >= params.enough_v_m) {
         ceiling = std::min(ceiling, std::max(0.0, room));
       }
     }
   }
+  return ceiling;
+}
+
+struct Need {
+  double climb = 0.0;  ///< to keep protect_v_m over every lower rank passing close
+  double ahead = 0.0;  ///< of that, for conflicts that have not begun
+};
+
+// The climb over the lower-ranked traffic one flying `me` must give way to.
+Need NeedOver(const Motion& me,
+              int rank,
+              const std::vector<Traffic>& traffic,
+              const DeconflictionParams& params,
+              double climbed_m) {
+  Need n;
   for (const auto& o : traffic) {
     if (o.rank >= rank) continue;  // that one gives way to this one, or is this one
-    const Window w = ConflictWindow(p_W, v_W, {o.p_W, o.v_W}, params);
+    const Window w = ConflictWindow(me.p_W, me.v_W, {o.p_W, o.v_W}, params);
     if (!w.conflict) continue;
     const double t1 = w.t1, t2 = w.t2;
     // protect_v_m above that peer through the whole time: the gap changes linearly, so its
@@ -98,7 +120,7 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
     double need = 0.0;
     bool close = false, over = true;
     for (const double t : {t1, t2}) {
-      const double below = p_W.z() - o.p_W.z() + t * (v_W.z() - o.v_W.z());  // its gap under us
+      const double below = me.p_W.z() - o.p_W.z() + t * (me.v_W.z() - o.v_W.z());
       close = close || below < params.enough_v_m;
       over = over && -(below + climbed_m) >= params.enough_v_m;
       need = std::max(need, params.protect_v_m - below);
@@ -114,13 +136,41 @@ double ClimbToClear(const Eigen::Vector3d& p_W,
     // crossed over, its plan already under that one, and came down onto it: 4.5 m).
     // Already in the conflict (t1 = 0) is no exception: a searcher climbing out of its base
     // under one crossing over it added the climb to its own and passed 3.4 m under it.
-    const bool under = o.p_W.z() > p_W.z() + climbed_m;
+    const bool under = o.p_W.z() > me.p_W.z() + climbed_m;
     if (under && t1 > 0.0 && need - climbed_m > params.climb_rate_m_s * t1) continue;
-    if (close) climb = std::max(climb, need);
-    if (close && t1 > 0.0) ahead = std::max(ahead, need);
+    if (close) n.climb = std::max(n.climb, need);
+    if (close && t1 > 0.0) n.ahead = std::max(n.ahead, need);
+  }
+  return n;
+}
+
+}  // namespace
+
+double ClimbToClear(const std::vector<Motion>& own,
+                    int rank,
+                    const std::vector<Traffic>& traffic,
+                    const DeconflictionParams& params,
+                    double climbed_m,
+                    bool* blocked) {
+  double climb = 0.0, ahead = 0.0, ceiling = params.max_climb_m;
+  for (const Motion& me : own) {
+    ceiling = std::min(ceiling, Ceiling(me, traffic, params, climbed_m));
+    const Need n = NeedOver(me, rank, traffic, params, climbed_m);
+    climb = std::max(climb, n.climb);
+    ahead = std::max(ahead, n.ahead);
   }
   if (blocked) *blocked = ahead > ceiling + 1e-6;
   return std::clamp(std::min(climb, ceiling), 0.0, params.max_climb_m);
+}
+
+double ClimbToClear(const Eigen::Vector3d& p_W,
+                    const Eigen::Vector3d& v_W,
+                    int rank,
+                    const std::vector<Traffic>& traffic,
+                    const DeconflictionParams& params,
+                    double climbed_m,
+                    bool* blocked) {
+  return ClimbToClear({Motion{p_W, v_W}}, rank, traffic, params, climbed_m, blocked);
 }
 
 namespace {
@@ -153,10 +203,10 @@ bool HoldForTraffic(const Eigen::Vector3d& p_W,
   constexpr double kVerticalMS = 0.5;  // slower than this up or down is flying level
   const bool level = std::abs(onward_W.z()) < kVerticalMS;
   const double z = p_W.z() + climbed_m;
-  // Whether `o`, as it flies or as its plan flies, comes within `within_m` of this one's level
+  // Whether `o`, any way it may fly (Ways), comes within `within_m` of this one's level
   // (or across it) as it passes this one flying on at `v`.
   auto closes = [&](const Traffic& o, const Eigen::Vector3d& v, double within_m) {
-    for (const Motion& m : {Motion{o.p_W, o.v_W}, o.onward.value_or(Motion{o.p_W, o.v_W})}) {
+    for (const Motion& m : Ways(o)) {
       if (ClosesIn(p_W, v, m, z - m.p_W.z(), v.z() - m.v_W.z(), params, within_m)) return true;
     }
     return false;

@@ -133,6 +133,31 @@ TEST(ClimbToClear, StaysUnderAHoverAboveThatSaysItSetsOffOverIt) {
   EXPECT_NEAR(ClimbToClear(p, v, 5, {below, hover}, kParams), 13.4 - kParams.enough_v_m, 1e-9);
 }
 
+TEST(ClimbToClear, StaysUnderOneHeardSettingOffBehindThatHasCaughtUpSince) {
+  // Flying on at 5 m/s at 117 m and giving way upwards to a peer below ahead, while one 6 m
+  // above was heard 5 s ago hovering 60 m behind, its plan on at 10 m/s: from where it was
+  // heard it closes in 10 s (beyond the look-ahead); set off then, it is 10 m behind now.
+  const Eigen::Vector3d p(0, 0, 117), v(-5, 0, 0);
+  const Traffic below{1, 0, Eigen::Vector3d(-20, 0, 114), Eigen::Vector3d::Zero()};
+  Traffic behind{2, 8, Eigen::Vector3d(60, 0, 123), Eigen::Vector3d::Zero(),
+                 Motion{Eigen::Vector3d(60, 0, 123), Eigen::Vector3d(-10, 0, 0)}};
+  EXPECT_NEAR(ClimbToClear(p, v, 5, {below, behind}, kParams), 7.0, 1e-9)
+      << "heard just now: out of the look-ahead";
+  behind.onward_age_s = 5.0;
+  EXPECT_NEAR(ClimbToClear(p, v, 5, {below, behind}, kParams), 1.0, 1e-9)
+      << "enough_v_m under where it would be now";
+}
+
+TEST(ClimbToClear, ACeilingSeenEitherWayTheAgentFliesCapsTheClimb) {
+  // The plan flies on at 10 m/s, the vehicle lags at 2 m/s; one a layer above comes up from
+  // behind at 10 m/s, 40 m back: in the look-ahead only as the vehicle flies.
+  const Eigen::Vector3d p(0, 0, 117), plan_v(-10, 0, 0), flown_v(-2, 0, 0);
+  const Traffic below{1, 0, Eigen::Vector3d(-20, 0, 114), Eigen::Vector3d(-2, 0, 0)};
+  const Traffic behind{2, 8, Eigen::Vector3d(40, 0, 123), Eigen::Vector3d(-10, 0, 0)};
+  EXPECT_NEAR(ClimbToClear(p, plan_v, 5, {below, behind}, kParams), 7.0, 1e-9);
+  EXPECT_NEAR(ClimbToClear({{p, plan_v}, {p, flown_v}}, 5, {below, behind}, kParams), 1.0, 1e-9);
+}
+
 TEST(HoldForTraffic, AClimbWaitsForALowerRankAboutToPassOverButNotForAHigherOne) {
   // Climbing out of its base at 5 m/s, 215 m, while a peer 15 m aside crosses over at 220 m.
   const Eigen::Vector3d p(0, 0, 215), climb(0, 0, 5);

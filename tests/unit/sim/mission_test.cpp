@@ -546,6 +546,15 @@ TEST(MissionSim, AGiveWayWithNoRoomToClimbWaitsShortOfTheDescentItCrosses) {
   ExpectApartAndSwept("crossing_under_a_descent.yaml", 2273);
 }
 
+TEST(MissionSim, AClimbInARowDepartureStaysUnderOneOvertakingItFromBehind) {
+  // The pass was at 31 s of a 868 s mission: the departure is flown, not the whole search.
+  const auto sc = testing::TestScenario("overtaken_in_a_row_departure.yaml");
+  MissionSim sim(sc, {}, 3198);
+  while (sim.mission_time() < 60.0) sim.Step();
+  EXPECT_GE(sim.min_separation_m(), 5.0);
+  for (const auto& id : sim.ids()) EXPECT_FALSE(sim.agent(id).View().landed) << "agent " << id;
+}
+
 // Every agent down on its own base, unhurt, with the landing charge of its airframe left.
 void ExpectHomeWithTheLandingCharge(const MissionSim& sim, const std::string& airframe_name) {
   physics::Airframe airframe;

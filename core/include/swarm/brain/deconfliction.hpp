@@ -50,8 +50,14 @@ struct Traffic {
           int rank_,
           const Eigen::Vector3d& p_W_,
           const Eigen::Vector3d& v_W_,
-          std::optional<Motion> onward_ = std::nullopt)
-      : id(id_), rank(rank_), p_W(p_W_), v_W(v_W_), onward(std::move(onward_)) {}
+          std::optional<Motion> onward_ = std::nullopt,
+          double onward_age_s_ = 0.0)
+      : id(id_),
+        rank(rank_),
+        p_W(p_W_),
+        v_W(v_W_),
+        onward(std::move(onward_)),
+        onward_age_s(onward_age_s_) {}
 
   types::AgentId id = types::kNoAgent;
   int rank = 0;
@@ -60,7 +66,16 @@ struct Traffic {
   /// Where it was heard and the velocity its plan flies on at (AgentState::onward_v_W), when it
   /// said one: a hover about to set off.
   std::optional<Motion> onward;
+  /// How long ago (mission s) `onward` was heard.
+  double onward_age_s = 0.0;
 };
+
+/// The ways a peer may be flying now: as it flies, and when it said a way on, that way from
+/// where it was heard (still held there) and from where it would be had it set off then. A
+/// searcher heard setting off 3.4 s before had in fact caught up with another at 10 m/s; as seen
+/// from where it was heard it was 25 m behind and the other climbed into its level (fuzz seed
+/// 3198: 4.5 m).
+std::vector<Motion> Ways(const Traffic& o);
 
 /// How far (m, >= 0) above its planned position `p_W` (moving at `v_W`) an agent of `rank` must
 /// fly to keep protect_v_m above every lower-ranked peer it would pass within protect_h_m of
@@ -74,6 +89,17 @@ struct Traffic {
 /// the plan should wait short of the conflict instead.
 double ClimbToClear(const Eigen::Vector3d& p_W,
                     const Eigen::Vector3d& v_W,
+                    int rank,
+                    const std::vector<Traffic>& traffic,
+                    const DeconflictionParams& params,
+                    double climbed_m = 0.0,
+                    bool* blocked = nullptr);
+
+/// The same for an agent whose motion is known more than one way (as its plan flies and as the
+/// vehicle flies, lagging behind it): the climb any of them needs, under the ceiling all of them
+/// leave. A climb needed as the plan flies took a searcher into the level of one overtaking it
+/// from behind, seen closing only as the vehicle flew, slower than its plan (fuzz seed 3198).
+double ClimbToClear(const std::vector<Motion>& own,
                     int rank,
                     const std::vector<Traffic>& traffic,
                     const DeconflictionParams& params,
