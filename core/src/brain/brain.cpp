@@ -673,71 +673,105 @@ void Brain::OnPathDone(const VehicleView& v, double t, Outbox* out) {
 
 Command Brain::Control(const VehicleView& v, double t, double dt, Outbox* out) {
   // The plan is flown, followed and re-planned from where the agent would be without the
-  // climb: the climb is a layer on top (else the path follower waits for a vehicle that is
-  // above its reference, and a path's end is never reached while giving way).
+  // climb and the step aside: they are layers on top (else the path follower waits for a
+  // vehicle that is off its reference, and a path's end is never reached while giving way).
   VehicleView planned = v;
   planned.p_W.z() -= climb_m_;
+  planned.p_W.head<2>() -= aside_W_;
   Command cmd = ControlPlanned(planned, t, dt, out);
-  // Give way upwards to lower-ranked traffic ahead: only while flying a plan, holding or
-  // delivering (not landing, not in an emergency, not frozen by the operator); a climb under
-  // way is flown out smoothly at the climb and descent rates.
-  double want = 0.0;
-  bool wait = false;
+  // Give way to traffic only while flying a plan, holding or delivering (not landing, not in
+  // an emergency, not frozen by the operator); a climb or step aside under way is flown out
+  // smoothly.
   const bool steer =
       !v.landed && !cmd.motors_off && !Held(operator_) &&
       (OnAPath(flight_) || flight_ == FlightState::kLoiter || flight_ == FlightState::kDeliver);
-  if (steer) {
-    const std::vector<Traffic> traffic = HeardTraffic(t);
-    // From where the plan is and from where the vehicle is: lagging behind its setpoint, a
-    // rescuer giving way over one climbing under its way let go of the climb once the setpoint
-    // was past, itself still over the other, and came down onto it (fuzz seed 978: 3.8 m).
-    // A climb the traffic above leaves no room for waits short of the conflict instead: one
-    // giving way under another coming down through its level flew on at its level, its climb
-    // capped, into the other's descent (fuzz seed 2273: 3.8 m).
-    const Eigen::Vector3d flown_v(v.v_W.x(), v.v_W.y(), cmd.setpoint.v_W.z());
-    bool blocked = false;
-    want = ClimbToClear({Motion{cmd.setpoint.p_W, cmd.setpoint.v_W}, Motion{planned.p_W, flown_v}},
-                        ranks_.at(self_), traffic, params_.deconfliction, climb_m_, &blocked);
-    wait =
-        OnAPath(flight_) &&
-        (blocked || HoldForTraffic(cmd.setpoint.p_W, follower_.Onward(), ranks_.at(self_), traffic,
-                                   params_.deconfliction, climb_m_, v.v_W.head<2>().norm() < 1.0));
-  }
+  const GiveWay give = steer ? DecideGiveWay(v, planned, cmd, t) : GiveWay{};
   // A plan going down under traffic that the most the climb may give no longer tops is held
   // where it is until the traffic is clear: a rescuer coming straight down onto a collection
   // sank through the level of a searcher hovering 4.5 m beside it, its climb at the limit.
-  const bool topped_out = steer && want >= params_.deconfliction.max_climb_m - 1e-9;
+  const bool topped_out = steer && give.climb_m >= params_.deconfliction.max_climb_m - 1e-9;
   // And a climb or descent into the level of lower-ranked traffic about to pass waits for it.
-  if (wait && !descent_held_) {
+  if (give.wait && !descent_held_) {
     Emit(out, t, types::Severity::kInfo, "give_way",
          "agent " + std::to_string(self_) + " waits for traffic crossing its way");
   }
-  descent_held_ = wait || (topped_out && (descent_held_ || cmd.setpoint.v_W.z() < -1e-6));
+  descent_held_ = give.wait || (topped_out && (descent_held_ || cmd.setpoint.v_W.z() < -1e-6));
+  const double climbed = climb_m_;
+  const bool aside = aside_W_.norm() > 0.0;
+  FlyGiveWay(give, steer, v, dt, &cmd);
+  // What the state says of the way on: the plan's, held or not; else where the setpoint goes.
+  onward_W_ = v.landed || cmd.motors_off             ? Eigen::Vector3d::Zero()
+              : OnAPath(flight_) && !Held(operator_) ? follower_.Onward()
+                                                     : cmd.setpoint.v_W;
+  if (climbed == 0.0 && climb_m_ > 0.0) {
+    Emit(out, t, types::Severity::kInfo, "give_way",
+         "agent " + std::to_string(self_) + " climbs clear of traffic below it");
+  }
+  if (!aside && aside_W_.norm() > 0.0) {
+    Emit(out, t, types::Severity::kInfo, "give_way",
+         "agent " + std::to_string(self_) + " stands aside for traffic coming through its level");
+  }
+  return cmd;
+}
+
+Brain::GiveWay Brain::DecideGiveWay(const VehicleView& v,
+                                    const VehicleView& planned,
+                                    const Command& cmd,
+                                    double t) const {
+  const std::vector<Traffic> traffic = HeardTraffic(t);
+  const int rank = ranks_.at(self_);
+  const auto& params = params_.deconfliction;
+  GiveWay give;
+  // Looked at from where the agent is across (stood aside or not), at the plan's level.
+  const Eigen::Vector3d aside(aside_W_.x(), aside_W_.y(), 0.0);
+  const Eigen::Vector3d at = cmd.setpoint.p_W + aside;
+  // From where the plan is and from where the vehicle is: lagging behind its setpoint, a
+  // rescuer giving way over one climbing under its way let go of the climb once the setpoint
+  // was past, itself still over the other, and came down onto it (fuzz seed 978: 3.8 m).
+  // A climb the traffic above leaves no room for waits short of the conflict instead: one
+  // giving way under another coming down through its level flew on at its level, its climb
+  // capped, into the other's descent (fuzz seed 2273: 3.8 m).
+  const Eigen::Vector3d flown_v(v.v_W.x(), v.v_W.y(), cmd.setpoint.v_W.z());
+  bool blocked = false;
+  give.climb_m = ClimbToClear({Motion{at, cmd.setpoint.v_W}, Motion{planned.p_W + aside, flown_v}},
+                              rank, traffic, params, climb_m_, &blocked);
+  // Off the plan's column for one coming through its level that no climb tops, the plan held
+  // until it is there.
+  give.aside_W = StandAside(cmd.setpoint.p_W, follower_.Onward(), rank, traffic, params, climb_m_);
+  const bool stepping = give.aside_W.norm() > 0.0 && (give.aside_W - aside_W_).norm() > 0.5;
+  give.wait = OnAPath(flight_) && (blocked || stepping ||
+                                   HoldForTraffic(at, follower_.Onward(), rank, traffic, params,
+                                                  climb_m_, v.v_W.head<2>().norm() < 1.0));
+  return give;
+}
+
+void Brain::FlyGiveWay(
+    const GiveWay& give, bool steer, const VehicleView& v, double dt, Command* cmd) {
   // Down again at what the descent rate leaves of the plan's own descent (the two together
   // came down at twice the rate over the base, too fast to brake on a spent battery: a
   // touchdown crash); within 10 m of the ground (an operator's landing, an emergency) at a
   // rate the landing's own touchdown speed can bear on top of it.
   const double agl = v.p_W.z() - terrain_.Height(v.p_W.head<2>());
-  const double planned_down = std::max(0.0, -cmd.setpoint.v_W.z());
+  const double planned_down = std::max(0.0, -cmd->setpoint.v_W.z());
   const double down = steer || agl > 10.0 ? std::max(0.5 * params_.touchdown_speed_m_s,
                                                      params_.descent_rate_m_s - planned_down)
                                           : 0.5 * params_.touchdown_speed_m_s;
   const double before = climb_m_;
-  climb_m_ = want > climb_m_ ? std::min(want, climb_m_ + params_.climb_rate_m_s * dt)
-                             : std::max(want, climb_m_ - down * dt);
-  if (climb_m_ > 0.0 && !cmd.motors_off) {
-    cmd.setpoint.p_W.z() += climb_m_;
-    if (dt > 0.0) cmd.setpoint.v_W.z() += (climb_m_ - before) / dt;
+  climb_m_ = give.climb_m > climb_m_
+                 ? std::min(give.climb_m, climb_m_ + params_.climb_rate_m_s * dt)
+                 : std::max(give.climb_m, climb_m_ - down * dt);
+  // Across, out and back, at the step-aside speed.
+  const Eigen::Vector2d was = aside_W_;
+  const Eigen::Vector2d to = give.aside_W - aside_W_;
+  const double step = params_.deconfliction.aside_speed_m_s * dt;
+  aside_W_ = to.norm() <= step ? give.aside_W : Eigen::Vector2d(aside_W_ + step * to.normalized());
+  if (cmd->motors_off) return;
+  cmd->setpoint.p_W.z() += climb_m_;
+  cmd->setpoint.p_W.head<2>() += aside_W_;
+  if (dt > 0.0) {
+    cmd->setpoint.v_W.z() += (climb_m_ - before) / dt;
+    cmd->setpoint.v_W.head<2>() += (aside_W_ - was) / dt;
   }
-  // What the state says of the way on: the plan's, held or not; else where the setpoint goes.
-  onward_W_ = v.landed || cmd.motors_off             ? Eigen::Vector3d::Zero()
-              : OnAPath(flight_) && !Held(operator_) ? follower_.Onward()
-                                                     : cmd.setpoint.v_W;
-  if (before == 0.0 && climb_m_ > 0.0) {
-    Emit(out, t, types::Severity::kInfo, "give_way",
-         "agent " + std::to_string(self_) + " climbs clear of traffic below it");
-  }
-  return cmd;
 }
 
 // The peers in the air as last heard, each moved on along its velocity to t, with the way on it

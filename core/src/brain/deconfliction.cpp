@@ -22,6 +22,9 @@ bool DeconflictionParams::IsValid(std::string* error) const {
     return fail("deconfliction max_age_s must be positive and max_climb_m not negative");
   }
   if (!(climb_rate_m_s > 0.0)) return fail("deconfliction climb_rate_m_s must be positive");
+  if (!(aside_m >= 0.0 && aside_speed_m_s > 0.0)) {
+    return fail("deconfliction aside_m must not be negative and aside_speed_m_s must be positive");
+  }
   return true;
 }
 
@@ -228,13 +231,53 @@ bool HoldForTraffic(const Eigen::Vector3d& p_W,
     // or not: a rescuer setting off on a shallow descent along a row of bases passed under one
     // coming down onto its base faster (fuzz seed 2004: 4.1 m).
     const bool across = from_rest && std::abs(o.v_W.z()) >= kVerticalMS && gap * o.v_W.z() > 0.0;
+    // Setting off down (up) onto a peer of any rank under (over) it, there already and holding
+    // its level: the one there stands aside first (StandAside) or goes on its way. A searcher
+    // over its base came down onto a rescuer climbing out from a collection on that base (fuzz
+    // seed 3004: 1.6 m). (One still to come across is not waited for: waiting in its level is
+    // worse than going on down out of it.)
+    const bool onto = from_rest && !level && gap * onward_W.z() < 0.0 &&
+                      std::abs(o.v_W.z()) < kVerticalMS &&
+                      (o.p_W - p_W).head<2>().norm() < params.protect_h_m;
     const double closing = onward_W.z() - o.v_W.z();
-    if (across &&
+    if ((across || onto) &&
         ClosesIn(p_W, onward_W, {o.p_W, o.v_W}, gap, closing, params, params.protect_v_m)) {
       return true;
     }
   }
   return towards && here_clear;
+}
+
+Eigen::Vector2d StandAside(const Eigen::Vector3d& p_W,
+                           const Eigen::Vector3d& onward_W,
+                           int rank,
+                           const std::vector<Traffic>& traffic,
+                           const DeconflictionParams& params,
+                           double climbed_m) {
+  constexpr double kInPlaceMS = 1.0;  // slower than this across is climbing or holding in place
+  Eigen::Vector2d aside = Eigen::Vector2d::Zero();
+  if (onward_W.head<2>().norm() >= kInPlaceMS) return aside;  // leaving the column anyway
+  const Eigen::Vector3d column(0.0, 0.0, onward_W.z());
+  const double z = p_W.z() + climbed_m;
+  const double clear = params.protect_h_m + params.aside_m;
+  for (const auto& o : traffic) {
+    if (o.rank >= rank || o.p_W.z() <= z) continue;  // it stands aside, or is topped by a climb
+    const Eigen::Vector2d off = (p_W - o.p_W).head<2>();
+    if (off.norm() >= params.protect_h_m) continue;
+    bool in_place = true, closes = false;
+    for (const Motion& m : Ways(o)) {
+      in_place = in_place && m.v_W.head<2>().norm() < kInPlaceMS;
+      closes = closes || ClosesIn(p_W, column, m, z - m.p_W.z(), column.z() - m.v_W.z(), params,
+                                  params.protect_v_m);
+    }
+    if (!in_place || !closes) continue;
+    const double turn = 2.399963 * rank;  // the golden angle: no two ranks the same way
+    const Eigen::Vector2d away =
+        off.norm() > 0.5 ? off.normalized() : Eigen::Vector2d(std::cos(turn), std::sin(turn));
+    const Eigen::Vector2d want = o.p_W.head<2>() + clear * away - p_W.head<2>();
+    if (want.norm() > aside.norm()) aside = want;
+  }
+  return aside;
 }
 
 }  // namespace swarm::brain

@@ -245,6 +245,58 @@ TEST(ClimbToClear, SaysWhenTrafficAboveLeavesNoRoomForTheClimbAConflictAheadNeed
   EXPECT_FALSE(blocked);
 }
 
+TEST(HoldForTraffic, SettingOffDownOntoOneHoldingItsLevelBelowWaitsForAnyRank) {
+  // Over its base at 158 m, about to come down at 3 m/s; a peer of higher rank holds 149 m
+  // 1.6 m across (a rescuer at a collection on the base).
+  const Eigen::Vector3d p(0, 0, 158), down(0, 0, -3);
+  Traffic below{17, 16, Eigen::Vector3d(1.3, 0.9, 149), Eigen::Vector3d::Zero()};
+  EXPECT_TRUE(HoldForTraffic(p, down, 7, {below}, kParams, 0.0, true));
+  EXPECT_FALSE(HoldForTraffic(p, down, 7, {below}, kParams, 0.0, false)) << "not setting off";
+  below.p_W.x() = 10.0;
+  EXPECT_FALSE(HoldForTraffic(p, down, 7, {below}, kParams, 0.0, true)) << "stood aside";
+  // Still to come across at its level, 30 m off: going on down out of its level is better.
+  const Traffic crossing{6, 16, Eigen::Vector3d(30, 0, 150), Eigen::Vector3d(-10, 0, 0)};
+  EXPECT_FALSE(HoldForTraffic(Eigen::Vector3d(0, 0, 152), down, 7, {crossing}, kParams, 0.0, true));
+}
+
+TEST(StandAside, OffTheColumnOfALowerRankComingDownThroughItsLevel) {
+  // Holding at 149 m, its plan to climb, 1.6 m across from a lower rank over it at 158 m that
+  // says it comes down: no climb tops it, no wait lets it by.
+  const Eigen::Vector3d p(1.3, 0.9, 149), up(0, 0, 5);
+  const Eigen::Vector3d over(0, 0, 158);
+  const Traffic landing{8, 7, over, Eigen::Vector3d::Zero(),
+                        Motion{over, Eigen::Vector3d(0, 0, -3)}};
+  const Eigen::Vector2d aside = StandAside(p, up, 16, {landing}, kParams, 0.0);
+  const double clear = kParams.protect_h_m + kParams.aside_m;
+  EXPECT_NEAR((p.head<2>() + aside - over.head<2>()).norm(), clear, 1e-9);
+  EXPECT_GT(aside.dot(p.head<2>() - over.head<2>()), 0.0) << "away from it";
+  // Straight under it: a way of its own rank's, the same every time.
+  const Eigen::Vector3d under(0, 0, 149);
+  const Eigen::Vector2d a = StandAside(under, up, 16, {landing}, kParams, 0.0);
+  EXPECT_NEAR(a.norm(), clear, 1e-9);
+  EXPECT_TRUE(a.isApprox(StandAside(under, up, 16, {landing}, kParams, 0.0)));
+  EXPECT_FALSE(a.isApprox(StandAside(under, up, 15, {landing}, kParams, 0.0)));
+}
+
+TEST(StandAside, NotForAHigherRankOneBelowOnePassingOrAPlanOnTheMove) {
+  const Eigen::Vector3d p(1.3, 0.9, 149), up(0, 0, 5);
+  const Eigen::Vector3d over(0, 0, 158);
+  const Traffic landing{8, 7, over, Eigen::Vector3d::Zero(),
+                        Motion{over, Eigen::Vector3d(0, 0, -3)}};
+  EXPECT_TRUE(StandAside(p, up, 5, {landing}, kParams, 0.0).isZero()) << "it stands aside";
+  Traffic below = landing;
+  below.p_W.z() = 140.0;
+  below.onward = Motion{below.p_W, Eigen::Vector3d(0, 0, 3)};
+  EXPECT_TRUE(StandAside(p, up, 16, {below}, kParams, 0.0).isZero()) << "a climb tops it";
+  const Traffic passing{8, 7, over, Eigen::Vector3d(10, 0, -1)};
+  EXPECT_TRUE(StandAside(p, up, 16, {passing}, kParams, 0.0).isZero()) << "it goes by";
+  EXPECT_TRUE(StandAside(p, Eigen::Vector3d(10, 0, 5), 16, {landing}, kParams, 0.0).isZero())
+      << "it flies out of the column anyway";
+  const Traffic high{8, 7, Eigen::Vector3d(0, 0, 190), Eigen::Vector3d::Zero()};
+  EXPECT_TRUE(StandAside(p, Eigen::Vector3d::Zero(), 16, {high}, kParams, 0.0).isZero())
+      << "holding, well under one holding";
+}
+
 TEST(DeconflictionParams, AreValidated) {
   std::string error;
   EXPECT_TRUE(DeconflictionParams{}.IsValid(&error)) << error;
@@ -255,6 +307,10 @@ TEST(DeconflictionParams, AreValidated) {
   p = {};
   p.enough_v_m = 20.0;
   EXPECT_FALSE(p.IsValid(&error));
+  p = {};
+  p.aside_speed_m_s = 0.0;
+  EXPECT_FALSE(p.IsValid(&error));
+  EXPECT_NE(error.find("aside_speed_m_s"), std::string::npos);
 }
 
 }  // namespace

@@ -555,6 +555,10 @@ TEST(MissionSim, AClimbInARowDepartureStaysUnderOneOvertakingItFromBehind) {
   for (const auto& id : sim.ids()) EXPECT_FALSE(sim.agent(id).View().landed) << "agent " << id;
 }
 
+TEST(MissionSim, ARescuerAtACollectionOnABaseStandsAsideForItsSearcherToLand) {
+  ExpectApartAndSwept("collection_on_a_base.yaml", 3004);
+}
+
 // Every agent down on its own base, unhurt, with the landing charge of its airframe left.
 void ExpectHomeWithTheLandingCharge(const MissionSim& sim, const std::string& airframe_name) {
   physics::Airframe airframe;

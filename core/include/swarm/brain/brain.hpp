@@ -169,6 +169,19 @@ class Brain {
   double SocToFly(const Eigen::Vector3d& from, const std::vector<Leg>& legs, double soc_now) const;
   /// The peers in the air as last heard, moved on along their velocities to mission time t.
   std::vector<Traffic> HeardTraffic(double t) const;
+  /// What giving way to traffic asks of the plan flown to `cmd` (from `planned`, the vehicle
+  /// without the layers of climb and step aside on top).
+  struct GiveWay {
+    double climb_m = 0.0;                               ///< over the planned level
+    bool wait = false;                                  ///< hold the plan where it is
+    Eigen::Vector2d aside_W = Eigen::Vector2d::Zero();  ///< off the plan's column
+  };
+  GiveWay DecideGiveWay(const VehicleView& v,
+                        const VehicleView& planned,
+                        const Command& cmd,
+                        double t) const;
+  /// Flies the layers of climb and step aside towards what `give` asks, on top of `cmd`.
+  void FlyGiveWay(const GiveWay& give, bool steer, const VehicleView& v, double dt, Command* cmd);
   /// Whether a reporter is gone, for the reports this agent answers for.
   DetectionDesk::Gone ReporterGone() const;
   /// Goes home when the charge left is what the way home needs (or below the floor).
@@ -278,9 +291,10 @@ class Brain {
 
   types::AgentId last_leader_ = types::kNoAgent;
   double leader_since_p_ = 0.0;
-  std::optional<double> exhausted_since_p_;  // no searcher able since (protocol s)
-  double climb_m_ = 0.0;                     // giving way: above the planned level
-  std::map<types::AgentId, int> ranks_;      // every agent's LayerRank
+  std::optional<double> exhausted_since_p_;            // no searcher able since (protocol s)
+  double climb_m_ = 0.0;                               // giving way: above the planned level
+  Eigen::Vector2d aside_W_ = Eigen::Vector2d::Zero();  // giving way: off the plan's column
+  std::map<types::AgentId, int> ranks_;                // every agent's LayerRank
   double next_republish_p_ = 0.0;
   double next_report_p_ = 0.0;
 };

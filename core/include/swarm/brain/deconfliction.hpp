@@ -34,6 +34,8 @@ struct DeconflictionParams {
   /// it before the conflict begins is not climbed for: the climb would cross its level as it passes
   /// (an agent descending to land climbed back into the level of one crossing over it, 1.9 m).
   double climb_rate_m_s = 5.0;
+  double aside_m = 2.0;          ///< standing aside: this much beyond protect_h_m from the peer
+  double aside_speed_m_s = 2.0;  ///< and moving there (and back) at up to this speed
   bool IsValid(std::string* error) const;
 };
 
@@ -117,7 +119,9 @@ double ClimbToClear(const std::vector<Motion>& own,
 ///    its states, the moment a hovering one sets off does not (states come seconds apart at a
 ///    time scale or in a large swarm), so the one setting off is the one that sees it coming.
 ///    One left its hover across the way of one coming down to its commence point: 2.6 m.
-///    (The climbing one does not wait for one hovering: no wait of either kind answers it.)
+///  - `from_rest`, climbing or descending, it would come within protect_v_m of the level of a
+///    peer of any rank over (under) it, within protect_h_m across and holding its level: the one
+///    in the way stands aside (StandAside) or flies on first.
 bool HoldForTraffic(const Eigen::Vector3d& p_W,
                     const Eigen::Vector3d& onward_W,
                     int rank,
@@ -125,5 +129,21 @@ bool HoldForTraffic(const Eigen::Vector3d& p_W,
                     const DeconflictionParams& params,
                     double climbed_m,
                     bool from_rest);
+
+/// Where, across, an agent of `rank` must stand off its plan's column to let a lower-ranked peer
+/// over it come down through its level (or one hovering over it stay there while its own plan
+/// climbs): the offset from `p_W` (zero: none). Only for a plan climbing, descending or holding
+/// in place (`onward_W` level speed under 1 m/s) and a peer hovering or moving up or down over
+/// it (within protect_h_m across, all its Ways under 1 m/s across) that comes within protect_v_m
+/// of its level: it can neither climb over that one nor wait it out. Away from the peer, to
+/// protect_h_m + aside_m from it; straight over each other, in a direction set by `rank`.
+/// A rescuer climbing out from a collection on a searcher's base waited under the searcher
+/// hovering over its base, then climbed into it as it came down to land (fuzz seed 3004: 1.6 m).
+Eigen::Vector2d StandAside(const Eigen::Vector3d& p_W,
+                           const Eigen::Vector3d& onward_W,
+                           int rank,
+                           const std::vector<Traffic>& traffic,
+                           const DeconflictionParams& params,
+                           double climbed_m);
 
 }  // namespace swarm::brain
