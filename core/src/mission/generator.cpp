@@ -43,6 +43,10 @@ constexpr double kBoundRatio[] = {1.25, 1.8, 1.8, 3.1};  // in kStrategies' orde
 // The strongest wind at 20 ft a swarm without a crew at its base is sent into: one pack each,
 // sized in still air, did not sweep the area into 6.6-8.4 m/s (fuzz seeds 65, 220, 310, 540).
 constexpr double kOnePackWindMS = 4.0;
+// And on one pack each, a quarter more time than the strategy's bound ratio: the last cells are
+// handed to whoever is left when everyone is low, and sized to the ratio alone, hybrid searches
+// came home with 99.8-99.97 % swept (fuzz seeds 1850, 2530, 3595, 3965).
+constexpr double kOnePackMargin = 1.25;
 
 double SweepableArea(const physics::Airframe& airframe,
                      int searchers,
@@ -140,6 +144,33 @@ Eigen::Vector2d Centroid(const Polygon& p) {
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
   for (const auto& v : p) c += v;
   return c / static_cast<double>(p.size());
+}
+
+// Shrinks `area` about its centroid, where it must, to what one pack each sweeps when the way
+// out and back is the farthest a base can be from a vertex (BaseFor: 800 m beyond the box, so
+// at most 800 m plus the box's diagonal), not the mean SweepableArea takes: on their first
+// packs, searchers from a base 700 m south of a long area came home with 99.9 % swept (fuzz
+// seeds 3595, 3965, 3995, 4005).
+void FitOnePack(const physics::Airframe& airframe,
+                int searchers,
+                double height_m,
+                double bound_ratio,
+                Polygon* area) {
+  const double flight_s = kUsableFraction * physics::HoverEnduranceS(airframe);
+  const double rate_m2_s =
+      kCruiseMS * (1.0 - kSweepOverlap) * planning::CameraParams{}.SweepWidth(height_m);
+  for (int k = 0; k < 8; ++k) {  // the way shrinks with the area: settle on both
+    const auto [lo, hi] = planning::Bounds(*area);
+    const double way_m = 800.0 + (hi - lo).norm();
+    const double sweep_s =
+        std::max(60.0, flight_s - 2.0 * way_m / kCruiseMS - 2.0 * height_m / kClimbMS);
+    const double fits_m2 = searchers * sweep_s * rate_m2_s / (kOnePackMargin * bound_ratio);
+    const double area_m2 = std::abs(planning::Area(*area));
+    if (area_m2 <= fits_m2) return;
+    const double scale = std::sqrt(fits_m2 / area_m2);
+    const Eigen::Vector2d c = Centroid(*area);
+    for (auto& v : *area) v = (c + scale * (v - c)).array().round().matrix();  // whole metres
+  }
 }
 
 // Where a survivor lies: anywhere, on an edge (a centimetre inside), on a corner, near a peak.
@@ -310,7 +341,12 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
       SweepableArea(airframe, searchers, height_m, kBoundRatio[pick], 1e6 * g.max_area_km2);
   const double min_m2 = std::min(1e6 * g.min_area_km2, max_m2);
   const double area_m2 = std::exp(Uniform(&rng, std::log(min_m2), std::log(max_m2)));
-  const Polygon area = Area(&rng, n, n == 3 || Chance(&rng, 0.5), area_m2);
+  Polygon area = Area(&rng, n, n == 3 || Chance(&rng, 0.5), area_m2);
+  // Four seeds in five have a crew at the base swapping spent packs (below); the fifth
+  // searches on the packs it took off with, so its area is sized again to one pack against
+  // the farthest the base can be from a corner (FitOnePack).
+  const bool swaps = seed % 5 != 0;
+  if (!swaps) FitOnePack(airframe, searchers, height_m, kBoundRatio[pick], &area);
   std::vector<Eigen::Vector2d> peaks;
   const std::string peak_yaml =
       g.max_peak_m > 0.0 ? PeaksYaml(&rng, area, g.max_peak_m, &peaks) : "";
@@ -330,7 +366,6 @@ std::string RandomScenarioYaml(std::uint64_t seed, const GeneratorParams& g) {
   // Four seeds in five have a crew at the base swapping spent packs, in 90-180 s (likewise
   // from the seed); the fifth searches on the packs it took off with, in a wind of up to
   // kOnePackWindMS: the area is sized to one pack in still air.
-  const bool swaps = seed % 5 != 0;
   if (swaps) y << "battery_swap_s: " << 60 + 30 * (seed % 5) << "\n";
   // A wind the airframe is flown in at the top layer (the loader refuses stronger ones), and in
   // which a sortie reaches the area's farthest vertex and comes back at that level: the rescue

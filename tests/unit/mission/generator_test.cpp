@@ -3,12 +3,15 @@
 // outside, every strategy, survivors on edges and corners, wind with turbulence, terrain).
 #include "swarm/mission/generator.hpp"
 
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
 
 #include "swarm/mission/scenario.hpp"
+#include "swarm/physics/airframe.hpp"
 #include "swarm/planning/geometry.hpp"
+#include "swarm/planning/sensor.hpp"
 
 namespace swarm::mission {
 namespace {
@@ -93,6 +96,35 @@ TEST(ScenarioGenerator, EveryScenarioIsValidAndTheSeedsSpanTheSpace) {
   EXPECT_GT(peaks, 50);
   EXPECT_GT(rescuers, 50);
   EXPECT_GT(rescued, 40) << "scenarios with rescuers and survivors to serve";
+}
+
+TEST(ScenarioGenerator, AnAreaSearchedOnOnePackIsSweptInItFromWhereTheBaseIs) {
+  // Each searcher's share, at cruise over the camera's sweep (less the 5 % overlap), in 70 % of
+  // a pack's hover endurance less the way to the farthest vertex and back and the climbs, at
+  // the strategy's ratio to that bound and a quarter more (docs/faults.md).
+  const std::map<std::string, double> ratio = {{"distributed", 1.25},
+                                               {"squadron_centralised", 1.8},
+                                               {"squadron_decentralised", 1.8},
+                                               {"hybrid", 3.1}};
+  int one_pack = 0;
+  for (std::uint64_t seed = 5; seed <= 1500; seed += 5) {
+    const Scenario s = ParseScenario(RandomScenarioYaml(seed), "random.yaml");
+    ASSERT_EQ(s.battery_swap_s, 0.0) << seed;
+    ++one_pack;
+    physics::Airframe airframe;
+    ASSERT_TRUE(physics::AirframeByName(s.agents.front().airframe, &airframe));
+    int searchers = 0;
+    for (const auto& a : s.agents) searchers += a.role == types::Role::kSearch;
+    double far_m = 0.0;
+    for (const auto& v : s.area_W) far_m = std::max(far_m, (v - s.base_W).norm());
+    const double sweep_s = 0.7 * physics::HoverEnduranceS(airframe) - 2.0 * far_m / 10.0 -
+                           2.0 * s.search_height_m / 5.0;
+    const double rate_m2_s = 10.0 * 0.95 * planning::CameraParams{}.SweepWidth(s.search_height_m);
+    const double fits_m2 =
+        searchers * std::max(60.0, sweep_s) * rate_m2_s / (1.25 * ratio.at(ToString(s.strategy)));
+    EXPECT_LE(planning::Area(s.area_W), fits_m2 * 1.001) << "seed " << seed;
+  }
+  EXPECT_EQ(one_pack, 300);
 }
 
 TEST(ScenarioGenerator, TheSameSeedMakesTheSameScenario) {
