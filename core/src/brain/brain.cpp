@@ -38,6 +38,18 @@ const mission::AgentSpec& SpecOf(const mission::Scenario& s, AgentId id) {
   return *spec;
 }
 
+// The cells a searcher's share of another's must hold at least (ReallocationParams); never in a
+// squadron, whose members fly their passes as one.
+int RebalanceMinCells(const mission::Scenario& s, const BrainParams& params) {
+  if (params.rebalance_min_share_m2 <= 0.0 ||
+      s.strategy == mission::Strategy::kSquadronCentralised ||
+      s.strategy == mission::Strategy::kSquadronDecentralised) {
+    return 0;
+  }
+  return std::max(1, static_cast<int>(std::lround(params.rebalance_min_share_m2 /
+                                                  (s.coverage_cell_m * s.coverage_cell_m))));
+}
+
 }  // namespace
 
 double SearchLowerBoundS(const mission::Scenario& s, const BrainParams& params) {
@@ -106,8 +118,8 @@ Brain::Brain(const mission::Scenario& scenario,
       desk_(self, incarnation, params_.Detection(), terrain_),
       dispatcher_({params_.association_m, params_.collection_radius_m,
                    params_.search_exhausted_after_s, scenario.battery_swap_s > 0.0}),
-      reallocator_(
-          {params_.orphan_persistence_s, params_.startup_grace_s, params_.leaderless_takeover_s}),
+      reallocator_({params_.orphan_persistence_s, params_.startup_grace_s,
+                    params_.leaderless_takeover_s, RebalanceMinCells(scenario, params_)}),
       energy_(params_.energy,
               scenario.wind,
               mission::AirframeOf(spec_),
@@ -1235,10 +1247,17 @@ void Brain::MaybeReallocate(const VehicleView& v, double t, Outbox* out) {
   const auto next = reallocator_.LeaderStep(ViewAt(v, t));
   if (!next) return;
   out->allocation.push_back(*next);
-  Emit(out, t, types::Severity::kWarning, "reallocation",
-       "leader " + std::to_string(self_) + " re-allocates the uncovered area: v" +
-           std::to_string(next->version) + ", " + std::to_string(next->assignments.size()) +
-           " searcher(s)");
+  if (reallocator_.shared_work()) {
+    Emit(out, t, types::Severity::kInfo, "work_shared",
+         "leader " + std::to_string(self_) +
+             " shares the busiest searcher's area with idle ones: v" +
+             std::to_string(next->version));
+  } else {
+    Emit(out, t, types::Severity::kWarning, "reallocation",
+         "leader " + std::to_string(self_) + " re-allocates the uncovered area: v" +
+             std::to_string(next->version) + ", " + std::to_string(next->assignments.size()) +
+             " searcher(s)");
+  }
   Adopt(*next, t, out);
 }
 

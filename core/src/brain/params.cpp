@@ -78,6 +78,7 @@ bool ProtocolsValid(const BrainParams& p, Checker& c) {
          c.NonNegative("lost_searcher_keeps_cells_s", p.lost_searcher_keeps_cells_s) &&
          c.NonNegative("startup_grace_s", p.startup_grace_s) &&
          c.Positive("leaderless_takeover_s", p.leaderless_takeover_s) &&
+         c.NonNegative("rebalance_min_share_m2", p.rebalance_min_share_m2) &&
          c.Positive("search_exhausted_after_s", p.search_exhausted_after_s);
 }
 

@@ -19,7 +19,9 @@ bool ReallocationParams::IsValid(std::string* error) const {
                "non-negative") &&
          check("startup_grace_s", startup_grace_s, startup_grace_s >= 0.0, "non-negative") &&
          check("leaderless_takeover_s", leaderless_takeover_s, leaderless_takeover_s > 0.0,
-               "positive");
+               "positive") &&
+         check("rebalance_min_cells", rebalance_min_cells, rebalance_min_cells >= 0,
+               "non-negative");
 }
 
 Reallocator::Reallocator(ReallocationParams params) : params_(params) {
@@ -95,8 +97,9 @@ std::optional<types::Allocation> Reallocator::LeaderStep(const SwarmView& v) {
   const std::vector<int> orphans = coordination::OrphanCells(*v.owner, *v.grid, v.keeping);
   if (orphans.empty() && !inherited) {
     orphans_since_p_.reset();
-    return std::nullopt;
+    return ShareWork(v);
   }
+  idle_since_p_.reset();
   // Orphans must persist a moment: coverage from their owner may still be in flight. Nothing
   // is in flight from an owner unavailable, or silent, for that long (a lost one was silent for
   // the liveliness lease before it was found lost), so its cells go at once.
@@ -105,7 +108,26 @@ std::optional<types::Allocation> Reallocator::LeaderStep(const SwarmView& v) {
                     OwnersLongGone(v, orphans);
   if (!ripe) return std::nullopt;
   orphans_since_p_.reset();
+  shared_work_ = false;
   return Next(v);
+}
+
+std::optional<types::Allocation> Reallocator::ShareWork(const SwarmView& v) {
+  if (params_.rebalance_min_cells <= 0) return std::nullopt;
+  auto next =
+      coordination::Rebalance(*v.allocation, *v.grid, v.searchers, params_.rebalance_min_cells,
+                              v.self, v.term, v.allocation->version + 1, v.t);
+  if (!next) {
+    idle_since_p_.reset();
+    return std::nullopt;
+  }
+  // Idle a moment first: the coverage that says a searcher is done may still be in flight
+  // from the one it would help, and a searcher just done may be given more by then.
+  if (!idle_since_p_) idle_since_p_ = v.p;
+  if (v.p - *idle_since_p_ < params_.orphan_persistence_s) return std::nullopt;
+  idle_since_p_.reset();
+  shared_work_ = true;
+  return next;
 }
 
 std::optional<types::Allocation> Reallocator::Takeover(const SwarmView& v) const {

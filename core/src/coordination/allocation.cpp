@@ -306,4 +306,91 @@ types::Allocation Reallocate(const types::Allocation& current,
   return out;
 }
 
+namespace {
+
+// The uncovered cells each able searcher holds.
+std::map<types::AgentId, std::vector<int>> HeldUncovered(const std::vector<types::AgentId>& owner,
+                                                         const planning::CoverageGrid& grid,
+                                                         const std::vector<SearcherStatus>& able) {
+  std::map<types::AgentId, std::vector<int>> held;
+  for (const auto& s : able) held[s.id];
+  for (int c : grid.UncoveredCells()) {
+    const auto it = held.find(owner[static_cast<size_t>(c)]);
+    if (it != held.end()) it->second.push_back(c);
+  }
+  return held;
+}
+
+}  // namespace
+
+std::optional<types::Allocation> Rebalance(const types::Allocation& current,
+                                           const planning::CoverageGrid& grid,
+                                           std::vector<SearcherStatus> searchers,
+                                           int min_share_cells,
+                                           types::AgentId issuer,
+                                           std::uint32_t term,
+                                           std::uint32_t version,
+                                           double mission_time_s) {
+  std::sort(searchers.begin(), searchers.end(),
+            [](const SearcherStatus& a, const SearcherStatus& b) { return a.id < b.id; });
+  std::vector<SearcherStatus> able;
+  for (const auto& s : searchers) {
+    if (s.available && s.health > 0.0) able.push_back(s);
+  }
+  const auto held = HeldUncovered(OwnerMap(current, grid), grid, able);
+  const SearcherStatus* busy = nullptr;
+  std::vector<const SearcherStatus*> idle;
+  for (const auto& s : able) {
+    const size_t n = held.at(s.id).size();
+    if (n == 0) idle.push_back(&s);
+    if (!busy || n > held.at(busy->id).size()) busy = &s;
+  }
+  const int min_share = std::max(1, min_share_cells);
+  if (!busy || idle.empty()) return std::nullopt;
+  const std::vector<int>& cells = held.at(busy->id);  // the most, the first by id of those tied
+  if (static_cast<int>(cells.size()) < 2 * min_share) return std::nullopt;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (int c : cells) centre += grid.CellCenter(c);
+  centre /= static_cast<double>(cells.size());
+  std::stable_sort(idle.begin(), idle.end(), [&](const auto* a, const auto* b) {
+    return (a->p_W - centre).norm() < (b->p_W - centre).norm();
+  });
+  idle.resize(std::min(idle.size(), cells.size() / static_cast<size_t>(min_share) - 1));
+  std::vector<const SearcherStatus*> takers = {busy};
+  takers.insert(takers.end(), idle.begin(), idle.end());
+  std::vector<Eigen::Vector2d> where;
+  std::vector<double> weights;
+  for (const auto* s : takers) {
+    where.push_back(s->p_W);
+    weights.push_back(s->health);
+  }
+  const auto cut = planning::RepartitionCells(grid, cells, where, weights);
+  types::Allocation out = current;
+  out.issuer_id = issuer;
+  out.term = term;
+  out.version = version;
+  out.mission_time_s = mission_time_s;
+  for (size_t k = 0; k < takers.size(); ++k) {
+    auto regions = CellsToRegions(grid, FillCoveredGaps(grid, cut[k]));
+    if (regions.size() > kMaxRegionsPerAssignment) return std::nullopt;
+    auto it = std::find_if(out.assignments.begin(), out.assignments.end(),
+                           [&](const auto& a) { return a.agent_id == takers[k]->id; });
+    if (it == out.assignments.end()) {
+      types::AreaAssignment a;
+      a.agent_id = takers[k]->id;
+      a.pattern = types::SearchPattern::kParallelTrack;
+      it = out.assignments.insert(out.assignments.end(), a);
+    }
+    it->regions = std::move(regions);
+  }
+  // Each share held by its taker, whatever else the others' regions overlap.
+  const auto owner = OwnerMap(out, grid);
+  for (size_t k = 0; k < takers.size(); ++k) {
+    for (int c : cut[k]) {
+      if (owner[static_cast<size_t>(c)] != takers[k]->id) return std::nullopt;
+    }
+  }
+  return out;
+}
+
 }  // namespace swarm::coordination

@@ -1,7 +1,8 @@
 // The re-allocation's clocks: orphans wait out their persistence unless their owners are long
 // gone, a recently lost searcher keeps its cells, no quorum or the startup grace hands out
 // nothing, an inherited allocation is re-issued under the new term, and a leaderless swarm's
-// searchers take over only after leaderless_takeover_s.
+// searchers take over only after leaderless_takeover_s; with nothing orphaned, an idle searcher
+// takes a share of the busiest one's cells (where enabled).
 #include "swarm/brain/reallocator.hpp"
 
 #include <stdexcept>
@@ -181,6 +182,35 @@ TEST(Reallocator, ALeaderlessSwarmTakesOverOnlyAfterTheTakeoverTime) {
   f.reallocator.Track({1, 2, 3}, {1, 2}, false, 25.1);
   EXPECT_FALSE(f.reallocator.TakeoverDue(40.0));
   EXPECT_DOUBLE_EQ(f.reallocator.leaderless_for_s(40.0), 0.0);
+}
+
+TEST(Reallocator, AnIdleSearcherTakesAShareOfTheBusiestOnesCellsOnceIdleAWhile) {
+  Fixture f;
+  // Given searcher 3 done with its 100 m (and 2 with half of its own), nothing orphaned
+  f.grid.RecordLook(planning::Rectangle({200, 0}, {300, 100}), 1.0);
+  f.grid.RecordLook(planning::Rectangle({100, 0}, {150, 100}), 1.0);
+  f.owner = coordination::OwnerMap(f.allocation, f.grid);
+  // Then, off by default, nothing is handed out
+  EXPECT_FALSE(f.reallocator.LeaderStep(f.At(10.0, {1, 2, 3})));
+  // And with shares of 30 cells, 3 takes one of 1's hundred once idle the orphan persistence
+  ReallocationParams params;
+  params.rebalance_min_cells = 30;
+  Reallocator sharing(params);
+  EXPECT_FALSE(sharing.LeaderStep(f.At(10.0, {1, 2, 3})));
+  EXPECT_FALSE(sharing.LeaderStep(f.At(10.2, {1, 2, 3})));
+  const auto next = sharing.LeaderStep(f.At(10.31, {1, 2, 3}));
+  ASSERT_TRUE(next.has_value());
+  EXPECT_TRUE(sharing.shared_work());
+  const auto owner = coordination::OwnerMap(*next, f.grid);
+  int three = 0;
+  for (int c : f.grid.UncoveredCells()) three += owner[static_cast<size_t>(c)] == 3;
+  EXPECT_GE(three, 30);
+  // And an orphan re-allocation is not a share of work
+  f.allocation = *next;
+  f.owner = owner;
+  f.ThreeDropsOutAt(20.0);
+  ASSERT_TRUE(sharing.LeaderStep(f.At(20.31, {1, 2})).has_value());
+  EXPECT_FALSE(sharing.shared_work());
 }
 
 TEST(Reallocator, InvalidParamsAreRefusedNamingTheField) {

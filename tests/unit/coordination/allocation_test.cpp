@@ -171,6 +171,59 @@ TEST(ReallocateTest, OrphansGoToTheAvailableAndTheRestIsKept) {
   EXPECT_LT(fresh_count, 30);
 }
 
+TEST(RebalanceTest, TheBusiestSearchersCellsAreSharedWithTheIdleOnesNearThem) {
+  // 400 x 100 m in 10 m cells, in four 100 m columns of searchers 1-4; 3 and 4 have swept theirs.
+  planning::CoverageGrid grid(planning::Rectangle({0, 0}, {400, 100}), 10.0);
+  std::vector<SearcherStatus> all;
+  for (int i = 1; i <= 4; ++i) {
+    all.push_back({static_cast<types::AgentId>(i), true, 1.0, {100.0 * i - 50.0, 50.0}});
+  }
+  const types::Allocation first =
+      ComputeAllocation(grid, all, 1, 1, 1, types::SearchPattern::kParallelTrack, 0.0);
+  grid.RecordLook(planning::Rectangle({200, 0}, {400, 100}), 1.0);  // columns 3 and 4
+  grid.RecordLook(planning::Rectangle({100, 0}, {170, 100}), 1.0);  // most of column 2
+  const auto before = OwnerMap(first, grid);
+  const auto held = [&](const std::vector<types::AgentId>& owner, types::AgentId id) {
+    int n = 0;
+    for (int c : grid.UncoveredCells()) n += owner[static_cast<size_t>(c)] == id;
+    return n;
+  };
+  ASSERT_EQ(held(before, 1), 100);
+  ASSERT_EQ(held(before, 2), 30);
+  const auto next = Rebalance(first, grid, all, 25, 1, 1, 2, 30.0);
+  ASSERT_TRUE(next.has_value());
+  EXPECT_EQ(next->version, 2u);
+  ASSERT_TRUE(PartitionsUncovered(*next, grid));
+  const auto after = OwnerMap(*next, grid);
+  // 1's hundred cells cut in three, 1 and the two idle ones, each of at least 25; 2 keeps its
+  // own thirty.
+  EXPECT_EQ(held(after, 2), 30);
+  EXPECT_GE(held(after, 1), 25);
+  EXPECT_GE(held(after, 3), 25);
+  EXPECT_GE(held(after, 4), 25);
+  EXPECT_EQ(held(after, 1) + held(after, 3) + held(after, 4) + held(after, 2), 130);
+  for (int c : grid.UncoveredCells()) {
+    if (before[static_cast<size_t>(c)] == 2) {
+      EXPECT_EQ(after[static_cast<size_t>(c)], 2);
+    }
+  }
+  for (const auto& a : next->assignments) EXPECT_LE(a.regions.size(), kMaxRegionsPerAssignment);
+  // Shares of at least 40: only one helper, the nearer of 3 and 4.
+  const auto one = Rebalance(first, grid, all, 40, 1, 1, 2, 30.0);
+  ASSERT_TRUE(one.has_value());
+  const auto owner = OwnerMap(*one, grid);
+  EXPECT_GE(held(owner, 3), 40);
+  EXPECT_EQ(held(owner, 4), 0);
+  // Nothing when no share would hold 51, or no one is idle, or the idle one cannot take area.
+  EXPECT_FALSE(Rebalance(first, grid, all, 51, 1, 1, 2, 30.0).has_value());
+  std::vector<SearcherStatus> busy = {all[0], all[1]};
+  EXPECT_FALSE(Rebalance(first, grid, busy, 25, 1, 1, 2, 30.0).has_value());
+  std::vector<SearcherStatus> spent = all;
+  spent[2].available = false;
+  spent[3].health = 0.0;
+  EXPECT_FALSE(Rebalance(first, grid, spent, 25, 1, 1, 2, 30.0).has_value());
+}
+
 TEST(ReallocateTest, OnlySearchersInRangeTakeOver) {
   planning::CoverageGrid grid(planning::Rectangle({0, 0}, {400, 100}), 10.0);
   types::Allocation a;

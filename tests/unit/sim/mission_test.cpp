@@ -272,10 +272,9 @@ TEST(MissionSim, RescuersCanGoAsSurvivorsAreReported) {
 
 TEST(MissionSim, CaseStudyFindsAndRescuesEverySurvivor) {
   MissionSim sim(Load("case_study.yaml"), {}, 1);
-  ASSERT_TRUE(sim.Run(1800.0));
-  ExpectSound(sim);
-  // Hybrid: each searcher held the Voronoi cell of its meeting point.
-  const auto& first = sim.agent(1).brain().allocation();
+  // Hybrid: each searcher holds the Voronoi cell of its meeting point.
+  while (sim.mission_time() < 10.0) sim.Step();
+  const types::Allocation first = sim.agent(1).brain().allocation();
   EXPECT_TRUE(first.version == 0 && first.assignments.size() == 5);
   for (const auto& a : first.assignments) {
     EXPECT_EQ(a.pattern, types::SearchPattern::kExpandingSquare);
@@ -283,6 +282,8 @@ TEST(MissionSim, CaseStudyFindsAndRescuesEverySurvivor) {
     EXPECT_TRUE(planning::Contains(a.regions[0].vertices_W,
                                    sim.scenario().meeting_points_W[a.agent_id - 1u]));
   }
+  ASSERT_TRUE(sim.Run(1800.0));
+  ExpectSound(sim);
   EXPECT_EQ(sim.tracker().TrueSurvivorsRescued(), 10);
   // The thesis' leader is a searcher, and so is ours.
   const auto leader = sim.tracker().leader();
@@ -557,6 +558,16 @@ TEST(MissionSim, AClimbInARowDepartureStaysUnderOneOvertakingItFromBehind) {
 
 TEST(MissionSim, ARescuerAtACollectionOnABaseStandsAsideForItsSearcherToLand) {
   ExpectApartAndSwept("collection_on_a_base.yaml", 3004);
+}
+
+TEST(MissionSim, IdleSearchersTakeSharesOfTheOneStillSweepingALongCell) {
+  const auto sim = FlyData("one_long_voronoi_cell.yaml", 3965);
+  ExpectCompleteWithoutLoss(*sim);
+  EXPECT_DOUBLE_EQ(sim->tracker().coverage(), 1.0);
+  EXPECT_EQ(sim->tracker().TrueSurvivorsFound(), 1);
+  int shared = 0;
+  for (const auto& e : sim->events()) shared += e.code == "work_shared";
+  EXPECT_GT(shared, 0);
 }
 
 // Every agent down on its own base, unhurt, with the landing charge of its airframe left.

@@ -95,6 +95,10 @@ struct BrainParams {
   /// the orphaned cells without one. Redundant at worst (a minority partition may do the
   /// same), never unsafe: coverage merges, reports are counted once by id, layers separate.
   double leaderless_takeover_s = 5.0;
+  /// The leader shares the uncovered cells of the searcher holding the most with searchers
+  /// that hold none (done with their own), when each share is at least this much area; not in
+  /// a squadron (its members fly as one). 0: never. About 30 s of sweeping at 60 m.
+  double rebalance_min_share_m2 = 20000.0;
   /// Once something is swept, no searcher able to search any more (each gone, going home,
   /// landed or low on battery) for this long: the search is over short of the whole area, and
   /// the rescue goes ahead with what was found, not at max_duration_s. Landed searchers never

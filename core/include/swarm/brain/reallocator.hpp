@@ -1,10 +1,11 @@
 // The re-allocation of the uncovered area (algorithm 6.1) and the clocks it runs by. The
 // leader hands out cells whose owner is no longer available (orphans) once they have been
 // orphaned for orphan_persistence_s, at once when every owner has been silent or unavailable
-// that long, and re-issues an inherited allocation under its own term; a leader that hears
-// no quorum hands out nothing. Without a leader for leaderless_takeover_s, a searcher computes
-// the allocation the leader would issue and flies its own share of it. Pure: given the swarm
-// as the brain sees it, it says which allocation to issue or to fly.
+// that long, and re-issues an inherited allocation under its own term; with nothing orphaned,
+// it shares the busiest searcher's cells with those idle that long (where enabled); a leader
+// that hears no quorum hands out nothing. Without a leader for leaderless_takeover_s, a searcher
+// computes the allocation the leader would issue and flies its own share of it. Pure: given the
+// swarm as the brain sees it, it says which allocation to issue or to fly.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +26,9 @@ struct ReallocationParams {
   double orphan_persistence_s = 0.3;   ///< orphans wait this long (protocol s)
   double startup_grace_s = 1.0;        ///< before, an agent never heard may still be starting
   double leaderless_takeover_s = 5.0;  ///< no leader this long: searchers take over
+  /// With no orphans, a searcher idle for the orphan persistence takes a share of the busiest
+  /// one's cells, each share at least this many cells (coordination::Rebalance; 0: never).
+  int rebalance_min_cells = 0;
   bool IsValid(std::string* error) const;
 };
 
@@ -64,6 +68,9 @@ class Reallocator {
              double p);
   /// The leader, once settled: the next allocation when one is due, else nothing.
   std::optional<types::Allocation> LeaderStep(const SwarmView& v);
+  /// Whether the last allocation LeaderStep gave shares a busy searcher's cells (nothing was
+  /// orphaned), rather than re-allocating orphans.
+  bool shared_work() const { return shared_work_; }
   /// No leader for leaderless_takeover_s at protocol time p.
   bool TakeoverDue(double p) const;
   /// How long the swarm has been without a leader at protocol time p (0 with one).
@@ -78,10 +85,15 @@ class Reallocator {
   /// A leader of a newer term than its allocation's re-issues it (followers may hold another).
   static bool Inherited(const SwarmView& v);
   static types::Allocation Next(const SwarmView& v);
+  /// The busiest searcher's cells shared with the idle ones, once they have been idle for the
+  /// orphan persistence.
+  std::optional<types::Allocation> ShareWork(const SwarmView& v);
 
   ReallocationParams params_;
   std::map<types::AgentId, double> unavailable_since_p_;
   std::optional<double> orphans_since_p_;
+  std::optional<double> idle_since_p_;  // a share of the busiest one's cells due since
+  bool shared_work_ = false;
   std::optional<double> leaderless_since_p_;
 };
 

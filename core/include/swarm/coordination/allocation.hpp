@@ -4,6 +4,7 @@
 // computes the same allocation: a leader dying mid-allocation loses nothing.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -80,5 +81,23 @@ types::Allocation Reallocate(const types::Allocation& current,
 
 /// Regions one assignment may hold (the IDL bound).
 constexpr std::size_t kMaxRegionsPerAssignment = 16;
+
+/// Work shared with idle searchers: the uncovered cells of the able searcher holding the most
+/// (at least twice `min_share_cells`) are cut (RepartitionCells, by position and health)
+/// between it and the able searchers holding no uncovered cell, nearest those cells first, as
+/// many as leave every share `min_share_cells` or more. The helpers' old assignments (all swept)
+/// are replaced by their shares, the busy one's by its own; everyone else keeps theirs. Nothing
+/// when no searcher is idle, none holds that much, or the shares would not fit the topic.
+/// Hybrid searchers each held a Voronoi cell of their meeting points; one whose cell took in a
+/// long corner of the area swept it alone for 300 s while the others hovered done, and all went
+/// home on low packs with 99.97 % swept (fuzz seed 3965).
+std::optional<types::Allocation> Rebalance(const types::Allocation& current,
+                                           const planning::CoverageGrid& grid,
+                                           std::vector<SearcherStatus> searchers,
+                                           int min_share_cells,
+                                           types::AgentId issuer,
+                                           std::uint32_t term,
+                                           std::uint32_t version,
+                                           double mission_time_s);
 
 }  // namespace swarm::coordination
