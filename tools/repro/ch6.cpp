@@ -53,7 +53,7 @@ Ratchet RatchetOf(const std::string& id) {
       {"distributed_10", {1.40, 1.08}},
       {"distributed_5_agent2_fails", {1.91, 0.0}},
       {"distributed_10_agent2_fails", {1.81, 0.0}},  // 1.69 until states went out early
-      {"case_study", {2.33, 1.30}},
+      {"case_study", {2.00, 1.30}},
       {"case_study_distributed", {1.36, 1.08}},
   };
   return kRatchet.at(id);
