@@ -215,6 +215,17 @@ std::vector<int> OrphanCells(const types::Allocation& allocation,
 
 namespace {
 
+// The searchers that can take area, ordered by id (so no result depends on the order given).
+std::vector<SearcherStatus> Able(std::vector<SearcherStatus> searchers) {
+  std::sort(searchers.begin(), searchers.end(),
+            [](const SearcherStatus& a, const SearcherStatus& b) { return a.id < b.id; });
+  std::vector<SearcherStatus> able;
+  for (const auto& s : searchers) {
+    if (s.available && s.health > 0.0) able.push_back(s);
+  }
+  return able;
+}
+
 // A share's cells plus the covered cells between them in each column: who holds a covered cell
 // does not matter, and filling the gaps keeps a share of a ragged remainder to few rectangles.
 std::vector<int> FillCoveredGaps(const planning::CoverageGrid& g, const std::vector<int>& cells) {
@@ -246,12 +257,7 @@ types::Allocation Reallocate(const types::Allocation& current,
                              std::uint32_t term,
                              std::uint32_t version,
                              double mission_time_s) {
-  std::sort(searchers.begin(), searchers.end(),
-            [](const SearcherStatus& a, const SearcherStatus& b) { return a.id < b.id; });
-  std::vector<SearcherStatus> able;
-  for (const auto& s : searchers) {
-    if (s.available && s.health > 0.0) able.push_back(s);
-  }
+  const std::vector<SearcherStatus> able = Able(std::move(searchers));
   types::Allocation out;
   out.issuer_id = issuer;
   out.term = term;
@@ -321,6 +327,34 @@ std::map<types::AgentId, std::vector<int>> HeldUncovered(const std::vector<types
   return held;
 }
 
+// Who shares whose cells: the busiest (the first by id of those tied) first, then the idle ones
+// nearest its cells, as many as leave every share min_share cells; nobody when there is none.
+std::vector<const SearcherStatus*> Takers(const std::vector<SearcherStatus>& able,
+                                          const std::map<types::AgentId, std::vector<int>>& held,
+                                          const planning::CoverageGrid& grid,
+                                          int min_share) {
+  const SearcherStatus* busy = nullptr;
+  std::vector<const SearcherStatus*> idle;
+  for (const auto& s : able) {
+    const size_t n = held.at(s.id).size();
+    if (n == 0) idle.push_back(&s);
+    if (!busy || n > held.at(busy->id).size()) busy = &s;
+  }
+  if (!busy || idle.empty()) return {};
+  const std::vector<int>& cells = held.at(busy->id);
+  if (cells.size() < 2 * static_cast<size_t>(min_share)) return {};
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (int c : cells) centre += grid.CellCenter(c);
+  centre /= static_cast<double>(cells.size());
+  std::stable_sort(idle.begin(), idle.end(), [&](const auto* a, const auto* b) {
+    return (a->p_W - centre).norm() < (b->p_W - centre).norm();
+  });
+  idle.resize(std::min(idle.size(), cells.size() / static_cast<size_t>(min_share) - 1));
+  std::vector<const SearcherStatus*> takers = {busy};
+  takers.insert(takers.end(), idle.begin(), idle.end());
+  return takers;
+}
+
 }  // namespace
 
 std::optional<types::Allocation> Rebalance(const types::Allocation& current,
@@ -331,40 +365,17 @@ std::optional<types::Allocation> Rebalance(const types::Allocation& current,
                                            std::uint32_t term,
                                            std::uint32_t version,
                                            double mission_time_s) {
-  std::sort(searchers.begin(), searchers.end(),
-            [](const SearcherStatus& a, const SearcherStatus& b) { return a.id < b.id; });
-  std::vector<SearcherStatus> able;
-  for (const auto& s : searchers) {
-    if (s.available && s.health > 0.0) able.push_back(s);
-  }
+  const std::vector<SearcherStatus> able = Able(std::move(searchers));
   const auto held = HeldUncovered(OwnerMap(current, grid), grid, able);
-  const SearcherStatus* busy = nullptr;
-  std::vector<const SearcherStatus*> idle;
-  for (const auto& s : able) {
-    const size_t n = held.at(s.id).size();
-    if (n == 0) idle.push_back(&s);
-    if (!busy || n > held.at(busy->id).size()) busy = &s;
-  }
-  const int min_share = std::max(1, min_share_cells);
-  if (!busy || idle.empty()) return std::nullopt;
-  const std::vector<int>& cells = held.at(busy->id);  // the most, the first by id of those tied
-  if (static_cast<int>(cells.size()) < 2 * min_share) return std::nullopt;
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  for (int c : cells) centre += grid.CellCenter(c);
-  centre /= static_cast<double>(cells.size());
-  std::stable_sort(idle.begin(), idle.end(), [&](const auto* a, const auto* b) {
-    return (a->p_W - centre).norm() < (b->p_W - centre).norm();
-  });
-  idle.resize(std::min(idle.size(), cells.size() / static_cast<size_t>(min_share) - 1));
-  std::vector<const SearcherStatus*> takers = {busy};
-  takers.insert(takers.end(), idle.begin(), idle.end());
+  const auto takers = Takers(able, held, grid, std::max(1, min_share_cells));
+  if (takers.empty()) return std::nullopt;
   std::vector<Eigen::Vector2d> where;
   std::vector<double> weights;
   for (const auto* s : takers) {
     where.push_back(s->p_W);
     weights.push_back(s->health);
   }
-  const auto cut = planning::RepartitionCells(grid, cells, where, weights);
+  const auto cut = planning::RepartitionCells(grid, held.at(takers[0]->id), where, weights);
   types::Allocation out = current;
   out.issuer_id = issuer;
   out.term = term;
