@@ -114,9 +114,9 @@ std::optional<types::Allocation> Reallocator::LeaderStep(const SwarmView& v) {
 
 std::optional<types::Allocation> Reallocator::ShareWork(const SwarmView& v) {
   if (params_.rebalance_min_cells <= 0) return std::nullopt;
-  auto next =
-      coordination::Rebalance(*v.allocation, *v.grid, v.searchers, params_.rebalance_min_cells,
-                              v.self, v.term, v.allocation->version + 1, v.t);
+  auto next = coordination::Rebalance(*v.allocation, *v.owner, *v.grid, v.searchers,
+                                      params_.rebalance_min_cells, v.self, v.term,
+                                      v.allocation->version + 1, v.t);
   if (!next) {
     idle_since_p_.reset();
     return std::nullopt;

@@ -365,8 +365,21 @@ std::optional<types::Allocation> Rebalance(const types::Allocation& current,
                                            std::uint32_t term,
                                            std::uint32_t version,
                                            double mission_time_s) {
+  return Rebalance(current, OwnerMap(current, grid), grid, std::move(searchers), min_share_cells,
+                   issuer, term, version, mission_time_s);
+}
+
+std::optional<types::Allocation> Rebalance(const types::Allocation& current,
+                                           const std::vector<types::AgentId>& owner_now,
+                                           const planning::CoverageGrid& grid,
+                                           std::vector<SearcherStatus> searchers,
+                                           int min_share_cells,
+                                           types::AgentId issuer,
+                                           std::uint32_t term,
+                                           std::uint32_t version,
+                                           double mission_time_s) {
   const std::vector<SearcherStatus> able = Able(std::move(searchers));
-  const auto held = HeldUncovered(OwnerMap(current, grid), grid, able);
+  const auto held = HeldUncovered(owner_now, grid, able);
   const auto takers = Takers(able, held, grid, std::max(1, min_share_cells));
   if (takers.empty()) return std::nullopt;
   std::vector<Eigen::Vector2d> where;

@@ -99,5 +99,15 @@ std::optional<types::Allocation> Rebalance(const types::Allocation& current,
                                            std::uint32_t term,
                                            std::uint32_t version,
                                            double mission_time_s);
+/// The same from an owner map already computed (OwnerMap of `current`), as the leader keeps one.
+std::optional<types::Allocation> Rebalance(const types::Allocation& current,
+                                           const std::vector<types::AgentId>& owner,
+                                           const planning::CoverageGrid& grid,
+                                           std::vector<SearcherStatus> searchers,
+                                           int min_share_cells,
+                                           types::AgentId issuer,
+                                           std::uint32_t term,
+                                           std::uint32_t version,
+                                           double mission_time_s);
 
 }  // namespace swarm::coordination
