@@ -33,7 +33,7 @@ swarm_warnings(swarm_control_tuning)
 add_library(swarm_planning STATIC src/planning/coverage.cpp src/planning/geometry.cpp
                                   src/planning/partition.cpp src/planning/patterns.cpp
                                   src/planning/rescue.cpp src/planning/sensor.cpp
-                                  src/planning/turns.cpp)
+                                  src/planning/turns.cpp src/planning/cell_sweep.cpp)
 add_library(swarm::planning ALIAS swarm_planning)
 target_link_libraries(swarm_planning PUBLIC swarm::physics Eigen3::Eigen)
 swarm_warnings(swarm_planning)

@@ -84,7 +84,8 @@ gtest_discover_tests(swarm_brain_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 3
 add_executable(swarm_planning_tests
   unit/planning/patterns_test.cpp
   unit/planning/planning_test.cpp
-  unit/planning/turns_test.cpp)
+  unit/planning/turns_test.cpp
+  unit/planning/cell_sweep_test.cpp)
 target_link_libraries(swarm_planning_tests PRIVATE swarm::planning GTest::gtest_main)
 swarm_warnings(swarm_planning_tests)
 gtest_discover_tests(swarm_planning_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120)

@@ -44,16 +44,16 @@ Ratchet RatchetOf(const std::string& id) {
   static const std::map<std::string, Ratchet> kRatchet = {
       {"squadron_centralised_2", {1.49, 1.20}},
       {"squadron_decentralised_2", {1.39, 1.20}},
-      {"distributed_2", {1.21, 1.08}},
+      {"distributed_2", {1.20, 1.08}},
       {"squadron_centralised_5", {1.70, 1.20}},
       {"squadron_decentralised_5", {1.57, 1.20}},
-      {"distributed_5", {1.26, 1.08}},
+      {"distributed_5", {1.25, 1.08}},
       {"squadron_centralised_10", {1.55, 1.20}},
       {"squadron_decentralised_10", {1.33, 1.20}},
       {"distributed_10", {1.40, 1.08}},
-      {"distributed_5_agent2_fails", {1.91, 0.0}},
-      {"distributed_10_agent2_fails", {1.81, 0.0}},  // 1.69 until states went out early
-      {"case_study", {2.00, 1.30}},
+      {"distributed_5_agent2_fails", {1.75, 0.0}},
+      {"distributed_10_agent2_fails", {1.74, 0.0}},
+      {"case_study", {1.80, 1.30}},
       {"case_study_distributed", {1.36, 1.08}},
   };
   return kRatchet.at(id);

@@ -13,6 +13,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "swarm/physics/airframe.hpp"
+#include "swarm/planning/cell_sweep.hpp"
 #include "swarm/planning/partition.hpp"
 #include "swarm/planning/patterns.hpp"
 #include "swarm/planning/rescue.hpp"
@@ -36,6 +37,28 @@ const mission::AgentSpec& SpecOf(const mission::Scenario& s, AgentId id) {
   if (spec == nullptr)
     throw std::invalid_argument("agent " + std::to_string(id) + " not in the scenario");
   return *spec;
+}
+
+// How a searcher sweeps cells at the search height: tracks one spacing apart under a footprint
+// of the camera's width, joined by turns at cruise speed within the guidance's lateral
+// acceleration, each flown on past its track's end (TurnParams), which the cost of a turn counts.
+planning::TurnParams SweepTurns(const BrainParams& params) {
+  planning::TurnParams turns;
+  turns.radius_m =
+      params.cruise_speed_m_s * params.cruise_speed_m_s / params.guidance.turn_accel_m_s2;
+  turns.overrun_m = params.turn_overrun_m;
+  return turns;
+}
+
+planning::CellSweepParams CellSweep(const mission::Scenario& s, const BrainParams& params) {
+  const planning::TurnParams turns = SweepTurns(params);
+  planning::CellSweepParams sweep;
+  sweep.cell_m = s.coverage_cell_m;
+  sweep.sweep_width_m = params.camera.SweepWidth(s.search_height_m);
+  sweep.spacing_m = (1.0 - params.sweep_overlap) * sweep.sweep_width_m;
+  sweep.merge_gap_m = sweep.spacing_m;
+  sweep.turn_cost_m = M_PI * turns.radius_m + 2.0 * turns.overrun_m;
+  return sweep;
 }
 
 // The cells a searcher's share of another's must hold at least (ReallocationParams); never in a
@@ -119,7 +142,8 @@ Brain::Brain(const mission::Scenario& scenario,
       dispatcher_({params_.association_m, params_.collection_radius_m,
                    params_.search_exhausted_after_s, scenario.battery_swap_s > 0.0}),
       reallocator_({params_.orphan_persistence_s, params_.startup_grace_s,
-                    params_.leaderless_takeover_s, RebalanceMinCells(scenario, params_)}),
+                    params_.leaderless_takeover_s, RebalanceMinCells(scenario, params_),
+                    CellSweep(scenario, params_)}),
       energy_(params_.energy,
               scenario.wind,
               mission::AirframeOf(spec_),
@@ -319,20 +343,17 @@ void Brain::Adopt(const types::Allocation& a, double t, Outbox* out) {
   }
 }
 
-// Sweep of a cell-aligned box: transit to its commence point, then a parallel track that keeps
-// the search height above the terrain (the highest ground near the track, so slopes are taken
-// early), which keeps the footprint, and so the track spacing, what it was planned for.
-std::vector<Leg> Brain::SweepLegs(const planning::Polygon& box, const Eigen::Vector3d& from) {
-  const double h = scenario_.search_height_m;
-  const double spacing = (1.0 - params_.sweep_overlap) * params_.camera.SweepWidth(h);
-  // Tracks joined by turns flown at cruise speed within the guidance's lateral acceleration.
-  planning::TurnParams turns;
-  turns.radius_m =
-      params_.cruise_speed_m_s * params_.cruise_speed_m_s / params_.guidance.turn_accel_m_s2;
-  turns.overrun_m = params_.turn_overrun_m;
-  return routes_.Track(
-      planning::JoinTracks(planning::ParallelTrack(box, spacing, from.head<2>()), turns), from,
-      flown_);
+// A sweep of the cells: transit to the first track, then tracks only where the cells lie, at
+// the search height above the highest ground near each (slopes taken early, so the footprint
+// and the spacing stay what they were planned for).
+std::vector<Leg> Brain::SweepCellLegs(const std::vector<int>& cells, const Eigen::Vector3d& from) {
+  if (cells.empty()) return {};
+  std::vector<Eigen::Vector2d> centres;
+  centres.reserve(cells.size());
+  for (int c : cells) centres.push_back(grid_.CellCenter(c));
+  const planning::Path tracks =
+      planning::SweepCells(centres, CellSweep(scenario_, params_), from.head<2>());
+  return routes_.Track(planning::JoinTracks(tracks, SweepTurns(params_)), from, flown_);
 }
 
 // --- Hybrid search ---------------------------------------------------------------------------
@@ -361,71 +382,29 @@ Command Brain::FlyFormation(const VehicleView& v, double t, double dt, Outbox* o
   return cmd;
 }
 
-// Sweeps of the boxes one after another, each time the one with the corner nearest to where the
-// last sweep ended.
-std::vector<Leg> Brain::SweepNearestFirst(std::vector<planning::Polygon> boxes,
-                                          Eigen::Vector3d at) {
-  std::vector<Leg> legs;
-  while (!boxes.empty()) {
-    size_t best = 0;
-    double best_d = 1e18;
-    for (size_t k = 0; k < boxes.size(); ++k) {
-      for (const auto& v : boxes[k]) {
-        const double d = (v - at.head<2>()).norm();
-        if (d < best_d) {
-          best_d = d;
-          best = k;
-        }
-      }
-    }
-    const auto more = SweepLegs(boxes[best], at);
-    legs.insert(legs.end(), more.begin(), more.end());
-    if (!more.empty()) at = more.back().to_W;
-    boxes.erase(boxes.begin() + static_cast<long>(best));
-  }
-  return legs;
-}
-
-// Plans sweeps over the uncovered cells of `regions`, nearest first.
+// Plans the strategy's own tracks of `regions`, then one sweep of the uncovered cells of the
+// others, nearest first.
 bool Brain::PlanRegions(const std::vector<types::Region>& regions,
                         const Eigen::Vector3d& from,
                         bool append) {
-  // The box of each region's uncovered cells, clipped to the region.
-  struct Box {
-    types::Region region;
-    planning::Polygon box;
-  };
-  std::vector<Box> boxes;
   std::vector<Leg> legs;
+  std::vector<int> cells;
   Eigen::Vector3d at = from;
   for (const auto& r : regions) {
     if (r.vertices_W.size() < 3) continue;
+    planned_.push_back(r);
     if (const planning::Path own = strategy_->OwnTrack(r); !own.empty()) {
-      planned_.push_back(r);
       const auto more = routes_.Track(own, at, flown_);
       legs.insert(legs.end(), more.begin(), more.end());
       if (!more.empty()) at = more.back().to_W;
       continue;
     }
-    const auto [rlo, rhi] = planning::Bounds(r.vertices_W);
-    Eigen::Vector2d lo = rhi, hi = rlo;
-    bool any = false;
-    for (int c : grid_.UncoveredCellsIn(r.vertices_W)) {
-      const Eigen::Vector2d p = grid_.CellCenter(c);
-      const Eigen::Vector2d half = Eigen::Vector2d::Constant(0.5 * grid_.cell_m());
-      lo = lo.cwiseMin(p - half);
-      hi = hi.cwiseMax(p + half);
-      any = true;
-    }
-    planned_.push_back(r);
-    if (!any) continue;
-    lo = lo.cwiseMax(rlo);
-    hi = hi.cwiseMin(rhi);
-    boxes.push_back({r, planning::Rectangle(lo, hi)});
+    const auto in = grid_.UncoveredCellsIn(r.vertices_W);
+    cells.insert(cells.end(), in.begin(), in.end());
   }
-  std::vector<planning::Polygon> polygons;
-  for (const auto& b : boxes) polygons.push_back(b.box);
-  const auto swept = SweepNearestFirst(std::move(polygons), at);
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  const auto swept = SweepCellLegs(cells, at);
   legs.insert(legs.end(), swept.begin(), swept.end());
   if (legs.empty()) return false;
   if (append) {
@@ -621,9 +600,7 @@ void Brain::SearchPathDone(double t, Outbox* out) {
   if (!missed.empty() && rescans_ < params_.max_rescans) {
     ++rescans_;
     planned_.clear();
-    std::vector<planning::Polygon> boxes;
-    for (auto& r : coordination::CellsToRegions(grid_, missed)) boxes.push_back(r.vertices_W);
-    const std::vector<Leg> legs = SweepNearestFirst(std::move(boxes), follower_.reference());
+    const std::vector<Leg> legs = SweepCellLegs(missed, follower_.reference());
     if (const auto* mine = MyAssignment()) planned_ = mine->regions;
     if (!legs.empty()) {
       follower_.Set(follower_.reference(), legs);

@@ -50,7 +50,7 @@ std::optional<HybridSearch> HybridSearch::Build(const StrategyInputs& in) {
 planning::Path HybridSearch::OwnTrack(const types::Region& r) {
   if (!own_cell_ || flown_ || !(r == region_)) return {};
   flown_ = true;
-  return planning::ExpandingSquare(region_.vertices_W, datum_W_, spacing_m_, 0.0);
+  return planning::ExpandingSquareWithin(region_.vertices_W, datum_W_, spacing_m_, 0.0);
 }
 
 }  // namespace swarm::brain

@@ -21,7 +21,15 @@ bool ReallocationParams::IsValid(std::string* error) const {
          check("leaderless_takeover_s", leaderless_takeover_s, leaderless_takeover_s > 0.0,
                "positive") &&
          check("rebalance_min_cells", rebalance_min_cells, rebalance_min_cells >= 0,
-               "non-negative");
+               "non-negative") &&
+         SweepValid(error);
+}
+
+bool ReallocationParams::SweepValid(std::string* error) const {
+  std::string why;
+  if (!rebalance_sweep || rebalance_sweep->IsValid(&why)) return true;
+  if (error) *error = "rebalance_sweep: " + why;
+  return false;
 }
 
 Reallocator::Reallocator(ReallocationParams params) : params_(params) {
@@ -114,9 +122,9 @@ std::optional<types::Allocation> Reallocator::LeaderStep(const SwarmView& v) {
 
 std::optional<types::Allocation> Reallocator::ShareWork(const SwarmView& v) {
   if (params_.rebalance_min_cells <= 0) return std::nullopt;
-  auto next = coordination::Rebalance(*v.allocation, *v.owner, *v.grid, v.searchers,
-                                      params_.rebalance_min_cells, v.self, v.term,
-                                      v.allocation->version + 1, v.t);
+  const coordination::RebalanceParams share{params_.rebalance_min_cells, params_.rebalance_sweep};
+  auto next = coordination::Rebalance(*v.allocation, *v.owner, *v.grid, v.searchers, share, v.self,
+                                      v.term, v.allocation->version + 1, v.t);
   if (!next) {
     idle_since_p_.reset();
     return std::nullopt;

@@ -6,6 +6,8 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include "swarm/planning/geometry.hpp"
@@ -327,60 +329,103 @@ std::map<types::AgentId, std::vector<int>> HeldUncovered(const std::vector<types
   return held;
 }
 
-// Who shares whose cells: the busiest (the first by id of those tied) first, then the idle ones
-// nearest its cells, as many as leave every share min_share cells; nobody when there is none.
+// The idle searchers within reach of `busy`'s cells (RebalanceParams), nearest first.
+std::vector<const SearcherStatus*> HelpersFor(const SearcherStatus& busy,
+                                              const std::vector<int>& cells,
+                                              std::vector<const SearcherStatus*> idle,
+                                              const planning::CoverageGrid& grid,
+                                              const RebalanceParams& params) {
+  std::vector<Eigen::Vector2d> centres;
+  for (int c : cells) centres.push_back(grid.CellCenter(c));
+  double reach = std::numeric_limits<double>::infinity();
+  if (params.sweep) {
+    const planning::Path sweep = planning::SweepCells(centres, *params.sweep, busy.p_W);
+    reach = 0.5 * planning::SweepFlightM(sweep, busy.p_W, params.sweep->turn_cost_m);
+  }
+  std::vector<std::pair<double, const SearcherStatus*>> near;
+  for (const auto* s : idle) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& c : centres) d = std::min(d, (c - s->p_W).norm());
+    if (d <= reach) near.emplace_back(d, s);
+  }
+  std::stable_sort(near.begin(), near.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<const SearcherStatus*> out;
+  for (const auto& [d, s] : near) out.push_back(s);
+  return out;
+}
+
+// Who shares whose cells: the busiest with an idle searcher in reach (the first by id of those
+// tied) first, then those idle ones, as many as leave every share min_share cells; nobody
+// when there is none.
 std::vector<const SearcherStatus*> Takers(const std::vector<SearcherStatus>& able,
                                           const std::map<types::AgentId, std::vector<int>>& held,
                                           const planning::CoverageGrid& grid,
-                                          int min_share) {
-  const SearcherStatus* busy = nullptr;
-  std::vector<const SearcherStatus*> idle;
+                                          const RebalanceParams& params) {
+  const auto min_share = static_cast<size_t>(std::max(1, params.min_share_cells));
+  std::vector<const SearcherStatus*> idle, busy;
   for (const auto& s : able) {
     const size_t n = held.at(s.id).size();
     if (n == 0) idle.push_back(&s);
-    if (!busy || n > held.at(busy->id).size()) busy = &s;
+    if (n >= 2 * min_share) busy.push_back(&s);
   }
-  if (!busy || idle.empty()) return {};
-  const std::vector<int>& cells = held.at(busy->id);
-  if (cells.size() < 2 * static_cast<size_t>(min_share)) return {};
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  for (int c : cells) centre += grid.CellCenter(c);
-  centre /= static_cast<double>(cells.size());
-  std::stable_sort(idle.begin(), idle.end(), [&](const auto* a, const auto* b) {
-    return (a->p_W - centre).norm() < (b->p_W - centre).norm();
+  std::stable_sort(busy.begin(), busy.end(), [&](const auto* a, const auto* b) {
+    return held.at(a->id).size() > held.at(b->id).size();
   });
-  idle.resize(std::min(idle.size(), cells.size() / static_cast<size_t>(min_share) - 1));
-  std::vector<const SearcherStatus*> takers = {busy};
-  takers.insert(takers.end(), idle.begin(), idle.end());
-  return takers;
+  for (const auto* b : busy) {
+    const std::vector<int>& cells = held.at(b->id);
+    auto helpers = HelpersFor(*b, cells, idle, grid, params);
+    if (helpers.empty()) continue;
+    helpers.resize(std::min(helpers.size(), cells.size() / min_share - 1));
+    std::vector<const SearcherStatus*> takers = {b};
+    takers.insert(takers.end(), helpers.begin(), helpers.end());
+    return takers;
+  }
+  return {};
 }
 
 }  // namespace
 
+bool RebalanceParams::IsValid(std::string* error) const {
+  if (min_share_cells < 1) {
+    if (error)
+      *error = "min_share_cells must be at least 1, got " + std::to_string(min_share_cells);
+    return false;
+  }
+  if (std::string why; sweep && !sweep->IsValid(&why)) {
+    if (error) *error = "sweep: " + why;
+    return false;
+  }
+  return true;
+}
+
 std::optional<types::Allocation> Rebalance(const types::Allocation& current,
                                            const planning::CoverageGrid& grid,
                                            std::vector<SearcherStatus> searchers,
-                                           int min_share_cells,
+                                           const RebalanceParams& params,
                                            types::AgentId issuer,
                                            std::uint32_t term,
                                            std::uint32_t version,
                                            double mission_time_s) {
-  return Rebalance(current, OwnerMap(current, grid), grid, std::move(searchers), min_share_cells,
-                   issuer, term, version, mission_time_s);
+  return Rebalance(current, OwnerMap(current, grid), grid, std::move(searchers), params, issuer,
+                   term, version, mission_time_s);
 }
 
 std::optional<types::Allocation> Rebalance(const types::Allocation& current,
                                            const std::vector<types::AgentId>& owner_now,
                                            const planning::CoverageGrid& grid,
                                            std::vector<SearcherStatus> searchers,
-                                           int min_share_cells,
+                                           const RebalanceParams& params,
                                            types::AgentId issuer,
                                            std::uint32_t term,
                                            std::uint32_t version,
                                            double mission_time_s) {
+  if (std::string error; !params.IsValid(&error)) {
+    throw std::invalid_argument("RebalanceParams: " + error);
+  }
   const std::vector<SearcherStatus> able = Able(std::move(searchers));
   const auto held = HeldUncovered(owner_now, grid, able);
-  const auto takers = Takers(able, held, grid, std::max(1, min_share_cells));
+  const auto takers = Takers(able, held, grid, params);
   if (takers.empty()) return std::nullopt;
   std::vector<Eigen::Vector2d> where;
   std::vector<double> weights;

@@ -88,21 +88,49 @@ Path CreepingLine(const Polygon& area, double S, const Eigen::Vector2d& start) {
   return BoustrophedonSweep(area, S, LongAxis(area) + M_PI / 2.0, start);
 }
 
-Path ExpandingSquare(
-    const Polygon& area, const Eigen::Vector2d& datum, double S, double heading, int max_legs) {
+namespace {
+
+// The expanding square's legs from the datum, up to the first wholly outside the area (then
+// the area is covered) or, `within`, up to the first not wholly inside it; unclipped.
+Path SquareLegs(const Polygon& area,
+                const Eigen::Vector2d& datum,
+                double S,
+                double heading,
+                int max_legs,
+                bool within) {
   Path raw = {datum};
   Eigen::Vector2d p = datum;
   double h = heading;
   for (int leg = 1; leg <= max_legs; ++leg) {
     const double len = S * ((leg + 1) / 2);  // S, S, 2S, 2S, 3S, ...
     const Eigen::Vector2d next = p + len * Dir(h);
+    const auto inside = ClipSegment(area, p, next);
+    if (within && (inside.size() != 1 ||
+                   (inside.front().second - inside.front().first).norm() < len - 1e-6)) {
+      break;
+    }
     raw.push_back(next);
     // Once a whole leg is outside, every later (longer) leg is too: the area is covered.
-    if (ClipSegment(area, p, next).empty() && !Contains(area, p)) break;
+    if (inside.empty() && !Contains(area, p)) break;
     p = next;
     h += M_PI / 2.0;  // always turn left
   }
-  return Clip(area, raw);
+  return raw;
+}
+
+}  // namespace
+
+Path ExpandingSquare(
+    const Polygon& area, const Eigen::Vector2d& datum, double S, double heading, int max_legs) {
+  return Clip(area, SquareLegs(area, datum, S, heading, max_legs, false));
+}
+
+Path ExpandingSquareWithin(
+    const Polygon& area, const Eigen::Vector2d& datum, double S, double heading, int max_legs) {
+  if (!Contains(area, datum)) return {};
+  Path legs = SquareLegs(area, datum, S, heading, max_legs, true);
+  if (legs.size() < 2) return {};
+  return legs;
 }
 
 Path SectorSearch(

@@ -1,5 +1,5 @@
 // Hybrid search: Voronoi cells of the meeting points, the square from the datum (a peak's top
-// when the cell holds a mountain), flown once, within the cell.
+// when the cell holds a mountain), flown once, every leg within the cell.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -32,6 +32,12 @@ TEST(HybridSearch, EachSearcherSquaresItsCellFromItsDatumOnce) {
   // The square from the datum, then no flight back to the meeting point: it ends in the cell.
   EXPECT_TRUE(track.front().isApprox(h->datum_W()));
   for (const auto& p : track) EXPECT_TRUE(planning::Contains(mine.vertices_W, p)) << p.transpose();
+  // No leg leaves the cell, nor runs along its edge: the square is as large as the cell holds.
+  for (size_t k = 1; k < track.size(); ++k) {
+    const auto in = planning::ClipSegment(mine.vertices_W, track[k - 1], track[k]);
+    ASSERT_EQ(in.size(), 1u) << "leg " << k;
+    EXPECT_NEAR((in[0].second - in[0].first).norm(), (track[k] - track[k - 1]).norm(), 1e-6);
+  }
   EXPECT_TRUE(h->OwnTrack(mine).empty()) << "flown once; then the uncovered cells are swept";
   EXPECT_FALSE(HybridSearch::Build(Built(Area("hybrid", 3), 1).in).has_value());
 }

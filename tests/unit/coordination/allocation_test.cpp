@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <random>
+#include <stdexcept>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -171,26 +173,38 @@ TEST(ReallocateTest, OrphansGoToTheAvailableAndTheRestIsKept) {
   EXPECT_LT(fresh_count, 30);
 }
 
-TEST(RebalanceTest, TheBusiestSearchersCellsAreSharedWithTheIdleOnesNearThem) {
-  // 400 x 100 m in 10 m cells, in four 100 m columns of searchers 1-4; 3 and 4 have swept theirs.
-  planning::CoverageGrid grid(planning::Rectangle({0, 0}, {400, 100}), 10.0);
+// 400 x 100 m in 10 m cells, in four 100 m columns of searchers 1-4, each at the middle of its
+// column; 3 and 4 have swept theirs, 2 most of its own: 1 holds 100 uncovered cells, 2 thirty.
+struct FourColumns {
+  planning::CoverageGrid grid{planning::Rectangle({0, 0}, {400, 100}), 10.0};
   std::vector<SearcherStatus> all;
-  for (int i = 1; i <= 4; ++i) {
-    all.push_back({static_cast<types::AgentId>(i), true, 1.0, {100.0 * i - 50.0, 50.0}});
+  types::Allocation first;
+  FourColumns() {
+    for (int i = 1; i <= 4; ++i) {
+      all.push_back({static_cast<types::AgentId>(i), true, 1.0, {100.0 * i - 50.0, 50.0}});
+    }
+    first = ComputeAllocation(grid, all, 1, 1, 1, types::SearchPattern::kParallelTrack, 0.0);
+    grid.RecordLook(planning::Rectangle({200, 0}, {400, 100}), 1.0);  // columns 3 and 4
+    grid.RecordLook(planning::Rectangle({100, 0}, {170, 100}), 1.0);  // most of column 2
   }
-  const types::Allocation first =
-      ComputeAllocation(grid, all, 1, 1, 1, types::SearchPattern::kParallelTrack, 0.0);
-  grid.RecordLook(planning::Rectangle({200, 0}, {400, 100}), 1.0);  // columns 3 and 4
-  grid.RecordLook(planning::Rectangle({100, 0}, {170, 100}), 1.0);  // most of column 2
-  const auto before = OwnerMap(first, grid);
-  const auto held = [&](const std::vector<types::AgentId>& owner, types::AgentId id) {
+  // The uncovered cells `id` holds under an owner map.
+  int Held(const std::vector<types::AgentId>& owner, types::AgentId id) const {
     int n = 0;
     for (int c : grid.UncoveredCells()) n += owner[static_cast<size_t>(c)] == id;
     return n;
+  }
+};
+
+TEST(RebalanceTest, TheBusiestSearchersCellsAreSharedWithTheIdleOnesNearThem) {
+  const FourColumns f;
+  const auto& [grid, all, first] = std::tie(f.grid, f.all, f.first);
+  const auto before = OwnerMap(first, grid);
+  const auto held = [&](const std::vector<types::AgentId>& owner, types::AgentId id) {
+    return f.Held(owner, id);
   };
   ASSERT_EQ(held(before, 1), 100);
   ASSERT_EQ(held(before, 2), 30);
-  const auto next = Rebalance(first, grid, all, 25, 1, 1, 2, 30.0);
+  const auto next = Rebalance(first, grid, all, {25, std::nullopt}, 1, 1, 2, 30.0);
   ASSERT_TRUE(next.has_value());
   EXPECT_EQ(next->version, 2u);
   ASSERT_TRUE(PartitionsUncovered(*next, grid));
@@ -209,19 +223,48 @@ TEST(RebalanceTest, TheBusiestSearchersCellsAreSharedWithTheIdleOnesNearThem) {
   }
   for (const auto& a : next->assignments) EXPECT_LE(a.regions.size(), kMaxRegionsPerAssignment);
   // Shares of at least 40: only one helper, the nearer of 3 and 4.
-  const auto one = Rebalance(first, grid, all, 40, 1, 1, 2, 30.0);
+  const auto one = Rebalance(first, grid, all, {40, std::nullopt}, 1, 1, 2, 30.0);
   ASSERT_TRUE(one.has_value());
   const auto owner = OwnerMap(*one, grid);
   EXPECT_GE(held(owner, 3), 40);
   EXPECT_EQ(held(owner, 4), 0);
   // Nothing when no share would hold 51, or no one is idle, or the idle one cannot take area.
-  EXPECT_FALSE(Rebalance(first, grid, all, 51, 1, 1, 2, 30.0).has_value());
+  EXPECT_FALSE(Rebalance(first, grid, all, {51, std::nullopt}, 1, 1, 2, 30.0).has_value());
   std::vector<SearcherStatus> busy = {all[0], all[1]};
-  EXPECT_FALSE(Rebalance(first, grid, busy, 25, 1, 1, 2, 30.0).has_value());
+  EXPECT_FALSE(Rebalance(first, grid, busy, {25, std::nullopt}, 1, 1, 2, 30.0).has_value());
   std::vector<SearcherStatus> spent = all;
   spent[2].available = false;
   spent[3].health = 0.0;
-  EXPECT_FALSE(Rebalance(first, grid, spent, 25, 1, 1, 2, 30.0).has_value());
+  EXPECT_FALSE(Rebalance(first, grid, spent, {25, std::nullopt}, 1, 1, 2, 30.0).has_value());
+}
+
+TEST(RebalanceTest, AHelperIsTakenOnlyFromWithinHalfTheFlightItWouldSpare) {
+  // Given the four columns: 3 and 4 are idle 155 m and 255 m from 1's nearest cell
+  const FourColumns f;
+  const auto& [grid, all, first] = std::tie(f.grid, f.all, f.first);
+  const auto held = [&](const types::Allocation& a, types::AgentId id) {
+    return f.Held(OwnerMap(a, grid), id);
+  };
+  // Tracks 50 m apart sweep 1's hectare in two tracks of 50 m: 185 m of flight from where 1
+  // is, 92.7 m the half; 2's thirty cells are too few to share. Nobody is near enough.
+  planning::CellSweepParams sweep;
+  sweep.cell_m = 10.0;
+  sweep.spacing_m = 50.0;
+  sweep.sweep_width_m = 50.0 / 0.95;
+  sweep.merge_gap_m = 50.0;
+  EXPECT_FALSE(Rebalance(first, grid, all, {25, sweep}, 1, 1, 2, 30.0).has_value());
+  // With its one turn costing 200 m the flight is 385 m: 3 is within the half, 4 is not
+  sweep.turn_cost_m = 200.0;
+  const auto next = Rebalance(first, grid, all, {25, sweep}, 1, 1, 2, 30.0);
+  ASSERT_TRUE(next.has_value());
+  EXPECT_GE(held(*next, 3), 25);
+  EXPECT_EQ(held(*next, 4), 0);
+  EXPECT_EQ(held(*next, 1) + held(*next, 3), 100);
+  // And parameters that make no sense are refused
+  EXPECT_THROW(Rebalance(first, grid, all, {0, std::nullopt}, 1, 1, 2, 30.0),
+               std::invalid_argument);
+  sweep.spacing_m = 5.0;  // under a cell
+  EXPECT_THROW(Rebalance(first, grid, all, {25, sweep}, 1, 1, 2, 30.0), std::invalid_argument);
 }
 
 TEST(ReallocateTest, OnlySearchersInRangeTakeOver) {

@@ -84,6 +84,53 @@ TEST(PatternsTest, ExpandingSquareCoversTheArea) {
   EXPECT_GE(grid.CoveredFraction(), 0.999);  // the geometry: every place under a footprint
 }
 
+// Whether every leg of p lies wholly inside the polygon.
+bool LegsInside(const Polygon& area, const Path& p) {
+  for (size_t k = 1; k < p.size(); ++k) {
+    const auto in = ClipSegment(area, p[k - 1], p[k]);
+    if (in.size() != 1 || (in[0].second - in[0].first).norm() < (p[k] - p[k - 1]).norm() - 1e-6) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(PatternsTest, ExpandingSquareWithinKeepsEveryLegInsideItsCell) {
+  const double S = 110;
+  // Given a square cell with the datum at its middle: whole rings until a leg would leave it
+  const Polygon square = Rectangle({0, 0}, {500, 500});
+  const Path p = ExpandingSquareWithin(square, {250, 250}, S, 0.0);
+  EXPECT_TRUE(LegsInside(square, p));
+  EXPECT_TRUE(p.front().isApprox(Eigen::Vector2d(250, 250)));
+  // the legs S, S, 2S, 2S, 3S, 3S, 4S, 4S fit (the last ends at (30, 30)); 5S would leave it
+  ASSERT_EQ(p.size(), 9u);
+  EXPECT_TRUE(p.back().isApprox(Eigen::Vector2d(30, 30), 1e-9));
+  // and the same legs as the expanding square, as far as they go
+  const Path full = ExpandingSquare(square, {250, 250}, S, 0.0);
+  for (size_t k = 0; k < p.size(); ++k) EXPECT_TRUE(p[k].isApprox(full[k], 1e-9)) << k;
+  // Given a Voronoi-like cell cut by a diagonal (the case study's), and an L-shaped one: no leg
+  // leaves the cell, and none runs along the cut, as the expanding square's clipped legs do
+  const Polygon cut = {{0, 0}, {500, 0}, {500, 250}, {250, 500}, {0, 500}};
+  const auto along_cut = [](const Path& path) {
+    const auto on = [](const Eigen::Vector2d& q) { return std::abs(q.x() + q.y() - 750) < 1e-6; };
+    for (size_t k = 1; k < path.size(); ++k) {
+      if (on(path[k - 1]) && on(path[k])) return true;
+    }
+    return false;
+  };
+  const Path in_cut = ExpandingSquareWithin(cut, {250, 250}, S, 0.0);
+  EXPECT_TRUE(LegsInside(cut, in_cut));
+  EXPECT_FALSE(along_cut(in_cut));
+  EXPECT_TRUE(along_cut(ExpandingSquare(cut, {250, 250}, S, 0.0)));
+  const Polygon ell = {{0, 0}, {600, 0}, {600, 300}, {300, 300}, {300, 600}, {0, 600}};
+  const Path in_ell = ExpandingSquareWithin(ell, {150, 150}, S, 0.0);
+  EXPECT_GE(in_ell.size(), 3u);
+  EXPECT_TRUE(LegsInside(ell, in_ell));
+  // A datum outside, or a first leg that does not fit: nothing (the cell is swept instead)
+  EXPECT_TRUE(ExpandingSquareWithin(square, {600, 250}, S, 0.0).empty());
+  EXPECT_TRUE(ExpandingSquareWithin(square, {450, 250}, S, 0.0).empty());
+}
+
 TEST(PatternsTest, SectorSearchTriangles) {
   const Polygon area = Rectangle({0, 0}, {1000, 1000});
   const Path p = SectorSearch(area, {500, 500}, 200, M_PI / 2);

@@ -151,8 +151,7 @@ class Brain {
   void Adopt(const types::Allocation& a, double t, Outbox* out);
   const types::AreaAssignment* MyAssignment() const;
   std::vector<int> MyUncoveredCells() const;
-  std::vector<Leg> SweepLegs(const planning::Polygon& cells_box, const Eigen::Vector3d& from);
-  std::vector<Leg> SweepNearestFirst(std::vector<planning::Polygon> boxes, Eigen::Vector3d at);
+  std::vector<Leg> SweepCellLegs(const std::vector<int>& cells, const Eigen::Vector3d& from);
   bool PlanRegions(const std::vector<types::Region>& regions,
                    const Eigen::Vector3d& from,
                    bool append);

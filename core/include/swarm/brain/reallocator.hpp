@@ -29,7 +29,12 @@ struct ReallocationParams {
   /// With no orphans, a searcher idle for the orphan persistence takes a share of the busiest
   /// one's cells, each share at least this many cells (coordination::Rebalance; 0: never).
   int rebalance_min_cells = 0;
+  /// How searchers sweep, which sets how far a helper may be taken from (RebalanceParams).
+  std::optional<planning::CellSweepParams> rebalance_sweep;
   bool IsValid(std::string* error) const;
+
+ private:
+  bool SweepValid(std::string* error) const;
 };
 
 /// The swarm as the brain sees it at one tick, for one re-allocation step.

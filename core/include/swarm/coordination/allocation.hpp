@@ -5,10 +5,12 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "swarm/planning/cell_sweep.hpp"
 #include "swarm/planning/coverage.hpp"
 #include "swarm/types/messages.hpp"
 
@@ -82,19 +84,33 @@ types::Allocation Reallocate(const types::Allocation& current,
 /// Regions one assignment may hold (the IDL bound).
 constexpr std::size_t kMaxRegionsPerAssignment = 16;
 
+/// How work is shared with idle searchers (Rebalance).
+struct RebalanceParams {
+  int min_share_cells = 1;  ///< every share holds this many cells or more
+  /// How the busy one would sweep its cells (SweepCells from where it is): a helper is taken
+  /// only if its way to the nearest of them is shorter than half that flight (flying there
+  /// takes less than the half it would spare). None: helpers from any distance.
+  std::optional<planning::CellSweepParams> sweep;
+  bool IsValid(std::string* error) const;
+};
+
 /// Work shared with idle searchers: the uncovered cells of the able searcher holding the most
 /// (at least twice `min_share_cells`) are cut (RepartitionCells, by position and health)
-/// between it and the able searchers holding no uncovered cell, nearest those cells first, as
-/// many as leave every share `min_share_cells` or more. The helpers' old assignments (all swept)
-/// are replaced by their shares, the busy one's by its own; everyone else keeps theirs. Nothing
-/// when no searcher is idle, none holds that much, or the shares would not fit the topic.
+/// between it and the able searchers holding no uncovered cell within reach of those cells
+/// (RebalanceParams), nearest first, as many as leave every share `min_share_cells` or more;
+/// when none is within reach of the busiest, the next busiest is tried. The helpers' old
+/// assignments (all swept) are replaced by their shares, the busy one's by its own; everyone
+/// else keeps theirs. Nothing when no searcher is idle, none holds that much with a helper in
+/// reach, or the shares would not fit the topic.
 /// Hybrid searchers each held a Voronoi cell of their meeting points; one whose cell took in a
 /// long corner of the area swept it alone for 300 s while the others hovered done, and all went
-/// home on low packs with 99.97 % swept (fuzz seed 3965).
+/// home on low packs with 99.97 % swept (fuzz seed 3965). A helper from the far side of the
+/// case study flew 80 s to a share its owner would have swept in less.
+/// @throws std::invalid_argument if `params` is not valid.
 std::optional<types::Allocation> Rebalance(const types::Allocation& current,
                                            const planning::CoverageGrid& grid,
                                            std::vector<SearcherStatus> searchers,
-                                           int min_share_cells,
+                                           const RebalanceParams& params,
                                            types::AgentId issuer,
                                            std::uint32_t term,
                                            std::uint32_t version,
@@ -104,7 +120,7 @@ std::optional<types::Allocation> Rebalance(const types::Allocation& current,
                                            const std::vector<types::AgentId>& owner,
                                            const planning::CoverageGrid& grid,
                                            std::vector<SearcherStatus> searchers,
-                                           int min_share_cells,
+                                           const RebalanceParams& params,
                                            types::AgentId issuer,
                                            std::uint32_t term,
                                            std::uint32_t version,

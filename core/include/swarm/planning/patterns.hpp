@@ -41,6 +41,15 @@ Path ExpandingSquare(const Polygon& area,
                      double heading_rad,
                      int max_legs = 400);
 
+/// The expanding square as large as the area holds around the datum: its legs up to the first
+/// that would not lie wholly inside the area (what it leaves is for a sweep of the cells left,
+/// SweepCells). Empty when the datum is outside or not even the first leg fits.
+Path ExpandingSquareWithin(const Polygon& area,
+                           const Eigen::Vector2d& datum_W,
+                           double spacing_m,
+                           double heading_rad,
+                           int max_legs = 400);
+
 /// Sector search (VS): three equilateral triangles of side `radius_m` from the datum, 120-degree
 /// turns all to the right, the first leg along `heading_rad`; `repeat` adds a second set
 /// rotated 30 degrees so its legs fall between the first ones.
