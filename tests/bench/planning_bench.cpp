@@ -1,9 +1,10 @@
-// Cost of planning a search: partition of 1 km^2 among 10 agents with a parallel track each
-// and the coverage grid those tracks sweep.
+// Cost of planning a search: partition of 1 km^2 among 10 agents with a parallel track each,
+// the coverage grid those tracks sweep, a re-allocation, and a sweep of the cells left.
 //   build/bin/swarm_bench_planning --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
 #include "swarm/coordination/allocation.hpp"
+#include "swarm/planning/cell_sweep.hpp"
 #include "swarm/planning/coverage.hpp"
 #include "swarm/planning/partition.hpp"
 #include "swarm/planning/patterns.hpp"
@@ -58,6 +59,30 @@ void BM_Reallocation(benchmark::State& state) {
   state.SetLabel("1 km^2, 10 m cells, 5000 uncovered, 9 searchers");
 }
 BENCHMARK(BM_Reallocation)->Unit(benchmark::kMicrosecond);
+
+// A sweep of the cells a square pattern left in 1 km^2: a frame 80 m wide around the square
+// (2944 cells of 10 m), as a searcher plans it and a leader weighs a share by it.
+void BM_SweepCellsOfAFrame(benchmark::State& state) {
+  std::vector<Eigen::Vector2d> cells;
+  for (int r = 0; r < 100; ++r) {
+    for (int c = 0; c < 100; ++c) {
+      const Eigen::Vector2d p((c + 0.5) * 10.0, (r + 0.5) * 10.0);
+      if (p.x() < 80 || p.x() > 920 || p.y() < 80 || p.y() > 920) cells.push_back(p);
+    }
+  }
+  CellSweepParams params;
+  params.cell_m = 10.0;
+  params.spacing_m = 109.7;
+  params.sweep_width_m = 115.5;
+  params.merge_gap_m = 109.7;
+  params.turn_cost_m = 89.0;
+  for (auto _ : state) {
+    const Path p = SweepCells(cells, params, {500, 0});
+    benchmark::DoNotOptimize(SweepFlightM(p, {500, 0}, params.turn_cost_m));
+  }
+  state.SetLabel(std::to_string(cells.size()) + " cells, a frame 80 m wide in 1 km^2");
+}
+BENCHMARK(BM_SweepCellsOfAFrame)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace swarm::planning

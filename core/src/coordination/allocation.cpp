@@ -369,6 +369,7 @@ std::vector<const SearcherStatus*> Takers(const std::vector<SearcherStatus>& abl
     if (n == 0) idle.push_back(&s);
     if (n >= 2 * min_share) busy.push_back(&s);
   }
+  if (idle.empty()) return {};  // and no sweep is weighed
   std::stable_sort(busy.begin(), busy.end(), [&](const auto* a, const auto* b) {
     return held.at(a->id).size() > held.at(b->id).size();
   });
