@@ -53,7 +53,7 @@ Ratchet RatchetOf(const std::string& id) {
       {"distributed_10", {1.40, 1.08}},
       {"distributed_5_agent2_fails", {1.75, 0.0}},
       {"distributed_10_agent2_fails", {1.74, 0.0}},
-      {"case_study", {1.80, 1.30}},
+      {"case_study", {1.77, 1.30}},
       {"case_study_distributed", {1.36, 1.08}},
   };
   return kRatchet.at(id);

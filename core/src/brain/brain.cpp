@@ -394,7 +394,9 @@ bool Brain::PlanRegions(const std::vector<types::Region>& regions,
     if (r.vertices_W.size() < 3) continue;
     planned_.push_back(r);
     if (const planning::Path own = strategy_->OwnTrack(r); !own.empty()) {
-      const auto more = routes_.Track(own, at, flown_);
+      // Its corners flown at speed too; what the arcs leave of the corners is swept after.
+      const auto more =
+          routes_.Track(planning::FilletCorners(own, SweepTurns(params_)), at, flown_);
       legs.insert(legs.end(), more.begin(), more.end());
       if (!more.empty()) at = more.back().to_W;
       continue;

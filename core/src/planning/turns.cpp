@@ -182,4 +182,37 @@ Path JoinTracks(const Path& sweep, const TurnParams& params) {
   return out;
 }
 
+Path FilletCorners(const Path& path, const TurnParams& params) {
+  std::string error;
+  if (!params.IsValid(&error)) throw std::invalid_argument("turns: " + error);
+  if (params.radius_m == 0.0 || path.size() < 3) return path;
+  Path out = {path.front()};
+  for (size_t k = 1; k + 1 < path.size(); ++k) {
+    const Eigen::Vector2d in = path[k] - path[k - 1], on = path[k + 1] - path[k];
+    const double a = in.norm(), b = on.norm();
+    const double turn =
+        a > 0.0 && b > 0.0 ? std::atan2(in.x() * on.y() - in.y() * on.x(), in.dot(on)) : 0.0;
+    if (std::abs(turn) < 1e-6) {
+      out.push_back(path[k]);
+      continue;
+    }
+    // Half of each leg at most, so that the arcs of a leg's two ends never overlap.
+    const double tangent =
+        std::min(params.radius_m * std::tan(0.5 * std::abs(turn)), 0.5 * std::min(a, b));
+    const double radius = tangent / std::tan(0.5 * std::abs(turn));
+    const Eigen::Vector2d d_in = in / a;
+    const double heading_in = std::atan2(d_in.y(), d_in.x());
+    const Pose2 start{path[k] - tangent * d_in, heading_in};
+    const char side = turn > 0.0 ? 'L' : 'R';
+    DubinsPath arc;
+    arc.word = {side, 'S', 'S'};
+    arc.length_m = {radius * std::abs(turn), 0.0, 0.0};
+    arc.radius_m = radius;
+    const Path sampled = SampleDubins(start, arc, params.max_turn_rad);
+    out.insert(out.end(), sampled.begin(), sampled.end());
+  }
+  out.push_back(path.back());
+  return out;
+}
+
 }  // namespace swarm::planning

@@ -1,8 +1,10 @@
 // Turns flown at speed: Dubins paths (they end where and how they are asked to, are no longer
 // than a known path, bend no tighter than the radius) and sweeps joined by them (tracks kept
 // whole, no cell of the area skipped by a camera looking every 5 m along the way).
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -142,6 +144,59 @@ TEST(JoinTracks, KeepsEveryTrackWholeAndSkipsNoCellOfTheArea) {
 TEST(JoinTracks, ARadiusOfZeroGivesTheSweepBack) {
   const Path sweep = ParallelTrack(Rectangle({0, 0}, {500, 500}), 100.0, {0, 0});
   EXPECT_EQ(JoinTracks(sweep, {}), sweep);
+}
+
+TEST(FilletCorners, ASquaresCornersAreArcsOfTheRadiusCuttingEachByNoMoreThanItsBulge) {
+  // Given the first legs of an expanding square, 100 m apart, and turns of 20 m
+  const Path square = {{0, 0}, {100, 0}, {100, 100}, {-100, 100}, {-100, -100}, {200, -100}};
+  TurnParams p;
+  p.radius_m = 20.0;
+  const Path f = FilletCorners(square, p);
+  // Then it starts and ends where the square does
+  EXPECT_TRUE(f.front().isApprox(square.front()));
+  EXPECT_TRUE(f.back().isApprox(square.back()));
+  // every sample bends no tighter than the radius and turns by 10 degrees at most
+  for (size_t k = 1; k + 1 < f.size(); ++k) {
+    EXPECT_GE(Circumradius(f[k - 1], f[k], f[k + 1]), 20.0 - 1e-6) << k;
+    const Eigen::Vector2d a = f[k] - f[k - 1], b = f[k + 1] - f[k];
+    EXPECT_LE(std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b))),
+              10.0 * M_PI / 180 + 1e-9);
+  }
+  // each of the 4 corners is 2r - pi r / 2 shorter than the square's (a chord lies inside its
+  // arc, so the samples are a little shorter still), and the flight passes the corner within
+  // r (sqrt 2 - cos 5 deg), the arc's bulge and its chords' sag
+  double len = 0.0, square_len = 0.0;
+  for (size_t k = 1; k < f.size(); ++k) len += (f[k] - f[k - 1]).norm();
+  for (size_t k = 1; k < square.size(); ++k) square_len += (square[k] - square[k - 1]).norm();
+  EXPECT_NEAR(square_len - len, 4 * (2.0 - M_PI / 2) * 20.0, 0.5);
+  for (size_t c = 1; c + 1 < square.size(); ++c) {
+    double nearest = 1e9;
+    for (size_t k = 1; k < f.size(); ++k) {
+      const Eigen::Vector2d d = f[k] - f[k - 1];
+      const double t = std::clamp((square[c] - f[k - 1]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      nearest = std::min(nearest, (f[k - 1] + t * d - square[c]).norm());
+    }
+    EXPECT_LE(nearest, 20.0 * (std::sqrt(2.0) - std::cos(5.0 * M_PI / 180)) + 1e-6) << c;
+    EXPECT_GE(nearest, 20.0 * (std::sqrt(2.0) - 1.0) - 1e-6) << c;
+  }
+}
+
+TEST(FilletCorners, ShortLegsTakeATighterArcAndStraightPointsAndARadiusOfZeroStay) {
+  TurnParams p;
+  p.radius_m = 20.0;
+  // Given legs of 10 m: each arc starts at most 5 m before its corner (radius 5 m at 90 deg)
+  const Path zigzag = {{0, 0}, {10, 0}, {10, 10}, {20, 10}};
+  const Path f = FilletCorners(zigzag, p);
+  for (size_t k = 1; k + 1 < f.size(); ++k) {
+    EXPECT_GE(Circumradius(f[k - 1], f[k], f[k + 1]), 5.0 - 1e-6) << k;
+  }
+  EXPECT_TRUE(f[1].isApprox(Eigen::Vector2d(5, 0), 1e-9));
+  // A point on a straight line and a radius of 0 leave the path as it is
+  const Path straight = {{0, 0}, {50, 0}, {100, 0}};
+  EXPECT_EQ(FilletCorners(straight, p), straight);
+  EXPECT_EQ(FilletCorners(zigzag, {}), zigzag);
+  p.radius_m = -1.0;
+  EXPECT_THROW(FilletCorners(zigzag, p), std::invalid_argument);
 }
 
 }  // namespace

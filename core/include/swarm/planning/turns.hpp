@@ -59,4 +59,16 @@ struct TurnParams {
 /// @throws std::invalid_argument if `params` is not valid.
 Path JoinTracks(const Path& sweep, const TurnParams& params);
 
+/// A polyline with each corner flown as an arc of the radius tangent to both legs (it starts
+/// `r tan(θ/2)` before the corner, θ the heading change), so that a pattern of corners (an
+/// expanding square) is flown at speed instead of stopping at each. Where two legs are too
+/// short for the arcs, the tangent length is cut to half of the shorter, and the radius with
+/// it. The end points are kept; the arcs are sampled every `max_turn_rad` of heading at most.
+/// The arcs pass a corner `r (1 / cos(θ/2) - 1)` inside it (8.3 m for 20 m at 90°, 8.4 m as
+/// sampled): what the footprint misses there is left to a sweep of the cells left.
+/// `overrun_m` is not used.
+/// A radius of 0 gives the path back as it is.
+/// @throws std::invalid_argument if `params` is not valid.
+Path FilletCorners(const Path& path, const TurnParams& params);
+
 }  // namespace swarm::planning
