@@ -1,10 +1,9 @@
-// A sweep of scattered cells: what an earlier pass, a pattern or another searcher left
-// unseen, covered by tracks only where such cells lie. The cells are cut into bands one track
-// spacing wide at most, across the axis that gives the shorter flight (turns counted); each band's
-// cells are joined into runs along it; each run is one track down the band's middle, and the tracks
-// are flown nearest first. A band holds whole rows of cells: as many as fit in the spacing and half
-// a cell more (rounded to cells, the spacing loses a cell's worth at most), never more than the
-// sweep width, so every cell of a band lies under a footprint on its track. Pure.
+// A sweep of scattered cells: what an earlier pass, a pattern or another searcher left unseen,
+// covered by tracks only where such cells lie. Across the axis that gives the shorter flight
+// (turns counted) the cells are cut into bands of whole rows, each as many rows as fit in the
+// track spacing and half a cell more, never more than the sweep width (so every cell of a band
+// lies under a footprint on its middle); each band's cells are joined into runs along it, each
+// run is one track down the band's middle, and the tracks are flown nearest first. Pure.
 #pragma once
 
 #include <string>
@@ -29,10 +28,10 @@ struct CellSweepParams {
 
 /// Tracks over the cells whose centres are given, as pairs of points (track k from
 /// out[2k] to out[2k + 1]) in flight order from `start_W`: each starts at the end nearest to
-/// where the last one ended. Bands of one stretch of cells (rows less than a spacing apart)
-/// share its width evenly, as a parallel track does; each track ends half a spacing inside its
-/// run (the footprint sees the rest), and a run shorter than a spacing is a track of 2 m
-/// through its middle. No cells: no tracks.
+/// where the last one ended. The bands of one stretch of cells (rows less than a spacing
+/// apart) share its rows as evenly as whole rows allow, as a parallel track shares its width;
+/// each track ends half a spacing inside its run (the footprint sees the rest), and a run
+/// shorter than a spacing is a track of 2 m through its middle. No cells: no tracks.
 /// @throws std::invalid_argument if `params` is not valid.
 Path SweepCells(const std::vector<Eigen::Vector2d>& centres_W,
                 const CellSweepParams& params,
