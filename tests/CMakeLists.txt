@@ -159,6 +159,12 @@ set_tests_properties(faults.short_sim_campaign PROPERTIES TIMEOUT 600 FIXTURES_R
 add_test(NAME faults.short_fuzz
          COMMAND swarm_faults fuzz --count 16 --quiet --out ${CMAKE_BINARY_DIR}/faults/short_fuzz)
 set_tests_properties(faults.short_fuzz PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED faults_out)
+# Its slowest searches are written out with their replays: each replays to the same search time.
+add_test(NAME faults.short_fuzz_slowest_replay
+         COMMAND ${CMAKE_COMMAND} -DFUZZ_JSON=${CMAKE_BINARY_DIR}/faults/short_fuzz/fuzz.json
+                 -DSWARM_SIM=$<TARGET_FILE:swarm_sim> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_fuzz_replays.cmake)
+set_tests_properties(faults.short_fuzz_slowest_replay PROPERTIES TIMEOUT 300 DEPENDS faults.short_fuzz
+                     FIXTURES_REQUIRED faults_out)
 # And a few real-process runs: agents and a ground station on loopback DDS (a domain of its own).
 add_test(NAME faults.short_live_campaign
          COMMAND swarm_faults run --campaign ${PROJECT_SOURCE_DIR}/tools/campaigns/live_small.yaml

@@ -141,6 +141,23 @@ json ResultJson(const FuzzResult& r, const std::string& file) {
           {"replay", "swarm_sim --scenario " + file + " --seed " + std::to_string(r.seed)}};
 }
 
+// The runs whose search took longest against its bound, slowest first, at most `n`: the
+// outliers a percentile hides, each written out with its replay like a failing run.
+constexpr std::size_t kSlowestKept = 5;
+std::vector<std::size_t> Slowest(const std::vector<FuzzResult>& results,
+                                 const std::vector<char>& ran,
+                                 std::size_t n) {
+  std::vector<std::size_t> idx;
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    if (ran[k] && results[k].search_s > 0.0 && results[k].bound_s > 0.0) idx.push_back(k);
+  }
+  const auto ratio = [&](std::size_t k) { return results[k].search_s / results[k].bound_s; };
+  std::stable_sort(idx.begin(), idx.end(),
+                   [&](std::size_t a, std::size_t b) { return ratio(a) > ratio(b); });
+  idx.resize(std::min(idx.size(), n));
+  return idx;
+}
+
 // Each kind of scenario's figures.
 json ByKind(const std::map<std::string, std::vector<double>>& by_kind) {
   json out = json::object();
@@ -177,6 +194,13 @@ json Verdict(const std::vector<std::uint64_t>& seeds,
     for (const auto& h : hit) ++by_invariant[h];
     if (!r.violations.empty()) failing_runs.push_back(ResultJson(r, file_of(r.seed)));
   }
+  json slowest_runs = json::array();
+  for (const std::size_t k : Slowest(results, ran, kSlowestKept)) {
+    json run = ResultJson(results[k], file_of(results[k].seed));
+    run["kind"] = results[k].kind;
+    run["search_over_bound"] = results[k].search_s / results[k].bound_s;
+    slowest_runs.push_back(std::move(run));
+  }
   return {{"scenarios", runs},
           {"first_seed", seeds.front()},
           {"failing", failing_runs.size()},
@@ -188,7 +212,8 @@ json Verdict(const std::vector<std::uint64_t>& seeds,
           {"search_time_over_bound_by_kind", ByKind(ratio_by_kind)},
           {"min_separation_m", Stats(separation)},
           {"wall_s_per_scenario", Stats(wall)},
-          {"failing_runs", failing_runs}};
+          {"failing_runs", failing_runs},
+          {"slowest_runs", slowest_runs}};
 }
 
 void PrintVerdict(const json& v) {
@@ -203,6 +228,12 @@ void PrintVerdict(const json& v) {
     std::cout << "    " << kind << ": " << StatsLine(stats, "") << "\n";
   }
   std::cout << "  min separation: " << StatsLine(v["min_separation_m"], "m") << "\n";
+  if (!v["slowest_runs"].empty()) std::cout << "  slowest searches against their bound:\n";
+  for (const auto& r : v["slowest_runs"]) {
+    std::printf("    %.2f x  seed %llu (%s): %s\n", r["search_over_bound"].get<double>(),
+                static_cast<unsigned long long>(r["seed"].get<std::uint64_t>()),
+                r["kind"].get<std::string>().c_str(), r["replay"].get<std::string>().c_str());
+  }
 }
 
 // Whether a run broke an invariant of `require` (any, if it is empty); says which held.
@@ -304,6 +335,9 @@ int RunFuzz(const FuzzOptions& o) {
   for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
 
+  for (const std::size_t k : Slowest(results, ran, kSlowestKept)) {
+    std::ofstream(file_of(results[k].seed)) << results[k].yaml;
+  }
   const json verdict = Verdict(seeds, results, ran, file_of);
   std::ofstream(out_dir + "/fuzz.json") << verdict.dump(2) << "\n";
   PrintVerdict(verdict);
