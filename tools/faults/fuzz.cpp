@@ -165,10 +165,12 @@ json ByKind(const std::map<std::string, std::vector<double>>& by_kind) {
   return out;
 }
 
-// The campaign's figures and failing runs, over the scenarios that ran.
+// The campaign's figures, failing runs and slowest ones (indices into results), over the
+// scenarios that ran.
 json Verdict(const std::vector<std::uint64_t>& seeds,
              const std::vector<FuzzResult>& results,
              const std::vector<char>& ran,
+             const std::vector<std::size_t>& slowest,
              const std::function<std::string(std::uint64_t)>& file_of) {
   std::map<std::string, int> by_invariant;
   for (const auto i : kChecked) by_invariant[campaign::ToString(i)] = 0;
@@ -195,7 +197,7 @@ json Verdict(const std::vector<std::uint64_t>& seeds,
     if (!r.violations.empty()) failing_runs.push_back(ResultJson(r, file_of(r.seed)));
   }
   json slowest_runs = json::array();
-  for (const std::size_t k : Slowest(results, ran, kSlowestKept)) {
+  for (const std::size_t k : slowest) {
     json run = ResultJson(results[k], file_of(results[k].seed));
     run["kind"] = results[k].kind;
     run["search_over_bound"] = results[k].search_s / results[k].bound_s;
@@ -335,10 +337,9 @@ int RunFuzz(const FuzzOptions& o) {
   for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
 
-  for (const std::size_t k : Slowest(results, ran, kSlowestKept)) {
-    std::ofstream(file_of(results[k].seed)) << results[k].yaml;
-  }
-  const json verdict = Verdict(seeds, results, ran, file_of);
+  const std::vector<std::size_t> slowest = Slowest(results, ran, kSlowestKept);
+  for (const std::size_t k : slowest) std::ofstream(file_of(results[k].seed)) << results[k].yaml;
+  const json verdict = Verdict(seeds, results, ran, slowest, file_of);
   std::ofstream(out_dir + "/fuzz.json") << verdict.dump(2) << "\n";
   PrintVerdict(verdict);
   std::cout << "verdict: " << out_dir << "/fuzz.json" << std::endl;

@@ -8,6 +8,17 @@ namespace swarm::brain {
 
 using types::AgentId;
 
+namespace {
+
+bool SweepValid(const std::optional<planning::CellSweepParams>& sweep, std::string* error) {
+  std::string why;
+  if (!sweep || sweep->IsValid(&why)) return true;
+  if (error) *error = "rebalance_sweep: " + why;
+  return false;
+}
+
+}  // namespace
+
 bool ReallocationParams::IsValid(std::string* error) const {
   auto check = [&](const char* field, double v, bool ok, const char* must) {
     if (ok && std::isfinite(v)) return true;
@@ -22,14 +33,7 @@ bool ReallocationParams::IsValid(std::string* error) const {
                "positive") &&
          check("rebalance_min_cells", rebalance_min_cells, rebalance_min_cells >= 0,
                "non-negative") &&
-         SweepValid(error);
-}
-
-bool ReallocationParams::SweepValid(std::string* error) const {
-  std::string why;
-  if (!rebalance_sweep || rebalance_sweep->IsValid(&why)) return true;
-  if (error) *error = "rebalance_sweep: " + why;
-  return false;
+         SweepValid(rebalance_sweep, error);
 }
 
 Reallocator::Reallocator(ReallocationParams params) : params_(params) {

@@ -362,7 +362,7 @@ std::vector<const SearcherStatus*> Takers(const std::vector<SearcherStatus>& abl
                                           const std::map<types::AgentId, std::vector<int>>& held,
                                           const planning::CoverageGrid& grid,
                                           const RebalanceParams& params) {
-  const auto min_share = static_cast<size_t>(std::max(1, params.min_share_cells));
+  const auto min_share = static_cast<size_t>(params.min_share_cells);  // validated: >= 1
   std::vector<const SearcherStatus*> idle, busy;
   for (const auto& s : able) {
     const size_t n = held.at(s.id).size();
@@ -398,18 +398,6 @@ bool RebalanceParams::IsValid(std::string* error) const {
     return false;
   }
   return true;
-}
-
-std::optional<types::Allocation> Rebalance(const types::Allocation& current,
-                                           const planning::CoverageGrid& grid,
-                                           std::vector<SearcherStatus> searchers,
-                                           const RebalanceParams& params,
-                                           types::AgentId issuer,
-                                           std::uint32_t term,
-                                           std::uint32_t version,
-                                           double mission_time_s) {
-  return Rebalance(current, OwnerMap(current, grid), grid, std::move(searchers), params, issuer,
-                   term, version, mission_time_s);
 }
 
 std::optional<types::Allocation> Rebalance(const types::Allocation& current,

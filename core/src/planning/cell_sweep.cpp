@@ -58,13 +58,9 @@ void RunsOf(std::vector<double> along,
     size_t j = i;
     while (j + 1 < along.size() && along[j + 1] - along[j] - p.cell_m <= p.merge_gap_m) ++j;
     const double lo = along[i] - half, hi = along[j] + half;
+    // Half a spacing inside each end; a run too short for that is a short track at its middle.
     const double inset = std::min(0.5 * p.spacing_m, 0.5 * (hi - lo) - kShortTrackHalfM);
-    out->push_back({lo + std::max(inset, 0.0), hi - std::max(inset, 0.0), w});
-    if (out->back().u1 - out->back().u0 < 2.0 * kShortTrackHalfM) {
-      const double mid = 0.5 * (lo + hi);
-      out->back().u0 = mid - kShortTrackHalfM;
-      out->back().u1 = mid + kShortTrackHalfM;
-    }
+    out->push_back({lo + inset, hi - inset, w});
     i = j + 1;
   }
 }

@@ -204,7 +204,8 @@ TEST(RebalanceTest, TheBusiestSearchersCellsAreSharedWithTheIdleOnesNearThem) {
   };
   ASSERT_EQ(held(before, 1), 100);
   ASSERT_EQ(held(before, 2), 30);
-  const auto next = Rebalance(first, grid, all, {25, std::nullopt}, 1, 1, 2, 30.0);
+  const auto next =
+      Rebalance(first, OwnerMap(first, grid), grid, all, {25, std::nullopt}, 1, 1, 2, 30.0);
   ASSERT_TRUE(next.has_value());
   EXPECT_EQ(next->version, 2u);
   ASSERT_TRUE(PartitionsUncovered(*next, grid));
@@ -223,19 +224,25 @@ TEST(RebalanceTest, TheBusiestSearchersCellsAreSharedWithTheIdleOnesNearThem) {
   }
   for (const auto& a : next->assignments) EXPECT_LE(a.regions.size(), kMaxRegionsPerAssignment);
   // Shares of at least 40: only one helper, the nearer of 3 and 4.
-  const auto one = Rebalance(first, grid, all, {40, std::nullopt}, 1, 1, 2, 30.0);
+  const auto one =
+      Rebalance(first, OwnerMap(first, grid), grid, all, {40, std::nullopt}, 1, 1, 2, 30.0);
   ASSERT_TRUE(one.has_value());
   const auto owner = OwnerMap(*one, grid);
   EXPECT_GE(held(owner, 3), 40);
   EXPECT_EQ(held(owner, 4), 0);
   // Nothing when no share would hold 51, or no one is idle, or the idle one cannot take area.
-  EXPECT_FALSE(Rebalance(first, grid, all, {51, std::nullopt}, 1, 1, 2, 30.0).has_value());
+  EXPECT_FALSE(Rebalance(first, OwnerMap(first, grid), grid, all, {51, std::nullopt}, 1, 1, 2, 30.0)
+                   .has_value());
   std::vector<SearcherStatus> busy = {all[0], all[1]};
-  EXPECT_FALSE(Rebalance(first, grid, busy, {25, std::nullopt}, 1, 1, 2, 30.0).has_value());
+  EXPECT_FALSE(
+      Rebalance(first, OwnerMap(first, grid), grid, busy, {25, std::nullopt}, 1, 1, 2, 30.0)
+          .has_value());
   std::vector<SearcherStatus> spent = all;
   spent[2].available = false;
   spent[3].health = 0.0;
-  EXPECT_FALSE(Rebalance(first, grid, spent, {25, std::nullopt}, 1, 1, 2, 30.0).has_value());
+  EXPECT_FALSE(
+      Rebalance(first, OwnerMap(first, grid), grid, spent, {25, std::nullopt}, 1, 1, 2, 30.0)
+          .has_value());
 }
 
 TEST(RebalanceTest, AHelperIsTakenOnlyFromWithinHalfTheFlightItWouldSpare) {
@@ -252,19 +259,21 @@ TEST(RebalanceTest, AHelperIsTakenOnlyFromWithinHalfTheFlightItWouldSpare) {
   sweep.spacing_m = 50.0;
   sweep.sweep_width_m = 50.0 / 0.95;
   sweep.merge_gap_m = 50.0;
-  EXPECT_FALSE(Rebalance(first, grid, all, {25, sweep}, 1, 1, 2, 30.0).has_value());
+  EXPECT_FALSE(
+      Rebalance(first, OwnerMap(first, grid), grid, all, {25, sweep}, 1, 1, 2, 30.0).has_value());
   // With its one turn costing 200 m the flight is 385 m: 3 is within the half, 4 is not
   sweep.turn_cost_m = 200.0;
-  const auto next = Rebalance(first, grid, all, {25, sweep}, 1, 1, 2, 30.0);
+  const auto next = Rebalance(first, OwnerMap(first, grid), grid, all, {25, sweep}, 1, 1, 2, 30.0);
   ASSERT_TRUE(next.has_value());
   EXPECT_GE(held(*next, 3), 25);
   EXPECT_EQ(held(*next, 4), 0);
   EXPECT_EQ(held(*next, 1) + held(*next, 3), 100);
   // And parameters that make no sense are refused
-  EXPECT_THROW(Rebalance(first, grid, all, {0, std::nullopt}, 1, 1, 2, 30.0),
+  EXPECT_THROW(Rebalance(first, OwnerMap(first, grid), grid, all, {0, std::nullopt}, 1, 1, 2, 30.0),
                std::invalid_argument);
   sweep.spacing_m = 5.0;  // under a cell
-  EXPECT_THROW(Rebalance(first, grid, all, {25, sweep}, 1, 1, 2, 30.0), std::invalid_argument);
+  EXPECT_THROW(Rebalance(first, OwnerMap(first, grid), grid, all, {25, sweep}, 1, 1, 2, 30.0),
+               std::invalid_argument);
 }
 
 TEST(ReallocateTest, OnlySearchersInRangeTakeOver) {

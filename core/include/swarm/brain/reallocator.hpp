@@ -32,9 +32,6 @@ struct ReallocationParams {
   /// How searchers sweep, which sets how far a helper may be taken from (RebalanceParams).
   std::optional<planning::CellSweepParams> rebalance_sweep;
   bool IsValid(std::string* error) const;
-
- private:
-  bool SweepValid(std::string* error) const;
 };
 
 /// The swarm as the brain sees it at one tick, for one re-allocation step.

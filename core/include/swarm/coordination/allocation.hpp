@@ -106,16 +106,8 @@ struct RebalanceParams {
 /// long corner of the area swept it alone for 300 s while the others hovered done, and all went
 /// home on low packs with 99.97 % swept (fuzz seed 3965). A helper from the far side of the
 /// case study flew 80 s to a share its owner would have swept in less.
+/// `owner` is OwnerMap of `current`, as the leader keeps it.
 /// @throws std::invalid_argument if `params` is not valid.
-std::optional<types::Allocation> Rebalance(const types::Allocation& current,
-                                           const planning::CoverageGrid& grid,
-                                           std::vector<SearcherStatus> searchers,
-                                           const RebalanceParams& params,
-                                           types::AgentId issuer,
-                                           std::uint32_t term,
-                                           std::uint32_t version,
-                                           double mission_time_s);
-/// The same from an owner map already computed (OwnerMap of `current`), as the leader keeps one.
 std::optional<types::Allocation> Rebalance(const types::Allocation& current,
                                            const std::vector<types::AgentId>& owner,
                                            const planning::CoverageGrid& grid,
